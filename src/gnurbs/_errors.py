@@ -1,0 +1,56 @@
+"""Specific exceptions of gnurbs.
+
+Every public boundary validates its input and raises one of these
+:class:`ValueError` subclasses, with a message that names the argument, the
+bad value and the rule it breaks.
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "GnurbsError",
+    "DegreeError",
+    "KnotVectorError",
+    "ControlPointError",
+    "WeightError",
+    "ParameterError",
+    "ShapeError",
+    "SchemaError",
+    "OperationError",
+]
+
+
+class GnurbsError(ValueError):
+    """Base class of all gnurbs input errors (a :class:`ValueError`)."""
+
+
+class DegreeError(GnurbsError):
+    """A degree is negative, not an integer, or too large for the data."""
+
+
+class KnotVectorError(GnurbsError):
+    """A knot vector is malformed: decreasing, wrong length, excess multiplicity..."""
+
+
+class ControlPointError(GnurbsError):
+    """Control points are malformed: wrong rank, NaN or infinite entries..."""
+
+
+class WeightError(GnurbsError):
+    """Weights are malformed: non-positive, NaN, or of the wrong shape."""
+
+
+class ParameterError(GnurbsError):
+    """A parameter is outside the domain, NaN, or otherwise invalid."""
+
+
+class ShapeError(GnurbsError):
+    """Array shapes do not agree with each other."""
+
+
+class SchemaError(GnurbsError):
+    """A serialized file does not follow the gnurbs schema."""
+
+
+class OperationError(GnurbsError):
+    """An operation cannot be applied to this geometry (e.g. an affine map on a GNURBS)."""

@@ -1,0 +1,71 @@
+"""Validation at the public boundary, and host/traced dispatch helpers."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import jax
+import numpy as np
+from numpy.typing import NDArray
+
+from ._errors import ControlPointError, ShapeError, WeightError
+
+__all__ = ["is_traced", "as_control_points", "as_weights", "frozen"]
+
+
+def is_traced(*values: Any) -> bool:
+    """True when any value is a JAX tracer (inside ``jit``, ``grad``, ``vmap``...)."""
+    return any(isinstance(v, jax.core.Tracer) for v in values)
+
+
+def frozen(a: NDArray[Any]) -> NDArray[Any]:
+    """Mark a NumPy array read-only and return it."""
+    a.setflags(write=False)
+    return a
+
+
+def as_control_points(
+    control_points: Any, *, grid_ndim: int, name: str = "control_points"
+) -> NDArray[np.float64]:
+    """Float64 copy of control points of shape ``grid + (dim,)``, checked finite."""
+    try:
+        p = np.array(control_points, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise ControlPointError(f"{name} must be an array of real numbers: {exc}") from None
+    if p.ndim != grid_ndim + 1:
+        shape = "(n_ctrl, dim)" if grid_ndim == 1 else "(n_u, n_v, dim)"
+        raise ControlPointError(f"{name} must have shape {shape}: got shape {p.shape}")
+    if p.shape[-1] < 1:
+        raise ControlPointError(f"{name} must have at least one coordinate: got shape {p.shape}")
+    bad = np.argwhere(~np.isfinite(p))
+    if bad.size:
+        idx = tuple(int(i) for i in bad[0])
+        raise ControlPointError(f"{name} must be finite: {name}[{idx}]={p[idx]}")
+    return frozen(p)
+
+
+def as_weights(
+    weights: Any, control_points: NDArray[np.float64], *, name: str = "weights"
+) -> NDArray[np.float64] | None:
+    """Float64 copy of weights, shape ``grid`` (NURBS) or ``grid + (dim,)`` (GNURBS).
+
+    Raises :class:`WeightError` for NaN, infinite, zero or negative weights and
+    :class:`ShapeError` when the shape fits neither form.
+    """
+    if weights is None:
+        return None
+    try:
+        w = np.array(weights, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise WeightError(f"{name} must be an array of real numbers: {exc}") from None
+    grid = control_points.shape[:-1]
+    if w.shape != grid and w.shape != control_points.shape:
+        raise ShapeError(
+            f"{name} must have shape {grid} (NURBS) or {control_points.shape} (GNURBS, one "
+            f"weight per coordinate) to match control_points: got shape {w.shape}"
+        )
+    bad = np.argwhere(~(np.isfinite(w) & (w > 0)))
+    if bad.size:
+        idx = tuple(int(i) for i in bad[0])
+        raise WeightError(f"{name} must be finite and positive: {name}[{idx}]={w[idx]}")
+    return frozen(w)

@@ -1,0 +1,475 @@
+"""``Curve``: B-spline, NURBS and GNURBS curves in any dimension.
+
+One immutable value type covers the three kinds, distinguished by the shape
+of ``weights``: ``None`` (B-spline), ``(n_ctrl,)`` (NURBS) or
+``(n_ctrl, dim)`` (GNURBS, one weight per coordinate, Taheri et al. eq. 5-7).
+Evaluation runs through homogeneous coordinates with one kernel for all
+three. A ``Curve`` is a JAX pytree (``degree`` static; ``knots``,
+``control_points`` and ``weights`` leaves), so ``jax.grad`` of a function of a
+curve returns a curve-shaped gradient, knots included.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from . import _config, _kernels
+from ._errors import ParameterError
+from ._homogeneous import from_homogeneous, rational_derivatives, to_homogeneous
+from ._validation import as_control_points, as_weights, frozen, is_traced
+from .basis import _basis_derivatives_kernel, _basis_kernel, check_parameters
+from .knots import find_span, validate_degree, validate_knots
+
+__all__ = ["Curve"]
+
+
+def _curve_hders(knots: Any, degree: int, h: Any, u: Any, n_derivs: int, xp: Any) -> Any:
+    """Derivatives of the homogeneous curve: shape ``(n_derivs + 1, m, c)`` (P&T A3.2)."""
+    span = find_span(knots, degree, u, xp=xp)
+    if n_derivs == 0:
+        nb = _basis_kernel(knots, degree, u, span, xp)[None]
+    else:
+        nb = _basis_derivatives_kernel(knots, degree, u, span, n_derivs, xp)
+    out = 0.0
+    for j in range(degree + 1):
+        out = out + nb[..., j, None] * h[span - degree + j]
+    return out
+
+
+class Curve:
+    """A B-spline, NURBS or GNURBS curve.
+
+    Parameters
+    ----------
+    degree : int
+        Polynomial degree ``p >= 0``.
+    knots : array_like, shape (n_ctrl + degree + 1,)
+        Non-decreasing knot vector (clamped, unclamped or periodic).
+    control_points : array_like, shape (n_ctrl, dim)
+    weights : array_like, shape (n_ctrl,) or (n_ctrl, dim), optional
+        ``None`` for a B-spline, one weight per control point for a NURBS, one
+        weight per control point and coordinate for a GNURBS. Positive.
+
+    Examples
+    --------
+    A quarter circle as a quadratic rational Bezier curve:
+
+    >>> import numpy as np
+    >>> c = Curve(2, [0, 0, 0, 1, 1, 1], [[1, 0], [1, 1], [0, 1]], [1, 2 ** -0.5, 1])
+    >>> bool(np.allclose(np.linalg.norm(c.evaluate(np.linspace(0, 1, 5)), axis=1), 1))
+    True
+    """
+
+    __slots__ = ("degree", "knots", "control_points", "weights")
+
+    degree: int
+    knots: Any
+    control_points: Any
+    weights: Any
+
+    def __init__(
+        self,
+        degree: int,
+        knots: ArrayLike,
+        control_points: ArrayLike,
+        weights: ArrayLike | None = None,
+    ) -> None:
+        p = validate_degree(degree)
+        cp = as_control_points(control_points, grid_ndim=1)
+        n_ctrl = cp.shape[0]
+        if n_ctrl < p + 1:
+            from ._errors import ControlPointError
+
+            raise ControlPointError(
+                f"control_points must have at least degree + 1 = {p + 1} rows: got {n_ctrl}"
+            )
+        k = validate_knots(knots, p, n_ctrl)
+        w = as_weights(weights, cp)
+        _set(self, p, k, cp, w)
+
+    # -- construction without validation (internal, and pytree unflattening) --
+    @classmethod
+    def _make(cls, degree: int, knots: Any, control_points: Any, weights: Any) -> Curve:
+        obj = object.__new__(cls)
+        _set(obj, degree, knots, control_points, weights)
+        return obj
+
+    @classmethod
+    def _from_homogeneous(cls, degree: int, knots: Any, h: Any, dim: int, k: int) -> Curve:
+        xp = jnp if is_traced(h, knots) else np
+        cp, w = from_homogeneous(h, dim, k, xp)
+        if xp is np:
+            knots = frozen(np.array(knots, dtype=np.float64))
+            cp = frozen(np.array(cp, dtype=np.float64))
+            w = None if w is None else frozen(np.array(w, dtype=np.float64))
+        return cls._make(degree, knots, cp, w)
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        raise AttributeError(f"Curve is immutable: cannot set {name!r}; operations return new curves")
+
+    def __repr__(self) -> str:
+        kind = {0: "B-spline", 1: "NURBS"}.get(self.n_weight_columns, "GNURBS")
+        return (
+            f"Curve({kind}, degree={self.degree}, n_ctrl={self.n_ctrl}, dim={self.dim}, "
+            f"domain={self.domain})"
+        )
+
+    # -- basic properties --
+    @property
+    def n_ctrl(self) -> int:
+        """Number of control points."""
+        return int(self.control_points.shape[0])
+
+    @property
+    def dim(self) -> int:
+        """Dimension of the space the curve lives in."""
+        return int(self.control_points.shape[-1])
+
+    @property
+    def n_weight_columns(self) -> int:
+        """0 (B-spline), 1 (NURBS) or ``dim`` (GNURBS)."""
+        if self.weights is None:
+            return 0
+        return 1 if self.weights.ndim == 1 else self.dim
+
+    @property
+    def is_rational(self) -> bool:
+        """True for NURBS and GNURBS curves."""
+        return self.weights is not None
+
+    @property
+    def is_gnurbs(self) -> bool:
+        """True when the weights carry one column per coordinate."""
+        return self.weights is not None and self.weights.ndim == 2
+
+    @property
+    def domain(self) -> tuple[float, float]:
+        """Parameter domain ``(knots[degree], knots[n_ctrl])``."""
+        return float(self.knots[self.degree]), float(self.knots[self.n_ctrl])
+
+    @property
+    def homogeneous(self) -> Any:
+        """Homogeneous coefficients ``[w * P, w]``, shape ``(n_ctrl, dim + k)``."""
+        xp = jnp if is_traced(self.control_points, self.weights) else np
+        return to_homogeneous(self.control_points, self.weights, xp)
+
+    @property
+    def is_closed(self) -> bool:
+        """True when the two end points coincide (to 1e-12 of the control net size)."""
+        a, b = self.domain
+        ends = self.evaluate(np.array([a, b]))
+        scale = max(float(np.abs(np.asarray(self.control_points)).max()), 1.0)
+        return bool(np.linalg.norm(ends[1] - ends[0]) <= 1e-12 * scale)
+
+    # -- evaluation --
+    def _params(self, u: Any) -> tuple[Any, Any]:
+        if is_traced(u, self.knots, self.control_points, self.weights):
+            _config.ensure_x64()
+            return jnp.asarray(u, dtype=jnp.float64), jnp
+        return check_parameters(u, self.domain), np
+
+    def derivatives(self, u: ArrayLike, n_derivs: int) -> Any:
+        """Point and derivatives up to ``n_derivs`` (Piegl & Tiller A3.2, A4.2).
+
+        Parameters
+        ----------
+        u : array_like, shape (m,)
+        n_derivs : int
+
+        Returns
+        -------
+        ndarray, shape (n_derivs + 1, m, dim)
+            ``[k]`` is the ``k``-th derivative with respect to ``u``.
+        """
+        if isinstance(n_derivs, bool) or not isinstance(n_derivs, int | np.integer) or n_derivs < 0:
+            raise ParameterError(f"n_derivs must be a non-negative integer: got {n_derivs!r}")
+        x, xp = self._params(u)
+        scalar = x.ndim == 0
+        x = xp.atleast_1d(x)
+        h = self.homogeneous if xp is np else to_homogeneous(
+            jnp.asarray(self.control_points),
+            None if self.weights is None else jnp.asarray(self.weights),
+            jnp,
+        )
+        knots = self.knots if xp is np else jnp.asarray(self.knots)
+        if xp is np:
+            hd = _kernels.curve_hders(knots, self.degree, h, x, int(n_derivs))
+        else:
+            hd = _curve_hders(knots, self.degree, h, x, int(n_derivs), xp)
+        out = rational_derivatives(hd, self.dim, self.n_weight_columns, xp)
+        return out[:, 0] if scalar else out
+
+    def evaluate(self, u: ArrayLike) -> Any:
+        """Points on the curve.
+
+        Parameters
+        ----------
+        u : array_like, shape (m,)
+            Parameters in the closed domain.
+
+        Returns
+        -------
+        ndarray, shape (m, dim)
+        """
+        return self.derivatives(u, 0)[0]
+
+    __call__ = evaluate
+
+    # -- differential geometry --
+    def tangent(self, u: ArrayLike) -> Any:
+        """Unit tangent, shape ``(m, dim)``."""
+        d = self.derivatives(u, 1)
+        xp = jnp if is_traced(d) else np
+        return d[1] / xp.linalg.norm(d[1], axis=-1, keepdims=True)
+
+    def curvature(self, u: ArrayLike) -> Any:
+        """Curvature ``|C' x C''| / |C'|^3`` in any dimension, shape ``(m,)``.
+
+        Uses ``|C' x C''|^2 = |C'|^2 |C''|^2 - (C' . C'')^2`` so it holds in any
+        dimension.
+        """
+        d = self.derivatives(u, 2)
+        xp = jnp if is_traced(d) else np
+        d1, d2 = d[1], d[2]
+        a = xp.sum(d1 * d1, axis=-1)
+        b = xp.sum(d2 * d2, axis=-1)
+        c = xp.sum(d1 * d2, axis=-1)
+        cross2 = xp.maximum(a * b - c * c, 0.0)
+        return xp.sqrt(cross2) / a**1.5
+
+    def normal(self, u: ArrayLike) -> Any:
+        """Unit principal normal (Frenet frame), shape ``(m, dim)``, ``dim >= 2``."""
+        d = self.derivatives(u, 2)
+        xp = jnp if is_traced(d) else np
+        t = d[1] / xp.linalg.norm(d[1], axis=-1, keepdims=True)
+        n = d[2] - xp.sum(d[2] * t, axis=-1, keepdims=True) * t
+        return n / xp.linalg.norm(n, axis=-1, keepdims=True)
+
+    def binormal(self, u: ArrayLike) -> Any:
+        """Unit binormal ``T x N`` of a 3-D curve, shape ``(m, 3)``."""
+        from ._errors import OperationError
+
+        if self.dim != 3:
+            raise OperationError(f"binormal needs a 3-D curve: dim={self.dim}")
+        d = self.derivatives(u, 2)
+        xp = jnp if is_traced(d) else np
+        b = xp.cross(d[1], d[2])
+        return b / xp.linalg.norm(b, axis=-1, keepdims=True)
+
+    def torsion(self, u: ArrayLike) -> Any:
+        """Torsion ``(C' x C'') . C''' / |C' x C''|^2`` of a 3-D curve, shape ``(m,)``."""
+        from ._errors import OperationError
+
+        if self.dim != 3:
+            raise OperationError(f"torsion needs a 3-D curve: dim={self.dim}")
+        d = self.derivatives(u, 3)
+        xp = jnp if is_traced(d) else np
+        c = xp.cross(d[1], d[2])
+        return xp.sum(c * d[3], axis=-1) / xp.sum(c * c, axis=-1)
+
+    def arc_length(
+        self, a: float | None = None, b: float | None = None, *, n_gauss: int = 16
+    ) -> float:
+        """Arc length between parameters ``a`` and ``b`` (default: the whole domain).
+
+        Gauss-Legendre quadrature with ``n_gauss`` points on every knot span
+        inside ``[a, b]``.
+        """
+        d0, d1 = self.domain
+        a = d0 if a is None else float(a)
+        b = d1 if b is None else float(b)
+        check_parameters(np.array([a, b]), self.domain, name="(a, b)")
+        if b < a:
+            a, b = b, a
+        brk = np.unique(np.concatenate([[a, b], np.asarray(self.knots, dtype=np.float64)]))
+        brk = brk[(brk >= a) & (brk <= b)]
+        if brk.size < 2:
+            return 0.0
+        x, wq = np.polynomial.legendre.leggauss(n_gauss)
+        lo, hi = brk[:-1], brk[1:]
+        half = 0.5 * (hi - lo)
+        t = (0.5 * (hi + lo))[:, None] + half[:, None] * x[None, :]
+        speed = np.linalg.norm(self.derivatives(t.reshape(-1), 1)[1], axis=-1).reshape(t.shape)
+        return float(np.sum(half[:, None] * wq[None, :] * speed))
+
+    # -- exact algorithms (array kernels in gnurbs.algorithms) --
+    def _apply(self, fn: Any) -> Curve:
+        """Apply ``fn(degree, knots, h) -> (degree, knots, h)`` to the homogeneous form."""
+        p, k, h = fn(self.degree, np.asarray(self.knots), np.asarray(self.homogeneous))
+        return Curve._from_homogeneous(p, k, h, self.dim, self.n_weight_columns)
+
+    def insert_knot(self, u: float, times: int = 1) -> Curve:
+        """Insert ``u`` ``times`` times (Piegl & Tiller A5.1); the geometry is unchanged."""
+        from .algorithms import insertion
+
+        return self._apply(lambda p, k, h: (p, *insertion.insert_knot(p, k, h, u, times)))
+
+    def refine(self, new_knots: ArrayLike) -> Curve:
+        """Insert many knots at once (Piegl & Tiller A5.4)."""
+        from .algorithms import insertion
+
+        return self._apply(lambda p, k, h: (p, *insertion.refine(p, k, h, new_knots)))
+
+    def remove_knot(self, u: float, times: int = 1, tol: float = 1e-9) -> tuple[Curve, int]:
+        """Remove ``u`` up to ``times`` times within ``tol`` (Piegl & Tiller A5.8).
+
+        Returns
+        -------
+        curve : Curve
+        n_removed : int
+            How many times the knot was actually removed.
+        """
+        from .algorithms import removal
+
+        out: list[int] = []
+
+        def fn(p: int, k: Any, h: Any) -> Any:
+            k2, h2, n = removal.remove_knot(
+                p, k, h, u, times, tol=tol, dim=self.dim, n_weight_columns=self.n_weight_columns
+            )
+            out.append(n)
+            return p, k2, h2
+
+        c = self._apply(fn)
+        return c, out[0]
+
+    def elevate_degree(self, times: int = 1) -> Curve:
+        """Raise the degree by ``times`` without changing the geometry."""
+        from .algorithms import degree as _degree
+
+        return self._apply(lambda p, k, h: _degree.elevate_degree(p, k, h, times))
+
+    def to_bezier(self) -> list[Curve]:
+        """Bezier segments, one per non-empty knot span (Piegl & Tiller A5.6)."""
+        from .algorithms import bezier
+
+        p = self.degree
+        segs = bezier.decompose(p, np.asarray(self.knots), np.asarray(self.homogeneous))
+        return [
+            Curve._from_homogeneous(p, kk, hh, self.dim, self.n_weight_columns) for kk, hh in segs
+        ]
+
+    def bezier_extraction(self) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+        """Element Bezier extraction operators (Borden et al. 2011).
+
+        Returns
+        -------
+        operators : ndarray, shape (n_elements, degree + 1, degree + 1)
+            ``C[e]`` maps the ``degree + 1`` B-spline basis functions supported
+            on element ``e`` to Bernstein polynomials: ``N_e = C[e] @ B``.
+        first : ndarray of int, shape (n_elements,)
+            Index of the first control point of each element.
+        """
+        from .algorithms import bezier
+
+        return bezier.extraction_operators(self.degree, np.asarray(self.knots))
+
+    def split(self, u: float) -> tuple[Curve, Curve]:
+        """Split at an interior parameter ``u`` into two curves (exact)."""
+        from .algorithms import split
+
+        (k1, h1), (k2, h2) = split.split(
+            self.degree, np.asarray(self.knots), np.asarray(self.homogeneous), u
+        )
+        d, kw = self.dim, self.n_weight_columns
+        return (
+            Curve._from_homogeneous(self.degree, k1, h1, d, kw),
+            Curve._from_homogeneous(self.degree, k2, h2, d, kw),
+        )
+
+    def reverse(self) -> Curve:
+        """The same curve traversed backwards on the same domain."""
+        from .algorithms import split
+
+        return self._apply(lambda p, k, h: (p, *split.reverse(p, k, h)))
+
+    def reparameterize(self, new_domain: tuple[float, float]) -> Curve:
+        """The same curve on a new parameter domain (affine reparameterization)."""
+        from .knots import reparameterize
+
+        k = reparameterize(np.asarray(self.knots), self.degree, new_domain)
+        return Curve._make(self.degree, k, self.control_points, self.weights)
+
+    # -- transformations (honest about GNURBS) --
+    def translate(self, offset: ArrayLike) -> Curve:
+        """Translate by ``offset`` (exact for NURBS and GNURBS)."""
+        o = np.asarray(offset, dtype=np.float64).reshape(self.dim)
+        cp = frozen(np.asarray(self.control_points) + o)
+        return Curve._make(self.degree, self.knots, cp, self.weights)
+
+    def scale(self, factors: ArrayLike) -> Curve:
+        """Axis-aligned scaling about the origin (exact for NURBS and GNURBS)."""
+        f = np.broadcast_to(np.asarray(factors, dtype=np.float64), (self.dim,))
+        cp = frozen(np.asarray(self.control_points) * f)
+        return Curve._make(self.degree, self.knots, cp, self.weights)
+
+    def transform(self, matrix: ArrayLike, offset: ArrayLike | None = None) -> Curve:
+        """Apply the affine map ``x -> matrix @ x + offset``.
+
+        B-splines and NURBS are affinely invariant, so the map acts on the
+        control points. A GNURBS is not (Taheri et al. Sec. 2.1, property 1):
+        an axis-aligned (diagonal) map still acts on the control points; any
+        other map is applied to the exact equivalent NURBS (``to_nurbs``).
+        """
+        from ._errors import OperationError, ShapeError
+
+        m = np.asarray(matrix, dtype=np.float64)
+        if m.shape != (self.dim, self.dim):
+            raise ShapeError(f"matrix must have shape {(self.dim, self.dim)}: got {m.shape}")
+        o = np.zeros(self.dim) if offset is None else np.asarray(offset, dtype=np.float64)
+        if self.is_gnurbs and not np.all(m == np.diag(np.diag(m))):
+            to_nurbs = getattr(self, "to_nurbs", None)
+            if to_nurbs is None:
+                raise OperationError(
+                    "a GNURBS is not affinely invariant: a non-diagonal matrix cannot act on its "
+                    "control points; convert it with to_nurbs() first"
+                )
+            return to_nurbs().transform(m, o)
+        cp = frozen(np.asarray(self.control_points) @ m.T + o)
+        return Curve._make(self.degree, self.knots, cp, self.weights)
+
+    # -- comparisons --
+    def allclose(self, other: Curve, *, atol: float = 1e-12) -> bool:
+        """True when degree, knots, control points and weights agree within ``atol``."""
+        if self.degree != other.degree or self.n_weight_columns != other.n_weight_columns:
+            return False
+        if np.shape(self.knots) != np.shape(other.knots):
+            return False
+        if np.shape(self.control_points) != np.shape(other.control_points):
+            return False
+        ok = np.allclose(self.knots, other.knots, rtol=0, atol=atol) and np.allclose(
+            self.control_points, other.control_points, rtol=0, atol=atol
+        )
+        if self.weights is not None:
+            ok = ok and np.allclose(self.weights, other.weights, rtol=0, atol=atol)
+        return bool(ok)
+
+
+def _set(obj: Curve, degree: int, knots: Any, cp: Any, w: Any) -> None:
+    object.__setattr__(obj, "degree", degree)
+    object.__setattr__(obj, "knots", knots)
+    object.__setattr__(obj, "control_points", cp)
+    object.__setattr__(obj, "weights", w)
+
+
+def _flatten(c: Curve) -> tuple[Any, Any]:
+    keys = jax.tree_util.GetAttrKey
+    children = (
+        (keys("knots"), c.knots),
+        (keys("control_points"), c.control_points),
+        (keys("weights"), c.weights),
+    )
+    return children, c.degree
+
+
+def _unflatten(degree: int, children: Any) -> Curve:
+    knots, cp, w = children
+    return Curve._make(degree, knots, cp, w)
+
+
+jax.tree_util.register_pytree_with_keys(Curve, _flatten, _unflatten)

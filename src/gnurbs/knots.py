@@ -1,0 +1,425 @@
+"""Knot vectors: validation, span search, multiplicities and constructors.
+
+A knot vector of a degree-``p`` B-spline with ``n_ctrl`` coefficients is a
+non-decreasing array ``knots`` of length ``n_ctrl + p + 1``; the curve lives on
+the domain ``[knots[p], knots[n_ctrl]]``. Clamped (open) vectors repeat the end
+knots ``p + 1`` times; unclamped and periodic (cyclic) vectors do not.
+
+All constructors return fresh read-only ``float64`` arrays.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ._errors import DegreeError, KnotVectorError, ParameterError, ShapeError
+
+__all__ = [
+    "validate_degree",
+    "validate_knots",
+    "domain",
+    "find_span",
+    "multiplicity",
+    "unique_knots",
+    "breakpoints",
+    "is_clamped",
+    "clamped_uniform",
+    "clamped",
+    "periodic_knots",
+    "is_periodic",
+    "uniform_parameters",
+    "chord_length_parameters",
+    "centripetal_parameters",
+    "averaging_knots",
+    "greville",
+    "reparameterize",
+]
+
+
+def _frozen(a: NDArray[np.float64]) -> NDArray[np.float64]:
+    a.setflags(write=False)
+    return a
+
+
+def validate_degree(degree: Any, *, name: str = "degree") -> int:
+    """Return ``degree`` as an int, or raise :class:`DegreeError`.
+
+    >>> validate_degree(3)
+    3
+    """
+    if isinstance(degree, bool) or not isinstance(degree, int | np.integer):
+        raise DegreeError(f"{name} must be an integer: got {degree!r}")
+    if degree < 0:
+        raise DegreeError(f"{name} must be non-negative: {name}={int(degree)} < 0")
+    return int(degree)
+
+
+def validate_knots(
+    knots: ArrayLike, degree: int, n_ctrl: int | None = None, *, name: str = "knots"
+) -> NDArray[np.float64]:
+    """Check a knot vector and return it as a read-only float64 array.
+
+    Parameters
+    ----------
+    knots : array_like, shape (n_ctrl + degree + 1,)
+        Candidate knot vector.
+    degree : int
+        Polynomial degree ``p``.
+    n_ctrl : int, optional
+        Number of coefficients; when given the length is checked.
+    name : str
+        Argument name used in error messages.
+
+    Raises
+    ------
+    KnotVectorError
+        If the vector is not 1-D, not finite, decreasing, of the wrong length,
+        has a knot of multiplicity above ``degree + 1`` or an empty domain.
+
+    >>> validate_knots([0, 0, 0.5, 1, 1], 1).tolist()
+    [0.0, 0.0, 0.5, 1.0, 1.0]
+    """
+    try:
+        k = np.array(knots, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise KnotVectorError(f"{name} must be an array of real numbers: {exc}") from None
+    if k.ndim != 1:
+        raise KnotVectorError(f"{name} must be one-dimensional: got shape {k.shape}")
+    bad = np.flatnonzero(~np.isfinite(k))
+    if bad.size:
+        i = int(bad[0])
+        raise KnotVectorError(f"{name} must be finite: {name}[{i}]={k[i]}")
+    dec = np.flatnonzero(np.diff(k) < 0)
+    if dec.size:
+        i = int(dec[0]) + 1
+        raise KnotVectorError(
+            f"{name} must be non-decreasing: {name}[{i}]={k[i]!r} < {name}[{i - 1}]={k[i - 1]!r}"
+        )
+    p = validate_degree(degree)
+    if n_ctrl is not None and k.size != n_ctrl + p + 1:
+        raise KnotVectorError(
+            f"{name} must have n_ctrl + degree + 1 = {n_ctrl} + {p} + 1 = {n_ctrl + p + 1} "
+            f"entries: got {k.size}"
+        )
+    if k.size < 2 * (p + 1):
+        raise KnotVectorError(
+            f"{name} must have at least 2 * (degree + 1) = {2 * (p + 1)} entries for "
+            f"degree {p}: got {k.size}"
+        )
+    values, mults = unique_knots(k)
+    over = np.flatnonzero(mults > p + 1)
+    if over.size:
+        j = int(over[0])
+        raise KnotVectorError(
+            f"{name}: knot {values[j]!r} has multiplicity {int(mults[j])} > degree + 1 = {p + 1}"
+        )
+    n = k.size - p - 1
+    if not k[p] < k[n]:
+        raise KnotVectorError(
+            f"{name} must span a non-empty domain: {name}[{p}]={k[p]!r} == {name}[{n}]={k[n]!r}"
+        )
+    return _frozen(k)
+
+
+def domain(knots: ArrayLike, degree: int) -> tuple[float, float]:
+    """Parameter domain ``(knots[p], knots[n_ctrl])`` of a knot vector.
+
+    >>> domain([0, 0, 0, 2, 3, 3, 3], 2)
+    (0.0, 3.0)
+    """
+    k = np.asarray(knots, dtype=np.float64)
+    return float(k[degree]), float(k[k.size - degree - 1])
+
+
+def find_span(knots: Any, degree: int, u: Any, *, xp: Any = np) -> Any:
+    """Knot-span indices of parameters (Piegl & Tiller A2.1, vectorized).
+
+    Returns ``i`` with ``knots[i] <= u < knots[i + 1]`` and ``degree <= i <= n_ctrl - 1``;
+    the right end of the domain belongs to the last non-empty span. Works on
+    NumPy and JAX arrays (``xp=jax.numpy``); spans are integers, so they are
+    constants for differentiation.
+
+    Parameters
+    ----------
+    knots : array, shape (n_ctrl + degree + 1,)
+    degree : int
+    u : array, shape (m,)
+
+    >>> find_span(np.array([0, 0, 0, .5, 1, 1, 1.]), 2, np.array([0, .25, .5, 1.])).tolist()
+    [2, 2, 3, 3]
+    """
+    n_ctrl = knots.shape[0] - degree - 1
+    i = xp.searchsorted(knots, u, side="right") - 1
+    return xp.clip(i, degree, n_ctrl - 1)
+
+
+def unique_knots(knots: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+    """Distinct knot values and their multiplicities.
+
+    >>> v, m = unique_knots([0, 0, 0, .5, 1, 1, 1])
+    >>> v.tolist(), m.tolist()
+    ([0.0, 0.5, 1.0], [3, 1, 3])
+    """
+    v, m = np.unique(np.asarray(knots, dtype=np.float64), return_counts=True)
+    return v, m.astype(np.int64)
+
+
+def multiplicity(knots: ArrayLike, u: float) -> int:
+    """Number of knots exactly equal to ``u``.
+
+    >>> multiplicity([0, 0, 0, .5, .5, 1, 1, 1], .5)
+    2
+    """
+    return int(np.count_nonzero(np.asarray(knots, dtype=np.float64) == u))
+
+
+def breakpoints(knots: ArrayLike, degree: int) -> NDArray[np.float64]:
+    """Distinct knot values inside the domain, ends included.
+
+    >>> breakpoints([0, 0, 0, .5, .5, 1, 1, 1], 2).tolist()
+    [0.0, 0.5, 1.0]
+    """
+    k = np.asarray(knots, dtype=np.float64)
+    a, b = domain(k, degree)
+    v = np.unique(k)
+    return v[(v >= a) & (v <= b)]
+
+
+def is_clamped(knots: ArrayLike, degree: int) -> bool:
+    """True when both end knots have multiplicity ``degree + 1``.
+
+    >>> is_clamped([0, 0, 1, 1], 1), is_clamped([0, 1, 2, 3], 1)
+    (True, False)
+    """
+    k = np.asarray(knots, dtype=np.float64)
+    p = degree
+    return bool(np.all(k[: p + 1] == k[0]) and np.all(k[-p - 1 :] == k[-1]))
+
+
+def clamped(
+    interior: ArrayLike, degree: int, domain: tuple[float, float] = (0.0, 1.0)
+) -> NDArray[np.float64]:
+    """Clamped knot vector with the given interior knots.
+
+    >>> clamped([0.5], 2).tolist()
+    [0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0]
+    """
+    p = validate_degree(degree)
+    a, b = float(domain[0]), float(domain[1])
+    inner = np.asarray(interior, dtype=np.float64).reshape(-1)
+    k = np.concatenate([np.full(p + 1, a), inner, np.full(p + 1, b)])
+    return validate_knots(k, p)
+
+
+def clamped_uniform(
+    n_ctrl: int, degree: int, domain: tuple[float, float] = (0.0, 1.0)
+) -> NDArray[np.float64]:
+    """Clamped knot vector with uniformly spaced interior knots.
+
+    Parameters
+    ----------
+    n_ctrl : int
+        Number of control points, at least ``degree + 1``.
+    degree : int
+    domain : (float, float)
+
+    Returns
+    -------
+    knots : ndarray, shape (n_ctrl + degree + 1,)
+
+    >>> clamped_uniform(5, 2).tolist()
+    [0.0, 0.0, 0.0, 0.3333333333333333, 0.6666666666666666, 1.0, 1.0, 1.0]
+    """
+    p = validate_degree(degree)
+    if n_ctrl < p + 1:
+        raise KnotVectorError(f"n_ctrl must be at least degree + 1 = {p + 1}: got {n_ctrl}")
+    a, b = float(domain[0]), float(domain[1])
+    if not a < b:
+        raise KnotVectorError(f"domain must satisfy a < b: got {domain}")
+    n_spans = n_ctrl - p
+    inner = a + (b - a) * np.arange(1, n_spans) / n_spans
+    return clamped(inner, p, (a, b))
+
+
+def periodic_knots(
+    n_unique: int, degree: int, domain: tuple[float, float] = (0.0, 1.0)
+) -> NDArray[np.float64]:
+    """Uniform unclamped knot vector of a closed (periodic) spline.
+
+    A periodic spline of degree ``p`` with ``n_unique`` distinct control points
+    is stored with ``n_ctrl = n_unique + p`` control points, the last ``p``
+    repeating the first ``p``; its knot vector has uniform spacing, so the
+    cyclic relation ``knots[i + n_unique] - knots[i] = period`` holds and the
+    curve is ``C^(p-1)`` across the seam. The domain is
+    ``[knots[p], knots[n_ctrl]] = domain``.
+
+    Returns
+    -------
+    knots : ndarray, shape (n_unique + 2 * degree + 1,)
+
+    >>> periodic_knots(4, 2).tolist()
+    [-0.5, -0.25, 0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5]
+    """
+    p = validate_degree(degree)
+    if n_unique < max(p, 1) + 1 and not (p == 0 and n_unique >= 1):
+        raise KnotVectorError(
+            f"n_unique must be at least degree + 1 = {p + 1} for a periodic spline: got {n_unique}"
+        )
+    a, b = float(domain[0]), float(domain[1])
+    h = (b - a) / n_unique
+    return _frozen(a + h * np.arange(-p, n_unique + p + 1, dtype=np.float64))
+
+
+def is_periodic(knots: ArrayLike, degree: int, *, rtol: float = 1e-12) -> bool:
+    """True when the knot spacing is cyclic with the period of the domain.
+
+    With ``n_ctrl = len(knots) - degree - 1`` and ``n_unique = n_ctrl - degree``,
+    checks ``knots[i + n_unique] - knots[i] == knots[n_ctrl] - knots[degree]`` for
+    every valid ``i``.
+
+    >>> is_periodic(periodic_knots(5, 3), 3)
+    True
+    """
+    k = np.asarray(knots, dtype=np.float64)
+    p = degree
+    n_ctrl = k.size - p - 1
+    n_unique = n_ctrl - p
+    if n_unique < 1:
+        return False
+    period = k[n_ctrl] - k[p]
+    d = k[n_unique:] - k[: k.size - n_unique]
+    return bool(np.allclose(d, period, rtol=0.0, atol=rtol * max(abs(period), 1.0)))
+
+
+def uniform_parameters(m: int, domain: tuple[float, float] = (0.0, 1.0)) -> NDArray[np.float64]:
+    """``m`` equally spaced parameters over ``domain``, ends included.
+
+    >>> uniform_parameters(3).tolist()
+    [0.0, 0.5, 1.0]
+    """
+    return _frozen(np.linspace(float(domain[0]), float(domain[1]), m))
+
+
+def _parameters_from_distances(d: NDArray[np.float64], name: str) -> NDArray[np.float64]:
+    total = d.sum()
+    if not total > 0:
+        raise ParameterError(f"{name}: all points coincide, so parameters are undefined")
+    t = np.concatenate([[0.0], np.cumsum(d) / total])
+    t[-1] = 1.0
+    return _frozen(t)
+
+
+def _points(points: ArrayLike) -> NDArray[np.float64]:
+    q = np.asarray(points, dtype=np.float64)
+    if q.ndim == 1:
+        q = q[:, None]
+    if q.ndim != 2 or q.shape[0] < 2:
+        raise ShapeError(f"points must have shape (m, dim) with m >= 2: got {q.shape}")
+    if not np.all(np.isfinite(q)):
+        raise ShapeError("points must be finite")
+    return q
+
+
+def chord_length_parameters(points: ArrayLike) -> NDArray[np.float64]:
+    """Chord-length parameters in [0, 1] (Piegl & Tiller eq. 9.4-9.5).
+
+    Parameters
+    ----------
+    points : array_like, shape (m, dim)
+
+    >>> chord_length_parameters([[0, 0], [1, 0], [3, 0]]).tolist()
+    [0.0, 0.3333333333333333, 1.0]
+    """
+    q = _points(points)
+    return _parameters_from_distances(np.linalg.norm(np.diff(q, axis=0), axis=1), "points")
+
+
+def centripetal_parameters(points: ArrayLike) -> NDArray[np.float64]:
+    """Centripetal parameters in [0, 1] (Piegl & Tiller eq. 9.6, exponent 1/2).
+
+    >>> centripetal_parameters([[0, 0], [1, 0], [5, 0]]).tolist()
+    [0.0, 0.3333333333333333, 1.0]
+    """
+    q = _points(points)
+    d = np.sqrt(np.linalg.norm(np.diff(q, axis=0), axis=1))
+    return _parameters_from_distances(d, "points")
+
+
+def averaging_knots(params: ArrayLike, degree: int) -> NDArray[np.float64]:
+    """Knot vector for interpolation by averaging (Piegl & Tiller eq. 9.8).
+
+    ``knots[j + p] = (1/p) * sum_{i=j}^{j+p-1} params[i]`` for ``j = 1..m-p-1``
+    with clamped ends (``m`` = number of parameters = number of control points).
+
+    Parameters
+    ----------
+    params : array_like, shape (m,)
+        Non-decreasing parameters, ``m >= degree + 1``.
+
+    Returns
+    -------
+    knots : ndarray, shape (m + degree + 1,)
+
+    >>> averaging_knots([0, .25, .5, 1], 2).tolist()
+    [0.0, 0.0, 0.0, 0.375, 1.0, 1.0, 1.0]
+    """
+    p = validate_degree(degree)
+    t = np.asarray(params, dtype=np.float64)
+    m = t.size
+    if m < p + 1:
+        raise KnotVectorError(f"params must have at least degree + 1 = {p + 1} entries: got {m}")
+    if p == 0:
+        inner = 0.5 * (t[1:] + t[:-1])
+    else:
+        c = np.concatenate([[0.0], np.cumsum(t)])
+        j = np.arange(1, m - p)
+        inner = (c[j + p] - c[j]) / p
+    return clamped(inner, p, (float(t[0]), float(t[-1])))
+
+
+def greville(knots: ArrayLike, degree: int) -> NDArray[np.float64]:
+    """Greville abscissae ``(knots[i+1] + ... + knots[i+p]) / p``.
+
+    Returns
+    -------
+    ndarray, shape (n_ctrl,)
+
+    >>> greville([0, 0, 0, .5, 1, 1, 1], 2).tolist()
+    [0.0, 0.25, 0.75, 1.0]
+    """
+    k = np.asarray(knots, dtype=np.float64)
+    p = validate_degree(degree)
+    n = k.size - p - 1
+    if p == 0:
+        return _frozen(0.5 * (k[:-1] + k[1:]))
+    c = np.concatenate([[0.0], np.cumsum(k)])
+    i = np.arange(n)
+    return _frozen((c[i + p + 1] - c[i + 1]) / p)
+
+
+def reparameterize(
+    knots: ArrayLike, degree: int, new_domain: tuple[float, float]
+) -> NDArray[np.float64]:
+    """Affinely map a knot vector so its domain becomes ``new_domain``.
+
+    The spline with the new knots and the same coefficients traces the same
+    geometry with ``u_new = a' + (u - a) * (b' - a') / (b - a)``.
+
+    >>> reparameterize([0, 0, 1, 2, 2], 1, (0, 1)).tolist()
+    [0.0, 0.0, 0.5, 1.0, 1.0]
+    """
+    k = np.asarray(knots, dtype=np.float64)
+    a, b = domain(k, degree)
+    a2, b2 = float(new_domain[0]), float(new_domain[1])
+    if not a2 < b2:
+        raise KnotVectorError(f"new_domain must satisfy a < b: got {new_domain}")
+    out = a2 + (k - a) * ((b2 - a2) / (b - a))
+    out[degree] = a2
+    out[k.size - degree - 1] = b2
+    if is_clamped(k, degree):
+        out[: degree + 1] = a2
+        out[-degree - 1 :] = b2
+    return _frozen(np.maximum.accumulate(out))

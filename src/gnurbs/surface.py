@@ -1,0 +1,500 @@
+"""``Surface``: tensor-product B-spline, NURBS and GNURBS surfaces.
+
+``weights`` is ``None``, of shape ``(n_u, n_v)`` (NURBS) or ``(n_u, n_v, dim)``
+(GNURBS). Evaluation runs through homogeneous coordinates; every exact
+algorithm is the curve algorithm applied along axis 0 (u) or 1 (v) of the
+homogeneous control grid. A ``Surface`` is a JAX pytree like ``Curve``.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+from numpy.typing import ArrayLike
+
+from . import _config, _kernels
+from ._errors import ControlPointError, ParameterError, ShapeError
+from ._homogeneous import from_homogeneous, rational_surface_derivatives, to_homogeneous
+from ._validation import as_control_points, as_weights, frozen, is_traced
+from .basis import _basis_derivatives_kernel, check_parameters
+from .curve import Curve
+from .knots import find_span, validate_degree, validate_knots
+
+__all__ = ["Surface"]
+
+
+def _surface_hders(
+    knots_u: Any, knots_v: Any, p: int, q: int, h: Any, u: Any, v: Any, n: int, xp: Any
+) -> Any:
+    """Homogeneous derivatives at paired ``(u, v)``: shape ``(n+1, n+1, m, c)`` (P&T A3.6)."""
+    su = find_span(knots_u, p, u, xp=xp)
+    sv = find_span(knots_v, q, v, xp=xp)
+    nu = _basis_derivatives_kernel(knots_u, p, u, su, n, xp)  # (n+1, m, p+1)
+    nv = _basis_derivatives_kernel(knots_v, q, v, sv, n, xp)  # (n+1, m, q+1)
+    rows = []
+    for a in range(n + 1):
+        row = []
+        for b in range(n + 1):
+            acc = 0.0
+            for i in range(p + 1):
+                inner = 0.0
+                for j in range(q + 1):
+                    inner = inner + nv[b, :, j, None] * h[su - p + i, sv - q + j]
+                acc = acc + nu[a, :, i, None] * inner
+            row.append(acc)
+        rows.append(xp.stack(row))
+    return xp.stack(rows)
+
+
+def _grid_hders(knots_u: Any, knots_v: Any, p: int, q: int, h: Any, u: Any, v: Any, n: int, xp):
+    """Homogeneous derivatives on the grid ``u x v``: shape ``(n+1, n+1, m_u, m_v, c)``."""
+    su = find_span(knots_u, p, u, xp=xp)
+    sv = find_span(knots_v, q, v, xp=xp)
+    nu = _basis_derivatives_kernel(knots_u, p, u, su, n, xp)
+    nv = _basis_derivatives_kernel(knots_v, q, v, sv, n, xp)
+    rows = []
+    for a in range(n + 1):
+        # contract u first: (m_u, n_v, c)
+        r = 0.0
+        for i in range(p + 1):
+            r = r + nu[a, :, i, None, None] * h[su - p + i]
+        row = []
+        for b in range(n + 1):
+            acc = 0.0
+            for j in range(q + 1):
+                acc = acc + nv[b, None, :, j, None] * r[:, sv - q + j]
+            row.append(acc)
+        rows.append(xp.stack(row))
+    return xp.stack(rows)
+
+
+class Surface:
+    """A tensor-product B-spline, NURBS or GNURBS surface.
+
+    Parameters
+    ----------
+    degrees : (int, int)
+        Degrees ``(p, q)`` in u and v.
+    knots : (array_like, array_like)
+        Knot vectors ``(U, V)`` of lengths ``n_u + p + 1`` and ``n_v + q + 1``.
+    control_points : array_like, shape (n_u, n_v, dim)
+    weights : array_like, shape (n_u, n_v) or (n_u, n_v, dim), optional
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> s = Surface((1, 1), ([0, 0, 1, 1], [0, 0, 1, 1]),
+    ...             [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 1]]])
+    >>> s.evaluate([0.5], [0.5]).tolist()
+    [[0.5, 0.5, 0.25]]
+    """
+
+    __slots__ = ("degrees", "knots", "control_points", "weights")
+
+    degrees: tuple[int, int]
+    knots: tuple[Any, Any]
+    control_points: Any
+    weights: Any
+
+    def __init__(
+        self,
+        degrees: tuple[int, int],
+        knots: tuple[ArrayLike, ArrayLike],
+        control_points: ArrayLike,
+        weights: ArrayLike | None = None,
+    ) -> None:
+        if not isinstance(degrees, tuple | list) or len(degrees) != 2:
+            raise ShapeError(f"degrees must be a pair (p, q): got {degrees!r}")
+        p = validate_degree(degrees[0], name="degrees[0]")
+        q = validate_degree(degrees[1], name="degrees[1]")
+        if not isinstance(knots, tuple | list) or len(knots) != 2:
+            raise ShapeError("knots must be a pair (U, V) of knot vectors")
+        cp = as_control_points(control_points, grid_ndim=2)
+        n_u, n_v = cp.shape[:2]
+        if n_u < p + 1 or n_v < q + 1:
+            raise ControlPointError(
+                f"control_points must have at least (p + 1, q + 1) = ({p + 1}, {q + 1}) rows and "
+                f"columns: got shape {cp.shape}"
+            )
+        ku = validate_knots(knots[0], p, n_u, name="knots[0]")
+        kv = validate_knots(knots[1], q, n_v, name="knots[1]")
+        w = as_weights(weights, cp)
+        _set(self, (p, q), (ku, kv), cp, w)
+
+    @classmethod
+    def _make(cls, degrees: tuple[int, int], knots: Any, cp: Any, w: Any) -> Surface:
+        obj = object.__new__(cls)
+        _set(obj, degrees, tuple(knots), cp, w)
+        return obj
+
+    @classmethod
+    def _from_homogeneous(
+        cls, degrees: tuple[int, int], knots: Any, h: Any, dim: int, k: int
+    ) -> Surface:
+        xp = jnp if is_traced(h, *knots) else np
+        cp, w = from_homogeneous(h, dim, k, xp)
+        if xp is np:
+            knots = tuple(frozen(np.array(kk, dtype=np.float64)) for kk in knots)
+            cp = frozen(np.array(cp, dtype=np.float64))
+            w = None if w is None else frozen(np.array(w, dtype=np.float64))
+        return cls._make(degrees, knots, cp, w)
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        raise AttributeError(
+            f"Surface is immutable: cannot set {name!r}; operations return new surfaces"
+        )
+
+    def __repr__(self) -> str:
+        kind = {0: "B-spline", 1: "NURBS"}.get(self.n_weight_columns, "GNURBS")
+        return (
+            f"Surface({kind}, degrees={self.degrees}, n_ctrl={self.n_ctrl}, dim={self.dim}, "
+            f"domain={self.domain})"
+        )
+
+    # -- properties --
+    @property
+    def n_ctrl(self) -> tuple[int, int]:
+        """Control grid size ``(n_u, n_v)``."""
+        return int(self.control_points.shape[0]), int(self.control_points.shape[1])
+
+    @property
+    def dim(self) -> int:
+        """Dimension of the space the surface lives in."""
+        return int(self.control_points.shape[-1])
+
+    @property
+    def n_weight_columns(self) -> int:
+        """0 (B-spline), 1 (NURBS) or ``dim`` (GNURBS)."""
+        if self.weights is None:
+            return 0
+        return 1 if self.weights.ndim == 2 else self.dim
+
+    @property
+    def is_rational(self) -> bool:
+        """True for NURBS and GNURBS surfaces."""
+        return self.weights is not None
+
+    @property
+    def is_gnurbs(self) -> bool:
+        """True when the weights carry one column per coordinate."""
+        return self.weights is not None and self.weights.ndim == 3
+
+    @property
+    def domain(self) -> tuple[tuple[float, float], tuple[float, float]]:
+        """``((u0, u1), (v0, v1))``."""
+        (p, q), (ku, kv) = self.degrees, self.knots
+        n_u, n_v = self.n_ctrl
+        return (float(ku[p]), float(ku[n_u])), (float(kv[q]), float(kv[n_v]))
+
+    @property
+    def homogeneous(self) -> Any:
+        """Homogeneous control grid ``[w * P, w]``, shape ``(n_u, n_v, dim + k)``."""
+        xp = jnp if is_traced(self.control_points, self.weights) else np
+        return to_homogeneous(self.control_points, self.weights, xp)
+
+    # -- evaluation --
+    def _setup(self, u: Any, v: Any) -> tuple[Any, Any, Any, Any, Any]:
+        if is_traced(u, v, *self.knots, self.control_points, self.weights):
+            _config.ensure_x64()
+            w = None if self.weights is None else jnp.asarray(self.weights)
+            h = to_homogeneous(jnp.asarray(self.control_points), w, jnp)
+            ku, kv = (jnp.asarray(k) for k in self.knots)
+            return jnp.asarray(u, jnp.float64), jnp.asarray(v, jnp.float64), ku, kv, (h, jnp)
+        du, dv = self.domain
+        x = check_parameters(u, du, name="u")
+        y = check_parameters(v, dv, name="v")
+        return x, y, self.knots[0], self.knots[1], (self.homogeneous, np)
+
+    def derivatives(self, u: ArrayLike, v: ArrayLike, n_derivs: int) -> Any:
+        """Partial derivatives at paired parameters (Piegl & Tiller A3.6, A4.4).
+
+        Returns
+        -------
+        ndarray, shape (n_derivs + 1, n_derivs + 1, m, dim)
+            ``[a, b]`` is ``d^(a+b) S / du^a dv^b`` at ``(u[i], v[i])``.
+        """
+        n = _check_n(n_derivs)
+        x, y, ku, kv, (h, xp) = self._setup(u, v)
+        x, y = xp.broadcast_arrays(xp.atleast_1d(x), xp.atleast_1d(y))
+        if x.ndim != 1:
+            raise ShapeError(f"u and v must be 1-D: got shape {x.shape}")
+        p, q = self.degrees
+        if xp is np:
+            hd = _kernels.surface_hders(ku, kv, p, q, h, x, y, n)
+        else:
+            hd = _surface_hders(ku, kv, p, q, h, x, y, n, xp)
+        return rational_surface_derivatives(hd, self.dim, self.n_weight_columns, xp)
+
+    def evaluate(self, u: ArrayLike, v: ArrayLike) -> Any:
+        """Points at paired parameters ``(u[i], v[i])``; shape ``(m, dim)``."""
+        return self.derivatives(u, v, 0)[0, 0]
+
+    def derivatives_grid(self, u: ArrayLike, v: ArrayLike, n_derivs: int) -> Any:
+        """Partial derivatives on the grid ``u x v``: shape ``(n+1, n+1, m_u, m_v, dim)``."""
+        n = _check_n(n_derivs)
+        x, y, ku, kv, (h, xp) = self._setup(u, v)
+        x, y = xp.atleast_1d(x), xp.atleast_1d(y)
+        p, q = self.degrees
+        if xp is np:
+            hd = _kernels.grid_hders(ku, kv, p, q, h, x, y, n)
+        else:
+            hd = _grid_hders(ku, kv, p, q, h, x, y, n, xp)
+        return rational_surface_derivatives(hd, self.dim, self.n_weight_columns, xp)
+
+    def evaluate_grid(self, u: ArrayLike, v: ArrayLike) -> Any:
+        """Points on the grid ``u x v``; shape ``(m_u, m_v, dim)``."""
+        return self.derivatives_grid(u, v, 0)[0, 0]
+
+    # -- differential geometry --
+    def _fundamental(self, u: ArrayLike, v: ArrayLike) -> tuple[Any, ...]:
+        if self.dim != 3:
+            from ._errors import OperationError
+
+            raise OperationError(f"surface differential geometry needs dim == 3: dim={self.dim}")
+        d = self.derivatives(u, v, 2)
+        xp = jnp if is_traced(d) else np
+        su, sv = d[1, 0], d[0, 1]
+        suu, suv, svv = d[2, 0], d[1, 1], d[0, 2]
+        nrm = xp.cross(su, sv)
+        nrm = nrm / xp.linalg.norm(nrm, axis=-1, keepdims=True)
+        e = xp.sum(su * su, -1)
+        f = xp.sum(su * sv, -1)
+        g = xp.sum(sv * sv, -1)
+        ll = xp.sum(suu * nrm, -1)
+        mm = xp.sum(suv * nrm, -1)
+        nn = xp.sum(svv * nrm, -1)
+        return xp, nrm, e, f, g, ll, mm, nn
+
+    def normal(self, u: ArrayLike, v: ArrayLike) -> Any:
+        """Unit normal ``S_u x S_v / |S_u x S_v|``; shape ``(m, 3)``."""
+        return self._fundamental(u, v)[1]
+
+    def first_fundamental_form(self, u: ArrayLike, v: ArrayLike) -> Any:
+        """``(E, F, G)``, each of shape ``(m,)``: stacked as ``(3, m)``."""
+        xp, _, e, f, g, *_ = self._fundamental(u, v)
+        return xp.stack([e, f, g])
+
+    def second_fundamental_form(self, u: ArrayLike, v: ArrayLike) -> Any:
+        """``(L, M, N)`` with respect to the unit normal: stacked as ``(3, m)``."""
+        xp, _, _, _, _, ll, mm, nn = self._fundamental(u, v)
+        return xp.stack([ll, mm, nn])
+
+    def gaussian_curvature(self, u: ArrayLike, v: ArrayLike) -> Any:
+        """``K = (LN - M^2) / (EG - F^2)``; shape ``(m,)``."""
+        _, _, e, f, g, ll, mm, nn = self._fundamental(u, v)
+        return (ll * nn - mm * mm) / (e * g - f * f)
+
+    def mean_curvature(self, u: ArrayLike, v: ArrayLike) -> Any:
+        """``H = (EN - 2FM + GL) / (2 (EG - F^2))`` (sign follows the normal); shape ``(m,)``."""
+        _, _, e, f, g, ll, mm, nn = self._fundamental(u, v)
+        return (e * nn - 2 * f * mm + g * ll) / (2 * (e * g - f * f))
+
+    def principal_curvatures(self, u: ArrayLike, v: ArrayLike) -> Any:
+        """``(k1, k2)`` with ``k1 >= k2``, stacked as ``(2, m)``."""
+        xp, _, e, f, g, ll, mm, nn = self._fundamental(u, v)
+        den = e * g - f * f
+        k = (ll * nn - mm * mm) / den
+        hm = (e * nn - 2 * f * mm + g * ll) / (2 * den)
+        disc = xp.sqrt(xp.maximum(hm * hm - k, 0.0))
+        return xp.stack([hm + disc, hm - disc])
+
+    # -- iso-parametric curves --
+    def isocurve(self, *, u: float | None = None, v: float | None = None) -> Curve:
+        """The exact curve ``S(u, .)`` (pass ``u``) or ``S(., v)`` (pass ``v``)."""
+        if (u is None) == (v is None):
+            raise ParameterError("isocurve needs exactly one of u= or v=")
+        from .basis import basis_functions
+
+        (p, q), (ku, kv) = self.degrees, self.knots
+        h = np.asarray(self.homogeneous)
+        if u is not None:
+            vals, span = basis_functions(ku, p, [u])
+            hh = np.tensordot(vals[0], h[span[0] - p : span[0] + 1], axes=(0, 0))
+            return Curve._from_homogeneous(q, kv, hh, self.dim, self.n_weight_columns)
+        vals, span = basis_functions(kv, q, [v])
+        hh = np.tensordot(vals[0], h[:, span[0] - q : span[0] + 1], axes=(0, 1))
+        return Curve._from_homogeneous(p, ku, hh, self.dim, self.n_weight_columns)
+
+    # -- exact algorithms along an axis --
+    def _along(self, axis: int, fn: Any) -> Surface:
+        """Apply ``fn(degree, knots, h, axis) -> (degree, knots, h)`` in direction ``axis``."""
+        degs, kn = list(self.degrees), list(self.knots)
+        d, kn[axis], h = fn(degs[axis], np.asarray(kn[axis]), np.asarray(self.homogeneous), axis)
+        degs[axis] = d
+        return Surface._from_homogeneous(
+            (degs[0], degs[1]), tuple(kn), h, self.dim, self.n_weight_columns
+        )
+
+    def insert_knot(self, u: float | None = None, v: float | None = None, times: int = 1) -> Surface:
+        """Insert the knot ``u`` and/or ``v`` ``times`` times (A5.3); geometry unchanged."""
+        from .algorithms import insertion
+
+        s = self
+        for axis, t in ((0, u), (1, v)):
+            if t is not None:
+                s = s._along(
+                    axis, lambda p, k, h, ax, t=t: (p, *insertion.insert_knot(p, k, h, t, times, axis=ax))
+                )
+        return s
+
+    def refine(self, u: ArrayLike | None = None, v: ArrayLike | None = None) -> Surface:
+        """Insert many knots in u and/or v (Piegl & Tiller A5.5)."""
+        from .algorithms import insertion
+
+        s = self
+        for axis, t in ((0, u), (1, v)):
+            if t is not None and np.size(t):
+                s = s._along(axis, lambda p, k, h, ax, t=t: (p, *insertion.refine(p, k, h, t, axis=ax)))
+        return s
+
+    def remove_knot(
+        self, u: float | None = None, v: float | None = None, times: int = 1, tol: float = 1e-9
+    ) -> tuple[Surface, int]:
+        """Remove a u or v knot up to ``times`` times within ``tol`` (A5.8 along rows).
+
+        Returns the surface and how many times the knot was removed.
+        """
+        from .algorithms import removal
+
+        if (u is None) == (v is None):
+            raise ParameterError("remove_knot needs exactly one of u= or v=")
+        axis, t = (0, u) if u is not None else (1, v)
+        got: list[int] = []
+
+        def fn(p: int, k: Any, h: Any, ax: int) -> Any:
+            k2, h2, n = removal.remove_knot(
+                p, k, h, t, times, tol=tol, dim=self.dim,
+                n_weight_columns=self.n_weight_columns, axis=ax,
+            )
+            got.append(n)
+            return p, k2, h2
+
+        s = self._along(axis, fn)
+        return s, got[0]
+
+    def elevate_degree(self, u: int = 0, v: int = 0) -> Surface:
+        """Raise the degrees by ``u`` and ``v`` without changing the geometry."""
+        from .algorithms import degree as _degree
+
+        s = self
+        for axis, t in ((0, u), (1, v)):
+            if t:
+                s = s._along(axis, lambda p, k, h, ax, t=t: _degree.elevate_degree(p, k, h, t, axis=ax))
+        return s
+
+    def split(self, *, u: float | None = None, v: float | None = None) -> tuple[Surface, Surface]:
+        """Split at an interior ``u`` or ``v`` into two surfaces (exact)."""
+        from .algorithms import split
+
+        if (u is None) == (v is None):
+            raise ParameterError("split needs exactly one of u= or v=")
+        axis, t = (0, u) if u is not None else (1, v)
+        degs = self.degrees
+        (k1, h1), (k2, h2) = split.split(
+            degs[axis], np.asarray(self.knots[axis]), np.asarray(self.homogeneous), t, axis=axis
+        )
+        out = []
+        for kk, hh in ((k1, h1), (k2, h2)):
+            kn = list(self.knots)
+            kn[axis] = kk
+            out.append(
+                Surface._from_homogeneous(degs, tuple(kn), hh, self.dim, self.n_weight_columns)
+            )
+        return out[0], out[1]
+
+    def reverse(self, *, u: bool = False, v: bool = False) -> Surface:
+        """Reverse the u and/or v direction."""
+        from .algorithms import split
+
+        s = self
+        for axis, t in ((0, u), (1, v)):
+            if t:
+                s = s._along(axis, lambda p, k, h, ax: (p, *split.reverse(p, k, h, axis=ax)))
+        return s
+
+    def to_bezier(self) -> list[list[Surface]]:
+        """Bezier patches ``[i][j]`` for u-span ``i`` and v-span ``j``."""
+        from .algorithms import bezier
+
+        (p, q), (ku, kv) = self.degrees, self.knots
+        h = np.asarray(self.homogeneous)
+        rows = bezier.decompose(p, np.asarray(ku), h, axis=0)
+        out = []
+        for kk_u, hu in rows:
+            cols = bezier.decompose(q, np.asarray(kv), hu, axis=1)
+            out.append(
+                [
+                    Surface._from_homogeneous(
+                        (p, q), (kk_u, kk_v), hh, self.dim, self.n_weight_columns
+                    )
+                    for kk_v, hh in cols
+                ]
+            )
+        return out
+
+    def translate(self, offset: ArrayLike) -> Surface:
+        """Translate by ``offset`` (exact for NURBS and GNURBS)."""
+        o = np.asarray(offset, dtype=np.float64).reshape(self.dim)
+        return Surface._make(
+            self.degrees, self.knots, frozen(np.asarray(self.control_points) + o), self.weights
+        )
+
+    def scale(self, factors: ArrayLike) -> Surface:
+        """Axis-aligned scaling about the origin (exact for NURBS and GNURBS)."""
+        f = np.broadcast_to(np.asarray(factors, dtype=np.float64), (self.dim,))
+        return Surface._make(
+            self.degrees, self.knots, frozen(np.asarray(self.control_points) * f), self.weights
+        )
+
+    def transform(self, matrix: ArrayLike, offset: ArrayLike | None = None) -> Surface:
+        """Affine map ``x -> matrix @ x + offset`` (GNURBS: see :meth:`Curve.transform`)."""
+        from ._errors import OperationError
+
+        m = np.asarray(matrix, dtype=np.float64)
+        if m.shape != (self.dim, self.dim):
+            raise ShapeError(f"matrix must have shape {(self.dim, self.dim)}: got {m.shape}")
+        o = np.zeros(self.dim) if offset is None else np.asarray(offset, dtype=np.float64)
+        if self.is_gnurbs and not np.all(m == np.diag(np.diag(m))):
+            to_nurbs = getattr(self, "to_nurbs", None)
+            if to_nurbs is None:
+                raise OperationError(
+                    "a GNURBS is not affinely invariant: a non-diagonal matrix cannot act on its "
+                    "control points; convert it with to_nurbs() first"
+                )
+            return to_nurbs().transform(m, o)
+        cp = frozen(np.asarray(self.control_points) @ m.T + o)
+        return Surface._make(self.degrees, self.knots, cp, self.weights)
+
+
+def _check_n(n_derivs: Any) -> int:
+    if isinstance(n_derivs, bool) or not isinstance(n_derivs, int | np.integer) or n_derivs < 0:
+        raise ParameterError(f"n_derivs must be a non-negative integer: got {n_derivs!r}")
+    return int(n_derivs)
+
+
+def _set(obj: Surface, degrees: Any, knots: Any, cp: Any, w: Any) -> None:
+    object.__setattr__(obj, "degrees", (int(degrees[0]), int(degrees[1])))
+    object.__setattr__(obj, "knots", tuple(knots))
+    object.__setattr__(obj, "control_points", cp)
+    object.__setattr__(obj, "weights", w)
+
+
+def _flatten(s: Surface) -> tuple[Any, Any]:
+    keys = jax.tree_util.GetAttrKey
+    children = (
+        (keys("knots"), s.knots),
+        (keys("control_points"), s.control_points),
+        (keys("weights"), s.weights),
+    )
+    return children, s.degrees
+
+
+def _unflatten(degrees: tuple[int, int], children: Any) -> Surface:
+    knots, cp, w = children
+    return Surface._make(degrees, knots, cp, w)
+
+
+jax.tree_util.register_pytree_with_keys(Surface, _flatten, _unflatten)
