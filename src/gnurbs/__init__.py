@@ -21,12 +21,34 @@ from ._errors import (
 )
 from .curve import Curve
 from .surface import Surface
+from .shapes import (
+    arc,
+    circle,
+    cylinder,
+    ellipse,
+    line,
+    periodic_curve,
+    polyline,
+    revolve,
+    sphere,
+    torus,
+)
 
 __version__ = "0.1.0"
 
 __all__ = [
     "Curve",
     "Surface",
+    "line",
+    "polyline",
+    "circle",
+    "arc",
+    "ellipse",
+    "revolve",
+    "cylinder",
+    "sphere",
+    "torus",
+    "periodic_curve",
     "knots",
     "basis",
     "GnurbsError",

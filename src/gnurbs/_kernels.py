@@ -1,34 +1,811 @@
-"""Host (NumPy) evaluation kernels behind ``Curve`` and ``Surface``.
+"""Host evaluation kernels behind ``Curve`` and ``Surface`` (numba, NumPy fallback).
 
 These are the fast paths for concrete float64 inputs. The reference
 implementation is the array-namespace-generic code in :mod:`gnurbs.curve`
 and :mod:`gnurbs.surface` (also used, with ``jax.numpy``, for differentiable
-evaluation); tests check that both agree.
+evaluation); the tests check that both agree to rounding.
+
+Each kernel loops over the parameters in compiled code and, per parameter,
+finds the knot span by a branch-free binary search (Piegl & Tiller A2.1),
+computes the non-zero basis functions (A2.2) or basis derivatives (A2.3) in
+small scratch buffers, and accumulates the homogeneous coefficients (A3.1,
+A3.2 for curves, A3.5, A3.6 for surfaces). The same kernels optionally apply
+the rational quotient rule per point (A4.2 for curves, A4.4 for surfaces),
+coordinate by coordinate so that it also holds for GNURBS (one weight column
+per coordinate), which saves the memory passes of a separate NumPy division:
+
+* :func:`curve_hders`, :func:`surface_hders`, :func:`grid_hders` return
+  homogeneous derivatives (the contract used by ``curve.py``/``surface.py``);
+* :func:`curve_derivatives`, :func:`surface_derivatives`,
+  :func:`grid_derivatives` return Cartesian derivatives directly.
+
+When numba cannot be imported every function delegates to the generic NumPy
+code, with identical results up to rounding. The numba kernels compile once
+per process (``cache=True`` keeps the machine code in ``__pycache__``); the
+wrappers pass one array type only (C-contiguous, writable float64; int
+scalars), so each kernel has a single signature.
 """
 
 from __future__ import annotations
 
+from math import comb
 from typing import Any
 
 import numpy as np
 
+__all__ = [
+    "HAVE_NUMBA",
+    "curve_hders",
+    "surface_hders",
+    "grid_hders",
+    "curve_derivatives",
+    "surface_derivatives",
+    "grid_derivatives",
+]
+
+try:
+    import numba as _numba
+except ImportError:  # pragma: no cover - exercised only without numba
+    _numba = None
+
+HAVE_NUMBA = _numba is not None
+
+
+def _jit(fn: Any) -> Any:
+    """``numba.njit`` with the project options, or ``fn`` unchanged without numba."""
+    if _numba is None:  # pragma: no cover
+        return fn
+    return _numba.njit(cache=True, fastmath=False, error_model="numpy", nogil=True)(fn)
+
+
+# ---------------------------------------------------------------------------
+# per-point building blocks (inlined into the loops by LLVM)
+# ---------------------------------------------------------------------------
+
+
+@_jit
+def _span(knots: Any, degree: int, n_ctrl: int, x: float) -> int:
+    """Largest ``i`` in ``[degree, n_ctrl - 1]`` with ``knots[i] <= x`` (P&T A2.1).
+
+    Equals ``clip(searchsorted(knots, x, 'right') - 1, degree, n_ctrl - 1)``
+    (:func:`gnurbs.knots.find_span`) for ``x`` in the domain; the right end of
+    the domain belongs to the last non-empty span. Branch-free halving, so
+    unsorted parameters cost no mispredictions.
+    """
+    base = degree
+    n = n_ctrl - degree
+    while n > 1:
+        half = n >> 1
+        mid = base + half
+        base = mid if knots[mid] <= x else base
+        n -= half
+    return base
+
+
+@_jit
+def _basis_ders(
+    knots: Any,
+    degree: int,
+    span: int,
+    x: float,
+    n_derivs: int,
+    ders: Any,
+    ndu: Any,
+    a: Any,
+    left: Any,
+    right: Any,
+) -> None:
+    """Basis functions and derivatives ``ders[k, j]`` for ``k <= n_derivs`` (P&T A2.3).
+
+    Rows ``k > degree`` are zero. Zero denominators (only possible outside
+    the support) give zero, as in :func:`gnurbs.basis._basis_derivatives_kernel`.
+    """
+    p = degree
+    ndu[0, 0] = 1.0
+    for j in range(1, p + 1):
+        left[j] = x - knots[span + 1 - j]
+        right[j] = knots[span + j] - x
+        saved = 0.0
+        for r in range(j):
+            ndu[j, r] = right[r + 1] + left[j - r]
+            den = ndu[j, r]
+            temp = ndu[r, j - 1] / den if den != 0.0 else 0.0
+            ndu[r, j] = saved + right[r + 1] * temp
+            saved = left[j - r] * temp
+        ndu[j, j] = saved
+    for j in range(p + 1):
+        ders[0, j] = ndu[j, p]
+    for k in range(1, n_derivs + 1):
+        for j in range(p + 1):
+            ders[k, j] = 0.0
+    nd = min(n_derivs, p)
+    for r in range(p + 1):
+        s1 = 0
+        s2 = 1
+        a[0, 0] = 1.0
+        for k in range(1, nd + 1):
+            d = 0.0
+            rk = r - k
+            pk = p - k
+            if r >= k:
+                den = ndu[pk + 1, rk]
+                a[s2, 0] = a[s1, 0] / den if den != 0.0 else 0.0
+                d = a[s2, 0] * ndu[rk, pk]
+            j1 = 1 if rk >= -1 else -rk
+            j2 = k - 1 if r - 1 <= pk else p - r
+            for j in range(j1, j2 + 1):
+                den = ndu[pk + 1, rk + j]
+                a[s2, j] = (a[s1, j] - a[s1, j - 1]) / den if den != 0.0 else 0.0
+                d += a[s2, j] * ndu[rk + j, pk]
+            if r <= pk:
+                den = ndu[pk + 1, r]
+                a[s2, k] = -a[s1, k - 1] / den if den != 0.0 else 0.0
+                d += a[s2, k] * ndu[r, pk]
+            ders[k, r] = d
+            s1, s2 = s2, s1
+    fac = float(p)
+    for k in range(1, nd + 1):
+        for j in range(p + 1):
+            ders[k, j] *= fac
+        fac *= p - k
+
+
+@_jit
+def _rational_point(hd: Any, n_derivs: int, dim: int, k: int, binom: Any, out: Any, i: int) -> None:
+    """Cartesian ``out[:, i, :]`` from homogeneous ``hd[:, :]`` (P&T A4.2, eq. 4.8).
+
+    Weight column of coordinate ``d``: none (``k = 0``), ``dim`` (``k = 1``)
+    or ``dim + d`` (``k = dim``, GNURBS).
+    """
+    for d in range(dim):
+        if k == 0:
+            for m in range(n_derivs + 1):
+                out[m, i, d] = hd[m, d]
+            continue
+        wc = dim if k == 1 else dim + d
+        inv_w0 = 1.0 / hd[0, wc]
+        for m in range(n_derivs + 1):
+            val = hd[m, d]
+            for s in range(1, m + 1):
+                val -= binom[m, s] * hd[s, wc] * out[m - s, i, d]
+            out[m, i, d] = val * inv_w0
+
+
+@_jit
+def _rational_surface_point(
+    hd: Any, n: int, dim: int, k: int, binom: Any, skl: Any, out: Any, i: int, j: int
+) -> None:
+    """Cartesian surface derivatives at one point (P&T A4.4, eq. 4.20).
+
+    ``hd[a, b, c]`` holds the homogeneous derivatives; results go to
+    ``out[a, b, i, j, d]`` (grid; paired evaluation passes ``j = 0``).
+    """
+    for d in range(dim):
+        if k == 0:
+            for a in range(n + 1):
+                for b in range(n + 1):
+                    skl[a, b] = hd[a, b, d]
+        else:
+            wc = dim if k == 1 else dim + d
+            inv_w0 = 1.0 / hd[0, 0, wc]
+            for kk in range(n + 1):
+                for ll in range(n + 1):
+                    val = hd[kk, ll, d]
+                    for t in range(1, ll + 1):
+                        val -= binom[ll, t] * hd[0, t, wc] * skl[kk, ll - t]
+                    for s in range(1, kk + 1):
+                        val -= binom[kk, s] * hd[s, 0, wc] * skl[kk - s, ll]
+                        v2 = 0.0
+                        for t in range(1, ll + 1):
+                            v2 += binom[ll, t] * hd[s, t, wc] * skl[kk - s, ll - t]
+                        val -= binom[kk, s] * v2
+                    skl[kk, ll] = val * inv_w0
+        for a in range(n + 1):
+            for b in range(n + 1):
+                out[a, b, i, j, d] = skl[a, b]
+
+
+# ---------------------------------------------------------------------------
+# per-knot-vector tables (computed once per call, before the point loop)
+# ---------------------------------------------------------------------------
+
+
+@_jit
+def _span_table(knots: Any, degree: int, n_ctrl: int) -> Any:
+    """Spans at ``n_buckets + 1`` equally spaced parameters of the domain.
+
+    Bucket ``t`` of the domain ``[a, b]`` holds parameters whose span lies in
+    ``[table[t], table[t + 1]]``, so a point needs a binary search over that
+    (usually one-element) range only. Returns ``(table, scale)`` with
+    ``t = int((x - a) * scale)``.
+    """
+    a = knots[degree]
+    b = knots[n_ctrl]
+    n_buckets = 4 * (n_ctrl - degree)
+    table = np.empty(n_buckets + 1, dtype=np.int64)
+    step = (b - a) / n_buckets
+    for t in range(n_buckets):
+        table[t] = _span(knots, degree, n_ctrl, a + t * step)
+    table[n_buckets] = n_ctrl - 1
+    return table, n_buckets / (b - a)
+
+
+@_jit
+def _find(knots: Any, degree: int, n_ctrl: int, table: Any, scale: float, x: float) -> int:
+    """Span of ``x`` (P&T A2.1): bucket look-up, binary search in the bucket, exact fix-up.
+
+    Same result as :func:`_span` for every ``x``: the fix-up loops make it
+    independent of the rounding of the bucket index.
+    """
+    n_buckets = table.shape[0] - 1
+    t = int((x - knots[degree]) * scale)
+    t = min(max(t, 0), n_buckets - 1)
+    base = table[t]
+    n = table[t + 1] - base + 1
+    while n > 1:
+        half = n >> 1
+        mid = base + half
+        base = mid if knots[mid] <= x else base
+        n -= half
+    while base > degree and knots[base] > x:
+        base -= 1
+    while base < n_ctrl - 1 and knots[base + 1] <= x:
+        base += 1
+    return base
+
+
+@_jit
+def _inv_table(knots: Any, degree: int, n_ctrl: int) -> Any:
+    """Reciprocal knot differences of A2.2: ``inv[s, j, r] = 1 / (U[s+r+1] - U[s+r+1-j])``.
+
+    For every span ``s`` in ``[degree, n_ctrl - 1]``, ``1 <= j <= degree`` and
+    ``0 <= r < j`` (zero where the difference is zero), so the point loop
+    multiplies instead of dividing.
+    """
+    p = degree
+    inv = np.zeros((n_ctrl, p + 1, p + 1))
+    for s in range(p, n_ctrl):
+        for j in range(1, p + 1):
+            for r in range(j):
+                den = knots[s + r + 1] - knots[s + r + 1 - j]
+                inv[s, j, r] = 1.0 / den if den != 0.0 else 0.0
+    return inv
+
+
+@_jit
+def _basis_levels(
+    inv: Any,
+    knots: Any,
+    degree: int,
+    span: int,
+    x: float,
+    n_levels: int,
+    nb: Any,
+    left: Any,
+    right: Any,
+    levels: Any,
+) -> None:
+    """Basis functions of degrees ``p - n_levels + 1 .. p`` at ``x`` (P&T A2.2).
+
+    The triangular recurrence of A2.2 passes through every lower degree;
+    ``levels[k, j] = N[span - p + k + j, p - k](x)`` keeps the degrees needed
+    by the derivative control points (P&T A3.4). ``nb`` ends as degree ``p``.
+    """
+    p = degree
+    nb[0] = 1.0
+    if p < n_levels:
+        levels[p, 0] = 1.0
+    for j in range(1, p + 1):
+        left[j] = x - knots[span + 1 - j]
+        right[j] = knots[span + j] - x
+        saved = 0.0
+        for r in range(j):
+            temp = nb[r] * inv[span, j, r]
+            nb[r] = saved + right[r + 1] * temp
+            saved = left[j - r] * temp
+        nb[j] = saved
+        if p - j < n_levels:
+            for r in range(j + 1):
+                levels[p - j, r] = nb[r]
+
+
+@_jit
+def _deriv_cpts(knots: Any, degree: int, h: Any, nd: int) -> Any:
+    """Control points of the derivative curves (P&T A3.3, eq. 3.8), shape (nd + 1, n_ctrl, c).
+
+    ``pk[k, i] = (p - k + 1) (pk[k-1, i+1] - pk[k-1, i]) / (U[i+p+1] - U[i+k])``
+    (zero over a zero-length interval), so that
+    ``C^(k)(u) = sum_i N[i+k, p-k](u) pk[k, i]``; rows ``i >= n_ctrl - k`` unused.
+    """
+    p = degree
+    n_ctrl, c = h.shape
+    pk = np.zeros((nd + 1, n_ctrl, c))
+    pk[0] = h
+    for k in range(1, nd + 1):
+        tmp = float(p - k + 1)
+        for i in range(n_ctrl - k):
+            den = knots[i + p + 1] - knots[i + k]
+            f = tmp / den if den != 0.0 else 0.0
+            for col in range(c):
+                pk[k, i, col] = f * (pk[k - 1, i + 1, col] - pk[k - 1, i, col])
+    return pk
+
+
+@_jit
+def _lane(a0: float, a1: float, a2: float, a3: float, i: int) -> float:
+    """``(a0, a1, a2, a3)[i]`` without memory traffic."""
+    if i == 0:
+        return a0
+    if i == 1:
+        return a1
+    if i == 2:
+        return a2
+    return a3
+
+
+@_jit
+def _store4(
+    out: Any, i: int, j: int, a0: float, a1: float, a2: float, a3: float, dim: int, k: int
+) -> None:
+    """Write the Cartesian point of homogeneous lanes ``a`` to ``out[i, j, :]``.
+
+    ``k = 0``: ``a`` is the point; ``k = 1``: divide by lane ``dim``;
+    ``k = dim``: coordinate ``d`` divided by lane ``dim + d`` (GNURBS).
+    """
+    inv = 1.0
+    if k == 1:
+        inv = 1.0 / _lane(a0, a1, a2, a3, dim)
+    for d in range(dim):
+        num = _lane(a0, a1, a2, a3, d)
+        if k == 0:
+            out[i, j, d] = num
+        elif k == 1:
+            out[i, j, d] = num * inv
+        else:
+            out[i, j, d] = num * (1.0 / _lane(a0, a1, a2, a3, dim + d))
+
+
+# ---------------------------------------------------------------------------
+# loops over the parameters
+# ---------------------------------------------------------------------------
+
+
+@_jit
+def _curve_kernel(
+    knots: Any, degree: int, h: Any, u: Any, n_derivs: int, dim: int, k: int, binom: Any, out: Any
+) -> None:
+    """Curve derivatives at every ``u[i]`` into ``out`` (P&T A3.1, A3.4, then A4.2).
+
+    ``h``: (n_ctrl, c) homogeneous coefficients, zero-padded to four columns
+    for points with ``c <= 4``; ``out``: (n_derivs + 1, m, dim). ``k = 0``
+    with ``dim = c`` gives the homogeneous derivatives themselves.
+    """
+    p = degree
+    n_ctrl, c = h.shape
+    m = u.shape[0]
+    table, scale = _span_table(knots, p, n_ctrl)
+    inv = _inv_table(knots, p, n_ctrl)
+    left = np.empty(p + 1)
+    right = np.empty(p + 1)
+    nb = np.empty(p + 1)
+    if n_derivs == 0 and c == 4:
+        dummy = np.empty((1, 1))
+        for i in range(m):
+            x = u[i]
+            s = _find(knots, p, n_ctrl, table, scale, x)
+            _basis_levels(inv, knots, p, s, x, 0, nb, left, right, dummy)
+            f = s - p
+            a0 = 0.0
+            a1 = 0.0
+            a2 = 0.0
+            a3 = 0.0
+            for jj in range(p + 1):
+                b = nb[jj]
+                a0 += b * h[f + jj, 0]
+                a1 += b * h[f + jj, 1]
+                a2 += b * h[f + jj, 2]
+                a3 += b * h[f + jj, 3]
+            _store4(out, 0, i, a0, a1, a2, a3, dim, k)
+        return
+    nd = min(n_derivs, p)
+    pk = _deriv_cpts(knots, p, h, nd)
+    levels = np.zeros((nd + 1, p + 1))
+    hd = np.zeros((n_derivs + 1, c))
+    for i in range(m):
+        x = u[i]
+        s = _find(knots, p, n_ctrl, table, scale, x)
+        _basis_levels(inv, knots, p, s, x, nd + 1, nb, left, right, levels)
+        f = s - p
+        for kk in range(nd + 1):
+            for col in range(c):
+                acc = 0.0
+                for jj in range(p - kk + 1):
+                    acc += levels[kk, jj] * pk[kk, f + jj, col]
+                hd[kk, col] = acc
+        _rational_point(hd, n_derivs, dim, k, binom, out, i)
+
+
+@_jit
+def _surface_kernel(
+    ku: Any,
+    kv: Any,
+    p: int,
+    q: int,
+    h: Any,
+    u: Any,
+    v: Any,
+    n: int,
+    dim: int,
+    k: int,
+    binom: Any,
+    out: Any,
+) -> None:
+    """Surface derivatives at paired ``(u[i], v[i])`` (P&T A3.5/A3.6, then A4.4).
+
+    ``h``: (n_u, n_v, c), zero-padded to four columns for points with
+    ``c <= 4``; ``out``: (n + 1, n + 1, m, 1, dim). The v direction is
+    contracted first, then u.
+    """
+    n_u, n_v, c = h.shape
+    m = u.shape[0]
+    tu, scu = _span_table(ku, p, n_u)
+    tv, scv = _span_table(kv, q, n_v)
+    lu = np.empty(p + 1)
+    ru = np.empty(p + 1)
+    lv = np.empty(q + 1)
+    rv = np.empty(q + 1)
+    if n == 0 and c == 4:
+        iu = _inv_table(ku, p, n_u)
+        iv = _inv_table(kv, q, n_v)
+        nu = np.empty(p + 1)
+        nv = np.empty(q + 1)
+        dummy = np.empty((1, 1))
+        out00 = out[0, 0]
+        for i in range(m):
+            su = _find(ku, p, n_u, tu, scu, u[i])
+            sv = _find(kv, q, n_v, tv, scv, v[i])
+            _basis_levels(iu, ku, p, su, u[i], 0, nu, lu, ru, dummy)
+            _basis_levels(iv, kv, q, sv, v[i], 0, nv, lv, rv, dummy)
+            fu = su - p
+            fv = sv - q
+            a0 = 0.0
+            a1 = 0.0
+            a2 = 0.0
+            a3 = 0.0
+            for ii in range(p + 1):
+                b0 = 0.0
+                b1 = 0.0
+                b2 = 0.0
+                b3 = 0.0
+                for jj in range(q + 1):
+                    bv = nv[jj]
+                    b0 += bv * h[fu + ii, fv + jj, 0]
+                    b1 += bv * h[fu + ii, fv + jj, 1]
+                    b2 += bv * h[fu + ii, fv + jj, 2]
+                    b3 += bv * h[fu + ii, fv + jj, 3]
+                bu = nu[ii]
+                a0 += bu * b0
+                a1 += bu * b1
+                a2 += bu * b2
+                a3 += bu * b3
+            _store4(out00, i, 0, a0, a1, a2, a3, dim, k)
+        return
+    du = np.empty((n + 1, p + 1))
+    dv = np.empty((n + 1, q + 1))
+    ndu_u = np.empty((p + 1, p + 1))
+    ndu_v = np.empty((q + 1, q + 1))
+    au = np.empty((2, p + 1))
+    av = np.empty((2, q + 1))
+    tmp = np.empty((n + 1, p + 1, c))
+    hd = np.empty((n + 1, n + 1, c))
+    skl = np.empty((n + 1, n + 1))
+    for i in range(m):
+        su = _find(ku, p, n_u, tu, scu, u[i])
+        sv = _find(kv, q, n_v, tv, scv, v[i])
+        _basis_ders(ku, p, su, u[i], n, du, ndu_u, au, lu, ru)
+        _basis_ders(kv, q, sv, v[i], n, dv, ndu_v, av, lv, rv)
+        fu = su - p
+        fv = sv - q
+        for b in range(n + 1):
+            for ii in range(p + 1):
+                for col in range(c):
+                    acc = 0.0
+                    for jj in range(q + 1):
+                        acc += dv[b, jj] * h[fu + ii, fv + jj, col]
+                    tmp[b, ii, col] = acc
+        for a in range(n + 1):
+            for b in range(n + 1):
+                for col in range(c):
+                    acc = 0.0
+                    for ii in range(p + 1):
+                        acc += du[a, ii] * tmp[b, ii, col]
+                    hd[a, b, col] = acc
+        _rational_surface_point(hd, n, dim, k, binom, skl, out, i, 0)
+
+
+@_jit
+def _grid_kernel(
+    ku: Any,
+    kv: Any,
+    p: int,
+    q: int,
+    h: Any,
+    u: Any,
+    v: Any,
+    n: int,
+    dim: int,
+    k: int,
+    binom: Any,
+    out: Any,
+) -> None:
+    """Surface derivatives on the grid ``u x v`` (P&T A3.6, then A4.4).
+
+    ``h`` as in :func:`_surface_kernel`; ``out``: (n + 1, n + 1, m_u, m_v,
+    dim). For each ``u[i]`` the u direction is contracted once into a row of
+    v-curves ``r[a]`` of shape (n_v, c); each grid point then costs one curve
+    evaluation in v, with the v basis computed once per ``v[j]``.
+    """
+    n_u, n_v, c = h.shape
+    m_u = u.shape[0]
+    m_v = v.shape[0]
+    tu, scu = _span_table(ku, p, n_u)
+    tv, scv = _span_table(kv, q, n_v)
+    lu = np.empty(p + 1)
+    ru = np.empty(p + 1)
+    lv = np.empty(q + 1)
+    rv = np.empty(q + 1)
+    ndu_u = np.empty((p + 1, p + 1))
+    ndu_v = np.empty((q + 1, q + 1))
+    au = np.empty((2, p + 1))
+    av = np.empty((2, q + 1))
+    du = np.empty((n + 1, p + 1))
+    sv = np.empty(m_v, dtype=np.int64)
+    dv = np.empty((m_v, n + 1, q + 1))
+    for j in range(m_v):
+        sv[j] = _find(kv, q, n_v, tv, scv, v[j])
+        _basis_ders(kv, q, sv[j], v[j], n, dv[j], ndu_v, av, lv, rv)
+    r = np.empty((n + 1, n_v, c))
+    hd = np.empty((n + 1, n + 1, c))
+    skl = np.empty((n + 1, n + 1))
+    out00 = out[0, 0]
+    for i in range(m_u):
+        su = _find(ku, p, n_u, tu, scu, u[i])
+        _basis_ders(ku, p, su, u[i], n, du, ndu_u, au, lu, ru)
+        fu = su - p
+        for a in range(n + 1):
+            for jv in range(n_v):
+                for col in range(c):
+                    acc = 0.0
+                    for ii in range(p + 1):
+                        acc += du[a, ii] * h[fu + ii, jv, col]
+                    r[a, jv, col] = acc
+        if n == 0 and c == 4:
+            # points, four homogeneous lanes in registers (the hot case)
+            for j in range(m_v):
+                fv = sv[j] - q
+                a0 = 0.0
+                a1 = 0.0
+                a2 = 0.0
+                a3 = 0.0
+                for jj in range(q + 1):
+                    b = dv[j, 0, jj]
+                    a0 += b * r[0, fv + jj, 0]
+                    a1 += b * r[0, fv + jj, 1]
+                    a2 += b * r[0, fv + jj, 2]
+                    a3 += b * r[0, fv + jj, 3]
+                _store4(out00, i, j, a0, a1, a2, a3, dim, k)
+            continue
+        for j in range(m_v):
+            fv = sv[j] - q
+            for a in range(n + 1):
+                for b in range(n + 1):
+                    for col in range(c):
+                        acc = 0.0
+                        for jj in range(q + 1):
+                            acc += dv[j, b, jj] * r[a, fv + jj, col]
+                        hd[a, b, col] = acc
+            _rational_surface_point(hd, n, dim, k, binom, skl, out, i, j)
+
+
+# ---------------------------------------------------------------------------
+# public (package-internal) entry points
+# ---------------------------------------------------------------------------
+
+
+def _f64(a: Any) -> Any:
+    """C-contiguous, writable float64 array (copy only when needed)."""
+    a = np.asarray(a, dtype=np.float64)
+    if not (a.flags.c_contiguous and a.flags.writeable):
+        a = np.array(a, dtype=np.float64, order="C")
+    return a
+
+
+def _coefficients(h: Any, n: int) -> Any:
+    """``h`` as float64, zero-padded to four columns for point evaluation with ``c <= 4``.
+
+    Padding lets the kernels keep the four homogeneous coordinates of a point
+    in registers (2-D/3-D B-splines and NURBS, 2-D GNURBS).
+    """
+    h = np.asarray(h, dtype=np.float64)
+    c = h.shape[-1]
+    if n == 0 and c < 4:
+        out = np.zeros((*h.shape[:-1], 4))
+        out[..., :c] = h
+        return out
+    return _f64(h)
+
+
+_BINOM: dict[int, Any] = {}
+
+
+def _binom(n: int) -> Any:
+    """Binomial table ``B[i, j] = comb(i, j)``, shape (n + 1, n + 1), memoized."""
+    b = _BINOM.get(n)
+    if b is None:
+        b = np.array([[comb(i, j) for j in range(n + 1)] for i in range(n + 1)], np.float64)
+        b.setflags(write=False)
+        _BINOM[n] = b
+    return b
+
+
+def curve_derivatives(
+    knots: Any, degree: int, h: Any, u: Any, n_derivs: int, dim: int, n_weight_columns: int
+) -> Any:
+    """Cartesian curve derivatives (P&T A3.4 and A4.2 fused), shape ``(n_derivs + 1, m, dim)``.
+
+    Parameters
+    ----------
+    knots : ndarray, shape (n_ctrl + degree + 1,)
+    degree : int
+    h : ndarray, shape (n_ctrl, dim + n_weight_columns)
+        Homogeneous coefficients ``[w * P, w]``.
+    u : ndarray, shape (m,)
+        Parameters inside the domain (not checked).
+    n_derivs : int
+    dim : int
+    n_weight_columns : int
+        0 (B-spline), 1 (NURBS) or ``dim`` (GNURBS).
+
+    Returns
+    -------
+    ndarray, shape (n_derivs + 1, m, dim)
+        ``[k, i]`` is the ``k``-th derivative at ``u[i]``.
+    """
+    if _numba is None:  # pragma: no cover
+        from ._homogeneous import rational_derivatives
+        from .curve import _curve_hders
+
+        hd = _curve_hders(knots, degree, h, u, n_derivs, np)
+        return rational_derivatives(hd, dim, n_weight_columns, np)
+    x = _f64(u)
+    shape = x.shape
+    x = x.reshape(-1)
+    n = int(n_derivs)
+    out = np.empty((n + 1, x.shape[0], dim))
+    _curve_kernel(
+        _f64(knots), int(degree), _coefficients(h, n), x, n, dim, n_weight_columns, _binom(n), out
+    )
+    return out.reshape((n + 1, *shape, dim))
+
 
 def curve_hders(knots: Any, degree: int, h: Any, u: Any, n_derivs: int) -> Any:
-    """Homogeneous curve derivatives, shape ``(n_derivs + 1, m, c)``."""
-    from .curve import _curve_hders
+    """Homogeneous curve derivatives (P&T A3.4), shape ``(n_derivs + 1, m, c)``.
 
-    return _curve_hders(knots, degree, h, u, n_derivs, np)
+    Same contract as :func:`gnurbs.curve._curve_hders` with ``xp=numpy``.
+    """
+    return curve_derivatives(knots, degree, h, u, n_derivs, int(np.shape(h)[-1]), 0)
+
+
+def surface_derivatives(
+    ku: Any,
+    kv: Any,
+    p: int,
+    q: int,
+    h: Any,
+    u: Any,
+    v: Any,
+    n: int,
+    dim: int,
+    n_weight_columns: int,
+) -> Any:
+    """Cartesian surface derivatives at paired ``(u[i], v[i])`` (P&T A3.6 and A4.4 fused).
+
+    Parameters
+    ----------
+    ku, kv : ndarray, shapes (n_u + p + 1,), (n_v + q + 1,)
+    p, q : int
+    h : ndarray, shape (n_u, n_v, dim + n_weight_columns)
+    u, v : ndarray, shape (m,)
+        Parameters inside the domain (not checked).
+    n : int
+        Highest derivative order in each direction.
+    dim, n_weight_columns : int
+
+    Returns
+    -------
+    ndarray, shape (n + 1, n + 1, m, dim)
+        ``[a, b, i]`` is ``d^(a+b) S / du^a dv^b`` at ``(u[i], v[i])``.
+    """
+    if _numba is None:  # pragma: no cover
+        from ._homogeneous import rational_surface_derivatives
+        from .surface import _surface_hders
+
+        hd = _surface_hders(ku, kv, p, q, h, u, v, n, np)
+        return rational_surface_derivatives(hd, dim, n_weight_columns, np)
+    x = _f64(u).reshape(-1)
+    y = _f64(v).reshape(-1)
+    n = int(n)
+    out = np.empty((n + 1, n + 1, x.shape[0], 1, dim))
+    _surface_kernel(
+        _f64(ku),
+        _f64(kv),
+        int(p),
+        int(q),
+        _coefficients(h, n),
+        x,
+        y,
+        n,
+        dim,
+        n_weight_columns,
+        _binom(n),
+        out,
+    )
+    return out[:, :, :, 0]
 
 
 def surface_hders(ku: Any, kv: Any, p: int, q: int, h: Any, u: Any, v: Any, n: int) -> Any:
-    """Homogeneous surface derivatives at paired parameters, ``(n+1, n+1, m, c)``."""
-    from .surface import _surface_hders
+    """Homogeneous surface derivatives at paired parameters, ``(n+1, n+1, m, c)`` (P&T A3.6)."""
+    return surface_derivatives(ku, kv, p, q, h, u, v, n, int(np.shape(h)[-1]), 0)
 
-    return _surface_hders(ku, kv, p, q, h, u, v, n, np)
+
+def grid_derivatives(
+    ku: Any,
+    kv: Any,
+    p: int,
+    q: int,
+    h: Any,
+    u: Any,
+    v: Any,
+    n: int,
+    dim: int,
+    n_weight_columns: int,
+) -> Any:
+    """Cartesian surface derivatives on the grid ``u x v`` (P&T A3.6 and A4.4 fused).
+
+    Parameters are those of :func:`surface_derivatives`, with ``u`` of shape
+    (m_u,) and ``v`` of shape (m_v,).
+
+    Returns
+    -------
+    ndarray, shape (n + 1, n + 1, m_u, m_v, dim)
+    """
+    if _numba is None or np.ndim(u) != 1 or np.ndim(v) != 1:
+        from ._homogeneous import rational_surface_derivatives
+        from .surface import _grid_hders
+
+        hd = _grid_hders(ku, kv, p, q, h, u, v, n, np)
+        return rational_surface_derivatives(hd, dim, n_weight_columns, np)
+    x = _f64(u)
+    y = _f64(v)
+    n = int(n)
+    out = np.empty((n + 1, n + 1, x.shape[0], y.shape[0], dim))
+    _grid_kernel(
+        _f64(ku),
+        _f64(kv),
+        int(p),
+        int(q),
+        _coefficients(h, n),
+        x,
+        y,
+        n,
+        dim,
+        n_weight_columns,
+        _binom(n),
+        out,
+    )
+    return out
 
 
 def grid_hders(ku: Any, kv: Any, p: int, q: int, h: Any, u: Any, v: Any, n: int) -> Any:
-    """Homogeneous surface derivatives on a grid, ``(n+1, n+1, m_u, m_v, c)``."""
-    from .surface import _grid_hders
-
-    return _grid_hders(ku, kv, p, q, h, u, v, n, np)
+    """Homogeneous surface derivatives on a grid, ``(n+1, n+1, m_u, m_v, c)`` (P&T A3.6)."""
+    return grid_derivatives(ku, kv, p, q, h, u, v, n, int(np.shape(h)[-1]), 0)

@@ -55,7 +55,8 @@ def check_parameters(
     if out.any():
         i = int(np.flatnonzero(out.reshape(-1))[0])
         raise ParameterError(
-            f"{name} must lie in the domain [{a!r}, {b!r}]: {name}[{i}]={x.reshape(-1)[i]!r}"
+            f"{name} must lie in the domain [{float(a)!r}, {float(b)!r}]: "
+            f"{name}[{i}]={float(x.reshape(-1)[i])!r}"
         )
     return x
 

@@ -96,7 +96,8 @@ def validate_knots(
     if dec.size:
         i = int(dec[0]) + 1
         raise KnotVectorError(
-            f"{name} must be non-decreasing: {name}[{i}]={k[i]!r} < {name}[{i - 1}]={k[i - 1]!r}"
+            f"{name} must be non-decreasing: {name}[{i}]={float(k[i])!r} < "
+            f"{name}[{i - 1}]={float(k[i - 1])!r}"
         )
     p = validate_degree(degree)
     if n_ctrl is not None and k.size != n_ctrl + p + 1:
@@ -114,12 +115,13 @@ def validate_knots(
     if over.size:
         j = int(over[0])
         raise KnotVectorError(
-            f"{name}: knot {values[j]!r} has multiplicity {int(mults[j])} > degree + 1 = {p + 1}"
+            f"{name}: knot {float(values[j])!r} has multiplicity {int(mults[j])} > degree + 1 = {p + 1}"
         )
     n = k.size - p - 1
     if not k[p] < k[n]:
         raise KnotVectorError(
-            f"{name} must span a non-empty domain: {name}[{p}]={k[p]!r} == {name}[{n}]={k[n]!r}"
+            f"{name} must span a non-empty domain: {name}[{p}]={float(k[p])!r} == "
+            f"{name}[{n}]={float(k[n])!r}"
         )
     return _frozen(k)
 
@@ -153,7 +155,10 @@ def find_span(knots: Any, degree: int, u: Any, *, xp: Any = np) -> Any:
     """
     n_ctrl = knots.shape[0] - degree - 1
     i = xp.searchsorted(knots, u, side="right") - 1
-    return xp.clip(i, degree, n_ctrl - 1)
+    # last non-empty span: the largest i with knots[i] < knots[n_ctrl] (the
+    # domain end may be a repeated knot of an unclamped vector)
+    last = xp.searchsorted(knots, knots[n_ctrl], side="left") - 1
+    return xp.clip(i, degree, last)
 
 
 def unique_knots(knots: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.int64]]:

@@ -111,7 +111,7 @@ class Surface:
         p = validate_degree(degrees[0], name="degrees[0]")
         q = validate_degree(degrees[1], name="degrees[1]")
         if not isinstance(knots, tuple | list) or len(knots) != 2:
-            raise ShapeError("knots must be a pair (U, V) of knot vectors")
+            raise ShapeError(f"knots must be a pair (U, V) of knot vectors: got {knots!r}")
         cp = as_control_points(control_points, grid_ndim=2)
         n_u, n_v = cp.shape[:2]
         if n_u < p + 1 or n_v < q + 1:

@@ -1,0 +1,373 @@
+"""Knot insertion and knot refinement on homogeneous coefficients.
+
+Both operations are exact and linear: the refined spline has the same
+geometry and its coefficients are convex combinations of the old ones. They
+act along one axis of the coefficient array, so one implementation serves
+curves and both directions of a surface (Piegl & Tiller A5.3, A5.5), and on
+homogeneous coefficients ``[w * P, w]``, so it serves B-splines, NURBS and
+GNURBS alike.
+
+- :func:`insert_knot`: one knot, ``times`` times (Piegl & Tiller A5.1),
+  vectorized over the columns in NumPy; it also runs on object arrays of
+  :class:`fractions.Fraction`, giving exact rational results.
+- :func:`refine`: many knots at once (Piegl & Tiller A5.4), a compiled
+  (numba) kernel on a 2-D block ``(n_ctrl, n_cols)``.
+- :func:`insertion_matrix`: the knot insertion operator ``T`` as a sparse
+  matrix, ``h_new = T @ h_old``.
+
+The kernels trust the coefficient array; they check the knots to insert
+against the domain and the multiplicity limit, because the public methods
+pass the user's values straight through.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numba
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .._errors import KnotVectorError, ParameterError
+from ._axis import as_columns, from_columns
+
+__all__ = ["insert_knot", "refine", "insertion_matrix"]
+
+
+def _max_multiplicity(degree: int) -> int:
+    """Largest multiplicity an inserted knot may reach: ``degree`` (1 for degree 0)."""
+    return max(degree, 1)
+
+
+def _check_times(times: Any) -> int:
+    if isinstance(times, bool) or not isinstance(times, int | np.integer):
+        raise KnotVectorError(f"times must be an integer: got {times!r}")
+    if times < 0:
+        raise KnotVectorError(f"times must be non-negative: times={int(times)} < 0")
+    return int(times)
+
+
+def insert_knot(
+    degree: int, knots: NDArray[Any], h: NDArray[Any], u: Any, times: int = 1, *, axis: int = 0
+) -> tuple[NDArray[Any], NDArray[Any]]:
+    """Insert the knot ``u`` ``times`` times (Piegl & Tiller A5.1, along ``axis``: A5.3).
+
+    Parameters
+    ----------
+    degree : int
+        Degree ``p`` in the direction of ``axis``.
+    knots : ndarray, shape (n_ctrl + degree + 1,)
+    h : ndarray, shape (..., n_ctrl, ...)
+        Coefficients (homogeneous for rational geometry); ``h.shape[axis] == n_ctrl``.
+        float64, or an object array of :class:`fractions.Fraction` (with object
+        ``knots`` and ``u``) for exact rational arithmetic.
+    u : float
+        Parameter in the closed domain ``[knots[p], knots[n_ctrl]]``.
+    times : int
+        How many times to insert ``u``; 0 returns the inputs unchanged.
+    axis : int
+
+    Returns
+    -------
+    knots : ndarray, shape (n_ctrl + degree + 1 + times,)
+    h : ndarray, shape of ``h`` with ``n_ctrl + times`` along ``axis``
+
+    Raises
+    ------
+    KnotVectorError
+        If ``times`` is negative or the multiplicity of ``u`` would exceed
+        ``degree`` (1 for degree 0).
+    ParameterError
+        If ``u`` is NaN or outside the domain.
+
+    Examples
+    --------
+    Inserting 0.5 into a quadratic Bezier curve, by hand: the new points are
+    ``P0, (P0 + P1) / 2, (P1 + P2) / 2, P2``.
+
+    >>> k, h = insert_knot(2, np.array([0, 0, 0, 1, 1, 1.0]), np.array([[0.0], [2.0], [4.0]]), 0.5)
+    >>> k.tolist(), h[:, 0].tolist()
+    ([0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0], [0.0, 1.0, 3.0, 4.0])
+    """
+    p = int(degree)
+    times = _check_times(times)
+    n_ctrl = h.shape[axis]
+    lo, hi = knots[p], knots[n_ctrl]
+    if not (lo <= u <= hi):
+        raise ParameterError(f"u must lie in the domain [{lo!r}, {hi!r}]: got u={u!r}")
+    if times == 0:
+        return knots, h
+    s = int(np.count_nonzero(knots == u))
+    limit = _max_multiplicity(p)
+    if s + times > limit:
+        raise KnotVectorError(
+            f"inserting u={u!r} times={times} would raise its multiplicity from {s} to "
+            f"{s + times} > {'degree' if p else 'max(degree, 1)'} = {limit}"
+        )
+    block, rest = as_columns(h, axis)
+    if u == hi:
+        # the right end of an (unclamped) domain: A5.1 wants the copies of u at
+        # knots[span - s + 1 .. span] with u < knots[span + 1], so insert -u at the
+        # left end of the mirrored spline (negation is exact).
+        k2, b2 = _a51(p, -knots[::-1], block[::-1], -u, times, s)
+        new_knots, new_block = -k2[::-1], b2[::-1]
+    else:
+        new_knots, new_block = _a51(p, knots, block, u, times, s)
+    return new_knots, from_columns(np.ascontiguousarray(new_block), rest, axis)
+
+
+def _a51(
+    p: int, knots: NDArray[Any], block: NDArray[Any], u: Any, times: int, s: int
+) -> tuple[NDArray[Any], NDArray[Any]]:
+    """Piegl & Tiller A5.1 on a block ``(n_ctrl, n_cols)``, vectorized over columns.
+
+    Requires ``knots[span] <= u < knots[span + 1]`` for ``span`` the last index with
+    ``knots[span] <= u`` (at most ``n_ctrl - 1``), and ``s`` the multiplicity of ``u``.
+    """
+    n_ctrl = block.shape[0]
+    k = min(int(np.searchsorted(knots, u, side="right")) - 1, n_ctrl - 1)
+    r = times
+    out = np.empty((n_ctrl + r, block.shape[1]), dtype=block.dtype)
+    out[: k - p + 1] = block[: k - p + 1]
+    out[k - s + r :] = block[k - s :]
+    rw = block[k - p : k - s + 1].copy()
+    for j in range(1, r + 1):
+        left = k - p + j
+        m = p - j - s + 1
+        if m > 0:
+            num = u - knots[left : left + m]
+            den = knots[k + 1 : k + 1 + m] - knots[left : left + m]
+            alpha = (num / den)[:, None]
+            rw[:m] = alpha * rw[1 : m + 1] + (1 - alpha) * rw[:m]
+        out[left] = rw[0]
+        out[k + r - j - s] = rw[p - j - s]
+    left = k - p + r
+    if k - s - left > 1:
+        out[left + 1 : k - s] = rw[1 : k - s - left]
+    ins = np.empty(r, dtype=knots.dtype)
+    ins[:] = u
+    new_knots = np.concatenate([knots[: k + 1], ins, knots[k + 1 :]])
+    return new_knots, out
+
+
+# -- refinement (A5.4) ------------------------------------------------------------
+
+
+@numba.njit(cache=True)
+def _check_multiplicity(knots: Any, x: Any, limit: int) -> int:  # pragma: no cover - compiled
+    """Index in sorted ``x`` of the first knot whose multiplicity would exceed ``limit``, or -1."""
+    n = knots.shape[0]
+    r = x.shape[0]
+    j = 0
+    i = 0
+    while j < r:
+        v = x[j]
+        j2 = j
+        while j2 < r and x[j2] == v:
+            j2 += 1
+        while i < n and knots[i] < v:
+            i += 1
+        i2 = i
+        while i2 < n and knots[i2] == v:
+            i2 += 1
+        if (j2 - j) + (i2 - i) > limit:
+            return j
+        j = j2
+    return -1
+
+
+@numba.njit(cache=True)
+def _refine_kernel(
+    p: int, knots: Any, h: Any, x: Any, knots_out: Any, h_out: Any
+) -> None:  # pragma: no cover - compiled
+    """Piegl & Tiller A5.4 (RefineKnotVectCurve) on a block ``h`` of shape ``(n_ctrl, n_cols)``.
+
+    ``x`` is sorted and non-empty; ``knots_out`` (``len(knots) + len(x)``) and ``h_out``
+    (``(n_ctrl + len(x), n_cols)``) are filled in place. The pure-Python version
+    (``_refine_kernel.py_func``) runs on object arrays of fractions.
+    """
+    n_ctrl = h.shape[0]
+    n_cols = h.shape[1]
+    n = n_ctrl - 1
+    m = n + p + 1
+    r = x.shape[0] - 1
+    # spans of x[0] and x[r] (A2.1, binary search; written out so that the
+    # pure-Python version runs on fractions)
+    spans = [0, 0]
+    for e in range(2):
+        u = x[0] if e == 0 else x[r]
+        if u >= knots[n]:
+            spans[e] = n
+        else:
+            lo = p
+            hi = n
+            while hi - lo > 1:
+                mid = (lo + hi) // 2
+                if knots[mid] <= u:
+                    lo = mid
+                else:
+                    hi = mid
+            spans[e] = lo
+    a = spans[0]
+    b = spans[1] + 1
+    for j in range(a - p + 1):
+        for c in range(n_cols):
+            h_out[j, c] = h[j, c]
+    for j in range(b - 1, n + 1):
+        for c in range(n_cols):
+            h_out[j + r + 1, c] = h[j, c]
+    for j in range(a + 1):
+        knots_out[j] = knots[j]
+    for j in range(b + p, m + 1):
+        knots_out[j + r + 1] = knots[j]
+    i = b + p - 1
+    k = b + p + r
+    for j in range(r, -1, -1):
+        while x[j] <= knots[i] and i > a:
+            for c in range(n_cols):
+                h_out[k - p - 1, c] = h[i - p - 1, c]
+            knots_out[k] = knots[i]
+            k -= 1
+            i -= 1
+        for c in range(n_cols):
+            h_out[k - p - 1, c] = h_out[k - p, c]
+        for ll in range(1, p + 1):
+            ind = k - p + ll
+            alfa = knots_out[k + ll] - x[j]
+            if alfa == 0:
+                for c in range(n_cols):
+                    h_out[ind - 1, c] = h_out[ind, c]
+            else:
+                alfa = alfa / (knots_out[k + ll] - knots[i - p + ll])
+                beta = 1 - alfa
+                for c in range(n_cols):
+                    h_out[ind - 1, c] = alfa * h_out[ind - 1, c] + beta * h_out[ind, c]
+        knots_out[k] = x[j]
+        k -= 1
+
+
+def _is_exact(*arrays: NDArray[Any]) -> bool:
+    return any(a.dtype == object for a in arrays)
+
+
+def _refine_block(
+    p: int, knots: NDArray[Any], block: NDArray[Any], x: NDArray[Any]
+) -> tuple[NDArray[Any], NDArray[Any]]:
+    """A5.4 on a 2-D block with checked, sorted, non-empty ``x``."""
+    exact = _is_exact(knots, block, x)
+    dtype = object if exact else np.float64
+    knots_out = np.empty(knots.shape[0] + x.shape[0], dtype=dtype)
+    h_out = np.empty((block.shape[0] + x.shape[0], block.shape[1]), dtype=dtype)
+    if exact:
+        _refine_kernel.py_func(p, knots, block, x, knots_out, h_out)
+    else:
+        _refine_kernel(p, knots, block, x, knots_out, h_out)
+    return knots_out, h_out
+
+
+def _checked_new_knots(p: int, knots: NDArray[Any], n_ctrl: int, new_knots: Any) -> NDArray[Any]:
+    """Sorted new knots, checked against the domain and the multiplicity limit."""
+    x = np.asarray(new_knots)
+    if x.dtype != object:
+        x = x.astype(np.float64)
+    x = np.sort(x.reshape(-1))
+    if x.size == 0:
+        return x
+    lo, hi = knots[p], knots[n_ctrl]
+    if not (x[0] >= lo and x[-1] <= hi):
+        bad = x[0] if not x[0] >= lo else x[-1]
+        raise ParameterError(f"new_knots must lie in the domain [{lo!r}, {hi!r}]: got {bad!r}")
+    limit = _max_multiplicity(p)
+    if _is_exact(knots, x):
+        j = _check_multiplicity.py_func(knots, x, limit)
+    else:
+        j = _check_multiplicity(knots, x, limit)
+    if j >= 0:
+        v = x[j]
+        total = int(np.count_nonzero(knots == v) + np.count_nonzero(x == v))
+        raise KnotVectorError(
+            f"new_knots: knot {v!r} would reach multiplicity {total} > "
+            f"{'degree' if p else 'max(degree, 1)'} = {limit}"
+        )
+    return x
+
+
+def refine(
+    degree: int, knots: NDArray[Any], h: NDArray[Any], new_knots: ArrayLike, *, axis: int = 0
+) -> tuple[NDArray[Any], NDArray[Any]]:
+    """Insert many knots at once (Piegl & Tiller A5.4; along ``axis``: A5.5).
+
+    Parameters
+    ----------
+    degree : int
+    knots : ndarray, shape (n_ctrl + degree + 1,)
+    h : ndarray, shape (..., n_ctrl, ...)
+        float64 (compiled kernel) or object arrays of fractions (exact, slow).
+    new_knots : array_like, shape (r,)
+        Knots to insert, in any order, repeats allowed, inside the closed
+        domain; no knot may end up with multiplicity above ``degree`` (1 for
+        degree 0).
+    axis : int
+
+    Returns
+    -------
+    knots : ndarray, shape (n_ctrl + degree + 1 + r,)
+    h : ndarray, shape of ``h`` with ``n_ctrl + r`` along ``axis``
+
+    Raises
+    ------
+    ParameterError
+        If a new knot is NaN or outside the domain.
+    KnotVectorError
+        If a knot would exceed the multiplicity limit.
+
+    Examples
+    --------
+    A straight line stays a line, its control points at the Greville abscissae:
+
+    >>> k, h = refine(1, np.array([0, 0, 1, 1.0]), np.array([[0.0], [1.0]]), [0.75, 0.25])
+    >>> k.tolist(), h[:, 0].tolist()
+    ([0.0, 0.0, 0.25, 0.75, 1.0, 1.0], [0.0, 0.25, 0.75, 1.0])
+    """
+    p = int(degree)
+    n_ctrl = h.shape[axis]
+    x = _checked_new_knots(p, knots, n_ctrl, new_knots)
+    if x.size == 0:
+        return knots, h
+    if axis == 0 and h.ndim == 2 and h.flags.c_contiguous:
+        block, rest = h, h.shape[1:]
+    else:
+        block, rest = as_columns(h, axis)
+    k2, b2 = _refine_block(p, knots, block, x)
+    return k2, (b2 if axis == 0 and h.ndim == 2 else from_columns(b2, rest, axis))
+
+
+def insertion_matrix(degree: int, knots: ArrayLike, new_knots: ArrayLike) -> Any:
+    """The knot insertion operator ``T`` with ``h_new = T @ h_old``.
+
+    Obtained by refining the identity (Piegl & Tiller A5.4 on the unit
+    coefficient vectors, i.e. the discrete B-splines of the Oslo algorithm).
+    Row ``i`` has at most ``degree + 1`` non-zeros, all in ``[0, 1]`` and
+    summing to 1 (partition of unity). Built densely, so it costs
+    ``O(n_new * n_ctrl)`` memory.
+
+    Parameters
+    ----------
+    degree : int
+    knots : array_like, shape (n_ctrl + degree + 1,)
+    new_knots : array_like, shape (r,)
+
+    Returns
+    -------
+    scipy.sparse.csr_array, shape (n_ctrl + r, n_ctrl)
+
+    >>> insertion_matrix(1, [0, 0, 1, 1], [0.5]).toarray().tolist()
+    [[1.0, 0.0], [0.5, 0.5], [0.0, 1.0]]
+    """
+    from scipy import sparse
+
+    p = int(degree)
+    k = np.asarray(knots, dtype=np.float64)
+    n_ctrl = k.shape[0] - p - 1
+    _, t = refine(p, k, np.eye(n_ctrl), new_knots)
+    return sparse.csr_array(t)

@@ -1,0 +1,319 @@
+"""Products of B-spline functions (Taheri et al. Lemma 1 and Lemma 2).
+
+The product of a degree-``p`` and a degree-``q`` spline on the same domain is
+a spline of degree ``p + q``. Following Piegl & Tiller (Sec. 5.6, "the three
+step algorithm" of the paper), it is computed by
+
+1. Bezier extraction of both factors on the union of their breakpoints,
+2. the product of each pair of Bezier pieces in closed form (Lemma 1, eq. 10-11),
+3. recomposition into B-spline form by knot removal, removing each interior
+   breakpoint as many times as the continuity of the product allows.
+
+The knot vector of the product follows from the factors' degrees and
+continuities: at a breakpoint where ``f`` is ``C^a`` and ``g`` is ``C^b``
+(``a = p - m_f``, ``b = q - m_g`` with the multiplicities, ``inf`` when the
+breakpoint is not a knot of the factor), the product is ``C^min(a, b)``, so the
+breakpoint gets multiplicity ``p + q - min(a, b)``.
+
+All kernels act on coefficient arrays along ``axis`` with arbitrary trailing
+axes, so they multiply vector-valued and homogeneous coefficients column by
+column, and tensor-product surfaces direction by direction.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from math import comb
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .._errors import KnotVectorError, OperationError
+
+__all__ = [
+    "bezier_product_tensor",
+    "bezier_product",
+    "product_knots",
+    "multiply",
+    "multiply_tensor",
+    "clamp",
+]
+
+
+@lru_cache(maxsize=256)
+def _product_tensor(p: int, q: int) -> NDArray[np.float64]:
+    lam = np.zeros((p + 1, q + 1, p + q + 1))
+    for j in range(p + 1):
+        for i in range(q + 1):
+            lam[j, i, j + i] = comb(p, j) * comb(q, i) / comb(p + q, j + i)
+    lam.setflags(write=False)
+    return lam
+
+
+def bezier_product_tensor(p: int, q: int) -> NDArray[np.float64]:
+    """Coefficient tensor of Lemma 1 (eq. 11).
+
+    Returns
+    -------
+    ndarray, shape (p + 1, q + 1, p + q + 1)
+        ``lam[j, i, k] = binom(p, j) binom(q, i) / binom(p + q, k)`` when
+        ``i + j = k``, else 0, so ``h_k = sum_{j,i} lam[j, i, k] f_j g_i``.
+
+    >>> bezier_product_tensor(1, 1)[:, :, 1].tolist()
+    [[0.0, 0.5], [0.5, 0.0]]
+    """
+    return _product_tensor(int(p), int(q))
+
+
+def bezier_product(f: NDArray, g: NDArray, *, axis: int = 0) -> NDArray[np.float64]:
+    """Bezier coefficients of the product of two Bezier functions (Lemma 1, eq. 10-11).
+
+    Parameters
+    ----------
+    f : ndarray, shape (..., p + 1, ...)
+        Bezier coefficients along ``axis``.
+    g : ndarray, shape (..., q + 1, ...)
+        Bezier coefficients along ``axis``; the other axes broadcast with ``f``'s.
+
+    Returns
+    -------
+    ndarray, shape (..., p + q + 1, ...)
+
+    >>> bezier_product(np.array([1.0, 2.0]), np.array([3.0, 5.0])).tolist()
+    [3.0, 5.5, 10.0]
+    """
+    f = np.moveaxis(np.asarray(f, dtype=np.float64), axis, -1)
+    g = np.moveaxis(np.asarray(g, dtype=np.float64), axis, -1)
+    lam = _product_tensor(f.shape[-1] - 1, g.shape[-1] - 1)
+    h = np.einsum("...j,...i,jik->...k", f, g, lam)
+    return np.moveaxis(h, -1, axis)
+
+
+def _continuity(knots: NDArray, degree: int, x: float) -> float:
+    m = int(np.count_nonzero(knots == x))
+    return np.inf if m == 0 else float(degree - m)
+
+
+def product_knots(p: int, knots_f: NDArray, q: int, knots_g: NDArray) -> NDArray[np.float64]:
+    """Knot vector of the product of two clamped splines on the same domain.
+
+    Each interior breakpoint of either factor gets multiplicity
+    ``p + q - min(C_f, C_g)`` (continuities as in the module docstring); the
+    ends get ``p + q + 1``.
+
+    >>> product_knots(2, np.array([0, 0, 0, .5, 1, 1, 1.]), 2,
+    ...               np.array([0, 0, 0, .5, 1, 1, 1.])).tolist()
+    [0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.5, 1.0, 1.0, 1.0, 1.0, 1.0]
+    """
+    a, b = float(knots_f[p]), float(knots_f[knots_f.size - p - 1])
+    brk = np.union1d(knots_f, knots_g)
+    inner = brk[(brk > a) & (brk < b)]
+    r = p + q
+    parts = [np.full(r + 1, a)]
+    for x in inner:
+        c = min(_continuity(knots_f, p, x), _continuity(knots_g, q, x))
+        m = int(r - c) if np.isfinite(c) else 0
+        if m > 0:
+            parts.append(np.full(min(m, r + 1), x))
+    parts.append(np.full(r + 1, b))
+    return np.concatenate(parts)
+
+
+def clamp(degree: int, knots: NDArray, h: NDArray, *, axis: int = 0):
+    """Clamped knot vector and coefficients of the same spline on its domain.
+
+    Unclamped and periodic splines are clamped by inserting the domain ends
+    ``a, b`` until they have multiplicity ``degree`` (P&T A5.1): with ``a`` at
+    knot indices ``s..s+p-1`` and ``b`` at ``t..t+p-1`` the curve on ``[a, b]``
+    has coefficients ``s-1 .. t-1`` and knots ``[a]*(p+1) + knots[s+p:t] + [b]*(p+1)``.
+
+    Returns
+    -------
+    knots : ndarray, shape (n_new + degree + 1,)
+    h : ndarray
+    """
+    from . import insertion
+
+    p = degree
+    n = knots.size - p - 1
+    a, b = float(knots[p]), float(knots[n])
+    k, c = np.asarray(knots, dtype=np.float64), np.asarray(h, dtype=np.float64)
+    if p == 0:
+        return k, c
+    for end in (a, b):
+        mult = int(np.count_nonzero(k == end))
+        if mult < p:
+            k, c = insertion.insert_knot(p, k, c, end, p - mult, axis=axis)
+    s = int(np.searchsorted(k, a, side="right")) - p
+    t = int(np.searchsorted(k, b, side="left"))
+    kk = np.concatenate([np.full(p + 1, a), k[s + p : t], np.full(p + 1, b)])
+    cc = np.take(c, np.arange(s - 1, t), axis=axis)
+    if cc.shape[axis] != kk.size - p - 1:
+        raise KnotVectorError("clamp: internal size mismatch (please report)")
+    return kk, cc
+
+
+def _is_clamped(knots: NDArray, degree: int) -> bool:
+    p = degree
+    return bool(np.all(knots[: p + 1] == knots[0]) and np.all(knots[-p - 1 :] == knots[-1]))
+
+
+def _bezier_blocks(deg: int, kn: NDArray, c: NDArray, inner: NDArray, axis: int) -> NDArray:
+    """Bezier pieces on the breakpoints ``inner`` along ``axis``: that axis becomes
+    two axes ``(n_pieces, deg + 1)``."""
+    from . import bezier, insertion
+
+    missing = np.setdiff1d(inner, kn)
+    if missing.size:
+        kn, c = insertion.refine(deg, kn, c, missing, axis=axis)
+    segs = bezier.decompose(deg, kn, c, axis=axis)
+    return np.stack([np.moveaxis(sh, axis, 0) for _, sh in segs], axis=0)
+
+
+def multiply_tensor(
+    degrees_f: tuple[int, ...],
+    knots_f: tuple[NDArray, ...],
+    f: NDArray,
+    degrees_g: tuple[int, ...],
+    knots_g: tuple[NDArray, ...],
+    g: NDArray,
+) -> tuple[tuple[NDArray[np.float64], ...], NDArray[np.float64]]:
+    """Product of (tensor-product) splines, direction by direction (Lemma 2).
+
+    Parameters
+    ----------
+    degrees_f, degrees_g : tuple of int, length d
+        Degrees per parametric direction (d = 1 curve, d = 2 surface).
+    knots_f, knots_g : tuple of ndarray, length d
+    f : ndarray, shape (n_1, ..., n_d, ...)
+        Coefficients, parametric axes first; trailing axes (columns) broadcast
+        with ``g``'s.
+    g : ndarray, shape (m_1, ..., m_d, ...)
+
+    Returns
+    -------
+    knots : tuple of ndarray, length d
+    h : ndarray, shape (k_1, ..., k_d, ...)
+    """
+    from . import removal
+
+    nd = len(degrees_f)
+    f = np.asarray(f, dtype=np.float64)
+    g = np.asarray(g, dtype=np.float64)
+    kf = [np.asarray(k, dtype=np.float64) for k in knots_f]
+    kg = [np.asarray(k, dtype=np.float64) for k in knots_g]
+    for ax in range(nd):
+        p, q = degrees_f[ax], degrees_g[ax]
+        dom_f = (kf[ax][p], kf[ax][kf[ax].size - p - 1])
+        dom_g = (kg[ax][q], kg[ax][kg[ax].size - q - 1])
+        if dom_f != dom_g:
+            raise OperationError(
+                f"factors must share their domain to be multiplied (direction {ax}): "
+                f"{tuple(map(float, dom_f))} != {tuple(map(float, dom_g))}"
+            )
+        if not _is_clamped(kf[ax], p):
+            kf[ax], f = clamp(p, kf[ax], f, axis=ax)
+        if not _is_clamped(kg[ax], q):
+            kg[ax], g = clamp(q, kg[ax], g, axis=ax)
+    # step 1: Bezier extraction on the union of breakpoints, direction by direction
+    inners = []
+    for ax in range(nd):
+        p = degrees_f[ax]
+        a, b = kf[ax][p], kf[ax][kf[ax].size - p - 1]
+        brk = np.union1d(kf[ax], kg[ax])
+        inners.append(brk[(brk > a) & (brk < b)])
+    fb, gb = f, g
+    for ax in range(nd):
+        # after this, axis 2*ax, 2*ax+1 are (pieces, local); later axes shifted by one
+        dst = (2 * ax, 2 * ax + 1)
+        fb = np.moveaxis(_bezier_blocks(degrees_f[ax], kf[ax], fb, inners[ax], 2 * ax), (0, 1), dst)
+        gb = np.moveaxis(_bezier_blocks(degrees_g[ax], kg[ax], gb, inners[ax], 2 * ax), (0, 1), dst)
+    # step 2: products of Bezier pieces (eq. 10-11), separable in each direction
+    letters = "abcdefghijklmnopqrstuvwxyz"
+    fs, gs, outs, ops = "", "", "", []
+    for ax in range(nd):
+        e, j, i, k = letters[4 * ax : 4 * ax + 4]
+        fs += e + j
+        gs += e + i
+        outs += e + k
+        ops.append((j + i + k, _product_tensor(degrees_f[ax], degrees_g[ax])))
+    spec = f"{fs}...,{gs}...," + ",".join(o for o, _ in ops) + f"->{outs}..."
+    hb = np.einsum(spec, fb, gb, *[t for _, t in ops])
+    # step 3: reassemble each direction and remove knots down to the product's multiplicities
+    knots_h = []
+    h = hb
+    for ax in range(nd):
+        p, q = degrees_f[ax], degrees_g[ax]
+        r = p + q
+        a, b = float(kf[ax][p]), float(kf[ax][kf[ax].size - p - 1])
+        target = product_knots(p, kf[ax], q, kg[ax])
+        pieces = np.moveaxis(h, (ax, ax + 1), (0, 1))  # (n_pieces, r + 1, rest...)
+        parts = [pieces[0]]
+        kb = [np.full(r + 1, a)]
+        removals: list[tuple[float, int]] = []
+        for e_, x in enumerate(inners[ax]):
+            m_target = int(np.count_nonzero(target == x))
+            if m_target >= r + 1:
+                parts.append(pieces[e_ + 1])
+                kb.append(np.full(r + 1, x))
+            else:
+                parts.append(pieces[e_ + 1][1:])
+                kb.append(np.full(r, x))
+                if m_target < r:
+                    removals.append((float(x), r - m_target))
+        kb.append(np.full(r + 1, b))
+        kh = np.concatenate(kb)
+        cols = np.concatenate(parts, axis=0)
+        shape_rest = cols.shape[1:]
+        cols2 = cols.reshape(cols.shape[0], -1)
+        for x, times in removals:
+            kh, cols2, n_removed = removal.remove_knot(
+                r, kh, cols2, x, times, tol=np.inf, dim=cols2.shape[1], n_weight_columns=0
+            )
+            if n_removed != times:
+                raise OperationError(
+                    f"product recomposition removed knot {x} {n_removed} of {times} times"
+                )
+        h = np.moveaxis(cols2.reshape((cols2.shape[0],) + shape_rest), 0, ax)
+        knots_h.append(kh)
+    return tuple(knots_h), h
+
+
+def multiply(
+    p: int,
+    knots_f: NDArray,
+    f: NDArray,
+    q: int,
+    knots_g: NDArray,
+    g: NDArray,
+    *,
+    axis: int = 0,
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Coefficients of the product spline ``f * g`` (Lemma 2, three-step algorithm).
+
+    Parameters
+    ----------
+    p, q : int
+        Degrees of the factors.
+    knots_f : ndarray, shape (n_f + p + 1,)
+    f : ndarray, shape (..., n_f, ...)
+        Coefficients of ``f`` along ``axis``.
+    knots_g : ndarray, shape (n_g + q + 1,)
+    g : ndarray, shape (..., n_g, ...)
+        Coefficients of ``g`` along ``axis``; other axes broadcast with ``f``'s.
+
+    Returns
+    -------
+    knots : ndarray, shape (n_h + p + q + 1,)
+        From :func:`product_knots`.
+    h : ndarray, shape (..., n_h, ...)
+
+    >>> k, h = multiply(1, np.array([0, 0, 1, 1.]), np.array([1.0, 2.0]),
+    ...                 1, np.array([0, 0, 1, 1.]), np.array([3.0, 5.0]))
+    >>> k.tolist(), h.tolist()
+    ([0.0, 0.0, 0.0, 1.0, 1.0, 1.0], [3.0, 5.5, 10.0])
+    """
+    f = np.moveaxis(np.asarray(f, dtype=np.float64), axis, 0)
+    g = np.moveaxis(np.asarray(g, dtype=np.float64), axis, 0)
+    (kh,), h = multiply_tensor((p,), (knots_f,), f, (q,), (knots_g,), g)
+    return kh, np.moveaxis(h, 0, axis)

@@ -1,0 +1,311 @@
+"""Knot removal for B-spline, NURBS and GNURBS coefficients along an axis.
+
+Knot removal (Piegl & Tiller Sec. 5.4, A5.8 RemoveCurveKnot) is the inverse
+of knot insertion: it finds coefficients for the knot vector without one
+copy of ``u`` and succeeds when the spline is (within a tolerance) still in
+the smaller space. It runs on the host (the result's shape depends on the
+data) on the homogeneous coefficients ``H = [W * P, W]``
+(:mod:`gnurbs._homogeneous`), along one axis, so one implementation serves
+curves and both directions of surfaces: a surface knot is removed only when
+every row of the other direction passes the same test.
+
+The tolerance is on the Cartesian geometry. A5.8 compares homogeneous
+coefficients, whose difference ``d`` bounds the change of the homogeneous
+spline; the Cartesian change is then at most
+``(1 + |P|_max) d / (w_min - d)`` (the exact form of P&T eq. 5.30, whose
+first-order version is ``TOL = tol w_min / (1 + |P|_max)``). For a GNURBS the
+bound is taken per coordinate (each coordinate has its own weight column)
+and the coordinate bounds are combined in the Euclidean norm. Successive
+removals add their bounds, so the total change stays below ``tol``.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .._errors import ParameterError
+
+__all__ = ["remove_knot", "remove_all_removable"]
+
+
+def _as_rows(h: NDArray[Any], axis: int) -> tuple[NDArray[np.float64], Any]:
+    """``h`` as a float64 copy of shape ``(n_ctrl, n_rows, n_cols)`` and how to undo it."""
+    a = np.asarray(h, dtype=np.float64)
+    if a.ndim == 1:
+        cur = a.reshape(a.shape[0], 1, 1).copy()
+        return cur, lambda c: c.reshape(c.shape[0])
+    moved = np.moveaxis(a, axis, 0)
+    rest = moved.shape[1:]
+    cur = moved.reshape(moved.shape[0], -1, moved.shape[-1]).copy()
+
+    def undo(c: NDArray[np.float64]) -> NDArray[np.float64]:
+        return np.moveaxis(c.reshape((c.shape[0], *rest)), 0, axis)
+
+    return cur, undo
+
+
+def _error_bound(diff: NDArray, cur: NDArray, dim: int, k: int) -> float:
+    """Bound on the Cartesian change of a removal whose coefficient mismatch is ``diff``.
+
+    Parameters
+    ----------
+    diff : ndarray, shape (n_rows, n_cols)
+        Difference of homogeneous coefficients found by the A5.8 test.
+    cur : ndarray, shape (n_ctrl, n_rows, n_cols)
+        The coefficients before this removal (for ``|P|_max`` and ``w_min``).
+    """
+    if k == 0:
+        return float(np.sqrt(np.max(np.sum(diff * diff, axis=-1))))
+    w = cur[..., dim:]
+    if k == 1:
+        pts = cur[..., :dim] / w
+        pmax = float(np.sqrt(np.max(np.sum(pts * pts, axis=-1))))
+        wmin = float(np.min(w))
+        d = float(np.sqrt(np.max(np.sum(diff * diff, axis=-1))))
+        return math.inf if d >= wmin else (1.0 + pmax) * d / (wmin - d)
+    # GNURBS: coordinate j is the scalar rational (cur[..., j], cur[..., dim + j])
+    pmax = np.max(np.abs(cur[..., :dim] / w), axis=(0, 1))
+    wmin = np.min(w, axis=(0, 1))
+    d = np.sqrt(np.max(diff[:, :dim] ** 2 + diff[:, dim:] ** 2, axis=0))
+    if np.any(d >= wmin):
+        return math.inf
+    return float(np.sqrt(np.sum(((1.0 + pmax) * d / (wmin - d)) ** 2)))
+
+
+def _remove(
+    degree: int,
+    knots: NDArray[np.float64],
+    cur: NDArray[np.float64],
+    r: int,
+    s: int,
+    num: int,
+    budget: float,
+    dim: int,
+    k: int,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], int, float]:
+    """Piegl & Tiller A5.8 on ``cur`` (n_ctrl, n_rows, n_cols), vectorized over rows.
+
+    ``r`` is the index of the last copy of ``u = knots[r]``, ``s`` its
+    multiplicity, ``num <= s`` the number of removals tried. Removal stops at
+    the first step whose error bound would exceed what is left of
+    ``budget``. Returns ``(knots, cur, n_removed, error_used)``.
+    """
+    p = degree
+    u = knots[r]
+    n = cur.shape[0] - 1
+    order = p + 1
+    fout = (2 * r - s - p) // 2
+    last = r - s
+    first = r - p
+    temp = np.empty((2 * p + 3,) + cur.shape[1:])
+    used = 0.0
+    exact = math.isinf(budget)
+    t = 0
+    while t < num:
+        off = first - 1
+        temp[0] = cur[off]
+        temp[last + 1 - off] = cur[last + 1]
+        i, j = first, last
+        ii, jj = 1, last - off
+        while j - i > t:
+            alfi = (u - knots[i]) / (knots[i + order + t] - knots[i])
+            alfj = (u - knots[j - t]) / (knots[j + order] - knots[j - t])
+            temp[ii] = (cur[i] - (1.0 - alfi) * temp[ii - 1]) / alfi
+            temp[jj] = (cur[j] - alfj * temp[jj + 1]) / (1.0 - alfj)
+            i += 1
+            ii += 1
+            j -= 1
+            jj -= 1
+        if not exact:
+            if j - i < t:
+                diff = temp[ii - 1] - temp[jj + 1]
+            else:
+                alfi = (u - knots[i]) / (knots[i + order + t] - knots[i])
+                diff = cur[i] - (alfi * temp[ii + t + 1] + (1.0 - alfi) * temp[ii - 1])
+            err = _error_bound(diff, cur, dim, k)
+            if not used + err <= budget:
+                break
+            used += err
+        i, j = first, last
+        while j - i > t:
+            cur[i] = temp[i - off]
+            cur[j] = temp[j - off]
+            i += 1
+            j -= 1
+        first -= 1
+        last += 1
+        t += 1
+    if t == 0:
+        return knots, cur, 0, 0.0
+    new_knots = np.delete(knots, np.arange(r - t + 1, r + 1))
+    j = fout
+    i = j
+    for kk in range(1, t):
+        if kk % 2 == 1:
+            i += 1
+        else:
+            j -= 1
+    keep = np.concatenate([np.arange(0, j), np.arange(i + 1, n + 1)])
+    return new_knots, cur[keep], t, used
+
+
+def _locate(degree: int, knots: NDArray[np.float64], n_ctrl: int, u: Any) -> tuple[int, int]:
+    """``(r, s)``: index of the last copy of the interior knot ``u`` and its multiplicity."""
+    a, b = knots[degree], knots[n_ctrl]
+    try:
+        x = float(u)
+    except (TypeError, ValueError):
+        raise ParameterError(f"u must be a real number: got {u!r}") from None
+    hits = np.flatnonzero(knots == x)
+    if hits.size == 0 or not a < x < b:
+        interior = np.unique(knots[(knots > a) & (knots < b)])
+        raise ParameterError(
+            f"u={u!r} must be an interior knot (a knot strictly inside the domain "
+            f"[{a}, {b}]): the interior knots are {interior.tolist()}, "
+            f"knots={knots.tolist()}"
+        )
+    return int(hits[-1]), int(hits.size)
+
+
+def remove_knot(
+    degree: int,
+    knots: ArrayLike,
+    h: ArrayLike,
+    u: float,
+    times: int,
+    *,
+    tol: float,
+    dim: int,
+    n_weight_columns: int,
+    axis: int = 0,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], int]:
+    """Remove the interior knot ``u`` up to ``times`` times (Piegl & Tiller A5.8).
+
+    Parameters
+    ----------
+    degree : int
+        Degree ``p``.
+    knots : array_like, shape (n_ctrl + degree + 1,)
+    h : array_like, shape (..., n_ctrl, ..., dim + k)
+        Homogeneous coefficients ``[w * P, w]`` along ``axis``; the last axis
+        holds the ``dim + k`` columns (a 1-D ``h`` is a scalar B-spline).
+    u : float
+        An existing knot strictly inside the domain.
+    times : int
+        How many removals to try, ``>= 1``; at most the multiplicity of ``u``
+        are attempted.
+    tol : float
+        Bound on the Cartesian distance between the old and the new geometry
+        (``math.inf`` removes unconditionally: the caller knows it is exact).
+    dim : int
+        Number of Cartesian coordinates.
+    n_weight_columns : int
+        ``k``: 0 (B-spline), 1 (NURBS) or ``dim`` (GNURBS).
+    axis : int
+        The parametric direction (0 for curves; 0 = u, 1 = v for surfaces).
+
+    Returns
+    -------
+    knots : ndarray, shape (n_ctrl - n_removed + degree + 1,)
+    h : ndarray, shape (..., n_ctrl - n_removed, ..., dim + k)
+    n_removed : int
+        How many copies of ``u`` were removed, ``0 <= n_removed <= times``.
+
+    Raises
+    ------
+    ParameterError
+        If ``u`` is not an interior knot or ``times < 1``.
+
+    Notes
+    -----
+    Each step runs the removal equations (P&T eq. 5.28) from both ends of the
+    affected coefficients and compares the two estimates that meet in the
+    middle. The comparison of a surface is made for every row of the other
+    direction and the worst row decides. The change of the geometry is at
+    most ``(1 + |P|_max) d / (w_min - d)`` per step (see the module notes);
+    the steps' bounds add up and removal stops before their sum exceeds
+    ``tol``, a slightly stricter rule than the book's per-step test.
+    Knots of multiplicity ``degree`` and ``degree + 1`` are handled as in
+    A5.8 (for ``degree + 1`` the test is that the two coefficients on each
+    side of the discontinuity coincide).
+
+    Examples
+    --------
+    Removing a knot that was inserted gives back the original Bezier curve:
+
+    >>> k, h, n = remove_knot(2, [0, 0, 0, 0.5, 1, 1, 1],
+    ...                       [[0.0, 0.0], [0.5, 1.0], [1.5, 1.0], [2.0, 0.0]], 0.5, 1,
+    ...                       tol=1e-12, dim=2, n_weight_columns=0)
+    >>> n, k.tolist(), h.tolist()
+    (1, [0.0, 0.0, 0.0, 1.0, 1.0, 1.0], [[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]])
+    """
+    if isinstance(times, bool) or not isinstance(times, int | np.integer) or times < 1:
+        raise ParameterError(f"times must be an integer >= 1: got {times!r}")
+    if not tol >= 0:
+        raise ParameterError(f"tol must be non-negative: got {tol!r}")
+    kn = np.asarray(knots, dtype=np.float64)
+    cur, undo = _as_rows(np.asarray(h), axis)
+    r, s = _locate(degree, kn, cur.shape[0], u)
+    new_knots, out, t, _ = _remove(
+        degree, kn.copy(), cur, r, s, min(int(times), s), float(tol), dim, n_weight_columns
+    )
+    return np.array(new_knots), undo(out), t
+
+
+def remove_all_removable(
+    degree: int,
+    knots: ArrayLike,
+    h: ArrayLike,
+    *,
+    tol: float,
+    dim: int,
+    n_weight_columns: int,
+    axis: int = 0,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], int]:
+    """Remove every interior knot as often as the tolerance allows.
+
+    The distinct interior knots are tried from left to right, each as many
+    times as its multiplicity, with :func:`remove_knot`'s test; the error
+    bounds of all removals share the one budget ``tol``, so the geometry
+    moves by at most ``tol`` in total.
+
+    Parameters
+    ----------
+    degree, knots, h, tol, dim, n_weight_columns, axis
+        As in :func:`remove_knot`.
+
+    Returns
+    -------
+    knots : ndarray
+    h : ndarray
+        Same layout as the input, fewer coefficients along ``axis``.
+    n_removed_total : int
+
+    >>> k, h, n = remove_all_removable(1, [0, 0, 0.25, 0.5, 1, 1],
+    ...                                [[0.0], [1.0], [2.0], [4.0]],
+    ...                                tol=1e-12, dim=1, n_weight_columns=0)
+    >>> n, k.tolist(), h.ravel().tolist()
+    (2, [0.0, 0.0, 1.0, 1.0], [0.0, 4.0])
+    """
+    if not tol >= 0:
+        raise ParameterError(f"tol must be non-negative: got {tol!r}")
+    kn = np.asarray(knots, dtype=np.float64).copy()
+    cur, undo = _as_rows(np.asarray(h), axis)
+    p = degree
+    a, b = kn[p], kn[kn.size - p - 1]
+    budget = float(tol)
+    total = 0
+    for x in np.unique(kn[(kn > a) & (kn < b)]):
+        hits = np.flatnonzero(kn == x)
+        kn, cur, t, used = _remove(
+            p, kn, cur, int(hits[-1]), int(hits.size), int(hits.size), budget, dim,
+            n_weight_columns,
+        )
+        total += t
+        if not math.isinf(budget):
+            budget = max(budget - used, 0.0)
+    return np.array(kn), undo(cur), total

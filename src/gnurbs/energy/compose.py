@@ -1,0 +1,218 @@
+"""Composable functionals: sums, scalar multiples and user-registered integrands.
+
+A :class:`Functional` maps a geometry (a :class:`~gnurbs.Curve` or
+:class:`~gnurbs.Surface`) to a scalar and is differentiable with JAX. The
+built-in energies of :mod:`gnurbs.energy` are :class:`Primitive` functionals:
+calling one with a geometry returns its value (a float on the host, a traced
+scalar inside ``jax.grad``/``jit``), keyword options included
+(``curvature_energy(c, measure="arc_length")``), and ``.using(...)`` fixes
+options to give a functional for composition. Sums and scalar multiples of
+functionals are functionals (Xie & Qin, Sec. 3: energies as weighted
+combinations of primitives).
+
+Examples
+--------
+>>> import numpy as np
+>>> import gnurbs
+>>> from gnurbs import energy
+>>> c = gnurbs.Curve(2, [0, 0, 0, 1, 1, 1], [[0, 0], [1, 1], [2, 0]])
+>>> f = 1.0 * energy.derivative_energy.using(order=2) + 0.5 * energy.arc_length
+>>> exact = 16.0 + 0.5 * (np.sqrt(2) + np.arcsinh(1))  # |c''|^2 = 16; arc length
+>>> bool(abs(f(c) - exact) < 1e-12)
+True
+
+A user-defined functional from its integrand (here ``int |c'|^4 du``), given the
+derivatives evaluated at the quadrature nodes:
+
+>>> import jax.numpy as jnp
+>>> quartic = energy.register(lambda s: jnp.sum(s.ders[1] ** 2, -1) ** 2, n_derivs=1,
+...                           name="speed4")
+>>> bool(abs(quartic(c) - 448 / 15) < 1e-12)  # int_0^1 (4 + (2 - 4u)^2)^2 du
+True
+>>> g = quartic + 2.0 * energy.arc_length  # registered functionals compose too
+>>> bool(abs(g(c) - 448 / 15 - 2 * (np.sqrt(2) + np.arcsinh(1))) < 1e-12)
+True
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Callable
+from typing import Any
+
+import jax
+import numpy as np
+
+from .._errors import ParameterError
+from .._validation import is_traced
+
+__all__ = ["Functional", "Primitive", "register"]
+
+
+def _to_float(x: Any) -> Any:
+    if isinstance(x, jax.core.Tracer):
+        return x
+    return float(np.asarray(x))
+
+
+class Functional:
+    """A scalar, differentiable functional of a geometry.
+
+    Parameters
+    ----------
+    fn : callable
+        ``fn(geometry) -> scalar``, written with ``jax.numpy``.
+    name : str
+        Used in ``repr``.
+    """
+
+    def __init__(self, fn: Callable[[Any], Any], *, name: str = "functional") -> None:
+        self._fn = fn
+        self.name = name
+        self._jitted: Any = None
+
+    def __call__(self, geometry: Any) -> Any:
+        """Value at ``geometry`` (a float on the host, traced inside JAX transformations)."""
+        if _traced_geometry(geometry):
+            return self._fn(geometry)
+        if self._jitted is None:
+            self._jitted = jax.jit(self._fn)
+        return _to_float(self._jitted(geometry))
+
+    def value_and_grad(self, geometry: Any) -> tuple[Any, Any]:
+        """``(value, gradient)``; the gradient is geometry-shaped (knots included)."""
+        return jax.value_and_grad(self._fn)(geometry)
+
+    def __repr__(self) -> str:
+        return f"Functional({self.name})"
+
+    # -- algebra --
+    def __add__(self, other: Any) -> Functional:
+        if isinstance(other, int | float) and other == 0:
+            return self  # sum() starts from 0
+        if not isinstance(other, Functional):
+            return NotImplemented
+        f, g = self._fn, other._fn
+        return Functional(lambda x: f(x) + g(x), name=f"{self.name} + {other.name}")
+
+    __radd__ = __add__
+
+    def __mul__(self, scale: Any) -> Functional:
+        if isinstance(scale, Functional) or not np.ndim(scale) == 0:
+            return NotImplemented
+        f = self._fn
+        return Functional(lambda x: scale * f(x), name=f"{scale!r} * ({self.name})")
+
+    __rmul__ = __mul__
+
+    def __truediv__(self, scale: Any) -> Functional:
+        return self * (1.0 / scale)
+
+    def __neg__(self) -> Functional:
+        return self * -1.0
+
+    def __sub__(self, other: Any) -> Functional:
+        if not isinstance(other, Functional):
+            return NotImplemented
+        return self + (-other)
+
+
+def _traced_geometry(geometry: Any) -> bool:
+    return is_traced(*jax.tree_util.tree_leaves(geometry))
+
+
+class Primitive(Functional):
+    """A built-in functional with keyword options.
+
+    ``primitive(geometry, **options)`` evaluates ``impl(geometry, **options)``;
+    options are the keyword-only parameters of ``impl`` (its signature is
+    shown by ``help``). ``primitive.using(**options)`` returns the functional
+    with those options fixed. Host calls are jit-compiled and cached per
+    option set.
+    """
+
+    def __init__(self, impl: Callable[..., Any], *, name: str) -> None:
+        super().__init__(impl, name=name)
+        self._impl = impl
+        self._cache: dict[Any, Any] = {}
+        functools.update_wrapper(self, impl)
+
+    def __call__(self, geometry: Any, /, **options: Any) -> Any:
+        if _traced_geometry(geometry):
+            return self._impl(geometry, **options)
+        key = tuple(sorted(options.items()))
+        try:
+            fn = self._cache.get(key)
+        except TypeError:  # unhashable option: evaluate without caching
+            return _to_float(jax.jit(functools.partial(self._impl, **options))(geometry))
+        if fn is None:
+            fn = self._cache[key] = jax.jit(functools.partial(self._impl, **options))
+        return _to_float(fn(geometry))
+
+    def using(self, **options: Any) -> Functional:
+        """The functional with ``options`` fixed (checked now against the signature)."""
+        import inspect
+
+        params = inspect.signature(self._impl).parameters
+        for k in options:
+            if k not in params or params[k].kind is not inspect.Parameter.KEYWORD_ONLY:
+                raise ParameterError(f"{self.name} has no option {k!r}: options are "
+                                     f"{[p for p in params if params[p].kind.name == 'KEYWORD_ONLY']}")
+        opts = ", ".join(f"{k}={v!r}" for k, v in options.items())
+        return Functional(functools.partial(self._impl, **options), name=f"{self.name}({opts})")
+
+    def __repr__(self) -> str:
+        return f"Primitive({self.name})"
+
+
+def register(
+    integrand: Callable[[Any], Any],
+    *,
+    n_derivs: int,
+    name: str = "user",
+) -> Primitive:
+    """A functional ``int integrand`` from a user's integrand (Xie & Qin, Sec. 3.4).
+
+    Parameters
+    ----------
+    integrand : callable
+        ``integrand(samples) -> array`` of the shape of ``samples.weights``.
+        ``samples`` is a :class:`~gnurbs.energy.elements.CurveSamples` (fields
+        ``ders`` of shape ``(n_derivs + 1, n_el, n_pts, dim)``, ``u``,
+        ``weights``) for a curve or a
+        :class:`~gnurbs.energy.elements.SurfaceSamples` (``ders`` of shape
+        ``(n_derivs + 1, n_derivs + 1, n_el_u, n_el_v, n_pts_u, n_pts_v, dim)``,
+        ``u``, ``v``, ``weights``) for a surface. Written with ``jax.numpy``.
+    n_derivs : int
+        Highest derivative order the integrand reads.
+    name : str
+
+    Returns
+    -------
+    Primitive
+        Options ``measure`` (``"parameter"``, ``"arc_length"`` for curves,
+        ``"area"`` for surfaces: the integrand is multiplied by ``|C'|`` or by
+        ``|S_u x S_v|``), ``n_gauss`` and ``rule``.
+    """
+    from .curves import integrate_curve
+    from .surfaces import integrate_surface
+
+    if isinstance(n_derivs, bool) or not isinstance(n_derivs, int) or n_derivs < 0:
+        raise ParameterError(f"n_derivs must be a non-negative integer: got {n_derivs!r}")
+
+    def impl(
+        geometry: Any, *, measure: str = "parameter", n_gauss: int = 8, rule: Any = None
+    ) -> Any:
+        from ..curve import Curve
+
+        if isinstance(geometry, Curve):
+            return integrate_curve(
+                geometry, integrand, n_derivs=n_derivs, measure=measure, n_gauss=n_gauss, rule=rule
+            )
+        return integrate_surface(
+            geometry, integrand, n_derivs=n_derivs, measure=measure, n_gauss=n_gauss, rule=rule
+        )
+
+    impl.__name__ = name
+    impl.__doc__ = f"User-registered functional {name!r} (see gnurbs.energy.register)."
+    return Primitive(impl, name=name)

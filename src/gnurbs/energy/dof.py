@@ -1,0 +1,404 @@
+"""Degrees of freedom, linear reduction and constraint functions (Xie & Qin, Sec. 3.4, 4.1).
+
+A :class:`Dof` says which entries of a geometry are free: control point
+coordinates, weights (or GNURBS weight columns) and knots. The free entries
+form one vector ``x`` (the paper's ``p`` of eq. 4); :meth:`Dof.pack` and
+:meth:`Dof.unpack` convert between a geometry and ``x`` and are
+differentiable, so ``jax.grad(lambda x: f(dof.unpack(x)))`` is the gradient
+over exactly the free variables. By default the end knots (the first and last
+``degree + 1``, which carry the clamping and the domain) stay fixed.
+
+Linear equality constraints ``A y = b`` on the full raw vector ``y`` of a
+geometry (its control points, weights and knots, flattened in that order) are
+imposed by reduction (Xie & Qin Sec. 3.4, "dimensional reduction of DOFs"):
+``x = x0 + N z`` with ``N`` an orthonormal basis of the null space
+(:class:`Reduction`). :func:`cyclic_constraints` gives the relations of a
+periodic (cyclic) knot vector ``t_{i+L} - t_i = T`` and wrapped control points.
+General equality constraints (a point at a target, a normal, an area value)
+are :class:`Constraint` functions with exact Jacobians from JAX.
+
+Examples
+--------
+>>> import numpy as np
+>>> import gnurbs
+>>> c = gnurbs.Curve(2, [0, 0, 0, 0.5, 1, 1, 1], [[0, 0], [1, 1], [2, 1], [3, 0]])
+>>> dof = Dof(c, weights=False)
+>>> dof.n_free  # 8 coordinates and the one interior knot
+9
+>>> x = dof.pack(c)
+>>> bool(np.allclose(dof.unpack(x).knots, c.knots))
+True
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+from numpy.typing import NDArray
+
+from .._errors import ParameterError, ShapeError
+
+__all__ = [
+    "Dof",
+    "Reduction",
+    "cyclic_constraints",
+    "Constraint",
+    "point_constraint",
+    "normal_constraint",
+    "area_constraint",
+]
+
+
+def _is_curve(geometry: Any) -> bool:
+    from ..curve import Curve
+
+    return isinstance(geometry, Curve)
+
+
+def _knot_mask(spec: Any, knots: NDArray[np.float64], degree: int, name: str) -> NDArray[np.bool_]:
+    n = knots.size
+    if spec is None or spec is False:
+        return np.zeros(n, dtype=bool)
+    if isinstance(spec, str):
+        if spec == "all":
+            return np.ones(n, dtype=bool)
+        if spec == "interior":
+            m = np.zeros(n, dtype=bool)
+            m[degree + 1 : n - degree - 1] = True
+            return m
+        raise ParameterError(f"{name} must be 'interior', 'all', None, a mask or indices: got {spec!r}")
+    if spec is True:
+        return _knot_mask("interior", knots, degree, name)
+    return _mask(spec, (n,), name)
+
+
+def _mask(spec: Any, shape: tuple[int, ...], name: str) -> NDArray[np.bool_]:
+    """A boolean mask of ``shape`` from True/False, a boolean array (broadcast) or indices."""
+    if spec is None or spec is False:
+        return np.zeros(shape, dtype=bool)
+    if spec is True:
+        return np.ones(shape, dtype=bool)
+    a = np.asarray(spec)
+    if a.dtype == bool:
+        try:
+            while a.ndim < len(shape):
+                a = a[..., None]
+            return np.broadcast_to(a, shape).copy()
+        except ValueError:
+            raise ShapeError(f"{name} mask of shape {np.shape(spec)} does not fit {shape}") from None
+    if not np.issubdtype(a.dtype, np.integer):
+        raise ParameterError(f"{name} must be a bool, a boolean mask or integer indices: got {spec!r}")
+    m = np.zeros(shape, dtype=bool)
+    idx = a.reshape(-1, a.shape[-1]) if a.ndim > 1 else a.reshape(-1, 1)
+    lead = idx.shape[1]
+    if lead > len(shape):
+        raise ShapeError(f"{name} indices have {lead} components for shape {shape}")
+    for row in idx:
+        m[tuple(int(i) for i in row)] = True
+    return m
+
+
+class Dof:
+    """Free entries of a geometry.
+
+    Parameters
+    ----------
+    reference : Curve or Surface
+        Supplies the shapes and the values of the fixed entries.
+    control_points : bool, mask or indices
+        ``True`` (all), ``False``, a boolean mask of shape ``(n_ctrl,)`` /
+        ``(n_u, n_v)`` (per point) or of the full ``control_points`` shape (per
+        coordinate), or integer indices of points (``[i, ...]`` for a curve,
+        ``[[i, j], ...]`` for a surface).
+    weights : bool, mask or indices
+        As for control points (ignored for a B-spline).
+    knots : "interior", "all", None, mask or indices; for a surface a pair for (U, V)
+        ``"interior"`` (default) frees all knots but the first and last
+        ``degree + 1``, keeping the ends and the clamping.
+    """
+
+    def __init__(
+        self,
+        reference: Any,
+        *,
+        control_points: Any = True,
+        weights: Any = True,
+        knots: Any = "interior",
+    ) -> None:
+        self.reference = reference
+        cp = np.asarray(reference.control_points, dtype=np.float64)
+        self._cp = _mask(control_points, cp.shape, "control_points")
+        if reference.weights is None:
+            self._w = None
+        else:
+            self._w = _mask(weights, np.shape(reference.weights), "weights")
+        if _is_curve(reference):
+            ks = [np.asarray(reference.knots, dtype=np.float64)]
+            degs = [reference.degree]
+            specs = [knots]
+        else:
+            ks = [np.asarray(k, dtype=np.float64) for k in reference.knots]
+            degs = list(reference.degrees)
+            specs = list(knots) if isinstance(knots, tuple | list) and len(knots) == 2 and not (
+                all(isinstance(x, int | np.integer) for x in knots)
+            ) else [knots, knots]
+        self._k = [
+            _knot_mask(s, k, p, f"knots[{i}]")
+            for i, (s, k, p) in enumerate(zip(specs, ks, degs, strict=True))
+        ]
+        leaves = [cp] + ([] if self._w is None else [np.asarray(reference.weights, np.float64)]) + ks
+        masks = [self._cp] + ([] if self._w is None else [self._w]) + self._k
+        self._values = [np.asarray(v).reshape(-1) for v in leaves]
+        self._shapes = [v.shape for v in leaves]
+        self._idx = [np.flatnonzero(m.reshape(-1)) for m in masks]
+        self._offsets = np.cumsum([0] + [v.size for v in self._values])
+
+    def masks(self) -> tuple[Any, Any, list[Any]]:
+        """``(control_points_mask, weights_mask_or_None, [knot masks])`` as float arrays."""
+        w = None if self._w is None else self._w.astype(np.float64)
+        return self._cp.astype(np.float64), w, [k.astype(np.float64) for k in self._k]
+
+    @property
+    def n_free(self) -> int:
+        """Length of the free vector ``x``."""
+        return int(sum(i.size for i in self._idx))
+
+    @property
+    def n_full(self) -> int:
+        """Length of the full raw vector ``y`` (all control points, weights, knots)."""
+        return int(self._offsets[-1])
+
+    def _leaves(self, geometry: Any) -> list[Any]:
+        out = [geometry.control_points]
+        if self._w is not None:
+            out.append(geometry.weights)
+        out.extend([geometry.knots] if _is_curve(geometry) else list(geometry.knots))
+        return out
+
+    def pack(self, geometry: Any) -> Any:
+        """The free vector ``x``, shape ``(n_free,)`` (differentiable)."""
+        parts = [jnp.asarray(v).reshape(-1)[i] for v, i in zip(self._leaves(geometry), self._idx, strict=True)]
+        return jnp.concatenate(parts) if parts else jnp.zeros(0)
+
+    def full(self, geometry: Any) -> Any:
+        """The full raw vector ``y``, shape ``(n_full,)``."""
+        return jnp.concatenate([jnp.asarray(v).reshape(-1) for v in self._leaves(geometry)])
+
+    def selection(self) -> NDArray[np.float64]:
+        """Matrix ``S`` of shape ``(n_full, n_free)`` with ``y = y_fixed + S x``."""
+        s = np.zeros((self.n_full, self.n_free))
+        col = 0
+        for off, idx in zip(self._offsets[:-1], self._idx, strict=True):
+            s[off + idx, col + np.arange(idx.size)] = 1.0
+            col += idx.size
+        return s
+
+    def fixed_vector(self) -> NDArray[np.float64]:
+        """``y_fixed``: the reference's raw vector with the free entries zeroed."""
+        y = np.concatenate(self._values).copy()
+        for off, idx in zip(self._offsets[:-1], self._idx, strict=True):
+            y[off + idx] = 0.0
+        return y
+
+    def position(self, leaf: str, index: Any, *, direction: int = 0) -> int:
+        """Position in the full raw vector ``y`` of an entry.
+
+        ``leaf`` is ``"control_points"``, ``"weights"`` or ``"knots"`` (``direction``
+        0/1 picks U/V for a surface); ``index`` indexes that array.
+        """
+        names = ["control_points"] + ([] if self._w is None else ["weights"])
+        k0 = len(names)
+        if leaf == "knots":
+            j = k0 + direction
+        elif leaf in names:
+            j = names.index(leaf)
+        else:
+            raise ParameterError(f"leaf must be 'control_points', 'weights' or 'knots': got {leaf!r}")
+        flat = int(np.ravel_multi_index(tuple(np.atleast_1d(index)), self._shapes[j]))
+        return int(self._offsets[j]) + flat
+
+    def unpack(self, x: Any) -> Any:
+        """The geometry with free entries from ``x`` and the others from the reference."""
+        out = []
+        start = 0
+        for v, i, shp in zip(self._values, self._idx, self._shapes, strict=True):
+            leaf = jnp.asarray(v)
+            if i.size:
+                leaf = leaf.at[i].set(x[start : start + i.size])
+            start += i.size
+            out.append(leaf.reshape(shp))
+        ref = self.reference
+        cp = out[0]
+        w = None if self._w is None else out[1]
+        kn = out[1 if self._w is None else 2 :]
+        if _is_curve(ref):
+            return type(ref)._make(ref.degree, kn[0], cp, w)
+        return type(ref)._make(ref.degrees, tuple(kn), cp, w)
+
+    def objective(self, functional: Callable[[Any], Any]) -> Callable[[Any], Any]:
+        """``x -> functional(unpack(x))``: a function of the free vector for an optimizer."""
+        return lambda x: functional(self.unpack(x))
+
+
+class Reduction:
+    """Linear equality constraints by reduction: ``x = x0 + N z`` (Xie & Qin Sec. 3.4).
+
+    Parameters
+    ----------
+    dof : Dof
+    a : array_like, shape (n_rows, n_full)
+        Constraint rows on the full raw vector ``y`` (see :meth:`Dof.position`).
+    b : array_like, shape (n_rows,)
+    tol : float
+        Relative singular-value cutoff for the rank.
+    """
+
+    def __init__(self, dof: Dof, a: Any, b: Any, *, tol: float = 1e-12) -> None:
+        a = np.atleast_2d(np.asarray(a, dtype=np.float64))
+        b = np.asarray(b, dtype=np.float64).reshape(-1)
+        if a.shape != (b.size, dof.n_full):
+            raise ShapeError(f"a must have shape ({b.size}, {dof.n_full}): got {a.shape}")
+        ax = a @ dof.selection()
+        rhs = b - a @ dof.fixed_vector()
+        x0, *_ = np.linalg.lstsq(ax, rhs, rcond=None)
+        if np.linalg.norm(ax @ x0 - rhs) > 1e-9 * max(1.0, np.linalg.norm(rhs)):
+            raise ParameterError("the linear constraints cannot be met by the free variables")
+        _, sv, vt = np.linalg.svd(ax) if ax.size else (None, np.zeros(0), np.eye(dof.n_free))
+        rank = int(np.sum(sv > tol * (sv[0] if sv.size else 1.0)))
+        self.dof = dof
+        self.x0 = x0
+        self.basis = vt[rank:].T  # (n_free, n_reduced), orthonormal columns
+
+    @property
+    def n_reduced(self) -> int:
+        """Length of the reduced vector ``z``."""
+        return int(self.basis.shape[1])
+
+    def pack(self, geometry: Any) -> Any:
+        """``z = N^T (x - x0)`` (exact when the geometry meets the constraints)."""
+        return jnp.asarray(self.basis.T) @ (self.dof.pack(geometry) - self.x0)
+
+    def unpack(self, z: Any) -> Any:
+        """The geometry for the reduced vector ``z``; it meets the constraints exactly."""
+        return self.dof.unpack(jnp.asarray(self.x0) + jnp.asarray(self.basis) @ z)
+
+    def objective(self, functional: Callable[[Any], Any]) -> Callable[[Any], Any]:
+        """``z -> functional(unpack(z))``."""
+        return lambda z: functional(self.unpack(z))
+
+
+def cyclic_constraints(
+    dof: Dof, *, direction: int = 0, wrap_control_points: bool = True
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Rows ``(a, b)`` of a periodic geometry's linear relations.
+
+    For degree ``p`` with ``n_ctrl`` control points the period has
+    ``L = n_ctrl - p`` spans; the cyclic knot vector satisfies
+    ``t_{i+L} - t_i = t_{p+L} - t_p`` for every ``i`` (so intervals repeat,
+    ``u_i = u_{i+L}``), and with ``wrap_control_points`` the last ``p`` control
+    points (and weights) equal the first ``p``. For a surface ``direction``
+    picks U (0) or V (1) and rows wrap along that direction.
+    """
+    ref = dof.reference
+    p = ref.degree if _is_curve(ref) else ref.degrees[direction]
+    n_ctrl = ref.n_ctrl if _is_curve(ref) else ref.n_ctrl[direction]
+    per = n_ctrl - p
+    rows: list[NDArray[np.float64]] = []
+    n_knots = n_ctrl + p + 1
+
+    def row(pairs: list[tuple[int, float]]) -> None:
+        r = np.zeros(dof.n_full)
+        for pos, c in pairs:
+            r[pos] += c
+        rows.append(r)
+
+    kp = lambda i: dof.position("knots", i, direction=direction)  # noqa: E731
+    for i in range(n_knots - per):
+        if i != p:
+            row([(kp(i + per), 1.0), (kp(i), -1.0), (kp(p + per), -1.0), (kp(p), 1.0)])
+    if wrap_control_points:
+        cp_shape = np.shape(ref.control_points)
+        leaves = [("control_points", cp_shape)]
+        if ref.weights is not None:
+            leaves.append(("weights", np.shape(ref.weights)))
+        for name, shape in leaves:
+            for idx in np.ndindex(*shape):
+                if idx[direction] < p:
+                    other = list(idx)
+                    other[direction] += per
+                    row([(dof.position(name, idx), 1.0), (dof.position(name, tuple(other)), -1.0)])
+    a = np.array(rows) if rows else np.zeros((0, dof.n_full))
+    return a, np.zeros(a.shape[0])
+
+
+class Constraint:
+    """An equality constraint ``g(geometry) = 0`` with an exact Jacobian.
+
+    Parameters
+    ----------
+    fn : callable
+        ``fn(geometry) -> residual`` of shape ``(m,)`` (``jax.numpy``).
+    name : str
+    """
+
+    def __init__(self, fn: Callable[[Any], Any], *, name: str = "constraint") -> None:
+        self.fn = fn
+        self.name = name
+
+    def __call__(self, geometry: Any) -> Any:
+        """Residual, shape ``(m,)``."""
+        return jnp.atleast_1d(self.fn(geometry))
+
+    def jacobian(self, geometry: Any, dof: Dof | Reduction) -> tuple[Any, Any]:
+        """``(residual, J)`` with ``J`` of shape ``(m, n_free)`` (or ``(m, n_reduced)``) by JAX."""
+        x = dof.pack(geometry)
+        g = lambda xx: self(dof.unpack(xx))  # noqa: E731
+        return g(x), jax.jacfwd(g)(x)
+
+    def __repr__(self) -> str:
+        return f"Constraint({self.name})"
+
+
+def point_constraint(target: Any, u: float, v: float | None = None) -> Constraint:
+    """``C(u) - target`` (curve) or ``S(u, v) - target`` (surface); shape ``(dim,)``."""
+    t = np.asarray(target, dtype=np.float64).reshape(-1)
+
+    def fn(geometry: Any) -> Any:
+        if _is_curve(geometry):
+            return geometry.evaluate(jnp.asarray([u], dtype=jnp.float64))[0] - t
+        uu = jnp.asarray([u], dtype=jnp.float64)
+        vv = jnp.asarray([v], dtype=jnp.float64)
+        return geometry.evaluate(uu, vv)[0] - t
+
+    return Constraint(fn, name="point")
+
+
+def normal_constraint(target: Any, u: float, v: float) -> Constraint:
+    """Unit normal of a surface at ``(u, v)`` minus the unit ``target``; shape ``(3,)``."""
+    t = np.asarray(target, dtype=np.float64).reshape(3)
+    t = t / np.linalg.norm(t)
+
+    def fn(surface: Any) -> Any:
+        from .motion import _unit_normal
+
+        d = surface.derivatives(jnp.asarray([u], dtype=jnp.float64), jnp.asarray([v], jnp.float64), 1)
+        return _unit_normal(surface, d)[0] - t
+
+    return Constraint(fn, name="normal")
+
+
+def area_constraint(value: float, *, n_gauss: int = 6) -> Constraint:
+    """``area(surface) - value`` (or arc length of a curve); shape ``(1,)``."""
+
+    def fn(geometry: Any) -> Any:
+        from .curves import _arc_length
+        from .surfaces import _area
+
+        f = _arc_length if _is_curve(geometry) else _area
+        return f(geometry, n_gauss=n_gauss) - value
+
+    return Constraint(fn, name="area")

@@ -1,0 +1,182 @@
+"""Quadrature rules on the reference interval ``[0, 1]`` and per-span integration.
+
+Energies integrate over knot spans whose ends are themselves variables, so a
+rule is stored on ``[0, 1]`` once (nodes ``x`` and weights ``w`` summing to 1)
+and mapped to a span ``[a, b]`` as ``t = a + (b - a) x``: the integral
+``(b - a) * sum_g w_g f(t_g)`` is differentiable in the span ends ``a`` and
+``b`` (Xie & Qin, eq. 9-10). A zero-length span contributes nothing.
+
+Gauss-Legendre is the default (exact for polynomials of degree ``2 n - 1``).
+It samples only the interior of a span; when the integrand is singular at the
+span ends (Xie & Qin, Sec. 5.1 and Fig. 3) use a composite rule graded
+towards both ends (:func:`graded`), composite Simpson (:func:`simpson`, which
+samples the ends too), or, for a host-side value, adaptive subdivision
+(:func:`adaptive`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .._errors import ParameterError
+
+__all__ = ["Rule", "gauss_legendre", "graded", "simpson", "as_rule", "integrate", "adaptive"]
+
+
+@dataclass(frozen=True, eq=False)
+class Rule:
+    """A quadrature rule on ``[0, 1]``.
+
+    Attributes
+    ----------
+    nodes : ndarray, shape (n_points,)
+        Nodes in ``[0, 1]``.
+    weights : ndarray, shape (n_points,)
+        Weights, summing to 1.
+    name : str
+    """
+
+    nodes: NDArray[np.float64]
+    weights: NDArray[np.float64]
+    name: str = "rule"
+
+    @property
+    def n_points(self) -> int:
+        """Number of nodes."""
+        return int(self.nodes.size)
+
+
+def _check_count(n: Any, name: str, minimum: int = 1) -> int:
+    if isinstance(n, bool) or not isinstance(n, int | np.integer) or n < minimum:
+        raise ParameterError(f"{name} must be an integer >= {minimum}: got {n!r}")
+    return int(n)
+
+
+def gauss_legendre(n_gauss: int) -> Rule:
+    """Gauss-Legendre rule with ``n_gauss`` nodes mapped to ``[0, 1]``.
+
+    >>> r = gauss_legendre(2)
+    >>> bool(np.isclose(np.sum(r.weights * r.nodes**3), 0.25))
+    True
+    """
+    n = _check_count(n_gauss, "n_gauss")
+    x, w = np.polynomial.legendre.leggauss(n)
+    return Rule(0.5 * (x + 1.0), 0.5 * w, f"gauss({n})")
+
+
+def graded(n_gauss: int, n_levels: int, *, ratio: float = 0.2) -> Rule:
+    """Composite Gauss rule on sub-intervals shrinking geometrically towards both ends.
+
+    The interval ``[0, 1]`` is split at ``ratio**k / 2`` and ``1 - ratio**k / 2``
+    for ``k = 1..n_levels`` and each piece gets ``n_gauss`` Gauss nodes. Integrable
+    end singularities (``x**-0.5``, ``log x``) then converge geometrically in
+    ``n_levels``, where a single Gauss rule converges slowly (Xie & Qin, Fig. 3).
+
+    >>> r = graded(8, 16)
+    >>> exact = 4.0  # int_0^1 x^-1/2 + (1 - x)^-1/2 dx
+    >>> f = r.nodes**-0.5 + (1 - r.nodes) ** -0.5
+    >>> bool(abs(np.sum(r.weights * f) - exact) < 1e-6)
+    True
+    """
+    n = _check_count(n_gauss, "n_gauss")
+    levels = _check_count(n_levels, "n_levels", 0)
+    if not 0.0 < ratio < 1.0:
+        raise ParameterError(f"ratio must lie in (0, 1): got {ratio!r}")
+    left = 0.5 * ratio ** np.arange(levels, 0, -1, dtype=np.float64)
+    cuts = np.concatenate([[0.0], left, [0.5], 1.0 - left[::-1], [1.0]])
+    return _composite(gauss_legendre(n), cuts, f"graded({n}, {levels})")
+
+
+def simpson(n_intervals: int) -> Rule:
+    """Composite Simpson rule with ``n_intervals`` (even) sub-intervals; samples the ends.
+
+    >>> r = simpson(2)
+    >>> r.nodes.tolist(), (r.weights * 6).tolist()
+    ([0.0, 0.5, 1.0], [1.0, 4.0, 1.0])
+    """
+    m = _check_count(n_intervals, "n_intervals", 2)
+    if m % 2:
+        raise ParameterError(f"n_intervals must be even for Simpson's rule: got {m}")
+    x = np.linspace(0.0, 1.0, m + 1)
+    w = np.ones(m + 1)
+    w[1:-1:2] = 4.0
+    w[2:-1:2] = 2.0
+    return Rule(x, w / (3.0 * m), f"simpson({m})")
+
+
+def _composite(base: Rule, cuts: NDArray[np.float64], name: str) -> Rule:
+    lo, hi = cuts[:-1], cuts[1:]
+    x = (lo[:, None] + (hi - lo)[:, None] * base.nodes[None, :]).reshape(-1)
+    w = ((hi - lo)[:, None] * base.weights[None, :]).reshape(-1)
+    return Rule(x, w, name)
+
+
+def as_rule(rule: Rule | None, n_gauss: int) -> Rule:
+    """``rule`` if given, else the Gauss-Legendre rule with ``n_gauss`` nodes."""
+    if rule is None:
+        return gauss_legendre(n_gauss)
+    if not isinstance(rule, Rule):
+        raise ParameterError(f"rule must be a gnurbs.energy.quadrature.Rule: got {rule!r}")
+    return rule
+
+
+def integrate(
+    f: Callable[[Any], Any], breaks: Any, rule: Rule, xp: Any = np
+) -> Any:
+    """``int f`` over the pieces ``[breaks[i], breaks[i + 1]]``, ``rule`` on each piece.
+
+    ``breaks`` may be traced; a zero-length piece contributes nothing.
+
+    >>> round(float(integrate(lambda t: t**2, np.array([0.0, 0.5, 1.0]), gauss_legendre(2))), 15)
+    0.333333333333333
+    """
+    a, b = breaks[:-1], breaks[1:]
+    length = b - a
+    t = a[:, None] + length[:, None] * xp.asarray(rule.nodes)[None, :]
+    return xp.sum(length[:, None] * xp.asarray(rule.weights)[None, :] * f(t))
+
+
+def adaptive(
+    f: Callable[[NDArray[np.float64]], NDArray[np.float64]],
+    a: float,
+    b: float,
+    *,
+    tol: float = 1e-10,
+    n_gauss: int = 7,
+    max_depth: int = 60,
+) -> float:
+    """Adaptive Gauss-Legendre quadrature by interval bisection (host only).
+
+    Each interval is accepted when the ``n_gauss`` rule on it and the sum over
+    its two halves agree within ``tol`` (scaled by the interval's share of
+    ``b - a``); otherwise both halves are refined. ``f`` takes an array of
+    parameters and returns an array of values; it is never called at ``a`` or
+    ``b``, so integrable singularities at the ends are handled.
+
+    >>> round(adaptive(lambda x: x**-0.5, 0.0, 1.0, tol=1e-9), 7)
+    2.0
+    """
+    rule = gauss_legendre(n_gauss)
+
+    def one(lo: float, hi: float) -> float:
+        t = lo + (hi - lo) * rule.nodes
+        return float((hi - lo) * np.sum(rule.weights * np.asarray(f(t), dtype=np.float64)))
+
+    total = 0.0
+    stack = [(float(a), float(b), one(float(a), float(b)), 0)]
+    span = max(abs(float(b) - float(a)), 1e-300)
+    while stack:
+        lo, hi, whole, depth = stack.pop()
+        mid = 0.5 * (lo + hi)
+        left, right = one(lo, mid), one(mid, hi)
+        if abs(left + right - whole) <= tol * (hi - lo) / span or depth >= max_depth:
+            total += left + right
+        else:
+            stack.append((lo, mid, left, depth + 1))
+            stack.append((mid, hi, right, depth + 1))
+    return total
