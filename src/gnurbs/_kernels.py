@@ -59,7 +59,7 @@ def _jit(fn: Any) -> Any:
 
 
 # ---------------------------------------------------------------------------
-# per-point building blocks (inlined into the loops by LLVM)
+# per-point building blocks and per-knot-vector tables
 # ---------------------------------------------------------------------------
 
 
@@ -80,134 +80,6 @@ def _span(knots: Any, degree: int, n_ctrl: int, x: float) -> int:
         base = mid if knots[mid] <= x else base
         n -= half
     return base
-
-
-@_jit
-def _basis_ders(
-    knots: Any,
-    degree: int,
-    span: int,
-    x: float,
-    n_derivs: int,
-    ders: Any,
-    ndu: Any,
-    a: Any,
-    left: Any,
-    right: Any,
-) -> None:
-    """Basis functions and derivatives ``ders[k, j]`` for ``k <= n_derivs`` (P&T A2.3).
-
-    Rows ``k > degree`` are zero. Zero denominators (only possible outside
-    the support) give zero, as in :func:`gnurbs.basis._basis_derivatives_kernel`.
-    """
-    p = degree
-    ndu[0, 0] = 1.0
-    for j in range(1, p + 1):
-        left[j] = x - knots[span + 1 - j]
-        right[j] = knots[span + j] - x
-        saved = 0.0
-        for r in range(j):
-            ndu[j, r] = right[r + 1] + left[j - r]
-            den = ndu[j, r]
-            temp = ndu[r, j - 1] / den if den != 0.0 else 0.0
-            ndu[r, j] = saved + right[r + 1] * temp
-            saved = left[j - r] * temp
-        ndu[j, j] = saved
-    for j in range(p + 1):
-        ders[0, j] = ndu[j, p]
-    for k in range(1, n_derivs + 1):
-        for j in range(p + 1):
-            ders[k, j] = 0.0
-    nd = min(n_derivs, p)
-    for r in range(p + 1):
-        s1 = 0
-        s2 = 1
-        a[0, 0] = 1.0
-        for k in range(1, nd + 1):
-            d = 0.0
-            rk = r - k
-            pk = p - k
-            if r >= k:
-                den = ndu[pk + 1, rk]
-                a[s2, 0] = a[s1, 0] / den if den != 0.0 else 0.0
-                d = a[s2, 0] * ndu[rk, pk]
-            j1 = 1 if rk >= -1 else -rk
-            j2 = k - 1 if r - 1 <= pk else p - r
-            for j in range(j1, j2 + 1):
-                den = ndu[pk + 1, rk + j]
-                a[s2, j] = (a[s1, j] - a[s1, j - 1]) / den if den != 0.0 else 0.0
-                d += a[s2, j] * ndu[rk + j, pk]
-            if r <= pk:
-                den = ndu[pk + 1, r]
-                a[s2, k] = -a[s1, k - 1] / den if den != 0.0 else 0.0
-                d += a[s2, k] * ndu[r, pk]
-            ders[k, r] = d
-            s1, s2 = s2, s1
-    fac = float(p)
-    for k in range(1, nd + 1):
-        for j in range(p + 1):
-            ders[k, j] *= fac
-        fac *= p - k
-
-
-@_jit
-def _rational_point(hd: Any, n_derivs: int, dim: int, k: int, binom: Any, out: Any, i: int) -> None:
-    """Cartesian ``out[:, i, :]`` from homogeneous ``hd[:, :]`` (P&T A4.2, eq. 4.8).
-
-    Weight column of coordinate ``d``: none (``k = 0``), ``dim`` (``k = 1``)
-    or ``dim + d`` (``k = dim``, GNURBS).
-    """
-    for d in range(dim):
-        if k == 0:
-            for m in range(n_derivs + 1):
-                out[m, i, d] = hd[m, d]
-            continue
-        wc = dim if k == 1 else dim + d
-        inv_w0 = 1.0 / hd[0, wc]
-        for m in range(n_derivs + 1):
-            val = hd[m, d]
-            for s in range(1, m + 1):
-                val -= binom[m, s] * hd[s, wc] * out[m - s, i, d]
-            out[m, i, d] = val * inv_w0
-
-
-@_jit
-def _rational_surface_point(
-    hd: Any, n: int, dim: int, k: int, binom: Any, skl: Any, out: Any, i: int, j: int
-) -> None:
-    """Cartesian surface derivatives at one point (P&T A4.4, eq. 4.20).
-
-    ``hd[a, b, c]`` holds the homogeneous derivatives; results go to
-    ``out[a, b, i, j, d]`` (grid; paired evaluation passes ``j = 0``).
-    """
-    for d in range(dim):
-        if k == 0:
-            for a in range(n + 1):
-                for b in range(n + 1):
-                    skl[a, b] = hd[a, b, d]
-        else:
-            wc = dim if k == 1 else dim + d
-            inv_w0 = 1.0 / hd[0, 0, wc]
-            for kk in range(n + 1):
-                for ll in range(n + 1):
-                    val = hd[kk, ll, d]
-                    for t in range(1, ll + 1):
-                        val -= binom[ll, t] * hd[0, t, wc] * skl[kk, ll - t]
-                    for s in range(1, kk + 1):
-                        val -= binom[kk, s] * hd[s, 0, wc] * skl[kk - s, ll]
-                        v2 = 0.0
-                        for t in range(1, ll + 1):
-                            v2 += binom[ll, t] * hd[s, t, wc] * skl[kk - s, ll - t]
-                        val -= binom[kk, s] * v2
-                    skl[kk, ll] = val * inv_w0
-        for a in range(n + 1):
-            for b in range(n + 1):
-                out[a, b, i, j, d] = skl[a, b]
-
-
-# ---------------------------------------------------------------------------
-# per-knot-vector tables (computed once per call, before the point loop)
-# ---------------------------------------------------------------------------
 
 
 @_jit
@@ -310,6 +182,74 @@ def _basis_levels(
 
 
 @_jit
+def _basis_ders(
+    knots: Any,
+    degree: int,
+    span: int,
+    x: float,
+    n_derivs: int,
+    ders: Any,
+    ndu: Any,
+    a: Any,
+    left: Any,
+    right: Any,
+) -> None:
+    """Basis functions and derivatives ``ders[k, j]`` for ``k <= n_derivs`` (P&T A2.3).
+
+    Rows ``k > degree`` are zero. Zero denominators (only possible outside
+    the support) give zero, as in :func:`gnurbs.basis._basis_derivatives_kernel`.
+    """
+    p = degree
+    ndu[0, 0] = 1.0
+    for j in range(1, p + 1):
+        left[j] = x - knots[span + 1 - j]
+        right[j] = knots[span + j] - x
+        saved = 0.0
+        for r in range(j):
+            ndu[j, r] = right[r + 1] + left[j - r]
+            den = ndu[j, r]
+            temp = ndu[r, j - 1] / den if den != 0.0 else 0.0
+            ndu[r, j] = saved + right[r + 1] * temp
+            saved = left[j - r] * temp
+        ndu[j, j] = saved
+    for j in range(p + 1):
+        ders[0, j] = ndu[j, p]
+    for k in range(1, n_derivs + 1):
+        for j in range(p + 1):
+            ders[k, j] = 0.0
+    nd = min(n_derivs, p)
+    for r in range(p + 1):
+        s1 = 0
+        s2 = 1
+        a[0, 0] = 1.0
+        for k in range(1, nd + 1):
+            d = 0.0
+            rk = r - k
+            pk = p - k
+            if r >= k:
+                den = ndu[pk + 1, rk]
+                a[s2, 0] = a[s1, 0] / den if den != 0.0 else 0.0
+                d = a[s2, 0] * ndu[rk, pk]
+            j1 = 1 if rk >= -1 else -rk
+            j2 = k - 1 if r - 1 <= pk else p - r
+            for j in range(j1, j2 + 1):
+                den = ndu[pk + 1, rk + j]
+                a[s2, j] = (a[s1, j] - a[s1, j - 1]) / den if den != 0.0 else 0.0
+                d += a[s2, j] * ndu[rk + j, pk]
+            if r <= pk:
+                den = ndu[pk + 1, r]
+                a[s2, k] = -a[s1, k - 1] / den if den != 0.0 else 0.0
+                d += a[s2, k] * ndu[r, pk]
+            ders[k, r] = d
+            s1, s2 = s2, s1
+    fac = float(p)
+    for k in range(1, nd + 1):
+        for j in range(p + 1):
+            ders[k, j] *= fac
+        fac *= p - k
+
+
+@_jit
 def _deriv_cpts(knots: Any, degree: int, h: Any, nd: int) -> Any:
     """Control points of the derivative curves (P&T A3.3, eq. 3.8), shape (nd + 1, n_ctrl, c).
 
@@ -332,6 +272,43 @@ def _deriv_cpts(knots: Any, degree: int, h: Any, nd: int) -> Any:
 
 
 @_jit
+def _taylor(knots: Any, degree: int, h: Any, inv: Any) -> Any:
+    """Taylor coefficients of the curve on every span, about the span midpoint.
+
+    ``coef[s, d] = C^(d)(mid_s) / d!`` with ``mid_s = (U[s] + U[s+1]) / 2``
+    (P&T A3.3/A3.4 at one point per span), so that on span ``s``
+    ``C(u) = sum_d coef[s, d] (u - mid_s)^d`` exactly; evaluated by Horner's
+    rule (P&T A1.1). Shape (n_ctrl, p + 1, c); rows of empty spans unused.
+    Used for degree <= 3 only, where the monomial form loses at most a few
+    more ulps than the B-spline form (the Bezier-to-monomial growth is below
+    ``2^p``).
+    """
+    p = degree
+    n_ctrl, c = h.shape
+    pk = _deriv_cpts(knots, p, h, p)
+    levels = np.zeros((p + 1, p + 1))
+    nb = np.empty(p + 1)
+    left = np.empty(p + 1)
+    right = np.empty(p + 1)
+    coef = np.zeros((n_ctrl, p + 1, c))
+    for s in range(p, n_ctrl):
+        if not knots[s] < knots[s + 1]:
+            continue
+        mid = 0.5 * (knots[s] + knots[s + 1])
+        _basis_levels(inv, knots, p, s, mid, p + 1, nb, left, right, levels)
+        fac = 1.0
+        for d in range(p + 1):
+            if d > 0:
+                fac *= d
+            for col in range(c):
+                acc = 0.0
+                for jj in range(p - d + 1):
+                    acc += levels[d, jj] * pk[d, s - p + jj, col]
+                coef[s, d, col] = acc / fac
+    return coef
+
+
+@_jit
 def _lane(a0: float, a1: float, a2: float, a3: float, i: int) -> float:
     """``(a0, a1, a2, a3)[i]`` without memory traffic."""
     if i == 0:
@@ -350,19 +327,158 @@ def _store4(
     """Write the Cartesian point of homogeneous lanes ``a`` to ``out[i, j, :]``.
 
     ``k = 0``: ``a`` is the point; ``k = 1``: divide by lane ``dim``;
-    ``k = dim``: coordinate ``d`` divided by lane ``dim + d`` (GNURBS).
+    ``k = dim``: coordinate ``d`` divided by lane ``dim + d`` (GNURBS, so
+    ``dim <= 2``). Straight-line code: the branches depend on ``dim`` and
+    ``k`` only and are always predicted.
     """
-    inv = 1.0
-    if k == 1:
+    if k == 0:
+        out[i, j, 0] = a0
+        if dim > 1:
+            out[i, j, 1] = a1
+        if dim > 2:
+            out[i, j, 2] = a2
+        if dim > 3:
+            out[i, j, 3] = a3
+    elif k == 1:
         inv = 1.0 / _lane(a0, a1, a2, a3, dim)
+        out[i, j, 0] = a0 * inv
+        if dim > 1:
+            out[i, j, 1] = a1 * inv
+        if dim > 2:
+            out[i, j, 2] = a2 * inv
+    elif dim == 1:
+        out[i, j, 0] = a0 * (1.0 / a1)
+    else:
+        out[i, j, 0] = a0 * (1.0 / a2)
+        out[i, j, 1] = a1 * (1.0 / a3)
+
+
+@_jit
+def _quotient(
+    out: Any,
+    i: int,
+    col: int,
+    n: int,
+    a0: float,
+    a1: float,
+    a2: float,
+    w0: float,
+    w1: float,
+    w2: float,
+    k: int,
+) -> None:
+    """``out[0..n, i, col]`` from homogeneous derivatives ``a`` and weight derivatives ``w``.
+
+    Quotient rule of P&T A4.2 (eq. 4.8) for ``n <= 2``; ``k = 0`` copies ``a``.
+    """
+    if k == 0:
+        out[0, i, col] = a0
+        if n > 0:
+            out[1, i, col] = a1
+        if n > 1:
+            out[2, i, col] = a2
+        return
+    inv = 1.0 / w0
+    c0 = a0 * inv
+    out[0, i, col] = c0
+    if n > 0:
+        c1 = (a1 - w1 * c0) * inv
+        out[1, i, col] = c1
+        if n > 1:
+            out[2, i, col] = (a2 - 2.0 * w1 * c1 - w2 * c0) * inv
+
+
+@_jit
+def _store_ders4(
+    out: Any,
+    i: int,
+    n: int,
+    dim: int,
+    k: int,
+    p0: float,
+    p1: float,
+    p2: float,
+    p3: float,
+    q0: float,
+    q1: float,
+    q2: float,
+    q3: float,
+    r0: float,
+    r1: float,
+    r2: float,
+    r3: float,
+) -> None:
+    """Cartesian derivatives ``out[0..n, i]`` (``n <= 2``) from lanes ``p, q, r = a, a', a''``."""
     for d in range(dim):
-        num = _lane(a0, a1, a2, a3, d)
+        wc = d if k == 0 else (dim if k == 1 else dim + d)
+        _quotient(
+            out,
+            i,
+            d,
+            n,
+            _lane(p0, p1, p2, p3, d),
+            _lane(q0, q1, q2, q3, d),
+            _lane(r0, r1, r2, r3, d),
+            _lane(p0, p1, p2, p3, wc),
+            _lane(q0, q1, q2, q3, wc),
+            _lane(r0, r1, r2, r3, wc),
+            k,
+        )
+
+
+@_jit
+def _rational_point(hd: Any, n_derivs: int, dim: int, k: int, binom: Any, out: Any, i: int) -> None:
+    """Cartesian ``out[:, i, :]`` from homogeneous ``hd[:, :]`` (P&T A4.2, eq. 4.8).
+
+    Weight column of coordinate ``d``: none (``k = 0``), ``dim`` (``k = 1``)
+    or ``dim + d`` (``k = dim``, GNURBS).
+    """
+    for d in range(dim):
         if k == 0:
-            out[i, j, d] = num
-        elif k == 1:
-            out[i, j, d] = num * inv
+            for m in range(n_derivs + 1):
+                out[m, i, d] = hd[m, d]
+            continue
+        wc = dim if k == 1 else dim + d
+        inv_w0 = 1.0 / hd[0, wc]
+        for m in range(n_derivs + 1):
+            val = hd[m, d]
+            for s in range(1, m + 1):
+                val -= binom[m, s] * hd[s, wc] * out[m - s, i, d]
+            out[m, i, d] = val * inv_w0
+
+
+@_jit
+def _rational_surface_point(
+    hd: Any, n: int, dim: int, k: int, binom: Any, skl: Any, out: Any, i: int, j: int
+) -> None:
+    """Cartesian surface derivatives at one point (P&T A4.4, eq. 4.20).
+
+    ``hd[a, b, c]`` holds the homogeneous derivatives; results go to
+    ``out[a, b, i, j, d]`` (grid; paired evaluation passes ``j = 0``).
+    """
+    for d in range(dim):
+        if k == 0:
+            for a in range(n + 1):
+                for b in range(n + 1):
+                    skl[a, b] = hd[a, b, d]
         else:
-            out[i, j, d] = num * (1.0 / _lane(a0, a1, a2, a3, dim + d))
+            wc = dim if k == 1 else dim + d
+            inv_w0 = 1.0 / hd[0, 0, wc]
+            for kk in range(n + 1):
+                for ll in range(n + 1):
+                    val = hd[kk, ll, d]
+                    for t in range(1, ll + 1):
+                        val -= binom[ll, t] * hd[0, t, wc] * skl[kk, ll - t]
+                    for s in range(1, kk + 1):
+                        val -= binom[kk, s] * hd[s, 0, wc] * skl[kk - s, ll]
+                        v2 = 0.0
+                        for t in range(1, ll + 1):
+                            v2 += binom[ll, t] * hd[s, t, wc] * skl[kk - s, ll - t]
+                        val -= binom[kk, s] * v2
+                    skl[kk, ll] = val * inv_w0
+        for a in range(n + 1):
+            for b in range(n + 1):
+                out[a, b, i, j, d] = skl[a, b]
 
 
 # ---------------------------------------------------------------------------
@@ -371,44 +487,132 @@ def _store4(
 
 
 @_jit
-def _curve_kernel(
+def _curve_points(knots: Any, degree: int, h: Any, u: Any, dim: int, k: int, out: Any) -> None:
+    """Curve points ``out[i, 0]`` at every ``u[i]`` (P&T A3.1, A4.1), four lanes.
+
+    ``h``: (n_ctrl, 4) homogeneous coefficients (zero-padded); ``out``: (m, 1,
+    dim). For degree <= 3 and many points (``m > 4 n_ctrl``) each span is
+    first converted to its Taylor form (:func:`_taylor`) and a point costs one
+    Horner evaluation; otherwise the basis is computed per point (A2.2).
+    """
+    p = degree
+    n_ctrl = h.shape[0]
+    m = u.shape[0]
+    table, scale = _span_table(knots, p, n_ctrl)
+    inv = _inv_table(knots, p, n_ctrl)
+    if p <= 3 and m > 4 * n_ctrl:
+        coef = _taylor(knots, p, h, inv)
+        for i in range(m):
+            x = u[i]
+            s = _find(knots, p, n_ctrl, table, scale, x)
+            t = x - 0.5 * (knots[s] + knots[s + 1])
+            a0 = coef[s, p, 0]
+            a1 = coef[s, p, 1]
+            a2 = coef[s, p, 2]
+            a3 = coef[s, p, 3]
+            for d in range(p - 1, -1, -1):
+                a0 = a0 * t + coef[s, d, 0]
+                a1 = a1 * t + coef[s, d, 1]
+                a2 = a2 * t + coef[s, d, 2]
+                a3 = a3 * t + coef[s, d, 3]
+            _store4(out, i, 0, a0, a1, a2, a3, dim, k)
+        return
+    nb = np.empty(p + 1)
+    left = np.empty(p + 1)
+    right = np.empty(p + 1)
+    dummy = np.empty((1, 1))
+    for i in range(m):
+        x = u[i]
+        s = _find(knots, p, n_ctrl, table, scale, x)
+        _basis_levels(inv, knots, p, s, x, 0, nb, left, right, dummy)
+        f = s - p
+        a0 = a1 = a2 = a3 = 0.0
+        for jj in range(p + 1):
+            b = nb[jj]
+            a0 += b * h[f + jj, 0]
+            a1 += b * h[f + jj, 1]
+            a2 += b * h[f + jj, 2]
+            a3 += b * h[f + jj, 3]
+        _store4(out, i, 0, a0, a1, a2, a3, dim, k)
+
+
+@_jit
+def _curve_ders_taylor(
+    knots: Any, degree: int, h: Any, u: Any, n_derivs: int, dim: int, k: int, out: Any
+) -> None:
+    """Point and up to two derivatives by Horner's rule on the Taylor form (P&T A1.1, A4.2).
+
+    Degree <= 3, ``n_derivs <= 2``, ``h``: (n_ctrl, 4); ``out``: (n_derivs +
+    1, m, dim). Value, first and second derivative of the four homogeneous
+    lanes stay in registers.
+    """
+    p = degree
+    n_ctrl = h.shape[0]
+    m = u.shape[0]
+    table, scale = _span_table(knots, p, n_ctrl)
+    coef = _taylor(knots, p, h, _inv_table(knots, p, n_ctrl))
+    for i in range(m):
+        x = u[i]
+        s = _find(knots, p, n_ctrl, table, scale, x)
+        t = x - 0.5 * (knots[s] + knots[s + 1])
+        p0 = p1 = p2 = p3 = 0.0
+        q0 = q1 = q2 = q3 = 0.0
+        r0 = r1 = r2 = r3 = 0.0
+        for d in range(p, -1, -1):
+            r0 = r0 * t + q0
+            r1 = r1 * t + q1
+            r2 = r2 * t + q2
+            r3 = r3 * t + q3
+            q0 = q0 * t + p0
+            q1 = q1 * t + p1
+            q2 = q2 * t + p2
+            q3 = q3 * t + p3
+            p0 = p0 * t + coef[s, d, 0]
+            p1 = p1 * t + coef[s, d, 1]
+            p2 = p2 * t + coef[s, d, 2]
+            p3 = p3 * t + coef[s, d, 3]
+        _store_ders4(
+            out,
+            i,
+            n_derivs,
+            dim,
+            k,
+            p0,
+            p1,
+            p2,
+            p3,
+            q0,
+            q1,
+            q2,
+            q3,
+            2.0 * r0,
+            2.0 * r1,
+            2.0 * r2,
+            2.0 * r3,
+        )
+
+
+@_jit
+def _curve_general(
     knots: Any, degree: int, h: Any, u: Any, n_derivs: int, dim: int, k: int, binom: Any, out: Any
 ) -> None:
-    """Curve derivatives at every ``u[i]`` into ``out`` (P&T A3.1, A3.4, then A4.2).
+    """Curve derivatives of any order, any number of columns (P&T A3.3/A3.4, then A4.2).
 
-    ``h``: (n_ctrl, c) homogeneous coefficients, zero-padded to four columns
-    for points with ``c <= 4``; ``out``: (n_derivs + 1, m, dim). ``k = 0``
-    with ``dim = c`` gives the homogeneous derivatives themselves.
+    ``h``: (n_ctrl, c); ``out``: (n_derivs + 1, m, dim). The derivative
+    control points are computed once; per point, the lower-degree basis
+    functions come from the same A2.2 triangle (:func:`_basis_levels`).
+    ``k = 0`` with ``dim = c`` gives the homogeneous derivatives themselves.
     """
     p = degree
     n_ctrl, c = h.shape
     m = u.shape[0]
     table, scale = _span_table(knots, p, n_ctrl)
     inv = _inv_table(knots, p, n_ctrl)
-    left = np.empty(p + 1)
-    right = np.empty(p + 1)
-    nb = np.empty(p + 1)
-    if n_derivs == 0 and c == 4:
-        dummy = np.empty((1, 1))
-        for i in range(m):
-            x = u[i]
-            s = _find(knots, p, n_ctrl, table, scale, x)
-            _basis_levels(inv, knots, p, s, x, 0, nb, left, right, dummy)
-            f = s - p
-            a0 = 0.0
-            a1 = 0.0
-            a2 = 0.0
-            a3 = 0.0
-            for jj in range(p + 1):
-                b = nb[jj]
-                a0 += b * h[f + jj, 0]
-                a1 += b * h[f + jj, 1]
-                a2 += b * h[f + jj, 2]
-                a3 += b * h[f + jj, 3]
-            _store4(out, 0, i, a0, a1, a2, a3, dim, k)
-        return
     nd = min(n_derivs, p)
     pk = _deriv_cpts(knots, p, h, nd)
+    nb = np.empty(p + 1)
+    left = np.empty(p + 1)
+    right = np.empty(p + 1)
     levels = np.zeros((nd + 1, p + 1))
     hd = np.zeros((n_derivs + 1, c))
     for i in range(m):
@@ -426,7 +630,47 @@ def _curve_kernel(
 
 
 @_jit
-def _surface_kernel(
+def _surface_points(
+    ku: Any, kv: Any, p: int, q: int, h: Any, u: Any, v: Any, dim: int, k: int, out: Any
+) -> None:
+    """Surface points at paired ``(u[i], v[i])`` (P&T A3.5, A4.3), four lanes.
+
+    ``h``: (n_u, n_v, 4) zero-padded homogeneous grid; ``out``: (m, 1, dim).
+    """
+    n_u, n_v, _ = h.shape
+    tu, scu = _span_table(ku, p, n_u)
+    tv, scv = _span_table(kv, q, n_v)
+    iu = _inv_table(ku, p, n_u)
+    iv = _inv_table(kv, q, n_v)
+    nu, lu, ru = np.empty(p + 1), np.empty(p + 1), np.empty(p + 1)
+    nv, lv, rv = np.empty(q + 1), np.empty(q + 1), np.empty(q + 1)
+    dummy = np.empty((1, 1))
+    for i in range(u.shape[0]):
+        su = _find(ku, p, n_u, tu, scu, u[i])
+        sv = _find(kv, q, n_v, tv, scv, v[i])
+        _basis_levels(iu, ku, p, su, u[i], 0, nu, lu, ru, dummy)
+        _basis_levels(iv, kv, q, sv, v[i], 0, nv, lv, rv, dummy)
+        fu = su - p
+        fv = sv - q
+        a0 = a1 = a2 = a3 = 0.0
+        for ii in range(p + 1):
+            b0 = b1 = b2 = b3 = 0.0
+            for jj in range(q + 1):
+                bv = nv[jj]
+                b0 += bv * h[fu + ii, fv + jj, 0]
+                b1 += bv * h[fu + ii, fv + jj, 1]
+                b2 += bv * h[fu + ii, fv + jj, 2]
+                b3 += bv * h[fu + ii, fv + jj, 3]
+            bu = nu[ii]
+            a0 += bu * b0
+            a1 += bu * b1
+            a2 += bu * b2
+            a3 += bu * b3
+        _store4(out, i, 0, a0, a1, a2, a3, dim, k)
+
+
+@_jit
+def _surface_general(
     ku: Any,
     kv: Any,
     p: int,
@@ -440,66 +684,23 @@ def _surface_kernel(
     binom: Any,
     out: Any,
 ) -> None:
-    """Surface derivatives at paired ``(u[i], v[i])`` (P&T A3.5/A3.6, then A4.4).
+    """Surface derivatives at paired ``(u[i], v[i])`` (P&T A3.6, then A4.4).
 
-    ``h``: (n_u, n_v, c), zero-padded to four columns for points with
-    ``c <= 4``; ``out``: (n + 1, n + 1, m, 1, dim). The v direction is
-    contracted first, then u.
+    ``h``: (n_u, n_v, c); ``out``: (n + 1, n + 1, m, 1, dim). The v direction
+    is contracted first, then u, as in :func:`gnurbs.surface._surface_hders`.
     """
     n_u, n_v, c = h.shape
-    m = u.shape[0]
     tu, scu = _span_table(ku, p, n_u)
     tv, scv = _span_table(kv, q, n_v)
-    lu = np.empty(p + 1)
-    ru = np.empty(p + 1)
-    lv = np.empty(q + 1)
-    rv = np.empty(q + 1)
-    if n == 0 and c == 4:
-        iu = _inv_table(ku, p, n_u)
-        iv = _inv_table(kv, q, n_v)
-        nu = np.empty(p + 1)
-        nv = np.empty(q + 1)
-        dummy = np.empty((1, 1))
-        out00 = out[0, 0]
-        for i in range(m):
-            su = _find(ku, p, n_u, tu, scu, u[i])
-            sv = _find(kv, q, n_v, tv, scv, v[i])
-            _basis_levels(iu, ku, p, su, u[i], 0, nu, lu, ru, dummy)
-            _basis_levels(iv, kv, q, sv, v[i], 0, nv, lv, rv, dummy)
-            fu = su - p
-            fv = sv - q
-            a0 = 0.0
-            a1 = 0.0
-            a2 = 0.0
-            a3 = 0.0
-            for ii in range(p + 1):
-                b0 = 0.0
-                b1 = 0.0
-                b2 = 0.0
-                b3 = 0.0
-                for jj in range(q + 1):
-                    bv = nv[jj]
-                    b0 += bv * h[fu + ii, fv + jj, 0]
-                    b1 += bv * h[fu + ii, fv + jj, 1]
-                    b2 += bv * h[fu + ii, fv + jj, 2]
-                    b3 += bv * h[fu + ii, fv + jj, 3]
-                bu = nu[ii]
-                a0 += bu * b0
-                a1 += bu * b1
-                a2 += bu * b2
-                a3 += bu * b3
-            _store4(out00, i, 0, a0, a1, a2, a3, dim, k)
-        return
-    du = np.empty((n + 1, p + 1))
-    dv = np.empty((n + 1, q + 1))
-    ndu_u = np.empty((p + 1, p + 1))
-    ndu_v = np.empty((q + 1, q + 1))
-    au = np.empty((2, p + 1))
-    av = np.empty((2, q + 1))
+    lu, ru = np.empty(p + 1), np.empty(p + 1)
+    lv, rv = np.empty(q + 1), np.empty(q + 1)
+    du, dv = np.empty((n + 1, p + 1)), np.empty((n + 1, q + 1))
+    ndu_u, ndu_v = np.empty((p + 1, p + 1)), np.empty((q + 1, q + 1))
+    au, av = np.empty((2, p + 1)), np.empty((2, q + 1))
     tmp = np.empty((n + 1, p + 1, c))
     hd = np.empty((n + 1, n + 1, c))
     skl = np.empty((n + 1, n + 1))
-    for i in range(m):
+    for i in range(u.shape[0]):
         su = _find(ku, p, n_u, tu, scu, u[i])
         sv = _find(kv, q, n_v, tv, scv, v[i])
         _basis_ders(ku, p, su, u[i], n, du, ndu_u, au, lu, ru)
@@ -524,7 +725,55 @@ def _surface_kernel(
 
 
 @_jit
-def _grid_kernel(
+def _grid_points(
+    ku: Any, kv: Any, p: int, q: int, h: Any, u: Any, v: Any, dim: int, k: int, out: Any
+) -> None:
+    """Surface points on the grid ``u x v`` (P&T A3.5, A4.3), four lanes.
+
+    ``h``: (n_u, n_v, 4) zero-padded; ``out``: (m_u, m_v, dim). For each
+    ``u[i]`` the u direction is contracted once into a row of v-curves ``r``
+    of shape (n_v, 4); a grid point then costs one curve point in v, with the
+    v basis computed once per ``v[j]``.
+    """
+    n_u, n_v, _ = h.shape
+    m_v = v.shape[0]
+    tu, scu = _span_table(ku, p, n_u)
+    tv, scv = _span_table(kv, q, n_v)
+    iu = _inv_table(ku, p, n_u)
+    iv = _inv_table(kv, q, n_v)
+    nu, lu, ru = np.empty(p + 1), np.empty(p + 1), np.empty(p + 1)
+    lv, rv = np.empty(q + 1), np.empty(q + 1)
+    dummy = np.empty((1, 1))
+    sv = np.empty(m_v, dtype=np.int64)
+    bv = np.empty((m_v, q + 1))
+    for j in range(m_v):
+        sv[j] = _find(kv, q, n_v, tv, scv, v[j])
+        _basis_levels(iv, kv, q, sv[j], v[j], 0, bv[j], lv, rv, dummy)
+    r = np.empty((n_v, 4))
+    for i in range(u.shape[0]):
+        su = _find(ku, p, n_u, tu, scu, u[i])
+        _basis_levels(iu, ku, p, su, u[i], 0, nu, lu, ru, dummy)
+        fu = su - p
+        for jv in range(n_v):
+            for col in range(4):
+                acc = 0.0
+                for ii in range(p + 1):
+                    acc += nu[ii] * h[fu + ii, jv, col]
+                r[jv, col] = acc
+        for j in range(m_v):
+            fv = sv[j] - q
+            a0 = a1 = a2 = a3 = 0.0
+            for jj in range(q + 1):
+                b = bv[j, jj]
+                a0 += b * r[fv + jj, 0]
+                a1 += b * r[fv + jj, 1]
+                a2 += b * r[fv + jj, 2]
+                a3 += b * r[fv + jj, 3]
+            _store4(out, i, j, a0, a1, a2, a3, dim, k)
+
+
+@_jit
+def _grid_general(
     ku: Any,
     kv: Any,
     p: int,
@@ -540,24 +789,18 @@ def _grid_kernel(
 ) -> None:
     """Surface derivatives on the grid ``u x v`` (P&T A3.6, then A4.4).
 
-    ``h`` as in :func:`_surface_kernel`; ``out``: (n + 1, n + 1, m_u, m_v,
-    dim). For each ``u[i]`` the u direction is contracted once into a row of
-    v-curves ``r[a]`` of shape (n_v, c); each grid point then costs one curve
-    evaluation in v, with the v basis computed once per ``v[j]``.
+    ``h``: (n_u, n_v, c); ``out``: (n + 1, n + 1, m_u, m_v, dim). The u
+    direction is contracted once per ``u[i]`` (rows ``r[a]`` of shape (n_v,
+    c)), then v per grid point, as in :func:`gnurbs.surface._grid_hders`.
     """
     n_u, n_v, c = h.shape
-    m_u = u.shape[0]
     m_v = v.shape[0]
     tu, scu = _span_table(ku, p, n_u)
     tv, scv = _span_table(kv, q, n_v)
-    lu = np.empty(p + 1)
-    ru = np.empty(p + 1)
-    lv = np.empty(q + 1)
-    rv = np.empty(q + 1)
-    ndu_u = np.empty((p + 1, p + 1))
-    ndu_v = np.empty((q + 1, q + 1))
-    au = np.empty((2, p + 1))
-    av = np.empty((2, q + 1))
+    lu, ru = np.empty(p + 1), np.empty(p + 1)
+    lv, rv = np.empty(q + 1), np.empty(q + 1)
+    ndu_u, ndu_v = np.empty((p + 1, p + 1)), np.empty((q + 1, q + 1))
+    au, av = np.empty((2, p + 1)), np.empty((2, q + 1))
     du = np.empty((n + 1, p + 1))
     sv = np.empty(m_v, dtype=np.int64)
     dv = np.empty((m_v, n + 1, q + 1))
@@ -567,8 +810,7 @@ def _grid_kernel(
     r = np.empty((n + 1, n_v, c))
     hd = np.empty((n + 1, n + 1, c))
     skl = np.empty((n + 1, n + 1))
-    out00 = out[0, 0]
-    for i in range(m_u):
+    for i in range(u.shape[0]):
         su = _find(ku, p, n_u, tu, scu, u[i])
         _basis_ders(ku, p, su, u[i], n, du, ndu_u, au, lu, ru)
         fu = su - p
@@ -579,22 +821,6 @@ def _grid_kernel(
                     for ii in range(p + 1):
                         acc += du[a, ii] * h[fu + ii, jv, col]
                     r[a, jv, col] = acc
-        if n == 0 and c == 4:
-            # points, four homogeneous lanes in registers (the hot case)
-            for j in range(m_v):
-                fv = sv[j] - q
-                a0 = 0.0
-                a1 = 0.0
-                a2 = 0.0
-                a3 = 0.0
-                for jj in range(q + 1):
-                    b = dv[j, 0, jj]
-                    a0 += b * r[0, fv + jj, 0]
-                    a1 += b * r[0, fv + jj, 1]
-                    a2 += b * r[0, fv + jj, 2]
-                    a3 += b * r[0, fv + jj, 3]
-                _store4(out00, i, j, a0, a1, a2, a3, dim, k)
-            continue
         for j in range(m_v):
             fv = sv[j] - q
             for a in range(n + 1):
@@ -608,7 +834,7 @@ def _grid_kernel(
 
 
 # ---------------------------------------------------------------------------
-# public (package-internal) entry points
+# package-internal entry points
 # ---------------------------------------------------------------------------
 
 
@@ -620,19 +846,17 @@ def _f64(a: Any) -> Any:
     return a
 
 
-def _coefficients(h: Any, n: int) -> Any:
-    """``h`` as float64, zero-padded to four columns for point evaluation with ``c <= 4``.
-
-    Padding lets the kernels keep the four homogeneous coordinates of a point
-    in registers (2-D/3-D B-splines and NURBS, 2-D GNURBS).
-    """
+def _lanes(h: Any) -> Any:
+    """``h`` zero-padded to four columns (``c <= 4``), or None when it has more."""
     h = np.asarray(h, dtype=np.float64)
     c = h.shape[-1]
-    if n == 0 and c < 4:
-        out = np.zeros((*h.shape[:-1], 4))
-        out[..., :c] = h
-        return out
-    return _f64(h)
+    if c > 4:
+        return None
+    if c == 4:
+        return _f64(h)
+    out = np.zeros((*h.shape[:-1], 4))
+    out[..., :c] = h
+    return out
 
 
 _BINOM: dict[int, Any] = {}
@@ -643,7 +867,6 @@ def _binom(n: int) -> Any:
     b = _BINOM.get(n)
     if b is None:
         b = np.array([[comb(i, j) for j in range(n + 1)] for i in range(n + 1)], np.float64)
-        b.setflags(write=False)
         _BINOM[n] = b
     return b
 
@@ -651,7 +874,7 @@ def _binom(n: int) -> Any:
 def curve_derivatives(
     knots: Any, degree: int, h: Any, u: Any, n_derivs: int, dim: int, n_weight_columns: int
 ) -> Any:
-    """Cartesian curve derivatives (P&T A3.4 and A4.2 fused), shape ``(n_derivs + 1, m, dim)``.
+    """Cartesian curve derivatives (P&T A3.2/A3.4 and A4.2 fused).
 
     Parameters
     ----------
@@ -670,6 +893,16 @@ def curve_derivatives(
     -------
     ndarray, shape (n_derivs + 1, m, dim)
         ``[k, i]`` is the ``k``-th derivative at ``u[i]``.
+
+    Examples
+    --------
+    The quarter circle of :class:`gnurbs.Curve` at ``u = 1/2``:
+
+    >>> h = np.array([[1, 0, 1], [2 ** -0.5, 2 ** -0.5, 2 ** -0.5], [0, 1, 1]])
+    >>> knots = np.array([0, 0, 0, 1, 1, 1.0])
+    >>> d = curve_derivatives(knots, 2, h, np.array([0.5]), 1, 2, 1)
+    >>> bool(np.isclose(np.hypot(*d[0, 0]), 1.0)), bool(np.isclose(d[0, 0] @ d[1, 0], 0.0))
+    (True, True)
     """
     if _numba is None:  # pragma: no cover
         from ._homogeneous import rational_derivatives
@@ -680,16 +913,26 @@ def curve_derivatives(
     x = _f64(u)
     shape = x.shape
     x = x.reshape(-1)
+    m = x.shape[0]
     n = int(n_derivs)
-    out = np.empty((n + 1, x.shape[0], dim))
-    _curve_kernel(
-        _f64(knots), int(degree), _coefficients(h, n), x, n, dim, n_weight_columns, _binom(n), out
-    )
+    p = int(degree)
+    k = _f64(knots)
+    h4 = _lanes(h) if n <= 2 else None
+    if h4 is not None and n == 0:
+        out = np.empty((m, 1, dim))
+        _curve_points(k, p, h4, x, dim, n_weight_columns, out)
+        return out.reshape((1, *shape, dim))
+    if h4 is not None and p <= 3 and m > 4 * h4.shape[0]:
+        out = np.empty((n + 1, m, dim))
+        _curve_ders_taylor(k, p, h4, x, n, dim, n_weight_columns, out)
+    else:
+        out = np.empty((n + 1, m, dim))
+        _curve_general(k, p, _f64(h), x, n, dim, n_weight_columns, _binom(n), out)
     return out.reshape((n + 1, *shape, dim))
 
 
 def curve_hders(knots: Any, degree: int, h: Any, u: Any, n_derivs: int) -> Any:
-    """Homogeneous curve derivatives (P&T A3.4), shape ``(n_derivs + 1, m, c)``.
+    """Homogeneous curve derivatives (P&T A3.2), shape ``(n_derivs + 1, m, c)``.
 
     Same contract as :func:`gnurbs.curve._curve_hders` with ``xp=numpy``.
     """
@@ -735,21 +978,14 @@ def surface_derivatives(
     x = _f64(u).reshape(-1)
     y = _f64(v).reshape(-1)
     n = int(n)
+    args = (_f64(ku), _f64(kv), int(p), int(q))
+    h4 = _lanes(h) if n == 0 else None
+    if h4 is not None:
+        out = np.empty((x.shape[0], 1, dim))
+        _surface_points(*args, h4, x, y, dim, n_weight_columns, out)
+        return out.reshape((1, 1, x.shape[0], dim))
     out = np.empty((n + 1, n + 1, x.shape[0], 1, dim))
-    _surface_kernel(
-        _f64(ku),
-        _f64(kv),
-        int(p),
-        int(q),
-        _coefficients(h, n),
-        x,
-        y,
-        n,
-        dim,
-        n_weight_columns,
-        _binom(n),
-        out,
-    )
+    _surface_general(*args, _f64(h), x, y, n, dim, n_weight_columns, _binom(n), out)
     return out[:, :, :, 0]
 
 
@@ -788,21 +1024,14 @@ def grid_derivatives(
     x = _f64(u)
     y = _f64(v)
     n = int(n)
+    args = (_f64(ku), _f64(kv), int(p), int(q))
+    h4 = _lanes(h) if n == 0 else None
+    if h4 is not None:
+        out = np.empty((x.shape[0], y.shape[0], dim))
+        _grid_points(*args, h4, x, y, dim, n_weight_columns, out)
+        return out[None, None]
     out = np.empty((n + 1, n + 1, x.shape[0], y.shape[0], dim))
-    _grid_kernel(
-        _f64(ku),
-        _f64(kv),
-        int(p),
-        int(q),
-        _coefficients(h, n),
-        x,
-        y,
-        n,
-        dim,
-        n_weight_columns,
-        _binom(n),
-        out,
-    )
+    _grid_general(*args, _f64(h), x, y, n, dim, n_weight_columns, _binom(n), out)
     return out
 
 

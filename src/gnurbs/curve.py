@@ -338,11 +338,77 @@ class Curve:
         c = self._apply(fn)
         return c, out[0]
 
-    def elevate_degree(self, times: int = 1) -> Curve:
-        """Raise the degree by ``times`` without changing the geometry."""
+    def elevate_degree(self, times: int = 1, *, multiplier: Curve | None = None) -> Curve:
+        """Raise the degree by ``times`` without changing the geometry.
+
+        Parameters
+        ----------
+        times : int
+            Degree increase ``q >= 0``.
+        multiplier : Curve, optional
+            The generalized order elevation of Taheri et al. (Sec. 3, eq. 27-34):
+            a scalar (dim 1, non-rational) curve ``f = sum B_{i,q} w^z_i`` of degree
+            ``times`` on the same domain, with positive coefficients. Numerator and
+            denominator are multiplied by ``f`` (Lemma 1 / Lemma 2), so the curve and
+            its parameterization are unchanged while the new weights depend on
+            ``w^z``. ``f = 1`` gives the classic elevation. A B-spline becomes a NURBS.
+        """
         from .algorithms import degree as _degree
 
-        return self._apply(lambda p, k, h: _degree.elevate_degree(p, k, h, times))
+        if multiplier is None:
+            return self._apply(lambda p, k, h: _degree.elevate_degree(p, k, h, times))
+        from .algorithms.generalized import elevate_with_multiplier
+
+        f_knots, f_coefs = _check_multiplier(multiplier, times, self.domain)
+        h = np.asarray(self.homogeneous)
+        k = self.n_weight_columns
+        if k == 0:
+            h = np.concatenate([h, np.ones((h.shape[0], 1))], axis=1)
+            k = 1
+        p, kn, h2 = elevate_with_multiplier(
+            self.degree, np.asarray(self.knots), h, int(times), f_knots, f_coefs
+        )
+        return Curve._from_homogeneous(p, kn, h2, self.dim, k)
+
+    def to_nurbs(self) -> Curve:
+        """The exact equivalent classic NURBS of a GNURBS (Taheri et al., Theorem of Sec. 2.1).
+
+        The degree becomes ``k * degree`` with ``k`` the number of distinct weight
+        columns (``2p`` in 2-D or for partial decoupling in 3-D, ``3p`` for full
+        decoupling in 3-D). B-splines and NURBS are returned unchanged.
+        """
+        if not self.is_gnurbs:
+            return self
+        from .algorithms.convert import gnurbs_to_nurbs
+
+        (p,), (kn,), cp, w = gnurbs_to_nurbs(
+            (self.degree,),
+            (np.asarray(self.knots),),
+            np.asarray(self.control_points),
+            np.asarray(self.weights),
+        )
+        return Curve._make(p, frozen(np.array(kn)), frozen(np.array(cp)), frozen(np.array(w)))
+
+    def add_coordinate(self, values: ArrayLike) -> Curve:
+        """Append a coordinate carried by the same rational basis (isoparametric, eq. 33).
+
+        Parameters
+        ----------
+        values : array_like, shape (n_ctrl,)
+            The new coordinate of each control point (e.g. a height ``Z_i``).
+        """
+        from ._errors import OperationError, ShapeError
+
+        z = np.asarray(values, dtype=np.float64)
+        if z.shape != (self.n_ctrl,):
+            raise ShapeError(f"values must have shape ({self.n_ctrl},): got {z.shape}")
+        if self.is_gnurbs:
+            raise OperationError(
+                "add_coordinate needs one weight per control point (B-spline or NURBS): "
+                "for a GNURBS, stack control points and a weight column instead"
+            )
+        cp = frozen(np.concatenate([np.asarray(self.control_points), z[:, None]], axis=1))
+        return Curve(self.degree, self.knots, cp, self.weights)
 
     def to_bezier(self) -> list[Curve]:
         """Bezier segments, one per non-empty knot span (Piegl & Tiller A5.6)."""
@@ -448,6 +514,38 @@ class Curve:
         if self.weights is not None:
             ok = ok and np.allclose(self.weights, other.weights, rtol=0, atol=atol)
         return bool(ok)
+
+
+def _check_multiplier(
+    multiplier: Any, times: int, dom: tuple[float, float]
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Validate the multiplier of generalized order elevation; return its knots and coefficients."""
+    from ._errors import OperationError, WeightError
+
+    if not isinstance(multiplier, Curve):
+        raise OperationError(f"multiplier must be a gnurbs.Curve: got {type(multiplier).__name__}")
+    if multiplier.dim != 1 or multiplier.is_rational:
+        raise OperationError(
+            f"multiplier must be a scalar non-rational curve (dim 1, weights None): got "
+            f"dim={multiplier.dim}, rational={multiplier.is_rational}"
+        )
+    if multiplier.degree != times:
+        raise OperationError(
+            f"multiplier degree must equal times: multiplier.degree={multiplier.degree} != "
+            f"times={times}"
+        )
+    if multiplier.domain != dom:
+        raise OperationError(
+            f"multiplier must live on the curve's domain {dom}: got {multiplier.domain}"
+        )
+    coefs = np.asarray(multiplier.control_points, dtype=np.float64)[:, 0]
+    if not np.all(coefs > 0):
+        i = int(np.flatnonzero(~(coefs > 0))[0])
+        raise WeightError(
+            f"multiplier coefficients (w^z) must be positive: multiplier.control_points[{i}]="
+            f"{coefs[i]}"
+        )
+    return np.asarray(multiplier.knots, dtype=np.float64), coefs
 
 
 def _set(obj: Curve, degree: int, knots: Any, cp: Any, w: Any) -> None:

@@ -375,15 +375,69 @@ class Surface:
         s = self._along(axis, fn)
         return s, got[0]
 
-    def elevate_degree(self, u: int = 0, v: int = 0) -> Surface:
-        """Raise the degrees by ``u`` and ``v`` without changing the geometry."""
+    def elevate_degree(
+        self,
+        u: int = 0,
+        v: int = 0,
+        *,
+        multiplier_u: Curve | None = None,
+        multiplier_v: Curve | None = None,
+    ) -> Surface:
+        """Raise the degrees by ``u`` and ``v`` without changing the geometry.
+
+        ``multiplier_u`` / ``multiplier_v`` (scalar curves of degree ``u`` / ``v``
+        on that direction's domain) select the generalized order elevation of
+        Taheri et al. Sec. 3 in that direction, as in :meth:`Curve.elevate_degree`:
+        every homogeneous coefficient is multiplied by ``f(u)`` (or ``f(v)``).
+        """
         from .algorithms import degree as _degree
+        from .algorithms.generalized import elevate_with_multiplier
+        from .curve import _check_multiplier
 
         s = self
-        for axis, t in ((0, u), (1, v)):
-            if t:
-                s = s._along(axis, lambda p, k, h, ax, t=t: _degree.elevate_degree(p, k, h, t, axis=ax))
+        for axis, t, mult in ((0, u, multiplier_u), (1, v, multiplier_v)):
+            if mult is not None:
+                fk, fc = _check_multiplier(mult, t, s.domain[axis])
+                h = np.asarray(s.homogeneous)
+                k = s.n_weight_columns
+                if k == 0:
+                    h = np.concatenate([h, np.ones(h.shape[:-1] + (1,))], axis=-1)
+                    k = 1
+                d, kn, h2 = elevate_with_multiplier(
+                    s.degrees[axis], np.asarray(s.knots[axis]), h, int(t), fk, fc, axis=axis
+                )
+                degs, kns = list(s.degrees), list(s.knots)
+                degs[axis], kns[axis] = d, kn
+                s = Surface._from_homogeneous((degs[0], degs[1]), tuple(kns), h2, s.dim, k)
+            elif t:
+                s = s._along(
+                    axis, lambda p, k, h, ax, t=t: _degree.elevate_degree(p, k, h, t, axis=ax)
+                )
         return s
+
+    def to_nurbs(self) -> Surface:
+        """The exact equivalent classic NURBS of a GNURBS surface, degrees ``(k p, k q)``.
+
+        The tensor-product extension of the Theorem of Taheri et al. Sec. 2.1:
+        with ``k`` distinct weight columns the common denominator is the product
+        of ``k`` tensor-product splines. B-splines and NURBS are returned unchanged.
+        """
+        if not self.is_gnurbs:
+            return self
+        from .algorithms.convert import gnurbs_to_nurbs
+
+        degs, kn, cp, w = gnurbs_to_nurbs(
+            self.degrees,
+            tuple(np.asarray(k) for k in self.knots),
+            np.asarray(self.control_points),
+            np.asarray(self.weights),
+        )
+        return Surface._make(
+            (degs[0], degs[1]),
+            tuple(frozen(np.array(k)) for k in kn),
+            frozen(np.array(cp)),
+            frozen(np.array(w)),
+        )
 
     def split(self, *, u: float | None = None, v: float | None = None) -> tuple[Surface, Surface]:
         """Split at an interior ``u`` or ``v`` into two surfaces (exact)."""

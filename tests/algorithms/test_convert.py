@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from exact import F, interpolate, spline
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from exact import F, interpolate, spline
 from gnurbs import Curve, Surface
 from gnurbs.algorithms.convert import bezier_gnurbs_to_nurbs, gnurbs_to_nurbs, weight_groups
 

@@ -6,11 +6,11 @@ from math import comb
 
 import numpy as np
 import pytest
-from exact import F, interpolate, spline
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.interpolate import BSpline
 
+from exact import F, interpolate, spline
 from gnurbs.algorithms.product import (
     bezier_product,
     bezier_product_tensor,
@@ -102,9 +102,7 @@ def test_product_is_exact_in_rationals():
         2, np.array(kf, float), np.array(cf, float), 3, np.array(kg, float), np.array(cg, float)
     )
     kh_exact = [F(x).limit_denominator(1000) for x in kh]
-    exact = interpolate(
-        kh_exact, 5, lambda u: spline(kf, 2, cf, u) * spline(kg, 3, cg, u)
-    )
+    exact = interpolate(kh_exact, 5, lambda u: spline(kf, 2, cf, u) * spline(kg, 3, cg, u))
     assert np.allclose(ch, [float(x) for x in exact], rtol=1e-14, atol=1e-14)
 
 

@@ -53,12 +53,23 @@ def _check_times(times: Any) -> int:
 
 def _columns(h: NDArray[Any], axis: int) -> tuple[NDArray[np.float64], tuple[int, ...]]:
     """``h`` as a C-contiguous ``(n_ctrl, n_cols)`` block with ``axis`` first."""
+    if h.ndim == 2 and axis in (0, -2) and h.flags.c_contiguous:  # a curve: no copy
+        return h, (h.shape[1],)
     moved = np.moveaxis(h, axis, 0)
     rest = moved.shape[1:]
     return np.ascontiguousarray(moved.reshape(moved.shape[0], -1), dtype=np.float64), rest
 
 
+def _writable(a: NDArray[Any]) -> NDArray[np.float64]:
+    """``a`` itself when C-contiguous and writable, else a copy: one numba signature."""
+    if a.flags.writeable and a.flags.c_contiguous:
+        return a
+    return np.array(a, dtype=np.float64, order="C")
+
+
 def _uncolumns(block: NDArray[Any], rest: tuple[int, ...], axis: int) -> NDArray[np.float64]:
+    if len(rest) == 1 and axis in (0, -2):
+        return block
     return np.moveaxis(block.reshape((block.shape[0], *rest)), 0, axis)
 
 
@@ -253,7 +264,7 @@ def _elevate_clamped_py(
                 first -= 1
                 last += 1
         if a != p:  # load the knot ua
-            for i in range(ph - oldr):
+            for _ in range(ph - oldr):
                 uh[kind] = ua
                 kind += 1
         for j in range(lbz, rbz + 1):
@@ -352,14 +363,14 @@ def _elevate_block(p: int, knots: NDArray, block: NDArray, t: int) -> tuple[NDAr
     if p == 0:  # piecewise constant: each piece is its own Bezier segment
         return np.repeat(knots, t + 1), np.repeat(block, t + 1, axis=0)
     if _is_clamped(p, knots):
-        return _elevate_clamped(p, knots, block, t)
+        return _elevate_clamped(p, _writable(knots), _writable(block), t)
     n_ctrl = block.shape[0]
     target = _target_knots(p, knots, t)
     ph = p + t
     n_new = target.size - ph - 1
     # clamped coefficients of the input, elevated: E_c (n_c_new, n_ctrl) applied to block
     kc, cmat = _clamp(p, knots, np.eye(n_ctrl))
-    kce, ecmat = _elevate_clamped(p, np.ascontiguousarray(kc), np.ascontiguousarray(cmat), t)
+    _, ecmat = _elevate_clamped(p, np.ascontiguousarray(kc), np.ascontiguousarray(cmat), t)
     # the clamping map of the target representation (n_c_new, n_new)
     _, tmat = _clamp(ph, target, np.eye(n_new))
     emat = np.linalg.solve(tmat, ecmat)

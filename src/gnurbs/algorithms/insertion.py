@@ -91,6 +91,7 @@ def insert_knot(
     """
     p = int(degree)
     times = _check_times(times)
+    knots = np.asarray(knots)
     n_ctrl = h.shape[axis]
     lo, hi = knots[p], knots[n_ctrl]
     if not (lo <= u <= hi):
@@ -105,6 +106,9 @@ def insert_knot(
             f"{s + times} > {'degree' if p else 'max(degree, 1)'} = {limit}"
         )
     block, rest = as_columns(h, axis)
+    if not _is_exact(knots, block):
+        knots = np.asarray(knots, dtype=np.float64)
+        block = block.astype(np.float64, copy=False)
     if u == hi:
         # the right end of an (unclamped) domain: A5.1 wants the copies of u at
         # knots[span - s + 1 .. span] with u < knots[span + 1], so insert -u at the
@@ -256,6 +260,9 @@ def _refine_block(
     """A5.4 on a 2-D block with checked, sorted, non-empty ``x``."""
     exact = _is_exact(knots, block, x)
     dtype = object if exact else np.float64
+    if not exact:
+        knots = np.ascontiguousarray(knots, dtype=np.float64)
+        block = np.ascontiguousarray(block, dtype=np.float64)
     knots_out = np.empty(knots.shape[0] + x.shape[0], dtype=dtype)
     h_out = np.empty((block.shape[0] + x.shape[0], block.shape[1]), dtype=dtype)
     if exact:
@@ -330,6 +337,7 @@ def refine(
     ([0.0, 0.0, 0.25, 0.75, 1.0, 1.0], [0.0, 0.25, 0.75, 1.0])
     """
     p = int(degree)
+    knots = np.asarray(knots)
     n_ctrl = h.shape[axis]
     x = _checked_new_knots(p, knots, n_ctrl, new_knots)
     if x.size == 0:

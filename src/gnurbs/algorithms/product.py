@@ -29,6 +29,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._errors import KnotVectorError, OperationError
+from ._recompose import remove_exact_sorted
 
 __all__ = [
     "bezier_product_tensor",
@@ -89,9 +90,25 @@ def bezier_product(f: NDArray, g: NDArray, *, axis: int = 0) -> NDArray[np.float
     return np.moveaxis(h, -1, axis)
 
 
-def _continuity(knots: NDArray, degree: int, x: float) -> float:
-    m = int(np.count_nonzero(knots == x))
-    return np.inf if m == 0 else float(degree - m)
+def _multiplicities(
+    p: int, knots_f: NDArray, q: int, knots_g: NDArray
+) -> tuple[float, float, NDArray[np.float64], NDArray[np.int64]]:
+    """Domain, interior breakpoints of either factor and their multiplicity in the product."""
+    a, b = float(knots_f[p]), float(knots_f[knots_f.size - p - 1])
+    vf, mf = np.unique(knots_f, return_counts=True)
+    vg, mg = np.unique(knots_g, return_counts=True)
+    brk = np.union1d(vf, vg)
+    inner = brk[(brk > a) & (brk < b)]
+
+    def continuity(v: NDArray, m: NDArray, deg: int) -> NDArray[np.float64]:
+        i = np.clip(np.searchsorted(v, inner), 0, v.size - 1)
+        hit = v[i] == inner
+        return np.where(hit, deg - m[i], np.inf).astype(np.float64)
+
+    c = np.minimum(continuity(vf, mf, p), continuity(vg, mg, q))
+    r = p + q
+    mult = np.where(np.isfinite(c), np.minimum(r - np.where(np.isfinite(c), c, 0), r + 1), 0)
+    return a, b, inner, mult.astype(np.int64)
 
 
 def product_knots(p: int, knots_f: NDArray, q: int, knots_g: NDArray) -> NDArray[np.float64]:
@@ -105,18 +122,9 @@ def product_knots(p: int, knots_f: NDArray, q: int, knots_g: NDArray) -> NDArray
     ...               np.array([0, 0, 0, .5, 1, 1, 1.])).tolist()
     [0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.5, 1.0, 1.0, 1.0, 1.0, 1.0]
     """
-    a, b = float(knots_f[p]), float(knots_f[knots_f.size - p - 1])
-    brk = np.union1d(knots_f, knots_g)
-    inner = brk[(brk > a) & (brk < b)]
+    a, b, inner, mult = _multiplicities(p, knots_f, q, knots_g)
     r = p + q
-    parts = [np.full(r + 1, a)]
-    for x in inner:
-        c = min(_continuity(knots_f, p, x), _continuity(knots_g, q, x))
-        m = int(r - c) if np.isfinite(c) else 0
-        if m > 0:
-            parts.append(np.full(min(m, r + 1), x))
-    parts.append(np.full(r + 1, b))
-    return np.concatenate(parts)
+    return np.concatenate([np.full(r + 1, a), np.repeat(inner, mult), np.full(r + 1, b)])
 
 
 def clamp(degree: int, knots: NDArray, h: NDArray, *, axis: int = 0):
@@ -159,15 +167,63 @@ def _is_clamped(knots: NDArray, degree: int) -> bool:
 
 
 def _bezier_blocks(deg: int, kn: NDArray, c: NDArray, inner: NDArray, axis: int) -> NDArray:
-    """Bezier pieces on the breakpoints ``inner`` along ``axis``: that axis becomes
-    two axes ``(n_pieces, deg + 1)``."""
-    from . import bezier, insertion
+    """Bezier pieces on the breakpoints ``inner`` along ``axis`` (step 1 of Lemma 2).
 
-    missing = np.setdiff1d(inner, kn)
-    if missing.size:
-        kn, c = insertion.refine(deg, kn, c, missing, axis=axis)
-    segs = bezier.decompose(deg, kn, c, axis=axis)
-    return np.stack([np.moveaxis(sh, axis, 0) for _, sh in segs], axis=0)
+    Every breakpoint is raised to multiplicity ``deg`` by one refinement (P&T A5.4);
+    piece ``e`` then has the coefficients ``span_e - deg .. span_e`` where ``span_e``
+    is the last index of its left breakpoint. The axis becomes two axes
+    ``(n_pieces, deg + 1)``, moved to the front.
+    """
+    from . import insertion
+
+    vals, mults = np.unique(kn, return_counts=True)
+    i = np.clip(np.searchsorted(vals, inner), 0, max(vals.size - 1, 0))
+    have = np.where(vals[i] == inner, mults[i], 0)
+    add = np.repeat(inner, np.maximum(deg - have, 0))
+    if add.size:
+        kn, c = insertion.refine(deg, kn, c, add, axis=axis)
+    n = kn.size - deg - 1
+    idx = np.arange(deg, n)
+    spans = idx[kn[idx] < kn[idx + 1]]
+    take = spans[:, None] - deg + np.arange(deg + 1)[None, :]
+    blocks = np.take(c, take, axis=axis)  # axis -> (n_pieces, deg + 1)
+    return np.moveaxis(blocks, (axis, axis + 1), (0, 1))
+
+
+def _bezier_products(
+    fb: NDArray, gb: NDArray, degrees_f: tuple[int, ...], degrees_g: tuple[int, ...]
+) -> NDArray[np.float64]:
+    """Lemma 1 on every (tensor-product) Bezier piece at once.
+
+    ``fb`` has axes ``(pieces_1, p_1 + 1, ..., pieces_d, p_d + 1, rest...)``; the
+    sum of eq. 11 runs over the degrees (never over pieces or points): one
+    broadcast multiply-add per pair of Bernstein indices in every direction.
+    """
+    import itertools
+
+    nd = len(degrees_f)
+    shape = list(np.broadcast_shapes(fb.shape[2 * nd :], gb.shape[2 * nd :]))
+    out_shape = []
+    for ax in range(nd):
+        out_shape += [fb.shape[2 * ax], degrees_f[ax] + degrees_g[ax] + 1]
+    hb = np.zeros(tuple(out_shape) + tuple(shape))
+    lams = [_product_tensor(degrees_f[ax], degrees_g[ax]) for ax in range(nd)]
+    ranges = [
+        list(itertools.product(range(degrees_f[ax] + 1), range(degrees_g[ax] + 1)))
+        for ax in range(nd)
+    ]
+    for combo in itertools.product(*ranges):
+        coef = 1.0
+        fi: list = []
+        gi: list = []
+        hi: list = []
+        for ax, (j, i) in enumerate(combo):
+            coef *= lams[ax][j, i, j + i]
+            fi += [slice(None), j]
+            gi += [slice(None), i]
+            hi += [slice(None), j + i]
+        hb[tuple(hi)] += coef * (fb[tuple(fi)] * gb[tuple(gi)])
+    return hb
 
 
 def multiply_tensor(
@@ -195,8 +251,6 @@ def multiply_tensor(
     knots : tuple of ndarray, length d
     h : ndarray, shape (k_1, ..., k_d, ...)
     """
-    from . import removal
-
     nd = len(degrees_f)
     f = np.asarray(f, dtype=np.float64)
     g = np.asarray(g, dtype=np.float64)
@@ -229,16 +283,7 @@ def multiply_tensor(
         fb = np.moveaxis(_bezier_blocks(degrees_f[ax], kf[ax], fb, inners[ax], 2 * ax), (0, 1), dst)
         gb = np.moveaxis(_bezier_blocks(degrees_g[ax], kg[ax], gb, inners[ax], 2 * ax), (0, 1), dst)
     # step 2: products of Bezier pieces (eq. 10-11), separable in each direction
-    letters = "abcdefghijklmnopqrstuvwxyz"
-    fs, gs, outs, ops = "", "", "", []
-    for ax in range(nd):
-        e, j, i, k = letters[4 * ax : 4 * ax + 4]
-        fs += e + j
-        gs += e + i
-        outs += e + k
-        ops.append((j + i + k, _product_tensor(degrees_f[ax], degrees_g[ax])))
-    spec = f"{fs}...,{gs}...," + ",".join(o for o, _ in ops) + f"->{outs}..."
-    hb = np.einsum(spec, fb, gb, *[t for _, t in ops])
+    hb = _bezier_products(fb, gb, degrees_f, degrees_g)
     # step 3: reassemble each direction and remove knots down to the product's multiplicities
     knots_h = []
     h = hb
@@ -246,34 +291,22 @@ def multiply_tensor(
         p, q = degrees_f[ax], degrees_g[ax]
         r = p + q
         a, b = float(kf[ax][p]), float(kf[ax][kf[ax].size - p - 1])
-        target = product_knots(p, kf[ax], q, kg[ax])
+        _, _, inner, m_target = _multiplicities(p, kf[ax], q, kg[ax])
         pieces = np.moveaxis(h, (ax, ax + 1), (0, 1))  # (n_pieces, r + 1, rest...)
-        parts = [pieces[0]]
-        kb = [np.full(r + 1, a)]
-        removals: list[tuple[float, int]] = []
-        for e_, x in enumerate(inners[ax]):
-            m_target = int(np.count_nonzero(target == x))
-            if m_target >= r + 1:
-                parts.append(pieces[e_ + 1])
-                kb.append(np.full(r + 1, x))
-            else:
-                parts.append(pieces[e_ + 1][1:])
-                kb.append(np.full(r, x))
-                if m_target < r:
-                    removals.append((float(x), r - m_target))
-        kb.append(np.full(r + 1, b))
-        kh = np.concatenate(kb)
-        cols = np.concatenate(parts, axis=0)
+        n_pieces = int(np.shape(pieces)[0])
+        # C0 (or smoother) joins share the first coefficient of the next piece
+        disc = m_target >= r + 1
+        keep = np.ones((n_pieces, r + 1), dtype=bool)
+        keep[1:, 0] = disc
+        kh = np.concatenate(
+            [np.full(r + 1, a), np.repeat(inner, np.where(disc, r + 1, r)), np.full(r + 1, b)]
+        )
+        sel = m_target < r
+        cols = pieces.reshape((n_pieces * (r + 1),) + pieces.shape[2:])[keep.reshape(-1)]
         shape_rest = cols.shape[1:]
-        cols2 = cols.reshape(cols.shape[0], -1)
-        for x, times in removals:
-            kh, cols2, n_removed = removal.remove_knot(
-                r, kh, cols2, x, times, tol=np.inf, dim=cols2.shape[1], n_weight_columns=0
-            )
-            if n_removed != times:
-                raise OperationError(
-                    f"product recomposition removed knot {x} {n_removed} of {times} times"
-                )
+        kh, cols2 = remove_exact_sorted(
+            r, kh, cols.reshape(cols.shape[0], -1), inner[sel], r - m_target[sel]
+        )
         h = np.moveaxis(cols2.reshape((cols2.shape[0],) + shape_rest), 0, ax)
         knots_h.append(kh)
     return tuple(knots_h), h

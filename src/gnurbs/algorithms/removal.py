@@ -302,7 +302,14 @@ def remove_all_removable(
     for x in np.unique(kn[(kn > a) & (kn < b)]):
         hits = np.flatnonzero(kn == x)
         kn, cur, t, used = _remove(
-            p, kn, cur, int(hits[-1]), int(hits.size), int(hits.size), budget, dim,
+            p,
+            kn,
+            cur,
+            int(hits[-1]),
+            int(hits.size),
+            int(hits.size),
+            budget,
+            dim,
             n_weight_columns,
         )
         total += t

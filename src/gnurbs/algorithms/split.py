@@ -67,6 +67,7 @@ def split(
     ([0.5, 0.5, 0.5, 1.0, 1.0, 1.0], [2.0, 3.0, 4.0])
     """
     p = int(degree)
+    knots = np.asarray(knots)
     n_ctrl = h.shape[axis]
     a, b = knots[p], knots[n_ctrl]
     if not (a < u < b):
@@ -112,6 +113,7 @@ def reverse(
     ([0.0, 0.0, 0.75, 1.0, 1.0], [2.0, 1.0, 0.0])
     """
     p = int(degree)
+    knots = np.asarray(knots)
     n_ctrl = h.shape[axis]
     a, b = knots[p], knots[n_ctrl]
     mirrored = knots[::-1]

@@ -16,8 +16,8 @@ Examples
 >>> import gnurbs
 >>> from gnurbs import energy
 >>> c = gnurbs.Curve(2, [0, 0, 0, 1, 1, 1], [[0, 0], [1, 1], [2, 0]])
->>> f = 1.0 * energy.derivative_energy.using(order=2) + 0.5 * energy.arc_length
->>> exact = 16.0 + 0.5 * (np.sqrt(2) + np.arcsinh(1))  # |c''|^2 = 16; arc length
+>>> f = 1.0 * energy.derivative_energy.using(order=2) + 0.5 * energy.arc_length.using(n_gauss=30)
+>>> exact = 16.0 + 0.5 * (np.sqrt(2) + np.arcsinh(1))  # int |c''|^2 = 16; arc length
 >>> bool(abs(f(c) - exact) < 1e-12)
 True
 
@@ -29,7 +29,7 @@ derivatives evaluated at the quadrature nodes:
 ...                           name="speed4")
 >>> bool(abs(quartic(c) - 448 / 15) < 1e-12)  # int_0^1 (4 + (2 - 4u)^2)^2 du
 True
->>> g = quartic + 2.0 * energy.arc_length  # registered functionals compose too
+>>> g = quartic + 2.0 * energy.arc_length.using(n_gauss=30)  # registered functionals compose too
 >>> bool(abs(g(c) - 448 / 15 - 2 * (np.sqrt(2) + np.arcsinh(1))) < 1e-12)
 True
 """

@@ -32,7 +32,7 @@ import jax.numpy as jnp
 import numpy as np
 from numpy.typing import NDArray
 
-from .._homogeneous import rational_derivatives, rational_surface_derivatives, to_homogeneous
+from .._homogeneous import rational_derivatives, to_homogeneous
 from ..basis import _basis_derivatives_kernel
 from .quadrature import Rule
 
@@ -228,6 +228,30 @@ def curve_samples(curve: Any, rule: Rule, n_derivs: int) -> CurveSamples:
     return CurveSamples(rational_derivatives(hd, dim, k, jnp), u, w)
 
 
+def _rational_triangle(hd: dict[tuple[int, int], Any], dim: int, k: int, n: int) -> Any:
+    """Cartesian partials ``d^(a+b) S`` for ``a + b <= n`` from homogeneous ones (P&T A4.4).
+
+    Returns shape ``(n + 1, n + 1, ..., dim)``; entries with ``a + b > n`` are zero.
+    """
+    skl: dict[tuple[int, int], Any] = {}
+    for a in range(n + 1):
+        for b in range(n + 1 - a):
+            h = hd[a, b]
+            if k == 0:
+                skl[a, b] = h
+                continue
+            v = h[..., :dim]
+            for i in range(a + 1):
+                for j in range(b + 1):
+                    if i or j:
+                        v = v - comb(a, i) * comb(b, j) * hd[i, j][..., dim:] * skl[a - i, b - j]
+            skl[a, b] = v / hd[0, 0][..., dim:]
+    zero = jnp.zeros_like(skl[0, 0])
+    return jnp.stack(
+        [jnp.stack([skl.get((a, b), zero) for b in range(n + 1)]) for a in range(n + 1)]
+    )
+
+
 def surface_samples(surface: Any, rule_u: Rule, rule_v: Rule, n_derivs: int) -> SurfaceSamples:
     """Partial derivatives up to total order ``n_derivs`` per direction on every patch (eq. 8).
 
@@ -244,16 +268,13 @@ def surface_samples(surface: Any, rule_u: Rule, rule_v: Rule, n_derivs: int) -> 
     qc = jnp.where(live[:, :, None, None, None], qc, standin[None, None])
     tu = jnp.asarray(bernstein_table(p, rule_u.nodes, n_derivs))
     tv = jnp.asarray(bernstein_table(q_deg, rule_v.nodes, n_derivs))
-    rows = []
+    hd: dict[tuple[int, int], Any] = {}
     for a in range(n_derivs + 1):
         # contract u first: (eu, ev, gu, q+1, c)
         r = jnp.einsum("gi,xyijc->xygjc", tu[a], qc) * (inv_u**a)[:, None, None, None, None]
-        row = []
-        for b in range(n_derivs + 1):
+        for b in range(n_derivs + 1 - a):
             s = jnp.einsum("hj,xygjc->xyghc", tv[b], r)
-            row.append(s * (inv_v**b)[None, :, None, None, None])
-        rows.append(jnp.stack(row))
-    hd = jnp.stack(rows)
-    ders = rational_surface_derivatives(hd, dim, k, jnp)
+            hd[a, b] = s * (inv_v**b)[None, :, None, None, None]
+    ders = _rational_triangle(hd, dim, k, n_derivs)
     weights = wu[:, None, :, None] * wv[None, :, None, :]
     return SurfaceSamples(ders, u[:, None, :, None], v[None, :, None, :], weights)

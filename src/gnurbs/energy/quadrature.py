@@ -158,8 +158,8 @@ def adaptive(
     parameters and returns an array of values; it is never called at ``a`` or
     ``b``, so integrable singularities at the ends are handled.
 
-    >>> round(adaptive(lambda x: x**-0.5, 0.0, 1.0, tol=1e-9), 7)
-    2.0
+    >>> bool(abs(adaptive(lambda x: x**-0.5, 0.0, 1.0, tol=1e-9) - 2.0) < 1e-9)
+    True
     """
     rule = gauss_legendre(n_gauss)
 

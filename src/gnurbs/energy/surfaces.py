@@ -198,24 +198,47 @@ def _area(
     )
 
 
+def _hk(d: Any) -> tuple[Any, Any]:
+    e, f, g, ll, mm, nn = fundamental_forms(d)
+    den = e * g - f * f
+    return (e * nn - 2 * f * mm + g * ll) / (2 * den), (ll * nn - mm * mm) / den
+
+
+def _hk_along(d: Any, axis: int) -> tuple[Any, Any]:
+    """``((H, K), (dH, dK))`` along ``u`` (axis 0) or ``v`` (axis 1) by one JVP."""
+    import jax
+
+    tangent = d[1:4, :3] if axis == 0 else d[:3, 1:4]
+    return jax.jvp(_hk, (d[:3, :3],), (tangent,))
+
+
 def _curvature_variation(
-    surface: Any, *, measure: str = "parameter", n_gauss: int = 6, rule: Rule | None = None
+    surface: Any,
+    *,
+    measure: str = "parameter",
+    n_gauss: int = 6,
+    rule: Rule | None = None,
+    umbilic_tol: float = 1e-8,
 ) -> Any:
     """``int int sum_{i,j} (d k_i / d u_j)^2`` (Xie & Qin Sec. 3.3); 0 for a sphere.
 
-    With ``measure="area"``: ``int |grad k1|^2 + |grad k2|^2 dA``.
+    With ``measure="area"``: ``int |grad k1|^2 + |grad k2|^2 dA``. Where
+    ``H^2 - K <= umbilic_tol (H^2 + |K|)`` the point is taken as umbilic and the
+    term ``|grad (H^2 - K)|^2 / (2 (H^2 - K))`` (singular there) is dropped.
     """
     _need_3d(surface)
     _check(measure)
 
     def f(s: SurfaceSamples) -> Any:
         d = s.ders
-        disc = lambda dd: _h(dd) ** 2 - _k(dd)  # noqa: E731
-        hu, hv = _du(_h, d, 3), _dv(_h, d, 3)
-        du_, dv_ = _du(disc, d, 3), _dv(disc, d, 3)
-        dd = disc(d[:3, :3])
+        (h, k), (hu, ku) = _hk_along(d, 0)
+        _, (hv, kv) = _hk_along(d, 1)
+        disc = h * h - k
+        du_, dv_ = 2 * h * hu - ku, 2 * h * hv - kv
+        scale = h * h + jnp.abs(k)
+        umbilic = disc <= umbilic_tol * scale
         return 2 * _grad2(d, hu, hv, measure) + 0.5 * jnp.where(
-            dd > 0, safe_div(_grad2(d, du_, dv_, measure), dd), 0.0
+            umbilic, 0.0, safe_div(_grad2(d, du_, dv_, measure), jnp.where(umbilic, 1.0, disc))
         )
 
     return integrate_surface(surface, f, n_derivs=3, measure=measure, n_gauss=n_gauss, rule=rule)
