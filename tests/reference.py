@@ -208,8 +208,10 @@ def surface_homogeneous_derivatives(
     mu = [basis_derivative_matrix(knots_u, p, u, k) for k in range(n + 1)]
     mv = [basis_derivative_matrix(knots_v, q, v, k) for k in range(n + 1)]
     return np.stack(
-        [np.stack([np.einsum("mi,mj,ijc->mc", mu[a], mv[b], coefs) for b in range(n + 1)])
-         for a in range(n + 1)]
+        [
+            np.stack([np.einsum("mi,mj,ijc->mc", mu[a], mv[b], coefs) for b in range(n + 1)])
+            for a in range(n + 1)
+        ]
     )
 
 
@@ -256,13 +258,19 @@ def nurbs_surface_derivatives(
 # ---------------------------------------------------------------------------
 # finite differences
 # ---------------------------------------------------------------------------
-def central_difference(f: Callable[[float], Any], x: float, h: float = 1e-6) -> Any:
-    """Fourth-order central difference ``f'(x)`` (error O(h^4))."""
+def central_difference(
+    f: Callable[[float], Any], x: float, h: float = 1e-6, *, order: int = 4
+) -> Any:
+    """Central difference ``f'(x)`` of order 4 (error O(h^4)) or 2 (error O(h^2))."""
+    if order == 2:
+        return (f(x + h) - f(x - h)) / (2 * h)
     return (-f(x + 2 * h) + 8 * f(x + h) - 8 * f(x - h) + f(x - 2 * h)) / (12 * h)
 
 
-def fd_gradient(f: Callable[[np.ndarray], float], x: np.ndarray, h: float = 1e-6) -> np.ndarray:
-    """Gradient of a scalar function of an array by fourth-order central differences."""
+def fd_gradient(
+    f: Callable[[np.ndarray], float], x: np.ndarray, h: float = 1e-6, *, order: int = 4
+) -> np.ndarray:
+    """Gradient of a scalar function of an array by central differences (``order`` 2 or 4)."""
     x = np.asarray(x, dtype=float)
     g = np.zeros_like(x)
     for idx in np.ndindex(x.shape):
@@ -272,5 +280,5 @@ def fd_gradient(f: Callable[[np.ndarray], float], x: np.ndarray, h: float = 1e-6
             y[idx] = t
             return float(f(y))
 
-        g[idx] = central_difference(fi, float(x[idx]), h)
+        g[idx] = central_difference(fi, float(x[idx]), h, order=order)
     return g

@@ -14,9 +14,9 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from reference import central_difference, cox_de_boor, cox_de_boor_derivative
 
 from gnurbs import basis, knots
+from reference import central_difference, cox_de_boor, cox_de_boor_derivative
 
 
 @st.composite

@@ -11,9 +11,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from reference import de_boor, nurbs_curve_derivatives
 
 from gnurbs import Curve, knots
+from reference import de_boor, nurbs_curve_derivatives
 
 
 def random_curve(seed, *, kind, degree=None, dim=None, clamped=True):
@@ -194,8 +194,9 @@ def test_twisted_cubic_curvature_torsion_and_frame():
     np.testing.assert_allclose(N, nn, atol=1e-14)
     np.testing.assert_allclose(B, bb, atol=1e-14)
     frame = np.stack([T, N, B], axis=1)  # (m, 3, 3), orthonormal rows
-    np.testing.assert_allclose(frame @ frame.transpose(0, 2, 1), np.tile(np.eye(3), (11, 1, 1)),
-                               atol=1e-14)
+    np.testing.assert_allclose(
+        frame @ frame.transpose(0, 2, 1), np.tile(np.eye(3), (11, 1, 1)), atol=1e-14
+    )
 
 
 def test_curvature_in_higher_dimension_equals_embedded_3d():

@@ -13,10 +13,10 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from reference import cox_de_boor, naive_span
 
 from gnurbs import Curve, knots
 from gnurbs.knots import find_span
+from reference import cox_de_boor, naive_span
 
 # ---------------------------------------------------------------------------
 # span search
@@ -61,8 +61,12 @@ def test_find_span_right_end_repeated_knot_is_last_nonempty_span():
 )
 def test_find_span_property(degree, mults, data):
     mults = [min(m, degree + 1) for m in mults]
-    vals = np.cumsum(data.draw(st.lists(st.integers(1, 4), min_size=len(mults), max_size=len(mults))))
-    kv = np.concatenate([[0.0] * (degree + 1), np.repeat(vals[:-1], mults[:-1]), [vals[-1]] * (degree + 1)])
+    vals = np.cumsum(
+        data.draw(st.lists(st.integers(1, 4), min_size=len(mults), max_size=len(mults)))
+    )
+    kv = np.concatenate(
+        [[0.0] * (degree + 1), np.repeat(vals[:-1], mults[:-1]), [vals[-1]] * (degree + 1)]
+    )
     kv = kv.astype(float)
     a, b = knots.domain(kv, degree)
     u = np.concatenate([np.linspace(a, b, 9), np.unique(kv)])

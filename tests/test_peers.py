@@ -25,14 +25,14 @@ Peer conventions used here (read from their sources):
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 import pytest
-from reference import rational_curve_derivatives, rational_surface_derivatives
 from scipy.interpolate import BSpline, NdBSpline
 
 from gnurbs import Curve, Surface
+from reference import rational_curve_derivatives, rational_surface_derivatives
 
 N_CURVE = 120
 N_SURFACE = 60
@@ -60,7 +60,7 @@ def _knot_vector(rng, p, n_ctrl, clamped):
     return np.concatenate([left, [0.0], inner, [1.0], right])
 
 
-@lru_cache(maxsize=None)
+@cache
 def curve_case(seed):
     rng = np.random.default_rng([1234, seed])
     p = 1 + seed % 7
@@ -75,7 +75,7 @@ def curve_case(seed):
     return Curve(p, kv, pts, w), u, min(3, p)
 
 
-@lru_cache(maxsize=None)
+@cache
 def surface_case(seed):
     rng = np.random.default_rng([5678, seed])
     p, q = 1 + seed % 4, 1 + (seed // 4) % 4
@@ -124,8 +124,8 @@ def splipy_curve_derivatives(c, u, n):
 
 
 def geomdl_curve_derivatives(c, u, n):
-    from geomdl import BSpline as GB
     from geomdl import NURBS
+    from geomdl import BSpline as GB
 
     if c.weights is None:
         g = GB.Curve(normalize_kv=False)
@@ -143,15 +143,23 @@ def geomdl_curve_derivatives(c, u, n):
 @pytest.mark.parametrize("seed", range(N_CURVE))
 def test_curve_vs_scipy(seed):
     c, u, n = curve_case(seed)
-    _assert_orders(c.derivatives(u, n), scipy_curve_derivatives(c, u, n),
-                   float(np.abs(c.control_points).max()), "scipy")
+    _assert_orders(
+        c.derivatives(u, n),
+        scipy_curve_derivatives(c, u, n),
+        float(np.abs(c.control_points).max()),
+        "scipy",
+    )
 
 
 @pytest.mark.parametrize("seed", range(N_CURVE))
 def test_curve_vs_splipy(seed):
     c, u, n = curve_case(seed)
-    _assert_orders(c.derivatives(u, n), splipy_curve_derivatives(c, u, n),
-                   float(np.abs(c.control_points).max()), "splipy")
+    _assert_orders(
+        c.derivatives(u, n),
+        splipy_curve_derivatives(c, u, n),
+        float(np.abs(c.control_points).max()),
+        "splipy",
+    )
 
 
 @pytest.mark.parametrize("seed", range(N_CURVE))
@@ -160,8 +168,12 @@ def test_curve_vs_geomdl(seed):
     if c.dim == 1:
         pytest.skip("geomdl rejects 1-D control points")
     u = u[::2]  # geomdl is slow: fewer points
-    _assert_orders(c.derivatives(u, n), geomdl_curve_derivatives(c, u, n),
-                   float(np.abs(c.control_points).max()), "geomdl")
+    _assert_orders(
+        c.derivatives(u, n),
+        geomdl_curve_derivatives(c, u, n),
+        float(np.abs(c.control_points).max()),
+        "geomdl",
+    )
 
 
 @pytest.mark.parametrize("seed", range(N_GNURBS))
@@ -202,8 +214,9 @@ def scipy_surface_derivatives(s, u, v, n, *, grid=False):
 def _assert_surface(got, want, net, label, pairs):
     for a, b in pairs:
         tol = 1e-12 * max(1.0, net, float(np.abs(want[a, b]).max()))
-        np.testing.assert_allclose(got[a, b], want[a, b], rtol=0, atol=tol,
-                                   err_msg=f"{label} d/du^{a} d/dv^{b}")
+        np.testing.assert_allclose(
+            got[a, b], want[a, b], rtol=0, atol=tol, err_msg=f"{label} d/du^{a} d/dv^{b}"
+        )
 
 
 def _all_pairs(n):
@@ -214,11 +227,20 @@ def _all_pairs(n):
 def test_surface_vs_scipy_paired_and_grid(seed):
     s, u, v, n = surface_case(seed)
     net = float(np.abs(s.control_points).max())
-    _assert_surface(s.derivatives(u, v, n), scipy_surface_derivatives(s, u, v, n), net,
-                    "scipy paired", _all_pairs(n))
-    _assert_surface(s.derivatives_grid(u, v[:5], n),
-                    scipy_surface_derivatives(s, u, v[:5], n, grid=True), net, "scipy grid",
-                    _all_pairs(n))
+    _assert_surface(
+        s.derivatives(u, v, n),
+        scipy_surface_derivatives(s, u, v, n),
+        net,
+        "scipy paired",
+        _all_pairs(n),
+    )
+    _assert_surface(
+        s.derivatives_grid(u, v[:5], n),
+        scipy_surface_derivatives(s, u, v[:5], n, grid=True),
+        net,
+        "scipy grid",
+        _all_pairs(n),
+    )
 
 
 @pytest.mark.parametrize("seed", range(N_SURFACE))
@@ -256,8 +278,8 @@ def test_surface_vs_splipy(seed):
 
 @pytest.mark.parametrize("seed", range(N_SURFACE))
 def test_surface_vs_geomdl(seed):
-    from geomdl import BSpline as GB
     from geomdl import NURBS
+    from geomdl import BSpline as GB
 
     s, u, v, n = surface_case(seed)
     if s.dim == 1:
@@ -278,11 +300,13 @@ def test_surface_vs_geomdl(seed):
     skl = np.array([g.derivatives(float(a), float(b), n) for a, b in zip(u, v, strict=True)])
     want = skl.transpose(1, 2, 0, 3)  # (n+1, n+1, m, dim), valid for a + b <= n
     pairs = [(a, b) for a, b in _all_pairs(n) if a + b <= n]
-    _assert_surface(s.derivatives(u, v, n), want, float(np.abs(s.control_points).max()),
-                    "geomdl", pairs)
+    _assert_surface(
+        s.derivatives(u, v, n), want, float(np.abs(s.control_points).max()), "geomdl", pairs
+    )
     pts = np.array(g.evaluate_list([(float(a), float(b)) for a, b in zip(u, v, strict=True)]))
-    np.testing.assert_allclose(s.evaluate(u, v), pts, rtol=0,
-                               atol=1e-12 * max(1.0, float(np.abs(s.control_points).max())))
+    np.testing.assert_allclose(
+        s.evaluate(u, v), pts, rtol=0, atol=1e-12 * max(1.0, float(np.abs(s.control_points).max()))
+    )
 
 
 @pytest.mark.parametrize("seed", range(0, N_SURFACE, 6))
@@ -295,5 +319,10 @@ def test_gnurbs_surface_vs_scipy_per_coordinate(seed):
     net = float(np.abs(s.control_points).max())
     for i in range(s.dim):
         si = Surface(s.degrees, s.knots, s.control_points[..., i : i + 1], w[..., i])
-        _assert_surface(got[..., i : i + 1], scipy_surface_derivatives(si, u, v, n), net,
-                        f"scipy coordinate {i}", _all_pairs(n))
+        _assert_surface(
+            got[..., i : i + 1],
+            scipy_surface_derivatives(si, u, v, n),
+            net,
+            f"scipy coordinate {i}",
+            _all_pairs(n),
+        )

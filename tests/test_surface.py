@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from reference import nurbs_surface_derivatives
 
 from gnurbs import Curve, Surface
+from reference import nurbs_surface_derivatives
 
 
 def random_surface(seed, *, kind, degrees=None, dim=3):
@@ -55,7 +55,9 @@ def test_paired_derivatives_match_brute_force(kind, seed):
         for b in range(n + 1):
             scale = max(1.0, np.abs(want[a, b]).max())
             np.testing.assert_allclose(got[a, b], want[a, b], rtol=0, atol=1e-12 * scale)
-    np.testing.assert_allclose(s.evaluate(u, v), got[0, 0], rtol=0, atol=1e-14 * np.abs(got[0, 0]).max())
+    np.testing.assert_allclose(
+        s.evaluate(u, v), got[0, 0], rtol=0, atol=1e-14 * np.abs(got[0, 0]).max()
+    )
 
 
 @pytest.mark.parametrize("kind", ["bspline", "nurbs", "gnurbs"])
@@ -121,8 +123,9 @@ def test_hyperbolic_paraboloid_fundamental_forms_and_curvatures():
     np.testing.assert_allclose(s.evaluate(u, v), np.stack([x, y, x * y], 1), atol=1e-15)
     w = np.sqrt(1 + x**2 + y**2)
     # S_u = (2, 0, 2y), S_v = (0, 2, 2x), S_uv = (0, 0, 4), S_uu = S_vv = 0
-    np.testing.assert_allclose(s.normal(u, v), np.stack([-y, -x, np.ones_like(x)], 1) / w[:, None],
-                               atol=1e-15)
+    np.testing.assert_allclose(
+        s.normal(u, v), np.stack([-y, -x, np.ones_like(x)], 1) / w[:, None], atol=1e-15
+    )
     efg = s.first_fundamental_form(u, v)
     np.testing.assert_allclose(efg, [4 * (1 + y**2), 4 * x * y, 4 * (1 + x**2)], atol=1e-14)
     lmn = s.second_fundamental_form(u, v)

@@ -1,13 +1,22 @@
 """gnurbs: exact, differentiable NURBS and GNURBS curves and surfaces.
 
-Importing gnurbs enables JAX's 64-bit mode (see :mod:`gnurbs._config`).
+Importing gnurbs enables JAX's 64-bit mode (see :mod:`gnurbs._config`): every
+result is float64, traced or not.
+
+The public API: :class:`Curve` and :class:`Surface` (B-spline, NURBS or
+GNURBS by the shape of ``weights``), the exact constructors of
+:mod:`gnurbs.shapes` and :mod:`gnurbs.domains`, :func:`multiply` (products of
+B-spline functions), and the subpackages :mod:`gnurbs.knots`,
+:mod:`gnurbs.basis`, :mod:`gnurbs.properties`, :mod:`gnurbs.io`,
+:mod:`gnurbs.energy` and :mod:`gnurbs.fit` (imported on first use).
 """
 
 from __future__ import annotations
 
 from . import _config as _config  # noqa: F401  (float64 policy, first)
-from . import knots as knots
 from . import basis as basis
+from . import knots as knots
+from . import properties as properties
 from ._errors import (
     ControlPointError,
     DegreeError,
@@ -20,7 +29,8 @@ from ._errors import (
     WeightError,
 )
 from .curve import Curve
-from .surface import Surface
+from .domains import lift, lift_surface, quarter_circle
+from .operations import multiply
 from .shapes import (
     arc,
     circle,
@@ -33,12 +43,14 @@ from .shapes import (
     sphere,
     torus,
 )
+from .surface import Surface
 
 __version__ = "0.1.0"
 
 __all__ = [
     "Curve",
     "Surface",
+    "multiply",
     "line",
     "polyline",
     "circle",
@@ -49,8 +61,12 @@ __all__ = [
     "sphere",
     "torus",
     "periodic_curve",
+    "quarter_circle",
+    "lift",
+    "lift_surface",
     "knots",
     "basis",
+    "properties",
     "GnurbsError",
     "DegreeError",
     "KnotVectorError",
@@ -62,3 +78,12 @@ __all__ = [
     "OperationError",
     "__version__",
 ]
+
+
+def __getattr__(name: str):
+    """Lazy subpackages ``gnurbs.io``, ``gnurbs.energy`` and ``gnurbs.fit``."""
+    import importlib
+
+    if name in ("io", "energy", "fit"):
+        return importlib.import_module(f".{name}", __name__)
+    raise AttributeError(f"module 'gnurbs' has no attribute {name!r}")

@@ -107,7 +107,7 @@ def _basis_derivatives_kernel(
         ndu[j, j] = saved
     ders = [[ndu[j, p] for j in range(p + 1)]]
     nd = min(n_derivs, p)
-    for k in range(1, nd + 1):
+    for _ in range(1, nd + 1):
         ders.append([zero] * (p + 1))
     for r in range(p + 1):
         a_prev: dict[int, Any] = {0: xp.ones_like(u)}

@@ -110,7 +110,9 @@ class Curve:
         return cls._make(degree, knots, cp, w)
 
     def __setattr__(self, name: str, value: Any) -> None:
-        raise AttributeError(f"Curve is immutable: cannot set {name!r}; operations return new curves")
+        raise AttributeError(
+            f"Curve is immutable: cannot set {name!r}; operations return new curves"
+        )
 
     def __repr__(self) -> str:
         kind = {0: "B-spline", 1: "NURBS"}.get(self.n_weight_columns, "GNURBS")
@@ -191,10 +193,14 @@ class Curve:
         x, xp = self._params(u)
         scalar = x.ndim == 0
         x = xp.atleast_1d(x)
-        h = self.homogeneous if xp is np else to_homogeneous(
-            jnp.asarray(self.control_points),
-            None if self.weights is None else jnp.asarray(self.weights),
-            jnp,
+        h = (
+            self.homogeneous
+            if xp is np
+            else to_homogeneous(
+                jnp.asarray(self.control_points),
+                None if self.weights is None else jnp.asarray(self.weights),
+                jnp,
+            )
         )
         knots = self.knots if xp is np else jnp.asarray(self.knots)
         if xp is np:
@@ -512,6 +518,8 @@ class Curve:
             self.control_points, other.control_points, rtol=0, atol=atol
         )
         if self.weights is not None:
+            if np.shape(self.weights) != np.shape(other.weights):
+                return False
             ok = ok and np.allclose(self.weights, other.weights, rtol=0, atol=atol)
         return bool(ok)
 

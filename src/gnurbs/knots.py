@@ -115,7 +115,8 @@ def validate_knots(
     if over.size:
         j = int(over[0])
         raise KnotVectorError(
-            f"{name}: knot {float(values[j])!r} has multiplicity {int(mults[j])} > degree + 1 = {p + 1}"
+            f"{name}: knot {float(values[j])!r} has multiplicity {int(mults[j])} > "
+            f"degree + 1 = {p + 1}"
         )
     n = k.size - p - 1
     if not k[p] < k[n]:

@@ -328,7 +328,9 @@ class Surface:
             (degs[0], degs[1]), tuple(kn), h, self.dim, self.n_weight_columns
         )
 
-    def insert_knot(self, u: float | None = None, v: float | None = None, times: int = 1) -> Surface:
+    def insert_knot(
+        self, u: float | None = None, v: float | None = None, times: int = 1
+    ) -> Surface:
         """Insert the knot ``u`` and/or ``v`` ``times`` times (A5.3); geometry unchanged."""
         from .algorithms import insertion
 
@@ -336,7 +338,11 @@ class Surface:
         for axis, t in ((0, u), (1, v)):
             if t is not None:
                 s = s._along(
-                    axis, lambda p, k, h, ax, t=t: (p, *insertion.insert_knot(p, k, h, t, times, axis=ax))
+                    axis,
+                    lambda p, k, h, ax, t=t: (
+                        p,
+                        *insertion.insert_knot(p, k, h, t, times, axis=ax),
+                    ),
                 )
         return s
 
@@ -347,7 +353,9 @@ class Surface:
         s = self
         for axis, t in ((0, u), (1, v)):
             if t is not None and np.size(t):
-                s = s._along(axis, lambda p, k, h, ax, t=t: (p, *insertion.refine(p, k, h, t, axis=ax)))
+                s = s._along(
+                    axis, lambda p, k, h, ax, t=t: (p, *insertion.refine(p, k, h, t, axis=ax))
+                )
         return s
 
     def remove_knot(
@@ -366,8 +374,15 @@ class Surface:
 
         def fn(p: int, k: Any, h: Any, ax: int) -> Any:
             k2, h2, n = removal.remove_knot(
-                p, k, h, t, times, tol=tol, dim=self.dim,
-                n_weight_columns=self.n_weight_columns, axis=ax,
+                p,
+                k,
+                h,
+                t,
+                times,
+                tol=tol,
+                dim=self.dim,
+                n_weight_columns=self.n_weight_columns,
+                axis=ax,
             )
             got.append(n)
             return p, k2, h2

@@ -276,7 +276,7 @@ def _checked_new_knots(p: int, knots: NDArray[Any], n_ctrl: int, new_knots: Any)
     """Sorted new knots, checked against the domain and the multiplicity limit."""
     x = np.asarray(new_knots)
     if x.dtype != object:
-        x = x.astype(np.float64)
+        x = np.asarray(x, dtype=np.float64)
     x = np.sort(x.reshape(-1))
     if x.size == 0:
         return x

@@ -293,7 +293,7 @@ def multiply_tensor(
         a, b = float(kf[ax][p]), float(kf[ax][kf[ax].size - p - 1])
         _, _, inner, m_target = _multiplicities(p, kf[ax], q, kg[ax])
         pieces = np.moveaxis(h, (ax, ax + 1), (0, 1))  # (n_pieces, r + 1, rest...)
-        n_pieces = int(np.shape(pieces)[0])
+        n_pieces = len(pieces)
         # C0 (or smoother) joins share the first coefficient of the next piece
         disc = m_target >= r + 1
         keep = np.ones((n_pieces, r + 1), dtype=bool)
