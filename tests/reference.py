@@ -131,7 +131,7 @@ def basis_derivative_matrix(
 # de Boor's algorithm
 # ---------------------------------------------------------------------------
 def de_boor(knots: Sequence[float], degree: int, coefs: np.ndarray, u: float) -> np.ndarray:
-    """Point of a (non-rational) spline by de Boor's algorithm (P&T Sec. 5.2, eq. 5.15).
+    """Point of a (non-rational) spline by de Boor's algorithm (repeated insertion, P&T Sec. 5.2).
 
     ``coefs`` has shape ``(n_ctrl, c)``; returns shape ``(c,)``.
     """

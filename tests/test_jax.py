@@ -303,8 +303,7 @@ def test_x64_enabled_on_import_in_a_fresh_process():
 
     Policy (``gnurbs._config``): gnurbs computes in float64; ``import gnurbs``
     calls ``jax.config.update("jax_enable_x64", True)``, and the JAX entry
-    points (traced ``Curve``/``Surface`` evaluation) call ``ensure_x64()``
-    again. A fresh process is used because the setting is process-wide.
+    points (traced ``Curve``/``Surface`` evaluation) check it with ``require_x64()``. A fresh process is used because the setting is process-wide.
     """
     res = subprocess.run(
         [sys.executable, "-c", _X64_SCRIPT], capture_output=True, text=True, timeout=120, check=True
@@ -314,19 +313,26 @@ def test_x64_enabled_on_import_in_a_fresh_process():
     assert float(err) < 1e-15
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="known gap: ensure_x64() runs inside the trace, after jit/grad have already "
-    "canonicalized the inputs to float32, so disabling x64 after importing gnurbs gives "
-    "float32 gradients (and jit fails with a buffer-size mismatch)",
-)
-def test_x64_disabled_after_import_still_gives_float64():
-    script = _X64_SCRIPT.replace('jax.config.update("jax_enable_x64", False)\n', "").replace(
-        "import gnurbs\n", 'import gnurbs\njax.config.update("jax_enable_x64", False)\n'
+def test_x64_disabled_after_import_raises_instead_of_float32():
+    """Switching x64 off after ``import gnurbs`` makes traced evaluation raise
+    ``PrecisionError`` (never silent float32); host evaluation stays float64."""
+    script = textwrap.dedent(
+        """
+        import jax, numpy as np
+        import gnurbs
+        from gnurbs._config import PrecisionError
+        jax.config.update("jax_enable_x64", False)
+        c = gnurbs.Curve(2, [0, 0, 0, 1, 1, 1], [[0, 0], [1, 1], [2, 0]], [1, 2, 1])
+        host = c.evaluate(np.array([1 / 3]))
+        try:
+            jax.grad(lambda c: (c.evaluate(np.array([0.3])) ** 2).sum())(c)
+            print(host.dtype, "no-error")
+        except PrecisionError as exc:
+            print(host.dtype, "PrecisionError" if "jax_enable_x64" in str(exc) else "bad-message")
+        """
     )
     res = subprocess.run(
         [sys.executable, "-c", script], capture_output=True, text=True, timeout=120
     )
     assert res.returncode == 0, res.stderr[-2000:]
-    out_dtype, grad_dtype, _, _ = res.stdout.split()
-    assert (out_dtype, grad_dtype) == ("float64", "float64")
+    assert res.stdout.split() == ["float64", "PrecisionError"]

@@ -85,10 +85,25 @@ def test_span_search_matches_find_span(degree: int, clamped: bool) -> None:
     a, b = knots[degree], knots[n_ctrl]
     u = np.r_[u, np.nextafter(knots[degree : n_ctrl + 1], a).clip(a, b)]
     table, scale = _kernels._span_table(knots, degree, n_ctrl)
-    got = np.array([_kernels._find(knots, degree, n_ctrl, table, scale, x) for x in u])
+    got = np.array([_kernels._find(knots, degree, table, scale, x) for x in u])
     np.testing.assert_array_equal(got, find_span(knots, degree, u))
     naive = [reference.naive_span(knots.tolist(), degree, float(x)) for x in u[:300]]
     np.testing.assert_array_equal(got[:300], naive)
+
+
+def test_repeated_knot_at_domain_end() -> None:
+    """Unclamped, domain [2, 3] with knots[3] == knots[4] == 3: the end is in span 2."""
+    knots = np.array([0, 1, 2, 3, 3, 4, 5.0])
+    table, scale = _kernels._span_table(knots, 2, 4)
+    u = np.array([2.0, 2.5, np.nextafter(3.0, 0.0), 3.0])
+    got = [_kernels._find(knots, 2, table, scale, x) for x in u]
+    assert got == [reference.naive_span(knots.tolist(), 2, float(x)) for x in u] == [2, 2, 2, 2]
+    pts = np.array([[0.0, 1.0], [2.0, 3.0], [5.0, -1.0], [7.0, 4.0]])
+    x = np.r_[np.linspace(2, 3, 40), 3.0]  # > 4 n_ctrl points: Taylor path too
+    for uu in (x[-3:], x):
+        want = reference.nurbs_curve_derivatives(knots.tolist(), 2, pts, None, uu.tolist(), 2)
+        assert _rel(_kernels.curve_derivatives(knots, 2, pts, uu, 2, 2, 0), want) <= TOL
+        assert _rel(_kernels.curve_hders(knots, 2, pts, uu, 0), want[:1]) <= TOL
 
 
 # ---------------------------------------------------------------------------

@@ -1,28 +1,47 @@
 """Float64 policy.
 
-gnurbs computes in float64 everywhere. NumPy kernels use float64 arrays
-explicitly. For JAX, importing :mod:`gnurbs` enables JAX's 64-bit mode
+gnurbs computes in float64 everywhere. NumPy kernels (every call on concrete
+arrays) use float64 arrays explicitly, whatever JAX's settings. For JAX,
+importing :mod:`gnurbs` enables JAX's 64-bit mode
 (``jax.config.update("jax_enable_x64", True)``): without it every traced
 array would silently be float32, gradients with respect to knots would lose
-half their digits, and the library's guarantee "exact to rounding" would be
-false. This is the one process-wide setting gnurbs changes, and it changes it
-once, at import; a user who needs 32-bit JAX elsewhere in the same process
-cannot mix it with gnurbs. :func:`ensure_x64` is called again by every JAX
-entry point, so a user who disables x64 after importing gnurbs gets it
-re-enabled (never silently float32 results).
+half their digits, and "exact to rounding" would be false. This is the one
+process-wide setting gnurbs changes, once, at import.
+
+A user who switches x64 off again after importing gnurbs cannot get float64
+from a trace: ``jit`` and ``grad`` have already converted their inputs to
+float32 before gnurbs code runs. Rather than return float32 silently, the
+traced entry points call :func:`require_x64`, which raises
+:class:`PrecisionError` naming the setting.
 """
 
 from __future__ import annotations
 
 import jax
 
-__all__ = ["ensure_x64"]
+from ._errors import GnurbsError
+
+__all__ = ["ensure_x64", "require_x64", "PrecisionError"]
+
+
+class PrecisionError(GnurbsError):
+    """JAX's 64-bit mode was switched off after gnurbs enabled it."""
 
 
 def ensure_x64() -> None:
     """Enable JAX 64-bit mode if it is off (idempotent, cheap)."""
     if not jax.config.read("jax_enable_x64"):
         jax.config.update("jax_enable_x64", True)
+
+
+def require_x64() -> None:
+    """Raise :class:`PrecisionError` when JAX's 64-bit mode is off (called while tracing)."""
+    if not jax.config.read("jax_enable_x64"):
+        raise PrecisionError(
+            "jax_enable_x64 must be True for traced gnurbs evaluation (gnurbs enables it on "
+            "import; it was switched off later, so jit/grad would run in float32): call "
+            'jax.config.update("jax_enable_x64", True)'
+        )
 
 
 ensure_x64()

@@ -5,14 +5,22 @@ implementation is the array-namespace-generic code in :mod:`gnurbs.curve`
 and :mod:`gnurbs.surface` (also used, with ``jax.numpy``, for differentiable
 evaluation); the tests check that both agree to rounding.
 
-Each kernel loops over the parameters in compiled code and, per parameter,
-finds the knot span by a branch-free binary search (Piegl & Tiller A2.1),
-computes the non-zero basis functions (A2.2) or basis derivatives (A2.3) in
-small scratch buffers, and accumulates the homogeneous coefficients (A3.1,
-A3.2 for curves, A3.5, A3.6 for surfaces). The same kernels optionally apply
-the rational quotient rule per point (A4.2 for curves, A4.4 for surfaces),
-coordinate by coordinate so that it also holds for GNURBS (one weight column
-per coordinate), which saves the memory passes of a separate NumPy division:
+Each kernel loops over the parameters in compiled code. Per call it builds
+small tables from the knot vector: a bucket table of the domain, so that the
+knot span of a parameter (Piegl & Tiller A2.1) costs one look-up and, when a
+bucket holds a knot, a short branch-free binary search; and the reciprocal
+knot differences of A2.2, so that the basis recurrence multiplies instead of
+dividing. Per parameter, the non-zero basis functions (A2.2, A2.3) multiply
+the homogeneous coefficients (A3.1/A3.2 for curves, A3.5/A3.6 for surfaces;
+curve derivatives through the derivative control points, A3.3/A3.4). Point
+kernels keep the four homogeneous coordinates of a point in registers
+(``c <= 4`` columns, zero-padded). For curves of degree <= 3 evaluated at
+many points, each span is converted once to its Taylor form about the span
+midpoint and a point costs one Horner evaluation (A1.1), value and two
+derivatives included. The kernels apply the rational quotient rule per point
+(A4.2 for curves, A4.4 for surfaces), coordinate by coordinate so that it
+also holds for GNURBS (one weight column per coordinate), which saves the
+memory passes of a separate NumPy division:
 
 * :func:`curve_hders`, :func:`surface_hders`, :func:`grid_hders` return
   homogeneous derivatives (the contract used by ``curve.py``/``surface.py``);
@@ -64,56 +72,52 @@ def _jit(fn: Any) -> Any:
 
 
 @_jit
-def _span(knots: Any, degree: int, n_ctrl: int, x: float) -> int:
-    """Largest ``i`` in ``[degree, n_ctrl - 1]`` with ``knots[i] <= x`` (P&T A2.1).
-
-    Equals ``clip(searchsorted(knots, x, 'right') - 1, degree, n_ctrl - 1)``
-    (:func:`gnurbs.knots.find_span`) for ``x`` in the domain; the right end of
-    the domain belongs to the last non-empty span. Branch-free halving, so
-    unsorted parameters cost no mispredictions.
-    """
-    base = degree
-    n = n_ctrl - degree
-    while n > 1:
-        half = n >> 1
-        mid = base + half
-        base = mid if knots[mid] <= x else base
-        n -= half
-    return base
-
-
-@_jit
 def _span_table(knots: Any, degree: int, n_ctrl: int) -> Any:
-    """Spans at ``n_buckets + 1`` equally spaced parameters of the domain.
+    """Span ranges of ``4 (n_ctrl - degree)`` equal buckets of the domain ``[a, b]``.
 
-    Bucket ``t`` of the domain ``[a, b]`` holds parameters whose span lies in
-    ``[table[t], table[t + 1]]``, so a point needs a binary search over that
-    (usually one-element) range only. Returns ``(table, scale)`` with
-    ``t = int((x - a) * scale)``.
+    ``table[t] = (lo, hi)``: the spans of the first and of the last parameter
+    of bucket ``t`` (the float just below its upper edge), found by one sweep
+    through the knots. The last row holds ``(top, top)``, ``top`` the last
+    non-empty span (the largest ``i`` with ``knots[i] < b``; ``b`` may be a
+    repeated knot of an unclamped vector). Returns ``(table, scale)``; a
+    parameter ``x`` falls in bucket ``int((x - a) * scale)``.
     """
     a = knots[degree]
     b = knots[n_ctrl]
+    top = n_ctrl - 1
+    while knots[top] >= b:
+        top -= 1
     n_buckets = 4 * (n_ctrl - degree)
-    table = np.empty(n_buckets + 1, dtype=np.int64)
+    table = np.empty((n_buckets + 1, 2), dtype=np.int64)
     step = (b - a) / n_buckets
+    s = degree
     for t in range(n_buckets):
-        table[t] = _span(knots, degree, n_ctrl, a + t * step)
-    table[n_buckets] = n_ctrl - 1
+        for e in range(2):
+            x = a + t * step if e == 0 else np.nextafter(a + (t + 1) * step, a)
+            while s < top and knots[s + 1] <= x:
+                s += 1
+            table[t, e] = s
+    table[n_buckets, 0] = top
+    table[n_buckets, 1] = top
     return table, n_buckets / (b - a)
 
 
 @_jit
-def _find(knots: Any, degree: int, n_ctrl: int, table: Any, scale: float, x: float) -> int:
-    """Span of ``x`` (P&T A2.1): bucket look-up, binary search in the bucket, exact fix-up.
+def _find(knots: Any, degree: int, table: Any, scale: float, x: float) -> int:
+    """Knot span of ``x`` (P&T A2.1): bucket look-up, then binary search inside the bucket.
 
-    Same result as :func:`_span` for every ``x``: the fix-up loops make it
-    independent of the rounding of the bucket index.
+    Returns the largest ``i`` in ``[degree, top]`` with ``knots[i] <= x``,
+    i.e. :func:`gnurbs.knots.find_span` (the right end of the domain belongs
+    to the last non-empty span ``top``, see :func:`_span_table`). The halving
+    is branch-free, and it is skipped when the bucket holds no knot (the
+    usual case); the two fix-up loops, almost never entered, make the result
+    exact whatever the rounding of the bucket index.
     """
     n_buckets = table.shape[0] - 1
-    t = int((x - knots[degree]) * scale)
-    t = min(max(t, 0), n_buckets - 1)
-    base = table[t]
-    n = table[t + 1] - base + 1
+    top = table[n_buckets, 0]
+    t = min(max(int((x - knots[degree]) * scale), 0), n_buckets - 1)
+    base = table[t, 0]
+    n = table[t, 1] - base + 1
     while n > 1:
         half = n >> 1
         mid = base + half
@@ -121,7 +125,7 @@ def _find(knots: Any, degree: int, n_ctrl: int, table: Any, scale: float, x: flo
         n -= half
     while base > degree and knots[base] > x:
         base -= 1
-    while base < n_ctrl - 1 and knots[base + 1] <= x:
+    while base < top and knots[base + 1] <= x:
         base += 1
     return base
 
@@ -354,79 +358,6 @@ def _store4(
 
 
 @_jit
-def _quotient(
-    out: Any,
-    i: int,
-    col: int,
-    n: int,
-    a0: float,
-    a1: float,
-    a2: float,
-    w0: float,
-    w1: float,
-    w2: float,
-    k: int,
-) -> None:
-    """``out[0..n, i, col]`` from homogeneous derivatives ``a`` and weight derivatives ``w``.
-
-    Quotient rule of P&T A4.2 (eq. 4.8) for ``n <= 2``; ``k = 0`` copies ``a``.
-    """
-    if k == 0:
-        out[0, i, col] = a0
-        if n > 0:
-            out[1, i, col] = a1
-        if n > 1:
-            out[2, i, col] = a2
-        return
-    inv = 1.0 / w0
-    c0 = a0 * inv
-    out[0, i, col] = c0
-    if n > 0:
-        c1 = (a1 - w1 * c0) * inv
-        out[1, i, col] = c1
-        if n > 1:
-            out[2, i, col] = (a2 - 2.0 * w1 * c1 - w2 * c0) * inv
-
-
-@_jit
-def _store_ders4(
-    out: Any,
-    i: int,
-    n: int,
-    dim: int,
-    k: int,
-    p0: float,
-    p1: float,
-    p2: float,
-    p3: float,
-    q0: float,
-    q1: float,
-    q2: float,
-    q3: float,
-    r0: float,
-    r1: float,
-    r2: float,
-    r3: float,
-) -> None:
-    """Cartesian derivatives ``out[0..n, i]`` (``n <= 2``) from lanes ``p, q, r = a, a', a''``."""
-    for d in range(dim):
-        wc = d if k == 0 else (dim if k == 1 else dim + d)
-        _quotient(
-            out,
-            i,
-            d,
-            n,
-            _lane(p0, p1, p2, p3, d),
-            _lane(q0, q1, q2, q3, d),
-            _lane(r0, r1, r2, r3, d),
-            _lane(p0, p1, p2, p3, wc),
-            _lane(q0, q1, q2, q3, wc),
-            _lane(r0, r1, r2, r3, wc),
-            k,
-        )
-
-
-@_jit
 def _rational_point(hd: Any, n_derivs: int, dim: int, k: int, binom: Any, out: Any, i: int) -> None:
     """Cartesian ``out[:, i, :]`` from homogeneous ``hd[:, :]`` (P&T A4.2, eq. 4.8).
 
@@ -504,7 +435,7 @@ def _curve_points(knots: Any, degree: int, h: Any, u: Any, dim: int, k: int, out
         coef = _taylor(knots, p, h, inv)
         for i in range(m):
             x = u[i]
-            s = _find(knots, p, n_ctrl, table, scale, x)
+            s = _find(knots, p, table, scale, x)
             t = x - 0.5 * (knots[s] + knots[s + 1])
             a0 = coef[s, p, 0]
             a1 = coef[s, p, 1]
@@ -523,7 +454,7 @@ def _curve_points(knots: Any, degree: int, h: Any, u: Any, dim: int, k: int, out
     dummy = np.empty((1, 1))
     for i in range(m):
         x = u[i]
-        s = _find(knots, p, n_ctrl, table, scale, x)
+        s = _find(knots, p, table, scale, x)
         _basis_levels(inv, knots, p, s, x, 0, nb, left, right, dummy)
         f = s - p
         a0 = a1 = a2 = a3 = 0.0
@@ -538,22 +469,23 @@ def _curve_points(knots: Any, degree: int, h: Any, u: Any, dim: int, k: int, out
 
 @_jit
 def _curve_ders_taylor(
-    knots: Any, degree: int, h: Any, u: Any, n_derivs: int, dim: int, k: int, out: Any
+    knots: Any, degree: int, h: Any, u: Any, n_derivs: int, dim: int, k: int, binom: Any, out: Any
 ) -> None:
     """Point and up to two derivatives by Horner's rule on the Taylor form (P&T A1.1, A4.2).
 
     Degree <= 3, ``n_derivs <= 2``, ``h``: (n_ctrl, 4); ``out``: (n_derivs +
     1, m, dim). Value, first and second derivative of the four homogeneous
-    lanes stay in registers.
+    lanes are accumulated in registers, then divided by :func:`_rational_point`.
     """
     p = degree
     n_ctrl = h.shape[0]
     m = u.shape[0]
     table, scale = _span_table(knots, p, n_ctrl)
     coef = _taylor(knots, p, h, _inv_table(knots, p, n_ctrl))
+    hd = np.empty((3, 4))
     for i in range(m):
         x = u[i]
-        s = _find(knots, p, n_ctrl, table, scale, x)
+        s = _find(knots, p, table, scale, x)
         t = x - 0.5 * (knots[s] + knots[s + 1])
         p0 = p1 = p2 = p3 = 0.0
         q0 = q1 = q2 = q3 = 0.0
@@ -571,25 +503,24 @@ def _curve_ders_taylor(
             p1 = p1 * t + coef[s, d, 1]
             p2 = p2 * t + coef[s, d, 2]
             p3 = p3 * t + coef[s, d, 3]
-        _store_ders4(
-            out,
-            i,
-            n_derivs,
-            dim,
-            k,
-            p0,
-            p1,
-            p2,
-            p3,
-            q0,
-            q1,
-            q2,
-            q3,
-            2.0 * r0,
-            2.0 * r1,
-            2.0 * r2,
-            2.0 * r3,
-        )
+        r0, r1, r2, r3 = 2.0 * r0, 2.0 * r1, 2.0 * r2, 2.0 * r3
+        if k == 1 and n_derivs == 2:
+            # NURBS: quotient rule of A4.2 on registers
+            w0 = _lane(p0, p1, p2, p3, dim)
+            w1 = _lane(q0, q1, q2, q3, dim)
+            w2 = _lane(r0, r1, r2, r3, dim)
+            inv = 1.0 / w0
+            for d in range(dim):
+                c0 = _lane(p0, p1, p2, p3, d) * inv
+                c1 = (_lane(q0, q1, q2, q3, d) - w1 * c0) * inv
+                out[0, i, d] = c0
+                out[1, i, d] = c1
+                out[2, i, d] = (_lane(r0, r1, r2, r3, d) - 2.0 * w1 * c1 - w2 * c0) * inv
+            continue
+        hd[0, 0], hd[0, 1], hd[0, 2], hd[0, 3] = p0, p1, p2, p3
+        hd[1, 0], hd[1, 1], hd[1, 2], hd[1, 3] = q0, q1, q2, q3
+        hd[2, 0], hd[2, 1], hd[2, 2], hd[2, 3] = r0, r1, r2, r3
+        _rational_point(hd, n_derivs, dim, k, binom, out, i)
 
 
 @_jit
@@ -617,7 +548,7 @@ def _curve_general(
     hd = np.zeros((n_derivs + 1, c))
     for i in range(m):
         x = u[i]
-        s = _find(knots, p, n_ctrl, table, scale, x)
+        s = _find(knots, p, table, scale, x)
         _basis_levels(inv, knots, p, s, x, nd + 1, nb, left, right, levels)
         f = s - p
         for kk in range(nd + 1):
@@ -646,8 +577,8 @@ def _surface_points(
     nv, lv, rv = np.empty(q + 1), np.empty(q + 1), np.empty(q + 1)
     dummy = np.empty((1, 1))
     for i in range(u.shape[0]):
-        su = _find(ku, p, n_u, tu, scu, u[i])
-        sv = _find(kv, q, n_v, tv, scv, v[i])
+        su = _find(ku, p, tu, scu, u[i])
+        sv = _find(kv, q, tv, scv, v[i])
         _basis_levels(iu, ku, p, su, u[i], 0, nu, lu, ru, dummy)
         _basis_levels(iv, kv, q, sv, v[i], 0, nv, lv, rv, dummy)
         fu = su - p
@@ -701,8 +632,8 @@ def _surface_general(
     hd = np.empty((n + 1, n + 1, c))
     skl = np.empty((n + 1, n + 1))
     for i in range(u.shape[0]):
-        su = _find(ku, p, n_u, tu, scu, u[i])
-        sv = _find(kv, q, n_v, tv, scv, v[i])
+        su = _find(ku, p, tu, scu, u[i])
+        sv = _find(kv, q, tv, scv, v[i])
         _basis_ders(ku, p, su, u[i], n, du, ndu_u, au, lu, ru)
         _basis_ders(kv, q, sv, v[i], n, dv, ndu_v, av, lv, rv)
         fu = su - p
@@ -747,11 +678,11 @@ def _grid_points(
     sv = np.empty(m_v, dtype=np.int64)
     bv = np.empty((m_v, q + 1))
     for j in range(m_v):
-        sv[j] = _find(kv, q, n_v, tv, scv, v[j])
+        sv[j] = _find(kv, q, tv, scv, v[j])
         _basis_levels(iv, kv, q, sv[j], v[j], 0, bv[j], lv, rv, dummy)
     r = np.empty((n_v, 4))
     for i in range(u.shape[0]):
-        su = _find(ku, p, n_u, tu, scu, u[i])
+        su = _find(ku, p, tu, scu, u[i])
         _basis_levels(iu, ku, p, su, u[i], 0, nu, lu, ru, dummy)
         fu = su - p
         for jv in range(n_v):
@@ -805,13 +736,13 @@ def _grid_general(
     sv = np.empty(m_v, dtype=np.int64)
     dv = np.empty((m_v, n + 1, q + 1))
     for j in range(m_v):
-        sv[j] = _find(kv, q, n_v, tv, scv, v[j])
+        sv[j] = _find(kv, q, tv, scv, v[j])
         _basis_ders(kv, q, sv[j], v[j], n, dv[j], ndu_v, av, lv, rv)
     r = np.empty((n + 1, n_v, c))
     hd = np.empty((n + 1, n + 1, c))
     skl = np.empty((n + 1, n + 1))
     for i in range(u.shape[0]):
-        su = _find(ku, p, n_u, tu, scu, u[i])
+        su = _find(ku, p, tu, scu, u[i])
         _basis_ders(ku, p, su, u[i], n, du, ndu_u, au, lu, ru)
         fu = su - p
         for a in range(n + 1):
@@ -904,7 +835,7 @@ def curve_derivatives(
     >>> bool(np.isclose(np.hypot(*d[0, 0]), 1.0)), bool(np.isclose(d[0, 0] @ d[1, 0], 0.0))
     (True, True)
     """
-    if _numba is None:  # pragma: no cover
+    if _numba is None:
         from ._homogeneous import rational_derivatives
         from .curve import _curve_hders
 
@@ -924,7 +855,7 @@ def curve_derivatives(
         return out.reshape((1, *shape, dim))
     if h4 is not None and p <= 3 and m > 4 * h4.shape[0]:
         out = np.empty((n + 1, m, dim))
-        _curve_ders_taylor(k, p, h4, x, n, dim, n_weight_columns, out)
+        _curve_ders_taylor(k, p, h4, x, n, dim, n_weight_columns, _binom(n), out)
     else:
         out = np.empty((n + 1, m, dim))
         _curve_general(k, p, _f64(h), x, n, dim, n_weight_columns, _binom(n), out)
@@ -969,7 +900,7 @@ def surface_derivatives(
     ndarray, shape (n + 1, n + 1, m, dim)
         ``[a, b, i]`` is ``d^(a+b) S / du^a dv^b`` at ``(u[i], v[i])``.
     """
-    if _numba is None:  # pragma: no cover
+    if _numba is None:
         from ._homogeneous import rational_surface_derivatives
         from .surface import _surface_hders
 

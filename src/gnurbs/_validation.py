@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from typing import Any
 
-import jax
 import numpy as np
+from jax.core import Tracer
 from numpy.typing import NDArray
 
 from ._errors import ControlPointError, ShapeError, WeightError
@@ -15,7 +15,7 @@ __all__ = ["is_traced", "as_control_points", "as_weights", "frozen"]
 
 def is_traced(*values: Any) -> bool:
     """True when any value is a JAX tracer (inside ``jit``, ``grad``, ``vmap``...)."""
-    return any(isinstance(v, jax.core.Tracer) for v in values)
+    return any(isinstance(v, Tracer) for v in values)
 
 
 def frozen(a: NDArray[Any]) -> NDArray[Any]:

@@ -68,8 +68,8 @@ def _basis_kernel(knots: Any, degree: int, u: Any, span: Any, xp: Any) -> Any:
     ``N[span - p + j, p](u)`` for ``j = 0..p``.
     """
     p = degree
-    left = [None] + [u - knots[span + 1 - j] for j in range(1, p + 1)]
-    right = [None] + [knots[span + j] - u for j in range(1, p + 1)]
+    left: list[Any] = [None] + [u - knots[span + 1 - j] for j in range(1, p + 1)]
+    right: list[Any] = [None] + [knots[span + j] - u for j in range(1, p + 1)]
     n = [xp.ones_like(u)]
     for j in range(1, p + 1):
         saved = xp.zeros_like(u)
@@ -95,8 +95,8 @@ def _basis_derivatives_kernel(
     p = degree
     zero = xp.zeros_like(u)
     ndu: dict[tuple[int, int], Any] = {(0, 0): xp.ones_like(u)}
-    left = [None] + [u - knots[span + 1 - j] for j in range(1, p + 1)]
-    right = [None] + [knots[span + j] - u for j in range(1, p + 1)]
+    left: list[Any] = [None] + [u - knots[span + 1 - j] for j in range(1, p + 1)]
+    right: list[Any] = [None] + [knots[span + j] - u for j in range(1, p + 1)]
     for j in range(1, p + 1):
         saved = zero
         for r in range(j):

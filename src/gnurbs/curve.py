@@ -171,7 +171,7 @@ class Curve:
     # -- evaluation --
     def _params(self, u: Any) -> tuple[Any, Any]:
         if is_traced(u, self.knots, self.control_points, self.weights):
-            _config.ensure_x64()
+            _config.require_x64()
             return jnp.asarray(u, dtype=jnp.float64), jnp
         return check_parameters(u, self.domain), np
 

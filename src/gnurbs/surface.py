@@ -58,8 +58,8 @@ def _grid_hders(knots_u: Any, knots_v: Any, p: int, q: int, h: Any, u: Any, v: A
     rows = []
     for a in range(n + 1):
         # contract u first: (m_u, n_v, c)
-        r = 0.0
-        for i in range(p + 1):
+        r = nu[a, :, 0, None, None] * h[su - p]
+        for i in range(1, p + 1):
             r = r + nu[a, :, i, None, None] * h[su - p + i]
         row = []
         for b in range(n + 1):
@@ -198,7 +198,7 @@ class Surface:
     # -- evaluation --
     def _setup(self, u: Any, v: Any) -> tuple[Any, Any, Any, Any, Any]:
         if is_traced(u, v, *self.knots, self.control_points, self.weights):
-            _config.ensure_x64()
+            _config.require_x64()
             w = None if self.weights is None else jnp.asarray(self.weights)
             h = to_homogeneous(jnp.asarray(self.control_points), w, jnp)
             ku, kv = (jnp.asarray(k) for k in self.knots)
@@ -314,7 +314,8 @@ class Surface:
             vals, span = basis_functions(ku, p, [u])
             hh = np.tensordot(vals[0], h[span[0] - p : span[0] + 1], axes=(0, 0))
             return Curve._from_homogeneous(q, kv, hh, self.dim, self.n_weight_columns)
-        vals, span = basis_functions(kv, q, [v])
+        assert v is not None
+        vals, span = basis_functions(kv, q, [float(v)])
         hh = np.tensordot(vals[0], h[:, span[0] - q : span[0] + 1], axes=(0, 1))
         return Curve._from_homogeneous(p, ku, hh, self.dim, self.n_weight_columns)
 
@@ -369,7 +370,11 @@ class Surface:
 
         if (u is None) == (v is None):
             raise ParameterError("remove_knot needs exactly one of u= or v=")
-        axis, t = (0, u) if u is not None else (1, v)
+        if u is not None:
+            axis, t = 0, float(u)
+        else:
+            assert v is not None
+            axis, t = 1, float(v)
         got: list[int] = []
 
         def fn(p: int, k: Any, h: Any, ax: int) -> Any:

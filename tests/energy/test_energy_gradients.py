@@ -84,8 +84,9 @@ def _check(functional, geometry, seed):
     for group in _groups(geometry):
         d = _direction(geometry, group, rng)
         exact = _dot(rev, d)
-        h = 1e-5
-        fd = (float(f(_axpy(geometry, h, d))) - float(f(_axpy(geometry, -h, d)))) / (2 * h)
+        h = 1e-4  # fourth-order central difference: error ~ h^4, rounding ~ 1e-16 / h
+        fs = [float(f(_axpy(geometry, j * h, d))) for j in (-2, -1, 1, 2)]
+        fd = (fs[0] - 8 * fs[1] + 8 * fs[2] - fs[3]) / (12 * h)
         gnorm = np.sqrt(_dot(rev, jax.tree_util.tree_map(np.asarray, rev)))
         tol = 1e-6 * max(abs(exact), 1e-3 * gnorm * np.sqrt(_dot(d, d)), 1e-10)
         assert abs(fd - exact) <= tol, (group, fd, exact)

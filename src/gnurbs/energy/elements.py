@@ -4,13 +4,12 @@ Every knot span ``[t_s, t_{s+1}]`` of a degree-``p`` curve is a rational Bezier
 element. Its homogeneous Bezier coefficients are ``Q_e = M_e H_e`` where
 ``H_e`` are the ``p + 1`` homogeneous control points on the span and
 ``M_e = M(t_{s-p+1}, ..., t_{s+p})`` is the extraction matrix of Xie & Qin
-eq. 7 (for surfaces one matrix per direction, eq. 8). ``M_e`` is computed from
-the basis derivatives at the span's left end (P&T A2.3 with the span index
-given, not searched) and the constant Taylor-to-Bernstein matrix
-
-``Q_i = sum_{k <= i} binom(i, k) (p - k)! / p! * L^k N^(k)(t_s)``, ``L = t_{s+1} - t_s``,
-
-so it is a differentiable function of the knots with no division by the span
+eq. 7 (for surfaces one matrix per direction, eq. 8). On span ``s`` every
+B-spline basis function is a polynomial of degree ``p``, so ``M_e`` follows
+from the basis values at ``p + 1`` fixed nodes ``t_s + L x_j``
+(``L = t_{s+1} - t_s``; P&T A2.2 with the span index given, not searched)
+and the constant inverse Bernstein-Vandermonde matrix, ``M_e = V^-1 N_e``;
+it is a differentiable function of the knots with no division by the span
 length. The Bernstein polynomials and their derivatives at the quadrature
 nodes on ``[0, 1]`` are tabulated once; at run time an element costs one
 small matrix product (Xie & Qin, Sec. 5.1). Derivatives with respect to the
@@ -25,7 +24,7 @@ so its contribution and its gradients are exactly 0, never NaN.
 from __future__ import annotations
 
 from functools import lru_cache
-from math import comb, factorial
+from math import comb
 from typing import Any, NamedTuple
 
 import jax.numpy as jnp
@@ -33,7 +32,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._homogeneous import rational_derivatives, to_homogeneous
-from ..basis import _basis_derivatives_kernel
+from ..basis import _basis_kernel
 from .quadrature import Rule
 
 __all__ = [
@@ -48,15 +47,21 @@ __all__ = [
 
 
 @lru_cache(maxsize=64)
-def _taylor_to_bezier(degree: int) -> NDArray[np.float64]:
-    """``T[i, k] = binom(i, k) (p - k)! / p!`` for ``k <= i``: Bezier points from ``B^(k)(0)``."""
+def _interpolation(degree: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Nodes ``x_j`` on [0, 1] (Chebyshev-Lobatto) and the inverse Bernstein-Vandermonde matrix.
+
+    A polynomial of degree ``p`` with values ``f_j = f(x_j)`` has Bernstein
+    coefficients ``Q = V^-1 f`` with ``V[j, i] = B_{i,p}(x_j)``.
+    """
     p = degree
-    t = np.zeros((p + 1, p + 1))
-    for i in range(p + 1):
-        for k in range(i + 1):
-            t[i, k] = comb(i, k) * factorial(p - k) / factorial(p)
-    t.setflags(write=False)
-    return t
+    if p == 0:
+        x = np.array([0.5])
+    else:
+        x = 0.5 * (1.0 - np.cos(np.pi * np.arange(p + 1) / p))
+    vinv = np.linalg.inv(bernstein_table(p, x, 0)[0])
+    x.setflags(write=False)
+    vinv.setflags(write=False)
+    return x, vinv
 
 
 def bernstein_table(degree: int, nodes: NDArray[np.float64], n_derivs: int) -> NDArray[np.float64]:
@@ -108,9 +113,10 @@ def extraction_matrices(degree: int, knots: Any, *, xp: Any = jnp) -> Any:
     spans = _spans(p, n_ctrl)
     a = knots[spans]
     length = knots[spans + 1] - a
-    nd = _basis_derivatives_kernel(knots, p, a, spans, p, xp)  # (p + 1, n_el, p + 1)
-    powers = length[None, :] ** xp.arange(p + 1, dtype=np.float64)[:, None]
-    return xp.einsum("ik,ke,kej->eij", xp.asarray(_taylor_to_bezier(p)), powers, nd)
+    x, vinv = _interpolation(p)
+    u = a[:, None] + length[:, None] * xp.asarray(x)[None, :]
+    values = _basis_kernel(knots, p, u, spans[:, None], xp)  # (n_el, p + 1 nodes, p + 1)
+    return xp.einsum("ij,ejk->eik", xp.asarray(vinv), values)
 
 
 def bezier_elements(geometry: Any) -> Any:
@@ -222,9 +228,8 @@ def curve_samples(curve: Any, rule: Rule, n_derivs: int) -> CurveSamples:
     live, inv, u, w = _span_data(p, knots, rule)
     q = jnp.where(live[:, None, None], q, jnp.asarray(_standin((p + 1,), dim, k))[None])
     table = jnp.asarray(bernstein_table(p, rule.nodes, n_derivs))
-    hd = jnp.stack(
-        [jnp.einsum("gi,eic->egc", table[j], q) * (inv**j)[:, None, None] for j in range(n_derivs + 1)]
-    )
+    scale = inv[None, :] ** jnp.arange(n_derivs + 1, dtype=np.float64)[:, None]  # (n+1, n_el)
+    hd = jnp.einsum("kgi,eic->kegc", table, q) * scale[:, :, None, None]
     return CurveSamples(rational_derivatives(hd, dim, k, jnp), u, w)
 
 

@@ -1,0 +1,151 @@
+"""Degrees of freedom, reduction, cyclic knots, constraints, least motion, composition."""
+
+from __future__ import annotations
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+from energy_helpers import random_curve, random_surface, sphere
+
+import gnurbs
+from gnurbs import energy
+from gnurbs.energy import Dof, Reduction
+
+
+def test_pack_unpack_round_trip_and_masks():
+    s = random_surface(1, degrees=(2, 2), n_ctrl=(4, 5), kind="nurbs")
+    dof = Dof(s, control_points=[[1, 2], [2, 2]], weights=False, knots=("interior", None))
+    # 2 points x 3 coordinates + interior u knots (n_u - p - 1 = 1)
+    assert dof.n_free == 2 * 3 + 1
+    x = dof.pack(s)
+    np.testing.assert_allclose(x[:3], s.control_points[1, 2])
+    s2 = dof.unpack(x + 0.1)
+    moved = np.asarray(s2.control_points) - s.control_points
+    assert np.count_nonzero(moved) == 6
+    np.testing.assert_allclose(np.asarray(s2.knots[0])[3], s.knots[0][3] + 0.1)
+    np.testing.assert_allclose(np.asarray(s2.knots[1]), s.knots[1])
+    # end knots are kept by default
+    c = random_curve(2, degree=3, n_ctrl=7, dim=2)
+    d = Dof(c)
+    assert d.n_free == 7 * 2 + 7 + 3
+
+
+def test_gradient_over_free_vector_matches_geometry_gradient():
+    c = random_curve(3, degree=3, n_ctrl=6, dim=3, kind="gnurbs")
+    dof = Dof(c, weights=np.array([True, False, True, False, True, False]))
+    f = energy.curvature_variation.using(n_gauss=4)
+    gx = jax.grad(dof.objective(f._fn))(dof.pack(c))
+    gg = jax.grad(f._fn)(c)
+    np.testing.assert_allclose(gx, dof.pack(gg), rtol=1e-13, atol=1e-13)
+
+
+def test_cyclic_reduction_keeps_periodicity():
+    """A periodic cubic (wrapped control points, cyclic knots) stays periodic after any z."""
+    p, n_distinct = 3, 6
+    ang = np.linspace(0, 2 * np.pi, n_distinct, endpoint=False)
+    base = np.stack([np.cos(ang), np.sin(ang)], 1)
+    cp = np.concatenate([base, base[:p]])
+    n_ctrl = n_distinct + p
+    knots = np.arange(n_ctrl + p + 1, dtype=float) - p
+    c = gnurbs.Curve(p, knots, cp)
+    dof = Dof(c, knots="all")
+    a, b = energy.cyclic_constraints(dof)
+    red = Reduction(dof, a, b)
+    z = red.pack(c) + 0.05 * np.random.default_rng(0).normal(size=red.n_reduced)
+    c2 = red.unpack(z)
+    k2 = np.asarray(c2.knots)
+    period = k2[n_ctrl] - k2[p]
+    np.testing.assert_allclose(k2[n_distinct:] - k2[:-n_distinct], period, atol=1e-12)
+    np.testing.assert_allclose(np.asarray(c2.control_points)[-p:], np.asarray(c2.control_points)[:p])
+    # closed and C2 at the seam: compare ends by an independent host evaluation
+    c2h = gnurbs.Curve(p, k2, np.asarray(c2.control_points))
+    d0 = c2h.derivatives(np.array([k2[p], k2[n_ctrl]]), 2)
+    np.testing.assert_allclose(d0[:, 0], d0[:, 1], atol=1e-10)
+
+
+def test_linear_constraint_by_reduction():
+    c = random_curve(4, degree=2, n_ctrl=5, dim=2, kind="bspline")
+    dof = Dof(c, knots=None)
+    # keep the first control point's x equal to the last one's y
+    a = np.zeros((1, dof.n_full))
+    a[0, dof.position("control_points", (0, 0))] = 1
+    a[0, dof.position("control_points", (4, 1))] = -1
+    red = Reduction(dof, a, [0.0])
+    assert red.n_reduced == dof.n_free - 1
+    g = red.unpack(jnp.ones(red.n_reduced))
+    assert float(g.control_points[0, 0]) == pytest.approx(float(g.control_points[4, 1]), abs=1e-14)
+
+
+def test_constraint_jacobians_against_finite_differences():
+    s = random_surface(5, degrees=(2, 2), n_ctrl=(3, 4), kind="nurbs")
+    dof = Dof(s)
+    x = np.asarray(dof.pack(s))
+    for con in (
+        energy.point_constraint([0.1, 0.2, 0.3], 0.3, 0.6),
+        energy.normal_constraint([0, 0, 1], 0.4, 0.5),
+        energy.area_constraint(1.0, n_gauss=3),
+    ):
+        r, jac = con.jacobian(s, dof)
+        f = jax.jit(lambda xx, con=con: con(dof.unpack(xx)))
+        h = 1e-6
+        rng = np.random.default_rng(0)
+        for _ in range(2):
+            d = rng.normal(size=x.size)
+            fd = (np.asarray(f(x + h * d)) - np.asarray(f(x - h * d))) / (2 * h)
+            np.testing.assert_allclose(np.asarray(jac) @ d, fd, rtol=1e-6, atol=1e-7)
+    # residual values, checked independently
+    r = energy.point_constraint([0.1, 0.2, 0.3], 0.3, 0.6)(s)
+    np.testing.assert_allclose(r, s.evaluate([0.3], [0.6])[0] - [0.1, 0.2, 0.3], atol=1e-14)
+    sph = sphere(1.0)
+    assert float(energy.area_constraint(4 * np.pi, n_gauss=12)(sph)[0]) == pytest.approx(0, abs=1e-10)
+
+
+def test_least_motion_by_hand():
+    c0 = random_curve(6, degree=2, n_ctrl=4, dim=2, kind="nurbs")
+    cp = np.asarray(c0.control_points) + np.array([[0, 0], [0.1, 0], [0, -0.2], [0, 0]])
+    w = np.asarray(c0.weights) + np.array([0, 0, 0.3, 0])
+    k = np.asarray(c0.knots).copy()
+    k[3] += 0.05
+    c = gnurbs.Curve(2, k, cp, w)
+    sigma = np.array([[1.0], [2.0], [3.0], [4.0]])  # per point
+    f = energy.least_motion(c0, control_points=sigma, weights=5.0, knots=7.0)
+    expected = 2.0 * 0.01 + 3.0 * 0.04 + 5.0 * 0.09 + 7.0 * 0.0025
+    assert f(c) == pytest.approx(expected, rel=1e-13)
+    dof = Dof(c0, control_points=[1], weights=False, knots=None)
+    assert energy.least_motion(c0, dof=dof)(c) == pytest.approx(0.01, rel=1e-13)
+
+
+def test_hold_functionals_vanish_at_reference_and_detect_motion():
+    s0 = random_surface(7, degrees=(2, 2), n_ctrl=(3, 3))
+    cp = np.asarray(s0.control_points).copy()
+    cp[1, 1, 2] += 0.2
+    s1 = gnurbs.Surface(s0.degrees, s0.knots, cp, s0.weights)
+    u, v = [0.5], [0.5]
+    for make in (energy.hold_position, energy.hold_normal, energy.hold_curvature):
+        assert make(s0, u, v)(s0) == pytest.approx(0.0, abs=1e-24)
+        assert make(s0, u, v)(s1) > 1e-6
+    # position at (u, v): an independent value from host evaluation
+    d = s1.evaluate(u, v) - s0.evaluate(u, v)
+    assert energy.hold_position(s0, u, v, stiffness=3.0)(s1) == pytest.approx(3 * np.sum(d**2))
+    c0 = random_curve(8, degree=3, n_ctrl=5, dim=2)
+    c1 = gnurbs.Curve(3, c0.knots, np.asarray(c0.control_points) * 1.1, c0.weights)
+    x = np.linspace(0.1, 0.9, 3)
+    kap0, kap1 = c0.curvature(x), c1.curvature(x)  # host, independent of the energy module
+    got = energy.hold_curvature(c0, x)(c1)
+    assert got == pytest.approx(np.sum((kap1 - kap0) ** 2), rel=1e-10)
+    assert energy.hold_position(c0, n_gauss=4)(c0) == pytest.approx(0.0, abs=1e-24)
+
+
+def test_functional_algebra():
+    c = random_curve(9, degree=3, n_ctrl=5, dim=2)
+    a = energy.curvature_variation(c)
+    b = energy.arc_length(c)
+    f = 1.0 * energy.curvature_variation + 0.1 * energy.least_motion(c) - 2 * energy.arc_length
+    assert f(c) == pytest.approx(a - 2 * b, rel=1e-13)
+    g = sum([energy.arc_length, energy.arc_length / 2])
+    assert g(c) == pytest.approx(1.5 * b, rel=1e-13)
+    assert isinstance(energy.curvature_variation(c), float)
+    val, grad = f.value_and_grad(c)
+    assert float(val) == pytest.approx(a - 2 * b, rel=1e-13)
+    assert grad.knots.shape == c.knots.shape

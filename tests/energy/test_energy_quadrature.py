@@ -1,0 +1,86 @@
+"""Quadrature rules, the end-singular case of Xie & Qin Fig. 3, zero-length spans."""
+
+from __future__ import annotations
+
+import jax.numpy as jnp
+import numpy as np
+import pytest
+
+import gnurbs
+from gnurbs import energy
+from gnurbs.energy import quadrature as q
+
+
+@pytest.mark.parametrize("n", [1, 2, 5, 9])
+def test_gauss_exact_for_degree_2n_minus_1(n):
+    r = q.gauss_legendre(n)
+    for k in range(2 * n):
+        assert np.sum(r.weights * r.nodes**k) == pytest.approx(1 / (k + 1), rel=1e-14)
+
+
+def test_simpson_exact_for_cubics_and_samples_ends():
+    r = q.simpson(4)
+    assert r.nodes[0] == 0.0 and r.nodes[-1] == 1.0
+    for k in range(4):
+        assert np.sum(r.weights * r.nodes**k) == pytest.approx(1 / (k + 1), rel=1e-14)
+
+
+def test_fig3_singular_at_span_ends():
+    """Integrand singular at both ends of the span: Gauss converges slowly, the fallbacks do not.
+
+    ``int_0^1 x^-1/2 + (1 - x)^-1/2 dx = 4`` and ``int_0^1 (x (1 - x))^-1/2 dx = pi``.
+    """
+    f = lambda x: x**-0.5 + (1 - x) ** -0.5  # noqa: E731
+    g = q.gauss_legendre(8)
+    assert abs(np.sum(g.weights * f(g.nodes)) - 4) > 1e-2
+    r = q.graded(8, 16)
+    assert abs(np.sum(r.weights * f(r.nodes)) - 4) < 1e-6
+    assert abs(q.adaptive(f, 0.0, 1.0, tol=1e-10) - 4) < 1e-9
+    h = lambda x: (x * (1 - x)) ** -0.5  # noqa: E731
+    assert abs(q.adaptive(h, 0.0, 1.0, tol=1e-10) - np.pi) < 1e-9
+
+
+def test_fig3_case_through_a_registered_functional():
+    """A user integrand singular at the span ends of a line, integrated with a graded rule."""
+    line = gnurbs.Curve(1, [0, 0, 1, 1], [[0.0, 0.0], [1.0, 0.0]])
+    f = energy.register(
+        lambda s: (s.ders[0][..., 0] * (1 - s.ders[0][..., 0])) ** -0.5, n_derivs=0, name="fig3"
+    )
+    assert abs(f(line, n_gauss=8) - np.pi) > 1e-2  # plain Gauss is poor
+    assert f(line, rule=q.graded(8, 18)) == pytest.approx(np.pi, abs=1e-6)
+
+
+def test_integrate_traced_breaks_and_zero_pieces():
+    import jax
+
+    breaks = jnp.array([0.0, 0.3, 0.3, 1.0])  # a zero-length piece
+    val = q.integrate(lambda t: t**3, breaks, q.gauss_legendre(2), jnp)
+    assert float(val) == pytest.approx(0.25, rel=1e-14)
+    g = jax.grad(lambda b: q.integrate(lambda t: t**3, b, q.gauss_legendre(2), jnp))(breaks)
+    np.testing.assert_allclose(g, [0.0, 0.0, 0.0, 1.0], atol=1e-14)  # d/db int_0^b t^3 = b^3
+
+
+def test_zero_length_spans_contribute_nothing():
+    # the same cubic with and without a doubled, then tripled, interior knot
+    c = gnurbs.Curve(3, [0, 0, 0, 0, 1, 1, 1, 1], [[0, 0], [1, 2], [2, -1], [3, 0]])
+    from energy_helpers import insert_knot
+
+    c2 = insert_knot(insert_knot(c, 0.4), 0.4)
+    ref = energy.curvature_energy(c, n_gauss=10)
+    assert energy.curvature_energy(c2, n_gauss=10) == pytest.approx(ref, rel=1e-12)
+    c3 = insert_knot(c2, 0.4)  # multiplicity 3 = degree: two zero-length spans
+    assert energy.curvature_energy(c3, n_gauss=10) == pytest.approx(ref, rel=1e-12)
+
+
+def test_bad_options():
+    from gnurbs import ParameterError
+
+    with pytest.raises(ParameterError, match="n_gauss"):
+        q.gauss_legendre(0)
+    with pytest.raises(ParameterError, match="even"):
+        q.simpson(3)
+    c = gnurbs.Curve(1, [0, 0, 1, 1], [[0.0, 0.0], [1.0, 0.0]])
+    with pytest.raises(ParameterError, match="measure"):
+        energy.arc_length(c, measure="area")
+    with pytest.raises(ParameterError, match="option"):
+        energy.arc_length.using(bogus=1)
