@@ -303,7 +303,8 @@ def test_x64_enabled_on_import_in_a_fresh_process():
 
     Policy (``gnurbs._config``): gnurbs computes in float64; ``import gnurbs``
     calls ``jax.config.update("jax_enable_x64", True)``, and the JAX entry
-    points (traced ``Curve``/``Surface`` evaluation) check it with ``require_x64()``. A fresh process is used because the setting is process-wide.
+    points (traced ``Curve``/``Surface`` evaluation) check it with
+    ``require_x64()``. A fresh process is used: the setting is process-wide.
     """
     res = subprocess.run(
         [sys.executable, "-c", _X64_SCRIPT], capture_output=True, text=True, timeout=120, check=True
