@@ -24,15 +24,18 @@ against gnurbs on the points it evaluated (``ok`` column) before timing.
 
 Each time is the median of several repeats after one warm-up call; the
 contenders of one case run interleaved repeat by repeat, so that load from
-other processes hits all of them alike. The first call of each gnurbs case
-is reported separately: by default numba's cache goes to a fresh temporary
-folder, so that first call includes compilation (``--warm-cache`` uses the
-project's normal ``__pycache__``, as users see it on a second run).
+other processes hits all of them alike; the garbage collector is run before
+and disabled during each timed call (as ``timeit`` does). The first call of
+each gnurbs case is reported separately: by default numba's cache goes to a
+fresh temporary folder, so that first call includes compilation
+(``--warm-cache`` uses the project's normal ``__pycache__``, as users see it
+on a second run).
 """
 
 from __future__ import annotations
 
 import argparse
+import gc
 import os
 import statistics
 import sys
@@ -90,9 +93,14 @@ def _run(contenders: list[Contender], repeats: int, setup: Callable[[], Any] | N
         for c in live:
             if setup is not None:
                 setup()
-            t0 = time.perf_counter()
-            c.fn()  # type: ignore[misc]
-            c.times.append(time.perf_counter() - t0)
+            gc.collect()
+            gc.disable()  # as timeit does: no collector pauses left by another library
+            try:
+                t0 = time.perf_counter()
+                c.fn()  # type: ignore[misc]
+                c.times.append(time.perf_counter() - t0)
+            finally:
+                gc.enable()
 
 
 def _first_call(fn: Callable[[], Any]) -> float:

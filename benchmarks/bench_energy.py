@@ -59,7 +59,7 @@ def run(repeat: int) -> list[tuple[str, int, float, float, float, float]]:
         eye = np.eye(n)
         h = 1e-6
 
-        def fd(f=f, n=n, eye=eye):
+        def fd(f=f, n=n, eye=eye, h=h):
             g = np.empty(n)
             for i in range(n):
                 g[i] = (float(f(x0 + h * eye[i])) - float(f(x0 - h * eye[i]))) / (2 * h)
@@ -83,11 +83,15 @@ def main() -> None:
     args = parser.parse_args()
     rows = run(args.repeat)
     print(f"device: {jax.devices()[0].platform}; bicubic NURBS, 10 x 13 patches, n_gauss = 4")
-    print(f"{'functional':<22}{'n_free':>8}{'AD value+grad':>16}{'central FD':>14}"
-          f"{'speed-up':>10}{'max rel diff':>14}")
+    print(
+        f"{'functional':<22}{'n_free':>8}{'AD value+grad':>16}{'central FD':>14}"
+        f"{'speed-up':>10}{'max rel diff':>14}"
+    )
     for name, n, t_ad, t_fd, ratio, err in rows:
-        print(f"{name:<22}{n:>8}{t_ad * 1e3:>13.2f} ms{t_fd * 1e3:>11.0f} ms{ratio:>9.0f}x"
-              f"{err:>14.1e}")
+        print(
+            f"{name:<22}{n:>8}{t_ad * 1e3:>13.2f} ms{t_fd * 1e3:>11.0f} ms{ratio:>9.0f}x"
+            f"{err:>14.1e}"
+        )
 
 
 if __name__ == "__main__":

@@ -76,8 +76,8 @@ def _span_table(knots: Any, degree: int, n_ctrl: int) -> Any:
     """Span ranges of ``4 (n_ctrl - degree)`` equal buckets of the domain ``[a, b]``.
 
     ``table[t] = (lo, hi)``: the spans of the first and of the last parameter
-    of bucket ``t`` (the float just below its upper edge), found by one sweep
-    through the knots. The last row holds ``(top, top)``, ``top`` the last
+    of bucket ``t`` (the largest float below its upper edge), found by one
+    sweep through the knots. The last row holds ``(top, top)``, ``top`` the last
     non-empty span (the largest ``i`` with ``knots[i] < b``; ``b`` may be a
     repeated knot of an unclamped vector). Returns ``(table, scale)``; a
     parameter ``x`` falls in bucket ``int((x - a) * scale)``.
@@ -92,11 +92,14 @@ def _span_table(knots: Any, degree: int, n_ctrl: int) -> Any:
     step = (b - a) / n_buckets
     s = degree
     for t in range(n_buckets):
-        for e in range(2):
-            x = a + t * step if e == 0 else np.nextafter(a + (t + 1) * step, a)
-            while s < top and knots[s + 1] <= x:
-                s += 1
-            table[t, e] = s
+        lo = a + t * step
+        while s < top and knots[s + 1] <= lo:
+            s += 1
+        table[t, 0] = s
+        hi = a + (t + 1) * step  # spans of the floats below hi: knots strictly below
+        while s < top and knots[s + 1] < hi:
+            s += 1
+        table[t, 1] = s
     table[n_buckets, 0] = top
     table[n_buckets, 1] = top
     return table, n_buckets / (b - a)

@@ -73,8 +73,11 @@ def random_curve(seed: int, *, degree: int = 3, n_ctrl: int = 6, dim: int = 3, k
     inner = np.sort(rng.uniform(0.15, 0.85, n_ctrl - degree - 1))
     knots = np.concatenate([[0.0] * (degree + 1), inner, [1.0] * (degree + 1)])
     cp = rng.normal(size=(n_ctrl, dim))
-    w = {"bspline": None, "nurbs": rng.uniform(0.6, 1.6, n_ctrl),
-         "gnurbs": rng.uniform(0.6, 1.6, (n_ctrl, dim))}[kind]
+    w = {
+        "bspline": None,
+        "nurbs": rng.uniform(0.6, 1.6, n_ctrl),
+        "gnurbs": rng.uniform(0.6, 1.6, (n_ctrl, dim)),
+    }[kind]
     return gnurbs.Curve(degree, knots, cp, w)
 
 

@@ -100,7 +100,9 @@ def test_twisted_cubic_torsion():
         return -3.0 * (36 * t**3 + 18 * t) / (9 * t**4 + 9 * t**2 + 1) ** 2
 
     quad = lambda f: integrate.quad(f, 0, 1, epsabs=1e-14, epsrel=1e-13)[0]  # noqa: E731
-    assert energy.torsion_energy(c, n_gauss=30) == pytest.approx(quad(lambda t: tau(t) ** 2), rel=1e-11)
+    assert energy.torsion_energy(c, n_gauss=30) == pytest.approx(
+        quad(lambda t: tau(t) ** 2), rel=1e-11
+    )
     got = energy.torsion_energy(c, measure="arc_length", n_gauss=30)
     assert got == pytest.approx(quad(lambda t: tau(t) ** 2 * speed(t)), rel=1e-11)
     got = energy.torsion_variation(c, n_gauss=30)
@@ -145,7 +147,7 @@ def test_derivative_energy_against_scipy():
     for order in range(4):
         dsp = sp.derivative(order) if order else sp
         ref = sum(
-            integrate.quad(lambda t: float(np.sum(dsp(t) ** 2)), a, b, epsabs=1e-14)[0]
+            integrate.quad(lambda t, dsp=dsp: float(np.sum(dsp(t) ** 2)), a, b, epsabs=1e-14)[0]
             for a, b in [(0, 0.3), (0.3, 0.5), (0.5, 1)]
         )
         assert energy.derivative_energy(c, order=order, n_gauss=4) == pytest.approx(ref, rel=1e-12)

@@ -57,7 +57,9 @@ def test_cyclic_reduction_keeps_periodicity():
     k2 = np.asarray(c2.knots)
     period = k2[n_ctrl] - k2[p]
     np.testing.assert_allclose(k2[n_distinct:] - k2[:-n_distinct], period, atol=1e-12)
-    np.testing.assert_allclose(np.asarray(c2.control_points)[-p:], np.asarray(c2.control_points)[:p])
+    np.testing.assert_allclose(
+        np.asarray(c2.control_points)[-p:], np.asarray(c2.control_points)[:p]
+    )
     # closed and C2 at the seam: compare ends by an independent host evaluation
     c2h = gnurbs.Curve(p, k2, np.asarray(c2.control_points))
     d0 = c2h.derivatives(np.array([k2[p], k2[n_ctrl]]), 2)
@@ -98,7 +100,9 @@ def test_constraint_jacobians_against_finite_differences():
     r = energy.point_constraint([0.1, 0.2, 0.3], 0.3, 0.6)(s)
     np.testing.assert_allclose(r, s.evaluate([0.3], [0.6])[0] - [0.1, 0.2, 0.3], atol=1e-14)
     sph = sphere(1.0)
-    assert float(energy.area_constraint(4 * np.pi, n_gauss=12)(sph)[0]) == pytest.approx(0, abs=1e-10)
+    assert float(energy.area_constraint(4 * np.pi, n_gauss=12)(sph)[0]) == pytest.approx(
+        0, abs=1e-10
+    )
 
 
 def test_least_motion_by_hand():

@@ -16,7 +16,9 @@ from gnurbs import energy
 
 CURVE_FUNCTIONALS = {
     "derivative_energy2": energy.derivative_energy.using(order=2, n_gauss=3),
-    "derivative_energy3_ds": energy.derivative_energy.using(order=3, measure="arc_length", n_gauss=3),
+    "derivative_energy3_ds": energy.derivative_energy.using(
+        order=3, measure="arc_length", n_gauss=3
+    ),
     "arc_length": energy.arc_length.using(n_gauss=3),
     "curvature_energy": energy.curvature_energy.using(n_gauss=3),
     "curvature_energy_ds": energy.curvature_energy.using(measure="arc_length", n_gauss=3),
@@ -71,52 +73,65 @@ def _dot(g, d):
     )
 
 
-def _check(functional, geometry, seed):
-    f = jax.jit(functional._fn)
-    fwd = jax.jit(jax.jacfwd(functional._fn))(geometry)
-    rev = jax.jit(jax.jacrev(functional._fn))(geometry)
+def _check_all(functionals, geometry, seed):
+    """Three-way check of every functional at once (one vector-valued function, one compile).
+
+    Row ``i`` of ``jacfwd`` / ``jacrev`` of ``F = (f_1, ..., f_m)`` is the gradient of
+    ``f_i``; central differences of ``F`` along random directions, one per group.
+    """
+    names = sorted(functionals)
+    fns = [functionals[n]._fn for n in names]
+
+    def vec(g):
+        return jnp.stack([fn(g) for fn in fns])
+
+    f = jax.jit(vec)
+    fwd = jax.jit(jax.jacfwd(vec))(geometry)
+    rev = jax.jit(jax.jacrev(vec))(geometry)
     for a, b in zip(jax.tree_util.tree_leaves(fwd), jax.tree_util.tree_leaves(rev), strict=True):
         a, b = np.asarray(a), np.asarray(b)
-        assert np.all(np.isfinite(a))
-        scale = max(np.abs(b).max(), 1e-300)
-        assert np.abs(a - b).max() <= 1e-12 * max(scale, 1.0)
+        assert np.all(np.isfinite(a)) and np.all(np.isfinite(b))
+        for i, name in enumerate(names):
+            scale = max(np.abs(b[i]).max(), 1.0)
+            assert np.abs(a[i] - b[i]).max() <= 1e-12 * scale, name
     rng = np.random.default_rng(seed)
     for group in _groups(geometry):
         d = _direction(geometry, group, rng)
-        exact = _dot(rev, d)
-        h = 1e-4  # fourth-order central difference: error ~ h^4, rounding ~ 1e-16 / h
-        fs = [float(f(_axpy(geometry, j * h, d))) for j in (-2, -1, 1, 2)]
-        fd = (fs[0] - 8 * fs[1] + 8 * fs[2] - fs[3]) / (12 * h)
-        gnorm = np.sqrt(_dot(rev, jax.tree_util.tree_map(np.asarray, rev)))
-        tol = 1e-6 * max(abs(exact), 1e-3 * gnorm * np.sqrt(_dot(d, d)), 1e-10)
-        assert abs(fd - exact) <= tol, (group, fd, exact)
+        # knots lie closer together than control points: a smaller step
+        h = 2e-5 if group == "knots" else 1e-4
+        fs = [np.asarray(f(_axpy(geometry, j * h, d))) for j in (-2, -1, 1, 2)]
+        fd = (fs[0] - 8 * fs[1] + 8 * fs[2] - fs[3]) / (12 * h)  # error ~ h^4
+        for i, name in enumerate(names):
+            gi = jax.tree_util.tree_map(lambda x, i=i: np.asarray(x)[i], rev)
+            exact = _dot(gi, d)
+            gnorm = np.sqrt(_dot(gi, gi))
+            tol = 1e-6 * max(abs(exact), 1e-3 * gnorm * np.sqrt(_dot(d, d)), 1e-10)
+            assert abs(fd[i] - exact) <= tol, (name, group, fd[i], exact)
 
 
 @pytest.mark.parametrize("kind", ["nurbs", "gnurbs"])
-@pytest.mark.parametrize("name", sorted(CURVE_FUNCTIONALS))
-def test_curve_gradients(name, kind):
+def test_curve_gradients(kind):
     c = random_curve(11, degree=3, n_ctrl=5, dim=3, kind=kind)
-    _check(CURVE_FUNCTIONALS[name], c, seed=1)
+    _check_all(CURVE_FUNCTIONALS, c, seed=1)
 
 
 @pytest.mark.parametrize("kind", ["nurbs", "gnurbs"])
-@pytest.mark.parametrize("name", sorted(SURFACE_FUNCTIONALS))
-def test_surface_gradients(name, kind):
+def test_surface_gradients(kind):
     s = random_surface(5, degrees=(2, 2), n_ctrl=(3, 4), kind=kind)
-    _check(SURFACE_FUNCTIONALS[name], s, seed=2)
+    _check_all(SURFACE_FUNCTIONALS, s, seed=2)
 
 
 def test_motion_and_hold_gradients():
     s0 = random_surface(6, degrees=(2, 2), n_ctrl=(3, 3), kind="nurbs")
     s = _axpy(s0, 0.05, _direction(s0, "control_points", np.random.default_rng(0)))
     u, v = [0.2, 0.7], [0.4, 0.5]
-    f = (
-        energy.least_motion(s0, control_points=2.0, weights=0.5, knots=3.0)
-        + energy.hold_normal(s0, u, v)
-        + energy.hold_curvature(s0, u, v, stiffness=0.1)
-        + energy.hold_position(s0, n_gauss=2)
-    )
-    _check(f, s, seed=3)
+    functionals = {
+        "least_motion": energy.least_motion(s0, control_points=2.0, weights=0.5, knots=3.0),
+        "hold_normal": energy.hold_normal(s0, u, v),
+        "hold_curvature": energy.hold_curvature(s0, u, v, stiffness=0.1),
+        "hold_position_integral": energy.hold_position(s0, n_gauss=2),
+    }
+    _check_all(functionals, s, seed=3)
 
 
 def test_zero_length_span_gradients_are_finite():
@@ -134,4 +149,3 @@ def test_zero_length_span_gradients_are_finite():
     c3 = type(c)(2, fully, cp)
     g = jax.grad(energy.curvature_energy._fn)(c3)
     assert all(np.all(np.isfinite(np.asarray(x))) for x in jax.tree_util.tree_leaves(g))
-    del jnp

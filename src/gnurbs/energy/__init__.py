@@ -65,7 +65,11 @@ from .surfaces import (
 
 
 def _curvature_variation(
-    geometry: Any, *, measure: str = "parameter", n_gauss: int | None = None, rule: Rule | None = None
+    geometry: Any,
+    *,
+    measure: str = "parameter",
+    n_gauss: int | None = None,
+    rule: Rule | None = None,
 ) -> Any:
     """Variation of curvature: ``int (d kappa/du)^2 du`` (curve) or
     ``int int sum_{i,j} (d k_i / d u_j)^2 du dv`` (surface); see

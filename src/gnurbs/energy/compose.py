@@ -50,7 +50,7 @@ __all__ = ["Functional", "Primitive", "register"]
 
 
 def _to_float(x: Any) -> Any:
-    if isinstance(x, jax.core.Tracer):
+    if is_traced(x):
         return x
     return float(np.asarray(x))
 
@@ -156,8 +156,10 @@ class Primitive(Functional):
         params = inspect.signature(self._impl).parameters
         for k in options:
             if k not in params or params[k].kind is not inspect.Parameter.KEYWORD_ONLY:
-                raise ParameterError(f"{self.name} has no option {k!r}: options are "
-                                     f"{[p for p in params if params[p].kind.name == 'KEYWORD_ONLY']}")
+                raise ParameterError(
+                    f"{self.name} has no option {k!r}: options are "
+                    f"{[p for p in params if params[p].kind.name == 'KEYWORD_ONLY']}"
+                )
         opts = ", ".join(f"{k}={v!r}" for k, v in options.items())
         return Functional(functools.partial(self._impl, **options), name=f"{self.name}({opts})")
 

@@ -148,8 +148,11 @@ def _derivative_energy(
     _check(curve, measure)
     if measure == "parameter":
         return integrate_curve(
-            curve, lambda s: dot(s.ders[order], s.ders[order]), n_derivs=order,
-            n_gauss=n_gauss, rule=rule,
+            curve,
+            lambda s: dot(s.ders[order], s.ders[order]),
+            n_derivs=order,
+            n_gauss=n_gauss,
+            rule=rule,
         )
 
     def f(s: CurveSamples) -> Any:
@@ -174,7 +177,11 @@ def _curvature_energy(
 ) -> Any:
     """``int kappa^2 du`` (or ``ds``); ``kappa^2 = |C' x C''|^2 / |C'|^6`` in any dimension."""
     return integrate_curve(
-        curve, lambda s: _curvature2(s.ders), n_derivs=2, measure=measure, n_gauss=n_gauss,
+        curve,
+        lambda s: _curvature2(s.ders),
+        n_derivs=2,
+        measure=measure,
+        n_gauss=n_gauss,
         rule=rule,
     )
 
@@ -204,7 +211,11 @@ def _torsion_energy(
     """``int tau^2 du`` (or ``ds``) of a 3-D curve."""
     _need_3d(curve)
     return integrate_curve(
-        curve, lambda s: torsion(s.ders) ** 2, n_derivs=3, measure=measure, n_gauss=n_gauss,
+        curve,
+        lambda s: torsion(s.ders) ** 2,
+        n_derivs=3,
+        measure=measure,
+        n_gauss=n_gauss,
         rule=rule,
     )
 

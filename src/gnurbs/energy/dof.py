@@ -70,7 +70,9 @@ def _knot_mask(spec: Any, knots: NDArray[np.float64], degree: int, name: str) ->
             m = np.zeros(n, dtype=bool)
             m[degree + 1 : n - degree - 1] = True
             return m
-        raise ParameterError(f"{name} must be 'interior', 'all', None, a mask or indices: got {spec!r}")
+        raise ParameterError(
+            f"{name} must be 'interior', 'all', None, a mask or indices: got {spec!r}"
+        )
     if spec is True:
         return _knot_mask("interior", knots, degree, name)
     return _mask(spec, (n,), name)
@@ -89,9 +91,13 @@ def _mask(spec: Any, shape: tuple[int, ...], name: str) -> NDArray[np.bool_]:
                 a = a[..., None]
             return np.broadcast_to(a, shape).copy()
         except ValueError:
-            raise ShapeError(f"{name} mask of shape {np.shape(spec)} does not fit {shape}") from None
+            raise ShapeError(
+                f"{name} mask of shape {np.shape(spec)} does not fit {shape}"
+            ) from None
     if not np.issubdtype(a.dtype, np.integer):
-        raise ParameterError(f"{name} must be a bool, a boolean mask or integer indices: got {spec!r}")
+        raise ParameterError(
+            f"{name} must be a bool, a boolean mask or integer indices: got {spec!r}"
+        )
     m = np.zeros(shape, dtype=bool)
     idx = a.reshape(-1, a.shape[-1]) if a.ndim > 1 else a.reshape(-1, 1)
     lead = idx.shape[1]
@@ -143,14 +149,20 @@ class Dof:
         else:
             ks = [np.asarray(k, dtype=np.float64) for k in reference.knots]
             degs = list(reference.degrees)
-            specs = list(knots) if isinstance(knots, tuple | list) and len(knots) == 2 and not (
-                all(isinstance(x, int | np.integer) for x in knots)
-            ) else [knots, knots]
+            specs = (
+                list(knots)
+                if isinstance(knots, tuple | list)
+                and len(knots) == 2
+                and not (all(isinstance(x, int | np.integer) for x in knots))
+                else [knots, knots]
+            )
         self._k = [
             _knot_mask(s, k, p, f"knots[{i}]")
             for i, (s, k, p) in enumerate(zip(specs, ks, degs, strict=True))
         ]
-        leaves = [cp] + ([] if self._w is None else [np.asarray(reference.weights, np.float64)]) + ks
+        leaves = (
+            [cp] + ([] if self._w is None else [np.asarray(reference.weights, np.float64)]) + ks
+        )
         masks = [self._cp] + ([] if self._w is None else [self._w]) + self._k
         self._values = [np.asarray(v).reshape(-1) for v in leaves]
         self._shapes = [v.shape for v in leaves]
@@ -181,7 +193,10 @@ class Dof:
 
     def pack(self, geometry: Any) -> Any:
         """The free vector ``x``, shape ``(n_free,)`` (differentiable)."""
-        parts = [jnp.asarray(v).reshape(-1)[i] for v, i in zip(self._leaves(geometry), self._idx, strict=True)]
+        parts = [
+            jnp.asarray(v).reshape(-1)[i]
+            for v, i in zip(self._leaves(geometry), self._idx, strict=True)
+        ]
         return jnp.concatenate(parts) if parts else jnp.zeros(0)
 
     def full(self, geometry: Any) -> Any:
@@ -217,7 +232,9 @@ class Dof:
         elif leaf in names:
             j = names.index(leaf)
         else:
-            raise ParameterError(f"leaf must be 'control_points', 'weights' or 'knots': got {leaf!r}")
+            raise ParameterError(
+                f"leaf must be 'control_points', 'weights' or 'knots': got {leaf!r}"
+            )
         flat = int(np.ravel_multi_index(tuple(np.atleast_1d(index)), self._shapes[j]))
         return int(self._offsets[j]) + flat
 
@@ -385,7 +402,9 @@ def normal_constraint(target: Any, u: float, v: float) -> Constraint:
     def fn(surface: Any) -> Any:
         from .motion import _unit_normal
 
-        d = surface.derivatives(jnp.asarray([u], dtype=jnp.float64), jnp.asarray([v], jnp.float64), 1)
+        d = surface.derivatives(
+            jnp.asarray([u], dtype=jnp.float64), jnp.asarray([v], jnp.float64), 1
+        )
         return _unit_normal(surface, d)[0] - t
 
     return Constraint(fn, name="normal")

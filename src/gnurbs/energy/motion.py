@@ -65,9 +65,16 @@ def least_motion(
     ref_w = None if reference.weights is None else np.asarray(reference.weights, dtype=np.float64)
     ref_k = [np.asarray(k, dtype=np.float64) for k in _knot_list(reference)]
     s_cp = np.broadcast_to(np.asarray(control_points, dtype=np.float64), ref_cp.shape)
-    s_w = None if ref_w is None else np.broadcast_to(np.asarray(weights, dtype=np.float64), ref_w.shape)
+    s_w = (
+        None
+        if ref_w is None
+        else np.broadcast_to(np.asarray(weights, dtype=np.float64), ref_w.shape)
+    )
     kk = knots if isinstance(knots, tuple | list) and len(ref_k) == 2 else [knots] * len(ref_k)
-    s_k = [np.broadcast_to(np.asarray(s, dtype=np.float64), r.shape) for s, r in zip(kk, ref_k, strict=True)]
+    s_k = [
+        np.broadcast_to(np.asarray(s, dtype=np.float64), r.shape)
+        for s, r in zip(kk, ref_k, strict=True)
+    ]
     if dof is not None:
         m_cp, m_w, m_k = dof.masks()
         s_cp = s_cp * m_cp
@@ -76,7 +83,7 @@ def least_motion(
 
     def fn(geometry: Any) -> Any:
         total = jnp.sum(s_cp * (jnp.asarray(geometry.control_points) - ref_cp) ** 2)
-        if s_w is not None:
+        if s_w is not None and ref_w is not None:
             total = total + jnp.sum(s_w * (jnp.asarray(geometry.weights) - ref_w) ** 2)
         for s, r, k in zip(s_k, ref_k, _knot_list(geometry), strict=True):
             total = total + jnp.sum(s * (jnp.asarray(k) - r) ** 2)
@@ -134,7 +141,9 @@ def _hold(
     if u is not None:
         uu = np.atleast_1d(np.asarray(u, dtype=np.float64))
         if _is_curve(reference):
-            target = np.asarray(_quantity(kind, reference, jnp.asarray(reference.derivatives(uu, n))))
+            target = np.asarray(
+                _quantity(kind, reference, jnp.asarray(reference.derivatives(uu, n)))
+            )
 
             def fn(geometry: Any) -> Any:
                 q = _quantity(kind, geometry, geometry.derivatives(jnp.asarray(uu), n))

@@ -125,9 +125,7 @@ def as_rule(rule: Rule | None, n_gauss: int) -> Rule:
     return rule
 
 
-def integrate(
-    f: Callable[[Any], Any], breaks: Any, rule: Rule, xp: Any = np
-) -> Any:
+def integrate(f: Callable[[Any], Any], breaks: Any, rule: Rule, xp: Any = np) -> Any:
     """``int f`` over the pieces ``[breaks[i], breaks[i + 1]]``, ``rule`` on each piece.
 
     ``breaks`` may be traced; a zero-length piece contributes nothing.

@@ -280,7 +280,9 @@ def mean_curvature(surface: Any, u: Any, v: Any) -> Any:
 
 membrane_energy = Primitive(_membrane_energy, name="membrane_energy")
 thin_plate_energy = Primitive(_thin_plate_energy, name="thin_plate_energy")
-principal_curvature_energy = Primitive(_principal_curvature_energy, name="principal_curvature_energy")
+principal_curvature_energy = Primitive(
+    _principal_curvature_energy, name="principal_curvature_energy"
+)
 area = Primitive(_area, name="area")
 surface_curvature_variation = Primitive(_curvature_variation, name="surface_curvature_variation")
 area_variation = Primitive(_area_variation, name="area_variation")

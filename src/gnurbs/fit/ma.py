@@ -42,10 +42,13 @@ tried and was slow and inaccurate on the ill-conditioned ``M`` of Table 2).
 
 Optional polish. Ma's objective is algebraic, ``sum_s (N z^w - z_s N w)^2``,
 i.e. eq. 36 weighted by the squared denominator. ``polish=True`` then
-minimizes eq. 36 itself over ``z`` and ``w^z`` with a trust-region
-Levenberg-Marquardt type solver (``scipy.optimize.least_squares``, method
-``"trf"``) and the analytic Jacobian; positivity by the parameterization
-``w^z = exp(theta)``.
+minimizes eq. 36 itself over ``z^w`` and ``w^z`` with a bounded trust-region
+least-squares solver (``scipy.optimize.least_squares``, method ``"trf"``, a
+Levenberg-Marquardt type method that accepts bounds) and the analytic
+Jacobian; positivity by the bounds ``w^z >= min_weight`` (relative). Eq. 36 is
+not convex in the weights: the polish starts from Ma's solution, from the
+B-spline fit (``w^z = 1``) and from ``n_random_starts`` seeded random weight
+vectors, and keeps the lowest cost.
 """
 
 from __future__ import annotations
@@ -228,68 +231,77 @@ def rational_polish(
     fixed: dict[int, float] | None = None,
     *,
     row_scale: NDArray[np.float64] | None = None,
-    max_nfev: int = 200,
+    min_weight: float = 1e-6,
+    max_nfev: int = 400,
     tol: float = 1e-12,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], Any]:
-    """Minimize eq. 36 over ``z`` and ``w^z = exp(theta)`` of ``z = N(z w)/(N w)``.
+    """Minimize eq. 36 over ``z^w`` and ``w^z`` of ``z_hat = N z^w / N w^z`` (eq. 38).
 
-    Trust-region reflective least squares with the analytic (sparse) Jacobian
-    ``dz/dz_i = N_i w_i / D``, ``dz/dtheta_i = w_i N_i (z_i - z_hat) / D``.
+    Trust-region reflective least squares (``scipy.optimize.least_squares``,
+    ``method="trf"``) in the homogeneous unknowns, which keep the problem well
+    scaled when a weight tends to its bound. Analytic (sparse) Jacobian:
+    ``dz_hat/dz^w_i = N_i / D``, ``dz_hat/dw_i = -N_i z_hat / D`` (plus
+    ``N_i zeta_i / D`` for a prescribed value ``z_i = zeta_i``, where
+    ``z^w_i = zeta_i w_i``). Positivity by the bounds
+    ``w_i >= min_weight * w_g``; ``w_g``, the largest start weight, is held
+    fixed (the weights are defined up to a common factor).
 
     Returns
     -------
     z, w : ndarray, shape (n,)
+        ``w`` scaled to mean 1.
     result : scipy.optimize.OptimizeResult
     """
     from scipy.optimize import least_squares
 
-    n_mat = sparse.csr_array(n_mat)
     m_rows, n = n_mat.shape
     sw = np.ones(m_rows) if row_scale is None else np.asarray(row_scale, dtype=np.float64)
     fixed = fixed or {}
     idx = np.array(sorted(fixed), dtype=np.int64)
     free = np.setdiff1d(np.arange(n), idx)
-    z_full = np.asarray(z0, dtype=np.float64).copy()
-    z_full[idx] = [fixed[i] for i in idx]
+    zeta = np.zeros(n)
+    zeta[idx] = [fixed[i] for i in idx]
     nf = free.size
     dense = m_rows * (nf + n) <= DENSE_LIMIT
-
-    # w^z is defined up to a common factor: hold the largest weight fixed (gauge)
-    logw0 = np.log(np.asarray(w0, dtype=np.float64))
-    gauge = int(np.argmax(logw0))
+    nm: Any = sparse.csr_array(n_mat).toarray() if dense else sparse.csr_array(n_mat)
+    w_start = np.asarray(w0, dtype=np.float64)
+    gauge = int(np.argmax(w_start))
     tfree = np.setdiff1d(np.arange(n), [gauge])
 
     def unpack(x: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        z = z_full.copy()
-        z[free] = x[:nf]
-        theta = logw0.copy()
-        theta[tfree] = x[nf:]
-        return z, np.exp(theta)
+        w = w_start.copy()
+        w[tfree] = x[nf:]
+        zw = zeta * w
+        zw[free] = x[:nf]
+        return zw, w
 
     def fun(x: NDArray[np.float64]) -> NDArray[np.float64]:
-        z, w = unpack(x)
-        return sw * ((n_mat @ (w * z)) / (n_mat @ w) - zbar)
+        zw, w = unpack(x)
+        return sw * ((nm @ zw) / (nm @ w) - zbar)
 
     def jac(x: NDArray[np.float64]) -> Any:
-        z, w = unpack(x)
-        den = n_mat @ w
-        zh = (n_mat @ (w * z)) / den
-        rs = sparse.diags_array(sw / den)
-        jz = rs @ n_mat @ sparse.diags_array(w)
-        # N_i (z_i - z_hat) w_i = N_i z_i w_i - z_hat N_i w_i
-        jt = jz @ sparse.diags_array(z) - sparse.diags_array(zh) @ jz
-        j = sparse.hstack(
-            [sparse.csr_array(jz)[:, free], sparse.csr_array(jt)[:, tfree]], format="csr"
-        )
-        return j.toarray() if dense else j
+        zw, w = unpack(x)
+        den = nm @ w
+        zh = (nm @ zw) / den
+        if dense:
+            jz = nm * (sw / den)[:, None]
+            jw = jz * (zeta[None, :] - zh[:, None])
+            return np.hstack([jz[:, free], jw[:, tfree]])
+        jz = sparse.csr_array(sparse.diags_array(sw / den) @ nm)
+        jw = jz @ sparse.diags_array(zeta) - sparse.diags_array(zh) @ jz
+        return sparse.hstack([jz[:, free], sparse.csr_array(jw)[:, tfree]], format="csr")
 
-    x0 = np.concatenate([z_full[free], logw0[tfree]])
+    zs = np.asarray(z0, dtype=np.float64) * w_start
+    lo_w = min_weight * w_start[gauge]
+    x0 = np.concatenate([zs[free], np.maximum(w_start[tfree], lo_w)])
+    lower = np.concatenate([np.full(nf, -np.inf), np.full(tfree.size, lo_w)])
     res = least_squares(
-        fun, x0, jac=jac, method="trf", x_scale="jac", xtol=tol, ftol=tol, gtol=tol,
-        max_nfev=max_nfev, tr_solver="exact" if dense else "lsmr",
+        fun, x0, jac=jac, bounds=(lower, np.inf), method="trf", x_scale="jac",
+        xtol=tol, ftol=tol, gtol=tol, max_nfev=max_nfev,
+        tr_solver="exact" if dense else "lsmr",
     )
-    z, w = unpack(res.x)
-    return z, w * (n / w.sum()), res
+    zw, w = unpack(res.x)
+    return zw / w, w * (n / w.sum()), res
 
 
 def polish_best(
@@ -299,20 +311,33 @@ def polish_best(
     w: NDArray[np.float64],
     fixed: dict[int, float],
     sw: NDArray[np.float64],
+    *,
     max_nfev: int,
+    min_weight: float = 1e-6,
+    n_random_starts: int = 0,
+    seed: int = 0,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], Any, str]:
-    """Polish from Ma's solution and from the B-spline fit (``w^z = 1``); keep the lower cost.
+    """Polish from several starts and keep the lowest cost of eq. 36.
 
-    Eq. 36 over ``(z, w^z)`` is not convex; the two starts are the two natural
-    linear solutions (the algebraic optimum and the unweighted one).
+    Starts: Ma's solution, the B-spline fit (``w^z = 1``), and
+    ``n_random_starts`` weight vectors ``exp(N(0, 1))`` drawn with ``seed``
+    (with the B-spline heights). Eq. 36 is not convex in the weights.
     """
-    z1, w1, r1 = rational_polish(n_mat, z, coef, w, fixed, row_scale=sw, max_nfev=max_nfev)
-    ones = np.ones_like(w)
     c0 = lstsq_fixed(n_mat, z, fixed, row_scale=sw)
-    z2, w2, r2 = rational_polish(n_mat, z, c0, ones, fixed, row_scale=sw, max_nfev=max_nfev)
-    if r2.cost < r1.cost:
-        return z2, w2, r2, "B-spline (w^z = 1)"
-    return z1, w1, r1, "Ma"
+    rng = np.random.default_rng(seed)
+    starts = [("Ma", coef, w), ("B-spline (w^z = 1)", c0, np.ones_like(w))]
+    starts += [
+        (f"random {k}", c0, np.exp(rng.standard_normal(w.size))) for k in range(n_random_starts)
+    ]
+    best: Any = None
+    for name, c_start, w_start in starts:
+        zz, ww, res = rational_polish(
+            n_mat, z, c_start, w_start, fixed, row_scale=sw, min_weight=min_weight,
+            max_nfev=max_nfev,
+        )
+        if best is None or res.cost < best[2].cost:
+            best = (zz, ww, res, name)
+    return best
 
 
 def fit_ma(
@@ -326,7 +351,9 @@ def fit_ma(
     positivity: Positivity = "qp",
     min_weight: float = 1e-6,
     polish: bool = False,
-    max_nfev: int = 200,
+    max_nfev: int = 400,
+    n_random_starts: int = 0,
+    seed: int = 0,
     n_gauss: int = DEFAULT_N_GAUSS,
 ) -> Any:
     """Fit a height over a fixed base curve with the 1st GNURBS (Ma's method, eq. 38-49).
@@ -350,7 +377,9 @@ def fit_ma(
         Follow with the nonlinear minimization of eq. 36 (module docstring),
         started from Ma's solution and from the B-spline fit; the lower cost wins.
     max_nfev : int
-        Function evaluations of the polish.
+        Function evaluations of the polish (per start).
+    n_random_starts, seed : int
+        Extra seeded random starts of the polish (see :func:`polish_best`).
     n_gauss : int
 
     Returns
@@ -387,7 +416,10 @@ def fit_ma(
         converged = bool(info.get("qp_success", False))
     extra: dict[str, Any] = {"ma_strategy": info["strategy"], "eigenvalues": info["eigenvalues"]}
     if polish:
-        coef, w, res, start = polish_best(n_mat, z, coef, w, fixed, sw, max_nfev)
+        coef, w, res, start = polish_best(
+            n_mat, z, coef, w, fixed, sw, max_nfev=max_nfev, min_weight=min_weight,
+            n_random_starts=n_random_starts, seed=seed,
+        )
         check_positive(w)
         method, iters, converged = "ma+polish", int(res.nfev), bool(res.status > 0)
         msg = (msg + "; " if msg else "") + f"polish from the {start} start: {res.message}"

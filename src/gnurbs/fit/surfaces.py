@@ -210,7 +210,9 @@ def fit_surface_ma(
     if info["strategy"] == "qp":
         converged = bool(info.get("qp_success", False))
     if polish:
-        coef, w, res = rational_polish(n_mat, z, coef, w, flat, row_scale=sw, max_nfev=max_nfev)
+        coef, w, res = rational_polish(
+            n_mat, z, coef, w, flat, row_scale=sw, min_weight=min_weight, max_nfev=max_nfev
+        )
         check_positive(w)
         method, iters, converged = "ma+polish", int(res.nfev), bool(res.status > 0)
         msg = (msg + "; " if msg else "") + f"polish: {res.message}"

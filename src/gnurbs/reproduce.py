@@ -1,0 +1,528 @@
+"""``gnurbs reproduce``: the experiments of Taheri et al. Section 4 (Tables 1-2, Figs 4, 9-14).
+
+Setup as the paper states it: the exact quadratic rational quarter circle of
+eq. 35 (:func:`gnurbs.domains.quarter_circle`), 100 samples uniform in the
+parameter (``linspace(0, 1, 100)``), end control values interpolating the
+height, the relative L2 error of eq. 52 over arc length (denominator
+``int z dGamma`` as printed; the ``sqrt(int z^2)`` variant is reported as
+``*_root``).
+
+The height's argument. Eq. 53-54 write ``phi = (pi/2) xi``, but the exact
+rational arc is not parameterized by angle. Two readings are computed:
+
+* ``phi="angle"``: the true polar angle ``atan2(y, x)`` of ``C(xi)``;
+* ``phi="parameter"``: ``phi = (pi/2) xi``.
+
+Only the polar angle reproduces Table 1 (with ``phi = (pi/2) xi`` the helix
+height is linear in ``xi`` and every fit of degree >= 3 is exact) and Fig.
+11. Table 2's NURBS column is reproduced (to 0.1 %) only with a much larger
+``alpha`` than the ``alpha = 20`` of Fig. 12, e.g. ``--alpha 400``; the
+default runs both ``alpha = 20`` (stated) and ``alpha = 400`` (the value found
+to reproduce it; see the project note).
+
+Keys of ``--json`` (all errors are eq. 52 unless ``*_root``)::
+
+    table1: [{degree, n_ctrl, n_weights, r_bezier, gr_bezier, error_ratio,
+              paper_r_bezier, paper_gr_bezier, ratio_r_bezier, ratio_gr_bezier,
+              r_bezier_root, gr_bezier_root, gr_weights, gr_iterations,
+              gr_converged}]
+    table2: [{degree, n_ctrl, alpha, nurbs, gnurbs, gnurbs_ma, ma_strategy,
+              paper_nurbs, paper_gnurbs, ratio_nurbs, ratio_gnurbs,
+              nurbs_root, gnurbs_root, min_weight, iterations, converged}]
+    fig11: {levels: [{spans, n_ctrl, nurbs, gnurbs, gnurbs_ma}], rate_nurbs,
+            rate_gnurbs, rate_{nurbs,gnurbs}_n_ctrl, rate_{nurbs,gnurbs}_h,
+            rate_{nurbs,gnurbs}_h_finest, paper_rate_nurbs, paper_rate_gnurbs,
+            ratio_rate_nurbs, ratio_rate_gnurbs}
+    fig4: {weights, exact, paper, ratio}
+    setup: {...}; variants: {"<experiment>[<setting>]": same structure}
+
+``gnurbs`` is the best 1st-GNURBS fit reached (Ma's method, then the
+nonlinear polish of eq. 36); ``gnurbs_ma`` is Ma's linear method alone.
+
+Rates. The paper does not say how its Fig. 11 rates are measured.
+``rate_nurbs`` / ``rate_gnurbs`` are the slopes of ``log error`` against
+``log n_ctrl`` between the two finest levels (with levels 1..32 spans this
+gives 3.27 / 4.25, the paper's 3.3 / 4.3); ``*_n_ctrl`` is the least-squares
+slope over all levels, ``*_h`` the slope against ``log spans`` (``h = 1 /
+spans``; asymptotically ``p + 1 = 3`` for NURBS and ``p + 2 = 4`` for GNURBS),
+``*_h_finest`` the latter between the two finest levels.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+from collections.abc import Callable
+from fractions import Fraction
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .domains import quarter_circle
+
+__all__ = [
+    "add_parser",
+    "run",
+    "table1",
+    "table2",
+    "fig11",
+    "fig4",
+    "polar_angle",
+    "parameter_angle",
+    "helix",
+    "rapid",
+    "PAPER",
+]
+
+PAPER: dict[str, Any] = {
+    "table1": {2: (2.41e-2, 2.41e-2), 3: (1.50e-4, 1.50e-4), 4: (1.50e-4, 1.23e-6),
+               5: (2.30e-6, 1.10e-8)},
+    "table2": {2: (6.86e-2, 7.43e-3), 3: (5.35e-2, 5.46e-3), 4: (6.27e-2, 4.38e-3),
+               5: (5.48e-2, 1.35e-3)},
+    "fig11": (3.3, 4.3),
+    "fig4": (1.00, 1.75, 2.30, 3.19, 3.81, 4.04, 5.25, 6.00),
+}
+
+EXPERIMENTS = ("table1", "table2", "fig11", "fig4")
+
+Height = Callable[[NDArray[np.float64]], NDArray[np.float64]]
+
+
+def polar_angle(radius: float = 1.0) -> Height:
+    """``phi(xi) = atan2(y, x)`` of the exact arc ``C(xi)`` (reading ``"angle"``)."""
+    arc = quarter_circle(radius)
+
+    def phi(t: NDArray[np.float64]) -> NDArray[np.float64]:
+        pts = np.asarray(arc.evaluate(np.atleast_1d(np.asarray(t, dtype=np.float64))))
+        return np.arctan2(pts[:, 1], pts[:, 0]).reshape(np.shape(t))
+
+    return phi
+
+
+def parameter_angle(radius: float = 1.0) -> Height:
+    """``phi(xi) = (pi / 2) xi`` (reading ``"parameter"``)."""
+    del radius
+    return lambda t: 0.5 * np.pi * np.asarray(t, dtype=np.float64)
+
+
+def _phi(name: str, radius: float) -> Height:
+    return polar_angle(radius) if name == "angle" else parameter_angle(radius)
+
+
+def helix(phi: Height, b: float = 1.0) -> Height:
+    """Eq. 53: ``z = b phi``."""
+    return lambda t: b * phi(t)
+
+
+def rapid(phi: Height, alpha: float) -> Height:
+    """Eq. 54: ``z = phi (1 + exp(-alpha (phi - 0.5)^2) + exp(-alpha (phi - 0.8)^2))``."""
+
+    def z(t: NDArray[np.float64]) -> NDArray[np.float64]:
+        f = phi(t)
+        return f * (1.0 + np.exp(-alpha * (f - 0.5) ** 2) + np.exp(-alpha * (f - 0.8) ** 2))
+
+    return z
+
+
+def _ratio(ours: float, paper: float | None) -> float | None:
+    return None if paper is None or paper == 0 else float(ours / paper)
+
+
+def table1(
+    *, radius: float = 1.0, samples: int = 100, degrees: tuple[int, ...] = (2, 3, 4, 5),
+    phi: str = "angle", keep: bool = False,
+) -> list[dict[str, Any]]:
+    """Table 1: helix height, R-Bezier (linear) vs 2nd GR-Bezier (``q = degree - 2``)."""
+    from .fit import fit_gr, fit_linear
+
+    z = helix(_phi(phi, radius))
+    u = np.linspace(0.0, 1.0, samples)
+    zs = z(u)
+    rows = []
+    for n in degrees:
+        lin = fit_linear(quarter_circle(radius, degree=n), u, zs, exact=z)
+        gr = fit_gr(quarter_circle(radius), u, zs, q=n - 2, exact=z)
+        pr, pg = PAPER["table1"].get(n, (None, None))
+        row: dict[str, Any] = {
+            "degree": n, "n_ctrl": n + 1, "n_weights": 0 if n == 2 else n - 1,
+            "r_bezier": lin.error, "gr_bezier": gr.error,
+            "error_ratio": lin.error / gr.error if gr.error > 0 else None,
+            "paper_r_bezier": pr, "paper_gr_bezier": pg,
+            "ratio_r_bezier": _ratio(lin.error, pr), "ratio_gr_bezier": _ratio(gr.error, pg),
+            "r_bezier_root": lin.error_root, "gr_bezier_root": gr.error_root,
+            "gr_weights": gr.height_weights.tolist(), "gr_iterations": gr.report.iterations,
+            "gr_converged": gr.report.converged,
+        }
+        if keep:
+            row["_fits"] = (lin, gr)
+        rows.append(row)
+    return rows
+
+
+def table2(
+    *, radius: float = 1.0, samples: int = 100, degrees: tuple[int, ...] = (2, 3, 4, 5),
+    spans: int = 16, alpha: float = 20.0, phi: str = "angle", starts: int = 0,
+    max_nfev: int = 1000, keep: bool = False,
+) -> list[dict[str, Any]]:
+    """Table 2: rapidly varying height, NURBS vs 1st GNURBS on ``spans`` uniform spans."""
+    from .fit import fit_linear, fit_ma
+
+    z = rapid(_phi(phi, radius), alpha)
+    u = np.linspace(0.0, 1.0, samples)
+    zs = z(u)
+    rows = []
+    for p in degrees:
+        base = quarter_circle(radius, degree=p, n_spans=spans)
+        lin = fit_linear(base, u, zs, exact=z)
+        ma = fit_ma(base, u, zs, exact=z)
+        best = fit_ma(base, u, zs, exact=z, polish=True, n_random_starts=starts,
+                      max_nfev=max_nfev)
+        if ma.error < best.error:  # the polish minimizes eq. 36, not eq. 52
+            best = ma
+        pn, pg = PAPER["table2"].get(p, (None, None)) if spans == 16 else (None, None)
+        row: dict[str, Any] = {
+            "degree": p, "n_ctrl": base.n_ctrl, "alpha": alpha,
+            "nurbs": lin.error, "gnurbs": best.error, "gnurbs_ma": ma.error,
+            "ma_strategy": ma.extra["ma_strategy"],
+            "paper_nurbs": pn, "paper_gnurbs": pg,
+            "ratio_nurbs": _ratio(lin.error, pn), "ratio_gnurbs": _ratio(best.error, pg),
+            "nurbs_root": lin.error_root, "gnurbs_root": best.error_root,
+            "min_weight": float(best.height_weights.min()),
+            "iterations": best.report.iterations, "converged": best.report.converged,
+        }
+        if keep:
+            row["_fits"] = (lin, best)
+        rows.append(row)
+    return rows
+
+
+def _slope(x: list[float], y: list[float]) -> float:
+    return float(-np.polyfit(np.log(x), np.log(y), 1)[0])
+
+
+def fig11(
+    *, radius: float = 1.0, samples: int = 100, levels: tuple[int, ...] = (1, 2, 4, 8, 16, 32),
+    degree: int = 2, phi: str = "angle",
+) -> dict[str, Any]:
+    """Fig. 11: helix, NURBS vs 1st GNURBS under uniform refinement, convergence rates."""
+    from .fit import fit_linear, fit_ma
+
+    z = helix(_phi(phi, radius))
+    u = np.linspace(0.0, 1.0, samples)
+    zs = z(u)
+    out = []
+    for s in levels:
+        base = quarter_circle(radius, degree=degree, n_spans=s)
+        lin = fit_linear(base, u, zs, exact=z)
+        ma = fit_ma(base, u, zs, exact=z)
+        pol = fit_ma(base, u, zs, exact=z, polish=True)
+        best = min(ma, pol, key=lambda r: r.error)
+        out.append({"spans": s, "n_ctrl": base.n_ctrl, "nurbs": lin.error,
+                    "gnurbs": best.error, "gnurbs_ma": ma.error})
+    res: dict[str, Any] = {"levels": out, "degree": degree}
+    sp = [float(r["spans"]) for r in out]
+    nc = [float(r["n_ctrl"]) for r in out]
+    for key in ("nurbs", "gnurbs"):
+        e = [max(float(r[key]), 1e-300) for r in out]
+        ok = len(e) >= 2 and min(e) > 1e-14
+        res[f"rate_{key}"] = _slope(nc[-2:], e[-2:]) if ok else None
+        res[f"rate_{key}_h"] = _slope(sp, e) if ok else None
+        res[f"rate_{key}_n_ctrl"] = _slope(nc, e) if ok else None
+        res[f"rate_{key}_h_finest"] = _slope(sp[-2:], e[-2:]) if ok else None
+    res["paper_rate_nurbs"], res["paper_rate_gnurbs"] = PAPER["fig11"]
+    for key, paper in (("nurbs", PAPER["fig11"][0]), ("gnurbs", PAPER["fig11"][1])):
+        r = res[f"rate_{key}"]
+        res[f"ratio_rate_{key}"] = None if r is None else r / paper
+    return res
+
+
+def fig4() -> dict[str, Any]:
+    """Fig. 4: weights of the quartic NURBS equal to a quadratic 2-D GNURBS (Theorem, eq. 15)."""
+    from .algorithms.convert import gnurbs_to_nurbs
+
+    knots = np.array([0, 0, 0, 0.5, 1, 1, 1], dtype=np.float64)
+    wx, wy = [1, 2.5, 1.5, 3], [1, 1, 2.5, 2]
+    cp = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])  # not given; irrelevant
+    _, _, _, w = gnurbs_to_nurbs((2,), (knots,), cp, np.stack([wx, wy], axis=1).astype(float))
+    exact = [Fraction(1), Fraction(7, 4), Fraction(55, 24), Fraction(51, 16),
+             Fraction(61, 16), Fraction(97, 24), Fraction(21, 4), Fraction(6)]
+    paper = list(PAPER["fig4"])
+    weights = np.asarray(w, dtype=np.float64).tolist()
+    return {
+        "weights": weights,
+        "exact": [str(f) for f in exact],
+        "paper": paper,
+        "ratio": [a / b for a, b in zip(weights, paper, strict=True)],
+        "note": "the caption prints 2.30 for 55/24 = 2.2917 (rounding misprint)",
+    }
+
+
+# ----------------------------------------------------------------------------- output
+
+
+def _fmt(x: Any) -> str:
+    if x is None:
+        return "-"
+    if isinstance(x, float):
+        return f"{x:.3e}"
+    return str(x)
+
+
+def _rt(x: Any) -> str:
+    return "-" if x is None else f"{x:.3f}"
+
+
+def _print_table1(rows: list[dict[str, Any]], title: str) -> None:
+    print(title)
+    print("  deg  R-Bezier   paper      ratio  | GR-Bezier  paper      ratio  | R/GR")
+    for r in rows:
+        print(f"  {r['degree']:>3}  {_fmt(r['r_bezier'])}  {_fmt(r['paper_r_bezier'])}  "
+              f"{_rt(r['ratio_r_bezier'])}  | {_fmt(r['gr_bezier'])}  "
+              f"{_fmt(r['paper_gr_bezier'])}  {_rt(r['ratio_gr_bezier'])}  | "
+              f"{_rt(r['error_ratio'])}")
+
+
+def _print_table2(rows: list[dict[str, Any]], title: str) -> None:
+    print(title)
+    print("  deg  NURBS      paper      ratio  | GNURBS     paper      ratio  | Ma alone")
+    for r in rows:
+        print(f"  {r['degree']:>3}  {_fmt(r['nurbs'])}  {_fmt(r['paper_nurbs'])}  "
+              f"{_rt(r['ratio_nurbs'])}  | {_fmt(r['gnurbs'])}  {_fmt(r['paper_gnurbs'])}  "
+              f"{_rt(r['ratio_gnurbs'])}  | {_fmt(r['gnurbs_ma'])} ({r['ma_strategy']})")
+
+
+def _print_fig11(res: dict[str, Any], title: str) -> None:
+    print(title)
+    print("  spans n_ctrl  NURBS      GNURBS     (Ma alone)")
+    for r in res["levels"]:
+        print(f"  {r['spans']:>5} {r['n_ctrl']:>6}  {_fmt(r['nurbs'])}  {_fmt(r['gnurbs'])}  "
+              f"{_fmt(r['gnurbs_ma'])}")
+    for key, name in (("nurbs", "NURBS"), ("gnurbs", "GNURBS")):
+        print(f"  rate {name:<6}: {_rt(res[f'rate_{key}'])} in n_ctrl, finest two levels (paper "
+              f"{res[f'paper_rate_{key}']}, ratio {_rt(res[f'ratio_rate_{key}'])}); fitted over "
+              f"all levels: {_rt(res[f'rate_{key}_n_ctrl'])} in n_ctrl, "
+              f"{_rt(res[f'rate_{key}_h'])} in h = 1/spans; "
+              f"{_rt(res[f'rate_{key}_h_finest'])} in h, finest two levels")
+
+
+def _print_fig4(res: dict[str, Any]) -> None:
+    print("Fig. 4: weights of the equivalent quartic NURBS")
+    print("  ours     exact   paper  ratio")
+    for w, e, p, r in zip(res["weights"], res["exact"], res["paper"], res["ratio"], strict=True):
+        print(f"  {w:.4f}  {e:>6}  {p:.2f}   {r:.4f}")
+    print(f"  ({res['note']})")
+
+
+# ----------------------------------------------------------------------------- figures
+
+
+def _figures(out: Path, args: argparse.Namespace, results: dict[str, Any]) -> list[Path]:
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    from .basis import design_matrix
+
+    out.mkdir(parents=True, exist_ok=True)
+    written: list[Path] = []
+    t = np.linspace(0.0, 1.0, 400)
+
+    def save(fig: Any, name: str) -> None:
+        FigureCanvasAgg(fig)
+        path = out / name
+        fig.savefig(path, dpi=120)
+        written.append(path)
+
+    def rational_basis(curve: Any) -> NDArray[np.float64]:
+        n = design_matrix(np.asarray(curve.knots), curve.degree, t).toarray()
+        w = np.ones(curve.n_ctrl) if curve.weights is None else np.asarray(curve.weights)
+        w = w if w.ndim == 1 else w[:, -1]
+        nw = n * w
+        return nw / nw.sum(axis=1, keepdims=True)
+
+    radius = float(args.radius)
+    if "_table1" in results:
+        rows = results["_table1"]
+        fig = Figure(figsize=(10, 4))
+        for k, row in enumerate([r for r in rows if r["degree"] in (4, 5)][:2]):
+            ax = fig.add_subplot(1, 2, k + 1)
+            lin, gr = row["_fits"]
+            ax.plot(t, rational_basis(lin.curve), "k--", lw=0.8)
+            ax.plot(t, rational_basis(gr.curve), lw=1.2)
+            ax.set_title(f"Fig. 9: basis, degree {row['degree']} (dashed: initial)")
+            ax.set_xlabel("xi")
+        save(fig, "fig9_basis_gr_bezier.png")
+        fig = Figure(figsize=(12, 3.4))
+        for k, row in enumerate(rows[:4]):
+            ax = fig.add_subplot(1, len(rows[:4]), k + 1)
+            lin, gr = row["_fits"]
+            arc = np.asarray(gr.curve.evaluate(t))
+            ax.plot(arc[:, 0], arc[:, 1], "k-", lw=0.8)
+            for c, style in ((lin.curve, "o--"), (gr.curve, "s-")):
+                cp = np.asarray(c.control_points)
+                ax.plot(cp[:, 0], cp[:, 1], style, ms=4, lw=0.8)
+            ax.set_aspect("equal")
+            ax.set_title(f"Fig. 10: degree {row['degree']}")
+        save(fig, "fig10_control_nets.png")
+        fig = Figure(figsize=(6, 4))
+        ax = fig.add_subplot(1, 1, 1)
+        for row in rows:
+            lin, gr = row["_fits"]
+            z = helix(polar_angle(radius))(t) if args.phi != "parameter" else 0.5 * np.pi * t
+            ax.semilogy(t, np.abs(np.asarray(gr.curve.evaluate(t))[:, 2] - z) + 1e-18,
+                        label=f"GR-Bezier n={row['degree']}")
+        ax.set_xlabel("xi")
+        ax.set_ylabel("|z_hat - z|")
+        ax.legend()
+        ax.set_title("Helix height errors (Table 1)")
+        save(fig, "table1_errors.png")
+    if "fig11" in results:
+        res = results["fig11"]
+        fig = Figure(figsize=(5, 4))
+        ax = fig.add_subplot(1, 1, 1)
+        nc = [r["n_ctrl"] for r in res["levels"]]
+        ax.loglog(nc, [r["nurbs"] for r in res["levels"]], "o-", label="NURBS")
+        ax.loglog(nc, [r["gnurbs"] for r in res["levels"]], "s-", label="1st GNURBS")
+        ax.set_xlabel("control points")
+        ax.set_ylabel("relative L2 error (eq. 52)")
+        ax.legend()
+        ax.set_title("Fig. 11: convergence, p = 2")
+        save(fig, "fig11_convergence.png")
+    if "_table2" in results:
+        rows = results["_table2"]
+        row = max(rows, key=lambda r: r["degree"])
+        lin, best = row["_fits"]
+        z = rapid(_phi(args.phi if args.phi != "both" else "angle", radius), row["alpha"])
+        fig = Figure(figsize=(11, 4))
+        for k, (fit, name) in enumerate(((lin, "NURBS"), (best, "1st GNURBS"))):
+            ax = fig.add_subplot(1, 2, k + 1)
+            ax.plot(t, z(t), "k-", lw=1.0, label="exact")
+            ax.plot(t, np.asarray(fit.curve.evaluate(t))[:, -1], "r--", lw=1.0, label=name)
+            ax.set_title(f"Fig. 13: degree {row['degree']}, {name}, alpha={row['alpha']:g}")
+            ax.legend()
+        save(fig, "fig13_rapid_fits.png")
+        fig = Figure(figsize=(11, 4))
+        for k, (fit, name) in enumerate(((lin, "initial"), (best, "optimal"))):
+            ax = fig.add_subplot(1, 2, k + 1)
+            c = fit.curve
+            n = design_matrix(np.asarray(c.knots), c.degree, t).toarray()
+            w = np.asarray(fit.height_weights)
+            nw = n * w
+            ax.plot(t, nw / nw.sum(axis=1, keepdims=True), lw=0.9)
+            ax.set_title(f"Fig. 14: {name} height basis, degree {row['degree']}")
+        save(fig, "fig14_basis_gnurbs.png")
+    return written
+
+
+# ----------------------------------------------------------------------------- CLI
+
+
+def add_parser(subparsers: Any) -> argparse.ArgumentParser:
+    """Register ``reproduce`` on an argparse subparsers object; sets ``run``."""
+    p = subparsers.add_parser(
+        "reproduce",
+        help="recompute the experiments of Taheri et al. Sec. 4 beside the paper's values",
+        description=__doc__.split("\n\n")[0] if __doc__ else None,
+    )
+    p.add_argument("experiments", nargs="*", choices=[*EXPERIMENTS, []],
+                   help="table1 table2 fig11 fig4 (all when none is named)")
+    p.add_argument("--json", action="store_true", help="print machine-readable JSON")
+    p.add_argument("--figures", type=Path, metavar="DIR", help="write PNG figures to DIR")
+    p.add_argument("--alpha", type=float, nargs="+", default=[20.0, 400.0],
+                   help="alpha of eq. 54 for Table 2; the first is the main one (default 20 400)")
+    p.add_argument("--spans", type=int, default=16, help="uniform spans of Table 2 (16)")
+    p.add_argument("--levels", type=int, nargs="+", default=[1, 2, 4, 8, 16, 32],
+                   help="span counts of Fig. 11")
+    p.add_argument("--samples", type=int, default=100, help="uniform samples (100)")
+    p.add_argument("--degrees", type=int, nargs="+", default=[2, 3, 4, 5])
+    p.add_argument("--radius", type=float, default=1.0, help="arc radius r of eq. 35 (1)")
+    p.add_argument("--phi", choices=["angle", "parameter", "both"], default="both",
+                   help="the height's argument: polar angle, (pi/2) xi, or both (default)")
+    p.add_argument("--starts", type=int, default=0,
+                   help="extra random starts of the GNURBS polish (0)")
+    p.set_defaults(run=run)
+    return p
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run the experiments named in ``args``; print text or JSON; return 0."""
+    from ._errors import ParameterError
+
+    names = list(args.experiments) or list(EXPERIMENTS)
+    if args.samples < 3 or args.spans < 1 or not args.degrees or min(args.degrees) < 2:
+        raise ParameterError("need --samples >= 3, --spans >= 1, --degrees >= 2")
+    if not (math.isfinite(args.radius) and args.radius > 0):
+        raise ParameterError(f"--radius must be positive: got {args.radius}")
+    phis = ["angle", "parameter"] if args.phi == "both" else [args.phi]
+    main_phi = phis[0]
+    kw = {"radius": float(args.radius), "samples": int(args.samples)}
+    degrees = tuple(int(d) for d in args.degrees)
+    keep = args.figures is not None
+    results: dict[str, Any] = {
+        "setup": {"radius": args.radius, "samples": args.samples, "phi": main_phi,
+                  "alpha": args.alpha[0], "spans": args.spans, "levels": args.levels,
+                  "error": "eq. 52, Gauss-Legendre 20 points per knot span"},
+        "variants": {},
+    }
+    text: list[tuple[str, Any, str]] = []
+    for name in names:
+        for ph in phis:
+            if name == "table1":
+                rows = table1(**kw, degrees=degrees, phi=ph, keep=keep and ph == main_phi)
+                key = "table1" if ph == main_phi else f"table1[phi={ph}]"
+                text.append(("t1", rows, f"Table 1 (helix, phi={ph})"))
+                if keep and ph == main_phi:
+                    results["_table1"] = rows
+                _store(results, key, rows)
+            elif name == "table2":
+                for k, a in enumerate(args.alpha):
+                    main = ph == main_phi and k == 0
+                    rows = table2(**kw, degrees=degrees, spans=args.spans, alpha=a, phi=ph,
+                                  starts=args.starts, keep=keep and main)
+                    key = "table2" if main else f"table2[alpha={a:g},phi={ph}]"
+                    text.append(("t2", rows, f"Table 2 (alpha={a:g}, {args.spans} spans, "
+                                 f"phi={ph})"))
+                    if keep and main:
+                        results["_table2"] = rows
+                    _store(results, key, rows)
+            elif name == "fig11":
+                res = fig11(**kw, levels=tuple(args.levels), phi=ph)
+                key = "fig11" if ph == main_phi else f"fig11[phi={ph}]"
+                text.append(("f11", res, f"Fig. 11 (helix, p = 2, phi={ph})"))
+                _store(results, key, res)
+        if name == "fig4":
+            res4 = fig4()
+            results["fig4"] = res4
+            text.append(("f4", res4, ""))
+    figures = _figures(args.figures, args, results) if keep else []
+    results.pop("_table1", None)
+    results.pop("_table2", None)
+    if args.json:
+        print(json.dumps(_clean(results), indent=1))
+        return 0
+    for kind, obj, title in text:
+        {"t1": lambda: _print_table1(obj, title), "t2": lambda: _print_table2(obj, title),
+         "f11": lambda: _print_fig11(obj, title), "f4": lambda: _print_fig4(obj)}[kind]()
+        print()
+    for f in figures:
+        print(f"wrote {f}")
+    return 0
+
+
+def _store(results: dict[str, Any], key: str, value: Any) -> None:
+    if "[" in key:
+        results["variants"][key] = value
+    else:
+        results[key] = value
+
+
+def _clean(obj: Any) -> Any:
+    if isinstance(obj, dict):
+        return {k: _clean(v) for k, v in obj.items() if not str(k).startswith("_")}
+    if isinstance(obj, list | tuple):
+        return [_clean(v) for v in obj]
+    if isinstance(obj, np.generic):
+        return obj.item()
+    return obj
