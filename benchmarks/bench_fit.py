@@ -44,6 +44,8 @@ def table2_setting() -> None:
     z = rapid(polar_angle(1.0), 400.0)
     u = np.linspace(0, 1, 100)
     zs = z(u)
+    warm = quarter_circle(1.0, degree=2, n_spans=4)
+    fit_ma(warm, u, zs, exact=z, polish=True)  # warm-up: imports, caches
     print("Table 2 setting (16 spans, 100 samples, alpha = 400)")
     print("  deg  method      time [s]  iterations  converged  error")
     for p in (2, 3, 4, 5):
@@ -54,8 +56,10 @@ def table2_setting() -> None:
             ("ma+polish", lambda b=base: fit_ma(b, u, zs, exact=z, polish=True)),
         ):
             t, r = _timed(fn)
-            print(f"  {p:>3}  {name:<10} {t:9.4f}  {r.report.iterations:>10}  "
-                  f"{str(r.report.converged):>9}  {r.error:.3e}")
+            print(
+                f"  {p:>3}  {name:<10} {t:9.4f}  {r.report.iterations:>10}  "
+                f"{str(r.report.converged):>9}  {r.error:.3e}"
+            )
 
 
 def growth(quick: bool) -> None:
@@ -68,9 +72,14 @@ def growth(quick: bool) -> None:
         zs = z(u)
         tl, _ = _timed(lambda u=u, zs=zs: fit_linear(base, u, zs))
         tm, _ = _timed(lambda u=u, zs=zs: fit_ma(base, u, zs))
-        expo = "" if prev is None else (
-            f"  exponents {np.log(tl / prev[0]) / np.log(10):.2f}, "
-            f"{np.log(tm / prev[1]) / np.log(10):.2f}")
+        expo = (
+            ""
+            if prev is None
+            else (
+                f"  exponents {np.log(tl / prev[0]) / np.log(10):.2f}, "
+                f"{np.log(tm / prev[1]) / np.log(10):.2f}"
+            )
+        )
         print(f"  m = {m:>6}: linear {tl:.4f} s, ma {tm:.4f} s{expo}")
         prev = (tl, tm)
     print("Growth with control points (p = 3, 20 000 samples)")
@@ -81,9 +90,14 @@ def growth(quick: bool) -> None:
         b = quarter_circle(1.0, degree=3, n_spans=n - 3)
         tl, _ = _timed(lambda b=b: fit_linear(b, u, zs))
         tm, _ = _timed(lambda b=b: fit_ma(b, u, zs))
-        expo = "" if prev is None else (
-            f"  exponents {np.log(tl / prev[0]) / np.log(4):.2f}, "
-            f"{np.log(tm / prev[1]) / np.log(4):.2f}")
+        expo = (
+            ""
+            if prev is None
+            else (
+                f"  exponents {np.log(tl / prev[0]) / np.log(4):.2f}, "
+                f"{np.log(tm / prev[1]) / np.log(4):.2f}"
+            )
+        )
         print(f"  n_ctrl = {n:>4}: linear {tl:.4f} s, ma {tm:.4f} s{expo}")
         prev = (tl, tm)
 
@@ -106,8 +120,10 @@ def surface(quick: bool) -> None:
         ("ma", lambda: fit_surface_ma(base, u, v, z, exact=exact)),
     ):
         t, r = _timed(fn)
-        print(f"  {name:<7} {t:8.3f} s  iterations {r.report.iterations}  "
-              f"converged {r.report.converged}  error {r.error:.3e}  ({r.report.message or '-'})")
+        print(
+            f"  {name:<7} {t:8.3f} s  iterations {r.report.iterations}  "
+            f"converged {r.report.converged}  error {r.error:.3e}  ({r.report.message or '-'})"
+        )
 
 
 def main() -> None:

@@ -230,3 +230,31 @@ def test_console_entry_point_runs(files):
     )
     assert res.returncode == 0, res.stderr
     assert res.stdout.split() == ["1.0", "0.0", "1.0"]
+
+
+def test_convert_writes_the_exact_nurbs(tmp_path, capsys):
+    import gnurbs
+    from gnurbs import io
+    from gnurbs.cli import main
+
+    g = gnurbs.lift(
+        gnurbs.quarter_circle(2.0, degree=3, n_spans=4),
+        np.linspace(0, 1, 7),
+        height_weights=np.linspace(1, 3, 7),
+    )
+    src, dst = tmp_path / "g.json", tmp_path / "n.json"
+    io.save(g, src)
+    assert main(["convert", str(src), str(dst)]) == 0
+    assert "GNURBS -> NURBS, degree 3 -> 6" in capsys.readouterr().out
+    n = io.load(dst)
+    assert not n.is_gnurbs and n.degree == 6
+    u = np.linspace(0, 1, 101)
+    # independent check: the GNURBS coordinates as classic NURBS (eq. 8-9)
+    from scipy.interpolate import BSpline
+
+    k, cp, w = np.asarray(g.knots), np.asarray(g.control_points), np.asarray(g.weights)
+    uu = np.minimum(u, np.nextafter(1.0, 0))
+    ref = np.stack(
+        [BSpline(k, cp[:, d] * w[:, d], 3)(uu) / BSpline(k, w[:, d], 3)(uu) for d in range(3)], 1
+    )
+    np.testing.assert_allclose(n.evaluate(u), ref, rtol=0, atol=1e-12)

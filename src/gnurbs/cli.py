@@ -319,9 +319,41 @@ def _run_eval(args: argparse.Namespace) -> int:
     return 0
 
 
+# --------------------------------------------------------------------------- convert
+
+
+def _add_convert(sub: Any) -> None:
+    p = sub.add_parser(
+        "convert",
+        help="write the exact classic NURBS equivalent of every GNURBS in a file",
+        description="Convert GNURBS curves and surfaces to their exact equivalent classic NURBS "
+        "(Taheri et al., Theorem of Sec. 2.1: degree k * p for k distinct weight columns). "
+        "B-splines and NURBS are copied unchanged.",
+    )
+    p.add_argument("input", type=Path, metavar="IN")
+    p.add_argument("output", type=Path, metavar="OUT")
+    p.set_defaults(run=_run_convert)
+
+
+def _run_convert(args: argparse.Namespace) -> int:
+    from . import io
+
+    items = _load_items(args.input)
+    out = [o.to_nurbs() for o in items]
+    io.save(out[0] if len(out) == 1 else out, args.output)
+    for i, (a, b) in enumerate(zip(items, out, strict=True)):
+        da = a.degree if isinstance(a, Curve) else a.degrees
+        db = b.degree if isinstance(b, Curve) else b.degrees
+        kind = "GNURBS -> NURBS" if a.is_gnurbs else "unchanged"
+        name = type(a).__name__.lower()
+        print(f"[{i}] {name}: {kind}, degree {da} -> {db}, n_ctrl {a.n_ctrl} -> {b.n_ctrl}")
+    print(f"wrote {args.output}")
+    return 0
+
+
 # --------------------------------------------------------------------------- main
 
-_SUBCOMMANDS: tuple[Callable[[Any], None], ...] = (_add_demo, _add_info, _add_eval)
+_SUBCOMMANDS: tuple[Callable[[Any], None], ...] = (_add_demo, _add_info, _add_eval, _add_convert)
 
 
 def build_parser() -> argparse.ArgumentParser:

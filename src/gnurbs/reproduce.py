@@ -78,10 +78,18 @@ __all__ = [
 ]
 
 PAPER: dict[str, Any] = {
-    "table1": {2: (2.41e-2, 2.41e-2), 3: (1.50e-4, 1.50e-4), 4: (1.50e-4, 1.23e-6),
-               5: (2.30e-6, 1.10e-8)},
-    "table2": {2: (6.86e-2, 7.43e-3), 3: (5.35e-2, 5.46e-3), 4: (6.27e-2, 4.38e-3),
-               5: (5.48e-2, 1.35e-3)},
+    "table1": {
+        2: (2.41e-2, 2.41e-2),
+        3: (1.50e-4, 1.50e-4),
+        4: (1.50e-4, 1.23e-6),
+        5: (2.30e-6, 1.10e-8),
+    },
+    "table2": {
+        2: (6.86e-2, 7.43e-3),
+        3: (5.35e-2, 5.46e-3),
+        4: (6.27e-2, 4.38e-3),
+        5: (5.48e-2, 1.35e-3),
+    },
     "fig11": (3.3, 4.3),
     "fig4": (1.00, 1.75, 2.30, 3.19, 3.81, 4.04, 5.25, 6.00),
 }
@@ -132,8 +140,12 @@ def _ratio(ours: float, paper: float | None) -> float | None:
 
 
 def table1(
-    *, radius: float = 1.0, samples: int = 100, degrees: tuple[int, ...] = (2, 3, 4, 5),
-    phi: str = "angle", keep: bool = False,
+    *,
+    radius: float = 1.0,
+    samples: int = 100,
+    degrees: tuple[int, ...] = (2, 3, 4, 5),
+    phi: str = "angle",
+    keep: bool = False,
 ) -> list[dict[str, Any]]:
     """Table 1: helix height, R-Bezier (linear) vs 2nd GR-Bezier (``q = degree - 2``)."""
     from .fit import fit_gr, fit_linear
@@ -147,13 +159,20 @@ def table1(
         gr = fit_gr(quarter_circle(radius), u, zs, q=n - 2, exact=z)
         pr, pg = PAPER["table1"].get(n, (None, None))
         row: dict[str, Any] = {
-            "degree": n, "n_ctrl": n + 1, "n_weights": 0 if n == 2 else n - 1,
-            "r_bezier": lin.error, "gr_bezier": gr.error,
+            "degree": n,
+            "n_ctrl": n + 1,
+            "n_weights": 0 if n == 2 else n - 1,
+            "r_bezier": lin.error,
+            "gr_bezier": gr.error,
             "error_ratio": lin.error / gr.error if gr.error > 0 else None,
-            "paper_r_bezier": pr, "paper_gr_bezier": pg,
-            "ratio_r_bezier": _ratio(lin.error, pr), "ratio_gr_bezier": _ratio(gr.error, pg),
-            "r_bezier_root": lin.error_root, "gr_bezier_root": gr.error_root,
-            "gr_weights": gr.height_weights.tolist(), "gr_iterations": gr.report.iterations,
+            "paper_r_bezier": pr,
+            "paper_gr_bezier": pg,
+            "ratio_r_bezier": _ratio(lin.error, pr),
+            "ratio_gr_bezier": _ratio(gr.error, pg),
+            "r_bezier_root": lin.error_root,
+            "gr_bezier_root": gr.error_root,
+            "gr_weights": gr.height_weights.tolist(),
+            "gr_iterations": gr.report.iterations,
             "gr_converged": gr.report.converged,
         }
         if keep:
@@ -163,9 +182,16 @@ def table1(
 
 
 def table2(
-    *, radius: float = 1.0, samples: int = 100, degrees: tuple[int, ...] = (2, 3, 4, 5),
-    spans: int = 16, alpha: float = 20.0, phi: str = "angle", starts: int = 0,
-    max_nfev: int = 1000, keep: bool = False,
+    *,
+    radius: float = 1.0,
+    samples: int = 100,
+    degrees: tuple[int, ...] = (2, 3, 4, 5),
+    spans: int = 16,
+    alpha: float = 20.0,
+    phi: str = "angle",
+    starts: int = 0,
+    max_nfev: int = 1000,
+    keep: bool = False,
 ) -> list[dict[str, Any]]:
     """Table 2: rapidly varying height, NURBS vs 1st GNURBS on ``spans`` uniform spans."""
     from .fit import fit_linear, fit_ma
@@ -178,20 +204,27 @@ def table2(
         base = quarter_circle(radius, degree=p, n_spans=spans)
         lin = fit_linear(base, u, zs, exact=z)
         ma = fit_ma(base, u, zs, exact=z)
-        best = fit_ma(base, u, zs, exact=z, polish=True, n_random_starts=starts,
-                      max_nfev=max_nfev)
+        best = fit_ma(base, u, zs, exact=z, polish=True, n_random_starts=starts, max_nfev=max_nfev)
         if ma.error < best.error:  # the polish minimizes eq. 36, not eq. 52
             best = ma
         pn, pg = PAPER["table2"].get(p, (None, None)) if spans == 16 else (None, None)
         row: dict[str, Any] = {
-            "degree": p, "n_ctrl": base.n_ctrl, "alpha": alpha,
-            "nurbs": lin.error, "gnurbs": best.error, "gnurbs_ma": ma.error,
+            "degree": p,
+            "n_ctrl": base.n_ctrl,
+            "alpha": alpha,
+            "nurbs": lin.error,
+            "gnurbs": best.error,
+            "gnurbs_ma": ma.error,
             "ma_strategy": ma.extra["ma_strategy"],
-            "paper_nurbs": pn, "paper_gnurbs": pg,
-            "ratio_nurbs": _ratio(lin.error, pn), "ratio_gnurbs": _ratio(best.error, pg),
-            "nurbs_root": lin.error_root, "gnurbs_root": best.error_root,
+            "paper_nurbs": pn,
+            "paper_gnurbs": pg,
+            "ratio_nurbs": _ratio(lin.error, pn),
+            "ratio_gnurbs": _ratio(best.error, pg),
+            "nurbs_root": lin.error_root,
+            "gnurbs_root": best.error_root,
             "min_weight": float(best.height_weights.min()),
-            "iterations": best.report.iterations, "converged": best.report.converged,
+            "iterations": best.report.iterations,
+            "converged": best.report.converged,
         }
         if keep:
             row["_fits"] = (lin, best)
@@ -204,8 +237,12 @@ def _slope(x: list[float], y: list[float]) -> float:
 
 
 def fig11(
-    *, radius: float = 1.0, samples: int = 100, levels: tuple[int, ...] = (1, 2, 4, 8, 16, 32),
-    degree: int = 2, phi: str = "angle",
+    *,
+    radius: float = 1.0,
+    samples: int = 100,
+    levels: tuple[int, ...] = (1, 2, 4, 8, 16, 32),
+    degree: int = 2,
+    phi: str = "angle",
 ) -> dict[str, Any]:
     """Fig. 11: helix, NURBS vs 1st GNURBS under uniform refinement, convergence rates."""
     from .fit import fit_linear, fit_ma
@@ -220,8 +257,15 @@ def fig11(
         ma = fit_ma(base, u, zs, exact=z)
         pol = fit_ma(base, u, zs, exact=z, polish=True)
         best = min(ma, pol, key=lambda r: r.error)
-        out.append({"spans": s, "n_ctrl": base.n_ctrl, "nurbs": lin.error,
-                    "gnurbs": best.error, "gnurbs_ma": ma.error})
+        out.append(
+            {
+                "spans": s,
+                "n_ctrl": base.n_ctrl,
+                "nurbs": lin.error,
+                "gnurbs": best.error,
+                "gnurbs_ma": ma.error,
+            }
+        )
     res: dict[str, Any] = {"levels": out, "degree": degree}
     sp = [float(r["spans"]) for r in out]
     nc = [float(r["n_ctrl"]) for r in out]
@@ -247,8 +291,16 @@ def fig4() -> dict[str, Any]:
     wx, wy = [1, 2.5, 1.5, 3], [1, 1, 2.5, 2]
     cp = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])  # not given; irrelevant
     _, _, _, w = gnurbs_to_nurbs((2,), (knots,), cp, np.stack([wx, wy], axis=1).astype(float))
-    exact = [Fraction(1), Fraction(7, 4), Fraction(55, 24), Fraction(51, 16),
-             Fraction(61, 16), Fraction(97, 24), Fraction(21, 4), Fraction(6)]
+    exact = [
+        Fraction(1),
+        Fraction(7, 4),
+        Fraction(55, 24),
+        Fraction(51, 16),
+        Fraction(61, 16),
+        Fraction(97, 24),
+        Fraction(21, 4),
+        Fraction(6),
+    ]
     paper = list(PAPER["fig4"])
     weights = np.asarray(w, dtype=np.float64).tolist()
     return {
@@ -279,33 +331,41 @@ def _print_table1(rows: list[dict[str, Any]], title: str) -> None:
     print(title)
     print("  deg  R-Bezier   paper      ratio  | GR-Bezier  paper      ratio  | R/GR")
     for r in rows:
-        print(f"  {r['degree']:>3}  {_fmt(r['r_bezier'])}  {_fmt(r['paper_r_bezier'])}  "
-              f"{_rt(r['ratio_r_bezier'])}  | {_fmt(r['gr_bezier'])}  "
-              f"{_fmt(r['paper_gr_bezier'])}  {_rt(r['ratio_gr_bezier'])}  | "
-              f"{_rt(r['error_ratio'])}")
+        print(
+            f"  {r['degree']:>3}  {_fmt(r['r_bezier'])}  {_fmt(r['paper_r_bezier'])}  "
+            f"{_rt(r['ratio_r_bezier'])}  | {_fmt(r['gr_bezier'])}  "
+            f"{_fmt(r['paper_gr_bezier'])}  {_rt(r['ratio_gr_bezier'])}  | "
+            f"{_rt(r['error_ratio'])}"
+        )
 
 
 def _print_table2(rows: list[dict[str, Any]], title: str) -> None:
     print(title)
     print("  deg  NURBS      paper      ratio  | GNURBS     paper      ratio  | Ma alone")
     for r in rows:
-        print(f"  {r['degree']:>3}  {_fmt(r['nurbs'])}  {_fmt(r['paper_nurbs'])}  "
-              f"{_rt(r['ratio_nurbs'])}  | {_fmt(r['gnurbs'])}  {_fmt(r['paper_gnurbs'])}  "
-              f"{_rt(r['ratio_gnurbs'])}  | {_fmt(r['gnurbs_ma'])} ({r['ma_strategy']})")
+        print(
+            f"  {r['degree']:>3}  {_fmt(r['nurbs'])}  {_fmt(r['paper_nurbs'])}  "
+            f"{_rt(r['ratio_nurbs'])}  | {_fmt(r['gnurbs'])}  {_fmt(r['paper_gnurbs'])}  "
+            f"{_rt(r['ratio_gnurbs'])}  | {_fmt(r['gnurbs_ma'])} ({r['ma_strategy']})"
+        )
 
 
 def _print_fig11(res: dict[str, Any], title: str) -> None:
     print(title)
     print("  spans n_ctrl  NURBS      GNURBS     (Ma alone)")
     for r in res["levels"]:
-        print(f"  {r['spans']:>5} {r['n_ctrl']:>6}  {_fmt(r['nurbs'])}  {_fmt(r['gnurbs'])}  "
-              f"{_fmt(r['gnurbs_ma'])}")
+        print(
+            f"  {r['spans']:>5} {r['n_ctrl']:>6}  {_fmt(r['nurbs'])}  {_fmt(r['gnurbs'])}  "
+            f"{_fmt(r['gnurbs_ma'])}"
+        )
     for key, name in (("nurbs", "NURBS"), ("gnurbs", "GNURBS")):
-        print(f"  rate {name:<6}: {_rt(res[f'rate_{key}'])} in n_ctrl, finest two levels (paper "
-              f"{res[f'paper_rate_{key}']}, ratio {_rt(res[f'ratio_rate_{key}'])}); fitted over "
-              f"all levels: {_rt(res[f'rate_{key}_n_ctrl'])} in n_ctrl, "
-              f"{_rt(res[f'rate_{key}_h'])} in h = 1/spans; "
-              f"{_rt(res[f'rate_{key}_h_finest'])} in h, finest two levels")
+        print(
+            f"  rate {name:<6}: {_rt(res[f'rate_{key}'])} in n_ctrl, finest two levels (paper "
+            f"{res[f'paper_rate_{key}']}, ratio {_rt(res[f'ratio_rate_{key}'])}); fitted over "
+            f"all levels: {_rt(res[f'rate_{key}_n_ctrl'])} in n_ctrl, "
+            f"{_rt(res[f'rate_{key}_h'])} in h = 1/spans; "
+            f"{_rt(res[f'rate_{key}_h_finest'])} in h, finest two levels"
+        )
 
 
 def _print_fig4(res: dict[str, Any]) -> None:
@@ -371,8 +431,11 @@ def _figures(out: Path, args: argparse.Namespace, results: dict[str, Any]) -> li
         for row in rows:
             lin, gr = row["_fits"]
             z = helix(polar_angle(radius))(t) if args.phi != "parameter" else 0.5 * np.pi * t
-            ax.semilogy(t, np.abs(np.asarray(gr.curve.evaluate(t))[:, 2] - z) + 1e-18,
-                        label=f"GR-Bezier n={row['degree']}")
+            ax.semilogy(
+                t,
+                np.abs(np.asarray(gr.curve.evaluate(t))[:, 2] - z) + 1e-18,
+                label=f"GR-Bezier n={row['degree']}",
+            )
         ax.set_xlabel("xi")
         ax.set_ylabel("|z_hat - z|")
         ax.legend()
@@ -426,22 +489,37 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
         help="recompute the experiments of Taheri et al. Sec. 4 beside the paper's values",
         description=__doc__.split("\n\n")[0] if __doc__ else None,
     )
-    p.add_argument("experiments", nargs="*", choices=[*EXPERIMENTS, []],
-                   help="table1 table2 fig11 fig4 (all when none is named)")
+    p.add_argument(
+        "experiments",
+        nargs="*",
+        choices=[*EXPERIMENTS, []],
+        help="table1 table2 fig11 fig4 (all when none is named)",
+    )
     p.add_argument("--json", action="store_true", help="print machine-readable JSON")
     p.add_argument("--figures", type=Path, metavar="DIR", help="write PNG figures to DIR")
-    p.add_argument("--alpha", type=float, nargs="+", default=[20.0, 400.0],
-                   help="alpha of eq. 54 for Table 2; the first is the main one (default 20 400)")
+    p.add_argument(
+        "--alpha",
+        type=float,
+        nargs="+",
+        default=[20.0, 400.0],
+        help="alpha of eq. 54 for Table 2; the first is the main one (default 20 400)",
+    )
     p.add_argument("--spans", type=int, default=16, help="uniform spans of Table 2 (16)")
-    p.add_argument("--levels", type=int, nargs="+", default=[1, 2, 4, 8, 16, 32],
-                   help="span counts of Fig. 11")
+    p.add_argument(
+        "--levels", type=int, nargs="+", default=[1, 2, 4, 8, 16, 32], help="span counts of Fig. 11"
+    )
     p.add_argument("--samples", type=int, default=100, help="uniform samples (100)")
     p.add_argument("--degrees", type=int, nargs="+", default=[2, 3, 4, 5])
     p.add_argument("--radius", type=float, default=1.0, help="arc radius r of eq. 35 (1)")
-    p.add_argument("--phi", choices=["angle", "parameter", "both"], default="both",
-                   help="the height's argument: polar angle, (pi/2) xi, or both (default)")
-    p.add_argument("--starts", type=int, default=0,
-                   help="extra random starts of the GNURBS polish (0)")
+    p.add_argument(
+        "--phi",
+        choices=["angle", "parameter", "both"],
+        default="both",
+        help="the height's argument: polar angle, (pi/2) xi, or both (default)",
+    )
+    p.add_argument(
+        "--starts", type=int, default=0, help="extra random starts of the GNURBS polish (0)"
+    )
     p.set_defaults(run=run)
     return p
 
@@ -461,9 +539,15 @@ def run(args: argparse.Namespace) -> int:
     degrees = tuple(int(d) for d in args.degrees)
     keep = args.figures is not None
     results: dict[str, Any] = {
-        "setup": {"radius": args.radius, "samples": args.samples, "phi": main_phi,
-                  "alpha": args.alpha[0], "spans": args.spans, "levels": args.levels,
-                  "error": "eq. 52, Gauss-Legendre 20 points per knot span"},
+        "setup": {
+            "radius": args.radius,
+            "samples": args.samples,
+            "phi": main_phi,
+            "alpha": args.alpha[0],
+            "spans": args.spans,
+            "levels": args.levels,
+            "error": "eq. 52, Gauss-Legendre 20 points per knot span",
+        },
         "variants": {},
     }
     text: list[tuple[str, Any, str]] = []
@@ -479,11 +563,19 @@ def run(args: argparse.Namespace) -> int:
             elif name == "table2":
                 for k, a in enumerate(args.alpha):
                     main = ph == main_phi and k == 0
-                    rows = table2(**kw, degrees=degrees, spans=args.spans, alpha=a, phi=ph,
-                                  starts=args.starts, keep=keep and main)
+                    rows = table2(
+                        **kw,
+                        degrees=degrees,
+                        spans=args.spans,
+                        alpha=a,
+                        phi=ph,
+                        starts=args.starts,
+                        keep=keep and main,
+                    )
                     key = "table2" if main else f"table2[alpha={a:g},phi={ph}]"
-                    text.append(("t2", rows, f"Table 2 (alpha={a:g}, {args.spans} spans, "
-                                 f"phi={ph})"))
+                    text.append(
+                        ("t2", rows, f"Table 2 (alpha={a:g}, {args.spans} spans, phi={ph})")
+                    )
                     if keep and main:
                         results["_table2"] = rows
                     _store(results, key, rows)
@@ -503,8 +595,12 @@ def run(args: argparse.Namespace) -> int:
         print(json.dumps(_clean(results), indent=1))
         return 0
     for kind, obj, title in text:
-        {"t1": lambda: _print_table1(obj, title), "t2": lambda: _print_table2(obj, title),
-         "f11": lambda: _print_fig11(obj, title), "f4": lambda: _print_fig4(obj)}[kind]()
+        {
+            "t1": lambda: _print_table1(obj, title),
+            "t2": lambda: _print_table2(obj, title),
+            "f11": lambda: _print_fig11(obj, title),
+            "f4": lambda: _print_fig4(obj),
+        }[kind]()
         print()
     for f in figures:
         print(f"wrote {f}")

@@ -5,8 +5,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from reference import basis_matrix
 from scipy import integrate
+
+from reference import basis_matrix
 
 
 def arc_points(t: np.ndarray, r: float = 1.0) -> np.ndarray:

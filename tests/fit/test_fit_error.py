@@ -49,8 +49,7 @@ def test_against_quad_for_a_rational_height() -> None:
 
 def test_surface_area_closed_form() -> None:
     # planar square [0, 2] x [0, 3] (bilinear), z_hat = 1, z = x + y: closed-form integrals
-    base = Surface((1, 1), ([0, 0, 1, 1], [0, 0, 1, 1]),
-                   [[[0, 0], [0, 3]], [[2, 0], [2, 3]]])
+    base = Surface((1, 1), ([0, 0, 1, 1], [0, 0, 1, 1]), [[[0, 0], [0, 3]], [[2, 0], [2, 3]]])
     cp = np.concatenate([np.asarray(base.control_points), np.ones((2, 2, 1))], axis=-1)
     fitted = Surface(base.degrees, base.knots, cp)
 

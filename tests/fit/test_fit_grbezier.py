@@ -9,11 +9,11 @@ import jax.numpy as jnp
 import numpy as np
 import pytest
 from fit_helpers import arc_points
-from reference import basis_matrix
 
 from gnurbs import Curve
 from gnurbs.domains import quarter_circle
 from gnurbs.fit import elevation_operator, fit_gr, fit_linear
+from reference import basis_matrix
 
 
 @pytest.mark.parametrize("q", [0, 1, 2, 3])
@@ -43,7 +43,9 @@ def test_q0_equals_the_r_bezier_fit() -> None:
 def test_recovers_a_gr_representable_height(q: int) -> None:
     base = quarter_circle(1.0)
     f = np.array([1.0, 1.6, 0.7])[: q + 1]
-    elevated = base.elevate_degree(q, multiplier=Curve(q, [0] * (q + 1) + [1] * (q + 1), f[:, None]))
+    elevated = base.elevate_degree(
+        q, multiplier=Curve(q, [0] * (q + 1) + [1] * (q + 1), f[:, None])
+    )
     zc = np.linspace(0.2, 1.5, 3 + q) ** 2
     u = np.linspace(0, 1, 100)
     n = basis_matrix(list(elevated.knots), 2 + q, list(u))

@@ -8,12 +8,12 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from reference import basis_matrix
 
 from gnurbs import WeightError
 from gnurbs.domains import lift, quarter_circle
 from gnurbs.fit import fit_ma, ma_weights
 from gnurbs.fit.ma import rational_polish
+from reference import basis_matrix
 
 
 def _rational_height(n: np.ndarray, z: np.ndarray, w: np.ndarray) -> np.ndarray:
@@ -62,10 +62,15 @@ def test_mixed_signs_use_the_bounded_qp() -> None:
     proj = a_w - a_z @ np.linalg.lstsq(a_z, a_w, rcond=None)[0]
     m = proj.T @ proj
     m /= np.trace(m)
-    ref = minimize(lambda x: x @ m @ x, np.ones(nn), jac=lambda x: 2 * m @ x, method="SLSQP",
-                   bounds=[(1e-6, None)] * nn,
-                   constraints=[{"type": "eq", "fun": lambda x: x.sum() - nn}],
-                   options={"ftol": 1e-15, "maxiter": 1000})
+    ref = minimize(
+        lambda x: x @ m @ x,
+        np.ones(nn),
+        jac=lambda x: 2 * m @ x,
+        method="SLSQP",
+        bounds=[(1e-6, None)] * nn,
+        constraints=[{"type": "eq", "fun": lambda x: x.sum() - nn}],
+        options={"ftol": 1e-15, "maxiter": 1000},
+    )
     assert w @ m @ w <= ref.fun * (1 + 1e-6) + 1e-14
 
 
@@ -123,6 +128,7 @@ def test_polish_lowers_eq36_and_keeps_weights_positive() -> None:
     assert pol.report.cost <= ma.report.cost
     assert np.all(pol.height_weights > 0)
     # the reported residual is the GNURBS height minus the data
-    zz = np.asarray(lift(base, pol.geometry.control_points[:, 2],
-                         height_weights=pol.height_weights).evaluate(u))[:, 2]
+    zz = np.asarray(
+        lift(base, pol.geometry.control_points[:, 2], height_weights=pol.height_weights).evaluate(u)
+    )[:, 2]
     assert np.allclose(pol.residual, zz - z, atol=1e-12)

@@ -23,8 +23,9 @@ def _independent_nurbs_error(degree: int, spans: int, z, points=None) -> float:
     knots, w = list(base.knots), np.asarray(base.weights)
     u = np.linspace(0, 1, 100)
     r = rational_basis(knots, degree, w, u)
-    zc = dense_fixed_lstsq(r, z(u), {0: float(z(np.array([0.0]))[0]),
-                                      base.n_ctrl - 1: float(z(np.array([1.0]))[0])})
+    zc = dense_fixed_lstsq(
+        r, z(u), {0: float(z(np.array([0.0]))[0]), base.n_ctrl - 1: float(z(np.array([1.0]))[0])}
+    )
 
     def zhat(t: float) -> float:
         return float((rational_basis(knots, degree, w, np.array([t])) @ zc)[0])
@@ -59,8 +60,9 @@ def test_fig11_small_rates() -> None:
     res = reproduce.fig11(levels=(4, 8))
     # NURBS p = 2 converges like h^3: the error ratio between 4 and 8 spans is close to 8
     e = [lv["nurbs"] for lv in res["levels"]]
-    ref = [_independent_nurbs_error(2, s, arc_angle, points=list(np.arange(1, s) / s))
-           for s in (4, 8)]
+    ref = [
+        _independent_nurbs_error(2, s, arc_angle, points=list(np.arange(1, s) / s)) for s in (4, 8)
+    ]
     assert np.allclose(e, ref, rtol=1e-5)
     assert res["rate_nurbs_h"] == pytest.approx(math.log2(ref[0] / ref[1]), rel=1e-5)
     assert res["levels"][1]["gnurbs"] < res["levels"][1]["nurbs"] / 50
@@ -68,8 +70,16 @@ def test_fig11_small_rates() -> None:
 
 def test_fig4_exact_weights() -> None:
     res = reproduce.fig4()
-    exact = [Fraction(1), Fraction(7, 4), Fraction(55, 24), Fraction(51, 16),
-             Fraction(61, 16), Fraction(97, 24), Fraction(21, 4), Fraction(6)]
+    exact = [
+        Fraction(1),
+        Fraction(7, 4),
+        Fraction(55, 24),
+        Fraction(51, 16),
+        Fraction(61, 16),
+        Fraction(97, 24),
+        Fraction(21, 4),
+        Fraction(6),
+    ]
     assert np.allclose(res["weights"], [float(f) for f in exact], atol=1e-14)
 
 
@@ -77,14 +87,29 @@ def test_cli_json_keys() -> None:
     parser = argparse.ArgumentParser()
     sub = parser.add_subparsers(dest="command")
     reproduce.add_parser(sub)
-    args = parser.parse_args(["reproduce", "table1", "fig11", "fig4", "--json", "--degrees", "2",
-                              "--levels", "1", "2", "--phi", "angle"])
+    args = parser.parse_args(
+        [
+            "reproduce",
+            "table1",
+            "fig11",
+            "fig4",
+            "--json",
+            "--degrees",
+            "2",
+            "--levels",
+            "1",
+            "2",
+            "--phi",
+            "angle",
+        ]
+    )
     buf = io.StringIO()
     with redirect_stdout(buf):
         assert args.run(args) == 0
     out = json.loads(buf.getvalue())
     assert {"degree", "r_bezier", "gr_bezier", "paper_r_bezier", "ratio_r_bezier"} <= set(
-        out["table1"][0])
+        out["table1"][0]
+    )
     assert {"levels", "rate_nurbs", "rate_gnurbs"} <= set(out["fig11"])
     assert {"spans", "n_ctrl", "nurbs", "gnurbs"} <= set(out["fig11"]["levels"][0])
     assert len(out["fig4"]["weights"]) == 8

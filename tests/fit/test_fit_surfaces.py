@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 import numpy as np
-from reference import basis_matrix
 
 from gnurbs import Surface
 from gnurbs.domains import lift_surface
 from gnurbs.fit import fit_surface_linear, fit_surface_ma, surface_design_matrix
 from gnurbs.knots import clamped_uniform
+from reference import basis_matrix
 
 
 def _annulus_patch() -> Surface:
@@ -59,9 +59,11 @@ def test_linear_surface_fit_reproduces_spline_heights() -> None:
 
 
 def test_ma_surface_recovers_decoupled_weights() -> None:
-    base = Surface((2, 2), (clamped_uniform(4, 2), clamped_uniform(3, 2)),
-                   np.stack(np.meshgrid(np.linspace(0, 1, 4), np.linspace(0, 2, 3),
-                                        indexing="ij"), axis=-1))
+    base = Surface(
+        (2, 2),
+        (clamped_uniform(4, 2), clamped_uniform(3, 2)),
+        np.stack(np.meshgrid(np.linspace(0, 1, 4), np.linspace(0, 2, 3), indexing="ij"), axis=-1),
+    )
     rng = np.random.default_rng(3)
     wz = np.exp(rng.uniform(-0.7, 0.7, base.n_ctrl))
     zc = rng.normal(size=base.n_ctrl)

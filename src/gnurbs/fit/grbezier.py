@@ -214,8 +214,16 @@ def fit_gr(
     method = "lm" if dense and x.size >= p0.size else "trf"
     opts: dict[str, Any] = {} if method == "lm" else {"tr_solver": "exact" if dense else "lsmr"}
     res = least_squares(
-        fun, p0, jac=jac, method=method, xtol=tol, ftol=tol, gtol=tol, max_nfev=max_nfev,
-        x_scale="jac", **opts,
+        fun,
+        p0,
+        jac=jac,
+        method=method,
+        xtol=tol,
+        ftol=tol,
+        gtol=tol,
+        max_nfev=max_nfev,
+        x_scale="jac",
+        **opts,
     )
     zz, f = unpack(res.x)
     f = f * (n_f / f.sum())

@@ -198,8 +198,12 @@ def ma_weights(
     if positivity != "qp":
         raise ParameterError(f"positivity must be 'qp' or 'raise': got {positivity!r}")
     w, ok, nit, msg = _positive_nnls(b, min_weight)
-    info.update(strategy="qp", qp_success=ok, iterations=nit,
-                message=f"smallest eigenvector had mixed signs; bounded QP: {msg}")
+    info.update(
+        strategy="qp",
+        qp_success=ok,
+        iterations=nit,
+        message=f"smallest eigenvector had mixed signs; bounded QP: {msg}",
+    )
     return w, info
 
 
@@ -296,8 +300,16 @@ def rational_polish(
     x0 = np.concatenate([zs[free], np.maximum(w_start[tfree], lo_w)])
     lower = np.concatenate([np.full(nf, -np.inf), np.full(tfree.size, lo_w)])
     res = least_squares(
-        fun, x0, jac=jac, bounds=(lower, np.inf), method="trf", x_scale="jac",
-        xtol=tol, ftol=tol, gtol=tol, max_nfev=max_nfev,
+        fun,
+        x0,
+        jac=jac,
+        bounds=(lower, np.inf),
+        method="trf",
+        x_scale="jac",
+        xtol=tol,
+        ftol=tol,
+        gtol=tol,
+        max_nfev=max_nfev,
         tr_solver="exact" if dense else "lsmr",
     )
     zw, w = unpack(res.x)
@@ -332,7 +344,13 @@ def polish_best(
     best: Any = None
     for name, c_start, w_start in starts:
         zz, ww, res = rational_polish(
-            n_mat, z, c_start, w_start, fixed, row_scale=sw, min_weight=min_weight,
+            n_mat,
+            z,
+            c_start,
+            w_start,
+            fixed,
+            row_scale=sw,
+            min_weight=min_weight,
             max_nfev=max_nfev,
         )
         if best is None or res.cost < best[2].cost:
@@ -417,8 +435,16 @@ def fit_ma(
     extra: dict[str, Any] = {"ma_strategy": info["strategy"], "eigenvalues": info["eigenvalues"]}
     if polish:
         coef, w, res, start = polish_best(
-            n_mat, z, coef, w, fixed, sw, max_nfev=max_nfev, min_weight=min_weight,
-            n_random_starts=n_random_starts, seed=seed,
+            n_mat,
+            z,
+            coef,
+            w,
+            fixed,
+            sw,
+            max_nfev=max_nfev,
+            min_weight=min_weight,
+            n_random_starts=n_random_starts,
+            seed=seed,
         )
         check_positive(w)
         method, iters, converged = "ma+polish", int(res.nfev), bool(res.status > 0)
@@ -428,7 +454,10 @@ def fit_ma(
     residual = (n_csr @ (w * coef)) / (n_csr @ w) - z
     geometry = lift(base, coef, height_weights=w)
     report = SolverReport(
-        method=method, iterations=iters, converged=converged, message=msg,
+        method=method,
+        iterations=iters,
+        converged=converged,
+        message=msg,
         cost=float(0.5 * np.sum((sw * residual) ** 2)),
     )
     return make_result(geometry, w, residual, z, exact, report, n_gauss, extra)

@@ -75,9 +75,7 @@ def surface_design_matrix(
         vals = vals / vals.sum(axis=(1, 2), keepdims=True)
     m = x.size
     rows = np.repeat(np.arange(m), (p + 1) * (q + 1))
-    return sparse.csr_array(
-        (vals.reshape(-1), (rows, cols.reshape(-1))), shape=(m, n_u * n_v)
-    )
+    return sparse.csr_array((vals.reshape(-1), (rows, cols.reshape(-1))), shape=(m, n_u * n_v))
 
 
 def _prepare(
@@ -113,8 +111,10 @@ def _prepare(
         flat[i * n_v + j] = float(val)
     if fix_corners:
         for (i, j), (s, t) in {
-            (0, 0): (a0, b0), (0, n_v - 1): (a0, b1),
-            (n_u - 1, 0): (a1, b0), (n_u - 1, n_v - 1): (a1, b1),
+            (0, 0): (a0, b0),
+            (0, n_v - 1): (a0, b1),
+            (n_u - 1, 0): (a1, b0),
+            (n_u - 1, n_v - 1): (a1, b1),
         }.items():
             if exact is not None:
                 val = float(np.asarray(exact(np.array([s]), np.array([t]))).reshape(-1)[0])
@@ -164,9 +164,7 @@ def fit_surface_linear(
     a = surface_design_matrix(base, x, y)
     coef = lstsq_fixed(a, z, flat, row_scale=sw)
     grid = base.n_ctrl
-    cp = np.concatenate(
-        [np.asarray(base.control_points), coef.reshape(grid)[..., None]], axis=-1
-    )
+    cp = np.concatenate([np.asarray(base.control_points), coef.reshape(grid)[..., None]], axis=-1)
     geometry = Surface(base.degrees, base.knots, cp, base.weights)
     residual = a @ coef - z
     solve = "dense" if x.size * a.shape[1] <= DENSE_LIMIT else "sparse normal equations"
@@ -203,8 +201,9 @@ def fit_surface_ma(
     """
     x, y, z, sw, flat = _prepare(base, u, v, values, sample_weights, exact, fixed, fix_corners)
     n_mat = surface_design_matrix(base, x, y, rational=False)
-    coef, w, info = ma_solve(n_mat, z, flat, row_scale=sw, positivity=positivity,
-                             min_weight=min_weight)
+    coef, w, info = ma_solve(
+        n_mat, z, flat, row_scale=sw, positivity=positivity, min_weight=min_weight
+    )
     check_positive(w)
     method, iters, converged, msg = "ma", int(info.get("iterations", 1)), True, info["message"]
     if info["strategy"] == "qp":
@@ -221,6 +220,12 @@ def fit_surface_ma(
     residual = (n_mat @ (w * coef)) / (n_mat @ w) - z
     report = SolverReport(method, iters, converged, msg, float(0.5 * np.sum((sw * residual) ** 2)))
     return make_result(
-        geometry, w.reshape(grid), residual, z, exact, report, n_gauss,
+        geometry,
+        w.reshape(grid),
+        residual,
+        z,
+        exact,
+        report,
+        n_gauss,
         {"ma_strategy": info["strategy"]},
     )
