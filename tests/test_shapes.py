@@ -528,3 +528,25 @@ def test_surface_validation() -> None:
         torus([0, 0, 0], 1.0, 1.0)
     with pytest.raises(ParameterError, match="major_radius"):
         torus([0, 0, 0], 0.0, 1.0)
+
+
+def test_periodic_surface_is_closed_and_smooth_across_both_seams():
+    from gnurbs.shapes import periodic_surface
+
+    rng = np.random.default_rng(12)
+    cp = rng.normal(size=(6, 5, 3))
+    w = rng.uniform(0.5, 2.0, (6, 5))
+    s = periodic_surface((3, 2), cp, w, periodic=(True, True))
+    (a, b), (c, d) = s.domain
+    t = np.linspace(c, d, 17)
+    for k in range(3):  # C^(p-1) = C^2 across the u seam
+        left = s.derivatives(np.full(t.size, a), t, 2)[k, 0]
+        right = s.derivatives(np.full(t.size, b), t, 2)[k, 0]
+        np.testing.assert_allclose(left, right, rtol=0, atol=1e-11 * max(1, np.abs(left).max()))
+    t = np.linspace(a, b, 17)
+    for k in range(2):  # C^(q-1) = C^1 across the v seam
+        lo = s.derivatives(t, np.full(t.size, c), 1)[0, k]
+        hi = s.derivatives(t, np.full(t.size, d), 1)[0, k]
+        np.testing.assert_allclose(lo, hi, rtol=0, atol=1e-11 * max(1, np.abs(lo).max()))
+    open_v = periodic_surface((3, 2), cp, periodic=(True, False))
+    assert open_v.n_ctrl == (9, 5)

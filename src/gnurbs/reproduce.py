@@ -594,13 +594,14 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(_clean(results), indent=1))
         return 0
+    printers: dict[str, Callable[[Any, str], None]] = {
+        "t1": _print_table1,
+        "t2": _print_table2,
+        "f11": _print_fig11,
+        "f4": lambda obj, title: _print_fig4(obj),
+    }
     for kind, obj, title in text:
-        {
-            "t1": lambda: _print_table1(obj, title),
-            "t2": lambda: _print_table2(obj, title),
-            "f11": lambda: _print_fig11(obj, title),
-            "f4": lambda: _print_fig4(obj),
-        }[kind]()
+        printers[kind](obj, title)
         print()
     for f in figures:
         print(f"wrote {f}")

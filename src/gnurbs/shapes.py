@@ -54,6 +54,7 @@ __all__ = [
     "sphere",
     "torus",
     "periodic_curve",
+    "periodic_surface",
 ]
 
 _TWO_PI = 2.0 * math.pi
@@ -494,6 +495,63 @@ def periodic_curve(
             )
         w = np.concatenate([w, w[:p]])
     return Curve(p, knots, np.concatenate([cp, cp[:p]]), w)
+
+
+def periodic_surface(
+    degrees: tuple[int, int],
+    control_points: ArrayLike,
+    weights: ArrayLike | None = None,
+    *,
+    periodic: tuple[bool, bool] = (True, False),
+) -> Surface:
+    """A surface closed with ``C^(p-1)`` (``C^(q-1)``) continuity in the periodic directions.
+
+    In each direction marked periodic the first ``degree`` rows (columns) of
+    the control grid and weights are repeated at the end and the knot vector
+    is :func:`gnurbs.knots.periodic_knots`; the other directions get a clamped
+    uniform knot vector. The cyclic relation ``u_i = u_{i+n} - 1`` holds, as
+    the Xie-Qin torus needs.
+
+    Parameters
+    ----------
+    degrees : (int, int)
+    control_points : array_like, shape (n_u, n_v, dim)
+        Distinct rows/columns (not repeated).
+    weights : array_like, shape (n_u, n_v) or (n_u, n_v, dim), optional
+    periodic : (bool, bool)
+
+    >>> import numpy as np
+    >>> s = periodic_surface((3, 3), np.random.default_rng(0).normal(size=(6, 6, 3)),
+    ...                      periodic=(True, True))
+    >>> s.n_ctrl
+    (9, 9)
+    """
+    from .knots import clamped_uniform
+
+    cp = as_control_points(control_points, grid_ndim=2)
+    w = None if weights is None else np.asarray(weights, dtype=np.float64)
+    if w is not None and w.shape[:2] != cp.shape[:2]:
+        raise ShapeError(
+            f"weights must have shape {cp.shape[:2]} or {cp.shape} to match control_points: "
+            f"got shape {w.shape}"
+        )
+    knots = []
+    for axis in (0, 1):
+        p = validate_degree(degrees[axis], name=f"degrees[{axis}]")
+        n = cp.shape[axis]
+        if periodic[axis]:
+            if p < 1 or n < p + 1:
+                raise ControlPointError(
+                    f"a periodic direction needs degree >= 1 and at least degree + 1 = {p + 1} "
+                    f"distinct rows: degrees[{axis}]={p}, control_points.shape[{axis}]={n}"
+                )
+            knots.append(periodic_knots(n, p))
+            cp = np.concatenate([cp, np.take(cp, np.arange(p), axis=axis)], axis=axis)
+            if w is not None:
+                w = np.concatenate([w, np.take(w, np.arange(p), axis=axis)], axis=axis)
+        else:
+            knots.append(clamped_uniform(n, p))
+    return Surface((int(degrees[0]), int(degrees[1])), (knots[0], knots[1]), cp, w)
 
 
 # -- surfaces ----------------------------------------------------------------------------------

@@ -11,7 +11,7 @@ from reference import basis_matrix
 
 
 def arc_points(t: np.ndarray, r: float = 1.0) -> np.ndarray:
-    """The quadratic rational quarter arc (1-t)^2 P0 + 2t(1-t) w P1 + t^2 P2 over its denominator."""
+    """Quadratic rational quarter arc: ((1-t)^2 P0 + 2t(1-t) w P1 + t^2 P2) / denominator."""
     t = np.asarray(t, dtype=np.float64)
     w = math.sqrt(0.5)
     b0, b1, b2 = (1 - t) ** 2, 2 * t * (1 - t) * w, t**2

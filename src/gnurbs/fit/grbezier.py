@@ -216,7 +216,7 @@ def fit_gr(
     res = least_squares(
         fun,
         p0,
-        jac=jac,
+        jac=jac,  # pyright: ignore[reportArgumentType]
         method=method,
         xtol=tol,
         ftol=tol,
