@@ -82,8 +82,20 @@ class Contender:
         return statistics.median(self.times) if self.times else float("nan")
 
 
-def _run(contenders: list[Contender], repeats: int, setup: Callable[[], Any] | None = None) -> None:
-    """Warm up each contender once, then time them interleaved ``repeats`` times."""
+def _run(
+    contenders: list[Contender],
+    repeats: int,
+    setup: Callable[[], Any] | None = None,
+    *,
+    batch: int = 1,
+) -> None:
+    """Warm up each contender once, then time them interleaved ``repeats`` times.
+
+    With ``batch > 1`` a repeat is ``batch`` back-to-back calls (warm caches,
+    as a loop of small calls sees them) and its time is their mean; short
+    calls then measure the call, not the timer or the previous contender's
+    cache footprint.
+    """
     live = [c for c in contenders if c.fn is not None]
     for c in live:
         if setup is not None:
@@ -97,8 +109,9 @@ def _run(contenders: list[Contender], repeats: int, setup: Callable[[], Any] | N
             gc.disable()  # as timeit does: no collector pauses left by another library
             try:
                 t0 = time.perf_counter()
-                c.fn()  # type: ignore[misc]
-                c.times.append(time.perf_counter() - t0)
+                for _ in range(batch):
+                    c.fn()  # type: ignore[misc]
+                c.times.append((time.perf_counter() - t0) / batch)
             finally:
                 gc.enable()
 
@@ -627,13 +640,13 @@ def main(argv: list[str] | None = None) -> int:
     for build in (_curve_eval_rows, _curve_ders_rows, _grid_rows, _algorithm_rows):
         for row in build(rng, args.quick):
             reps = repeats if row.n_points < 10**6 else max(3, repeats // 2)
+            batch = 1
             if row.case.startswith("curve.evaluate   m=1e+03"):
-                reps = repeats * 20
-            _run(
-                [c for c in [row.gnurbs, *row.peers] if c is not None],
-                reps,
-                row.setup,
-            )
+                reps, batch = repeats * 3, 20
+            elif row.vs_ocp:
+                reps = repeats * 10  # short calls; OCP needs a fresh copy per call
+            contenders = [c for c in [row.gnurbs, *row.peers] if c is not None]
+            _run(contenders, reps, row.setup, batch=batch)
             rows.append(row)
     print()
     n_fail = _report(rows)

@@ -353,7 +353,20 @@ def _run_convert(args: argparse.Namespace) -> int:
 
 # --------------------------------------------------------------------------- main
 
-_SUBCOMMANDS: tuple[Callable[[Any], None], ...] = (_add_demo, _add_info, _add_eval, _add_convert)
+
+def _add_reproduce(sub: Any) -> None:
+    from . import reproduce
+
+    reproduce.add_parser(sub)
+
+
+_SUBCOMMANDS: tuple[Callable[[Any], None], ...] = (
+    _add_demo,
+    _add_info,
+    _add_eval,
+    _add_convert,
+    _add_reproduce,
+)
 
 
 def build_parser() -> argparse.ArgumentParser:

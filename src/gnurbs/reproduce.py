@@ -492,7 +492,8 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     p.add_argument(
         "experiments",
         nargs="*",
-        choices=[*EXPERIMENTS, []],
+        choices=[*EXPERIMENTS, []],  # [] lets an empty list pass argparse's choice check
+        metavar="EXPERIMENT",
         help="table1 table2 fig11 fig4 (all when none is named)",
     )
     p.add_argument("--json", action="store_true", help="print machine-readable JSON")

@@ -35,8 +35,8 @@ def test_gradient_over_free_vector_matches_geometry_gradient():
     c = random_curve(3, degree=3, n_ctrl=6, dim=3, kind="gnurbs")
     dof = Dof(c, weights=np.array([True, False, True, False, True, False]))
     f = energy.curvature_variation.using(n_gauss=4)
-    gx = jax.grad(dof.objective(f._fn))(dof.pack(c))
-    gg = jax.grad(f._fn)(c)
+    gx = jax.jit(jax.grad(dof.objective(f._fn)))(dof.pack(c))
+    gg = jax.jit(jax.grad(f._fn))(c)
     np.testing.assert_allclose(gx, dof.pack(gg), rtol=1e-13, atol=1e-13)
 
 

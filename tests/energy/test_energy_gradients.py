@@ -129,9 +129,15 @@ def test_motion_and_hold_gradients():
         "least_motion": energy.least_motion(s0, control_points=2.0, weights=0.5, knots=3.0),
         "hold_normal": energy.hold_normal(s0, u, v),
         "hold_curvature": energy.hold_curvature(s0, u, v, stiffness=0.1),
-        "hold_position_integral": energy.hold_position(s0, n_gauss=2),
     }
     _check_all(functionals, s, seed=3)
+    c0 = random_curve(7, degree=2, n_ctrl=4, dim=2, kind="gnurbs")
+    c = _axpy(c0, 0.05, _direction(c0, "control_points", np.random.default_rng(1)))
+    functionals = {
+        "hold_position_integral": energy.hold_position(c0, n_gauss=2),
+        "hold_curvature": energy.hold_curvature(c0, [0.3, 0.6]),
+    }
+    _check_all(functionals, c, seed=4)
 
 
 def test_zero_length_span_gradients_are_finite():
@@ -141,11 +147,11 @@ def test_zero_length_span_gradients_are_finite():
     k[3] = k[4]  # interior knot of multiplicity 2: span 3 has zero length
     c2 = type(c)(2, k, c.control_points, c.weights)
     for fn in (energy.curvature_variation, energy.curvature_energy, energy.arc_length):
-        g = jax.grad(fn._fn)(c2)
+        g = jax.jit(jax.grad(fn._fn))(c2)
         for leaf in jax.tree_util.tree_leaves(g):
             assert np.all(np.isfinite(np.asarray(leaf)))
     fully = np.array([0, 0, 0, 0.5, 0.5, 0.5, 1, 1, 1.0])
     cp = np.random.default_rng(1).normal(size=(6, 3))
     c3 = type(c)(2, fully, cp)
-    g = jax.grad(energy.curvature_energy._fn)(c3)
+    g = jax.jit(jax.grad(energy.curvature_energy._fn))(c3)
     assert all(np.all(np.isfinite(np.asarray(x))) for x in jax.tree_util.tree_leaves(g))

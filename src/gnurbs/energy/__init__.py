@@ -19,7 +19,7 @@ Examples
 >>> f = 1.0 * energy.curvature_variation + 0.1 * energy.least_motion(c)
 >>> bool(abs(f(c) - energy.curvature_variation(c)) < 1e-12)  # no motion yet
 True
->>> g = jax.grad(f)(c)  # curve-shaped: control points, weights, knots
+>>> g = jax.jit(jax.grad(f))(c)  # curve-shaped: control points, weights, knots
 >>> g.knots.shape, g.control_points.shape
 ((9,), (5, 2))
 """

@@ -73,6 +73,12 @@ __all__ = ["ma_weights", "ma_solve", "rational_polish", "fit_ma"]
 Positivity = Literal["qp", "raise"]
 
 
+def _shape(a: Any) -> tuple[int, int]:
+    """``(rows, columns)`` of a dense or sparse matrix."""
+    m, n = a.shape
+    return int(m), int(n)
+
+
 def _split_columns(
     n_mat: sparse.csc_array,
     zbar: NDArray[np.float64],
@@ -80,7 +86,7 @@ def _split_columns(
     sw: NDArray[np.float64],
 ) -> tuple[sparse.csc_array, sparse.csc_array, NDArray[np.int64]]:
     """Columns of eq. 45 with the fixed values merged: ``A_z`` (free ``z^w``) and ``A_w``."""
-    n = int(n_mat.shape[1])  # pyright: ignore[reportOptionalSubscript]
+    n = _shape(n_mat)[1]
     idx = np.array(sorted(fixed), dtype=np.int64)
     free = np.setdiff1d(np.arange(n), idx)
     s = sparse.diags_array(sw)
@@ -177,11 +183,11 @@ def ma_weights(
         ``"qp"``), ``qp_success``, ``qp_iterations``, ``message``.
     """
     n_mat = sparse.csc_array(n_mat)
-    m_rows, n = np.shape(n_mat)
+    m_rows, n = _shape(n_mat)
     sw = np.ones(m_rows) if row_scale is None else np.asarray(row_scale, dtype=np.float64)
     a_z, a_w, _ = _split_columns(n_mat, np.asarray(zbar, dtype=np.float64), fixed or {}, sw)
     if dense is None:
-        dense = m_rows * (np.shape(a_z)[1] + n) <= DENSE_LIMIT
+        dense = m_rows * (_shape(a_z)[1] + n) <= DENSE_LIMIT
     b, lam, vec = _schur(a_z, a_w, bool(dense))
     v = vec[:, 0]
     v = v * (1.0 if v.sum() >= 0 else -1.0)

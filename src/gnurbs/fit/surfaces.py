@@ -167,7 +167,11 @@ def fit_surface_linear(
     cp = np.concatenate([np.asarray(base.control_points), coef.reshape(grid)[..., None]], axis=-1)
     geometry = Surface(base.degrees, base.knots, cp, base.weights)
     residual = a @ coef - z
-    solve = "dense" if x.size * np.shape(a)[1] <= DENSE_LIMIT else "sparse normal equations"
+    solve = (
+        "dense"
+        if x.size * base.n_ctrl[0] * base.n_ctrl[1] <= DENSE_LIMIT
+        else "sparse normal equations"
+    )
     report = SolverReport("linear", 1, True, solve, float(0.5 * np.sum((sw * residual) ** 2)))
     return make_result(geometry, np.ones(grid), residual, z, exact, report, n_gauss)
 
