@@ -94,3 +94,14 @@ def random_surface(seed: int, *, degrees=(2, 2), n_ctrl=(4, 4), kind: str = "nur
     shape = {"bspline": None, "nurbs": n_ctrl, "gnurbs": n_ctrl + (3,)}[kind]
     w = None if shape is None else rng.uniform(0.6, 1.6, shape)
     return gnurbs.Surface(tuple(degrees), tuple(ks), cp, w)
+
+
+def smooth_curve(seed: int, *, n_ctrl: int = 6, kind: str = "nurbs") -> gnurbs.Curve:
+    """A regular (no near-cusp) cubic: control points near a helix, weights near 1."""
+    rng = np.random.default_rng(seed)
+    t = np.linspace(0, 2.5, n_ctrl)
+    cp = np.stack([np.cos(t), np.sin(t), 0.4 * t], 1) + 0.05 * rng.normal(size=(n_ctrl, 3))
+    inner = np.sort(rng.uniform(0.25, 0.75, n_ctrl - 4))
+    knots = np.concatenate([[0.0] * 4, inner, [1.0] * 4])
+    w = rng.uniform(0.85, 1.15, n_ctrl if kind == "nurbs" else (n_ctrl, 3))
+    return gnurbs.Curve(3, knots, cp, w)

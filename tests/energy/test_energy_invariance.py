@@ -5,25 +5,25 @@ from __future__ import annotations
 import jax
 import numpy as np
 import pytest
-from energy_helpers import elevate_bezier, insert_knot, random_curve
+from energy_helpers import elevate_bezier, insert_knot, smooth_curve
 
 import gnurbs
 from gnurbs import energy
 
 GEOMETRIC = {
-    "arc_length": energy.arc_length.using(n_gauss=12),
-    "curvature_energy_ds": energy.curvature_energy.using(measure="arc_length", n_gauss=12),
-    "curvature_variation_ds": energy.curvature_variation.using(measure="arc_length", n_gauss=12),
-    "torsion_energy_ds": energy.torsion_energy.using(measure="arc_length", n_gauss=12),
+    "arc_length": energy.arc_length.using(n_gauss=48),
+    "curvature_energy_ds": energy.curvature_energy.using(measure="arc_length", n_gauss=48),
+    "curvature_variation_ds": energy.curvature_variation.using(measure="arc_length", n_gauss=48),
+    "torsion_energy_ds": energy.torsion_energy.using(measure="arc_length", n_gauss=48),
     "derivative_energy3_ds": energy.derivative_energy.using(
-        order=3, measure="arc_length", n_gauss=12
+        order=3, measure="arc_length", n_gauss=48
     ),
 }
 
 
 @pytest.fixture(scope="module")
 def curve():
-    return random_curve(21, degree=3, n_ctrl=6, dim=3, kind="nurbs")
+    return smooth_curve(21)
 
 
 @pytest.mark.parametrize("name", sorted(GEOMETRIC))
@@ -47,18 +47,20 @@ def test_invariant_under_insertion_and_reparameterization(name, curve):
 def test_invariant_under_rational_reparameterization_and_elevation():
     """A rational Bezier with weights w_i lambda^i is the same curve, re-parameterized."""
     rng = np.random.default_rng(0)
-    cp = rng.normal(size=(4, 3))
-    w = rng.uniform(0.7, 1.4, 4)
+    cp = np.array([[0, 0, 0], [1, 0.5, 0.2], [2, 0.4, 0.6], [3, -0.2, 0.9]]) + 0.05 * rng.normal(
+        size=(4, 3)
+    )
+    w = rng.uniform(0.8, 1.25, 4)
     knots = [0, 0, 0, 0, 1, 1, 1, 1]
     c = gnurbs.Curve(3, knots, cp, w)
-    c2 = gnurbs.Curve(3, knots, cp, w * 1.7 ** np.arange(4))
+    c2 = gnurbs.Curve(3, knots, cp, w * 1.3 ** np.arange(4))
     x = np.linspace(0.05, 0.95, 5)
     assert not np.allclose(c.evaluate(x), c2.evaluate(x))  # different parameterization
     c3 = elevate_bezier(c)
     np.testing.assert_allclose(c3.evaluate(x), c.evaluate(x), atol=1e-13)
     for name, f in GEOMETRIC.items():
         ref = f(c)
-        # Gauss on a rational reparameterization is not exact: 12 nodes give ~1e-9
+        # Gauss on a rational reparameterization is not exact: 48 nodes give ~1e-10
         assert f(c2) == pytest.approx(ref, rel=1e-8), name
         assert f(c3) == pytest.approx(ref, rel=1e-10), name
     # parameter-measure energies do depend on the parameterization

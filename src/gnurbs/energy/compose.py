@@ -70,6 +70,7 @@ class Functional:
         self._fn = fn
         self.name = name
         self._jitted: Any = None
+        self._vg: Any = None
 
     def __call__(self, geometry: Any) -> Any:
         """Value at ``geometry`` (a float on the host, traced inside JAX transformations)."""
@@ -80,8 +81,15 @@ class Functional:
         return _to_float(self._jitted(geometry))
 
     def value_and_grad(self, geometry: Any) -> tuple[Any, Any]:
-        """``(value, gradient)``; the gradient is geometry-shaped (knots included)."""
-        return jax.value_and_grad(self._fn)(geometry)
+        """``(value, gradient)``; the gradient is geometry-shaped (knots included).
+
+        Compiled with ``jax.jit`` on first use (and again for new shapes).
+        """
+        if _traced_geometry(geometry):
+            return jax.value_and_grad(self._fn)(geometry)
+        if self._vg is None:
+            self._vg = jax.jit(jax.value_and_grad(self._fn))
+        return self._vg(geometry)
 
     def __repr__(self) -> str:
         return f"Functional({self.name})"

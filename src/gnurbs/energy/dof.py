@@ -373,8 +373,11 @@ class Constraint:
     def jacobian(self, geometry: Any, dof: Dof | Reduction) -> tuple[Any, Any]:
         """``(residual, J)`` with ``J`` of shape ``(m, n_free)`` (or ``(m, n_reduced)``) by JAX."""
         x = dof.pack(geometry)
-        g = lambda xx: self(dof.unpack(xx))  # noqa: E731
-        return g(x), jax.jacfwd(g)(x)
+
+        def g(xx: Any) -> Any:
+            return self(dof.unpack(xx))
+
+        return jax.jit(lambda xx: (g(xx), jax.jacfwd(g)(xx)))(x)
 
     def __repr__(self) -> str:
         return f"Constraint({self.name})"

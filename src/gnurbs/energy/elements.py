@@ -105,7 +105,7 @@ def extraction_matrices(degree: int, knots: Any, *, xp: Any = jnp) -> Any:
         ``e + degree`` (all spans, zero-length ones included).
 
     >>> m = extraction_matrices(2, np.array([0, 0, 0, 0.5, 1, 1, 1.0]), xp=np)
-    >>> m[0].tolist()
+    >>> (np.round(m[0], 12) + 0.0).tolist()
     [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.5, 0.5]]
     """
     p = degree

@@ -1,0 +1,221 @@
+"""Energy-based optimization of curves and surfaces (Xie & Qin 2001, Sec. 3.4, 5.2-5.3, 6).
+
+:func:`optimize` minimizes any scalar JAX-traceable ``energy(geometry)`` over
+the free control points, weights and knots of a :class:`~gnurbs.Curve` or
+:class:`~gnurbs.Surface`, keeping the hard constraints (weights above a floor,
+knots non-decreasing with the end knots fixed) after every accepted step, and
+optionally equality constraints ``c(geometry) = 0`` by an augmented
+Lagrangian. Methods: ``"cg"``, the paper's tuned Polak-Ribiere conjugate
+gradient (:mod:`.cg`), and ``"lbfgs"``, L-BFGS on a reparameterization that
+makes the hard constraints automatic (:mod:`.quasi_newton`).
+
+Examples
+--------
+Pull the middle control point of a quadratic toward a line, ends fixed:
+
+>>> import jax.numpy as jnp, numpy as np
+>>> import gnurbs
+>>> from gnurbs.optimize import optimize
+>>> c = gnurbs.Curve(2, [0, 0, 0, 1, 1, 1], [[0, 0], [1, 1], [2, 0]])
+>>> energy = lambda g: jnp.sum(g.evaluate(jnp.linspace(0, 1, 9))[:, 1] ** 2)
+>>> free = {"control_points": np.array([False, True, False])}
+>>> r = optimize(energy, c, free=free)
+>>> bool(r.converged and abs(r.geometry.control_points[1, 1]) < 1e-8)
+True
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .._errors import ParameterError, WeightError
+from .cg import conjugate_gradient
+from .constraints import compiled_objective
+from .freedom import Freedom
+from .quasi_newton import Reparameterization, lbfgs
+from .result import OptimizeResult, Report
+
+__all__ = ["optimize", "OptimizeResult", "Report", "Freedom"]
+
+_METHODS = ("cg", "lbfgs")
+
+
+def optimize(
+    energy: Callable[[Any], Any],
+    geometry: Any,
+    *,
+    free: dict[str, Any] | None = None,
+    constraints: Sequence[Callable[[Any], Any]] = (),
+    method: str = "cg",
+    max_iterations: int = 500,
+    gtol: float = 1e-10,
+    ftol: float = 1e-15,
+    weight_floor: float = 1e-4,
+    knot_gap: float = 1e-6,
+    ctol: float = 1e-10,
+    max_outer: int = 30,
+    penalty: float = 10.0,
+    callback: Callable[[Any], None] | None = None,
+    record: bool = False,
+) -> OptimizeResult:
+    """Minimize ``energy`` over the free variables of ``geometry``.
+
+    Parameters
+    ----------
+    energy : callable
+        ``energy(geometry) -> scalar``, traceable by JAX (it may call
+        ``evaluate``, ``derivatives``, any :mod:`gnurbs.energy` functional).
+    geometry : Curve or Surface
+        The start.
+    free : dict, optional
+        ``{"control_points": True | mask, "weights": True | mask, "knots": True |
+        mask}``; a missing key means fixed; ``None`` frees control points and
+        weights. End knots are never free (see :mod:`.freedom`).
+    constraints : sequence of callable
+        Equality constraints ``c(geometry) -> residual array``, e.g.
+        :func:`gnurbs.energy.point_constraint`; imposed by an augmented
+        Lagrangian (:mod:`.constraints`).
+    method : {"cg", "lbfgs"}
+        Tuned Polak-Ribiere conjugate gradient (the paper's) or L-BFGS on the
+        reparameterization.
+    max_iterations : int
+        Accepted steps per inner solve.
+    gtol : float
+        Gradient (infinity norm) tolerance of the inner solves.
+    ftol : float
+        Relative energy change tolerance.
+    weight_floor : float
+        ``epsilon``: every free weight stays ``>= weight_floor`` (strictly
+        above for ``"lbfgs"``).
+    knot_gap : float
+        Adjacent knots that involve a free knot keep a gap of at least
+        ``knot_gap`` times the domain length (or their initial gap if smaller),
+        so they never cross.
+    ctol : float
+        Constraint violation (infinity norm) tolerance.
+    max_outer : int
+        Augmented Lagrangian outer iterations.
+    penalty : float
+        Initial penalty ``mu``.
+    callback : callable, optional
+        ``callback(geometry)`` after every accepted step (NumPy geometry).
+    record : bool
+        Keep every accepted iterate in ``result.iterates``.
+
+    Returns
+    -------
+    OptimizeResult
+    """
+    if method not in _METHODS:
+        raise ParameterError(f"method must be one of {_METHODS}: got {method!r}")
+    if not weight_floor > 0:
+        raise ParameterError(f"weight_floor must be positive: got {weight_floor!r}")
+    if not 0 <= knot_gap < 1:
+        raise ParameterError(f"knot_gap must be in [0, 1): got {knot_gap!r}")
+    t0 = time.perf_counter()
+    constraints = tuple(constraints)
+    fr = Freedom(geometry, free)
+    start = fr.geometry
+    x = fr.pack(start)
+    w = x[fr.block(1)]
+    if np.any(w < weight_floor):
+        i = int(np.flatnonzero(w < weight_floor)[0])
+        raise WeightError(f"free weights must start at or above weight_floor={weight_floor}: "
+                          f"got {w[i]}")
+    vg, res_fn = compiled_objective(energy, constraints, start)
+    m = int(np.shape(res_fn(_leaf_arrays(fr, x)))[0]) if constraints else 0
+    lam = np.zeros(m)
+    mu = float(penalty) if m else 0.0
+    iterates: list[Any] = []
+    n_eval = 0
+
+    def on_step(xk: NDArray[np.float64], f: float, gnorm: float) -> None:
+        del f, gnorm
+        if record or callback is not None:
+            g = fr.unpack_np(xk)
+            if record:
+                iterates.append(g)
+            if callback is not None:
+                callback(g)
+
+    def fg(xk: NDArray[np.float64]) -> tuple[float, NDArray[np.float64]]:
+        f, grads = vg(_leaf_arrays(fr, xk), lam, mu)
+        return float(f), _gather(fr, grads)
+
+    rep = None
+    z = None
+    opts = {"max_iterations": max_iterations, "gtol": gtol, "ftol": ftol}
+    hist_f: list[float] = []
+    hist_g: list[float] = []
+    n_it, n_outer, viol, prev_viol = 0, 0, 0.0, np.inf
+    out: dict[str, Any] = {}
+    for n_outer in range(1, max_outer + 1):  # noqa: B007
+        if method == "cg":
+            out = conjugate_gradient(
+                fg, x, fr, weight_floor=weight_floor, knot_gap=knot_gap, on_step=on_step, **opts
+            )
+        else:
+            if rep is None:
+                rep = Reparameterization(fr, x, weight_floor=weight_floor, knot_gap=knot_gap)
+            out = lbfgs(fg, rep, z0=z, on_step=on_step, **opts)
+            z = out["z"]
+        x = out["x"]
+        n_it += out["n_iterations"]
+        n_eval += out["n_evaluations"]
+        hist_f += out["energy_history"] if not hist_f else out["energy_history"][1:]
+        hist_g += out["gradient_norm_history"] if not hist_g else out["gradient_norm_history"][1:]
+        if not m:
+            break
+        c = np.asarray(res_fn(_leaf_arrays(fr, x)))
+        viol = float(np.max(np.abs(c)))
+        if viol <= ctol:
+            break
+        lam = lam + mu * c
+        if viol > 0.25 * prev_viol:
+            mu = min(mu * 10.0, 1e14)
+        prev_viol = viol
+    result_geometry = fr.finish(x)
+    e_val, _ = vg(_leaf_arrays(fr, x), np.zeros(m), 0.0)
+    viol = float(np.max(np.abs(np.asarray(res_fn(_leaf_arrays(fr, x)))))) if m else 0.0
+    converged = bool(out["converged"]) and viol <= ctol
+    reason = out["stop_reason"]
+    if m and viol > ctol:
+        reason = f"{reason}; constraint violation {viol:.3g} above ctol after {n_outer} outer"
+    report = Report(
+        method=method,
+        energy_history=hist_f,
+        gradient_norm_history=hist_g,
+        gradient_norm=float(out["gnorm"]),
+        time=time.perf_counter() - t0,
+        stop_reason=reason,
+        constraint_violation=viol,
+        n_evaluations=n_eval,
+        n_outer=n_outer if m else 0,
+    )
+    return OptimizeResult(
+        geometry=result_geometry,
+        energy=float(e_val),
+        converged=converged,
+        n_iterations=n_it,
+        report=report,
+        iterates=iterates,
+    )
+
+
+def _leaf_arrays(fr: Freedom, x: NDArray[np.float64]) -> tuple[Any, ...]:
+    cp, w, knots = fr._arrays(x, np)
+    return (cp, w, *knots)
+
+
+def _gather(fr: Freedom, grads: tuple[Any, ...]) -> NDArray[np.float64]:
+    gcp, gw, *gk = grads
+    parts = [np.asarray(gcp).ravel()[fr.cp_index]]
+    parts.append(np.zeros(0) if gw is None else np.asarray(gw).ravel()[fr.w_index])
+    for g, idx in zip(gk, fr.knot_index, strict=True):
+        parts.append(np.asarray(g)[idx])
+    return np.concatenate(parts).astype(np.float64)

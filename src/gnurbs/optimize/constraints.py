@@ -1,0 +1,108 @@
+"""Equality constraints ``c(geometry) = 0`` by an augmented Lagrangian (Xie & Qin 2001, Sec. 3.4).
+
+A constraint is any callable ``c(geometry) -> residual`` (a JAX array of any
+shape, flattened), for example :func:`gnurbs.energy.point_constraint` (a
+point at a parameter equals a target), ``normal_constraint``,
+``area_constraint``, or a user function (a curvature value). The outer loop
+(Nocedal & Wright, Numerical Optimization, Alg. 17.4, simplified) minimizes
+
+    L_A(x) = E(x) + lam . c(x) + (mu / 2) |c(x)|^2
+
+with the inner method, updates ``lam <- lam + mu c(x)`` and multiplies ``mu``
+by 10 when the violation did not fall by a factor 4, until
+``|c|_inf <= ctol``.
+"""
+
+from __future__ import annotations
+
+from collections import OrderedDict
+from collections.abc import Callable, Sequence
+from typing import Any
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+__all__ = ["residuals", "n_residuals", "compiled_objective", "violation"]
+
+
+def residuals(constraints: Sequence[Callable[[Any], Any]], geometry: Any) -> Any:
+    """All residuals stacked, shape ``(m,)`` (``jax.numpy``)."""
+    if not constraints:
+        return jnp.zeros(0)
+    return jnp.concatenate([jnp.ravel(jnp.asarray(c(geometry))) for c in constraints])
+
+
+def n_residuals(constraints: Sequence[Callable[[Any], Any]], geometry: Any) -> int:
+    """Number of scalar residuals (by shape evaluation, no computation)."""
+    if not constraints:
+        return 0
+    return int(jax.eval_shape(lambda g: residuals(constraints, g), geometry).shape[0])
+
+
+def _leaves(geometry: Any) -> tuple[Any, ...]:
+    knots = geometry.knots if isinstance(geometry.knots, tuple) else (geometry.knots,)
+    return (geometry.control_points, geometry.weights, *knots)
+
+
+def _rebuild(template: Any, leaves: tuple[Any, ...]) -> Any:
+    from ..curve import Curve
+    from ..surface import Surface
+
+    cp, w, *knots = leaves
+    if isinstance(template, Curve):
+        return Curve._make(template.degree, knots[0], cp, w)
+    return Surface._make(template.degrees, tuple(knots), cp, w)
+
+
+_CACHE: OrderedDict[tuple[Any, ...], tuple[Any, ...]] = OrderedDict()
+_CACHE_SIZE = 32
+
+
+def compiled_objective(
+    energy: Callable[[Any], Any],
+    constraints: Sequence[Callable[[Any], Any]],
+    geometry: Any,
+) -> tuple[Callable[..., Any], Callable[..., Any]]:
+    """Jit-compiled ``(value_and_grad, residuals)`` of the augmented Lagrangian.
+
+    ``value_and_grad(leaves, lam, mu)`` returns ``L_A`` and its gradient with
+    respect to every leaf ``(control_points, weights, knots...)`` of a geometry
+    shaped like ``geometry``; ``residuals(leaves)`` the stacked ``c``. The
+    compiled functions depend only on ``energy``, ``constraints`` and the
+    geometry's structure (degrees and shapes), not on which entries are free,
+    so repeated optimizations reuse them: a small LRU cache (32 entries) keyed
+    by the identity of ``energy`` and ``constraints`` (which it keeps alive)
+    and the structure holds them.
+    """
+    from ..curve import Curve
+
+    shapes = tuple(None if a is None else np.shape(a) for a in _leaves(geometry))
+    degrees = (geometry.degree,) if isinstance(geometry, Curve) else tuple(geometry.degrees)
+    key = (id(energy), tuple(id(c) for c in constraints), type(geometry).__name__, degrees, shapes)
+    hit = _CACHE.get(key)
+    if hit is not None:
+        _CACHE.move_to_end(key)
+        return hit[0], hit[1]
+
+    def objective(leaves: tuple[Any, ...], lam: Any, mu: Any) -> Any:
+        g = _rebuild(geometry, leaves)
+        e = jnp.asarray(energy(g), dtype=jnp.float64).reshape(())
+        if not constraints:
+            return e
+        c = residuals(constraints, g)
+        return e + jnp.dot(lam, c) + 0.5 * mu * jnp.dot(c, c)
+
+    vg = jax.jit(jax.value_and_grad(objective))
+    res = jax.jit(lambda leaves: residuals(constraints, _rebuild(geometry, leaves)))
+    _CACHE[key] = (vg, res, energy, tuple(constraints))
+    while len(_CACHE) > _CACHE_SIZE:
+        _CACHE.popitem(last=False)
+    return vg, res
+
+
+def violation(constraints: Sequence[Callable[[Any], Any]], geometry: Any) -> float:
+    """``|c(geometry)|_inf`` (0 without constraints)."""
+    if not constraints:
+        return 0.0
+    return float(np.max(np.abs(np.asarray(residuals(constraints, geometry)))))

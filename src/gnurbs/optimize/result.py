@@ -1,0 +1,84 @@
+"""Result and report of an optimization run (Xie & Qin 2001, Sec. 6.2 "error controller")."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+__all__ = ["OptimizeResult", "Report"]
+
+
+@dataclass(frozen=True)
+class Report:
+    """What happened during a run.
+
+    Attributes
+    ----------
+    method : str
+        ``"cg"`` or ``"lbfgs"``.
+    energy_history : list of float
+        Energy at the start and after every accepted step (the objective of the
+        last inner solve when constraints are present).
+    gradient_norm_history : list of float
+        Infinity norm of the (tuned) gradient over the free variables, same length.
+    gradient_norm : float
+        Its final value.
+    time : float
+        Wall-clock seconds, compilation included.
+    stop_reason : str
+        Why the run stopped.
+    constraint_violation : float
+        Infinity norm of the constraint residuals at the result (0 without constraints).
+    n_evaluations : int
+        Number of value-and-gradient evaluations.
+    n_outer : int
+        Augmented Lagrangian outer iterations (0 without constraints).
+    """
+
+    method: str
+    energy_history: list[float]
+    gradient_norm_history: list[float]
+    gradient_norm: float
+    time: float
+    stop_reason: str
+    constraint_violation: float = 0.0
+    n_evaluations: int = 0
+    n_outer: int = 0
+
+    def __str__(self) -> str:
+        e0 = self.energy_history[0] if self.energy_history else float("nan")
+        e1 = self.energy_history[-1] if self.energy_history else float("nan")
+        return (
+            f"{self.method}: {len(self.energy_history) - 1} steps, energy {e0:.6g} -> {e1:.6g}, "
+            f"|grad| {self.gradient_norm:.3g}, constraint violation "
+            f"{self.constraint_violation:.3g}, {self.time:.3f} s, {self.n_evaluations} "
+            f"evaluations; stopped: {self.stop_reason}"
+        )
+
+
+@dataclass(frozen=True)
+class OptimizeResult:
+    """Result of :func:`gnurbs.optimize.optimize`.
+
+    Attributes
+    ----------
+    geometry : Curve or Surface
+        The optimized geometry (NumPy arrays, validated).
+    energy : float
+        ``energy(geometry)`` (the user's energy, without constraint terms).
+    converged : bool
+        True when a convergence test stopped the run (and, with constraints,
+        the violation is below the tolerance).
+    n_iterations : int
+        Accepted steps, summed over outer iterations.
+    report : Report
+    iterates : list
+        Every accepted iterate as a geometry, when ``record=True`` (else empty).
+    """
+
+    geometry: Any
+    energy: float
+    converged: bool
+    n_iterations: int
+    report: Report
+    iterates: list[Any] = field(default_factory=list)
