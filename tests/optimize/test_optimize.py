@@ -8,8 +8,6 @@ grad`` with ``H = jax.hessian`` of the quadratic energy solved by NumPy.
 
 from __future__ import annotations
 
-import itertools
-
 import jax
 import jax.numpy as jnp
 import numpy as np
@@ -200,8 +198,7 @@ def test_tuning_averages_colliding_knots_and_zeroes_weights():
     c = _curve_with_knots([0, 0, 0, 0.3, 0.3, 0.6, 1, 1, 1])
     fr = Freedom(c, {"knots": True, "weights": True})
     x = fr.pack(c)
-    x[fr.block(1)][1] = 0.1  # weight 1 at its floor
-    x[fr.block(1)] = np.where(np.arange(6) == 1, 0.1, x[fr.block(1)])
+    x[fr.block(1).start + 1] = 0.1  # weight 1 at its floor
     d = np.zeros(fr.n_free)
     d[fr.block(1)] = [-1, -1, 0, 0, 0, 0]  # weight 1 at the floor, pushed down
     d[fr.block(2)] = [1.0, -1.0, 0.5]  # knots 3, 4 collide (gap 0) and close
@@ -244,5 +241,3 @@ def test_record_and_iterates_feasible_with_knots_free():
             assert np.array_equal(k[-4:], [1, 1, 1, 1])
         assert res.report.energy_history[-1] < res.report.energy_history[0]
 
-
-_ = itertools  # noqa: B018
