@@ -46,11 +46,13 @@ def check_parameters(
         If a parameter is NaN, infinite or outside the closed domain.
     """
     x = np.asarray(u, dtype=np.float64)
+    a, b = dom
+    if x.size and a <= x.min() and x.max() <= b:  # fast path: NaN and inf fail these tests
+        return x
     bad = ~np.isfinite(x)
     if bad.any():
         i = int(np.flatnonzero(bad.reshape(-1))[0])
         raise ParameterError(f"{name} must be finite: {name}[{i}]={x.reshape(-1)[i]}")
-    a, b = dom
     out = (x < a) | (x > b)
     if out.any():
         i = int(np.flatnonzero(out.reshape(-1))[0])

@@ -104,9 +104,9 @@ class Curve:
         xp = jnp if is_traced(h, knots) else np
         cp, w = from_homogeneous(h, dim, k, xp)
         if xp is np:
-            knots = frozen(np.array(knots, dtype=np.float64))
-            cp = frozen(np.array(cp, dtype=np.float64))
-            w = None if w is None else frozen(np.array(w, dtype=np.float64))
+            knots = _owned(knots)
+            cp = _owned(cp) if k else frozen(np.array(cp, dtype=np.float64))
+            w = None if w is None else _owned(w)
         return cls._make(degree, knots, cp, w)
 
     def __setattr__(self, name: str, value: Any) -> None:
@@ -204,10 +204,12 @@ class Curve:
         )
         knots = self.knots if xp is np else jnp.asarray(self.knots)
         if xp is np:
-            hd = _kernels.curve_hders(knots, self.degree, h, x, int(n_derivs))
+            out = _kernels.curve_derivatives(
+                knots, self.degree, h, x, int(n_derivs), self.dim, self.n_weight_columns
+            )
         else:
             hd = _curve_hders(knots, self.degree, h, x, int(n_derivs), xp)
-        out = rational_derivatives(hd, self.dim, self.n_weight_columns, xp)
+            out = rational_derivatives(hd, self.dim, self.n_weight_columns, xp)
         return out[:, 0] if scalar else out
 
     def evaluate(self, u: ArrayLike) -> Any:
@@ -522,6 +524,16 @@ class Curve:
                 return False
             ok = ok and np.allclose(self.weights, other.weights, rtol=0, atol=atol)
         return bool(ok)
+
+
+def _owned(a: Any) -> NDArray[np.float64]:
+    """A read-only float64 array that no caller can mutate: ``a`` itself when it is a
+    fresh float64 result of a kernel (not user input), else a copy."""
+    if isinstance(a, np.ndarray) and a.dtype == np.float64:
+        out = a.view()
+        out.setflags(write=False)
+        return out
+    return frozen(np.array(a, dtype=np.float64))
 
 
 def _check_multiplier(

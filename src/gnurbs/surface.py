@@ -20,7 +20,7 @@ from ._errors import ControlPointError, ParameterError, ShapeError
 from ._homogeneous import from_homogeneous, rational_surface_derivatives, to_homogeneous
 from ._validation import as_control_points, as_weights, frozen, is_traced
 from .basis import _basis_derivatives_kernel, check_parameters
-from .curve import Curve
+from .curve import Curve, _owned
 from .knots import find_span, validate_degree, validate_knots
 
 __all__ = ["Surface"]
@@ -137,9 +137,9 @@ class Surface:
         xp = jnp if is_traced(h, *knots) else np
         cp, w = from_homogeneous(h, dim, k, xp)
         if xp is np:
-            knots = tuple(frozen(np.array(kk, dtype=np.float64)) for kk in knots)
-            cp = frozen(np.array(cp, dtype=np.float64))
-            w = None if w is None else frozen(np.array(w, dtype=np.float64))
+            knots = tuple(_owned(kk) for kk in knots)
+            cp = _owned(cp) if k else frozen(np.array(cp, dtype=np.float64))
+            w = None if w is None else _owned(w)
         return cls._make(degrees, knots, cp, w)
 
     def __setattr__(self, name: str, value: Any) -> None:
@@ -223,9 +223,10 @@ class Surface:
             raise ShapeError(f"u and v must be 1-D: got shape {x.shape}")
         p, q = self.degrees
         if xp is np:
-            hd = _kernels.surface_hders(ku, kv, p, q, h, x, y, n)
-        else:
-            hd = _surface_hders(ku, kv, p, q, h, x, y, n, xp)
+            return _kernels.surface_derivatives(
+                ku, kv, p, q, h, x, y, n, self.dim, self.n_weight_columns
+            )
+        hd = _surface_hders(ku, kv, p, q, h, x, y, n, xp)
         return rational_surface_derivatives(hd, self.dim, self.n_weight_columns, xp)
 
     def evaluate(self, u: ArrayLike, v: ArrayLike) -> Any:
@@ -239,9 +240,10 @@ class Surface:
         x, y = xp.atleast_1d(x), xp.atleast_1d(y)
         p, q = self.degrees
         if xp is np:
-            hd = _kernels.grid_hders(ku, kv, p, q, h, x, y, n)
-        else:
-            hd = _grid_hders(ku, kv, p, q, h, x, y, n, xp)
+            return _kernels.grid_derivatives(
+                ku, kv, p, q, h, x, y, n, self.dim, self.n_weight_columns
+            )
+        hd = _grid_hders(ku, kv, p, q, h, x, y, n, xp)
         return rational_surface_derivatives(hd, self.dim, self.n_weight_columns, xp)
 
     def evaluate_grid(self, u: ArrayLike, v: ArrayLike) -> Any:

@@ -417,11 +417,6 @@ def test_refine_errors_and_empty():
     assert k0 is k and h0 is h
 
 
-@pytest.mark.xfail(
-    reason="gnurbs._kernels._span/_find return the empty span [b, b] at the right end b of an "
-    "unclamped knot vector that repeats b (knots.find_span clips to the last non-empty span)",
-    strict=False,
-)
 def test_evaluate_at_repeated_end_knot():
     # after inserting the right end b of an unclamped domain, Curve.evaluate(b) must not change
     knots = np.array([-0.6, -0.3, -0.1, 0.0, 0.4, 0.7, 1.0, 1.2, 1.5, 1.6])

@@ -2,17 +2,17 @@
 
 Independent checks: the exact circle radius (closed form), the minimum-norm
 least-motion solution ``dP = N^T r / |N|^2`` built from the naive Cox-de Boor
-basis of tests/reference.py, and the direct linear solve ``x* = x0 - H^-1
-grad`` with ``H = jax.hessian`` of the quadratic energy solved by NumPy.
+basis of tests/reference.py, and the direct linear solve of the membrane
+energy's normal equations assembled from that naive basis at Gauss points
+(exact quadrature for the polynomial integrand) and solved by NumPy.
 """
 
 from __future__ import annotations
 
-import jax
 import jax.numpy as jnp
 import numpy as np
 import pytest
-from reference import basis_matrix, nurbs_surface_derivatives
+from reference import basis_derivative_matrix, basis_matrix, nurbs_surface_derivatives
 
 import gnurbs
 from gnurbs.optimize import optimize
@@ -143,28 +143,35 @@ _UU, _VV = (a.ravel() for a in np.meshgrid(_UQ, _VQ, indexing="ij"))
 _WW = np.outer(_WU, _WV).ravel()
 
 
-def _membrane(s):
-    # written here with Surface.derivatives at Gauss points (exact for the polynomial integrand)
-    d = s.derivatives(jnp.asarray(_UU), jnp.asarray(_VV), 1)
-    return jnp.sum(_WW * (jnp.sum(d[1, 0] ** 2, -1) + jnp.sum(d[0, 1] ** 2, -1)))
+def _membrane_reference_minimum(interior):
+    """Direct solve: E = sum_d P_d^T K P_d with K = Bu^T W Bu + Bv^T W Bv (naive basis)."""
+    nu0, nu1 = (basis_derivative_matrix(_MKU, 3, _UU, k) for k in (0, 1))
+    nv0, nv1 = (basis_derivative_matrix(_MKV, 2, _VV, k) for k in (0, 1))
+    bu = np.einsum("qi,qj->qij", nu1, nv0).reshape(len(_UU), -1)
+    bv = np.einsum("qi,qj->qij", nu0, nv1).reshape(len(_UU), -1)
+    k = bu.T @ (_WW[:, None] * bu) + bv.T @ (_WW[:, None] * bv)
+    f = interior.ravel()
+    p = _MCP.reshape(-1, 3).copy()
+    p[f] = np.linalg.solve(k[np.ix_(f, f)], -k[np.ix_(f, ~f)] @ p[~f])
+    return p.reshape(_MCP.shape), float(np.einsum("id,ij,jd->", p, k, p)), k[np.ix_(f, f)]
 
 
 @pytest.mark.parametrize("method", METHODS)
 def test_membrane_minimum_matches_linear_solve(method):
+    from gnurbs import energy
+
     interior = np.zeros((6, 4), dtype=bool)
     interior[1:-1, 1:-1] = True
-    free = {"control_points": interior}
-    res = optimize(_membrane, _MSURF, free=free, method=method, max_iterations=2000)
-    fr = Freedom(_MSURF, free)
-    x0 = fr.pack(_MSURF)
-    fx = lambda x: _membrane(fr.unpack(x))  # noqa: E731
-    h = np.asarray(jax.hessian(fx)(jnp.asarray(x0)))
-    g = np.asarray(jax.grad(fx)(jnp.asarray(x0)))
-    x_star = x0 - np.linalg.solve(h, g)
-    assert np.min(np.linalg.eigvalsh(h)) > 0  # convex: a unique minimizer
-    x = fr.pack(res.geometry)
-    assert np.max(np.abs(x - x_star)) < 1e-8
-    e_star = float(fx(jnp.asarray(x_star)))
+    p_star, e_star, k_ff = _membrane_reference_minimum(interior)
+    assert np.min(np.linalg.eigvalsh(k_ff)) > 0  # convex: a unique minimizer
+    res = optimize(
+        energy.membrane_energy,
+        _MSURF,
+        free={"control_points": interior},
+        method=method,
+        max_iterations=2000,
+    )
+    assert np.max(np.abs(np.asarray(res.geometry.control_points) - p_star)) < 1e-8
     assert abs(res.energy - e_star) < 1e-10 * max(1.0, abs(e_star))
 
 

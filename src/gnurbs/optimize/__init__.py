@@ -95,7 +95,8 @@ def optimize(
     knot_gap : float
         Adjacent knots that involve a free knot keep a gap of at least
         ``knot_gap`` times the domain length (or their initial gap if smaller),
-        so they never cross.
+        so they never cross and no multiplicity grows (a knot vector stays
+        valid: no multiplicity above ``degree + 1``). Must be positive.
     ctol : float
         Constraint violation (infinity norm) tolerance.
     max_outer : int
@@ -115,8 +116,8 @@ def optimize(
         raise ParameterError(f"method must be one of {_METHODS}: got {method!r}")
     if not weight_floor > 0:
         raise ParameterError(f"weight_floor must be positive: got {weight_floor!r}")
-    if not 0 <= knot_gap < 1:
-        raise ParameterError(f"knot_gap must be in [0, 1): got {knot_gap!r}")
+    if not 0 < knot_gap < 1:
+        raise ParameterError(f"knot_gap must be in (0, 1): got {knot_gap!r}")
     t0 = time.perf_counter()
     constraints = tuple(constraints)
     fr = Freedom(geometry, free)
