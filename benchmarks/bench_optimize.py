@@ -61,8 +61,12 @@ def main(n_iterations: int = 30) -> None:
         energy, name = _local_thin_plate, "local thin plate"
     s = torus_like()
     rng = np.random.default_rng(0)
-    s = gnurbs.Surface(s.degrees, s.knots, np.asarray(s.control_points)
-                       + 0.05 * rng.standard_normal(np.shape(s.control_points)), s.weights)
+    s = gnurbs.Surface(
+        s.degrees,
+        s.knots,
+        np.asarray(s.control_points) + 0.05 * rng.standard_normal(np.shape(s.control_points)),
+        s.weights,
+    )
     free = {"control_points": True, "weights": True, "knots": True}
     print(f"torus-like 6x6 bicubic patches, n_ctrl={s.n_ctrl}, energy: {name}")
     for method in ("cg", "lbfgs"):

@@ -65,7 +65,7 @@ class Curve:
     True
     """
 
-    __slots__ = ("degree", "knots", "control_points", "weights")
+    __slots__ = ("degree", "knots", "control_points", "weights", "_h")
 
     degree: int
     knots: Any
@@ -156,9 +156,8 @@ class Curve:
 
     @property
     def homogeneous(self) -> Any:
-        """Homogeneous coefficients ``[w * P, w]``, shape ``(n_ctrl, dim + k)``."""
-        xp = jnp if is_traced(self.control_points, self.weights) else np
-        return to_homogeneous(self.control_points, self.weights, xp)
+        """Homogeneous coefficients ``[w * P, w]``, shape ``(n_ctrl, dim + k)`` (read-only)."""
+        return _homogeneous_of(self)
 
     @property
     def is_closed(self) -> bool:
@@ -568,7 +567,27 @@ def _check_multiplier(
     return np.asarray(multiplier.knots, dtype=np.float64), coefs
 
 
+def _homogeneous_of(obj: Any) -> Any:
+    """``[w P, w]`` of a curve or surface; computed once for host (NumPy) geometry."""
+    h = obj._h
+    if h is not None:
+        return h
+    if is_traced(obj.control_points, obj.weights):
+        return to_homogeneous(obj.control_points, obj.weights, jnp)
+    h = to_homogeneous(np.asarray(obj.control_points), _np_or_none(obj.weights), np)
+    if h is not obj.control_points:
+        h.setflags(write=False)
+    if isinstance(obj.control_points, np.ndarray):
+        object.__setattr__(obj, "_h", h)
+    return h
+
+
+def _np_or_none(w: Any) -> Any:
+    return None if w is None else np.asarray(w)
+
+
 def _set(obj: Curve, degree: int, knots: Any, cp: Any, w: Any) -> None:
+    object.__setattr__(obj, "_h", None)
     object.__setattr__(obj, "degree", degree)
     object.__setattr__(obj, "knots", knots)
     object.__setattr__(obj, "control_points", cp)

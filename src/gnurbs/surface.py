@@ -20,7 +20,7 @@ from ._errors import ControlPointError, ParameterError, ShapeError
 from ._homogeneous import from_homogeneous, rational_surface_derivatives, to_homogeneous
 from ._validation import as_control_points, as_weights, frozen, is_traced
 from .basis import _basis_derivatives_kernel, check_parameters
-from .curve import Curve, _owned
+from .curve import Curve, _homogeneous_of, _owned
 from .knots import find_span, validate_degree, validate_knots
 
 __all__ = ["Surface"]
@@ -92,7 +92,7 @@ class Surface:
     [[0.5, 0.5, 0.25]]
     """
 
-    __slots__ = ("degrees", "knots", "control_points", "weights")
+    __slots__ = ("degrees", "knots", "control_points", "weights", "_h")
 
     degrees: tuple[int, int]
     knots: tuple[Any, Any]
@@ -191,9 +191,8 @@ class Surface:
 
     @property
     def homogeneous(self) -> Any:
-        """Homogeneous control grid ``[w * P, w]``, shape ``(n_u, n_v, dim + k)``."""
-        xp = jnp if is_traced(self.control_points, self.weights) else np
-        return to_homogeneous(self.control_points, self.weights, xp)
+        """Homogeneous control grid ``[w * P, w]``, shape ``(n_u, n_v, dim + k)`` (read-only)."""
+        return _homogeneous_of(self)
 
     # -- evaluation --
     def _setup(self, u: Any, v: Any) -> tuple[Any, Any, Any, Any, Any]:
@@ -552,6 +551,7 @@ def _check_n(n_derivs: Any) -> int:
 
 
 def _set(obj: Surface, degrees: Any, knots: Any, cp: Any, w: Any) -> None:
+    object.__setattr__(obj, "_h", None)
     object.__setattr__(obj, "degrees", (int(degrees[0]), int(degrees[1])))
     object.__setattr__(obj, "knots", tuple(knots))
     object.__setattr__(obj, "control_points", cp)

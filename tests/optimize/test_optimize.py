@@ -12,12 +12,12 @@ from __future__ import annotations
 import jax.numpy as jnp
 import numpy as np
 import pytest
-from reference import basis_derivative_matrix, basis_matrix, nurbs_surface_derivatives
 
 import gnurbs
 from gnurbs.optimize import optimize
 from gnurbs.optimize.cg import step_bound, tune_direction
 from gnurbs.optimize.freedom import Freedom
+from reference import basis_derivative_matrix, basis_matrix, nurbs_surface_derivatives
 
 METHODS = ["cg", "lbfgs"]
 
@@ -74,8 +74,8 @@ def _point(s):
     return s.evaluate(jnp.asarray([_U0]), jnp.asarray([_V0]))[0] - _TARGET
 
 
-def _check_invariants(start, g, floor=1e-4):
-    for k0, k in zip(start.knots, g.knots, strict=True):
+def _check_invariants(g, floor=1e-4):
+    for k in g.knots:
         assert np.all(np.diff(k) >= 0)
     if g.weights is not None:
         assert np.all(np.asarray(g.weights) >= floor)
@@ -90,7 +90,7 @@ def test_surface_point_moved_to_target(method):
         free={"control_points": True, "weights": True},
         constraints=[_point],
         method=method,
-        callback=lambda g: (_check_invariants(_SURF, g), seen.append(1)),
+        callback=lambda g: (_check_invariants(g), seen.append(1)),
     )
     assert seen
     g = res.geometry
@@ -194,7 +194,9 @@ def test_step_bound_matches_brute_force():
         # brute force: the first sampled step that breaks order or the floor
         ts = np.linspace(0, 50, 200001)
         xs = x[None] + ts[:, None] * d[None]
-        knots = np.concatenate([np.zeros((len(ts), 3)), xs[:, fr.block(2)], np.ones((len(ts), 3))], 1)
+        knots = np.concatenate(
+            [np.zeros((len(ts), 3)), xs[:, fr.block(2)], np.ones((len(ts), 3))], 1
+        )
         ok = np.all(np.diff(knots, axis=1) >= 0, axis=1) & np.all(xs[:, fr.block(1)] >= 0.1, 1)
         first_bad = ts[np.argmin(ok)] if not ok.all() else np.inf
         assert s <= first_bad + 1e-12
@@ -231,20 +233,29 @@ def test_end_knots_never_free_and_bad_input():
 
 
 def test_record_and_iterates_feasible_with_knots_free():
-    c = gnurbs.Curve(3, [0, 0, 0, 0, 0.2, 0.25, 0.3, 1, 1, 1, 1],
-                     np.c_[np.linspace(0, 1, 7), np.sin(np.arange(7.0))], np.ones(7))
+    c = gnurbs.Curve(
+        3,
+        [0, 0, 0, 0, 0.2, 0.25, 0.3, 1, 1, 1, 1],
+        np.c_[np.linspace(0, 1, 7), np.sin(np.arange(7.0))],
+        np.ones(7),
+    )
 
     def bend(curve):
         d = curve.derivatives(jnp.linspace(0.0, 1.0, 40), 2)
         return jnp.sum(d[2] ** 2) * 1e-3 + jnp.sum((d[0] - jnp.asarray(_SAMPLES[:40] / 2)) ** 2)
 
     for method in METHODS:
-        res = optimize(bend, c, free={"knots": True, "control_points": True}, method=method,
-                       max_iterations=30, record=True)
+        res = optimize(
+            bend,
+            c,
+            free={"knots": True, "control_points": True},
+            method=method,
+            max_iterations=30,
+            record=True,
+        )
         assert len(res.iterates) == res.n_iterations
         for g in res.iterates:
             k = np.asarray(g.knots)
             assert np.all(np.diff(k) > 0 - 1e-15) and np.array_equal(k[:4], [0, 0, 0, 0])
             assert np.array_equal(k[-4:], [1, 1, 1, 1])
         assert res.report.energy_history[-1] < res.report.energy_history[0]
-

@@ -95,7 +95,9 @@ def _expanded(spec, shape):
 
 
 def _knot_list(g):
-    return [np.asarray(g.knots)] if isinstance(g, gnurbs.Curve) else [np.asarray(k) for k in g.knots]
+    return (
+        [np.asarray(g.knots)] if isinstance(g, gnurbs.Curve) else [np.asarray(k) for k in g.knots]
+    )
 
 
 def _degrees(g):
@@ -136,12 +138,20 @@ def test_random_optimizations_keep_invariants():
         method = "cg" if rng.random() < 0.5 else "lbfgs"
         steps = []
 
-        def cb(g, start=start, free=free, floor=floor):
+        def cb(g, start=start, free=free, floor=floor, steps=steps):
             _check(start, g, free, floor)
             steps.append(1)
 
-        res = optimize(energy, start, free=free, method=method, max_iterations=6,
-                       weight_floor=floor, knot_gap=gap, callback=cb)
+        res = optimize(
+            energy,
+            start,
+            free=free,
+            method=method,
+            max_iterations=6,
+            weight_floor=floor,
+            knot_gap=gap,
+            callback=cb,
+        )
         _check(start, res.geometry, free, floor)
         hist = np.asarray(res.report.energy_history)
         assert np.all(np.diff(hist) <= 1e-12 * np.maximum(1.0, np.abs(hist[:-1])))

@@ -126,8 +126,9 @@ def optimize(
     w = x[fr.block(1)]
     if np.any(w < weight_floor):
         i = int(np.flatnonzero(w < weight_floor)[0])
-        raise WeightError(f"free weights must start at or above weight_floor={weight_floor}: "
-                          f"got {w[i]}")
+        raise WeightError(
+            f"free weights must start at or above weight_floor={weight_floor}: got {w[i]}"
+        )
     vg, res_fn = compiled_objective(energy, constraints, start)
     m = int(np.shape(res_fn(_leaf_arrays(fr, x)))[0]) if constraints else 0
     lam = np.zeros(m)

@@ -362,7 +362,9 @@ def conjugate_gradient(
             s0 = 1.0 / max(float(np.max(np.abs(d))), 1e-300)
         s0 = min(s0, s_max)
 
-        def phi(t: float) -> tuple[float, float, Any]:
+        def phi(
+            t: float, x: NDArray[np.float64] = x, d: NDArray[np.float64] = d, s_max: float = s_max
+        ) -> tuple[float, float, Any]:
             xt = x + t * d if t < s_max else project(fr, x + t * d, **opts)
             ft, gt = fg(xt)
             return float(ft), float(gt @ d), (xt, gt)

@@ -91,11 +91,13 @@ class Freedom:
         wspec = free.get("weights", False)
         if w is None and wspec is not False:
             w = np.ones(cp.shape[:-1])
-        knots = [np.asarray(geometry.knots, dtype=np.float64)] if self.is_curve else [
-            np.asarray(k, dtype=np.float64) for k in geometry.knots
-        ]
+        knots = (
+            [np.asarray(geometry.knots, dtype=np.float64)]
+            if self.is_curve
+            else [np.asarray(k, dtype=np.float64) for k in geometry.knots]
+        )
         self.degrees: tuple[int, ...] = (
-            (geometry.degree,) if self.is_curve else tuple(geometry.degrees)
+            (geometry.degree,) if isinstance(geometry, Curve) else tuple(geometry.degrees)
         )
         self.cp0, self.w0, self.knots0 = cp, w, knots
         self.geometry = self._build_np(cp, w, knots)
@@ -224,6 +226,7 @@ class Freedom:
             length = k0[len(k0) - p - 1] - k0[p]
             g0 = np.diff(k0)
             floor = np.minimum(knot_gap * length, g0)
-            out.append((pos[:-1][involved], pos[1:][involved], np.diff(k)[involved],
-                        floor[involved]))
+            out.append(
+                (pos[:-1][involved], pos[1:][involved], np.diff(k)[involved], floor[involved])
+            )
         return out

@@ -12,8 +12,9 @@ variables ``x`` of :class:`~gnurbs.optimize.freedom.Freedom`:
 
 A start gap at its floor (a repeated free knot) is opened by ``1e-9`` of the
 run's slack so that its logarithm is finite. The gradient is JAX's exact
-gradient with respect to ``x``, pulled back through the map in closed form; ``scipy.optimize.minimize(method="L-BFGS-B")``
-(Byrd, Lu, Nocedal & Zhu 1995) runs without bounds on ``z``.
+gradient with respect to ``x``, pulled back through the map in closed form;
+``scipy.optimize.minimize(method="L-BFGS-B")`` (Byrd, Lu, Nocedal & Zhu
+1995) runs without bounds on ``z``.
 """
 
 from __future__ import annotations
@@ -83,9 +84,7 @@ class Reparameterization:
                 z_knots.append(logits)
                 i = j
             self.runs.append(runs)
-        self.z0 = np.concatenate(
-            [x0[fr.block(0)], np.log(w - weight_floor), *z_knots, np.zeros(0)]
-        )
+        self.z0 = np.concatenate([x0[fr.block(0)], np.log(w - weight_floor), *z_knots, np.zeros(0)])
 
     def x_of_z(self, z: NDArray[np.float64]) -> NDArray[np.float64]:
         """Free variables ``x`` from ``z``, shape ``(n_free,)``."""
