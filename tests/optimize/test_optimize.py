@@ -74,11 +74,12 @@ def _point(s):
     return s.evaluate(jnp.asarray([_U0]), jnp.asarray([_V0]))[0] - _TARGET
 
 
-def _check_invariants(g, floor=1e-4):
+def _check_invariants(g, floor=1e-4) -> bool:
     for k in g.knots:
         assert np.all(np.diff(k) >= 0)
     if g.weights is not None:
         assert np.all(np.asarray(g.weights) >= floor)
+    return True
 
 
 @pytest.mark.parametrize("method", METHODS)
@@ -90,7 +91,7 @@ def test_surface_point_moved_to_target(method):
         free={"control_points": True, "weights": True},
         constraints=[_point],
         method=method,
-        callback=lambda g: (_check_invariants(g), seen.append(1)),
+        callback=lambda g: seen.append(_check_invariants(g)),
     )
     assert seen
     g = res.geometry
@@ -143,34 +144,43 @@ _UU, _VV = (a.ravel() for a in np.meshgrid(_UQ, _VQ, indexing="ij"))
 _WW = np.outer(_WU, _WV).ravel()
 
 
-def _membrane_reference_minimum(interior):
-    """Direct solve: E = sum_d P_d^T K P_d with K = Bu^T W Bu + Bv^T W Bv (naive basis)."""
-    nu0, nu1 = (basis_derivative_matrix(_MKU, 3, _UU, k) for k in (0, 1))
-    nv0, nv1 = (basis_derivative_matrix(_MKV, 2, _VV, k) for k in (0, 1))
-    bu = np.einsum("qi,qj->qij", nu1, nv0).reshape(len(_UU), -1)
-    bv = np.einsum("qi,qj->qij", nu0, nv1).reshape(len(_UU), -1)
-    k = bu.T @ (_WW[:, None] * bu) + bv.T @ (_WW[:, None] * bv)
+def _reference_minimum(interior, kind):
+    """Direct solve of E = sum_d P_d^T K P_d over the interior (naive basis, Gauss points).
+
+    membrane: K = Bu^T W Bu + Bv^T W Bv; thin plate: Buu, 2 Buv, Bvv likewise.
+    """
+    nu = [basis_derivative_matrix(_MKU, 3, list(_UU), k) for k in (0, 1, 2)]
+    nv = [basis_derivative_matrix(_MKV, 2, list(_VV), k) for k in (0, 1, 2)]
+
+    def b(i, j):
+        return np.einsum("qi,qj->qij", nu[i], nv[j]).reshape(len(_UU), -1)
+
+    terms = (
+        [(1.0, b(1, 0)), (1.0, b(0, 1))]
+        if kind == "membrane"
+        else [(1.0, b(2, 0)), (2.0, b(1, 1)), (1.0, b(0, 2))]
+    )
+    k = sum(c * m.T @ (_WW[:, None] * m) for c, m in terms)
     f = interior.ravel()
     p = _MCP.reshape(-1, 3).copy()
     p[f] = np.linalg.solve(k[np.ix_(f, f)], -k[np.ix_(f, ~f)] @ p[~f])
     return p.reshape(_MCP.shape), float(np.einsum("id,ij,jd->", p, k, p)), k[np.ix_(f, f)]
 
 
+@pytest.mark.parametrize("kind", ["membrane", "thin_plate"])
 @pytest.mark.parametrize("method", METHODS)
-def test_membrane_minimum_matches_linear_solve(method):
+def test_quadratic_minimum_matches_linear_solve(method, kind):
     from gnurbs import energy
 
     interior = np.zeros((6, 4), dtype=bool)
     interior[1:-1, 1:-1] = True
-    p_star, e_star, k_ff = _membrane_reference_minimum(interior)
+    p_star, e_star, k_ff = _reference_minimum(interior, kind)
     assert np.min(np.linalg.eigvalsh(k_ff)) > 0  # convex: a unique minimizer
+    fn = energy.membrane_energy if kind == "membrane" else energy.thin_plate_energy
     res = optimize(
-        energy.membrane_energy,
-        _MSURF,
-        free={"control_points": interior},
-        method=method,
-        max_iterations=2000,
+        fn, _MSURF, free={"control_points": interior}, method=method, max_iterations=2000
     )
+    assert res.converged
     assert np.max(np.abs(np.asarray(res.geometry.control_points) - p_star)) < 1e-8
     assert abs(res.energy - e_star) < 1e-10 * max(1.0, abs(e_star))
 
@@ -259,3 +269,32 @@ def test_record_and_iterates_feasible_with_knots_free():
             assert np.all(np.diff(k) > 0 - 1e-15) and np.array_equal(k[:4], [0, 0, 0, 0])
             assert np.array_equal(k[-4:], [1, 1, 1, 1])
         assert res.report.energy_history[-1] < res.report.energy_history[0]
+
+
+def test_lbfgs_reparameterization_round_trip_and_pullback():
+    from gnurbs.optimize.quasi_newton import Reparameterization
+
+    c = gnurbs.Curve(
+        2, [0, 0, 0, 0.2, 0.2, 0.5, 0.9, 1, 1, 1], np.c_[np.arange(7.0), np.ones(7)], np.ones(7)
+    )
+    fr = Freedom(
+        c, {"knots": np.array([0, 0, 0, 1, 1, 0, 1, 0, 0, 0], dtype=bool), "weights": True}
+    )
+    x0 = fr.pack(c)
+    rep = Reparameterization(fr, x0, weight_floor=0.1, knot_gap=1e-3)
+    # the double knot 0.2 (floor 0) is opened by 1e-9 of its slack; the rest is exact
+    assert np.max(np.abs(rep.x_of_z(rep.z0) - x0)) < 1e-8
+    rng = np.random.default_rng(5)
+    a = rng.standard_normal(fr.n_free)
+    for _ in range(5):
+        z = rep.z0 + 0.5 * rng.standard_normal(fr.n_free)
+        x = rep.x_of_z(z)
+        knots = np.r_[0, 0, 0, x[fr.block(2)][:2], 0.5, x[fr.block(2)][2], 1, 1, 1]
+        assert np.all(np.diff(knots) >= 0) and np.all(x[fr.block(1)] > 0.1)
+        g = rep.pullback(z, a)
+        h = 1e-6
+        fd = [
+            (a @ rep.x_of_z(z + h * e) - a @ rep.x_of_z(z - h * e)) / (2 * h)
+            for e in np.eye(fr.n_free)
+        ]
+        assert np.max(np.abs(g - np.asarray(fd))) < 1e-7

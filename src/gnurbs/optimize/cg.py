@@ -290,6 +290,24 @@ def line_minimize(
     return best[0], best[1], best[2], n
 
 
+def _line_function(
+    fg: FG,
+    fr: Freedom,
+    x: NDArray[np.float64],
+    d: NDArray[np.float64],
+    s_max: float,
+    opts: dict[str, float],
+) -> Callable[[float], tuple[float, float, Any]]:
+    """``phi(t) = (f(x + t d), f'(x + t d) . d, (x + t d, grad))``, projected at ``s_max``."""
+
+    def phi(t: float) -> tuple[float, float, Any]:
+        xt = x + t * d if t < s_max else project(fr, x + t * d, **opts)
+        ft, gt = fg(xt)
+        return float(ft), float(gt @ d), (xt, gt)
+
+    return phi
+
+
 def conjugate_gradient(
     fg: FG,
     x0: NDArray[np.float64],
@@ -362,13 +380,7 @@ def conjugate_gradient(
             s0 = 1.0 / max(float(np.max(np.abs(d))), 1e-300)
         s0 = min(s0, s_max)
 
-        def phi(
-            t: float, x: NDArray[np.float64] = x, d: NDArray[np.float64] = d, s_max: float = s_max
-        ) -> tuple[float, float, Any]:
-            xt = x + t * d if t < s_max else project(fr, x + t * d, **opts)
-            ft, gt = fg(xt)
-            return float(ft), float(gt @ d), (xt, gt)
-
+        phi = _line_function(fg, fr, x, d, s_max, opts)
         step, f_new, pay, n_ls = line_minimize(phi, float(f), slope, s0, s_max)
         n_eval += n_ls
         if step <= 0 or pay is None:
