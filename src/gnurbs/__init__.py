@@ -31,6 +31,7 @@ from ._errors import (
 from .curve import Curve
 from .domains import lift, lift_surface, quarter_circle
 from .operations import multiply
+from .optimize import optimize as optimize  # noqa: E402  (the function hides the subpackage)
 from .shapes import (
     arc,
     circle,
@@ -52,6 +53,7 @@ __all__ = [
     "Curve",
     "Surface",
     "multiply",
+    "optimize",
     "line",
     "polyline",
     "circle",

@@ -160,7 +160,9 @@ def _reference_minimum(interior, kind):
         if kind == "membrane"
         else [(1.0, b(2, 0)), (2.0, b(1, 1)), (1.0, b(0, 2))]
     )
-    k = sum(c * m.T @ (_WW[:, None] * m) for c, m in terms)
+    k = np.zeros((_MCP.shape[0] * _MCP.shape[1],) * 2)
+    for c, m in terms:
+        k = k + c * m.T @ (_WW[:, None] * m)
     f = interior.ravel()
     p = _MCP.reshape(-1, 3).copy()
     p[f] = np.linalg.solve(k[np.ix_(f, f)], -k[np.ix_(f, ~f)] @ p[~f])
