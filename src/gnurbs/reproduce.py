@@ -448,6 +448,8 @@ def _figures(out: Path, args: argparse.Namespace, results: dict[str, Any]) -> li
         nc = [r["n_ctrl"] for r in res["levels"]]
         ax.loglog(nc, [r["nurbs"] for r in res["levels"]], "o-", label="NURBS")
         ax.loglog(nc, [r["gnurbs"] for r in res["levels"]], "s-", label="1st GNURBS")
+        ax.set_xticks(nc, [str(n) for n in nc])
+        ax.minorticks_off()
         ax.set_xlabel("control points")
         ax.set_ylabel("relative L2 error (eq. 52)")
         ax.legend()
