@@ -14,11 +14,23 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from scipy.interpolate import BSpline
 
+import algorithms_common as common
+from algorithms_common import design_matrix, project, tol
 from gnurbs import Curve, Surface
 from gnurbs._errors import KnotVectorError, ParameterError
 from gnurbs.algorithms import insertion
+
+
+def random_knots(rng, p, *, clamped, n_distinct, max_mult=None):
+    return common.random_knots(
+        rng, p, clamped=clamped, n_distinct=n_distinct, discontinuous=False, max_mult=max_mult
+    )
+
+
+def random_curve(seed, p, dim, kind, clamped):
+    return common.random_curve(seed, p, dim, kind, clamped, discontinuous=False)
+
 
 # -- independent references ---------------------------------------------------------
 
@@ -46,28 +58,6 @@ def naive_homogeneous(knots, p, h, u):
     """``sum_i N[i, p](u) h[i]`` by Cox-de Boor (works on Fractions)."""
     n_ctrl = len(h)
     return [sum(cox_de_boor(knots, p, i, x, n_ctrl) * h[i] for i in range(n_ctrl)) for x in u]
-
-
-def project(h, dim):
-    """Cartesian points from homogeneous ``(..., dim + k)`` with k in (0, 1, dim)."""
-    k = h.shape[-1] - dim
-    return h if k == 0 else h[..., :dim] / h[..., dim:]
-
-
-def design_matrix(u, knots, p):
-    """SciPy's B-spline design matrix (peer library), dense, shape ``(m, n_ctrl)``.
-
-    SciPy puts ``u == knots[n_ctrl]`` in the span ``[knots[n_ctrl - 1], knots[n_ctrl]]``,
-    empty when an unclamped vector repeats its end knot; those rows are taken from
-    the mirrored spline at its left end instead.
-    """
-    u = np.asarray(u, dtype=float)
-    t = np.asarray(knots, dtype=float)
-    out = BSpline.design_matrix(u, t, p).toarray()
-    end = u == t[t.size - p - 1]
-    if end.any():
-        out[end] = BSpline.design_matrix(-u[end], -t[::-1], p).toarray()[:, ::-1]
-    return out
 
 
 def scipy_homogeneous(knots, p, h, u):
@@ -133,49 +123,11 @@ def reference_refine(p, knots, h, x):
 # -- random geometry ------------------------------------------------------------------
 
 
-def random_knots(rng, p, *, clamped, n_distinct, max_mult=None):
-    """Knot vector with ``n_distinct`` interior values of random multiplicity <= max_mult."""
-    a = float(rng.uniform(-1.0, 0.5))
-    b = a + float(rng.uniform(0.5, 2.0))
-    inner = np.sort(rng.uniform(a, b, n_distinct))
-    mm = max(p, 1) if max_mult is None else max_mult
-    inner = np.repeat(inner, rng.integers(1, mm + 1, n_distinct))
-    if clamped:
-        left, right = np.full(p + 1, a), np.full(p + 1, b)
-    else:
-        left = np.append(a - np.cumsum(rng.uniform(0.1, 0.5, p))[::-1], a)
-        right = np.insert(b + np.cumsum(rng.uniform(0.1, 0.5, p)), 0, b)
-    return np.concatenate([left, inner, right])
-
-
-def random_curve(seed, p, dim, kind, clamped):
-    rng = np.random.default_rng(seed)
-    knots = random_knots(rng, p, clamped=clamped, n_distinct=int(rng.integers(0, 4)))
-    n_ctrl = knots.size - p - 1
-    cp = rng.normal(size=(n_ctrl, dim)) * float(rng.choice([1.0, 10.0]))
-    w = {
-        "bspline": None,
-        "nurbs": rng.uniform(0.5, 2.0, n_ctrl),
-        "gnurbs": rng.uniform(0.5, 2.0, (n_ctrl, dim)),
-    }[kind]
-    return Curve(p, knots, cp, w), rng
-
-
-def sample(domain, rng, extra=(), *, right_end=True):
-    """Ends, random points and ``extra`` points of ``domain``, sorted.
-
-    ``right_end=False`` drops ``b``: the host evaluation kernel of gnurbs picks an
-    empty span at ``b`` when an unclamped vector repeats its end knot (see
-    ``test_evaluate_at_repeated_end_knot``), so checks through ``Curve.evaluate``
-    of refined curves stay left of it; the independent checks include it.
-    """
+def sample(domain, rng, extra=()):
+    """Both ends, random points and ``extra`` points of ``domain``, sorted."""
     a, b = domain
     u = np.concatenate([[a, b], rng.uniform(a, b, 12), np.asarray(extra, float)])
-    return np.sort(u if right_end else u[u < b])
-
-
-def tol(cp):
-    return 1e-12 * max(1.0, float(np.abs(np.asarray(cp)).max()))
+    return np.sort(u)
 
 
 def assert_curve_geometry(original, p, knots, h, u):
@@ -238,7 +190,7 @@ def test_insert_knot_keeps_geometry(args):
     c2 = c.insert_knot(u, times)
     assert c2.n_ctrl == c.n_ctrl + times and c2.n_weight_columns == c.n_weight_columns
     np.testing.assert_allclose(c2.homogeneous, h, rtol=0, atol=1e-15 * np.abs(h).max())
-    uu = sample(c.domain, rng, right_end=False)
+    uu = sample(c.domain, rng)
     np.testing.assert_allclose(c2.evaluate(uu), c.evaluate(uu), rtol=0, atol=tol(c.control_points))
 
 
@@ -351,7 +303,7 @@ def test_refine_matches_reference_and_repeated_insertion(args):
     np.testing.assert_allclose(h, h1, rtol=0, atol=1e-13 * max(1.0, np.abs(h0).max()))
     assert_curve_geometry(c, p, knots, h, sample(c.domain, rng, x))
     c2 = c.refine(x)
-    uu = sample(c.domain, rng, right_end=False)
+    uu = sample(c.domain, rng)
     np.testing.assert_allclose(c2.evaluate(uu), c.evaluate(uu), rtol=0, atol=tol(c.control_points))
 
 

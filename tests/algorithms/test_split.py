@@ -13,11 +13,23 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from scipy.interpolate import BSpline
 
+import algorithms_common as common
+from algorithms_common import design_matrix, project, tol
 from gnurbs import Curve, Surface
 from gnurbs._errors import ParameterError
 from gnurbs.algorithms import split as split_mod
+
+
+def random_knots(rng, p, *, clamped, n_distinct, max_mult=None):
+    return common.random_knots(
+        rng, p, clamped=clamped, n_distinct=n_distinct, discontinuous=False, max_mult=max_mult
+    )
+
+
+def random_curve(seed, p, dim, kind, clamped):
+    return common.random_curve(seed, p, dim, kind, clamped, discontinuous=False)
+
 
 # -- independent references ---------------------------------------------------------
 
@@ -40,53 +52,6 @@ def cox_de_boor(knots, p, i, u, n_ctrl):
 def naive_homogeneous(knots, p, h, u):
     n_ctrl = len(h)
     return [sum(cox_de_boor(knots, p, i, x, n_ctrl) * h[i] for i in range(n_ctrl)) for x in u]
-
-
-def design_matrix(u, knots, p):
-    """SciPy's B-spline design matrix, dense; ``u == knots[n_ctrl]`` via the mirrored spline
-    (SciPy would pick the empty span of an unclamped vector that repeats its end knot)."""
-    u = np.asarray(u, dtype=float)
-    t = np.asarray(knots, dtype=float)
-    out = BSpline.design_matrix(u, t, p).toarray()
-    end = u == t[t.size - p - 1]
-    if end.any():
-        out[end] = BSpline.design_matrix(-u[end], -t[::-1], p).toarray()[:, ::-1]
-    return out
-
-
-def project(h, dim):
-    k = h.shape[-1] - dim
-    return h if k == 0 else h[..., :dim] / h[..., dim:]
-
-
-def tol(cp):
-    return 1e-12 * max(1.0, float(np.abs(np.asarray(cp)).max()))
-
-
-def random_knots(rng, p, *, clamped, n_distinct):
-    a = float(rng.uniform(-1.0, 0.5))
-    b = a + float(rng.uniform(0.5, 2.0))
-    inner = np.sort(rng.uniform(a, b, n_distinct))
-    inner = np.repeat(inner, rng.integers(1, max(p, 1) + 1, n_distinct))
-    if clamped:
-        left, right = np.full(p + 1, a), np.full(p + 1, b)
-    else:
-        left = np.append(a - np.cumsum(rng.uniform(0.1, 0.5, p))[::-1], a)
-        right = np.insert(b + np.cumsum(rng.uniform(0.1, 0.5, p)), 0, b)
-    return np.concatenate([left, inner, right])
-
-
-def random_curve(seed, p, dim, kind, clamped):
-    rng = np.random.default_rng(seed)
-    knots = random_knots(rng, p, clamped=clamped, n_distinct=int(rng.integers(0, 4)))
-    n_ctrl = knots.size - p - 1
-    cp = rng.normal(size=(n_ctrl, dim)) * float(rng.choice([1.0, 10.0]))
-    w = {
-        "bspline": None,
-        "nurbs": rng.uniform(0.5, 2.0, n_ctrl),
-        "gnurbs": rng.uniform(0.5, 2.0, (n_ctrl, dim)),
-    }[kind]
-    return Curve(p, knots, cp, w), rng
 
 
 def points(a, b, rng, n=10):
