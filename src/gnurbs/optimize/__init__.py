@@ -52,6 +52,7 @@ def optimize(
     free: dict[str, Any] | None = None,
     constraints: Sequence[Callable[[Any], Any]] = (),
     method: str = "cg",
+    cyclic: bool | tuple[bool, ...] | None = None,
     max_iterations: int = 500,
     gtol: float = 1e-10,
     ftol: float = 1e-15,
@@ -83,6 +84,11 @@ def optimize(
     method : {"cg", "lbfgs"}
         Tuned Polak-Ribiere conjugate gradient (the paper's) or L-BFGS on the
         reparameterization.
+    cyclic : bool or tuple of bool, optional
+        Closed directions whose wrapped control rows and cyclic knots stay tied
+        (Xie & Qin Fig. 9, ``u_i = u_{i+n}``; see :mod:`.freedom`). ``None``
+        detects them (knots cyclic and the last ``degree`` rows repeating the
+        first), ``False`` unties everything.
     max_iterations : int
         Accepted steps per inner solve.
     gtol : float
@@ -120,7 +126,7 @@ def optimize(
         raise ParameterError(f"knot_gap must be in (0, 1): got {knot_gap!r}")
     t0 = time.perf_counter()
     constraints = tuple(constraints)
-    fr = Freedom(geometry, free)
+    fr = Freedom(geometry, free, cyclic=cyclic)
     start = fr.geometry
     x = fr.pack(start)
     w = x[fr.block(1)]
@@ -147,7 +153,7 @@ def optimize(
 
     def fg(xk: NDArray[np.float64]) -> tuple[float, NDArray[np.float64]]:
         f, grads = vg(_leaf_arrays(fr, xk), lam, mu)
-        return float(f), _gather(fr, grads)
+        return float(f), fr.gather(grads)
 
     rep = None
     z = None
@@ -212,12 +218,3 @@ def optimize(
 def _leaf_arrays(fr: Freedom, x: NDArray[np.float64]) -> tuple[Any, ...]:
     cp, w, knots = fr._arrays(x, np)
     return (cp, w, *knots)
-
-
-def _gather(fr: Freedom, grads: tuple[Any, ...]) -> NDArray[np.float64]:
-    gcp, gw, *gk = grads
-    parts = [np.asarray(gcp).ravel()[fr.cp_index]]
-    parts.append(np.zeros(0) if gw is None else np.asarray(gw).ravel()[fr.w_index])
-    for g, idx in zip(gk, fr.knot_index, strict=True):
-        parts.append(np.asarray(g)[idx])
-    return np.concatenate(parts).astype(np.float64)

@@ -17,6 +17,18 @@ becomes a NURBS with unit weights.
 
 The flat vector ``x`` lists the free control point coordinates, then the free
 weights, then the free knots (``u`` then ``v``), each in C order.
+
+Closed (periodic) directions (Xie & Qin Sec. 7, Fig. 9: "cyclic knot vectors
+``u_i = u_{i+n}``"). A direction of degree ``p`` with ``n_ctrl = L + p``
+control rows is *cyclic* when its knots satisfy ``t_{i+L} - t_i = T`` (``T``
+the domain length) and its last ``p`` rows of control points (and weights)
+repeat the first ``p``, as :func:`gnurbs.periodic_surface` and
+:func:`gnurbs.periodic_curve` build them. ``cyclic=None`` detects this; then
+the wrapped rows are the same variables as the rows they repeat (a pair is
+free when either is marked free) and the free knots are the interior knots of
+one period, ``t_{p+1} .. t_{p+L-1}``: every other knot follows by
+``t_{m + kL} = t_m + kT``, so the knots left and right of the domain move
+with them and the geometry stays closed with its continuity at the seam.
 """
 
 from __future__ import annotations
@@ -71,9 +83,17 @@ class Freedom:
         ``0`` control point coordinate, ``1`` weight, ``2 + d`` knot of direction ``d``.
     knot_index : list of ndarray of int
         Free knot indices per direction (ascending).
+    cyclic : tuple of bool
+        Per direction, whether it is closed and tied (see the module docstring).
     """
 
-    def __init__(self, geometry: Any, free: dict[str, Any] | None) -> None:
+    def __init__(
+        self,
+        geometry: Any,
+        free: dict[str, Any] | None,
+        *,
+        cyclic: bool | tuple[bool, ...] | None = None,
+    ) -> None:
         from ..curve import Curve
         from ..surface import Surface
 
@@ -103,15 +123,20 @@ class Freedom:
         self.geometry = self._build_np(cp, w, knots)
         grid = cp.shape[:-1]
         dim = cp.shape[-1]
-        cm = _mask(free.get("control_points", False), grid, "control_points")
-        self.cp_index = np.flatnonzero(np.broadcast_to(cm[..., None], cp.shape))
+        self.cyclic = _cyclic_directions(cyclic, self.degrees, knots, cp, w)
+        self.period = tuple(
+            cp.shape[d] - self.degrees[d] if c else 0 for d, c in enumerate(self.cyclic)
+        )
+        master = _master_grid(grid, self.period)
+        cm = _tie_mask(_mask(free.get("control_points", False), grid, "control_points"), master)
+        self.cp_index, self.cp_copies = _ties(cm, master, dim)
         if w is None:
             self.w_index = np.zeros(0, dtype=np.intp)
+            self.w_copies = (np.zeros(0, dtype=np.intp), np.zeros(0, dtype=np.intp))
         else:
-            wm = _mask(wspec, grid, "weights")
-            if w.ndim == cp.ndim:  # GNURBS: every column of a masked control point
-                wm = np.broadcast_to(wm[..., None], (*grid, dim))
-            self.w_index = np.flatnonzero(wm)
+            wm = _tie_mask(_mask(wspec, grid, "weights"), master)
+            # GNURBS: every column of a masked control point
+            self.w_index, self.w_copies = _ties(wm, master, dim if w.ndim == cp.ndim else 0)
         kspec = free.get("knots", False)
         if self.is_curve or kspec is True or kspec is False:
             kspecs = [kspec] * len(knots) if not self.is_curve else [kspec]
@@ -129,6 +154,10 @@ class Freedom:
             km[: p + 1] = False
             km[len(k) - p - 1 :] = False
             self.knot_index.append(np.flatnonzero(km))
+        self.knot_copies = [
+            _knot_copies(k, idx, self.period[d])
+            for d, (k, idx) in enumerate(zip(knots, self.knot_index, strict=True))
+        ]
         sizes = [len(self.cp_index), len(self.w_index), *(len(i) for i in self.knot_index)]
         self.offsets = np.concatenate([[0], np.cumsum(sizes)]).astype(int)
         self.n_free = int(self.offsets[-1])
@@ -156,20 +185,54 @@ class Freedom:
         return np.concatenate(parts)
 
     def _arrays(self, x: Any, xp: Any) -> tuple[Any, Any, list[Any]]:
-        def put(base: NDArray[np.float64], idx: NDArray[np.intp], vals: Any) -> Any:
+        def put(
+            base: NDArray[np.float64],
+            idx: NDArray[np.intp],
+            copies: tuple[NDArray[np.intp], ...],
+            vals: Any,
+        ) -> Any:
+            # masters at idx, then every tied copy: copy = its master's value (+ shift)
+            rows = np.concatenate([idx, copies[0]])
+            src = np.concatenate([np.arange(len(idx)), copies[1]])
+            v = vals[src]
+            if len(copies) > 2:
+                v = v + np.concatenate([np.zeros(len(idx)), copies[2]])
             if xp is np:
                 out = base.ravel().copy()
-                out[idx] = vals
+                out[rows] = v
                 return out.reshape(base.shape)
-            return jnp.asarray(base).ravel().at[idx].set(vals).reshape(base.shape)
+            return jnp.asarray(base).ravel().at[rows].set(v).reshape(base.shape)
 
-        cp = put(self.cp0, self.cp_index, x[self.block(0)])
-        w = None if self.w0 is None else put(self.w0, self.w_index, x[self.block(1)])
+        cp = put(self.cp0, self.cp_index, self.cp_copies, x[self.block(0)])
+        w = None if self.w0 is None else put(self.w0, self.w_index, self.w_copies, x[self.block(1)])
         knots = [
-            put(k, idx, x[self.block(2 + d)])
-            for d, (k, idx) in enumerate(zip(self.knots0, self.knot_index, strict=True))
+            put(k, idx, cc, x[self.block(2 + d)])
+            for d, (k, idx, cc) in enumerate(
+                zip(self.knots0, self.knot_index, self.knot_copies, strict=True)
+            )
         ]
         return cp, w, knots
+
+    def gather(self, grads: tuple[Any, ...]) -> NDArray[np.float64]:
+        """Gradient over ``x`` from the gradients over the raw leaves.
+
+        ``grads = (d/d control_points, d/d weights or None, d/d knots...)``; a
+        tied copy adds its gradient to its master's.
+        """
+        gcp, gw, *gk = grads
+
+        def one(g: Any, idx: NDArray[np.intp], copies: tuple[NDArray[np.intp], ...]) -> Any:
+            flat = np.asarray(g, dtype=np.float64).ravel()
+            out = flat[idx].copy()
+            if len(copies[0]):
+                out += np.bincount(copies[1], weights=flat[copies[0]], minlength=len(idx))
+            return out
+
+        parts = [one(gcp, self.cp_index, self.cp_copies)]
+        parts.append(np.zeros(0) if gw is None else one(gw, self.w_index, self.w_copies))
+        for g, idx, cc in zip(gk, self.knot_index, self.knot_copies, strict=True):
+            parts.append(one(g, idx, cc))
+        return np.concatenate(parts).astype(np.float64)
 
     def _build_np(self, cp: Any, w: Any, knots: list[Any]) -> Any:
         from ..curve import Curve
@@ -230,3 +293,108 @@ class Freedom:
                 (pos[:-1][involved], pos[1:][involved], np.diff(k)[involved], floor[involved])
             )
         return out
+
+
+# -- cyclic (periodic) ties --
+def _cyclic_directions(
+    spec: bool | tuple[bool, ...] | None,
+    degrees: tuple[int, ...],
+    knots: list[NDArray[np.float64]],
+    cp: NDArray[np.float64],
+    w: NDArray[np.float64] | None,
+) -> tuple[bool, ...]:
+    """Which directions are closed: detected (``None``) or given, checked either way."""
+    from ..knots import is_periodic
+
+    nd = len(degrees)
+    found = []
+    for d in range(nd):
+        p, n = degrees[d], cp.shape[d]
+        L = n - p
+        ok = p >= 1 and L >= p + 1 and is_periodic(knots[d], p)
+        if ok:
+            head = np.take(cp, np.arange(p), axis=d)
+            tail = np.take(cp, np.arange(L, n), axis=d)
+            ok = bool(np.array_equal(head, tail))
+            if ok and w is not None:
+                ok = bool(
+                    np.array_equal(
+                        np.take(w, np.arange(p), axis=d), np.take(w, np.arange(L, n), axis=d)
+                    )
+                )
+        found.append(ok)
+    if spec is None:
+        return tuple(found)
+    want = (bool(spec),) * nd if isinstance(spec, bool) else tuple(bool(c) for c in spec)
+    if len(want) != nd:
+        raise ShapeError(f"cyclic must be a bool or {nd} bools: got {spec!r}")
+    for d, (c, f) in enumerate(zip(want, found, strict=True)):
+        if c and not f:
+            raise ParameterError(
+                f"cyclic[{d}]=True but direction {d} is not closed: its knots must satisfy "
+                f"knots[i + L] - knots[i] = period and its last degree={degrees[d]} rows of "
+                "control points and weights must repeat the first (gnurbs.periodic_surface)"
+            )
+    return want
+
+
+def _master_grid(grid: tuple[int, ...], period: tuple[int, ...]) -> NDArray[np.intp]:
+    """Flat index of the master (original) control point of every grid point."""
+    axes = [np.arange(n) % L if L else np.arange(n) for n, L in zip(grid, period, strict=True)]
+    mesh = np.meshgrid(*axes, indexing="ij")
+    return np.ravel_multi_index(tuple(mesh), grid).reshape(grid)
+
+
+def _tie_mask(mask: NDArray[np.bool_], master: NDArray[np.intp]) -> NDArray[np.bool_]:
+    """Free masters: a master is free when it or any of its copies is marked free."""
+    out = np.zeros(mask.size, dtype=bool)
+    out[master.ravel()[mask.ravel()]] = True
+    return out.reshape(mask.shape)
+
+
+def _ties(
+    master_free: NDArray[np.bool_], master: NDArray[np.intp], dim: int
+) -> tuple[NDArray[np.intp], tuple[NDArray[np.intp], NDArray[np.intp]]]:
+    """Raw flat indices of the free masters, and ``(copy index, master position)`` of copies.
+
+    ``dim > 0`` expands per-point indices to ``dim`` coordinates (C order).
+    """
+    m = master.ravel()
+    is_master = m == np.arange(m.size)
+    free_pts = np.flatnonzero(master_free.ravel() & is_master)
+    copy_pts = np.flatnonzero(~is_master & master_free.ravel()[m])
+    pos = np.full(m.size, -1)
+    pos[free_pts] = np.arange(len(free_pts))
+    src = pos[m[copy_pts]]
+    if dim:
+        c = np.arange(dim)
+        free_idx = (free_pts[:, None] * dim + c).ravel()
+        copy_idx = (copy_pts[:, None] * dim + c).ravel()
+        src = (src[:, None] * dim + c).ravel()
+        return free_idx, (copy_idx, src)
+    return free_pts, (copy_pts, src)
+
+
+def _knot_copies(
+    knots: NDArray[np.float64], idx: NDArray[np.intp], period: int
+) -> tuple[NDArray[np.intp], NDArray[np.intp], NDArray[np.float64]]:
+    """``(copy index, master position, shift)`` of the knots tied to free knots ``idx``.
+
+    In a cyclic direction with ``L = period`` distinct rows, knot ``m + kL`` is
+    ``knots[m] + kT``; ``T`` is the domain length.
+    """
+    empty = np.zeros(0, dtype=np.intp)
+    if not period or not len(idx):
+        return empty, empty, np.zeros(0)
+    n_k = len(knots)
+    p = (n_k - 1 - period) // 2  # n_k = L + 2p + 1
+    t_len = float(knots[p + period] - knots[p])
+    rows, src, shift = [], [], []
+    for j, m in enumerate(idx):
+        for k in range(-(m // period) - 1, (n_k - m) // period + 2):
+            i = m + k * period
+            if k != 0 and 0 <= i < n_k:
+                rows.append(i)
+                src.append(j)
+                shift.append(k * t_len)
+    return np.asarray(rows, dtype=np.intp), np.asarray(src, dtype=np.intp), np.asarray(shift)
