@@ -188,7 +188,7 @@ class Freedom:
         def put(
             base: NDArray[np.float64],
             idx: NDArray[np.intp],
-            copies: tuple[NDArray[np.intp], ...],
+            copies: tuple[NDArray[Any], ...],
             vals: Any,
         ) -> Any:
             # masters at idx, then every tied copy: copy = its master's value (+ shift)
@@ -221,7 +221,7 @@ class Freedom:
         """
         gcp, gw, *gk = grads
 
-        def one(g: Any, idx: NDArray[np.intp], copies: tuple[NDArray[np.intp], ...]) -> Any:
+        def one(g: Any, idx: NDArray[np.intp], copies: tuple[NDArray[Any], ...]) -> Any:
             flat = np.asarray(g, dtype=np.float64).ravel()
             out = flat[idx].copy()
             if len(copies[0]):
