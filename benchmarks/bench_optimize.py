@@ -27,12 +27,15 @@ import gnurbs  # noqa: E402
 from gnurbs.optimize import optimize  # noqa: E402
 
 
-def torus_like(n: int = 6, major: float = 2.0, minor: float = 0.7) -> gnurbs.Surface:
+def torus_like(
+    n: int = 6, major: float = 2.0, minor: float = 0.7, noise: float = 0.0
+) -> gnurbs.Surface:
     a = 2 * np.pi * np.arange(n) / n
     cu, su = np.cos(a)[:, None], np.sin(a)[:, None]
     cv, sv = np.cos(a)[None, :], np.sin(a)[None, :]
     rho = major + minor * cv
     cp = np.stack(np.broadcast_arrays(rho * cu, rho * su, minor * sv + 0 * cu), -1)
+    cp = cp + noise * np.random.default_rng(0).standard_normal(cp.shape)
     return gnurbs.periodic_surface((3, 3), cp, np.ones((n, n)), periodic=(True, True))
 
 
@@ -59,14 +62,7 @@ def main(n_iterations: int = 30) -> None:
         name = "gnurbs.energy.thin_plate_energy"
     except ImportError:  # pragma: no cover
         energy, name = _local_thin_plate, "local thin plate"
-    s = torus_like()
-    rng = np.random.default_rng(0)
-    s = gnurbs.Surface(
-        s.degrees,
-        s.knots,
-        np.asarray(s.control_points) + 0.05 * rng.standard_normal(np.shape(s.control_points)),
-        s.weights,
-    )
+    s = torus_like(noise=0.05)  # perturbed distinct rows, wrapped: closed, cyclic ties on
     free = {"control_points": True, "weights": True, "knots": True}
     print(f"torus-like 6x6 bicubic patches, n_ctrl={s.n_ctrl}, energy: {name}")
     for method in ("cg", "lbfgs"):

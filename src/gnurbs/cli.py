@@ -360,12 +360,19 @@ def _add_reproduce(sub: Any) -> None:
     reproduce.add_parser(sub)
 
 
+def _add_sculpt(sub: Any) -> None:
+    from .sculpt import cli as sculpt_cli
+
+    sculpt_cli.add_parser(sub)
+
+
 _SUBCOMMANDS: tuple[Callable[[Any], None], ...] = (
     _add_demo,
     _add_info,
     _add_eval,
     _add_convert,
     _add_reproduce,
+    _add_sculpt,
 )
 
 

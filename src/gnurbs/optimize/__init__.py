@@ -151,9 +151,15 @@ def optimize(
             if callback is not None:
                 callback(g)
 
+    first_call: list[float] = []
+
     def fg(xk: NDArray[np.float64]) -> tuple[float, NDArray[np.float64]]:
+        t = time.perf_counter()
         f, grads = vg(_leaf_arrays(fr, xk), lam, mu)
-        return float(f), fr.gather(grads)
+        out = float(f), fr.gather(grads)
+        if not first_call:  # tracing and compilation happen here (unless cached)
+            first_call.append(time.perf_counter() - t)
+        return out
 
     rep = None
     z = None
@@ -204,6 +210,7 @@ def optimize(
         constraint_violation=viol,
         n_evaluations=n_eval,
         n_outer=n_outer if m else 0,
+        first_evaluation_time=first_call[0] if first_call else 0.0,
     )
     return OptimizeResult(
         geometry=result_geometry,

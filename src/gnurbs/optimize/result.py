@@ -33,6 +33,11 @@ class Report:
         Number of value-and-gradient evaluations.
     n_outer : int
         Augmented Lagrangian outer iterations (0 without constraints).
+    first_evaluation_time : float
+        Seconds of the first value-and-gradient evaluation, which includes JAX
+        tracing and compilation unless the compiled objective was cached;
+        ``(time - first_evaluation_time) / n_iterations`` is the time per
+        iteration of the compiled run.
     """
 
     method: str
@@ -44,6 +49,13 @@ class Report:
     constraint_violation: float = 0.0
     n_evaluations: int = 0
     n_outer: int = 0
+    first_evaluation_time: float = 0.0
+
+    @property
+    def time_per_iteration(self) -> float:
+        """Seconds per accepted step, the first (compiling) evaluation excluded."""
+        n = max(len(self.energy_history) - 1, 1)
+        return (self.time - self.first_evaluation_time) / n
 
     def __str__(self) -> str:
         e0 = self.energy_history[0] if self.energy_history else float("nan")
