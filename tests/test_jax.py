@@ -11,9 +11,11 @@ differences in the knots are meaningful.
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 import textwrap
+from pathlib import Path
 
 import jax
 import jax.numpy as jnp
@@ -337,3 +339,23 @@ def test_x64_disabled_after_import_raises_instead_of_float32():
     )
     assert res.returncode == 0, res.stderr[-2000:]
     assert res.stdout.split() == ["float64", "PrecisionError"]
+
+
+def test_compilation_cache_is_opt_in_and_respects_a_configured_directory(tmp_path):
+    from gnurbs._config import enable_compilation_cache
+
+    # tests/conftest.py configured one: it is kept
+    current = jax.config.jax_compilation_cache_dir
+    assert enable_compilation_cache(tmp_path / "other") == Path(current)
+    # a fresh process: importing gnurbs leaves the cache off; enabling uses GNURBS_CACHE_DIR
+    code = (
+        "import jax, gnurbs\n"
+        "assert not jax.config.jax_compilation_cache_dir\n"
+        "from gnurbs._config import enable_compilation_cache\n"
+        "print(enable_compilation_cache(), jax.config.jax_compilation_cache_dir)\n"
+    )
+    env = {**os.environ, "GNURBS_CACHE_DIR": str(tmp_path / "cache")}
+    out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split() == [str(tmp_path / "cache")] * 2
+    assert (tmp_path / "cache").is_dir()

@@ -17,11 +17,14 @@ traced entry points call :func:`require_x64`, which raises
 
 from __future__ import annotations
 
+import os
+from pathlib import Path
+
 import jax
 
 from ._errors import GnurbsError
 
-__all__ = ["ensure_x64", "require_x64", "PrecisionError"]
+__all__ = ["ensure_x64", "require_x64", "PrecisionError", "enable_compilation_cache"]
 
 
 class PrecisionError(GnurbsError):
@@ -42,6 +45,42 @@ def require_x64() -> None:
             "import; it was switched off later, so jit/grad would run in float32): call "
             'jax.config.update("jax_enable_x64", True)'
         )
+
+
+def enable_compilation_cache(path: str | os.PathLike[str] | None = None) -> Path | None:
+    """Turn on JAX's persistent compilation cache (opt-in; the ``gnurbs`` commands call it).
+
+    Compiling an energy's gradient (curvature variation of a surface: tens of
+    seconds) dominates short optimizations; with the cache a second process
+    reuses the compiled code. gnurbs never turns it on at import. Does nothing
+    when the user already configured a cache directory.
+
+    Parameters
+    ----------
+    path : path-like, optional
+        Cache directory; default ``$GNURBS_CACHE_DIR`` or
+        ``$XDG_CACHE_HOME/gnurbs/jax`` (``~/.cache/gnurbs/jax``).
+
+    Returns
+    -------
+    Path or None
+        The directory in use, ``None`` when it cannot be created.
+    """
+    current = getattr(jax.config, "jax_compilation_cache_dir", None)
+    if current:
+        return Path(current)
+    if path is None:
+        env = os.environ.get("GNURBS_CACHE_DIR")
+        base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+        path = env or os.path.join(base, "gnurbs", "jax")
+    p = Path(path)
+    try:
+        p.mkdir(parents=True, exist_ok=True)
+    except OSError:
+        return None
+    jax.config.update("jax_compilation_cache_dir", str(p))
+    jax.config.update("jax_persistent_cache_min_compile_time_secs", 0.5)
+    return p
 
 
 ensure_x64()

@@ -19,6 +19,7 @@ gradient with respect to ``x``, pulled back through the map in closed form;
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from typing import Any
 
@@ -198,11 +199,16 @@ def lbfgs(
         )
         res_x, msg, ok, nit = res.x, str(res.message), bool(res.success), int(res.nit)
     f, g = fun(res_x)
+    gnorm = float(np.max(np.abs(g))) if g.size else 0.0
+    if not ok and "ABNORMAL" in msg and gnorm <= math.sqrt(gtol):
+        # the line search ran out of representable progress at a point whose gradient is
+        # already small: the same rule as the conjugate gradient's line-search stop
+        ok, msg = True, f"{msg} (line search at rounding level, |grad| {gnorm:.3g})"
     return {
         "x": rep.x_of_z(res_x),
         "z": np.asarray(res_x),
         "f": f,
-        "gnorm": float(np.max(np.abs(g))) if g.size else 0.0,
+        "gnorm": gnorm,
         "n_iterations": nit,
         "n_evaluations": n_eval[0],
         "stop_reason": msg,

@@ -10,7 +10,10 @@ in red, knot vectors before and after) and ``DIR/report.json`` (every
 example's metrics; keys below). With ``--input FILE`` the example's operation
 starts from the surface (or curve) in the gnurbs JSON file instead of the
 built-in one, for the examples that accept a geometry. Progress (iteration
-count and elapsed time) goes to stderr during long runs.
+count and elapsed time) goes to stderr during long runs. Compiled energies are
+kept in JAX's persistent compilation cache
+(:func:`gnurbs._config.enable_compilation_cache`; ``--no-cache`` skips it), so
+a second run starts in seconds instead of tens of seconds.
 
 ``report.json`` is ``{"examples": [{"name", "method", "description",
 "converged", "n_iterations", "time", "time_per_iteration", "metrics": {...},
@@ -79,6 +82,12 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print the report as JSON")
     p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
     p.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    p.add_argument(
+        "--no-cache",
+        action="store_true",
+        help="do not use the persistent JAX compilation cache (~/.cache/gnurbs/jax, or "
+        "$GNURBS_CACHE_DIR)",
+    )
     p.set_defaults(run=run)
     return p
 
@@ -113,9 +122,12 @@ def _entry(result: Any, method: str) -> dict[str, Any]:
 
 def run(args: argparse.Namespace) -> int:
     """Run the examples named in ``args``; print reports; write files; return 0."""
+    from .._config import enable_compilation_cache
     from ..io import load, save
     from . import catalog
 
+    if not args.no_cache:
+        enable_compilation_cache()
     table = catalog.examples()
     if args.list:
         for name, fn in table.items():
