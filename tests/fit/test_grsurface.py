@@ -305,3 +305,22 @@ def test_bad_arguments() -> None:
         fit_gr_surface(base, u, v, u, q=(1, -1))
     with pytest.raises(ValueError, match="initial"):
         fit_gr_surface(base, u, v, u, q=(1, 1), initial="nope")  # type: ignore[arg-type]
+
+
+def test_sparse_route_matches_dense_route(monkeypatch: pytest.MonkeyPatch) -> None:
+    # Levenberg-Marquardt on sparse normal equations (beyond DENSE_LIMIT) against
+    # least_squares on the dense route, same problem
+    from gnurbs.fit import fit_gr_surface
+
+    base = Surface(
+        (1, 1), ([0, 0, 1, 1], [0, 0, 1, 1]), [[[0.0, 0.0], [0.0, 1.0]], [[1.0, 0.0], [1.0, 1.0]]]
+    )
+    rng = np.random.default_rng(5)
+    u, v = rng.uniform(0, 1, 200), rng.uniform(0, 1, 200)
+    z = np.exp(u * v) + 0.3 * np.sin(3 * u)
+    dense = fit_gr_surface(base, u, v, z, q=(1, 1), initial="linear")
+    monkeypatch.setattr("gnurbs.fit.grsurface.DENSE_LIMIT", 0)
+    sparse_ = fit_gr_surface(base, u, v, z, q=(1, 1), initial="linear")
+    assert "sparse" in sparse_.report.method and dense.report.converged
+    assert sparse_.report.converged
+    assert sparse_.report.cost == pytest.approx(dense.report.cost, rel=1e-8)

@@ -46,6 +46,7 @@ from .error import DEFAULT_N_GAUSS
 from .grbezier import Initial
 from .linear import DENSE_LIMIT, lstsq_fixed, make_result
 from .results import FitResult, SolverReport, check_positive
+from .sparse_lm import bounded_sparse_lm
 from .surfaces import _prepare, surface_design_matrix
 
 __all__ = ["elevate_surface_with_multiplier", "surface_elevation_operator", "fit_gr_surface"]
@@ -267,6 +268,43 @@ def _gr_surface_problem(
     return fun, jac, unpack, p0
 
 
+def _solve(
+    fun: Callable[..., Any],
+    jac: Callable[..., Any],
+    p0: NDArray[np.float64],
+    *,
+    dense: bool,
+    method: str,
+    max_nfev: int,
+    tol: float,
+) -> Any:
+    """``least_squares`` on the dense route; LM on sparse normal equations beyond it.
+
+    For a sparse Jacobian ``least_squares`` offers only LSMR trust-region steps,
+    far too slow at ``10^5`` samples (:mod:`gnurbs.fit.sparse_lm`).
+    """
+    from scipy.optimize import least_squares
+
+    if not dense:
+        inf = np.full(p0.size, np.inf)
+        return bounded_sparse_lm(
+            fun, jac, p0, -inf, inf, max_nfev=max_nfev, ftol=tol, xtol=tol, gtol=tol
+        )
+    opts: dict[str, Any] = {} if method == "lm" else {"tr_solver": "exact"}
+    return least_squares(
+        fun,
+        p0,
+        jac=jac,  # pyright: ignore[reportArgumentType]
+        method=method,  # pyright: ignore[reportArgumentType]
+        xtol=tol,
+        ftol=tol,
+        gtol=tol,
+        max_nfev=max_nfev,
+        x_scale="jac",
+        **opts,
+    )
+
+
 def fit_gr_surface(
     base: Surface,
     u: ArrayLike,
@@ -290,7 +328,9 @@ def fit_gr_surface(
     unknown positive multiplier ``f(u, v)`` (not restricted to separable), the
     heights ``Z`` live on the elevated isoparametric basis, and ``{Z, w^z}`` are
     found by :func:`scipy.optimize.least_squares` with the analytic Jacobian
-    (module docstring). Options mirror :func:`gnurbs.fit.fit_gr` and
+    (module docstring), beyond :data:`~gnurbs.fit.linear.DENSE_LIMIT` by
+    :func:`gnurbs.fit.sparse_lm.bounded_sparse_lm` (Levenberg-Marquardt on the
+    sparse normal equations). Options mirror :func:`gnurbs.fit.fit_gr` and
     :func:`gnurbs.fit.fit_surface_linear`.
 
     Parameters
@@ -347,8 +387,6 @@ def fit_gr_surface(
     >>> bool(np.allclose(a.surface.control_points, b.surface.control_points, atol=1e-10))
     True
     """
-    from scipy.optimize import least_squares
-
     if base.is_gnurbs:
         raise OperationError("the base surface must be B-spline or NURBS, not GNURBS")
     degrees, kh, lam, fk = surface_elevation_operator(base, q, multiplier_knots=multiplier_knots)
@@ -373,25 +411,14 @@ def fit_gr_surface(
     dense = x.size * n_unknowns <= DENSE_LIMIT
     fun, jac, unpack, p0 = _gr_surface_problem(nb, lam, z, sw, z_start, free, dense=dense)
     method = "lm" if dense and x.size >= p0.size else "trf"
-    opts: dict[str, Any] = {} if method == "lm" else {"tr_solver": "exact" if dense else "lsmr"}
     if p0.size == 0:
         zz, f = z_start, np.ones(n_f)
         nfev, converged, message = 0, True, "no free unknowns"
     else:
-        res = least_squares(
-            fun,
-            p0,
-            jac=jac,  # pyright: ignore[reportArgumentType]
-            method=method,
-            xtol=tol,
-            ftol=tol,
-            gtol=tol,
-            max_nfev=max_nfev,
-            x_scale="jac",
-            **opts,
-        )
+        res = _solve(fun, jac, p0, dense=dense, method=method, max_nfev=max_nfev, tol=tol)
         zz, f = unpack(res.x)
         nfev, converged, message = int(res.nfev), bool(res.status > 0), str(res.message)
+        method = method if dense else "sparse lm"
     f = f * (n_f / f.sum())
     check_positive(f, name="height_weights (w^z)")
     mult = Surface((int(q[0]), int(q[1])), fk, f.reshape(n_fu, n_fv, 1))

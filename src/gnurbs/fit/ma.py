@@ -12,7 +12,17 @@ samples gives the homogeneous linear system ``N z^w = Z N w^z`` (eq. 40-45):
    the problem is small: ``M = B^T B`` with ``B = (I - Q Q^T) A_w`` (``Q`` an
    orthonormal basis of the ``z^w`` columns), and ``w^z`` is the last right
    singular vector of ``B``, so the condition number is not squared. Large
-   (sparse) problems form ``M`` from the sparse normal equations.
+   problems (``n_samples * n_unknowns > DENSE_LIMIT``, the switch of
+   :mod:`gnurbs.fit.linear`) never form ``M``: ``M`` is the Schur complement
+   of the sparse normal matrix ``G = [A_z A_w]^T [A_z A_w]``, one sparse LU
+   of ``G`` gives ``M^{-1}`` as an operator, and shift-invert Lanczos
+   (ARPACK) returns the smallest eigenpairs. The cost is that of a sparse
+   factorization of the banded ``G`` (linear in the samples; for a surface,
+   that of a 2-D grid matrix), not ``O(n^3)``. The normal equations square the
+   condition number: on well-conditioned problems both routes agree to
+   rounding (``~1e-12``), but when the gap ``lambda_2`` of ``M`` is near
+   ``eps * |G|`` the sparse eigenvector is only accurate to
+   ``eps |G| / lambda_2`` (the dense route keeps ``eps sqrt(|G| / lambda_2)``).
 2. solve eq. 43 for ``z^w`` with ``w^z`` fixed; ``z_i = z^w_i / w^z_i``.
 
 Interpolated end (or boundary) values ``z_i = zeta_i`` are exact linear
@@ -29,7 +39,9 @@ default strategy ``"qp"`` solves the bounded convex quadratic program
 
 as a non-negative least-squares problem (``w = min_weight + y``, ``y >= 0``,
 the equality as a heavily weighted extra row; Lawson-Hanson NNLS,
-:func:`scipy.optimize.nnls`). Reasons: it minimizes the same
+:func:`scipy.optimize.nnls`) on the dense route, and by a primal active-set
+method on the sparse ``G`` (one factorization, one solve per working-set
+change) on the sparse route. Reasons: it minimizes the same
 algebraic objective as the eigenvector (which is the unconstrained minimizer
 of ``w^T M w`` on the sphere), only restricted to the positive cone, so it
 returns the eigenvector itself whenever that is positive; the linear
@@ -45,7 +57,8 @@ i.e. eq. 36 weighted by the squared denominator. ``polish=True`` then
 minimizes eq. 36 itself over ``z^w`` and ``w^z`` with a bounded trust-region
 least-squares solver (``scipy.optimize.least_squares``, method ``"trf"``, a
 Levenberg-Marquardt type method that accepts bounds) and the analytic
-Jacobian; positivity by the bounds ``w^z >= min_weight`` (relative). Eq. 36 is
+Jacobian; positivity by the ratio bound ``min w^z / max w^z >= min_weight``
+(a compact box, see :func:`rational_polish`). Eq. 36 is
 not convex in the weights: the polish starts from Ma's solution, from the
 B-spline fit (``w^z = 1``) and from ``n_random_starts`` seeded random weight
 vectors, and keeps the lowest cost.
@@ -60,13 +73,14 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import sparse
 
-from .._errors import ParameterError, WeightError
+from .._errors import OperationError, ParameterError, WeightError
 from ..basis import design_matrix
 from ..curve import Curve
 from ..domains import lift
 from .error import DEFAULT_N_GAUSS
 from .linear import DENSE_LIMIT, check_samples, end_values, lstsq_fixed, make_result
 from .results import SolverReport, check_positive
+from .sparse_lm import bounded_sparse_lm
 
 __all__ = ["ma_weights", "ma_solve", "rational_polish", "fit_ma"]
 
@@ -100,25 +114,118 @@ def _split_columns(
     return a_z, a_w, free
 
 
-def _schur(
-    a_z: sparse.csc_array, a_w: sparse.csc_array, dense: bool
+def _schur_dense(
+    a_z: sparse.csc_array, a_w: sparse.csc_array
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
-    """``(B, eigenvalues ascending, eigenvectors)`` of ``M = B^T B`` (eq. 48)."""
-    if dense:
-        az, aw = a_z.toarray(), a_w.toarray()
-        q, _ = np.linalg.qr(az)
-        b = aw - q @ (q.T @ aw)
-        _, s, vt = np.linalg.svd(b, full_matrices=False)
-        return b, (s**2)[::-1], vt[::-1].T
+    """``(B, eigenvalues ascending, eigenvectors)`` of ``M = B^T B`` (eq. 48), by QR and SVD."""
+    az, aw = a_z.toarray(), a_w.toarray()
+    q, _ = np.linalg.qr(az)
+    b = aw - q @ (q.T @ aw)
+    _, s, vt = np.linalg.svd(b, full_matrices=False)
+    return b, (s**2)[::-1], vt[::-1].T
+
+
+def _bordered(
+    n_mat: sparse.csc_array,
+    zbar: NDArray[np.float64],
+    fixed: dict[int, float],
+    sw: NDArray[np.float64],
+) -> tuple[sparse.csc_array, int]:
+    """Sparse normal matrix ``G = [A_z A_w]^T [A_z A_w]`` (eq. 46-47) and ``n_free``.
+
+    Assembled from three products with the pattern of ``N^T N``
+    (``P_k = N^T diag(s^2 z^k) N``): ``K = P_0[f, f]``,
+    ``C = (P_0 D - P_1)[f, :]``, ``H = D P_0 D - D P_1 - P_1 D + P_2`` with
+    ``D = diag(zeta)`` the prescribed values (zero where free) and ``f`` the
+    free indices, so ``A_z``, ``A_w`` are never built.
+    """
+    n = _shape(n_mat)[1]
+    idx = np.array(sorted(fixed), dtype=np.int64)
+    free = np.setdiff1d(np.arange(n), idx)
+    shift = np.zeros(n)
+    shift[idx] = [fixed[i] for i in idx]
+    nc = sparse.csr_array(n_mat)
+    nt = sparse.csr_array(nc.T)
+    d0 = sw**2
+    p0, p1, p2 = (
+        sparse.csr_array(nt @ (sparse.diags_array(d) @ nc)) for d in (d0, d0 * zbar, d0 * zbar**2)
+    )
+    ds = sparse.diags_array(shift)
+    k = p0[free][:, free]
+    c = sparse.csr_array(p0 @ ds - p1)[free]
+    h = ds @ p0 @ ds - ds @ p1 - p1 @ ds + p2
+    return sparse.csc_array(sparse.block_array([[k, c], [c.T, h]])), int(free.size)
+
+
+def _factor(g: sparse.csc_array) -> Any:
+    """Sparse LU of the (symmetric positive definite) normal matrix, Cholesky-like.
+
+    SuperLU with the symmetric minimum-degree ordering of ``G`` and no pivoting
+    (``diag_pivot_thresh=0``, symmetric mode): stable for a positive definite
+    matrix, and partial pivoting would destroy the fill-reducing ordering (on
+    the ``40 x 40`` surface of the benchmark: 6.1e6 instead of 7.4e5 non-zeros).
+    """
     from scipy.sparse.linalg import splu
 
-    k = sparse.csc_array(a_z.T @ a_z)
-    c = (a_z.T @ a_w).toarray()
-    x = splu(k).solve(c)
-    m = (a_w.T @ a_w).toarray() - c.T @ x
-    m = 0.5 * (m + m.T)
-    lam, vec = np.linalg.eigh(m)
-    return np.sqrt(np.maximum(lam, 0.0))[:, None] * vec.T, lam, vec
+    try:
+        return splu(
+            g,
+            permc_spec="MMD_AT_PLUS_A",
+            diag_pivot_thresh=0.0,
+            options={"SymmetricMode": True},
+        )
+    except RuntimeError as exc:  # "Factor is exactly singular"
+        raise OperationError(
+            f"the samples do not determine the {_shape(g)[0]} unknowns of Ma's method "
+            f"(normal matrix singular: {exc}); add samples in every knot span"
+        ) from exc
+
+
+def _schur_sparse(
+    g: sparse.csc_array, nf: int, k: int = 2
+) -> tuple[NDArray[np.float64], NDArray[np.float64], str]:
+    """The ``k`` smallest eigenpairs of ``M`` (eq. 48) without forming ``M``.
+
+    ``M = H - C^T K^{-1} C`` is the Schur complement of the ``K`` block of the
+    sparse normal matrix ``G = [[K, C], [C^T, H]]`` (``K = A_z^T A_z``,
+    ``C = A_z^T A_w``, ``H = A_w^T A_w``), so ``(M + delta I)^{-1} y`` is the
+    ``w`` block of the solution of ``(G + diag(0, delta I)) x = [0; y]``: one
+    sparse LU factorization (SuperLU) of ``G`` shifted by ``delta > 0`` gives
+    the shift-invert operator of ARPACK's Lanczos method
+    (:func:`scipy.sparse.linalg.eigsh`, ``sigma = -delta``). The shift keeps the
+    bordered matrix nonsingular when ``M`` is (a height of the form (38) makes
+    ``M w = 0``); it does not change the eigenvectors. ``delta = 1e-14 max
+    diag(H)`` is small so that eigenvalues of ``M`` near rounding do not
+    cluster in the shift-inverted spectrum (``1e-12`` took 13 000 Lanczos
+    steps on a 320-weight curve). The start vector is ``ones``
+    (deterministic).
+
+    Returns
+    -------
+    lam : ndarray, shape (k,)
+        Smallest eigenvalues of ``M``, ascending (``k`` clipped to ``n - 1``).
+    vec : ndarray, shape (n, k)
+    message : str
+    """
+    from scipy.sparse.linalg import LinearOperator, eigsh
+
+    n = _shape(g)[0] - nf
+    h_diag = g.diagonal()[nf:]
+    delta = 1e-14 * float(h_diag.max() if h_diag.size else 1.0) or 1e-300
+    shift = np.concatenate([np.zeros(nf), np.full(n, delta)])
+    lu = _factor(sparse.csc_array(g + sparse.diags_array(shift)))
+
+    def opinv(y: NDArray[np.float64]) -> NDArray[np.float64]:
+        rhs = np.concatenate([np.zeros(nf), np.asarray(y, dtype=np.float64).reshape(-1)])
+        return lu.solve(rhs)[nf:]
+
+    op = LinearOperator((n, n), matvec=opinv, dtype=np.float64)  # pyright: ignore[reportCallIssue]
+    k = max(1, min(k, n - 1))
+    lam, vec = eigsh(op, k=k, sigma=-delta, which="LM", OPinv=op, v0=np.ones(n), tol=0)
+    order = np.argsort(lam)
+    msg = f"sparse shift-invert Lanczos on the Schur complement ({n} weights, nnz(LU) "
+    msg += f"{lu.L.nnz + lu.U.nnz})"
+    return np.asarray(lam)[order], np.asarray(vec)[:, order], msg
 
 
 def _positive_nnls(
@@ -143,6 +250,73 @@ def _positive_nnls(
     w = min_weight + y
     w *= n / w.sum()
     return w, True, 1, "bounded QP by NNLS"
+
+
+def _positive_sparse(
+    g: sparse.csc_array, nf: int, min_weight: float
+) -> tuple[NDArray[np.float64], bool, int, str]:
+    """The bounded QP of :func:`_positive_nnls` by a primal active-set method on sparse ``G``.
+
+    ``min_w w^T M w = min_{t, w} x^T G x`` with ``x = (t, w)`` and ``G`` the
+    sparse normal matrix of :func:`_bordered` (``M`` is its Schur complement),
+    so the QP is ``min x^T G x`` s.t. ``w_i >= min_weight``, ``sum w = n``.
+    Primal active-set method (Nocedal & Wright, Algorithm 16.3): every
+    equality-constrained subproblem ``min y^T G y`` s.t. ``E^T y = r`` (the sum
+    row and the working bounds) is solved as ``y = G^{-1} E (E^T G^{-1} E)^{-1} r``
+    with one sparse LU of ``G`` (SuperLU) and one cached solve per constraint,
+    so the cost is one factorization plus one solve per working-set change.
+    Exact and finite like the NNLS of the dense route, but on the normal
+    equations (condition number squared).
+    """
+    n = _shape(g)[0] - nf
+    lu = _factor(g)
+    cache: dict[int, NDArray[np.float64]] = {}
+
+    def column(j: int) -> NDArray[np.float64]:  # G^{-1} e_j; j = -1: the sum row
+        if j not in cache:
+            e = np.zeros(nf + n)
+            e[nf:] = 1.0 if j < 0 else 0.0
+            if j >= 0:
+                e[nf + j] = 1.0
+            cache[j] = lu.solve(e)
+        return cache[j]
+
+    def subproblem(work: list[int]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        cons = [-1, *work]
+        zmat = np.column_stack([column(j) for j in cons])
+        et_z = np.vstack([zmat[nf:].sum(axis=0), zmat[nf + np.asarray(work, dtype=np.int64)]])
+        r = np.concatenate([[float(n)], np.full(len(work), min_weight)])
+        mult = np.asarray(np.linalg.solve(0.5 * (et_z + et_z.T), r), dtype=np.float64)
+        return np.asarray(zmat @ mult, dtype=np.float64), mult[1:]
+
+    x = np.concatenate([np.zeros(nf), np.ones(n)])
+    work: list[int] = []
+    nit, ok = 0, False
+    for nit in range(1, 4 * n + 10):  # noqa: B007 (the count is returned)
+        y, nu = subproblem(work)
+        p = y[nf:] - x[nf:]
+        inactive = np.setdiff1d(np.arange(n), work)
+        blocking = inactive[p[inactive] < 0]
+        ratio = (x[nf + blocking] - min_weight) / -p[blocking]
+        if blocking.size and ratio.min() < 1.0:
+            k = int(np.argmin(ratio))
+            x = x + max(float(ratio[k]), 0.0) * (y - x)
+            x[nf + blocking[k]] = min_weight
+            work.append(int(blocking[k]))
+            continue
+        x = y
+        if not work or nu.min() >= -1e-12 * max(float(np.abs(nu).max()), 1e-300):
+            ok = True
+            break
+        work.pop(int(np.argmin(nu)))
+    w = np.maximum(x[nf:], min_weight)
+    w *= n / w.sum()
+    return (
+        w,
+        ok,
+        nit,
+        f"bounded QP by a sparse active-set method ({len(work)} weights at the bound)",
+    )
 
 
 def ma_weights(
@@ -172,26 +346,45 @@ def ma_weights(
     min_weight : float
         Lower bound of the QP, relative to a mean weight of 1.
     dense : bool, optional
-        Force the dense (SVD) or sparse (normal equations) route.
+        Force the dense (QR + SVD) or sparse (normal equations, shift-invert
+        Lanczos, no ``M`` formed) route; default dense while
+        ``n_samples * n_unknowns <= DENSE_LIMIT`` (module docstring).
 
     Returns
     -------
     w : ndarray, shape (n,)
         Strictly positive, mean 1.
     info : dict
-        ``eigenvalues`` (ascending, of ``M``), ``strategy`` (``"eigenvector"`` or
-        ``"qp"``), ``qp_success``, ``qp_iterations``, ``message``.
+        ``eigenvalues`` (ascending, of ``M``: all on the dense route, the two
+        smallest on the sparse route), ``route``, ``strategy``
+        (``"eigenvector"`` or ``"qp"``), ``qp_success``, ``iterations`` (1, or the
+        QP's working-set steps), ``message``.
     """
     n_mat = sparse.csc_array(n_mat)
     m_rows, n = _shape(n_mat)
     sw = np.ones(m_rows) if row_scale is None else np.asarray(row_scale, dtype=np.float64)
-    a_z, a_w, _ = _split_columns(n_mat, np.asarray(zbar, dtype=np.float64), fixed or {}, sw)
+    zbar = np.asarray(zbar, dtype=np.float64)
+    fixed = fixed or {}
     if dense is None:
-        dense = m_rows * (_shape(a_z)[1] + n) <= DENSE_LIMIT
-    b, lam, vec = _schur(a_z, a_w, bool(dense))
+        dense = n < 3 or m_rows * (2 * n - len(fixed)) <= DENSE_LIMIT
+    b: NDArray[np.float64] | None = None
+    g: Any = None
+    nf = n - len(fixed)
+    if dense:
+        a_z, a_w, _ = _split_columns(n_mat, zbar, fixed, sw)
+        b, lam, vec = _schur_dense(a_z, a_w)
+        route = "dense QR + SVD"
+    else:
+        g, nf = _bordered(n_mat, zbar, fixed, sw)
+        lam, vec, route = _schur_sparse(g, nf)
     v = vec[:, 0]
     v = v * (1.0 if v.sum() >= 0 else -1.0)
-    info: dict[str, Any] = {"eigenvalues": lam, "strategy": "eigenvector", "message": ""}
+    info: dict[str, Any] = {
+        "eigenvalues": lam,
+        "strategy": "eigenvector",
+        "message": "",
+        "route": route,
+    }
     if np.all(v > 0):
         w = v * (n / v.sum())
         info["iterations"] = 1
@@ -203,7 +396,10 @@ def ma_weights(
         )
     if positivity != "qp":
         raise ParameterError(f"positivity must be 'qp' or 'raise': got {positivity!r}")
-    w, ok, nit, msg = _positive_nnls(b, min_weight)
+    if b is not None:
+        w, ok, nit, msg = _positive_nnls(b, min_weight)
+    else:
+        w, ok, nit, msg = _positive_sparse(g, nf, min_weight)
     info.update(
         strategy="qp",
         qp_success=ok,
@@ -248,19 +444,36 @@ def rational_polish(
     """Minimize eq. 36 over ``z^w`` and ``w^z`` of ``z_hat = N z^w / N w^z`` (eq. 38).
 
     Trust-region reflective least squares (``scipy.optimize.least_squares``,
-    ``method="trf"``) in the homogeneous unknowns, which keep the problem well
-    scaled when a weight tends to its bound. Analytic (sparse) Jacobian:
-    ``dz_hat/dz^w_i = N_i / D``, ``dz_hat/dw_i = -N_i z_hat / D`` (plus
+    ``method="trf"``, ``x_scale="jac"``) in the homogeneous unknowns, which keep
+    the problem well scaled when a weight tends to its bound. Analytic (sparse)
+    Jacobian: ``dz_hat/dz^w_i = N_i / D``, ``dz_hat/dw_i = -N_i z_hat / D`` (plus
     ``N_i zeta_i / D`` for a prescribed value ``z_i = zeta_i``, where
-    ``z^w_i = zeta_i w_i``). Positivity by the bounds
-    ``w_i >= min_weight * w_g``; ``w_g``, the largest start weight, is held
-    fixed (the weights are defined up to a common factor).
+    ``z^w_i = zeta_i w_i``).
+
+    Positivity and compactness. The weights are defined up to a common factor.
+    The start is scaled to ``max w = 1`` and every weight is boxed in
+    ``[min_weight, 1]``: modulo the common factor this is exactly the ratio
+    bound ``min w / max w >= min_weight``, and the feasible set is compact, so
+    the minimum is attained. (Holding one weight fixed and bounding the others
+    below only is not enough: when eq. 36 is smallest in the limit of a
+    vanishing weight ratio, as for the rapidly varying height of Table 2 at
+    ``alpha = 400``, the free weights then grow without bound along a flat
+    valley and the solver stops at its evaluation limit.) The common factor
+    is a null direction of the Jacobian; the trust-region step is
+    regularized, so it does not drift along it.
+
+    Solvers: beyond :data:`~gnurbs.fit.linear.DENSE_LIMIT` (samples x unknowns)
+    the trust-region solver of ``least_squares`` has only LSMR for a sparse
+    Jacobian, far too slow here; the sparse route uses
+    :func:`gnurbs.fit.sparse_lm.bounded_sparse_lm` (Levenberg-Marquardt on the
+    sparse normal equations, same bounds and tolerances).
 
     Returns
     -------
     z, w : ndarray, shape (n,)
         ``w`` scaled to mean 1.
     result : scipy.optimize.OptimizeResult
+        ``active_mask`` marks the weights at the ratio bound.
     """
     from scipy.optimize import least_squares
 
@@ -275,12 +488,10 @@ def rational_polish(
     dense = m_rows * (nf + n) <= DENSE_LIMIT
     nm: Any = sparse.csr_array(n_mat).toarray() if dense else sparse.csr_array(n_mat)
     w_start = np.asarray(w0, dtype=np.float64)
-    gauge = int(np.argmax(w_start))
-    tfree = np.setdiff1d(np.arange(n), [gauge])
+    w_start = np.clip(w_start / w_start.max(), min_weight, 1.0)
 
     def unpack(x: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        w = w_start.copy()
-        w[tfree] = x[nf:]
+        w = x[nf:]
         zw = zeta * w
         zw[free] = x[:nf]
         return zw, w
@@ -296,28 +507,33 @@ def rational_polish(
         if dense:
             jz = nm * (sw / den)[:, None]
             jw = jz * (zeta[None, :] - zh[:, None])
-            return np.hstack([jz[:, free], jw[:, tfree]])
+            return np.hstack([jz[:, free], jw])
         jz = sparse.csr_array(sparse.diags_array(sw / den) @ nm)
         jw = jz @ sparse.diags_array(zeta) - sparse.diags_array(zh) @ jz
-        return sparse.hstack([jz[:, free], sparse.csr_array(jw)[:, tfree]], format="csr")
+        return sparse.hstack([jz[:, free], jw], format="csr")
 
     zs = np.asarray(z0, dtype=np.float64) * w_start
-    lo_w = min_weight * w_start[gauge]
-    x0 = np.concatenate([zs[free], np.maximum(w_start[tfree], lo_w)])
-    lower = np.concatenate([np.full(nf, -np.inf), np.full(tfree.size, lo_w)])
-    res = least_squares(
-        fun,
-        x0,
-        jac=jac,  # pyright: ignore[reportArgumentType]
-        bounds=(lower, np.inf),
-        method="trf",
-        x_scale="jac",
-        xtol=tol,
-        ftol=tol,
-        gtol=tol,
-        max_nfev=max_nfev,
-        tr_solver="exact" if dense else "lsmr",
-    )
+    x0 = np.concatenate([zs[free], w_start])
+    lower = np.concatenate([np.full(nf, -np.inf), np.full(n, min_weight)])
+    upper = np.concatenate([np.full(nf, np.inf), np.ones(n)])
+    if dense:
+        res = least_squares(
+            fun,
+            x0,
+            jac=jac,  # pyright: ignore[reportArgumentType]
+            bounds=(lower, upper),
+            method="trf",
+            x_scale="jac",
+            xtol=tol,
+            ftol=tol,
+            gtol=tol,
+            max_nfev=max_nfev,
+            tr_solver="exact",
+        )
+    else:
+        res = bounded_sparse_lm(
+            fun, jac, x0, lower, upper, max_nfev=max_nfev, ftol=tol, xtol=tol, gtol=tol
+        )
     zw, w = unpack(res.x)
     return zw / w, w * (n / w.sum()), res
 
@@ -438,7 +654,11 @@ def fit_ma(
     method, iters, converged, msg = "ma", int(info.get("iterations", 1)), True, info["message"]
     if info["strategy"] == "qp":
         converged = bool(info.get("qp_success", False))
-    extra: dict[str, Any] = {"ma_strategy": info["strategy"], "eigenvalues": info["eigenvalues"]}
+    extra: dict[str, Any] = {
+        "ma_strategy": info["strategy"],
+        "eigenvalues": info["eigenvalues"],
+        "route": info["route"],
+    }
     if polish:
         coef, w, res, start = polish_best(
             n_mat,

@@ -12,8 +12,11 @@ The collocation matrix has ``(p + 1)(q + 1)`` non-zeros per row; the linear
 fit and step 2 of Ma's method use sparse normal equations beyond
 :data:`~gnurbs.fit.linear.DENSE_LIMIT`, so ``10^5`` samples on a ``40 x 40``
 grid cost a sparse factorization of a ``1600 x 1600`` banded matrix. Step 1 of
-Ma's method needs the smallest eigenvector of the dense ``M`` (``n_u n_v``
-square), formed from the sparse normal equations.
+Ma's method needs the smallest eigenvector of the Schur complement ``M``
+(``n_u n_v`` square); beyond the same size switch it is never formed: one
+sparse LU of the bordered normal matrix and shift-invert Lanczos
+(:func:`gnurbs.fit.ma.ma_weights`), so the cost grows like the sparse
+factorization, not like ``(n_u n_v)^3``.
 
 Hard constraints: ``fixed={(i, j): z_ij}`` prescribes control values;
 ``fix_corners=True`` interpolates the four corner values (the corner control
@@ -231,5 +234,5 @@ def fit_surface_ma(
         exact,
         report,
         n_gauss,
-        {"ma_strategy": info["strategy"]},
+        {"ma_strategy": info["strategy"], "route": info["route"]},
     )
