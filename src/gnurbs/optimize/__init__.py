@@ -35,7 +35,7 @@ from numpy.typing import NDArray
 
 from .._errors import ParameterError, WeightError
 from .cg import conjugate_gradient
-from .constraints import compiled_objective
+from .constraints import compiled_jacobian, compiled_objective, project
 from .freedom import Freedom
 from .quasi_newton import Reparameterization, lbfgs
 from .result import OptimizeResult, Report
@@ -161,6 +161,27 @@ def optimize(
             first_call.append(time.perf_counter() - t)
         return out
 
+    n_proj = 0
+
+    def projector(xk: NDArray[np.float64]) -> tuple[NDArray[np.float64], float, int]:
+        jac = compiled_jacobian(constraints, start)
+
+        def residual(xx: NDArray[np.float64]) -> NDArray[np.float64]:
+            return np.asarray(res_fn(_leaf_arrays(fr, xx)), dtype=np.float64)
+
+        def jacobian(xx: NDArray[np.float64]) -> NDArray[np.float64]:
+            rows = jac(_leaf_arrays(fr, xx))
+            return np.stack(
+                [fr.gather(tuple(None if r is None else r[i] for r in rows)) for i in range(m)]
+            )
+
+        def feasible(xx: NDArray[np.float64]) -> bool:
+            w_ok = bool(np.all(xx[fr.block(1)] >= weight_floor))
+            gaps = fr.knot_pairs(xx, knot_gap=knot_gap)
+            return w_ok and all(bool(np.all(g >= fl * (1 - 1e-9))) for _, _, g, fl in gaps)
+
+        return project(xk, residual=residual, jacobian=jacobian, feasible=feasible, ctol=ctol)
+
     rep = None
     z = None
     opts = {"max_iterations": max_iterations, "gtol": gtol, "ftol": ftol}
@@ -189,10 +210,21 @@ def optimize(
         viol = float(np.max(np.abs(c)))
         if viol <= ctol:
             break
+        if viol <= 1e-4:
+            x_p, v_p, n_p = projector(x)
+            n_proj += n_p
+            if v_p <= ctol:
+                x, viol = x_p, v_p
+                break
         lam = lam + mu * c
         if viol > 0.25 * prev_viol:
-            mu = min(mu * 10.0, 1e14)
+            mu = min(mu * 10.0, 1e8 * float(penalty))
         prev_viol = viol
+    if m and viol > ctol:
+        x_p, v_p, n_p = projector(x)
+        n_proj += n_p
+        if v_p < viol:
+            x, viol = x_p, v_p
     result_geometry = fr.finish(x)
     e_val, _ = vg(_leaf_arrays(fr, x), np.zeros(m), 0.0)
     viol = float(np.max(np.abs(np.asarray(res_fn(_leaf_arrays(fr, x)))))) if m else 0.0

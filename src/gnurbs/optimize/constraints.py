@@ -9,8 +9,17 @@ point at a parameter equals a target), ``normal_constraint``,
     L_A(x) = E(x) + lam . c(x) + (mu / 2) |c(x)|^2
 
 with the inner method, updates ``lam <- lam + mu c(x)`` and multiplies ``mu``
-by 10 when the violation did not fall by a factor 4, until
-``|c|_inf <= ctol``.
+by 10 when the violation did not fall by a factor 4 (up to ``1e8`` times the
+initial penalty: beyond that the inner problem is too ill-conditioned for a
+first-order method to make progress), until ``|c|_inf <= ctol``.
+
+An augmented Lagrangian reaches small violations only slowly. Once the
+violation is below ``1e-4`` (and at the end), :func:`project` finishes the
+job exactly: Gauss-Newton steps to the nearest point of ``c(x) = 0``,
+``dx = -J^T (J J^T)^+ c`` with ``J = dc/dx`` over the free variables (exact,
+by JAX), each accepted only if it keeps the hard constraints (weights above
+the floor, knot gaps) and lowers the violation. The minimum-norm step moves
+the geometry by ``O(|c|)``, so the energy changes only to that order.
 """
 
 from __future__ import annotations
@@ -22,8 +31,16 @@ from typing import Any
 import jax
 import jax.numpy as jnp
 import numpy as np
+from numpy.typing import NDArray
 
-__all__ = ["residuals", "n_residuals", "compiled_objective", "violation"]
+__all__ = [
+    "residuals",
+    "n_residuals",
+    "compiled_objective",
+    "compiled_jacobian",
+    "project",
+    "violation",
+]
 
 
 def residuals(constraints: Sequence[Callable[[Any], Any]], geometry: Any) -> Any:
@@ -99,6 +116,90 @@ def compiled_objective(
     while len(_CACHE) > _CACHE_SIZE:
         _CACHE.popitem(last=False)
     return vg, res
+
+
+_JAC_CACHE: OrderedDict[tuple[Any, ...], tuple[Any, ...]] = OrderedDict()
+
+
+def compiled_jacobian(
+    constraints: Sequence[Callable[[Any], Any]], geometry: Any
+) -> Callable[..., Any]:
+    """Jit-compiled ``jacobian(leaves) -> tuple of d c / d leaf`` (reverse mode), cached.
+
+    Each entry has shape ``(m, *leaf.shape)`` (``None`` for absent weights).
+    """
+    from ..curve import Curve
+
+    shapes = tuple(None if a is None else np.shape(a) for a in _leaves(geometry))
+    degrees = (geometry.degree,) if isinstance(geometry, Curve) else tuple(geometry.degrees)
+    key = (tuple(id(c) for c in constraints), type(geometry).__name__, degrees, shapes)
+    hit = _JAC_CACHE.get(key)
+    if hit is not None:
+        _JAC_CACHE.move_to_end(key)
+        return hit[0]
+    jac = jax.jit(jax.jacrev(lambda leaves: residuals(constraints, _rebuild(geometry, leaves))))
+    _JAC_CACHE[key] = (jac, tuple(constraints))
+    while len(_JAC_CACHE) > _CACHE_SIZE:
+        _JAC_CACHE.popitem(last=False)
+    return jac
+
+
+def project(
+    x: NDArray[np.float64],
+    *,
+    residual: Callable[[NDArray[np.float64]], NDArray[np.float64]],
+    jacobian: Callable[[NDArray[np.float64]], NDArray[np.float64]],
+    feasible: Callable[[NDArray[np.float64]], bool],
+    ctol: float,
+    max_steps: int = 8,
+) -> tuple[NDArray[np.float64], float, int]:
+    """Gauss-Newton projection onto ``c(x) = 0`` that keeps the hard constraints.
+
+    Parameters
+    ----------
+    x : ndarray, shape (n_free,)
+    residual : callable
+        ``residual(x) -> c``, shape ``(m,)``.
+    jacobian : callable
+        ``jacobian(x) -> J``, shape ``(m, n_free)``.
+    feasible : callable
+        ``feasible(x) -> bool``: hard constraints hold.
+    ctol : float
+        Stop when ``|c|_inf <= ctol``.
+    max_steps : int
+
+    Returns
+    -------
+    x : ndarray
+        The last accepted point.
+    violation : float
+        ``|c(x)|_inf`` there.
+    n_steps : int
+        Accepted steps.
+    """
+    c = np.asarray(residual(x), dtype=np.float64)
+    viol = float(np.max(np.abs(c))) if c.size else 0.0
+    n = 0
+    for _ in range(max_steps):
+        if viol <= ctol:
+            break
+        jm = np.asarray(jacobian(x), dtype=np.float64)
+        y, *_ = np.linalg.lstsq(jm @ jm.T, c, rcond=1e-14)
+        dx = -(jm.T @ y)
+        accepted = False
+        for t in (1.0, 0.5, 0.25, 0.125):
+            xt = x + t * dx
+            if not feasible(xt):
+                continue
+            ct = np.asarray(residual(xt), dtype=np.float64)
+            vt = float(np.max(np.abs(ct)))
+            if vt < viol:
+                x, c, viol, accepted = xt, ct, vt, True
+                break
+        if not accepted:
+            break
+        n += 1
+    return x, viol, n
 
 
 def violation(constraints: Sequence[Callable[[Any], Any]], geometry: Any) -> float:
