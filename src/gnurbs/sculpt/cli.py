@@ -16,9 +16,12 @@ kept in JAX's persistent compilation cache
 a second run starts in seconds instead of tens of seconds.
 
 ``report.json`` is ``{"examples": [{"name", "method", "description",
-"converged", "n_iterations", "time", "time_per_iteration", "metrics": {...},
+"converged", "n_iterations", "time", "compile_time", "time_per_iteration",
+"metrics": {...},
 "verdict", "steps": [{"name", "n_iterations", "energy", "converged",
-"stop_reason", "constraint_violation", "time"}]}]}``.
+"stop_reason", "constraint_violation", "time"}]}]}``; ``time`` is wall-clock
+seconds with compilation, ``compile_time`` the first (compiling) evaluation of
+every step, ``time_per_iteration`` excludes it.
 """
 
 from __future__ import annotations
@@ -106,6 +109,7 @@ def _entry(result: Any, method: str) -> dict[str, Any]:
         for s in result.steps
     ]
     n_it = result.n_iterations
+    first = sum(s.result.report.first_evaluation_time for s in result.steps)
     return {
         "name": result.name,
         "method": method,
@@ -113,7 +117,8 @@ def _entry(result: Any, method: str) -> dict[str, Any]:
         "converged": result.converged,
         "n_iterations": n_it,
         "time": result.time,
-        "time_per_iteration": result.time / n_it if n_it else None,
+        "compile_time": first,
+        "time_per_iteration": (result.time - first) / n_it if n_it else None,
         "metrics": {k: float(v) for k, v in result.metrics.items()},
         "verdict": result.verdict,
         "steps": steps,
