@@ -204,12 +204,12 @@ def _hk(d: Any) -> tuple[Any, Any]:
     return (e * nn - 2 * f * mm + g * ll) / (2 * den), (ll * nn - mm * mm) / den
 
 
-def _hk_along(d: Any, axis: int) -> tuple[Any, Any]:
-    """``((H, K), (dH, dK))`` along ``u`` (axis 0) or ``v`` (axis 1) by one JVP."""
+def _hk_both(d: Any) -> tuple[Any, Any, Any]:
+    """``(H, K)`` and their ``u`` and ``v`` derivatives: one linearization, two tangents."""
     import jax
 
-    tangent = d[1:4, :3] if axis == 0 else d[:3, 1:4]
-    return jax.jvp(_hk, (d[:3, :3],), (tangent,))
+    primal, lin = jax.linearize(_hk, d[:3, :3])
+    return primal, lin(d[1:4, :3]), lin(d[:3, 1:4])
 
 
 def _curvature_variation(
@@ -231,8 +231,7 @@ def _curvature_variation(
 
     def f(s: SurfaceSamples) -> Any:
         d = s.ders
-        (h, k), (hu, ku) = _hk_along(d, 0)
-        _, (hv, kv) = _hk_along(d, 1)
+        (h, k), (hu, ku), (hv, kv) = _hk_both(d)
         disc = h * h - k
         du_, dv_ = 2 * h * hu - ku, 2 * h * hv - kv
         scale = h * h + jnp.abs(k)
