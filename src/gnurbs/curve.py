@@ -22,6 +22,7 @@ from . import _config, _kernels
 from ._errors import ParameterError
 from ._homogeneous import from_homogeneous, rational_derivatives, to_homogeneous
 from ._validation import as_control_points, as_weights, frozen, is_traced
+from .algorithms import insertion as _insertion
 from .basis import _basis_derivatives_kernel, _basis_kernel, check_parameters
 from .knots import find_span, validate_degree, validate_knots
 
@@ -318,9 +319,15 @@ class Curve:
 
     def refine(self, new_knots: ArrayLike) -> Curve:
         """Insert many knots at once (Piegl & Tiller A5.4)."""
-        from .algorithms import insertion
-
-        return self._apply(lambda p, k, h: (p, *insertion.refine(p, k, h, new_knots)))
+        w = self.weights
+        k = 0 if w is None else (1 if w.ndim == 1 else self.dim)
+        # one compiled call for host data and valid knots; the result needs no re-validation
+        res = _insertion.refine_cartesian(
+            self.degree, self.knots, self.homogeneous, new_knots, dim=self.dim, n_weight_columns=k
+        )
+        if res is not None:
+            return Curve._make(self.degree, *res)
+        return self._apply(lambda p, k, h: (p, *_insertion.refine(p, k, h, new_knots)))
 
     def remove_knot(self, u: float, times: int = 1, tol: float = 1e-9) -> tuple[Curve, int]:
         """Remove ``u`` up to ``times`` times within ``tol`` (Piegl & Tiller A5.8).

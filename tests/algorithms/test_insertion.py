@@ -455,3 +455,50 @@ def test_insertion_matrix(args):
     np.testing.assert_allclose(new @ t.toarray(), old, rtol=0, atol=1e-13)
     np.testing.assert_allclose(t.sum(axis=1), 1.0, rtol=0, atol=1e-14)
     assert t.toarray().min() >= 0.0 and np.diff(t.indptr).max() <= p + 1
+
+
+# -- the fused fast path of Curve.refine ----------------------------------------------------
+
+
+@pytest.mark.parametrize("kind", ["bspline", "nurbs", "gnurbs"])
+def test_curve_refine_fast_path_matches_plain_a54(kind):
+    # Curve.refine runs sort + checks + A5.4 + division in one compiled call; compare it with
+    # the plain-Python A5.4 of the reference on the homogeneous coefficients, then divided
+    c, rng = random_curve(21, 3, 3, kind, False)
+    x = _refinement(rng, c, 3, 9)
+    shuffled = rng.permutation(x)
+    c2 = c.refine(shuffled)
+    k0, h0 = np.asarray(c.knots), np.asarray(c.homogeneous)
+    kr, hr = reference_refine(3, list(k0), list(h0), sorted(x.tolist()))
+    hr = np.array(hr, dtype=float)
+    np.testing.assert_array_equal(c2.knots, np.array(kr, dtype=float))
+    scale = max(1.0, np.abs(h0).max())
+    np.testing.assert_allclose(c2.homogeneous, hr, rtol=0, atol=1e-14 * scale)
+    if kind == "bspline":
+        assert c2.weights is None
+    else:
+        k = c.n_weight_columns
+        want_w = hr[:, 3] if k == 1 else hr[:, 3:]
+        np.testing.assert_allclose(c2.weights, want_w, rtol=0, atol=1e-14 * scale)
+        assert c2.weights.shape == ((c2.n_ctrl,) if k == 1 else (c2.n_ctrl, 3))
+    for a in (c2.knots, c2.control_points, c2.weights):
+        assert a is None or not a.flags.writeable
+    # a list, an int array and a 2-D array of the same knots give the same curve
+    for alt in (shuffled.tolist(), shuffled.reshape(-1, 1), shuffled[::-1].copy()[::-1]):
+        assert c.refine(alt).allclose(c2, atol=0.0)
+
+
+def test_curve_refine_errors_through_fast_path():
+    c = Curve(2, [0, 0, 0, 0.5, 1, 1, 1], [[0, 0], [1, 1], [2, 0], [3, 1]], [1, 2, 1, 1])
+    with pytest.raises(ParameterError, match="new_knots must lie in the domain"):
+        c.refine(np.array([0.2, 1.2]))
+    with pytest.raises(ParameterError, match="domain"):
+        c.refine([0.3, float("nan"), 0.1])
+    with pytest.raises(
+        KnotVectorError, match=r"knot .*0\.5.* would reach multiplicity 3 > degree = 2"
+    ):
+        c.refine([0.5, 0.2, 0.5])
+    with pytest.raises(KnotVectorError, match=r"knot .*0\.0.* would reach multiplicity 4"):
+        c.refine([0.0])
+    same = c.refine([])
+    assert same.n_ctrl == c.n_ctrl and same.allclose(c, atol=0.0)

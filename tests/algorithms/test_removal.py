@@ -401,3 +401,29 @@ def test_surface_removal_respects_tolerance(kind):
 
     dev = np.linalg.norm(grid(noisy) - grid(out), axis=-1).max()
     assert 1e-6 < dev <= 0.5
+
+
+def test_exact_recomposition_uses_the_same_a58():
+    # the linear-time exact removal of the product code runs the one A5.8 kernel with an
+    # infinite budget: knots inserted by Boehm's formula (written above) come back out,
+    # for a NURBS-like 4-column block and several knots of different multiplicity
+    from gnurbs.algorithms._recompose import remove_exact_sorted
+
+    rng = np.random.default_rng(8)
+    p = 3
+    knots = np.array([0, 0, 0, 0, 0.3, 0.6, 1, 1, 1, 1.0])
+    h = rng.normal(size=(6, 4))
+    h[:, 3] = rng.uniform(0.5, 2.0, 6)
+    k2, h2 = knots, h
+    for x in (0.2, 0.3, 0.3, 0.7, 0.7, 0.7):
+        k2, h2 = boehm_insert(p, k2, h2, x)
+    xs, times = np.array([0.2, 0.3, 0.7]), np.array([1, 2, 3])
+    kr, hr = remove_exact_sorted(p, k2, h2, xs, times)
+    np.testing.assert_array_equal(kr, knots)
+    np.testing.assert_allclose(hr, h, rtol=0, atol=1e-12)
+    # the tolerance-checked path through the same kernel agrees
+    kt, ht, n = removal.remove_knot(p, k2, h2, 0.7, 3, tol=1e-9, dim=3, n_weight_columns=1)
+    assert n == 3
+    kk, hh = remove_exact_sorted(p, k2, h2, np.array([0.7]), np.array([3]))
+    np.testing.assert_array_equal(kt, kk)
+    np.testing.assert_allclose(ht, hh, rtol=0, atol=1e-13)

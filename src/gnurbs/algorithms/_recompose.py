@@ -9,7 +9,9 @@ spline that way costs ``O(n^2)``. Here A5.8 runs on a small working window
 spliced from a compacted prefix and the untouched suffix, left to right, so
 every coefficient is copied O(1) times and the total cost is ``O(n r)``.
 The removals are known to be exact (the product lies in the coarse space), so
-no tolerance test is made.
+no tolerance test is made: each one is the package's single A5.8 kernel,
+:func:`gnurbs.algorithms.removal._a58`, called with an infinite budget on the
+window.
 """
 
 from __future__ import annotations
@@ -18,63 +20,9 @@ import numpy as np
 from numba import njit
 from numpy.typing import NDArray
 
+from .removal import _a58
+
 __all__ = ["remove_exact_sorted"]
-
-
-@njit(cache=True)
-def _a58_forced(p, uk, pw, n_knots, n_coefs, ri, s, num):  # pragma: no cover - compiled
-    """P&T A5.8 on the first ``n_knots`` / ``n_coefs`` entries, removing ``num`` times.
-
-    ``ri`` is the index of the last copy of the knot ``u = uk[ri]``, ``s`` its
-    multiplicity. Returns nothing; the arrays are shifted in place.
-    """
-    u = uk[ri]
-    c = pw.shape[1]
-    n = n_coefs - 1
-    m = n_knots - 1
-    fout = (2 * ri - s - p) // 2
-    last = ri - s
-    first = ri - p
-    temp = np.empty((2 * p + 1 + 2 * num, c))
-    for t in range(num):
-        off = first - 1
-        temp[0] = pw[off]
-        temp[last + 1 - off] = pw[last + 1]
-        i = first
-        j = last
-        ii = 1
-        jj = last - off
-        while j - i > t:
-            alfi = (u - uk[i]) / (uk[i + p + 1 + t] - uk[i])
-            alfj = (u - uk[j - t]) / (uk[j + p + 1] - uk[j - t])
-            for k in range(c):
-                temp[ii, k] = (pw[i, k] - (1.0 - alfi) * temp[ii - 1, k]) / alfi
-                temp[jj, k] = (pw[j, k] - alfj * temp[jj + 1, k]) / (1.0 - alfj)
-            i += 1
-            ii += 1
-            j -= 1
-            jj -= 1
-        i = first
-        j = last
-        while j - i > t:
-            pw[i] = temp[i - off]
-            pw[j] = temp[j - off]
-            i += 1
-            j -= 1
-        first -= 1
-        last += 1
-    for k in range(ri + 1, m + 1):
-        uk[k - num] = uk[k]
-    j = fout
-    i = j
-    for k in range(1, num):
-        if k % 2 == 1:
-            i += 1
-        else:
-            j -= 1
-    for k in range(i + 1, n + 1):
-        pw[j] = pw[k]
-        j += 1
 
 
 @njit(cache=True)
@@ -110,7 +58,7 @@ def _recompose(r, knots, coefs, xs, times):  # pragma: no cover - compiled
         while q >= 0 and wk[q] == x:
             s += 1
             q -= 1
-        _a58_forced(r, wk, wp, lk + mk, lk + mp, ri, s, t)
+        _a58(r, wk, wp, lk + mk, lk + mp, ri, s, t, np.inf, c, 0, c)  # exact: no test
         nwk = lk + mk - t
         nwp = lk + mp - t
         sp = ri - t + 1

@@ -31,7 +31,7 @@ from numpy.typing import ArrayLike, NDArray
 from .._errors import KnotVectorError, ParameterError
 from ._axis import as_columns, from_columns
 
-__all__ = ["insert_knot", "refine", "insertion_matrix"]
+__all__ = ["insert_knot", "refine", "refine_cartesian", "insertion_matrix"]
 
 
 def _max_multiplicity(degree: int) -> int:
@@ -254,6 +254,67 @@ def _is_exact(*arrays: NDArray[Any]) -> bool:
     return any(a.dtype == object for a in arrays)
 
 
+@numba.njit(cache=True)
+def _refine_fused(
+    p: int, knots: Any, h: Any, new_knots: Any, dim: int, k: int
+) -> Any:  # pragma: no cover - compiled
+    """Sort, check and refine in one compiled call (A5.4), then leave homogeneous form.
+
+    ``new_knots`` is unsorted; ``h`` is a float64 block ``(n_ctrl, n_cols)``. Returns
+    ``(ok, knots_out, points, weights)``. ``ok`` is False (and the arrays empty) when
+    ``new_knots`` is empty, holds a NaN or a value outside the domain, or would raise a
+    multiplicity above the limit: the caller then takes the checked path, which raises
+    the specific error. With ``k = 0`` ``points`` is the refined block itself (pass
+    ``dim = n_cols``); otherwise ``points = h_out[:, :dim] / weights`` (coordinate
+    ``d`` over weight column ``dim`` for NURBS, ``dim + d`` for GNURBS) and ``weights``
+    is ``h_out[:, dim:]`` flattened row by row, as :func:`gnurbs._homogeneous.from_homogeneous`.
+    """
+    n_ctrl = h.shape[0]
+    n_cols = h.shape[1]
+    x = np.sort(new_knots)
+    r = x.shape[0]
+    ok = r > 0
+    lo = knots[p]
+    hi = knots[n_ctrl]
+    for j in range(r):
+        if not (x[j] >= lo and x[j] <= hi):
+            ok = False
+            break
+    if ok and _check_multiplicity(knots, x, max(p, 1)) >= 0:
+        ok = False
+    if not ok:
+        return False, np.empty(0), np.empty((0, n_cols)), np.empty(0)
+    n_out = n_ctrl + r
+    knots_out = np.empty(knots.shape[0] + r)
+    h_out = np.empty((n_out, n_cols))
+    _refine_kernel(p, knots, h, x, knots_out, h_out)
+    if k == 0:
+        return True, knots_out, h_out, np.empty(0)
+    pts = np.empty((n_out, dim))
+    w = np.empty(n_out * k)
+    for i in range(n_out):
+        for d in range(dim):
+            pts[i, d] = h_out[i, d] / h_out[i, dim if k == 1 else dim + d]
+        for j in range(k):
+            w[i * k + j] = h_out[i, dim + j]
+    return True, knots_out, pts, w
+
+
+_F64 = np.dtype(np.float64)
+
+
+def _float_knots(new_knots: Any) -> Any:
+    """``new_knots`` as a C-contiguous 1-D float64 array, or None for object arrays."""
+    x = new_knots if type(new_knots) is np.ndarray else np.asarray(new_knots)
+    if x.dtype is not _F64:
+        if x.dtype == object:
+            return None
+        x = np.asarray(x, dtype=np.float64)
+    if x.ndim != 1:
+        x = x.reshape(-1)
+    return x if x.flags.c_contiguous else np.ascontiguousarray(x)
+
+
 def _refine_block(
     p: int, knots: NDArray[Any], block: NDArray[Any], x: NDArray[Any]
 ) -> tuple[NDArray[Any], NDArray[Any]]:
@@ -328,6 +389,12 @@ def refine(
     KnotVectorError
         If a knot would exceed the multiplicity limit.
 
+    Notes
+    -----
+    float64 input runs as one compiled call (:func:`_refine_fused`: sort,
+    checks and A5.4); only empty or invalid ``new_knots`` and exact (object)
+    arrays take the step-by-step path, which raises the specific error.
+
     Examples
     --------
     A straight line stays a line, its control points at the Greville abscissae:
@@ -338,16 +405,94 @@ def refine(
     """
     p = int(degree)
     knots = np.asarray(knots)
+    direct = axis == 0 and h.ndim == 2
+    x = _float_knots(new_knots)
+    if x is not None and knots.dtype is _F64 and knots.ndim == 1 and h.dtype is _F64:
+        if direct and h.flags.c_contiguous:
+            block, rest = h, h.shape[1:]
+        else:
+            block, rest = as_columns(h, axis)
+        kn = knots if knots.flags.c_contiguous else np.ascontiguousarray(knots)
+        ok, k2, b2, _ = _refine_fused(p, kn, block, x, block.shape[1], 0)
+        if ok:
+            return k2, (b2 if direct else from_columns(b2, rest, axis))
+    # exact arithmetic, empty or invalid new knots (raises the specific error)
     n_ctrl = h.shape[axis]
     x = _checked_new_knots(p, knots, n_ctrl, new_knots)
     if x.size == 0:
         return knots, h
-    if axis == 0 and h.ndim == 2 and h.flags.c_contiguous:
+    if direct and h.flags.c_contiguous:
         block, rest = h, h.shape[1:]
     else:
         block, rest = as_columns(h, axis)
     k2, b2 = _refine_block(p, knots, block, x)
-    return k2, (b2 if axis == 0 and h.ndim == 2 else from_columns(b2, rest, axis))
+    return k2, (b2 if direct else from_columns(b2, rest, axis))
+
+
+def refine_cartesian(
+    degree: int,
+    knots: NDArray[Any],
+    h: NDArray[Any],
+    new_knots: ArrayLike,
+    *,
+    dim: int,
+    n_weight_columns: int,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64] | None] | None:
+    """Refine a curve and return its new knots, control points and weights (A5.4).
+
+    The fast path of :meth:`gnurbs.Curve.refine`: one compiled call sorts and
+    checks ``new_knots``, runs A5.4 on the homogeneous coefficients and divides
+    back. The arrays are fresh and read-only.
+
+    Parameters
+    ----------
+    degree : int
+    knots : ndarray, shape (n_ctrl + degree + 1,)
+    h : ndarray, shape (n_ctrl, dim + n_weight_columns)
+        Homogeneous coefficients ``[w * P, w]``.
+    new_knots : array_like, shape (r,)
+    dim : int
+    n_weight_columns : int
+        0 (B-spline), 1 (NURBS) or ``dim`` (GNURBS).
+
+    Returns
+    -------
+    (knots, control_points, weights) or None
+        Shapes ``(n_ctrl + degree + 1 + r,)``, ``(n_ctrl + r, dim)`` and
+        ``None`` / ``(n_ctrl + r,)`` / ``(n_ctrl + r, dim)``. None when the
+        fast path does not apply (non-float64 data, empty or invalid
+        ``new_knots``): use :func:`refine`, which raises the specific error.
+
+    >>> kn, cp, w = refine_cartesian(1, np.array([0, 0, 1, 1.0]),
+    ...                              np.array([[0.0, 1.0], [4.0, 2.0]]), [0.5],
+    ...                              dim=1, n_weight_columns=1)
+    >>> cp[:, 0].tolist(), w.tolist()
+    ([0.0, 1.3333333333333333, 2.0], [1.0, 1.5, 2.0])
+    """
+    x = _float_knots(new_knots)
+    if (
+        x is None
+        or type(knots) is not np.ndarray
+        or knots.dtype is not _F64
+        or not knots.flags.c_contiguous
+        or type(h) is not np.ndarray
+        or h.dtype is not _F64
+        or h.ndim != 2
+        or not h.flags.c_contiguous
+    ):
+        return None
+    k = int(n_weight_columns)
+    ok, kn, cp, w = _refine_fused(int(degree), knots, h, x, int(dim), k)
+    if not ok:
+        return None
+    kn.setflags(write=False)
+    cp.setflags(write=False)
+    if k == 0:
+        return kn, cp, None
+    if k > 1:
+        w = w.reshape(cp.shape)
+    w.setflags(write=False)
+    return kn, cp, w
 
 
 def insertion_matrix(degree: int, knots: ArrayLike, new_knots: ArrayLike) -> Any:

@@ -4,10 +4,12 @@ Knot removal (Piegl & Tiller Sec. 5.4, A5.8 RemoveCurveKnot) is the inverse
 of knot insertion: it finds coefficients for the knot vector without one
 copy of ``u`` and succeeds when the spline is (within a tolerance) still in
 the smaller space. It runs on the host (the result's shape depends on the
-data) on the homogeneous coefficients ``H = [W * P, W]``
-(:mod:`gnurbs._homogeneous`), along one axis, so one implementation serves
-curves and both directions of surfaces: a surface knot is removed only when
-every row of the other direction passes the same test.
+data), as one compiled kernel (:func:`_a58`, shared with the exact
+recomposition of :mod:`gnurbs.algorithms._recompose`), on the homogeneous
+coefficients ``H = [W * P, W]`` (:mod:`gnurbs._homogeneous`), along one
+axis, so one implementation serves curves and both directions of surfaces: a
+surface knot is removed only when every row of the other direction passes the
+same test.
 
 The tolerance is on the Cartesian geometry. A5.8 compares homogeneous
 coefficients, whose difference ``d`` bounds the change of the homogeneous
@@ -24,6 +26,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
+import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -48,32 +51,163 @@ def _as_rows(h: NDArray[Any], axis: int) -> tuple[NDArray[np.float64], Any]:
     return cur, undo
 
 
-def _error_bound(diff: NDArray, cur: NDArray, dim: int, k: int) -> float:
+@numba.njit(cache=True)
+def _error_bound(
+    diff: Any, pw: Any, n_coefs: int, dim: int, k: int, n_cols: int
+) -> float:  # pragma: no cover - compiled
     """Bound on the Cartesian change of a removal whose coefficient mismatch is ``diff``.
 
-    Parameters
-    ----------
-    diff : ndarray, shape (n_rows, n_cols)
-        Difference of homogeneous coefficients found by the A5.8 test.
-    cur : ndarray, shape (n_ctrl, n_rows, n_cols)
-        The coefficients before this removal (for ``|P|_max`` and ``w_min``).
+    ``diff`` (n_rows * n_cols,) is the difference of homogeneous coefficients found by
+    the A5.8 test, row by row; ``pw[:n_coefs]`` (n_coefs, n_rows * n_cols) holds the
+    coefficients before this removal (for ``|P|_max`` and ``w_min``). B-spline: the
+    largest row norm of ``diff``; NURBS: ``(1 + |P|_max) d / (w_min - d)``; GNURBS: that
+    bound per coordinate (its own weight column), combined in the Euclidean norm.
     """
-    if k == 0:
-        return float(np.sqrt(np.max(np.sum(diff * diff, axis=-1))))
-    w = cur[..., dim:]
-    if k == 1:
-        pts = cur[..., :dim] / w
-        pmax = float(np.sqrt(np.max(np.sum(pts * pts, axis=-1))))
-        wmin = float(np.min(w))
-        d = float(np.sqrt(np.max(np.sum(diff * diff, axis=-1))))
-        return math.inf if d >= wmin else (1.0 + pmax) * d / (wmin - d)
-    # GNURBS: coordinate j is the scalar rational (cur[..., j], cur[..., dim + j])
-    pmax = np.max(np.abs(cur[..., :dim] / w), axis=(0, 1))
-    wmin = np.min(w, axis=(0, 1))
-    d = np.sqrt(np.max(diff[:, :dim] ** 2 + diff[:, dim:] ** 2, axis=0))
-    if np.any(d >= wmin):
-        return math.inf
-    return float(np.sqrt(np.sum(((1.0 + pmax) * d / (wmin - d)) ** 2)))
+    n_rows = diff.shape[0] // n_cols
+    d2 = 0.0
+    if k <= 1:
+        for row in range(n_rows):
+            acc = 0.0
+            for c in range(n_cols):
+                acc += diff[row * n_cols + c] ** 2
+            d2 = max(d2, acc)
+        d = np.sqrt(d2)
+        if k == 0:
+            return d
+        pmax2 = 0.0
+        wmin = np.inf
+        for i in range(n_coefs):
+            for row in range(n_rows):
+                w = pw[i, row * n_cols + dim]
+                wmin = min(wmin, w)
+                acc = 0.0
+                for c in range(dim):
+                    acc += (pw[i, row * n_cols + c] / w) ** 2
+                pmax2 = max(pmax2, acc)
+        if d >= wmin:
+            return np.inf
+        return (1.0 + np.sqrt(pmax2)) * d / (wmin - d)
+    # GNURBS: coordinate j is the scalar rational (h[.., j], h[.., dim + j])
+    total = 0.0
+    for j in range(dim):
+        pmax = 0.0
+        wmin = np.inf
+        for i in range(n_coefs):
+            for row in range(n_rows):
+                w = pw[i, row * n_cols + dim + j]
+                wmin = min(wmin, w)
+                pmax = max(pmax, abs(pw[i, row * n_cols + j] / w))
+        d2 = 0.0
+        for row in range(n_rows):
+            d2 = max(d2, diff[row * n_cols + j] ** 2 + diff[row * n_cols + dim + j] ** 2)
+        d = np.sqrt(d2)
+        if d >= wmin:
+            return np.inf
+        total += ((1.0 + pmax) * d / (wmin - d)) ** 2
+    return np.sqrt(total)
+
+
+@numba.njit(cache=True)
+def _a58(
+    p: int,
+    uk: Any,
+    pw: Any,
+    n_knots: int,
+    n_coefs: int,
+    r: int,
+    s: int,
+    num: int,
+    budget: float,
+    dim: int,
+    k: int,
+    n_cols: int,
+) -> Any:  # pragma: no cover - compiled
+    """Piegl & Tiller A5.8 (RemoveCurveKnot) in place on ``uk[:n_knots]``, ``pw[:n_coefs]``.
+
+    The one A5.8 kernel of the package (also behind the exact recomposition of
+    :mod:`gnurbs.algorithms._recompose`). ``pw`` has shape (n_ctrl, n_rows * n_cols):
+    the rows of the other parametric direction side by side, each with ``n_cols =
+    dim + k`` homogeneous columns. ``r`` is the index of the last copy of ``u =
+    uk[r]``, ``s`` its multiplicity, ``num <= s`` the number of removals tried. Each
+    step solves the removal equations (P&T eq. 5.28) from both ends; unless
+    ``budget`` is infinite (exact removal, no test), removal stops at the first step
+    whose error bound (:func:`_error_bound`) would exceed what is left of ``budget``.
+    The arrays are shifted in place. Returns ``(n_removed, error_used)``: the first
+    ``n_knots - n_removed`` knots and ``n_coefs - n_removed`` rows are the result.
+    """
+    u = uk[r]
+    width = pw.shape[1]
+    n = n_coefs - 1
+    m = n_knots - 1
+    order = p + 1
+    fout = (2 * r - s - p) // 2
+    last = r - s
+    first = r - p
+    temp = np.empty((2 * p + 3 + 2 * num, width))
+    diff = np.empty(width)
+    exact = np.isinf(budget)
+    used = 0.0
+    t = 0
+    while t < num:
+        off = first - 1
+        for c in range(width):
+            temp[0, c] = pw[off, c]
+            temp[last + 1 - off, c] = pw[last + 1, c]
+        i = first
+        j = last
+        ii = 1
+        jj = last - off
+        while j - i > t:
+            alfi = (u - uk[i]) / (uk[i + order + t] - uk[i])
+            alfj = (u - uk[j - t]) / (uk[j + order] - uk[j - t])
+            for c in range(width):
+                temp[ii, c] = (pw[i, c] - (1.0 - alfi) * temp[ii - 1, c]) / alfi
+                temp[jj, c] = (pw[j, c] - alfj * temp[jj + 1, c]) / (1.0 - alfj)
+            i += 1
+            ii += 1
+            j -= 1
+            jj -= 1
+        if not exact:
+            if j - i < t:
+                for c in range(width):
+                    diff[c] = temp[ii - 1, c] - temp[jj + 1, c]
+            else:
+                alfi = (u - uk[i]) / (uk[i + order + t] - uk[i])
+                for c in range(width):
+                    diff[c] = pw[i, c] - (
+                        alfi * temp[ii + t + 1, c] + (1.0 - alfi) * temp[ii - 1, c]
+                    )
+            err = _error_bound(diff, pw, n_coefs, dim, k, n_cols)
+            if not used + err <= budget:
+                break
+            used += err
+        i = first
+        j = last
+        while j - i > t:
+            for c in range(width):
+                pw[i, c] = temp[i - off, c]
+                pw[j, c] = temp[j - off, c]
+            i += 1
+            j -= 1
+        first -= 1
+        last += 1
+        t += 1
+    if t == 0:
+        return 0, 0.0
+    for kk in range(r + 1, m + 1):
+        uk[kk - t] = uk[kk]
+    j = fout
+    i = j
+    for kk in range(1, t):
+        if kk % 2 == 1:
+            i += 1
+        else:
+            j -= 1
+    for kk in range(i + 1, n + 1):
+        for c in range(width):
+            pw[j, c] = pw[kk, c]
+        j += 1
+    return t, used
 
 
 def _remove(
@@ -87,70 +221,27 @@ def _remove(
     dim: int,
     k: int,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], int, float]:
-    """Piegl & Tiller A5.8 on ``cur`` (n_ctrl, n_rows, n_cols), vectorized over rows.
+    """:func:`_a58` on ``cur`` (n_ctrl, n_rows, n_cols), C-contiguous, changed in place.
 
-    ``r`` is the index of the last copy of ``u = knots[r]``, ``s`` its
-    multiplicity, ``num <= s`` the number of removals tried. Removal stops at
-    the first step whose error bound would exceed what is left of
-    ``budget``. Returns ``(knots, cur, n_removed, error_used)``.
+    Returns ``(knots, cur, n_removed, error_used)``, the arrays trimmed views.
     """
-    p = degree
-    u = knots[r]
-    n = cur.shape[0] - 1
-    order = p + 1
-    fout = (2 * r - s - p) // 2
-    last = r - s
-    first = r - p
-    temp = np.empty((2 * p + 3,) + cur.shape[1:])
-    used = 0.0
-    exact = math.isinf(budget)
-    t = 0
-    while t < num:
-        off = first - 1
-        temp[0] = cur[off]
-        temp[last + 1 - off] = cur[last + 1]
-        i, j = first, last
-        ii, jj = 1, last - off
-        while j - i > t:
-            alfi = (u - knots[i]) / (knots[i + order + t] - knots[i])
-            alfj = (u - knots[j - t]) / (knots[j + order] - knots[j - t])
-            temp[ii] = (cur[i] - (1.0 - alfi) * temp[ii - 1]) / alfi
-            temp[jj] = (cur[j] - alfj * temp[jj + 1]) / (1.0 - alfj)
-            i += 1
-            ii += 1
-            j -= 1
-            jj -= 1
-        if not exact:
-            if j - i < t:
-                diff = temp[ii - 1] - temp[jj + 1]
-            else:
-                alfi = (u - knots[i]) / (knots[i + order + t] - knots[i])
-                diff = cur[i] - (alfi * temp[ii + t + 1] + (1.0 - alfi) * temp[ii - 1])
-            err = _error_bound(diff, cur, dim, k)
-            if not used + err <= budget:
-                break
-            used += err
-        i, j = first, last
-        while j - i > t:
-            cur[i] = temp[i - off]
-            cur[j] = temp[j - off]
-            i += 1
-            j -= 1
-        first -= 1
-        last += 1
-        t += 1
-    if t == 0:
-        return knots, cur, 0, 0.0
-    new_knots = np.delete(knots, np.arange(r - t + 1, r + 1))
-    j = fout
-    i = j
-    for kk in range(1, t):
-        if kk % 2 == 1:
-            i += 1
-        else:
-            j -= 1
-    keep = np.concatenate([np.arange(0, j), np.arange(i + 1, n + 1)])
-    return new_knots, cur[keep], t, used
+    n_ctrl, n_rows, n_cols = cur.shape
+    flat = cur.reshape(n_ctrl, n_rows * n_cols)
+    t, used = _a58(
+        int(degree),
+        knots,
+        flat,
+        knots.shape[0],
+        n_ctrl,
+        int(r),
+        int(s),
+        int(num),
+        float(budget),
+        int(dim),
+        int(k),
+        int(n_cols),
+    )
+    return knots[: knots.shape[0] - t], cur[: n_ctrl - t], int(t), float(used)
 
 
 def _locate(degree: int, knots: NDArray[np.float64], n_ctrl: int, u: Any) -> tuple[int, int]:
@@ -252,7 +343,7 @@ def remove_knot(
     r, s = _locate(degree, kn, cur.shape[0], u)
     new_knots, out, t, _ = _remove(
         degree, kn.copy(), cur, r, s, min(int(times), s), float(tol), dim, n_weight_columns
-    )
+    )  # the kernel shifts the knot copy and ``cur`` (a copy) in place
     return np.array(new_knots), undo(out), t
 
 
