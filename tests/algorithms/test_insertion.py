@@ -490,15 +490,15 @@ def test_curve_refine_fast_path_matches_plain_a54(kind):
 
 def test_curve_refine_errors_through_fast_path():
     c = Curve(2, [0, 0, 0, 0.5, 1, 1, 1], [[0, 0], [1, 1], [2, 0], [3, 1]], [1, 2, 1, 1])
-    with pytest.raises(ParameterError, match="new_knots must lie in the domain"):
+    with pytest.raises(
+        ParameterError, match=r"new_knots must lie in the domain \[0\.0, 1\.0\]: got 1\.2"
+    ):
         c.refine(np.array([0.2, 1.2]))
     with pytest.raises(ParameterError, match="domain"):
         c.refine([0.3, float("nan"), 0.1])
-    with pytest.raises(
-        KnotVectorError, match=r"knot .*0\.5.* would reach multiplicity 3 > degree = 2"
-    ):
+    with pytest.raises(KnotVectorError, match=r"knot 0\.5 would reach multiplicity 3 > degree = 2"):
         c.refine([0.5, 0.2, 0.5])
-    with pytest.raises(KnotVectorError, match=r"knot .*0\.0.* would reach multiplicity 4"):
+    with pytest.raises(KnotVectorError, match=r"knot 0\.0 would reach multiplicity 4"):
         c.refine([0.0])
     same = c.refine([])
     assert same.n_ctrl == c.n_ctrl and same.allclose(c, atol=0.0)

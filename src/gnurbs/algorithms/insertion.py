@@ -333,6 +333,11 @@ def _refine_block(
     return knots_out, h_out
 
 
+def _show(v: Any) -> str:
+    """A knot value for a message: ``0.5`` for floats (not ``np.float64(0.5)``), else repr."""
+    return repr(float(v)) if isinstance(v, float | np.floating) else repr(v)
+
+
 def _checked_new_knots(p: int, knots: NDArray[Any], n_ctrl: int, new_knots: Any) -> NDArray[Any]:
     """Sorted new knots, checked against the domain and the multiplicity limit."""
     x = np.asarray(new_knots)
@@ -344,7 +349,9 @@ def _checked_new_knots(p: int, knots: NDArray[Any], n_ctrl: int, new_knots: Any)
     lo, hi = knots[p], knots[n_ctrl]
     if not (x[0] >= lo and x[-1] <= hi):
         bad = x[0] if not x[0] >= lo else x[-1]
-        raise ParameterError(f"new_knots must lie in the domain [{lo!r}, {hi!r}]: got {bad!r}")
+        raise ParameterError(
+            f"new_knots must lie in the domain [{_show(lo)}, {_show(hi)}]: got {_show(bad)}"
+        )
     limit = _max_multiplicity(p)
     if _is_exact(knots, x):
         j = _check_multiplicity.py_func(knots, x, limit)
@@ -354,7 +361,7 @@ def _checked_new_knots(p: int, knots: NDArray[Any], n_ctrl: int, new_knots: Any)
         v = x[j]
         total = int(np.count_nonzero(knots == v) + np.count_nonzero(x == v))
         raise KnotVectorError(
-            f"new_knots: knot {v!r} would reach multiplicity {total} > "
+            f"new_knots: knot {_show(v)} would reach multiplicity {total} > "
             f"{'degree' if p else 'max(degree, 1)'} = {limit}"
         )
     return x
