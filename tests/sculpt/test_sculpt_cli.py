@@ -125,3 +125,32 @@ def test_denominator_matches_naive_basis():
     np.testing.assert_allclose(denominator(s, u, v), expected, rtol=1e-14, atol=1e-14)
     plain = gnurbs.Surface(s.degrees, s.knots, s.control_points)
     assert np.array_equal(denominator(plain, u, v), np.ones((7, 5)))
+
+
+def test_sculpt_input_file_runs_the_operation_on_the_users_surface(tmp_path, capsys):
+    from reference import nurbs_surface_derivatives
+
+    s = _patch()
+    path = tmp_path / "mine.json"
+    gio.save(s, path)
+    out = tmp_path / "out"
+    argv = ["sculpt", "move-point", "--input", str(path), "--method", "lbfgs", "--quiet"]
+    code = main([*argv, "--no-figures", "--out", str(out)])
+    assert code == 0, capsys.readouterr().err
+    start, result = gio.load(out / "move-point.json")
+    assert np.array_equal(start.control_points, s.control_points)
+
+    def point(g):  # the naive Cox-de Boor evaluation at the middle of the domain
+        return nurbs_surface_derivatives(
+            tuple(np.asarray(k) for k in g.knots),
+            g.degrees,
+            np.asarray(g.control_points),
+            np.asarray(g.weights),
+            [0.5],
+            [0.5],
+            0,
+        )[0, 0, 0]
+
+    target = point(s) + np.array([0.3, -0.2, 0.6])
+    assert np.max(np.abs(point(result) - target)) <= 1e-9
+    assert np.all(np.asarray(result.weights) > 0)

@@ -7,6 +7,12 @@ every accepted step). :data:`EXAMPLES` maps each name to its function. The
 metrics are those of the operation in :mod:`gnurbs.sculpt.operations`, plus
 the keys listed in each function's docstring.
 
+The surface examples also take ``geometry=`` (``gnurbs sculpt NAME --input
+FILE``): the same operation on a user's 3-D surface, with its boundary
+control points fixed and the point (curvature, move, normal) at the middle
+of its parameter domain; the curvature-variation repeat then starts from the
+same net with uniformly spread interior knots.
+
 Geometries:
 
 * :func:`bump_surface` -- the bicubic 3 x 3-patch surface of Fig. 8 (6 x 6
@@ -26,6 +32,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .. import energy as en
+from .._errors import OperationError
 from ..curve import Curve
 from ..surface import Surface
 from . import operations as ops
@@ -116,10 +123,28 @@ def arc_samples(
 # ---------------------------------------------------------------------------
 # Fig. 8
 # ---------------------------------------------------------------------------
-def _point_curvature(kind: str, name: str, method: str, max_iterations: int, cb: Any) -> Any:
-    u, v = FIG8_POINT
+def _middle(surface: Surface) -> tuple[float, float]:
+    """The middle of the parameter domain (the point used for a user's surface)."""
+    (u0, u1), (v0, v1) = surface.domain
+    return 0.5 * (u0 + u1), 0.5 * (v0 + v1)
+
+
+def _user_surface(geometry: Any) -> Surface:
+    if not isinstance(geometry, Surface) or geometry.dim != 3:
+        raise OperationError(
+            f"geometry must be a 3-D Surface: got {type(geometry).__name__}"
+            + (f" of dim {geometry.dim}" if isinstance(geometry, Surface) else "")
+        )
+    return geometry
+
+
+def _point_curvature(
+    kind: str, name: str, method: str, max_iterations: int, cb: Any, geometry: Any
+) -> Any:
+    s = bump_surface() if geometry is None else _user_surface(geometry)
+    u, v = FIG8_POINT if geometry is None else _middle(s)
     r = ops.minimize_point_curvature(
-        bump_surface(),
+        s,
         u,
         v,
         kind=kind,
@@ -132,7 +157,7 @@ def _point_curvature(kind: str, name: str, method: str, max_iterations: int, cb:
     m = r.metrics
     q, o = ("K", "H") if kind == "gaussian" else ("H", "K")
     verdict = (
-        f"{q} at (u, v) = {FIG8_POINT} went from {m[q + '_start']:.4g} to {m[q + '_result']:.3g} "
+        f"{q} at (u, v) = ({u:g}, {v:g}) went from {m[q + '_start']:.4g} to {m[q + '_result']:.3g} "
         f"(the other curvature: {o} {m[o + '_start']:.4g} -> {m[o + '_result']:.4g}); "
         "the net moved by at most "
         f"{m['max_motion']:.3g}. Driving one point's curvature to 0 has a manifold of "
@@ -148,27 +173,52 @@ def _with(r: SculptResult, verdict: str, **extra: float) -> SculptResult:
 
 
 def run_curvature_point(
-    *, method: str = "cg", max_iterations: int = 300, callback: Callback = None
+    *,
+    method: str = "cg",
+    max_iterations: int = 300,
+    callback: Callback = None,
+    geometry: Surface | None = None,
 ) -> SculptResult:
     """Fig. 8b: Gaussian curvature squared at ``FIG8_POINT`` minimized, boundary fixed, knots free.
 
     Metrics: see :func:`~gnurbs.sculpt.operations.minimize_point_curvature`.
     """
-    return _point_curvature("gaussian", "curvature_point", method, max_iterations, callback)
+    return _point_curvature(
+        "gaussian", "curvature_point", method, max_iterations, callback, geometry
+    )
 
 
 def run_mean_curvature_point(
-    *, method: str = "cg", max_iterations: int = 300, callback: Callback = None
+    *,
+    method: str = "cg",
+    max_iterations: int = 300,
+    callback: Callback = None,
+    geometry: Surface | None = None,
 ) -> SculptResult:
     """Fig. 8b with the mean curvature: ``H(FIG8_POINT)^2`` minimized, boundary fixed, knots free.
 
     Metrics: see :func:`~gnurbs.sculpt.operations.minimize_point_curvature`.
     """
-    return _point_curvature("mean", "mean_curvature_point", method, max_iterations, callback)
+    return _point_curvature(
+        "mean", "mean_curvature_point", method, max_iterations, callback, geometry
+    )
+
+
+def _uniform_interior(knots: Any, degree: int) -> NDArray[np.float64]:
+    """The same knot vector with its interior knots spread uniformly over the domain."""
+    k = np.array(knots, dtype=np.float64)
+    n = len(k) - 2 * (degree + 1)
+    lo, hi = k[degree], k[len(k) - degree - 1]
+    k[degree + 1 : len(k) - degree - 1] = lo + (hi - lo) * np.arange(1, n + 1) / (n + 1)
+    return k
 
 
 def run_curvature_variation(
-    *, method: str = "cg", max_iterations: int = 300, callback: Callback = None
+    *,
+    method: str = "cg",
+    max_iterations: int = 300,
+    callback: Callback = None,
+    geometry: Surface | None = None,
 ) -> SculptResult:
     """Fig. 8c: curvature variation minimized; boundary and 4 inner points near the top fixed.
 
@@ -182,15 +232,29 @@ def run_curvature_variation(
     ``shape_difference`` (max distance between the two results over a
     41 x 41 grid of the common domain).
     """
-    fixed = _fig8c_fixed()
+    if geometry is None:
+        start, fixed = bump_surface(), _fig8c_fixed()
+        k_uniform = (0, 0, 0, 0, 1, 2, 3, 3, 3, 3)
+        uniform = bump_surface(knots=(k_uniform, k_uniform))
+    else:
+        start = _user_surface(geometry)
+        fixed = ops.boundary_mask(start)
+        uniform = Surface(
+            start.degrees,
+            (
+                _uniform_interior(start.knots[0], start.degrees[0]),
+                _uniform_interior(start.knots[1], start.degrees[1]),
+            ),
+            start.control_points,
+            start.weights,
+        )
     kw = {"fixed": fixed, "knots": True, "method": method, "max_iterations": max_iterations}
-    r = ops.minimize_curvature_variation(bump_surface(), callback=callback, **kw)
-    k_uniform = (0, 0, 0, 0, 1, 2, 3, 3, 3, 3)
-    uniform = bump_surface(knots=(k_uniform, k_uniform))
+    r = ops.minimize_curvature_variation(start, callback=callback, **kw)
     r2 = ops.minimize_curvature_variation(uniform, **kw)
-    t = np.linspace(0.0, 3.0, 41)
-    a = np.asarray(r.geometry.evaluate_grid(t, t))
-    b = np.asarray(r2.geometry.evaluate_grid(t, t))
+    (u0, u1), (v0, v1) = start.domain
+    tu, tv = np.linspace(u0, u1, 41), np.linspace(v0, v1, 41)
+    a = np.asarray(r.geometry.evaluate_grid(tu, tv))
+    b = np.asarray(r2.geometry.evaluate_grid(tu, tv))
     diff = float(np.max(np.linalg.norm(a - b, axis=-1)))
     m = r.metrics
     e1, e2 = m["energy_result"], r2.metrics["energy_result"]
@@ -219,14 +283,14 @@ def run_curvature_variation(
 # ---------------------------------------------------------------------------
 # Fig. 11
 # ---------------------------------------------------------------------------
-def _fig11_target(s: Surface) -> NDArray[np.float64]:
-    u, v = FIG11_POINT
+def _fig11_target(s: Surface, point: tuple[float, float] = FIG11_POINT) -> NDArray[np.float64]:
+    u, v = point
     return np.asarray(s.evaluate([u], [v]))[0] + np.array([0.3, -0.2, 0.6])
 
 
-def _fig11_normal(s: Surface) -> NDArray[np.float64]:
-    """The start normal at ``FIG11_POINT`` turned by 25 degrees about the x axis."""
-    u, v = FIG11_POINT
+def _fig11_normal(s: Surface, point: tuple[float, float] = FIG11_POINT) -> NDArray[np.float64]:
+    """The start normal at ``point`` turned by 25 degrees about the x axis."""
+    u, v = point
     n = np.asarray(s.normal([u], [v]))[0]
     a = np.radians(25.0)
     rot = np.array([[1, 0, 0], [0, np.cos(a), -np.sin(a)], [0, np.sin(a), np.cos(a)]])
@@ -248,14 +312,16 @@ def _move_verdict(m: dict[str, float]) -> str:
     return s + "."
 
 
-def _move(name: str, method: str, max_iterations: int, cb: Any, **kw: Any) -> SculptResult:
-    s = weighted_surface()
-    u, v = FIG11_POINT
+def _move(
+    name: str, method: str, max_iterations: int, cb: Any, geometry: Any, **kw: Any
+) -> SculptResult:
+    s = weighted_surface() if geometry is None else _user_surface(geometry)
+    u, v = FIG11_POINT if geometry is None else _middle(s)
     r = ops.move_point(
         s,
         u,
         v,
-        _fig11_target(s),
+        _fig11_target(s, (u, v)),
         method=method,
         max_iterations=max_iterations,
         callback=cb,
@@ -266,52 +332,71 @@ def _move(name: str, method: str, max_iterations: int, cb: Any, **kw: Any) -> Sc
 
 
 def run_move_point(
-    *, method: str = "cg", max_iterations: int = 500, callback: Callback = None
+    *,
+    method: str = "cg",
+    max_iterations: int = 500,
+    callback: Callback = None,
+    geometry: Surface | None = None,
 ) -> SculptResult:
     """Fig. 11a-b: middle point moved by (0.3, -0.2, 0.6); least motion, points and weights free.
 
     Metrics: see :func:`~gnurbs.sculpt.operations.move_point`.
     """
-    return _move("move_point", method, max_iterations, callback)
+    return _move("move_point", method, max_iterations, callback, geometry)
 
 
 def run_set_normal(
-    *, method: str = "cg", max_iterations: int = 500, callback: Callback = None
+    *,
+    method: str = "cg",
+    max_iterations: int = 500,
+    callback: Callback = None,
+    geometry: Surface | None = None,
 ) -> SculptResult:
     """Fig. 11: as :func:`run_move_point`, and the normal there turned by 25 degrees.
 
     Metrics: see :func:`~gnurbs.sculpt.operations.move_point`.
     """
-    return _move(
-        "set_normal", method, max_iterations, callback, normal=_fig11_normal(weighted_surface())
-    )
+    s = weighted_surface() if geometry is None else _user_surface(geometry)
+    point = FIG11_POINT if geometry is None else _middle(s)
+    return _move("set_normal", method, max_iterations, callback, s, normal=_fig11_normal(s, point))
 
 
 def run_set_curvature(
-    *, method: str = "cg", max_iterations: int = 500, callback: Callback = None
+    *,
+    method: str = "cg",
+    max_iterations: int = 500,
+    callback: Callback = None,
+    geometry: Surface | None = None,
 ) -> SculptResult:
     """Fig. 11: as :func:`run_set_normal`, and the mean curvature there set to -1.
 
     Metrics: see :func:`~gnurbs.sculpt.operations.move_point`.
     """
+    s = weighted_surface() if geometry is None else _user_surface(geometry)
+    point = FIG11_POINT if geometry is None else _middle(s)
     return _move(
         "set_curvature",
         method,
         max_iterations,
         callback,
-        normal=_fig11_normal(weighted_surface()),
+        s,
+        normal=_fig11_normal(s, point),
         curvature=("mean", -1.0),
     )
 
 
 def run_area(
-    *, method: str = "cg", max_iterations: int = 500, callback: Callback = None
+    *,
+    method: str = "cg",
+    max_iterations: int = 500,
+    callback: Callback = None,
+    geometry: Surface | None = None,
 ) -> SculptResult:
     """Fig. 11c: the area of :func:`weighted_surface` raised by 10 %, boundary fixed, least motion.
 
     Metrics: see :func:`~gnurbs.sculpt.operations.change_area`.
     """
-    s = weighted_surface()
+    s = weighted_surface() if geometry is None else _user_surface(geometry)
     a0 = float(en.area(s, n_gauss=10))
     r = ops.change_area(
         s, 1.1 * a0, method=method, max_iterations=max_iterations, callback=callback
@@ -327,13 +412,17 @@ def run_area(
 
 
 def run_area_preserving(
-    *, method: str = "cg", max_iterations: int = 500, callback: Callback = None
+    *,
+    method: str = "cg",
+    max_iterations: int = 500,
+    callback: Callback = None,
+    geometry: Surface | None = None,
 ) -> SculptResult:
     """Fig. 11c's area-preserving change: the move of :func:`run_move_point` at constant area.
 
     Metrics: see :func:`~gnurbs.sculpt.operations.move_point`.
     """
-    return _move("area_preserving", method, max_iterations, callback, keep_area=True)
+    return _move("area_preserving", method, max_iterations, callback, geometry, keep_area=True)
 
 
 # ---------------------------------------------------------------------------
