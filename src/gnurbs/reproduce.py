@@ -191,9 +191,15 @@ def table2(
     phi: str = "angle",
     starts: int = 0,
     max_nfev: int = 1000,
+    min_weight: float = 1e-6,
     keep: bool = False,
 ) -> list[dict[str, Any]]:
-    """Table 2: rapidly varying height, NURBS vs 1st GNURBS on ``spans`` uniform spans."""
+    """Table 2: rapidly varying height, NURBS vs 1st GNURBS on ``spans`` uniform spans.
+
+    ``min_weight`` bounds the GNURBS weights (:func:`gnurbs.fit.fit_ma`: Ma's
+    QP keeps ``w >= min_weight`` at mean weight 1, the polish
+    ``min w / max w >= min_weight``).
+    """
     from .fit import fit_linear, fit_ma
 
     z = rapid(_phi(phi, radius), alpha)
@@ -203,8 +209,17 @@ def table2(
     for p in degrees:
         base = quarter_circle(radius, degree=p, n_spans=spans)
         lin = fit_linear(base, u, zs, exact=z)
-        ma = fit_ma(base, u, zs, exact=z)
-        best = fit_ma(base, u, zs, exact=z, polish=True, n_random_starts=starts, max_nfev=max_nfev)
+        ma = fit_ma(base, u, zs, exact=z, min_weight=min_weight)
+        best = fit_ma(
+            base,
+            u,
+            zs,
+            exact=z,
+            polish=True,
+            n_random_starts=starts,
+            max_nfev=max_nfev,
+            min_weight=min_weight,
+        )
         if ma.error < best.error:  # the polish minimizes eq. 36, not eq. 52
             best = ma
         pn, pg = PAPER["table2"].get(p, (None, None)) if spans == 16 else (None, None)
@@ -523,6 +538,13 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
     p.add_argument(
         "--starts", type=int, default=0, help="extra random starts of the GNURBS polish (0)"
     )
+    p.add_argument(
+        "--min-weight",
+        type=float,
+        default=1e-6,
+        help="lower bound of the Table 2 GNURBS weights: Ma's QP keeps w >= MIN at mean weight 1, "
+        "the polish min w / max w >= MIN (1e-6)",
+    )
     p.set_defaults(run=run)
     return p
 
@@ -534,6 +556,8 @@ def run(args: argparse.Namespace) -> int:
     names = list(args.experiments) or list(EXPERIMENTS)
     if args.samples < 3 or args.spans < 1 or not args.degrees or min(args.degrees) < 2:
         raise ParameterError("need --samples >= 3, --spans >= 1, --degrees >= 2")
+    if not 0 < args.min_weight < 1:
+        raise ParameterError(f"--min-weight must be in (0, 1): got {args.min_weight}")
     if not (math.isfinite(args.radius) and args.radius > 0):
         raise ParameterError(f"--radius must be positive: got {args.radius}")
     phis = ["angle", "parameter"] if args.phi == "both" else [args.phi]
@@ -573,6 +597,7 @@ def run(args: argparse.Namespace) -> int:
                         alpha=a,
                         phi=ph,
                         starts=args.starts,
+                        min_weight=args.min_weight,
                         keep=keep and main,
                     )
                     key = "table2" if main else f"table2[alpha={a:g},phi={ph}]"

@@ -113,3 +113,13 @@ def test_cli_json_keys() -> None:
     assert {"levels", "rate_nurbs", "rate_gnurbs"} <= set(out["fig11"])
     assert {"spans", "n_ctrl", "nurbs", "gnurbs"} <= set(out["fig11"]["levels"][0])
     assert len(out["fig4"]["weights"]) == 8
+
+
+def test_table2_p3_alpha400_needs_a_small_weight_ratio() -> None:
+    # the paper's 1st-GNURBS value 5.46e-3 is reached only with weight ratios near 1e-9: the
+    # error falls as the bound on min w / max w is lowered (the infimum is degenerate)
+    loose = reproduce.table2(degrees=(3,), alpha=400.0)[0]
+    tight = reproduce.table2(degrees=(3,), alpha=400.0, min_weight=1e-9)[0]
+    assert tight["gnurbs"] <= 5.46e-3 * 1.001 < loose["gnurbs"]
+    assert tight["min_weight"] > 0 and loose["min_weight"] > 0
+    assert tight["converged"] and loose["converged"]
