@@ -136,7 +136,9 @@ def optimize(
             f"free weights must start at or above weight_floor={weight_floor}: got {w[i]}"
         )
     vg, res_fn = compiled_objective(energy, constraints, start)
+    t_res = time.perf_counter()
     m = int(np.shape(res_fn(_leaf_arrays(fr, x)))[0]) if constraints else 0
+    t_res = time.perf_counter() - t_res  # the residuals' compilation, with constraints
     lam = np.zeros(m)
     mu = float(penalty) if m else 0.0
     iterates: list[Any] = []
@@ -162,6 +164,7 @@ def optimize(
         return out
 
     n_proj = 0
+    first_jac: list[float] = []
 
     def projector(xk: NDArray[np.float64]) -> tuple[NDArray[np.float64], float, int]:
         jac = compiled_jacobian(constraints, start)
@@ -170,7 +173,10 @@ def optimize(
             return np.asarray(res_fn(_leaf_arrays(fr, xx)), dtype=np.float64)
 
         def jacobian(xx: NDArray[np.float64]) -> NDArray[np.float64]:
+            t = time.perf_counter()
             rows = jac(_leaf_arrays(fr, xx))
+            if not first_jac:  # its tracing and compilation, as for the first fg call
+                first_jac.append(time.perf_counter() - t)
             return np.stack(
                 [fr.gather(tuple(None if r is None else r[i] for r in rows)) for i in range(m)]
             )
@@ -242,7 +248,7 @@ def optimize(
         constraint_violation=viol,
         n_evaluations=n_eval,
         n_outer=n_outer if m else 0,
-        first_evaluation_time=first_call[0] if first_call else 0.0,
+        first_evaluation_time=t_res + sum(first_call[:1] + first_jac[:1]),
     )
     return OptimizeResult(
         geometry=result_geometry,

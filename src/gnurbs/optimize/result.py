@@ -34,8 +34,9 @@ class Report:
     n_outer : int
         Augmented Lagrangian outer iterations (0 without constraints).
     first_evaluation_time : float
-        Seconds of the first value-and-gradient evaluation, which includes JAX
-        tracing and compilation unless the compiled objective was cached;
+        Seconds of the first value-and-gradient evaluation (and, with
+        constraints, of the first residual and constraint-Jacobian evaluations), which include
+        JAX tracing and compilation unless the compiled functions were cached;
         ``(time - first_evaluation_time) / n_iterations`` is the time per
         iteration of the compiled run.
     """
