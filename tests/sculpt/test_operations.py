@@ -263,3 +263,16 @@ def test_sample_distance_and_sphere_fit_closed_forms():
     assert np.max(np.abs(c - _C)) < 1e-12 and abs(r - _R) < 1e-12
     with pytest.raises(gnurbs.ShapeError):
         ops.sample_distance(np.zeros(3))
+
+
+def test_change_area_says_when_the_target_is_infeasible():
+    # a flat square with its boundary fixed already has the least area that boundary allows
+    # (the plane is the minimal surface): 90 % of it cannot be reached
+    g = np.linspace(0.0, 1.0, 4)
+    x, y = np.meshgrid(g, g, indexing="ij")
+    k = [0, 0, 0, 0, 1, 1, 1, 1]
+    flat = gnurbs.Surface((3, 3), (k, k), np.stack([x, y, np.zeros_like(x)], -1))
+    r = ops.change_area(flat, 0.9, method="lbfgs", max_iterations=20, weights=False)
+    assert r.metrics["constraint_violation"] > 1e-3
+    assert r.metrics["area_result"] >= 1.0 - 1e-9  # never below the plane's area, 1
+    assert "NOT reached" in r.verdict

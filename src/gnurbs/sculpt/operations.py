@@ -627,8 +627,21 @@ def change_area(
         geometry=g,
         steps=[Step(name="least motion", result=res)],
         metrics=m,
+        verdict=_area_verdict(m),
         fixed=fx,
         color="weights",
+    )
+
+
+def _area_verdict(m: dict[str, float]) -> str:
+    """Say when the target area was not reached (e.g. below the fixed boundary's minimal area)."""
+    if m["constraint_violation"] <= 1e-8 * max(1.0, m["area_target"]):
+        return ""
+    return (
+        f"the target area {m['area_target']:.6g} was NOT reached: the result has "
+        f"{m['area_result']:.6g} (violation {m['constraint_violation']:.3g}); with the fixed "
+        "control points held, areas below the minimal surface they span (or beyond what the "
+        "free ones can reach) are infeasible"
     )
 
 
