@@ -313,7 +313,15 @@ def _move_verdict(m: dict[str, float]) -> str:
 
 
 def _move(
-    name: str, method: str, max_iterations: int, cb: Any, geometry: Any, **kw: Any
+    name: str,
+    method: str,
+    max_iterations: int,
+    cb: Any,
+    geometry: Any,
+    *,
+    normal: Any = None,
+    curvature: tuple[str, float] | None = None,
+    keep_area: bool = False,
 ) -> SculptResult:
     s = weighted_surface() if geometry is None else _user_surface(geometry)
     u, v = FIG11_POINT if geometry is None else _middle(s)
@@ -326,7 +334,9 @@ def _move(
         max_iterations=max_iterations,
         callback=cb,
         name=name,
-        **kw,
+        normal=normal,
+        curvature=curvature,
+        keep_area=keep_area,
     )
     return _with(r, _move_verdict(r.metrics))
 

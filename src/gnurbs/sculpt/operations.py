@@ -326,15 +326,21 @@ def _optimize(
 
 
 def _opts(
-    method: str, max_iterations: int, callback: Any, constraints: Any = (), **more: Any
+    method: str,
+    max_iterations: int,
+    callback: Any,
+    constraints: Any = (),
+    *,
+    gtol: float | None = None,
 ) -> dict[str, Any]:
-    out = {
+    out: dict[str, Any] = {
         "method": method,
         "max_iterations": max_iterations,
         "callback": callback,
         "constraints": tuple(constraints),
     }
-    out.update(more)
+    if gtol is not None:
+        out["gtol"] = gtol
     return out
 
 
