@@ -20,8 +20,10 @@ from . import properties as properties
 from ._errors import (
     ControlPointError,
     DegreeError,
+    FormatError,
     GnurbsError,
     KnotVectorError,
+    MissingDependencyError,
     OperationError,
     ParameterError,
     SchemaError,
@@ -80,14 +82,16 @@ __all__ = [
     "ShapeError",
     "SchemaError",
     "OperationError",
+    "FormatError",
+    "MissingDependencyError",
     "__version__",
 ]
 
 
 def __getattr__(name: str):
-    """Lazy subpackages ``gnurbs.io``, ``gnurbs.energy`` and ``gnurbs.fit``."""
+    """Lazy subpackages ``gnurbs.io``, ``gnurbs.interop``, ``gnurbs.energy`` and ``gnurbs.fit``."""
     import importlib
 
-    if name in ("io", "energy", "fit"):
+    if name in ("io", "interop", "energy", "fit"):
         return importlib.import_module(f".{name}", __name__)
     raise AttributeError(f"module 'gnurbs' has no attribute {name!r}")

@@ -17,6 +17,8 @@ __all__ = [
     "ShapeError",
     "SchemaError",
     "OperationError",
+    "FormatError",
+    "MissingDependencyError",
 ]
 
 
@@ -54,3 +56,20 @@ class SchemaError(GnurbsError):
 
 class OperationError(GnurbsError):
     """An operation cannot be applied to this geometry (e.g. an affine map on a GNURBS)."""
+
+
+class FormatError(GnurbsError):
+    """A file cannot be read or written in its format.
+
+    Raised for an unknown file extension, a file the format's library cannot
+    parse (truncated, malformed, 0 bytes), and an entity gnurbs cannot
+    represent in (or read from) that format; the message names the file, the
+    entity and the rule.
+    """
+
+
+class MissingDependencyError(GnurbsError, ImportError):
+    """An optional dependency is not installed; the message says what to install.
+
+    Both a :class:`GnurbsError` (a ``ValueError``) and an :class:`ImportError`.
+    """
