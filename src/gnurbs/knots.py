@@ -30,6 +30,9 @@ __all__ = [
     "clamped",
     "periodic_knots",
     "is_periodic",
+    "cyclic_structure",
+    "periodic_window",
+    "wrap_parameters",
     "uniform_parameters",
     "chord_length_parameters",
     "centripetal_parameters",
@@ -251,53 +254,253 @@ def clamped_uniform(
 
 
 def periodic_knots(
-    n_unique: int, degree: int, domain: tuple[float, float] = (0.0, 1.0)
+    n_unique: int,
+    degree: int,
+    domain: tuple[float, float] = (0.0, 1.0),
+    *,
+    continuity: int | None = None,
 ) -> NDArray[np.float64]:
     """Uniform unclamped knot vector of a closed (periodic) spline.
 
     A periodic spline of degree ``p`` with ``n_unique`` distinct control points
-    is stored with ``n_ctrl = n_unique + p`` control points, the last ``p``
-    repeating the first ``p``; its knot vector has uniform spacing, so the
-    cyclic relation ``knots[i + n_unique] - knots[i] = period`` holds and the
-    curve is ``C^(p-1)`` across the seam. The domain is
-    ``[knots[p], knots[n_ctrl]] = domain``.
+    and seam continuity ``C^r`` is stored with ``n_ctrl = n_unique + r + 1``
+    control points, the last ``r + 1`` repeating the first ``r + 1``. One
+    period holds ``n_unique`` knots: the seam ``domain[0]`` with multiplicity
+    ``m = p - r`` and ``n_unique - m`` uniformly spaced simple knots; the
+    cyclic relation ``knots[i + n_unique] - knots[i] = period`` holds
+    (:func:`periodic_window`). The default ``r = p - 1`` gives the uniform
+    vector ``domain[0] + h * (-p .. n_unique + p)``, ``h = period / n_unique``.
+
+    Parameters
+    ----------
+    n_unique : int
+        Number of distinct control points ``L >= degree + 1``.
+    degree : int
+    domain : (float, float)
+        ``(a, a + period)``.
+    continuity : int, optional
+        Seam continuity ``0 <= r <= degree - 1`` (default ``degree - 1``).
 
     Returns
     -------
-    knots : ndarray, shape (n_unique + 2 * degree + 1,)
+    knots : ndarray, shape (n_unique + r + degree + 2,)
 
     >>> periodic_knots(4, 2).tolist()
     [-0.5, -0.25, 0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5]
+    >>> periodic_knots(5, 2, continuity=0).tolist()
+    [-0.25, 0.0, 0.0, 0.25, 0.5, 0.75, 1.0, 1.0, 1.25]
     """
     p = validate_degree(degree)
+    r = p - 1 if continuity is None else _check_continuity(continuity, p)
     if n_unique < max(p, 1) + 1 and not (p == 0 and n_unique >= 1):
         raise KnotVectorError(
             f"n_unique must be at least degree + 1 = {p + 1} for a periodic spline: got {n_unique}"
         )
     a, b = float(domain[0]), float(domain[1])
-    h = (b - a) / n_unique
-    return _frozen(a + h * np.arange(-p, n_unique + p + 1, dtype=np.float64))
+    if not a < b:
+        raise KnotVectorError(f"domain must satisfy a < b: got {domain}")
+    if r == p - 1:
+        h = (b - a) / n_unique
+        return _frozen(a + h * np.arange(-p, n_unique + p + 1, dtype=np.float64))
+    m = p - r
+    n_spans = n_unique - m + 1
+    inner = a + (b - a) * np.arange(1, n_spans) / n_spans
+    return periodic_window(np.concatenate([np.full(m, a), inner, [b]]), p)
 
 
-def is_periodic(knots: ArrayLike, degree: int, *, rtol: float = 1e-12) -> bool:
-    """True when the knot spacing is cyclic with the period of the domain.
+def _check_continuity(continuity: Any, degree: int) -> int:
+    if isinstance(continuity, bool) or not isinstance(continuity, int | np.integer):
+        raise KnotVectorError(f"continuity must be an integer: got {continuity!r}")
+    if not 0 <= continuity <= degree - 1:
+        raise KnotVectorError(
+            f"continuity must satisfy 0 <= continuity <= degree - 1 = {degree - 1}: "
+            f"got {int(continuity)}"
+        )
+    return int(continuity)
 
-    With ``n_ctrl = len(knots) - degree - 1`` and ``n_unique = n_ctrl - degree``,
-    checks ``knots[i + n_unique] - knots[i] == knots[n_ctrl] - knots[degree]`` for
-    every valid ``i``.
 
-    >>> is_periodic(periodic_knots(5, 3), 3)
+def periodic_window(period_knots: ArrayLike, degree: int) -> NDArray[np.float64]:
+    """Stored knot vector of a periodic spline from the knots of one period.
+
+    ``period_knots = [t_0, ..., t_L]`` lists the knots of one period
+    ``[a, a + T)`` with multiplicity, followed by ``t_L = a + T``; the seam
+    ``a = t_0`` appears ``m`` times at the start (``1 <= m <= degree``), giving
+    ``C^(p - m)`` continuity across it. The infinite sequence
+    ``tau_{i + L} = tau_i + T`` is cut to the window used by :class:`gnurbs.Curve`:
+    ``n_ctrl + degree + 1`` knots with ``n_ctrl = L + p - m + 1``, ``tau_p = a``
+    the last copy of the seam, domain ``[a, a + T]`` (de Boor's periodic
+    splines; the layout of splipy's periodic bases).
+
+    Parameters
+    ----------
+    period_knots : array_like, shape (L + 1,)
+        Non-decreasing, ``t_L > t_0``, ``t_L`` not a knot of the period
+        (``t_{L-1} < t_L``).
+    degree : int
+
+    Returns
+    -------
+    knots : ndarray, shape (L + 2 * degree - m + 2,)
+
+    Raises
+    ------
+    KnotVectorError
+        If the period knots are not non-decreasing, the seam multiplicity is
+        outside ``[1, degree]``, a knot exceeds multiplicity ``degree``, or
+        there are fewer than ``degree + 1`` knots in the period.
+
+    splipy's ``BSplineBasis(3, [-1, 0, 0, 1, 2, 3, 4, 4, 5], periodic=0)``:
+
+    >>> periodic_window([0, 0, 1, 2, 3, 4], 2).tolist()
+    [-1.0, 0.0, 0.0, 1.0, 2.0, 3.0, 4.0, 4.0, 5.0]
+    """
+    p = validate_degree(degree)
+    t = _period_knots(period_knots)
+    L = t.size - 1
+    a, b = float(t[0]), float(t[-1])
+    m = int(np.count_nonzero(t == a))
+    if t[-2] == b:
+        raise KnotVectorError(
+            f"period_knots must end with one copy of the period end {b!r} (its copies "
+            "belong to the seam at the start)"
+        )
+    if not 1 <= m <= p:
+        raise KnotVectorError(
+            f"period_knots: the seam {a!r} has multiplicity {m}; a periodic spline of degree "
+            f"{p} needs 1 <= multiplicity <= degree"
+        )
+    _, mults = unique_knots(t[:-1])
+    if mults.max() > p:
+        raise KnotVectorError(f"period_knots: a knot exceeds multiplicity degree = {p}")
+    if L < p + 1:
+        raise KnotVectorError(
+            f"period_knots must hold at least degree + 1 = {p + 1} knots of one period: got {L}"
+        )
+    period = b - a
+    s = p - m + 1
+    n_ctrl = L + p - m + 1
+    j = np.arange(n_ctrl + p + 1) - s
+    q, r = np.divmod(j, L)
+    out = t[r] + q * period
+    inside = (j >= 0) & (j <= L)
+    out[inside] = t[j[inside]]
+    return _frozen(np.maximum.accumulate(out))
+
+
+def _period_knots(period_knots: ArrayLike) -> NDArray[np.float64]:
+    try:
+        t = np.array(period_knots, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise KnotVectorError(f"period_knots must be an array of real numbers: {exc}") from None
+    if t.ndim != 1 or t.size < 2:
+        raise KnotVectorError(f"period_knots must be one-dimensional with >= 2 entries: {t.shape}")
+    if not np.all(np.isfinite(t)):
+        raise KnotVectorError("period_knots must be finite")
+    dec = np.flatnonzero(np.diff(t) < 0)
+    if dec.size:
+        i = int(dec[0]) + 1
+        raise KnotVectorError(
+            f"period_knots must be non-decreasing: period_knots[{i}]={float(t[i])!r} < "
+            f"period_knots[{i - 1}]={float(t[i - 1])!r}"
+        )
+    return t
+
+
+def cyclic_structure(
+    knots: ArrayLike, degree: int, *, rtol: float = 1e-12
+) -> tuple[int, float] | None:
+    """``(L, T)`` when ``knots`` is a window of an ``L``-periodic knot sequence, else None.
+
+    With domain ``[a, b] = [knots[p], knots[n_ctrl]]``, ``T = b - a`` and ``L``
+    the number of knots in ``[a, b)``: the relation ``knots[i + L] - knots[i] = T``
+    holds for every valid ``i`` (to ``rtol * max(T, 1)``), ``L >= degree + 1``,
+    ``n_ctrl > L`` and the seam ``a`` has multiplicity ``1 .. degree``. Whether
+    the geometry is periodic also needs its last ``n_ctrl - L`` control rows to
+    repeat the first (:attr:`gnurbs.Curve.is_periodic`).
+
+    >>> cyclic_structure([-3, -2, -1, 0, 1, 2, 2.5, 4, 5, 6, 7, 8, 9, 9.5], 3)
+    (7, 7.0)
+    >>> cyclic_structure([0, 0, 0, 1, 1, 1], 2) is None
     True
     """
     k = np.asarray(knots, dtype=np.float64)
     p = degree
     n_ctrl = k.size - p - 1
-    n_unique = n_ctrl - p
-    if n_unique < 1:
-        return False
-    period = k[n_ctrl] - k[p]
-    d = k[n_unique:] - k[: k.size - n_unique]
-    return bool(np.allclose(d, period, rtol=0.0, atol=rtol * max(abs(period), 1.0)))
+    if n_ctrl < 1 or p < 1:
+        return None
+    a, b = float(k[p]), float(k[n_ctrl])
+    period = b - a
+    if not period > 0:
+        return None
+    tol = rtol * max(abs(period), 1.0)
+    L = int(np.count_nonzero((k >= a - tol) & (k < b - tol)))
+    if L < p + 1 or L >= n_ctrl:
+        return None
+    m = max(
+        int(np.count_nonzero(np.abs(k - a) <= tol)), int(np.count_nonzero(np.abs(k - b) <= tol))
+    )
+    if not 1 <= m <= p:
+        return None
+    d = k[L:] - k[: k.size - L]
+    if not bool(np.all(np.abs(d - period) <= tol)):
+        return None
+    return L, period
+
+
+def is_periodic(knots: ArrayLike, degree: int, *, rtol: float = 1e-12) -> bool:
+    """True when the knot vector is cyclic with the period of the domain.
+
+    The knots are a window of a periodic sequence ``knots[i + L] - knots[i] = T``
+    (:func:`cyclic_structure`), with any seam multiplicity ``1 .. degree``.
+
+    >>> is_periodic(periodic_knots(5, 3), 3), is_periodic(periodic_knots(5, 3, continuity=0), 3)
+    (True, True)
+    """
+    return cyclic_structure(knots, degree, rtol=rtol) is not None
+
+
+def wrap_parameters(u: ArrayLike, domain: tuple[float, float], *, name: str = "u") -> Any:
+    """Map parameters into the period ``[a, b)`` of a periodic direction: ``a + (u - a) mod T``.
+
+    Parameters already in the closed domain ``[a, b]`` are returned unchanged
+    (``b`` keeps evaluating as the end of the last span). NumPy input is
+    checked (finite); JAX input is wrapped with ``jax.numpy``.
+
+    Parameters
+    ----------
+    u : array_like, shape (m,)
+    domain : (float, float)
+
+    Returns
+    -------
+    ndarray, shape (m,)
+
+    Raises
+    ------
+    ParameterError
+        If a NumPy parameter is NaN or infinite.
+
+    >>> wrap_parameters([7.125, -0.5, 7.0], (0.0, 7.0)).tolist()
+    [0.125, 6.5, 7.0]
+    """
+    a, b = domain
+    period = b - a
+    if not isinstance(u, np.ndarray | float | int | list | tuple | np.floating):
+        import jax.numpy as jnp
+
+        x = jnp.asarray(u, dtype=jnp.float64)
+        inside = (x >= a) & (x <= b)
+        return jnp.where(inside, x, a + jnp.mod(x - a, period))
+    x = np.asarray(u, dtype=np.float64)
+    if x.size and a <= x.min() and x.max() <= b:
+        return x
+    bad = ~np.isfinite(x)
+    if bad.any():
+        i = int(np.flatnonzero(bad.reshape(-1))[0])
+        raise ParameterError(f"{name} must be finite: {name}[{i}]={x.reshape(-1)[i]}")
+    out = a + np.mod(x - a, period)
+    out = np.where((x >= a) & (x <= b), x, np.minimum(out, b))
+    return out
 
 
 def uniform_parameters(m: int, domain: tuple[float, float] = (0.0, 1.0)) -> NDArray[np.float64]:
