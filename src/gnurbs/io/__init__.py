@@ -1,8 +1,23 @@
-"""Reading and writing geometry.
+"""Reading and writing geometry, the format chosen by the file extension.
 
-JSON (:mod:`gnurbs.io.json`, schema in ``docs/schema.md``) is the canonical,
-lossless format. Later formats (STEP, IGES, meshes) will live next to it, each
-importing its optional dependency inside the functions that need it.
+============  ==================  =====================================================
+format        extensions          through
+============  ==================  =====================================================
+JSON          ``.json``           :mod:`gnurbs.io.json` (canonical, lossless, strict)
+STEP          ``.step .stp``      OpenCASCADE (``gnurbs[cad]``), exact digits
+IGES          ``.iges .igs``      written by gnurbs (entities 126/128), read by OpenCASCADE
+Rhino         ``.3dm``            rhino3dm (``gnurbs[cad]``)
+meshes        ``.stl .obj .ply``  meshio (``gnurbs[mesh]``), from a tessellation with a
+              ``.vtk .vtu``       sag tolerance and a maximum edge length
+============  ==================  =====================================================
+
+:func:`save` and :func:`load` dispatch by extension; :func:`read` returns a
+:class:`ReadResult` (items, trimmed-face flags, the file's notes). Errors: an
+unknown extension or a file the format cannot parse or hold raises
+:class:`~gnurbs.FormatError`; a missing optional library raises
+:class:`~gnurbs.MissingDependencyError` naming what to install. Every write
+goes to a temporary file renamed over the target, so a failed write leaves no
+half-written file. Optional libraries are imported only when their format is used.
 
 Examples
 --------
@@ -15,8 +30,16 @@ Examples
 
 from __future__ import annotations
 
+import importlib
+import os
+import warnings
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
 from . import json as json
-from .json import SCHEMA_VERSION, dumps, from_document, load, loads, save, to_document
+from ._formats import FORMATS, Format, ReadResult, TrimmedFaceWarning, atomic_write, format_for
+from .json import SCHEMA_VERSION, dumps, from_document, loads, to_document
 
 __all__ = [
     "SCHEMA_VERSION",
@@ -24,7 +47,96 @@ __all__ = [
     "loads",
     "save",
     "load",
+    "read",
     "to_document",
     "from_document",
     "json",
+    "FORMATS",
+    "Format",
+    "ReadResult",
+    "TrimmedFaceWarning",
+    "format_for",
 ]
+
+
+def _module(fmt: Format) -> Any:
+    return importlib.import_module(f".{fmt.module}", __name__)
+
+
+def save(
+    obj: Any,
+    path: str | os.PathLike[str],
+    *,
+    sag: float | None = None,
+    max_edge: float | None = None,
+) -> Path:
+    """Write a curve, a surface or a list of them; the format follows the extension.
+
+    Parameters
+    ----------
+    obj : Curve, Surface, Mesh or sequence of them
+        CAD formats hold curves and surfaces (a GNURBS as its exact NURBS, noted
+        in the file); mesh formats hold surfaces (tessellated) and meshes.
+    path : str or path-like
+    sag, max_edge : float, keyword-only, optional
+        Mesh formats only: the chord-height tolerance and the maximum edge
+        length of the tessellation (see :func:`gnurbs.algorithms.tessellate.tessellate`).
+
+    Returns
+    -------
+    Path
+        The written path.
+
+    Raises
+    ------
+    FormatError
+        Unknown extension, or an object the format cannot hold.
+    MissingDependencyError
+        The format's library is not installed.
+    """
+    fmt = format_for(path)
+    if not fmt.mesh and (sag is not None or max_edge is not None):
+        raise TypeError(f"sag and max_edge apply to mesh formats only, not to {fmt.name}")
+    if fmt.name == "json":
+        text = dumps(list(obj) if isinstance(obj, list | tuple) else obj)
+        return atomic_write(path, lambda tmp: tmp.write_text(text, encoding="utf-8"))
+    items = list(obj) if isinstance(obj, Sequence) else [obj]
+    mod = _module(fmt)
+    if fmt.mesh:
+        return atomic_write(path, lambda tmp: mod.write(items, tmp, sag=sag, max_edge=max_edge))
+    return atomic_write(path, lambda tmp: mod.write(items, tmp))
+
+
+def read(path: str | os.PathLike[str]) -> ReadResult:
+    """Everything a file holds, with trimmed-face flags and notes (see :class:`ReadResult`).
+
+    A trimmed face comes in as its underlying (untrimmed) surface, flagged in
+    ``trimmed`` and announced by a :class:`TrimmedFaceWarning`.
+    """
+    return _read(path, 3)
+
+
+def _read(path: str | os.PathLike[str], stacklevel: int) -> ReadResult:
+    fmt = format_for(path)
+    p = Path(path)
+    if fmt.name == "json":
+        value = json.load(p)
+        items = tuple(value) if isinstance(value, list) else (value,)
+        return ReadResult(items, (False,) * len(items), ("",) * len(items), "json")
+    if not p.is_file():
+        raise FileNotFoundError(f"{p}: no such file")
+    result = _module(fmt).read(p)
+    cut = [i for i, t in enumerate(result.trimmed) if t]
+    if cut:
+        warnings.warn(
+            f"{p}: {len(cut)} trimmed face(s) (items {cut[:10]}): their underlying surfaces "
+            "were loaded and the trimming curves dropped (ReadResult.trimmed flags them)",
+            TrimmedFaceWarning,
+            stacklevel=stacklevel,
+        )
+    return result
+
+
+def load(path: str | os.PathLike[str]) -> Any:
+    """The curve or surface of a file, or a list when it holds several (see :func:`read`)."""
+    return _read(path, 3).value

@@ -1,0 +1,210 @@
+"""The format registry, the result of a read, atomic writes and the metadata gnurbs records.
+
+Every format is a :class:`Format`: a name, its file extensions, the module
+that reads and writes it and the optional dependency it needs. Files are
+written through :func:`atomic_write` (a temporary file in the target's
+folder, renamed over the target only once complete), so a failing write
+never leaves a half-written file.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import tempfile
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .. import Curve, Surface
+from .._errors import FormatError, GnurbsError
+
+__all__ = [
+    "Format",
+    "FORMATS",
+    "ReadResult",
+    "TrimmedFaceWarning",
+    "format_for",
+    "atomic_write",
+    "describe_item",
+    "parse_descriptions",
+    "prepare_for_cad",
+]
+
+
+class TrimmedFaceWarning(UserWarning):
+    """A face was trimmed: its underlying surface was loaded and the trimming curves dropped."""
+
+
+@dataclass(frozen=True)
+class Format:
+    """A file format: ``name``, ``extensions`` (lower case, dot included), the module."""
+
+    name: str
+    extensions: tuple[str, ...]
+    module: str
+    install: str
+    mesh: bool = False
+
+
+FORMATS: tuple[Format, ...] = (
+    Format("json", (".json",), "json", ""),
+    Format("step", (".step", ".stp"), "step", "pip install 'gnurbs[cad]'"),
+    Format("iges", (".iges", ".igs"), "iges", "pip install 'gnurbs[cad]'"),
+    Format("3dm", (".3dm",), "rhino", "pip install 'gnurbs[cad]'"),
+    Format("stl", (".stl",), "mesh", "pip install 'gnurbs[mesh]'", mesh=True),
+    Format("obj", (".obj",), "mesh", "pip install 'gnurbs[mesh]'", mesh=True),
+    Format("ply", (".ply",), "mesh", "pip install 'gnurbs[mesh]'", mesh=True),
+    Format("vtk", (".vtk",), "mesh", "pip install 'gnurbs[mesh]'", mesh=True),
+    Format("vtu", (".vtu",), "mesh", "pip install 'gnurbs[mesh]'", mesh=True),
+)
+"""Every format gnurbs reads and writes, chosen by file extension."""
+
+
+def format_for(path: str | os.PathLike[str]) -> Format:
+    """The :class:`Format` of a path by its extension (case-insensitive).
+
+    Raises
+    ------
+    FormatError
+        For an extension no format claims; the message lists the known ones.
+
+    Examples
+    --------
+    >>> format_for("part.STP").name
+    'step'
+    """
+    ext = Path(path).suffix.lower()
+    for f in FORMATS:
+        if ext in f.extensions:
+            return f
+    known = ", ".join(e for f in FORMATS for e in f.extensions)
+    raise FormatError(f"{path}: unknown file extension {ext!r}: gnurbs reads and writes {known}")
+
+
+@dataclass(frozen=True)
+class ReadResult:
+    """What a file held, with what gnurbs had to say about each item.
+
+    Attributes
+    ----------
+    items : tuple of Curve, Surface or Mesh
+        In file order (faces of a solid one after another).
+    trimmed : tuple of bool
+        ``True`` where an item is the underlying surface of a trimmed face whose
+        trimming curves were dropped.
+    notes : tuple of str
+        Per item: the name or description the file gave it ("" when none), e.g.
+        ``"gnurbs: exact NURBS of a GNURBS ..."``.
+    format : str
+        The :class:`Format` name.
+    """
+
+    items: tuple[Any, ...]
+    trimmed: tuple[bool, ...]
+    notes: tuple[str, ...]
+    format: str
+
+    @property
+    def value(self) -> Any:
+        """The single item, or a list of the items when there are several (as ``load``)."""
+        return self.items[0] if len(self.items) == 1 else list(self.items)
+
+
+def atomic_write(path: str | os.PathLike[str], write: Callable[[Path], object]) -> Path:
+    """Call ``write(tmp)`` on a temporary file beside ``path``, then rename it to ``path``.
+
+    The temporary file keeps ``path``'s extension (libraries choose formats by
+    it). On any failure it is removed and ``path`` is left as it was.
+    """
+    target = Path(path)
+    fd, name = tempfile.mkstemp(
+        dir=target.parent if str(target.parent) else ".",
+        prefix=f".{target.stem}.",
+        suffix=target.suffix,
+    )
+    os.close(fd)
+    tmp = Path(name)
+    try:
+        write(tmp)
+        if not tmp.exists() or tmp.stat().st_size == 0:
+            raise FormatError(f"{target}: the writer produced no data")
+        os.replace(tmp, target)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+    return target
+
+
+# --------------------------------------------------------------------------- metadata
+
+_NOTE = re.compile(r"gnurbs item (\d+): ([^;'\n]*)")
+
+
+def prepare_for_cad(obj: Curve | Surface, where: str) -> tuple[Curve | Surface, str]:
+    """The NURBS a CAD format stores for ``obj`` (3-D) and the note that describes it.
+
+    A GNURBS becomes its exact NURBS equivalent (``to_nurbs()``, degree ``k * p``);
+    curves of dimension 1 or 2 get zero coordinates up to 3 (the note records the
+    dimension, so gnurbs reads them back at their own dimension).
+
+    Raises
+    ------
+    FormatError
+        For a dimension above 3 or an object that is not a curve or a surface.
+    """
+    if not isinstance(obj, Curve | Surface):
+        raise FormatError(
+            f"{where}: cannot write {type(obj).__name__}: expected a Curve or Surface"
+        )
+    if obj.dim > 3 or (isinstance(obj, Surface) and obj.dim != 3):
+        raise FormatError(
+            f"{where}: a {type(obj).__name__.lower()} of dim={obj.dim} cannot be written to a CAD "
+            "format (3-D geometry; curves may also be 1-D or 2-D)"
+        )
+    geom = obj.to_nurbs() if obj.is_gnurbs else obj
+    note = describe_item(obj, geom)
+    if geom.dim < 3:
+        cp = np.asarray(geom.control_points, dtype=np.float64)
+        cp = np.concatenate([cp, np.zeros((cp.shape[0], 3 - geom.dim))], axis=1)
+        geom = Curve(geom.degree, geom.knots, cp, geom.weights)  # type: ignore[union-attr]
+    return geom, note
+
+
+def describe_item(obj: Curve | Surface, geom: Curve | Surface) -> str:
+    """The note of one written item, e.g. ``"surface, exact NURBS of a GNURBS, ..."``."""
+    name = type(obj).__name__.lower()
+    deg = (lambda g: g.degree) if isinstance(obj, Curve) else (lambda g: tuple(g.degrees))
+    if obj.is_gnurbs:
+        text = (
+            f"{name}, exact NURBS equivalent of a GNURBS (Taheri et al. Sec. 2.1): degree "
+            f"{deg(obj)} -> {deg(geom)}, {obj.n_weight_columns} weight columns"
+        )
+    else:
+        text = f"{name}, {'NURBS' if obj.is_rational else 'B-spline'}"
+    return f"{text}, dim {obj.dim}"
+
+
+def parse_descriptions(text: str) -> dict[int, str]:
+    """``{index: note}`` of the ``gnurbs item i: note`` records found in a file's text."""
+    return {int(m.group(1)): m.group(2).strip() for m in _NOTE.finditer(text)}
+
+
+def restore_dim(obj: Any, note: str) -> Any:
+    """Drop the zero coordinates a 1-D or 2-D curve got on the way out (see the note)."""
+    m = re.search(r"dim (\d)\b", note)
+    if not (m and isinstance(obj, Curve)) or int(m.group(1)) >= obj.dim:
+        return obj
+    dim = int(m.group(1))
+    cp = np.asarray(obj.control_points)
+    if np.any(cp[:, dim:] != 0.0):
+        return obj
+    return Curve(obj.degree, obj.knots, cp[:, :dim], obj.weights)
+
+
+def reraise_as_format_error(exc: GnurbsError, path: Any, entity: str) -> FormatError:
+    """A :class:`FormatError` naming the file and the entity for an error raised inside."""
+    return FormatError(f"{path}: {entity}: {exc}")

@@ -1,0 +1,184 @@
+"""Rhino ``.3dm`` curves, surfaces and Brep faces through ``rhino3dm`` (OpenNURBS).
+
+OpenNURBS stores ``n_ctrl + degree - 1`` knots (the two outermost knots of the
+classic vector are dropped: no basis function over the domain depends on
+them) and rational control points homogeneously, ``(w x, w y, w z, w)``; both
+are float64, so a round trip is exact. Writing adds each object with the user
+text ``gnurbs = "gnurbs item i: ..."`` (what it is: a GNURBS is written as its
+exact NURBS equivalent, and 1-D or 2-D curves get zero coordinates up to 3).
+
+Reading: ``NurbsCurve`` / ``NurbsSurface`` as they are, other curves and
+surfaces through their exact ``ToNurbsCurve`` / ``ToNurbsSurface``
+(OpenNURBS), Breps and extrusions face by face: a face with non-trivial
+trimming loads its underlying surface and is flagged as trimmed.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .. import Curve, Surface
+from .._errors import FormatError, GnurbsError, MissingDependencyError
+from ._formats import ReadResult, prepare_for_cad, restore_dim
+
+__all__ = ["write", "read", "rhino_module"]
+
+_KEY = "gnurbs"
+
+
+def rhino_module() -> Any:
+    """The ``rhino3dm`` module, or :class:`MissingDependencyError` saying what to install."""
+    import importlib
+
+    try:
+        return importlib.import_module("rhino3dm")
+    except ImportError:
+        raise MissingDependencyError(
+            "rhino3dm is not installed: pip install 'gnurbs[cad]' (or: pip install rhino3dm)"
+        ) from None
+
+
+def _to_rhino_curve(r: Any, c: Curve) -> Any:
+    n, p = c.n_ctrl, c.degree
+    out = r.NurbsCurve(3, c.is_rational, p + 1, n)
+    for i, x in enumerate(np.asarray(c.knots)[1:-1].tolist()):
+        out.Knots[i] = x
+    h = _homogeneous4(c)
+    for i, row in enumerate(h.tolist()):
+        out.Points[i] = r.Point4d(*row)
+    return out
+
+
+def _to_rhino_surface(r: Any, s: Surface) -> Any:
+    (nu, nv), (p, q) = s.n_ctrl, s.degrees
+    out = r.NurbsSurface.Create(3, s.is_rational, p + 1, q + 1, nu, nv)
+    for knots, target in ((s.knots[0], out.KnotsU), (s.knots[1], out.KnotsV)):
+        for i, x in enumerate(np.asarray(knots)[1:-1].tolist()):
+            target[i] = x
+    h = _homogeneous4(s)
+    for i in range(nu):
+        for j in range(nv):
+            out.Points[i, j] = r.Point4d(*h[i, j].tolist())
+    return out
+
+
+def _homogeneous4(g: Curve | Surface) -> Any:
+    cp = np.asarray(g.control_points, dtype=np.float64)
+    w = np.ones(cp.shape[:-1]) if g.weights is None else np.asarray(g.weights, dtype=np.float64)
+    return np.concatenate([cp * w[..., None], w[..., None]], axis=-1)
+
+
+def write(items: list[Any], path: str | os.PathLike[str]) -> None:
+    """Write curves and surfaces to a ``.3dm`` file (see the module docstring)."""
+    r = rhino_module()
+    model = r.File3dm()
+    for i, obj in enumerate(items):
+        geom, note = prepare_for_cad(obj, f"{path}: item {i}")
+        rg = _to_rhino_curve(r, geom) if isinstance(geom, Curve) else _to_rhino_surface(r, geom)
+        if not rg.IsValid:
+            raise FormatError(f"{path}: item {i}: OpenNURBS rejects it as invalid geometry")
+        attributes = r.ObjectAttributes()
+        text = f"gnurbs item {i}: {note}"
+        attributes.SetUserString(_KEY, text)
+        rg.SetUserString(_KEY, text)
+        if isinstance(geom, Curve):
+            model.Objects.AddCurve(rg, attributes)
+        else:
+            model.Objects.AddSurface(rg, attributes)
+    if not model.Write(str(path), 0):
+        raise FormatError(f"{path}: rhino3dm could not write the file")
+
+
+def _knots(rk: Any) -> Any:
+    k = np.array([rk[i] for i in range(len(rk))], dtype=np.float64)
+    return np.concatenate([k[:1], k, k[-1:]])
+
+
+def curve_from_rhino(nc: Any) -> Curve:
+    """The exact gnurbs curve of a rhino3dm ``NurbsCurve``."""
+    pts = [nc.Points[i] for i in range(len(nc.Points))]
+    h = np.array([[p.X, p.Y, p.Z, p.W] for p in pts], dtype=np.float64)
+    w = h[:, 3] if nc.IsRational else None
+    cp = h[:, :3] / h[:, 3:] if nc.IsRational else h[:, :3]
+    return Curve(int(nc.Order) - 1, _knots(nc.Knots), cp, w)
+
+
+def surface_from_rhino(ns: Any) -> Surface:
+    """The exact gnurbs surface of a rhino3dm ``NurbsSurface``."""
+    nu, nv = int(ns.Points.CountU), int(ns.Points.CountV)
+    h = np.empty((nu, nv, 4))
+    for i in range(nu):
+        for j in range(nv):
+            p = ns.Points.GetControlPoint(i, j)
+            h[i, j] = (p.X, p.Y, p.Z, p.W)
+    rational = bool(ns.IsRational)
+    cp = h[..., :3] / h[..., 3:] if rational else h[..., :3]
+    knots = (_knots(ns.KnotsU), _knots(ns.KnotsV))
+    return Surface(
+        (int(ns.OrderU) - 1, int(ns.OrderV) - 1), knots, cp, h[..., 3] if rational else None
+    )
+
+
+def _brep_faces(brep: Any) -> list[tuple[Any, bool]]:
+    out = []
+    for i in range(len(brep.Faces)):
+        face = brep.Faces[i]
+        single = face.DuplicateFace(False)
+        trimmed = not bool(single.IsSurface) if single is not None else True
+        out.append((face.UnderlyingSurface().ToNurbsSurface(), trimmed))
+    return out
+
+
+def _geometries(r: Any, geometry: Any, where: str) -> list[tuple[Any, bool]]:
+    """``(NurbsCurve or NurbsSurface, trimmed)`` of one 3dm object's geometry."""
+    if isinstance(geometry, r.NurbsCurve | r.NurbsSurface):
+        return [(geometry, False)]
+    if isinstance(geometry, r.Brep):
+        return _brep_faces(geometry)
+    if isinstance(geometry, r.Extrusion):
+        return _brep_faces(geometry.ToBrep(False))
+    if isinstance(geometry, r.Curve):
+        return [(geometry.ToNurbsCurve(), False)]
+    if isinstance(geometry, r.Surface):
+        return [(geometry.ToNurbsSurface(), False)]
+    raise FormatError(
+        f"{where}: a {type(geometry).__name__} is not a curve or a surface gnurbs can represent"
+    )
+
+
+def read(path: str | os.PathLike[str]) -> ReadResult:
+    """Every curve, surface and Brep face of a ``.3dm`` file, as a :class:`ReadResult`."""
+    r = rhino_module()
+    p = Path(path)
+    if p.stat().st_size == 0:
+        raise FormatError(f"{p}: empty file (0 bytes of 3dm data)")
+    model = r.File3dm.Read(str(p))
+    if model is None:
+        raise FormatError(f"{p}: rhino3dm cannot parse this 3dm file (truncated or another format)")
+    items, trimmed, notes = [], [], []
+    for k in range(len(model.Objects)):
+        obj = model.Objects[k]
+        where = f"{p}: object {k}"
+        note = obj.Attributes.GetUserString(_KEY) or obj.Geometry.GetUserString(_KEY) or ""
+        note = note.split(": ", 1)[1] if note.startswith("gnurbs item ") else note
+        for geom, cut in _geometries(r, obj.Geometry, where):
+            if geom is None:
+                raise FormatError(f"{where}: OpenNURBS gives no NURBS form of it")
+            try:
+                g = (
+                    curve_from_rhino(geom)
+                    if isinstance(geom, r.NurbsCurve)
+                    else surface_from_rhino(geom)
+                )
+            except GnurbsError as exc:
+                raise FormatError(f"{where}: {exc}") from None
+            items.append(restore_dim(g, note))
+            trimmed.append(cut)
+            notes.append(note or type(obj.Geometry).__name__)
+    if not items:
+        raise FormatError(f"{p}: the 3dm file holds no curve or surface")
+    return ReadResult(tuple(items), tuple(trimmed), tuple(notes), "3dm")
