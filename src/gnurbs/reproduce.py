@@ -27,17 +27,23 @@ Keys of ``--json`` (all errors are eq. 52 unless ``*_root``)::
               r_bezier_root, gr_bezier_root, gr_weights, gr_iterations,
               gr_converged}]
     table2: [{degree, n_ctrl, alpha, nurbs, gnurbs, gnurbs_ma, ma_strategy,
-              paper_nurbs, paper_gnurbs, ratio_nurbs, ratio_gnurbs,
-              nurbs_root, gnurbs_root, min_weight, iterations, converged}]
-    fig11: {levels: [{spans, n_ctrl, nurbs, gnurbs, gnurbs_ma}], rate_nurbs,
+              selected, remark, paper_nurbs, paper_gnurbs, ratio_nurbs,
+              ratio_gnurbs, nurbs_root, gnurbs_root, min_weight, iterations,
+              converged}]
+    fig11: {levels: [{spans, n_ctrl, nurbs, gnurbs, gnurbs_ma, selected,
+            remark}], rate_nurbs,
             rate_gnurbs, rate_{nurbs,gnurbs}_n_ctrl, rate_{nurbs,gnurbs}_h,
             rate_{nurbs,gnurbs}_h_finest, paper_rate_nurbs, paper_rate_gnurbs,
             ratio_rate_nurbs, ratio_rate_gnurbs}
     fig4: {weights, exact, paper, ratio}
     setup: {...}; variants: {"<experiment>[<setting>]": same structure}
 
-``gnurbs`` is the best 1st-GNURBS fit reached (Ma's method, then the
-nonlinear polish of eq. 36); ``gnurbs_ma`` is Ma's linear method alone.
+``gnurbs`` is the eq. 52 error of the 1st-GNURBS fit selected by the fitting
+objective a user has, the sum of squared residuals over the samples (eq. 36),
+between Ma's method followed by the nonlinear polish and Ma's method alone;
+``selected`` names it, ``remark`` (``None`` when they agree) says when the eq.
+52 error against the exact height would have chosen the other one; the
+selection never looks at that error. ``gnurbs_ma`` is Ma's linear method alone.
 
 Rates. The paper does not say how its Fig. 11 rates are measured.
 ``rate_nurbs`` / ``rate_gnurbs`` are the slopes of ``log error`` against
@@ -135,6 +141,30 @@ def rapid(phi: Height, alpha: float) -> Height:
     return z
 
 
+def _by_objective(fits: dict[str, Any]) -> tuple[str, Any, str | None]:
+    """The fit a user would keep: the least sum of squared residuals over the samples.
+
+    Selection uses only what a user has, the samples (the objective of eq. 36),
+    never the eq. 52 error against the exact height, which is the number
+    reported. Ties keep the first of ``fits``. Returns ``(name, fit, remark)``;
+    ``remark`` says when the eq. 52 error would have chosen another fit
+    (``None`` otherwise).
+    """
+    names = list(fits)
+    sq = {n: float(np.sum(np.square(fits[n].residual))) for n in names}
+    chosen = min(names, key=lambda n: sq[n])
+    by_error = min(names, key=lambda n: fits[n].error)
+    remark = None
+    if fits[by_error].error < fits[chosen].error:
+        remark = (
+            f"selected {chosen} by the residual over the samples ({sq[chosen]:.3e} < "
+            f"{sq[by_error]:.3e}); {by_error} has the lower eq. 52 error "
+            f"({fits[by_error].error:.3e} < {fits[chosen].error:.3e}), which needs the exact "
+            "height and is not used to choose"
+        )
+    return chosen, fits[chosen], remark
+
+
 def _ratio(ours: float, paper: float | None) -> float | None:
     return None if paper is None or paper == 0 else float(ours / paper)
 
@@ -220,8 +250,7 @@ def table2(
             max_nfev=max_nfev,
             min_weight=min_weight,
         )
-        if ma.error < best.error:  # the polish minimizes eq. 36, not eq. 52
-            best = ma
+        selected, best, remark = _by_objective({"Ma + polish": best, "Ma": ma})
         pn, pg = PAPER["table2"].get(p, (None, None)) if spans == 16 else (None, None)
         row: dict[str, Any] = {
             "degree": p,
@@ -230,6 +259,8 @@ def table2(
             "nurbs": lin.error,
             "gnurbs": best.error,
             "gnurbs_ma": ma.error,
+            "selected": selected,
+            "remark": remark,
             "ma_strategy": ma.extra["ma_strategy"],
             "paper_nurbs": pn,
             "paper_gnurbs": pg,
@@ -271,7 +302,7 @@ def fig11(
         lin = fit_linear(base, u, zs, exact=z)
         ma = fit_ma(base, u, zs, exact=z)
         pol = fit_ma(base, u, zs, exact=z, polish=True)
-        best = min(ma, pol, key=lambda r: r.error)
+        selected, best, remark = _by_objective({"Ma + polish": pol, "Ma": ma})
         out.append(
             {
                 "spans": s,
@@ -279,6 +310,8 @@ def fig11(
                 "nurbs": lin.error,
                 "gnurbs": best.error,
                 "gnurbs_ma": ma.error,
+                "selected": selected,
+                "remark": remark,
             }
         )
     res: dict[str, Any] = {"levels": out, "degree": degree}
@@ -363,6 +396,7 @@ def _print_table2(rows: list[dict[str, Any]], title: str) -> None:
             f"{_rt(r['ratio_nurbs'])}  | {_fmt(r['gnurbs'])}  {_fmt(r['paper_gnurbs'])}  "
             f"{_rt(r['ratio_gnurbs'])}  | {_fmt(r['gnurbs_ma'])} ({r['ma_strategy']})"
         )
+    _print_remarks([(f"degree {r['degree']}", r["remark"]) for r in rows])
 
 
 def _print_fig11(res: dict[str, Any], title: str) -> None:
@@ -373,6 +407,7 @@ def _print_fig11(res: dict[str, Any], title: str) -> None:
             f"  {r['spans']:>5} {r['n_ctrl']:>6}  {_fmt(r['nurbs'])}  {_fmt(r['gnurbs'])}  "
             f"{_fmt(r['gnurbs_ma'])}"
         )
+    _print_remarks([(f"{r['spans']} spans", r["remark"]) for r in res["levels"]])
     for key, name in (("nurbs", "NURBS"), ("gnurbs", "GNURBS")):
         print(
             f"  rate {name:<6}: {_rt(res[f'rate_{key}'])} in n_ctrl, finest two levels (paper "
@@ -381,6 +416,12 @@ def _print_fig11(res: dict[str, Any], title: str) -> None:
             f"{_rt(res[f'rate_{key}_h'])} in h = 1/spans; "
             f"{_rt(res[f'rate_{key}_h_finest'])} in h, finest two levels"
         )
+
+
+def _print_remarks(remarks: list[tuple[str, str | None]]) -> None:
+    for where, text in remarks:
+        if text:
+            print(f"  remark ({where}): {text}")
 
 
 def _print_fig4(res: dict[str, Any]) -> None:

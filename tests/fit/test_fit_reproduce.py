@@ -15,6 +15,8 @@ from fit_helpers import arc_angle, arc_speed, dense_fixed_lstsq, quad_error, rat
 
 from gnurbs import reproduce
 from gnurbs.domains import quarter_circle
+from gnurbs.fit import fit_ma
+from reference import basis_matrix
 
 
 def _independent_nurbs_error(degree: int, spans: int, z, points=None) -> float:
@@ -54,6 +56,8 @@ def test_table2_p2_alpha400_against_independent() -> None:
     assert rows[0]["nurbs"] == pytest.approx(ref, rel=1e-5)
     assert rows[0]["nurbs"] == pytest.approx(6.86e-2, rel=5e-3)
     assert rows[0]["gnurbs"] <= 7.43e-3 * 1.005 and rows[0]["min_weight"] > 0
+    # here the residual over the samples and the eq. 52 error agree on the polished fit
+    assert rows[0]["selected"] == "Ma + polish" and rows[0]["remark"] is None
 
 
 def test_fig11_small_rates() -> None:
@@ -123,3 +127,44 @@ def test_table2_p3_alpha400_needs_a_small_weight_ratio() -> None:
     assert tight["gnurbs"] <= 5.46e-3 * 1.001 < loose["gnurbs"]
     assert tight["min_weight"] > 0 and loose["min_weight"] > 0
     assert tight["converged"] and loose["converged"]
+
+
+def _naive_height(fit, u):
+    """The fitted 1st-GNURBS height at ``u``: naive Cox-de Boor basis, its own weights."""
+    c = fit.curve
+    n = basis_matrix(list(np.asarray(c.knots)), c.degree, list(np.atleast_1d(u)))
+    w = np.asarray(fit.height_weights)
+    return (n @ (w * np.asarray(c.control_points)[:, -1])) / (n @ w)
+
+
+def test_table2_selects_by_the_residual_over_the_samples_not_by_eq52() -> None:
+    # 12 samples, 4 spans, degree 3, alpha 20: the polish fits the samples better than Ma's
+    # linear method, but Ma's fit has the lower eq. 52 error against the exact height. A user has
+    # only the samples, so the polished fit is selected; the other choice is a remark.
+    (row,) = reproduce.table2(samples=12, degrees=(3,), spans=4, alpha=20.0, keep=True)
+    _, chosen = row["_fits"]
+    z = reproduce.rapid(arc_angle, 20.0)
+    u = np.linspace(0, 1, 12)
+    base = quarter_circle(1.0, degree=3, n_spans=4)
+    ma = fit_ma(base, u, z(u), exact=z)
+    ss_chosen, ss_ma = (float(np.sum((_naive_height(f, u) - z(u)) ** 2)) for f in (chosen, ma))
+    assert row["selected"] == "Ma + polish"
+    assert ss_chosen < 0.5 * ss_ma  # measured: 4.0e-6 against 5.2e-5
+    # the reported error is the selected fit's, by scipy quad on the naive evaluation
+    ref = quad_error(
+        lambda t: float(_naive_height(chosen, t)[0]),
+        lambda t: float(z(np.array([t]))[0]),
+        arc_speed,
+        points=[0.25, 0.5, 0.75],
+    )[0]
+    assert row["gnurbs"] == pytest.approx(ref, rel=1e-5)
+    # eq. 52 would have chosen Ma (measured 6.3e-3 against 1.5e-2): said, not used
+    assert row["gnurbs_ma"] == pytest.approx(ma.error, rel=1e-12)
+    assert row["gnurbs_ma"] < 0.5 * row["gnurbs"]
+    assert row["remark"] is not None and "Ma has the lower eq. 52 error" in row["remark"]
+
+
+def test_fig11_levels_say_what_was_selected() -> None:
+    res = reproduce.fig11(levels=(2,))
+    (level,) = res["levels"]
+    assert level["selected"] == "Ma + polish" and level["remark"] is None
