@@ -170,15 +170,14 @@ def _normals(s: Surface, u: NDArray[np.float64], v: NDArray[np.float64]) -> NDAr
     d = np.asarray(s.derivatives_grid(u, v, 2))
     su, sv, suv = d[1, 0], d[0, 1], d[1, 1]
     n = np.cross(su, sv)
-    size = np.linalg.norm(su, axis=-1) * np.linalg.norm(sv, axis=-1)
-    tiny = np.linalg.norm(n, axis=-1) <= 1e-12 * np.maximum(size, 1e-300)
-    if tiny.any():  # pole: the limit of S_u x S_v along the collapsed row
-        su_zero = np.linalg.norm(su, axis=-1) <= np.linalg.norm(sv, axis=-1)
+    lu, lv = np.linalg.norm(su, axis=-1), np.linalg.norm(sv, axis=-1)
+    su_zero, sv_zero = lu <= 1e-9 * lv, lv <= 1e-9 * lu
+    if (su_zero | sv_zero).any():  # pole: the limit of S_u x S_v along the collapsed row
         vmid, umid = 0.5 * (v[0] + v[-1]), 0.5 * (u[0] + u[-1])
         sign_v = np.where(v[None, :] <= vmid, 1.0, -1.0)[..., None]
         sign_u = np.where(u[:, None] <= umid, 1.0, -1.0)[..., None]
-        lim = np.where(su_zero[..., None], sign_v * np.cross(suv, sv), sign_u * np.cross(su, suv))
-        n = np.where(tiny[..., None], lim, n)
+        n = np.where(su_zero[..., None], sign_v * np.cross(suv, sv), n)
+        n = np.where(sv_zero[..., None], sign_u * np.cross(su, suv), n)
     return n / np.linalg.norm(n, axis=-1, keepdims=True)
 
 

@@ -163,6 +163,8 @@ def read(path: str | os.PathLike[str]) -> ReadResult:
     occ_module("Interface").Interface_Static.SetIVal_s("read.iges.bspline.continuity", 0)
     if reader.ReadFile(str(p)) != iface.IFSelect_ReturnStatus.IFSelect_RetDone:
         raise FormatError(f"{p}: OpenCASCADE cannot parse this IGES file")
+    if not reader.WS().ModelCheckList(False).IsEmpty(True):
+        raise FormatError(f"{p}: malformed IGES data (OpenCASCADE reports failed entities)")
     reader.TransferRoots()
     found: list[tuple[Any, bool, str]] = []
     for i in range(1, reader.NbShapes() + 1):

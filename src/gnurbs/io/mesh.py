@@ -122,7 +122,7 @@ def read(path: str | os.PathLike[str]) -> ReadResult:
         with warnings.catch_warnings():  # meshio's format sniffing overflows numpy scalars
             warnings.simplefilter("ignore", RuntimeWarning)
             mesh = meshio.read(str(p), file_format=fmt)
-    except Exception as exc:  # meshio raises many kinds (ReadError, ValueError, struct.error)
+    except (Exception, SystemExit) as exc:  # meshio raises many kinds, and may sys.exit(1)
         raise FormatError(f"{p}: meshio cannot parse this {fmt} file: {exc}") from None
     tris = []
     for block in mesh.cells:

@@ -77,6 +77,8 @@ def read(path: str | os.PathLike[str]) -> ReadResult:
     reader = stepc.STEPControl_Reader()
     if reader.ReadFile(str(p)) != iface.IFSelect_ReturnStatus.IFSelect_RetDone:
         raise FormatError(f"{p}: OpenCASCADE cannot parse this STEP file")
+    if not reader.WS().ModelCheckList(False).IsEmpty(True):
+        raise FormatError(f"{p}: malformed STEP data (OpenCASCADE reports failed entities)")
     reader.TransferRoots()
     found: list[tuple[Any, bool, str]] = []
     for i in range(1, reader.NbShapes() + 1):
