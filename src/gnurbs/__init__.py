@@ -34,6 +34,7 @@ from .curve import Curve
 from .domains import lift, lift_surface, quarter_circle
 from .operations import multiply
 from .optimize import optimize as optimize  # noqa: E402  (the function hides the subpackage)
+from .periodic import make_periodic
 from .shapes import (
     arc,
     circle,
@@ -67,6 +68,7 @@ __all__ = [
     "torus",
     "periodic_curve",
     "periodic_surface",
+    "make_periodic",
     "quarter_circle",
     "lift",
     "lift_surface",

@@ -23,8 +23,9 @@ from ._errors import ParameterError
 from ._homogeneous import from_homogeneous, rational_derivatives, to_homogeneous
 from ._validation import as_control_points, as_weights, frozen, is_traced
 from .algorithms import insertion as _insertion
+from .algorithms import periodic as _periodic
 from .basis import _basis_derivatives_kernel, _basis_kernel, check_parameters
-from .knots import find_span, validate_degree, validate_knots
+from .knots import find_span, validate_degree, validate_knots, wrap_parameters
 
 __all__ = ["Curve"]
 
@@ -66,7 +67,7 @@ class Curve:
     True
     """
 
-    __slots__ = ("degree", "knots", "control_points", "weights", "_h")
+    __slots__ = ("degree", "knots", "control_points", "weights", "_h", "_seam")
 
     degree: int
     knots: Any
@@ -161,6 +162,31 @@ class Curve:
         return _homogeneous_of(self)
 
     @property
+    def is_periodic(self) -> bool:
+        """True for a periodic curve: cyclic knots, the last rows repeating the first.
+
+        The knots are a window of a periodic sequence ``knots[i + L] = knots[i] + T``
+        (:func:`gnurbs.knots.cyclic_structure`) and the last ``n_ctrl - L``
+        control points and weights equal the first; evaluation then takes any
+        real ``u`` modulo the period and every operation keeps it periodic.
+        Computed once (curves are immutable).
+
+        >>> import gnurbs
+        >>> gnurbs.periodic_curve(2, [[1, 0], [0, 1], [-1, 0], [0, -1]]).is_periodic
+        True
+        """
+        return _seams_of(self, (self.degree,), (self.knots,))[0] is not None
+
+    @property
+    def seam_continuity(self) -> int | None:
+        """``r`` of a periodic curve (``C^r`` across the seam ``domain[0]``), else None."""
+        s = _seams_of(self, (self.degree,), (self.knots,))[0]
+        return None if s is None else s.continuity
+
+    def _host_seam(self) -> Any:
+        return _seams_of(self, (self.degree,), (self.knots,))[0]
+
+    @property
     def is_closed(self) -> bool:
         """True when the two end points coincide (to 1e-12 of the control net size)."""
         a, b = self.domain
@@ -170,9 +196,16 @@ class Curve:
 
     # -- evaluation --
     def _params(self, u: Any) -> tuple[Any, Any]:
+        periodic = self._host_seam() is not None
         if is_traced(u, self.knots, self.control_points, self.weights):
             _config.require_x64()
-            return jnp.asarray(u, dtype=jnp.float64), jnp
+            x = jnp.asarray(u, dtype=jnp.float64)
+            if periodic:
+                k = jnp.asarray(self.knots)
+                x = wrap_parameters(x, (k[self.degree], k[self.n_ctrl]), xp=jnp)
+            return x, jnp
+        if periodic:
+            u = wrap_parameters(u, self.domain)
         return check_parameters(u, self.domain), np
 
     def derivatives(self, u: ArrayLike, n_derivs: int) -> Any:
@@ -218,7 +251,8 @@ class Curve:
         Parameters
         ----------
         u : array_like, shape (m,)
-            Parameters in the closed domain.
+            Parameters in the closed domain; any real values for a periodic
+            curve (taken modulo the period).
 
         Returns
         -------
@@ -315,10 +349,16 @@ class Curve:
         """Insert ``u`` ``times`` times (Piegl & Tiller A5.1); the geometry is unchanged."""
         from .algorithms import insertion
 
+        s = self._host_seam()
+        if s is not None:  # the cyclic copies too
+            return self._apply(lambda p, k, h: (p, *_periodic.insert_knot(p, k, h, u, times, s)))
         return self._apply(lambda p, k, h: (p, *insertion.insert_knot(p, k, h, u, times)))
 
     def refine(self, new_knots: ArrayLike) -> Curve:
-        """Insert many knots at once (Piegl & Tiller A5.4)."""
+        """Insert many knots at once (Piegl & Tiller A5.4); periodic: with their cyclic copies."""
+        s = self._host_seam()
+        if s is not None:
+            return self._apply(lambda p, k, h: (p, *_periodic.refine(p, k, h, new_knots, s)))
         w = self.weights
         k = 0 if w is None else (1 if w.ndim == 1 else self.dim)
         # one compiled call for host data and valid knots; the result needs no re-validation
@@ -341,11 +381,14 @@ class Curve:
         from .algorithms import removal
 
         out: list[int] = []
+        s = self._host_seam()
 
         def fn(p: int, k: Any, h: Any) -> Any:
-            k2, h2, n = removal.remove_knot(
-                p, k, h, u, times, tol=tol, dim=self.dim, n_weight_columns=self.n_weight_columns
-            )
+            opts = {"tol": tol, "dim": self.dim, "n_weight_columns": self.n_weight_columns}
+            if s is not None:  # the copies too; the seam keeps one copy
+                k2, h2, n = _periodic.remove_knot(p, k, h, u, times, s, **opts)
+            else:
+                k2, h2, n = removal.remove_knot(p, k, h, u, times, **opts)
             out.append(n)
             return p, k2, h2
 
@@ -369,6 +412,9 @@ class Curve:
         """
         from .algorithms import degree as _degree
 
+        s = self._host_seam()
+        if multiplier is None and s is not None:
+            return self._apply(lambda p, k, h: _periodic.elevate_degree(p, k, h, times, s))
         if multiplier is None:
             return self._apply(lambda p, k, h: _degree.elevate_degree(p, k, h, times))
         from .algorithms.generalized import elevate_with_multiplier
@@ -395,6 +441,16 @@ class Curve:
             return self
         from .algorithms.convert import gnurbs_to_nurbs
 
+        s = self._host_seam()
+        if s is not None:  # built on the extended spline, the periodic window cut out
+            (p,), (kn,), h = _periodic.gnurbs_to_nurbs(
+                (self.degree,),
+                (np.asarray(self.knots),),
+                np.asarray(self.homogeneous),
+                (s,),
+                dim=self.dim,
+            )
+            return Curve._from_homogeneous(p, kn, h, self.dim, 1)
         (p,), (kn,), cp, w = gnurbs_to_nurbs(
             (self.degree,),
             (np.asarray(self.knots),),
@@ -449,18 +505,33 @@ class Curve:
 
         return bezier.extraction_operators(self.degree, np.asarray(self.knots))
 
-    def split(self, u: float) -> tuple[Curve, Curve]:
-        """Split at an interior parameter ``u`` into two curves (exact)."""
+    def split(self, u: float | ArrayLike) -> tuple[Curve, ...]:
+        """Split at parameters ``u`` into open curves (exact).
+
+        An open curve is cut at one or more interior parameters into
+        ``len(u) + 1`` pieces. A periodic curve is *opened*: one parameter gives
+        one open, clamped curve covering a full period ``[u, u + T]`` from there
+        (as splipy's ``split``), ``k`` parameters the ``k`` pieces between them
+        (taken modulo the period, the last piece ending at the first plus ``T``).
+
+        Returns
+        -------
+        tuple of Curve
+        """
         from .algorithms import split
 
-        (k1, h1), (k2, h2) = split.split(
-            self.degree, np.asarray(self.knots), np.asarray(self.homogeneous), u
-        )
-        d, kw = self.dim, self.n_weight_columns
-        return (
-            Curve._from_homogeneous(self.degree, k1, h1, d, kw),
-            Curve._from_homogeneous(self.degree, k2, h2, d, kw),
-        )
+        p, d, kw = self.degree, self.dim, self.n_weight_columns
+        s = self._host_seam()
+        k, h = np.asarray(self.knots), np.asarray(self.homogeneous)
+        if s is not None:
+            pieces = _periodic.split_periodic(p, k, h, u, s)
+        else:
+            pieces = []
+            for t in np.unique(np.atleast_1d(np.asarray(u, dtype=np.float64))).tolist():
+                left, (k, h) = split.split(p, k, h, t)
+                pieces.append(left)
+            pieces.append((k, h))
+        return tuple(Curve._from_homogeneous(p, kk, hh, d, kw) for kk, hh in pieces)
 
     def reverse(self) -> Curve:
         """The same curve traversed backwards on the same domain."""
@@ -593,8 +664,36 @@ def _np_or_none(w: Any) -> Any:
     return None if w is None else np.asarray(w)
 
 
+def _seams_of(obj: Any, degrees: tuple[int, ...], knots: tuple[Any, ...]) -> tuple[Any, ...]:
+    """Per direction the :class:`~gnurbs.algorithms.periodic.Seam` or None, cached on host data.
+
+    Traced control points with concrete knots: the knots' structure alone (the
+    rows cannot be compared); traced knots: None.
+    """
+    cached = obj._seam
+    if cached is not None:
+        return cached
+    if is_traced(*knots):
+        return (None,) * len(degrees)
+    grid = np.shape(obj.control_points)
+    if is_traced(obj.control_points, obj.weights):
+        return tuple(
+            _periodic.knot_seam(p, np.asarray(k), grid[ax])
+            for ax, (p, k) in enumerate(zip(degrees, knots, strict=True))
+        )
+    h = np.asarray(obj.homogeneous)
+    out = tuple(
+        _periodic.seam(p, np.asarray(k), h, axis=ax)
+        for ax, (p, k) in enumerate(zip(degrees, knots, strict=True))
+    )
+    if isinstance(obj.control_points, np.ndarray):
+        object.__setattr__(obj, "_seam", out)
+    return out
+
+
 def _set(obj: Curve, degree: int, knots: Any, cp: Any, w: Any) -> None:
     object.__setattr__(obj, "_h", None)
+    object.__setattr__(obj, "_seam", None)
     object.__setattr__(obj, "degree", degree)
     object.__setattr__(obj, "knots", knots)
     object.__setattr__(obj, "control_points", cp)
@@ -608,12 +707,29 @@ def _flatten(c: Curve) -> tuple[Any, Any]:
         (keys("control_points"), c.control_points),
         (keys("weights"), c.weights),
     )
-    return children, c.degree
+    return children, (c.degree, _aux_seams(c, (c.degree,), (c.knots,)))
 
 
-def _unflatten(degree: int, children: Any) -> Curve:
+def _unflatten(aux: Any, children: Any) -> Curve:
     knots, cp, w = children
-    return Curve._make(degree, knots, cp, w)
+    c = Curve._make(aux[0], knots, cp, w)
+    _keep_seams(c, aux[1], children)
+    return c
+
+
+def _aux_seams(obj: Any, degrees: tuple[int, ...], knots: tuple[Any, ...]) -> tuple[Any, ...]:
+    """The seams recorded in the pytree structure: None where they cannot be told (pytrees
+    of other shapes that JAX builds from a geometry's structure, e.g. Jacobians)."""
+    try:
+        return _seams_of(obj, degrees, knots)
+    except (ValueError, TypeError, IndexError):
+        return (None,) * len(degrees)
+
+
+def _keep_seams(obj: Any, seams: Any, children: Any) -> None:
+    """Traced leaves carry the periodicity of the geometry they were flattened from."""
+    if is_traced(*jax.tree_util.tree_leaves(children)):
+        object.__setattr__(obj, "_seam", seams)
 
 
 jax.tree_util.register_pytree_with_keys(Curve, _flatten, _unflatten)

@@ -459,17 +459,20 @@ def is_periodic(knots: ArrayLike, degree: int, *, rtol: float = 1e-12) -> bool:
     return cyclic_structure(knots, degree, rtol=rtol) is not None
 
 
-def wrap_parameters(u: ArrayLike, domain: tuple[float, float], *, name: str = "u") -> Any:
+def wrap_parameters(u: ArrayLike, domain: tuple[Any, Any], *, name: str = "u", xp: Any = np) -> Any:
     """Map parameters into the period ``[a, b)`` of a periodic direction: ``a + (u - a) mod T``.
 
     Parameters already in the closed domain ``[a, b]`` are returned unchanged
-    (``b`` keeps evaluating as the end of the last span). NumPy input is
-    checked (finite); JAX input is wrapped with ``jax.numpy``.
+    (``b`` keeps evaluating as the end of the last span, the left limit).
+    NumPy input is checked (finite); with ``xp=jax.numpy`` the same map is
+    traced (``domain`` may hold traced knots).
 
     Parameters
     ----------
     u : array_like, shape (m,)
     domain : (float, float)
+    xp : module
+        ``numpy`` or ``jax.numpy``.
 
     Returns
     -------
@@ -484,13 +487,9 @@ def wrap_parameters(u: ArrayLike, domain: tuple[float, float], *, name: str = "u
     [0.125, 6.5, 7.0]
     """
     a, b = domain
-    period = b - a
-    if not isinstance(u, np.ndarray | float | int | list | tuple | np.floating):
-        import jax.numpy as jnp
-
-        x = jnp.asarray(u, dtype=jnp.float64)
-        inside = (x >= a) & (x <= b)
-        return jnp.where(inside, x, a + jnp.mod(x - a, period))
+    if xp is not np:
+        x = xp.asarray(u, dtype=xp.float64)
+        return xp.where((x >= a) & (x <= b), x, a + xp.mod(x - a, b - a))
     x = np.asarray(u, dtype=np.float64)
     if x.size and a <= x.min() and x.max() <= b:
         return x
@@ -498,9 +497,8 @@ def wrap_parameters(u: ArrayLike, domain: tuple[float, float], *, name: str = "u
     if bad.any():
         i = int(np.flatnonzero(bad.reshape(-1))[0])
         raise ParameterError(f"{name} must be finite: {name}[{i}]={x.reshape(-1)[i]}")
-    out = a + np.mod(x - a, period)
-    out = np.where((x >= a) & (x <= b), x, np.minimum(out, b))
-    return out
+    out = np.minimum(a + np.mod(x - a, b - a), b)
+    return np.where((x >= a) & (x <= b), x, out)
 
 
 def uniform_parameters(m: int, domain: tuple[float, float] = (0.0, 1.0)) -> NDArray[np.float64]:

@@ -37,10 +37,11 @@ from typing import Any, Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._errors import ControlPointError, DegreeError, OperationError, ParameterError, ShapeError
+from ._errors import ControlPointError, OperationError, ParameterError, ShapeError
 from ._validation import as_control_points
 from .curve import Curve
-from .knots import chord_length_parameters, periodic_knots, uniform_parameters, validate_degree
+from .knots import chord_length_parameters, uniform_parameters
+from .periodic import periodic_curve, periodic_surface
 from .surface import Surface
 
 __all__ = [
@@ -443,115 +444,6 @@ def ellipse(
         )
     x, y = _frame(c.size, normal, major_axis, x_name="major_axis")
     return _planar_conic(c, (a * x, b * y), _unit_arc(0.0, _TWO_PI, 4))
-
-
-def periodic_curve(
-    degree: int, control_points: ArrayLike, weights: ArrayLike | None = None
-) -> Curve:
-    """A closed ``C^(degree-1)`` curve from ``n`` distinct control points, on ``[0, 1]``.
-
-    The first ``degree`` control points (and weights) are repeated at the end
-    and the knot vector is the uniform unclamped
-    :func:`gnurbs.knots.periodic_knots` ``(n, degree)``, so the curve closes
-    with ``degree - 1`` continuous derivatives (Piegl & Tiller Sec. 12.4).
-
-    Parameters
-    ----------
-    degree : int
-        ``>= 1``.
-    control_points : array_like, shape (n, dim)
-        ``n >= degree + 1`` distinct (not repeated) control points.
-    weights : array_like, shape (n,) or (n, dim), optional
-        ``None`` (B-spline), NURBS or GNURBS weights, wrapped like the points.
-
-    Returns
-    -------
-    Curve
-        ``n + degree`` control points, knots of length ``n + 2 * degree + 1``.
-
-    Examples
-    --------
-    >>> c = periodic_curve(2, [[1, 0], [0, 1], [-1, 0], [0, -1]])
-    >>> c.n_ctrl, c.is_closed
-    (6, True)
-    """
-    p = validate_degree(degree)
-    if p < 1:
-        raise DegreeError(f"degree must be at least 1 for a periodic curve: got {p}")
-    cp = as_control_points(control_points, grid_ndim=1)
-    n = cp.shape[0]
-    if n < p + 1:
-        raise ControlPointError(
-            f"control_points must have at least degree + 1 = {p + 1} rows: got {n}"
-        )
-    knots = periodic_knots(n, p)
-    w = None
-    if weights is not None:
-        w = np.asarray(weights, dtype=np.float64)
-        if w.ndim < 1 or w.shape[0] != n:
-            raise ShapeError(
-                f"weights must have shape ({n},) or ({n}, {cp.shape[1]}) to match "
-                f"control_points: got shape {w.shape}"
-            )
-        w = np.concatenate([w, w[:p]])
-    return Curve(p, knots, np.concatenate([cp, cp[:p]]), w)
-
-
-def periodic_surface(
-    degrees: tuple[int, int],
-    control_points: ArrayLike,
-    weights: ArrayLike | None = None,
-    *,
-    periodic: tuple[bool, bool] = (True, False),
-) -> Surface:
-    """A surface closed with ``C^(p-1)`` (``C^(q-1)``) continuity in the periodic directions.
-
-    In each direction marked periodic the first ``degree`` rows (columns) of
-    the control grid and weights are repeated at the end and the knot vector
-    is :func:`gnurbs.knots.periodic_knots`; the other directions get a clamped
-    uniform knot vector. The cyclic relation ``u_i = u_{i+n} - 1`` holds, as
-    the Xie-Qin torus needs.
-
-    Parameters
-    ----------
-    degrees : (int, int)
-    control_points : array_like, shape (n_u, n_v, dim)
-        Distinct rows/columns (not repeated).
-    weights : array_like, shape (n_u, n_v) or (n_u, n_v, dim), optional
-    periodic : (bool, bool)
-
-    >>> import numpy as np
-    >>> s = periodic_surface((3, 3), np.random.default_rng(0).normal(size=(6, 6, 3)),
-    ...                      periodic=(True, True))
-    >>> s.n_ctrl
-    (9, 9)
-    """
-    from .knots import clamped_uniform
-
-    cp = as_control_points(control_points, grid_ndim=2)
-    w = None if weights is None else np.asarray(weights, dtype=np.float64)
-    if w is not None and w.shape[:2] != cp.shape[:2]:
-        raise ShapeError(
-            f"weights must have shape {cp.shape[:2]} or {cp.shape} to match control_points: "
-            f"got shape {w.shape}"
-        )
-    knots = []
-    for axis in (0, 1):
-        p = validate_degree(degrees[axis], name=f"degrees[{axis}]")
-        n = cp.shape[axis]
-        if periodic[axis]:
-            if p < 1 or n < p + 1:
-                raise ControlPointError(
-                    f"a periodic direction needs degree >= 1 and at least degree + 1 = {p + 1} "
-                    f"distinct rows: degrees[{axis}]={p}, control_points.shape[{axis}]={n}"
-                )
-            knots.append(periodic_knots(n, p))
-            cp = np.concatenate([cp, np.take(cp, np.arange(p), axis=axis)], axis=axis)
-            if w is not None:
-                w = np.concatenate([w, np.take(w, np.arange(p), axis=axis)], axis=axis)
-        else:
-            knots.append(clamped_uniform(n, p))
-    return Surface((int(degrees[0]), int(degrees[1])), (knots[0], knots[1]), cp, w)
 
 
 # -- surfaces ----------------------------------------------------------------------------------

@@ -19,9 +19,10 @@ from . import _config, _kernels
 from ._errors import ControlPointError, ParameterError, ShapeError
 from ._homogeneous import from_homogeneous, rational_surface_derivatives, to_homogeneous
 from ._validation import as_control_points, as_weights, frozen, is_traced
+from .algorithms import periodic as _periodic
 from .basis import _basis_derivatives_kernel, check_parameters
-from .curve import Curve, _homogeneous_of, _owned
-from .knots import find_span, validate_degree, validate_knots
+from .curve import Curve, _aux_seams, _homogeneous_of, _keep_seams, _owned, _seams_of
+from .knots import find_span, validate_degree, validate_knots, wrap_parameters
 
 __all__ = ["Surface"]
 
@@ -92,7 +93,7 @@ class Surface:
     [[0.5, 0.5, 0.25]]
     """
 
-    __slots__ = ("degrees", "knots", "control_points", "weights", "_h")
+    __slots__ = ("degrees", "knots", "control_points", "weights", "_h", "_seam")
 
     degrees: tuple[int, int]
     knots: tuple[Any, Any]
@@ -190,6 +191,26 @@ class Surface:
         return (float(ku[p]), float(ku[n_u])), (float(kv[q]), float(kv[n_v]))
 
     @property
+    def is_periodic(self) -> tuple[bool, bool]:
+        """Per direction ``(u, v)``: periodic (cyclic knots, last rows repeating the first).
+
+        As :attr:`gnurbs.Curve.is_periodic`, for the rows (u) or columns (v) of
+        the control grid; computed once.
+        """
+        su, sv = self._seams()
+        return su is not None, sv is not None
+
+    @property
+    def seam_continuity(self) -> tuple[int | None, int | None]:
+        """Per direction ``r`` of a periodic direction (``C^r`` across its seam), else None."""
+        su, sv = self._seams()
+        return (None if su is None else su.continuity, None if sv is None else sv.continuity)
+
+    def _seams(self) -> tuple[Any, Any]:
+        su, sv = _seams_of(self, self.degrees, self.knots)
+        return su, sv
+
+    @property
     def homogeneous(self) -> Any:
         """Homogeneous control grid ``[w * P, w]``, shape ``(n_u, n_v, dim + k)`` (read-only)."""
         return _homogeneous_of(self)
@@ -201,10 +222,17 @@ class Surface:
             w = None if self.weights is None else jnp.asarray(self.weights)
             h = to_homogeneous(jnp.asarray(self.control_points), w, jnp)
             ku, kv = (jnp.asarray(k) for k in self.knots)
-            return jnp.asarray(u, jnp.float64), jnp.asarray(v, jnp.float64), ku, kv, (h, jnp)
+            x, y = jnp.asarray(u, jnp.float64), jnp.asarray(v, jnp.float64)
+            (p, q), (n_u, n_v), (su, sv) = self.degrees, self.n_ctrl, self._seams()
+            if su is not None:
+                x = wrap_parameters(x, (ku[p], ku[n_u]), xp=jnp)
+            if sv is not None:
+                y = wrap_parameters(y, (kv[q], kv[n_v]), xp=jnp)
+            return x, y, ku, kv, (h, jnp)
         du, dv = self.domain
-        x = check_parameters(u, du, name="u")
-        y = check_parameters(v, dv, name="v")
+        su, sv = self._seams()
+        x = check_parameters(u if su is None else wrap_parameters(u, du, name="u"), du, name="u")
+        y = check_parameters(v if sv is None else wrap_parameters(v, dv, name="v"), dv, name="v")
         return x, y, self.knots[0], self.knots[1], (self.homogeneous, np)
 
     def derivatives(self, u: ArrayLike, v: ArrayLike, n_derivs: int) -> Any:
@@ -311,11 +339,16 @@ class Surface:
 
         (p, q), (ku, kv) = self.degrees, self.knots
         h = np.asarray(self.homogeneous)
+        su, sv = self._seams()
         if u is not None:
+            if su is not None:
+                u = float(wrap_parameters([u], self.domain[0], name="u")[0])
             vals, span = basis_functions(ku, p, [u])
             hh = np.tensordot(vals[0], h[span[0] - p : span[0] + 1], axes=(0, 0))
             return Curve._from_homogeneous(q, kv, hh, self.dim, self.n_weight_columns)
         assert v is not None
+        if sv is not None:
+            v = float(wrap_parameters([v], self.domain[1], name="v")[0])
         vals, span = basis_functions(kv, q, [float(v)])
         hh = np.tensordot(vals[0], h[:, span[0] - q : span[0] + 1], axes=(0, 1))
         return Curve._from_homogeneous(p, ku, hh, self.dim, self.n_weight_columns)
@@ -339,6 +372,16 @@ class Surface:
         s = self
         for axis, t in ((0, u), (1, v)):
             if t is not None:
+                seam = s._seams()[axis]
+                if seam is not None:  # the cyclic copies too
+                    s = s._along(
+                        axis,
+                        lambda p, k, h, ax, t=t, sm=seam: (
+                            p,
+                            *_periodic.insert_knot(p, k, h, t, times, sm, axis=ax),
+                        ),
+                    )
+                    continue
                 s = s._along(
                     axis,
                     lambda p, k, h, ax, t=t: (
@@ -355,6 +398,16 @@ class Surface:
         s = self
         for axis, t in ((0, u), (1, v)):
             if t is not None and np.size(t):
+                seam = s._seams()[axis]
+                if seam is not None:
+                    s = s._along(
+                        axis,
+                        lambda p, k, h, ax, t=t, sm=seam: (
+                            p,
+                            *_periodic.refine(p, k, h, t, sm, axis=ax),
+                        ),
+                    )
+                    continue
                 s = s._along(
                     axis, lambda p, k, h, ax, t=t: (p, *insertion.refine(p, k, h, t, axis=ax))
                 )
@@ -377,19 +430,14 @@ class Surface:
             assert v is not None
             axis, t = 1, float(v)
         got: list[int] = []
+        seam = self._seams()[axis]
 
         def fn(p: int, k: Any, h: Any, ax: int) -> Any:
-            k2, h2, n = removal.remove_knot(
-                p,
-                k,
-                h,
-                t,
-                times,
-                tol=tol,
-                dim=self.dim,
-                n_weight_columns=self.n_weight_columns,
-                axis=ax,
-            )
+            opts = {"tol": tol, "dim": self.dim, "n_weight_columns": self.n_weight_columns}
+            if seam is not None:  # the copies too; the seam keeps one copy
+                k2, h2, n = _periodic.remove_knot(p, k, h, t, times, seam, axis=ax, **opts)
+            else:
+                k2, h2, n = removal.remove_knot(p, k, h, t, times, axis=ax, **opts)
             got.append(n)
             return p, k2, h2
 
@@ -430,6 +478,14 @@ class Surface:
                 degs, kns = list(s.degrees), list(s.knots)
                 degs[axis], kns[axis] = d, kn
                 s = Surface._from_homogeneous((degs[0], degs[1]), tuple(kns), h2, s.dim, k)
+            elif t and s._seams()[axis] is not None:
+                seam = s._seams()[axis]
+                s = s._along(
+                    axis,
+                    lambda p, k, h, ax, t=t, sm=seam: _periodic.elevate_degree(
+                        p, k, h, t, sm, axis=ax
+                    ),
+                )
             elif t:
                 s = s._along(
                     axis, lambda p, k, h, ax, t=t: _degree.elevate_degree(p, k, h, t, axis=ax)
@@ -447,6 +503,16 @@ class Surface:
             return self
         from .algorithms.convert import gnurbs_to_nurbs
 
+        seams = self._seams()
+        if seams != (None, None):  # built on the extended spline, the periodic windows cut out
+            degs, kn, h = _periodic.gnurbs_to_nurbs(
+                self.degrees,
+                tuple(np.asarray(k) for k in self.knots),
+                np.asarray(self.homogeneous),
+                seams,
+                dim=self.dim,
+            )
+            return Surface._from_homogeneous((degs[0], degs[1]), kn, h, self.dim, 1)
         degs, kn, cp, w = gnurbs_to_nurbs(
             self.degrees,
             tuple(np.asarray(k) for k in self.knots),
@@ -460,25 +526,40 @@ class Surface:
             frozen(np.array(w)),
         )
 
-    def split(self, *, u: float | None = None, v: float | None = None) -> tuple[Surface, Surface]:
-        """Split at an interior ``u`` or ``v`` into two surfaces (exact)."""
+    def split(
+        self, *, u: float | ArrayLike | None = None, v: float | ArrayLike | None = None
+    ) -> tuple[Surface, ...]:
+        """Split at parameters ``u`` or ``v`` into open pieces (exact), as :meth:`Curve.split`.
+
+        In an open direction ``k`` interior parameters give ``k + 1`` pieces; a
+        periodic direction is opened: one parameter gives one surface open and
+        clamped over the full period from there, ``k`` parameters ``k`` pieces.
+        """
         from .algorithms import split
 
         if (u is None) == (v is None):
             raise ParameterError("split needs exactly one of u= or v=")
         axis, t = (0, u) if u is not None else (1, v)
-        degs = self.degrees
-        (k1, h1), (k2, h2) = split.split(
-            degs[axis], np.asarray(self.knots[axis]), np.asarray(self.homogeneous), t, axis=axis
-        )
+        assert t is not None
+        degs, p = self.degrees, self.degrees[axis]
+        k, h = np.asarray(self.knots[axis]), np.asarray(self.homogeneous)
+        seam = self._seams()[axis]
+        if seam is not None:
+            pieces = _periodic.split_periodic(p, k, h, t, seam, axis=axis)
+        else:
+            pieces = []
+            for x in np.unique(np.atleast_1d(np.asarray(t, dtype=np.float64))).tolist():
+                left, (k, h) = split.split(p, k, h, x, axis=axis)
+                pieces.append(left)
+            pieces.append((k, h))
         out = []
-        for kk, hh in ((k1, h1), (k2, h2)):
+        for kk, hh in pieces:
             kn = list(self.knots)
             kn[axis] = kk
             out.append(
                 Surface._from_homogeneous(degs, tuple(kn), hh, self.dim, self.n_weight_columns)
             )
-        return out[0], out[1]
+        return tuple(out)
 
     def reverse(self, *, u: bool = False, v: bool = False) -> Surface:
         """Reverse the u and/or v direction."""
@@ -552,6 +633,7 @@ def _check_n(n_derivs: Any) -> int:
 
 def _set(obj: Surface, degrees: Any, knots: Any, cp: Any, w: Any) -> None:
     object.__setattr__(obj, "_h", None)
+    object.__setattr__(obj, "_seam", None)
     object.__setattr__(obj, "degrees", (int(degrees[0]), int(degrees[1])))
     object.__setattr__(obj, "knots", tuple(knots))
     object.__setattr__(obj, "control_points", cp)
@@ -565,12 +647,14 @@ def _flatten(s: Surface) -> tuple[Any, Any]:
         (keys("control_points"), s.control_points),
         (keys("weights"), s.weights),
     )
-    return children, s.degrees
+    return children, (s.degrees, _aux_seams(s, s.degrees, s.knots))
 
 
-def _unflatten(degrees: tuple[int, int], children: Any) -> Surface:
+def _unflatten(aux: Any, children: Any) -> Surface:
     knots, cp, w = children
-    return Surface._make(degrees, knots, cp, w)
+    s = Surface._make(aux[0], knots, cp, w)
+    _keep_seams(s, aux[1], children)
+    return s
 
 
 jax.tree_util.register_pytree_with_keys(Surface, _flatten, _unflatten)

@@ -36,6 +36,8 @@ from . import insertion, removal, split
 __all__ = [
     "Seam",
     "seam",
+    "knot_seam",
+    "gnurbs_to_nurbs",
     "extend",
     "extract",
     "wrap_knots",
@@ -81,6 +83,26 @@ def _tol(period: float) -> float:
     return _RTOL * max(abs(period), 1.0)
 
 
+def _count_near(k: NDArray[np.float64], x: float, tol: float) -> int:
+    return int(np.count_nonzero(np.abs(k - x) <= tol))
+
+
+def knot_seam(degree: int, knots: ArrayLike, n_ctrl: int, *, rtol: float = _RTOL) -> Seam | None:
+    """The :class:`Seam` the knots alone give (the rows are not checked), or None.
+
+    >>> knot_seam(2, [-1, 0, 0, 1, 2, 3, 4, 4, 5], 6)
+    Seam(n_period=5, period=4.0, continuity=0, n_wrapped=1)
+    """
+    k = np.asarray(knots, dtype=np.float64)
+    cs = cyclic_structure(k, degree, rtol=rtol)
+    if cs is None or k.size != n_ctrl + degree + 1:
+        return None
+    n_period, period = cs
+    tol = rtol * max(abs(period), 1.0)
+    m = max(_count_near(k, float(k[degree]), tol), _count_near(k, float(k[n_ctrl]), tol))
+    return Seam(n_period, float(period), degree - m, n_ctrl - n_period)
+
+
 def seam(
     degree: int, knots: ArrayLike, h: ArrayLike, *, axis: int = 0, rtol: float = _RTOL
 ) -> Seam | None:
@@ -104,22 +126,15 @@ def seam(
     >>> seam(3, k, rows + np.arange(10.0)[:, None]) is None
     True
     """
-    k = np.asarray(knots, dtype=np.float64)
-    cs = cyclic_structure(k, degree, rtol=rtol)
-    if cs is None:
-        return None
-    n_period, period = cs
     a = np.asarray(h)
     n = a.shape[axis]
-    w = n - n_period
-    if not np.array_equal(_take(a, np.arange(w), axis), _take(a, np.arange(n_period, n), axis)):
+    s = knot_seam(degree, knots, n, rtol=rtol)
+    if s is None:
         return None
-    tol = rtol * max(abs(period), 1.0)
-    lo, hi = float(k[degree]), float(k[n])
-    m = max(
-        int(np.count_nonzero(np.abs(k - lo) <= tol)), int(np.count_nonzero(np.abs(k - hi) <= tol))
-    )
-    return Seam(n_period, float(period), degree - m, w)
+    head = _take(a, np.arange(s.n_wrapped), axis)
+    if not np.array_equal(head, _take(a, np.arange(s.n_period, n), axis)):
+        return None
+    return s
 
 
 def extend(
@@ -539,3 +554,42 @@ def close(
                 f"(continuity C^{seam(p, kw, hw, axis=axis).continuity} reached)"  # type: ignore[union-attr]
             )
     return kw, hw
+
+
+def gnurbs_to_nurbs(
+    degrees: tuple[int, ...],
+    knots: tuple[NDArray[np.float64], ...],
+    h: NDArray[np.float64],
+    seams: tuple[Seam | None, ...],
+    *,
+    dim: int,
+) -> tuple[tuple[int, ...], tuple[NDArray[np.float64], ...], NDArray[np.float64]]:
+    """The exact NURBS of a GNURBS with periodic directions (Taheri et al. Sec. 2.1).
+
+    The product of the weight columns (:func:`gnurbs.algorithms.convert.gnurbs_to_nurbs`)
+    is built on the extended spline of every periodic direction, then the
+    periodic windows are cut out: the seam keeps its continuity ``C^r`` at
+    degree ``k p``.
+
+    Returns
+    -------
+    degrees, knots, h
+        ``h`` holds ``[w P, w]`` with one weight column.
+    """
+    from .convert import gnurbs_to_nurbs as _convert
+
+    kn = [np.asarray(k, dtype=np.float64) for k in knots]
+    ends = []
+    for ax, s in enumerate(seams):
+        n = h.shape[ax]
+        ends.append((float(kn[ax][degrees[ax]]), float(kn[ax][n])))
+        if s is not None:
+            kn[ax], h, _, _ = extend(degrees[ax], kn[ax], h, s, axis=ax)
+    cp, w = h[..., :dim] / h[..., dim:], h[..., dim:]
+    degs, kn2, cp2, w2 = _convert(tuple(degrees), tuple(kn), cp, w)
+    out = np.concatenate([cp2 * w2[..., None], w2[..., None]], axis=-1)
+    kn_out = [np.asarray(k, dtype=np.float64) for k in kn2]
+    for ax, s in enumerate(seams):
+        if s is not None:
+            kn_out[ax], out = extract(degs[ax], kn_out[ax], out, *ends[ax], axis=ax)
+    return tuple(int(d) for d in degs), tuple(kn_out), out
