@@ -298,7 +298,7 @@ MALFORMED = {
     ),
     "huge integer": (
         edit(curve_doc, control_points=[[0, 0], [1, 10**400], [3, 1], [4, 0]]),
-        r"^control_points: number out of the float64 range",
+        r"^control_points\[1\]\[1\]: number out of the float64 range",
     ),
     "negative weight": (
         edit(curve_doc, weights=[1, -0.5, 2, 1]),
@@ -405,7 +405,7 @@ def test_malformed_document_raises_schema_error(name):
         ),
         (
             json.dumps(curve_doc()).replace("[1, 2]", "[1, 1e999]"),  # parses as inf
-            r"^control_points: must be finite: control_points\[\(1, 1\)\]=inf",
+            r"^control_points\[1\]\[1\]: number out of the float64 range",
         ),
         (
             json.dumps(curve_doc()).replace("[1, 0.5,", "[1, -Infinity,"),

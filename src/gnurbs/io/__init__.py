@@ -39,10 +39,12 @@ from typing import Any
 
 from . import json as json
 from ._formats import FORMATS, Format, ReadResult, TrimmedFaceWarning, atomic_write, format_for
-from .json import SCHEMA_VERSION, dumps, from_document, loads, to_document
+from .json import MAX_BYTES, MAX_NUMBERS, SCHEMA_VERSION, dumps, from_document, loads, to_document
 
 __all__ = [
     "SCHEMA_VERSION",
+    "MAX_BYTES",
+    "MAX_NUMBERS",
     "dumps",
     "loads",
     "save",

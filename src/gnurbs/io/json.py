@@ -38,13 +38,33 @@ from .._errors import (
     ShapeError,
     WeightError,
 )
+from .._guards import atomic_write
 from ..curve import Curve
 from ..surface import Surface
+from ._numeric import Numeric, restore, split_numeric
 
-__all__ = ["SCHEMA_VERSION", "dumps", "loads", "save", "load", "to_document", "from_document"]
+__all__ = [
+    "SCHEMA_VERSION",
+    "MAX_BYTES",
+    "MAX_NUMBERS",
+    "dumps",
+    "loads",
+    "save",
+    "load",
+    "to_document",
+    "from_document",
+]
 
 SCHEMA_VERSION = 1
 """The schema version this module writes and reads."""
+
+MAX_BYTES = 2**28
+"""Default largest document :func:`load` and :func:`loads` read (256 MiB; ``max_bytes=``)."""
+
+MAX_NUMBERS = 2**25
+"""Default largest count of numbers in one document (33,554,432; ``max_numbers=``)."""
+
+_MAX_INT_DIGITS = 400  # integers longer than this are beyond float64 (and any degree)
 
 _FORMAT = "gnurbs"
 _HEADER = ("format", "schema_version")
@@ -153,10 +173,12 @@ def dumps(obj: Geometry | Sequence[Geometry]) -> str:
 
 
 def save(obj: Geometry | Sequence[Geometry], path: str | os.PathLike[str]) -> Path:
-    """Write ``dumps(obj)`` to ``path`` (UTF-8) and return the path."""
-    p = Path(path)
-    p.write_text(dumps(obj), encoding="utf-8")
-    return p
+    """Write ``dumps(obj)`` to ``path`` (UTF-8, no byte-order mark) and return the path.
+
+    The write is atomic (a temporary file in the same directory, then a
+    rename): a crash or a full disk never leaves a truncated file.
+    """
+    return atomic_write(path, dumps(obj))
 
 
 # --------------------------------------------------------------------------- reading
@@ -179,39 +201,78 @@ def _is_number(x: Any) -> bool:
     return isinstance(x, int | float) and not isinstance(x, bool)
 
 
+def _path(field: str, index: Sequence[int]) -> str:
+    return field + "".join(f"[{i}]" for i in index)
+
+
+def _numeric_array(value: Numeric, field: str, ndim: int, what: str) -> NDArray[np.float64]:
+    a = value.array
+    if a.ndim < ndim:
+        idx = (0,) * a.ndim
+        raise SchemaError(
+            f"{_path(field, idx)}: must be a list (an array of {what}): "
+            f"got number {float(a[idx])!r}"
+        )
+    if a.ndim > ndim:
+        raise SchemaError(f"{_path(field, (0,) * ndim)}: must be a number: got array")
+    return _finite(a, field)
+
+
+def _finite(a: NDArray[np.float64], field: str) -> NDArray[np.float64]:
+    bad = np.argwhere(~np.isfinite(a))
+    if bad.size:
+        idx = tuple(int(i) for i in bad[0])
+        raise SchemaError(f"{_path(field, idx)}: number out of the float64 range")
+    return a
+
+
 def _array(value: Any, field: str, ndim: int, what: str) -> NDArray[np.float64]:
-    """Check a rectangular nested list of numbers of depth ``ndim``; return float64."""
-    level = [value]
+    """Check a rectangular nested list of numbers of depth ``ndim``; return float64.
+
+    Paths of bad entries are built only when an error is raised.
+    """
+    if isinstance(value, Numeric):
+        return _numeric_array(value, field, ndim, what)
+    level: list[Any] = [value]
     shape: list[int] = []
-    names = [field]
-    for depth in range(ndim):
+
+    def where(j: int) -> str:
+        # Index path of the j-th item of the current level (recomputed on error only).
+        idx: list[int] = []
+        for n in reversed(shape):
+            j, r = divmod(j, n) if n else (j, 0)
+            idx.append(r)
+        return _path(field, tuple(reversed(idx)))
+
+    for _ in range(ndim):
         n = None
         next_level: list[Any] = []
-        next_names: list[str] = []
-        for item, name in zip(level, names, strict=True):
+        for j, item in enumerate(level):
+            if isinstance(item, Numeric):
+                raise SchemaError(f"{where(j)}: bad shape: a nested array is too large or ragged")
             if not isinstance(item, list):
                 raise SchemaError(
-                    f"{name}: must be a list (an array of {what}): got {_json_type(item)}"
+                    f"{where(j)}: must be a list (an array of {what}): got {_json_type(item)}"
                 )
             if n is None:
                 n = len(item)
             elif len(item) != n:
                 raise SchemaError(
-                    f"{name}: bad shape: expected {n} entries like its siblings, got {len(item)} "
-                    f"({field} must be a rectangular array of {what})"
+                    f"{where(j)}: bad shape: expected {n} entries like its siblings, got "
+                    f"{len(item)} ({field} must be a rectangular array of {what})"
                 )
             next_level.extend(item)
-            next_names.extend(f"{name}[{i}]" for i in range(len(item)))
         shape.append(0 if n is None else n)
-        level, names = next_level, next_names
-        if depth == ndim - 1:
-            for item, name in zip(level, names, strict=True):
-                if not _is_number(item):
-                    raise SchemaError(f"{name}: must be a number: got {_json_type(item)}")
+        level = next_level
+    for j, item in enumerate(level):
+        if not _is_number(item):
+            raise SchemaError(f"{where(j)}: must be a number: got {_json_type(item)}")
     try:
-        return np.array(level, dtype=np.float64).reshape(shape)
-    except OverflowError as exc:  # an integer beyond the float64 range
-        raise SchemaError(f"{field}: number out of the float64 range: {exc}") from None
+        a = np.array(level, dtype=np.float64).reshape(shape)
+    except OverflowError:  # an integer beyond the float64 range
+        j = next(j for j, x in enumerate(level) if isinstance(x, int) and abs(x) > 2**1024)
+        raise SchemaError(f"{where(j)}: number out of the float64 range") from None
+    return _finite(a, field)
 
 
 def _json_type(x: Any) -> str:
@@ -223,7 +284,7 @@ def _json_type(x: Any) -> str:
         return f"string {json.dumps(x)[:40]}"
     if isinstance(x, dict):
         return "object"
-    if isinstance(x, list):
+    if isinstance(x, list | Numeric):
         return "array"
     return f"number {x!r}"
 
@@ -287,9 +348,17 @@ def _weights(value: Any, field: str, grid_ndim: int) -> NDArray[np.float64] | No
     if value is None:
         return None
     # NURBS weights have the grid's rank, GNURBS weights one more axis.
+    if isinstance(value, Numeric):
+        depth = value.array.ndim
+        if depth in (grid_ndim, grid_ndim + 1):
+            return _array(value, field, depth, "positive numbers")
+        return _array(value, field, grid_ndim, "positive numbers")
     depth, item = 0, value
     while isinstance(item, list) and item:
         depth, item = depth + 1, item[0]
+        if isinstance(item, Numeric):
+            depth += item.array.ndim
+            break
     if not isinstance(value, list) or depth not in (grid_ndim, grid_ndim + 1):
         return _array(value, field, grid_ndim, "positive numbers")
     return _array(value, field, depth, "positive numbers")
@@ -321,6 +390,8 @@ def _read_surface(doc: dict[str, Any], prefix: str) -> Surface:
         if not isinstance(d, int) or isinstance(d, bool):
             raise SchemaError(f"{prefix}degrees[{i}]: must be an integer: got {_json_type(d)}")
     knots = doc["knots"]
+    if isinstance(knots, Numeric) and knots.array.ndim >= 1:
+        knots = [Numeric(row) for row in knots.array]
     if not (isinstance(knots, list) and len(knots) == 2):
         raise SchemaError(
             f"{prefix}knots: must be a list of two knot vectors [U, V]: got "
@@ -363,8 +434,120 @@ def from_document(doc: Any) -> Any:
     return _read_geometry(doc, "", top=True)
 
 
-def loads(text: str | bytes) -> Any:
+class _HugeInteger(float):
+    """An integer literal beyond float64 (and any degree): infinite, named by its length."""
+
+    digits: int
+
+    def __repr__(self) -> str:
+        return f"(an integer of {self.digits} digits, out of range)"
+
+
+def _parse_int(text: str) -> int | float:
+    """Python ints, except literals too long for ``int()``'s digit limit and float64."""
+    digits = len(text.lstrip("-"))
+    if digits > _MAX_INT_DIGITS:
+        huge = _HugeInteger(float("-inf") if text.startswith("-") else float("inf"))
+        huge.digits = digits
+        return huge
+    return int(text)
+
+
+def _as_bytes(text: str | bytes | bytearray | memoryview, max_bytes: int) -> bytes:
+    """UTF-8 bytes of a document, its byte-order mark removed, checked against ``max_bytes``."""
+    if isinstance(text, str):
+        if len(text) > max_bytes:
+            raise SchemaError(
+                f"document: {len(text)} characters exceed max_bytes={max_bytes} (docs/limits.md)"
+            )
+        try:
+            data = text.encode("utf-8")
+        except UnicodeEncodeError as exc:
+            raise SchemaError(f"document: not valid Unicode text: {exc.reason}") from None
+    elif isinstance(text, bytes | bytearray | memoryview):
+        data = bytes(text)
+    else:
+        raise SchemaError(f"document: must be str or bytes: got {type(text).__name__}")
+    if len(data) > max_bytes:
+        raise SchemaError(
+            f"document: {len(data)} bytes exceed max_bytes={max_bytes} (docs/limits.md)"
+        )
+    if data.startswith(b"\xef\xbb\xbf"):
+        data = data[3:]
+    return data
+
+
+def _count_numbers(doc: Any, max_numbers: int) -> None:
+    total = 0
+    stack = [doc]
+    while stack:
+        item = stack.pop()
+        if isinstance(item, Numeric):
+            total += item.array.size
+        elif isinstance(item, dict):
+            stack.extend(item.values())
+        elif isinstance(item, list):
+            total += len(item)
+            stack.extend(x for x in item if isinstance(x, list | dict | Numeric))
+        if total > max_numbers:
+            raise SchemaError(
+                f"document: more than max_numbers={max_numbers} numbers (docs/limits.md)"
+            )
+
+
+def _parse(data: bytes, max_numbers: int) -> Any:
+    try:
+        if not data.isascii():
+            data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise SchemaError(
+            f"document: not UTF-8 text: byte 0x{data[exc.start]:02x} at offset {exc.start}"
+        ) from None
+    try:
+        skeleton, tag, arrays = split_numeric(data)
+        if sum(a.size for a in arrays) > max_numbers:
+            raise SchemaError(
+                f"document: more than max_numbers={max_numbers} numbers (docs/limits.md)"
+            )
+        doc = json.loads(
+            skeleton.decode("utf-8"),
+            object_pairs_hook=_no_duplicates,
+            parse_constant=_reject_constant,
+            parse_int=_parse_int,
+        )
+    except json.JSONDecodeError as exc:
+        raise SchemaError(f"document: not valid JSON: {exc}") from None
+    except RecursionError:
+        raise SchemaError("document: nested too deeply") from None
+    except MemoryError:
+        raise SchemaError(
+            "document: out of memory while parsing (lower max_bytes / max_numbers, docs/limits.md)"
+        ) from None
+    doc = restore(doc, tag, arrays) if arrays else doc
+    _count_numbers(doc, max_numbers)
+    return doc
+
+
+def loads(
+    text: str | bytes,
+    *,
+    max_bytes: int = MAX_BYTES,
+    max_numbers: int = MAX_NUMBERS,
+) -> Any:
     """Read a curve, a surface or a list of them from JSON text.
+
+    Large arrays of numbers are parsed in bulk (NumPy), so reading runs at tens
+    of MB/s and needs a few times the document's size in memory.
+
+    Parameters
+    ----------
+    text : str or bytes
+        The document; bytes must be UTF-8. A leading byte-order mark
+        (``U+FEFF``) is ignored, here as in :func:`load`.
+    max_bytes : int, default MAX_BYTES (256 MiB)
+        Largest accepted document size.
+    max_numbers : int, default MAX_NUMBERS (2**25)
+        Largest accepted count of numbers.
 
     Returns
     -------
@@ -374,8 +557,8 @@ def loads(text: str | bytes) -> Any:
     Raises
     ------
     SchemaError
-        For invalid JSON and any departure from the schema; the message starts
-        with the path of the offending field.
+        For invalid JSON or UTF-8, a document past a limit, and any departure
+        from the schema; the message starts with the path of the offending field.
 
     Examples
     --------
@@ -385,26 +568,29 @@ def loads(text: str | bytes) -> Any:
     ...
     gnurbs._errors.SchemaError: knots: must be non-decreasing: knots[3]=0.5 < knots[2]=1.0
     """
-    try:
-        doc = json.loads(text, object_pairs_hook=_no_duplicates, parse_constant=_reject_constant)
-    except json.JSONDecodeError as exc:
-        raise SchemaError(f"document: not valid JSON: {exc}") from None
-    except RecursionError:
-        raise SchemaError("document: nested too deeply") from None
-    return from_document(doc)
+    data = _as_bytes(text, max_bytes)
+    return from_document(_parse(data, max_numbers))
 
 
-def load(path: str | os.PathLike[str]) -> Any:
-    """Read a file written by :func:`save`; see :func:`loads`.
+def load(
+    path: str | os.PathLike[str],
+    *,
+    max_bytes: int = MAX_BYTES,
+    max_numbers: int = MAX_NUMBERS,
+) -> Any:
+    """Read a file written by :func:`save`; see :func:`loads` (same limits, same BOM rule).
 
-    The :class:`~gnurbs.SchemaError` message is prefixed by the file name.
+    The size is checked before the file is read. The :class:`~gnurbs.SchemaError`
+    message is prefixed by the file name.
     """
     p = Path(path)
     try:
-        text = p.read_text(encoding="utf-8")
-    except UnicodeDecodeError as exc:
-        raise SchemaError(f"{p}: document: not UTF-8 text: {exc}") from None
-    try:
-        return loads(text)
+        size = p.stat().st_size
+        if size > max_bytes:
+            raise SchemaError(
+                f"document: {size} bytes exceed max_bytes={max_bytes} (docs/limits.md)"
+            )
+        data = p.read_bytes()
+        return loads(data, max_bytes=max_bytes, max_numbers=max_numbers)
     except SchemaError as exc:
         raise SchemaError(f"{p}: {exc}") from None
