@@ -99,7 +99,7 @@ def test_size_limits_are_keyword_options_and_raise_schema_error(tmp_path):
         gio.loads(small, max_numbers=3)  # counted on the standard-parser path too
     p = gio.save(c, tmp_path / "c.json")
     with pytest.raises(SchemaError, match=r"c\.json: document: \d+ bytes exceed max_bytes=10"):
-        gio.load(p, max_bytes=10)
+        gio.json.load(p, max_bytes=10)
     assert gio.MAX_BYTES == 2**28 and gio.json.MAX_NUMBERS == 2**25
     assert gio.load(p).degree == 3
 
