@@ -12,7 +12,7 @@ import pytest
 import gnurbs
 from gnurbs import io as gio
 from gnurbs._errors import FormatError
-from gnurbs.algorithms.tessellate import Mesh, tessellate
+from gnurbs.io.tessellate import Mesh, tessellate
 
 R, r = 2.0, 0.5
 SAG = 2e-3

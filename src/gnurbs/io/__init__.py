@@ -82,7 +82,7 @@ def save(
     path : str or path-like
     sag, max_edge : float, keyword-only, optional
         Mesh formats only: the chord-height tolerance and the maximum edge
-        length of the tessellation (see :func:`gnurbs.algorithms.tessellate.tessellate`).
+        length of the tessellation (see :func:`gnurbs.io.tessellate.tessellate`).
 
     Returns
     -------

@@ -32,6 +32,8 @@ __all__ = [
     "describe_item",
     "parse_descriptions",
     "prepare_for_cad",
+    "restore_dim",
+    "build_result",
 ]
 
 
@@ -208,3 +210,20 @@ def restore_dim(obj: Any, note: str) -> Any:
 def reraise_as_format_error(exc: GnurbsError, path: Any, entity: str) -> FormatError:
     """A :class:`FormatError` naming the file and the entity for an error raised inside."""
     return FormatError(f"{path}: {entity}: {exc}")
+
+
+def build_result(found: list[tuple[Any, bool, str]], text: str, fmt: str) -> ReadResult:
+    """The :class:`ReadResult` of ``(geometry, trimmed, entity)`` triples and the file's notes."""
+    notes = parse_descriptions(text)
+    if len(notes) != len(found):
+        notes = {}
+    items, trimmed, names = [], [], []
+    for i, (obj, cut, entity) in enumerate(found):
+        note = notes.get(i, "")
+        try:
+            items.append(restore_dim(obj, note))
+        except GnurbsError:  # pragma: no cover - a note that does not fit the entity
+            items.append(obj)
+        trimmed.append(cut)
+        names.append(note or entity)
+    return ReadResult(tuple(items), tuple(trimmed), tuple(names), fmt)

@@ -23,8 +23,7 @@ from .. import Curve, Surface
 from .._errors import FormatError
 from ..interop._occ import occ_module
 from ._brep import read_shape
-from ._formats import ReadResult, prepare_for_cad
-from .step import _result
+from ._formats import ReadResult, build_result, prepare_for_cad
 
 __all__ = ["write", "read"]
 
@@ -171,4 +170,4 @@ def read(path: str | os.PathLike[str]) -> ReadResult:
         found.extend(read_shape(reader.Shape(i), p))
     if not found:
         raise FormatError(f"{p}: the IGES file holds no curve or surface gnurbs can read")
-    return _result(found, _start_text(text), "iges")
+    return build_result(found, _start_text(text), "iges")

@@ -1,10 +1,10 @@
 """Triangle meshes (STL binary and ASCII, OBJ, PLY, VTK, VTU) through ``meshio``.
 
 Surfaces are written as the mesh of
-:func:`gnurbs.algorithms.tessellate.tessellate` (``sag``, ``max_edge``), with
+:func:`gnurbs.io.tessellate.tessellate` (``sag``, ``max_edge``), with
 their exact vertex normals where the format stores them (OBJ ``vn``, PLY
 ``nx ny nz``, VTK/VTU point data ``Normals``; STL keeps facet normals only);
-several surfaces go into one mesh. :class:`~gnurbs.algorithms.tessellate.Mesh`
+several surfaces go into one mesh. :class:`~gnurbs.io.tessellate.Mesh`
 objects are written as they are. Reading gives one ``Mesh`` per file
 (triangles; quads are split in two). Curves have no mesh form
 (:class:`~gnurbs.FormatError`). meshio offers no glTF writer.
@@ -21,8 +21,8 @@ import numpy as np
 
 from .. import Curve, Surface
 from .._errors import FormatError, MissingDependencyError
-from ..algorithms.tessellate import Mesh, tessellate
 from ._formats import ReadResult
+from .tessellate import Mesh, tessellate
 
 __all__ = ["write", "read", "to_mesh", "Mesh"]
 

@@ -21,11 +21,11 @@ import os
 from pathlib import Path
 from typing import Any
 
-from .._errors import FormatError, GnurbsError, OperationError
+from .._errors import FormatError, OperationError
 from ..interop._occ import occ_module
 from . import _part21
 from ._brep import read_shape, shape_of
-from ._formats import ReadResult, parse_descriptions, prepare_for_cad, restore_dim
+from ._formats import ReadResult, build_result, prepare_for_cad
 
 __all__ = ["write", "read"]
 
@@ -85,20 +85,4 @@ def read(path: str | os.PathLike[str]) -> ReadResult:
         found.extend(read_shape(reader.Shape(i), p))
     if not found:
         raise FormatError(f"{p}: the STEP file holds no curve or surface gnurbs can read")
-    return _result(found, data.decode("latin-1"), "step")
-
-
-def _result(found: list[tuple[Any, bool, str]], text: str, fmt: str) -> ReadResult:
-    notes = parse_descriptions(text)
-    if len(notes) != len(found):
-        notes = {}
-    items, trimmed, names = [], [], []
-    for i, (obj, cut, entity) in enumerate(found):
-        note = notes.get(i, "")
-        try:
-            items.append(restore_dim(obj, note))
-        except GnurbsError:  # pragma: no cover - a note that does not fit the entity
-            items.append(obj)
-        trimmed.append(cut)
-        names.append(note or entity)
-    return ReadResult(tuple(items), tuple(trimmed), tuple(names), fmt)
+    return build_result(found, data.decode("latin-1"), "step")
