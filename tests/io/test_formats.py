@@ -178,3 +178,14 @@ def test_round_trip_property(tmp_path_factory, obj, ext):
     ):
         np.testing.assert_array_equal(x, y)
     np.testing.assert_array_equal(back.weights, exact.weights)
+
+
+def test_written_files_get_the_usual_permissions(tmp_path):
+    import os
+
+    umask = os.umask(0o022)
+    try:
+        path = gio.save(gnurbs.circle([0, 0, 0], 1.0), tmp_path / "c.step")
+    finally:
+        os.umask(umask)
+    assert path.stat().st_mode & 0o777 == 0o644

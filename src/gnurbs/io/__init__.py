@@ -99,9 +99,8 @@ def save(
     fmt = format_for(path)
     if not fmt.mesh and (sag is not None or max_edge is not None):
         raise TypeError(f"sag and max_edge apply to mesh formats only, not to {fmt.name}")
-    if fmt.name == "json":
-        text = dumps(list(obj) if isinstance(obj, list | tuple) else obj)
-        return atomic_write(path, lambda tmp: tmp.write_text(text, encoding="utf-8"))
+    if fmt.name == "json":  # atomic too
+        return json.save(list(obj) if isinstance(obj, list | tuple) else obj, path)
     items = list(obj) if isinstance(obj, Sequence) else [obj]
     mod = _module(fmt)
     if fmt.mesh:

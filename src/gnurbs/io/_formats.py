@@ -134,6 +134,13 @@ def atomic_write(path: str | os.PathLike[str], write: Callable[[Path], object]) 
         write(tmp)
         if not tmp.exists() or tmp.stat().st_size == 0:
             raise FormatError(f"{target}: the writer produced no data")
+        # mkstemp makes the file 0600: give it the target's mode, or the umask's default.
+        if target.exists():
+            os.chmod(tmp, target.stat().st_mode & 0o7777)
+        else:
+            umask = os.umask(0)
+            os.umask(umask)
+            os.chmod(tmp, 0o666 & ~umask)
         os.replace(tmp, target)
     except BaseException:
         tmp.unlink(missing_ok=True)
