@@ -681,7 +681,11 @@ def _seams_of(obj: Any, degrees: tuple[int, ...], knots: tuple[Any, ...]) -> tup
             _periodic.knot_seam(p, np.asarray(k), grid[ax])
             for ax, (p, k) in enumerate(zip(degrees, knots, strict=True))
         )
-    h = np.asarray(obj.homogeneous)
+    cp = np.asarray(obj.control_points)
+    if obj.weights is not None:  # compare points and weights (no products: no overflow)
+        w = np.asarray(obj.weights)
+        cp = np.concatenate([cp, w[..., None] if w.ndim == cp.ndim - 1 else w], axis=-1)
+    h = cp
     out = tuple(
         _periodic.seam(p, np.asarray(k), h, axis=ax)
         for ax, (p, k) in enumerate(zip(degrees, knots, strict=True))

@@ -138,7 +138,8 @@ def test_document_layout_and_weight_shapes():
     ]:
         doc = json.loads(gio.dumps(Surface((1, 1), (ku, kv), cp, w)))
         assert doc["format"] == "gnurbs"
-        assert doc["schema_version"] == 1 == gio.SCHEMA_VERSION
+        assert doc["schema_version"] == 2 == gio.SCHEMA_VERSION
+        assert doc["periodic"] == [False, False]
         assert doc["type"] == "surface"
         assert doc["degrees"] == [1, 1]
         assert doc["knots"] == [[0.0, 0.0, 0.5, 1.0, 1.0], [0.0, 0.0, 1.0, 1.0]]
@@ -155,8 +156,10 @@ def test_document_layout_and_weight_shapes():
         "knots",
         "control_points",
         "weights",
+        "periodic",
     }
     assert doc["weights"] == [1.0, 4.0]
+    assert doc["periodic"] is False
 
 
 def test_collection_round_trip(tmp_path):
@@ -250,7 +253,24 @@ def edit(base, **changes):
 MALFORMED = {
     "missing format": (edit(curve_doc, format=KeyError), r"^format: missing required field"),
     "wrong format": (edit(curve_doc, format="nurbs"), r'^format: must be "gnurbs": got string'),
-    "future schema": (edit(curve_doc, schema_version=2), r"^schema_version: unsupported version 2"),
+    "future schema": (edit(curve_doc, schema_version=3), r"^schema_version: unsupported version 3"),
+    "periodic in version 1": (edit(curve_doc, periodic=False), r"^periodic: unknown field"),
+    "version 2 without periodic": (
+        edit(curve_doc, schema_version=2),
+        r"^periodic: missing required field",
+    ),
+    "periodic not a bool": (
+        edit(curve_doc, schema_version=2, periodic=0),
+        r"^periodic: must be true or false",
+    ),
+    "periodic claimed for open data": (
+        edit(curve_doc, schema_version=2, periodic=True),
+        r"^periodic: says true but the data are false",
+    ),
+    "surface periodic not a pair": (
+        edit(surface_doc, schema_version=2, periodic=[False]),
+        r"^periodic: must be a list of two booleans",
+    ),
     "schema as string": (
         edit(curve_doc, schema_version="1"),
         r"^schema_version: must be an integer",
@@ -429,4 +449,25 @@ def test_schema_error_is_a_value_error_and_valid_docs_load():
     assert isinstance(s, Surface) and s.weights is None
     # S(u, v) of the bilinear-in-u, linear-in-v net above at (1/2, 1/4): by hand (0.5, 0.5, 0.25).
     np.testing.assert_allclose(s.evaluate([0.5], [0.25]), [[0.5, 0.5, 0.25]], rtol=0, atol=1e-15)
-    assert gnurbs.io.json.SCHEMA_VERSION == 1
+    assert gnurbs.io.json.SCHEMA_VERSION == 2  # version 1 files (curve_doc) still load
+
+
+# --------------------------------------------------------------------------- periodic geometry
+
+
+def test_periodic_flag_round_trips_and_version_1_files_are_detected():
+    c = gnurbs.periodic_curve(3, [[1, 0], [0, 1], [-1, 0], [0, -1], [0.5, -1]], [1, 2, 1, 2, 1])
+    doc = json.loads(gio.dumps(c))
+    assert doc["periodic"] is True
+    back = gio.loads(gio.dumps(c))
+    assert back.is_periodic and back.allclose(c, atol=0)
+    assert np.array_equal(back.evaluate([1.25, -3.75]), c.evaluate([0.25, 0.25]))
+    old = {k: v for k, v in doc.items() if k != "periodic"} | {"schema_version": 1}
+    assert gio.loads(json.dumps(old)).is_periodic  # version 1: detected from the data
+    lie = doc | {"periodic": False}
+    with pytest.raises(SchemaError, match=r"^periodic: says false but the data are true"):
+        gio.loads(json.dumps(lie))
+    s = gnurbs.periodic_surface((2, 1), np.arange(24.0).reshape(4, 2, 3), periodic=(False, True))
+    sdoc = json.loads(gio.dumps(s))
+    assert sdoc["periodic"] == [False, True]
+    assert gio.loads(json.dumps(sdoc)).is_periodic == (False, True)

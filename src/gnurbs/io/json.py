@@ -1,14 +1,17 @@
-"""The canonical gnurbs JSON format (schema version 1), documented in ``docs/schema.md``.
+"""The canonical gnurbs JSON format (schema version 2), documented in ``docs/schema.md``.
 
 A document is one JSON object::
 
-    {"format": "gnurbs", "schema_version": 1, "type": "curve",
-     "degree": 2, "knots": [...], "control_points": [[...], ...], "weights": null}
+    {"format": "gnurbs", "schema_version": 2, "type": "curve", "degree": 2,
+     "knots": [...], "control_points": [[...], ...], "weights": null, "periodic": false}
 
 ``type`` is ``"curve"``, ``"surface"`` (``degrees``, ``knots`` as a pair of
 vectors) or ``"collection"`` (``items``: a list of curve and surface objects).
 ``weights`` is ``null`` (B-spline), an array shaped like the control grid
 (NURBS) or shaped like the control points (GNURBS, one weight per coordinate).
+``periodic`` (``[u, v]`` for surfaces, new in version 2) states whether the
+geometry is periodic (:attr:`gnurbs.Curve.is_periodic`); the reader checks it
+against the data. Version 1 files (no ``periodic``) are read as well.
 
 Floats are written with Python's shortest round-tripping ``repr``, so a
 save/load cycle reproduces every float64 bit for bit (subnormals and ``-0.0``
@@ -55,8 +58,8 @@ __all__ = [
     "from_document",
 ]
 
-SCHEMA_VERSION = 1
-"""The schema version this module writes and reads."""
+SCHEMA_VERSION = 2
+"""The schema version this module writes; it reads this one and version 1."""
 
 MAX_BYTES = 2**28
 """Default largest document :func:`load` and :func:`loads` read (256 MiB; ``max_bytes=``)."""
@@ -66,11 +69,17 @@ MAX_NUMBERS = 2**25
 
 _MAX_INT_DIGITS = 400  # integers longer than this are beyond float64 (and any degree)
 
+_READABLE = (1, 2)
 _FORMAT = "gnurbs"
 _HEADER = ("format", "schema_version")
-_FIELDS = {
+_FIELDS_V1 = {
     "curve": ("type", "degree", "knots", "control_points", "weights"),
     "surface": ("type", "degrees", "knots", "control_points", "weights"),
+    "collection": ("type", "items"),
+}
+_FIELDS = {
+    "curve": (*_FIELDS_V1["curve"], "periodic"),
+    "surface": (*_FIELDS_V1["surface"], "periodic"),
     "collection": ("type", "items"),
 }
 
@@ -93,6 +102,7 @@ def _geometry_document(obj: Any, path: str) -> dict[str, Any]:
             "knots": _floats(obj.knots),
             "control_points": _floats(obj.control_points),
             "weights": None if obj.weights is None else _floats(obj.weights),
+            "periodic": bool(obj.is_periodic),
         }
     if isinstance(obj, Surface):
         return {
@@ -101,6 +111,7 @@ def _geometry_document(obj: Any, path: str) -> dict[str, Any]:
             "knots": [_floats(obj.knots[0]), _floats(obj.knots[1])],
             "control_points": _floats(obj.control_points),
             "weights": None if obj.weights is None else _floats(obj.weights),
+            "periodic": [bool(obj.is_periodic[0]), bool(obj.is_periodic[1])],
         }
     raise TypeError(
         f"{path}: cannot serialize {type(obj).__name__}: expected a Curve, a Surface or a "
@@ -303,7 +314,7 @@ def _check_fields(doc: dict[str, Any], allowed: Sequence[str], prefix: str) -> N
         _get(doc, key, prefix)
 
 
-def _check_header(doc: dict[str, Any], prefix: str, *, required: bool) -> None:
+def _check_header(doc: dict[str, Any], prefix: str, *, required: bool) -> int | None:
     if required or "format" in doc:
         fmt = _get(doc, "format", prefix)
         if fmt != _FORMAT:
@@ -312,11 +323,41 @@ def _check_header(doc: dict[str, Any], prefix: str, *, required: bool) -> None:
         ver = _get(doc, "schema_version", prefix)
         if not isinstance(ver, int) or isinstance(ver, bool):
             raise SchemaError(f"{prefix}schema_version: must be an integer: got {_json_type(ver)}")
-        if ver != SCHEMA_VERSION:
+        if ver not in _READABLE:
             raise SchemaError(
-                f"{prefix}schema_version: unsupported version {ver}: this gnurbs reads version "
-                f"{SCHEMA_VERSION}"
+                f"{prefix}schema_version: unsupported version {ver}: this gnurbs reads versions "
+                f"{', '.join(map(str, _READABLE))}"
             )
+        return int(ver)
+    return None
+
+
+def _check_periodic(obj: Any, doc: dict[str, Any], prefix: str, version: int) -> Any:
+    """The ``periodic`` field of version 2 must state what the data are."""
+    if version < 2:
+        return obj
+    flag = doc["periodic"]
+    found = obj.is_periodic
+    if isinstance(obj, Curve):
+        if not isinstance(flag, bool):
+            raise SchemaError(f"{prefix}periodic: must be true or false: got {_json_type(flag)}")
+        ok = flag == found
+    else:
+        if not (
+            isinstance(flag, list) and len(flag) == 2 and all(isinstance(f, bool) for f in flag)
+        ):
+            raise SchemaError(
+                f"{prefix}periodic: must be a list of two booleans [u, v]: got {_json_type(flag)}"
+            )
+        ok = tuple(flag) == found
+    if not ok:
+        raise SchemaError(
+            f"{prefix}periodic: says {json.dumps(flag)} but the data are "
+            f"{json.dumps(found if isinstance(found, bool) else list(found))}: periodic means "
+            "knots with knots[i + L] = knots[i] + period and the last control rows (and weights) "
+            "repeating the first (gnurbs.Curve.is_periodic)"
+        )
+    return obj
 
 
 _ERROR_FIELDS: tuple[tuple[type[GnurbsError], str], ...] = (
@@ -364,8 +405,8 @@ def _weights(value: Any, field: str, grid_ndim: int) -> NDArray[np.float64] | No
     return _array(value, field, depth, "positive numbers")
 
 
-def _read_curve(doc: dict[str, Any], prefix: str) -> Curve:
-    _check_fields(doc, _FIELDS["curve"], prefix)
+def _read_curve(doc: dict[str, Any], prefix: str, version: int) -> Curve:
+    _check_fields(doc, (_FIELDS if version >= 2 else _FIELDS_V1)["curve"], prefix)
     degree = doc["degree"]
     if not isinstance(degree, int) or isinstance(degree, bool):
         raise SchemaError(f"{prefix}degree: must be an integer: got {_json_type(degree)}")
@@ -373,14 +414,15 @@ def _read_curve(doc: dict[str, Any], prefix: str) -> Curve:
     cp = _array(doc["control_points"], prefix + "control_points", 2, "numbers")
     w = _weights(doc["weights"], prefix + "weights", 1)
     try:
-        return Curve(degree, knots, cp, w)
+        c = Curve(degree, knots, cp, w)
     except GnurbsError as exc:
         fields = ("degree", "knots", "control_points", "weights")
         raise _reword(exc, prefix, fields, "document") from None
+    return _check_periodic(c, doc, prefix, version)
 
 
-def _read_surface(doc: dict[str, Any], prefix: str) -> Surface:
-    _check_fields(doc, _FIELDS["surface"], prefix)
+def _read_surface(doc: dict[str, Any], prefix: str, version: int) -> Surface:
+    _check_fields(doc, (_FIELDS if version >= 2 else _FIELDS_V1)["surface"], prefix)
     degrees = doc["degrees"]
     if not (isinstance(degrees, list) and len(degrees) == 2):
         raise SchemaError(
@@ -402,29 +444,34 @@ def _read_surface(doc: dict[str, Any], prefix: str) -> Surface:
     cp = _array(doc["control_points"], prefix + "control_points", 3, "numbers")
     w = _weights(doc["weights"], prefix + "weights", 2)
     try:
-        return Surface((degrees[0], degrees[1]), (ku, kv), cp, w)
+        s = Surface((degrees[0], degrees[1]), (ku, kv), cp, w)
     except GnurbsError as exc:
         fields = ("degrees", "knots", "control_points", "weights")
         raise _reword(exc, prefix, fields, "document") from None
+    return _check_periodic(s, doc, prefix, version)
 
 
-def _read_geometry(doc: Any, prefix: str, *, top: bool) -> Any:
+def _read_geometry(doc: Any, prefix: str, *, top: bool, version: int = SCHEMA_VERSION) -> Any:
     where = prefix.rstrip(".") or "document"
     if not isinstance(doc, dict):
         raise SchemaError(f"{where}: must be a JSON object: got {_json_type(doc)}")
-    _check_header(doc, prefix, required=top)
+    own = _check_header(doc, prefix, required=top)
+    version = version if own is None else own
     body = {k: v for k, v in doc.items() if k not in _HEADER}
     kind = _get(body, "type", prefix)
     if kind == "curve":
-        return _read_curve(body, prefix)
+        return _read_curve(body, prefix, version)
     if kind == "surface":
-        return _read_surface(body, prefix)
+        return _read_surface(body, prefix, version)
     if kind == "collection" and top:
         _check_fields(body, _FIELDS["collection"], prefix)
         items = body["items"]
         if not isinstance(items, list):
             raise SchemaError(f"{prefix}items: must be a list of objects: got {_json_type(items)}")
-        return [_read_geometry(it, f"{prefix}items[{i}].", top=False) for i, it in enumerate(items)]
+        return [
+            _read_geometry(it, f"{prefix}items[{i}].", top=False, version=version)
+            for i, it in enumerate(items)
+        ]
     allowed = '"curve", "surface" or "collection"' if top else '"curve" or "surface"'
     raise SchemaError(f"{prefix}type: must be {allowed}: got {_json_type(kind)}")
 
@@ -562,8 +609,9 @@ def loads(
 
     Examples
     --------
-    >>> loads('{"format": "gnurbs", "schema_version": 1, "type": "curve", "degree": 1, '
-    ...       '"knots": [0, 0, 1, 0.5], "control_points": [[0], [1]], "weights": null}')
+    >>> loads('{"format": "gnurbs", "schema_version": 2, "type": "curve", "degree": 1, '
+    ...       '"knots": [0, 0, 1, 0.5], "control_points": [[0], [1]], "weights": null, '
+    ...       '"periodic": false}')
     Traceback (most recent call last):
     ...
     gnurbs._errors.SchemaError: knots: must be non-decreasing: knots[3]=0.5 < knots[2]=1.0
