@@ -95,6 +95,17 @@ def save(
         Unknown extension, or an object the format cannot hold.
     MissingDependencyError
         The format's library is not installed.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib, gnurbs
+    >>> d = pathlib.Path(tempfile.mkdtemp())
+    >>> g = gnurbs.Curve(2, [0, 0, 0, 1, 1, 1], [[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]],
+    ...                  [[1.0, 1.0], [2.0, 0.5], [1.0, 1.0]])     # a GNURBS
+    >>> result = read(save(g, d / "arc.step"))
+    >>> (back,) = result.items
+    >>> back.degree, back.dim, back.is_gnurbs, result.notes[0][:41]
+    (4, 2, False, 'curve, exact NURBS equivalent of a GNURBS')
     """
     fmt = format_for(path)
     if not fmt.mesh and (sag is not None or max_edge is not None):
