@@ -313,3 +313,39 @@ def test_every_operation_returns_equal_periodic_curves(curve, where, k):
         assert r.seam_continuity == c.seam_continuity
         assert np.allclose(r.evaluate(u), c.evaluate(u), rtol=0, atol=1e-10 * scale)
         assert seam_derivatives_match(r)
+
+
+# -- exchange ---------------------------------------------------------------------------------
+def test_occ_interop_keeps_the_periodic_flag():
+    from gnurbs import interop
+
+    c = issue_curve()
+    h = interop.to_occ(c)
+    assert h.IsPeriodic() and h.NbPoles() == 7
+    assert np.allclose(occ_points(h, U_FAR), c.evaluate(U_FAR), rtol=0, atol=1e-13)
+    back = interop.from_occ(h)
+    assert back.is_periodic and back.allclose(c, atol=0)
+    s = torus_like(np.random.default_rng(4))
+    hs = interop.to_occ(s)
+    assert hs.IsUPeriodic() and not hs.IsVPeriodic()
+    u, v = np.array([-3.2, 9.9]), np.array([0.25, 0.75])
+    ref = np.array([[(q := hs.Value(a, b)).X(), q.Y(), q.Z()] for a, b in zip(u, v, strict=True)])
+    assert np.allclose(s.evaluate(u, v), ref, rtol=0, atol=1e-13)
+    assert interop.from_occ(hs).is_periodic == (True, False)
+
+
+def test_splipy_interop_keeps_periodic_bases():
+    from gnurbs import interop
+
+    c = issue_curve()
+    sp = interop.to_splipy(c)
+    assert sp.periodic(0) and len(sp) == 7
+    assert np.allclose(sp.controlpoints, splipy_curve().controlpoints, atol=1e-15)
+    assert np.allclose(sp(U_FAR), c.evaluate(U_FAR), rtol=0, atol=1e-13)
+    back = interop.from_splipy(splipy_curve())
+    assert back.is_periodic and back.allclose(c, atol=1e-15)
+    s = torus_like(np.random.default_rng(5))
+    ss = interop.to_splipy(s)
+    assert ss.periodic(0) and not ss.periodic(1)
+    assert interop.from_splipy(ss).is_periodic == (True, False)
+    assert np.allclose(ss(-3.2, 0.25).ravel(), s.evaluate([-3.2], [0.25])[0], atol=1e-13)

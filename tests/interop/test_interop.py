@@ -98,6 +98,7 @@ def test_from_occ_periodic_handle_is_made_non_periodic():
     u = np.linspace(*c.domain, 1000)
     close(c.evaluate(u), occ_curve_points(h, u), [2.0])
     assert h.IsPeriodic()  # the caller's handle is untouched
+    assert c.is_periodic  # the non-periodic form is the periodic window itself
 
 
 def test_occ_rejects_what_it_cannot_hold():
@@ -224,8 +225,10 @@ def test_from_splipy_built_by_splipy():
     uu, vv = surface_params(s, 200)
     pts = np.array([torus(a, b) for a, b in zip(uu, vv, strict=True)]).reshape(-1, 3)
     close(s.evaluate(uu, vv), pts, [2.5])
-    with pytest.raises(OperationError, match="periodic"):
-        interop.from_splipy(cf.circle(r=2.0))
+    circle = interop.from_splipy(cf.circle(r=2.0))  # a periodic basis: a periodic curve
+    assert circle.is_periodic and circle.seam_continuity == 0
+    t = np.linspace(-7, 13, 101)
+    close(circle.evaluate(t), cf.circle(r=2.0)(t), [2.0])
 
 
 def test_gnurbs_goes_out_as_its_exact_nurbs():

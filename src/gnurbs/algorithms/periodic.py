@@ -38,6 +38,7 @@ __all__ = [
     "seam",
     "knot_seam",
     "gnurbs_to_nurbs",
+    "canonical",
     "extend",
     "extract",
     "wrap_knots",
@@ -593,3 +594,26 @@ def gnurbs_to_nurbs(
         if s is not None:
             kn_out[ax], out = extract(degs[ax], kn_out[ax], out, *ends[ax], axis=ax)
     return tuple(int(d) for d in degs), tuple(kn_out), out
+
+
+def canonical(
+    degree: int, knots: ArrayLike, h: ArrayLike, s: Seam, *, axis: int = 0
+) -> tuple[NDArray[np.float64], NDArray[Any]]:
+    """The canonical window (``n_ctrl = L + r + 1``: exactly ``r + 1`` wrapped rows).
+
+    A window with more wrapped rows stores the same periodic spline; splipy's
+    and OpenCASCADE's periodic layouts are the canonical one.
+
+    >>> k = [-1, 0, 0, 1, 2, 3, 3, 4, 5]  # degree 2, C^0 seam, one wrapped row too many
+    >>> h = np.array([[0.0], [1.0], [2.0], [3.0], [0.0], [1.0]])
+    >>> k2, h2 = canonical(2, k, h, seam(2, k, h))
+    >>> k2.tolist(), h2[:, 0].tolist()
+    ([-1.0, 0.0, 0.0, 1.0, 2.0, 3.0, 3.0, 4.0], [0.0, 1.0, 2.0, 3.0, 0.0])
+    """
+    k = np.asarray(knots, dtype=np.float64)
+    a = np.asarray(h)
+    if s.n_wrapped == s.continuity + 1:
+        return k, a
+    n = a.shape[axis]
+    kext, hext, _, _ = extend(degree, k, a, s, axis=axis)
+    return extract(degree, kext, hext, float(k[degree]), float(k[n]), axis=axis)

@@ -7,10 +7,12 @@ same float64 numbers go in and come out. A GNURBS goes out as its exact NURBS
 equivalent (``to_nurbs()``, degree ``k * p``).
 
 The knot vector of one direction is converted by one function each way
-(:func:`knots_to_occ`, :func:`knots_from_occ`); they take ``periodic`` so that
-periodic (unclamped, wrapped) directions can be passed through later; today
-only ``periodic=False`` is accepted on the way out and periodic OpenCASCADE
-input is made non-periodic exactly (``SetNotPeriodic``) on the way in.
+(:func:`knots_to_occ`, :func:`knots_from_occ`). A periodic gnurbs direction
+goes out as a periodic OpenCASCADE one (``IsPeriodic``: the knots of one period,
+first and last multiplicity the seam's, the ``L`` distinct poles); periodic
+OpenCASCADE input is made non-periodic exactly (``SetNotPeriodic``), which
+gives the periodic gnurbs window itself (cyclic knots, wrapped poles), so it
+comes back with ``is_periodic`` True.
 """
 
 from __future__ import annotations
@@ -86,17 +88,26 @@ def knots_to_occ(
         A gnurbs (flat, non-decreasing) knot vector.
     degree : int
     periodic : bool, keyword-only
-        Reserved for periodic directions; only ``False`` is supported here.
+        ``knots`` is a periodic window (:func:`gnurbs.knots.cyclic_structure`):
+        the knots of one period ``[a, b]`` are returned, ``b`` with the seam's
+        multiplicity, as OpenCASCADE's periodic B-splines store them.
 
     Returns
     -------
     (Array1_double, Array1_int)
         Distinct knot values and their multiplicities (1-based OpenCASCADE arrays).
     """
-    if periodic:
-        raise OperationError("periodic=True: periodic knot vectors are not supported yet")
     a = _arrays()
-    values, mults = _knots.unique_knots(knots)
+    if periodic:
+        from ..algorithms.periodic import period_knots
+
+        cs = _knots.cyclic_structure(knots, degree)
+        if cs is None:
+            raise OperationError("periodic=True: knots are not a periodic (cyclic) window")
+        values, mults = _knots.unique_knots(period_knots(degree, knots, cs[0]))
+        mults[-1] = mults[0]
+    else:
+        values, mults = _knots.unique_knots(knots)
     kv, km = a["real1"](1, int(values.size)), a["int1"](1, int(values.size))
     for i, (x, m) in enumerate(zip(values.tolist(), mults.tolist(), strict=True)):
         kv.SetValue(i + 1, float(x))
@@ -107,13 +118,29 @@ def knots_to_occ(
 def knots_from_occ(values: Any, mults: Any, degree: int, *, periodic: bool = False) -> Any:
     """The flat gnurbs knot vector of OpenCASCADE ``(knots, multiplicities)`` arrays.
 
-    Only ``periodic=False`` is supported (make a periodic handle non-periodic first).
+    ``periodic=True`` reads the knots of one period of a periodic handle and
+    returns the periodic window (:func:`gnurbs.knots.periodic_window`).
     """
-    if periodic:
-        raise OperationError("periodic=True: periodic knot vectors are not supported yet")
     v = [values.Value(i) for i in range(values.Lower(), values.Upper() + 1)]
     m = [mults.Value(i) for i in range(mults.Lower(), mults.Upper() + 1)]
+    if periodic:
+        t = np.repeat(np.asarray(v[:-1], dtype=np.float64), np.asarray(m[:-1], dtype=np.int64))
+        return _knots.periodic_window(np.append(t, v[-1]), degree)
     return np.repeat(np.asarray(v, dtype=np.float64), np.asarray(m, dtype=np.int64))
+
+
+def _distinct_rows(g: Any, axis: int) -> int | None:
+    """``L`` of a periodic direction of a gnurbs geometry in canonical layout, else None."""
+    seams = (g._host_seam(),) if isinstance(g, Curve) else g._seams()
+    s = seams[axis]
+    if s is None:
+        return None
+    if s.n_wrapped != s.continuity + 1:
+        raise OperationError(
+            "a periodic direction with more wrapped rows than its seam needs: bring it to the "
+            "canonical window first (gnurbs.algorithms.periodic.canonical)"
+        )
+    return int(s.n_period)
 
 
 def _max_degree(degree: int, what: str) -> None:
@@ -139,19 +166,22 @@ def _curve_to_occ(c: Curve) -> Any:
     _max_degree(c.degree, "curve")
     a = _arrays()
     cp = np.asarray(c.control_points, dtype=np.float64)
-    n = int(cp.shape[0])
+    n_period = _distinct_rows(c, 0)
+    periodic = n_period is not None
+    n = int(cp.shape[0]) if n_period is None else n_period
+    cp = cp[:n]
     poles = a["pnt1" if c.dim == 3 else "pnt2d1"](1, n)
     make = gp_Pnt if c.dim == 3 else gp_Pnt2d
     for i, row in enumerate(cp.tolist()):
         poles.SetValue(i + 1, make(*row))
-    kv, km = knots_to_occ(np.asarray(c.knots), c.degree)
+    kv, km = knots_to_occ(np.asarray(c.knots), c.degree, periodic=periodic)
     cls = Geom_BSplineCurve if c.dim == 3 else Geom2d_BSplineCurve
     if c.weights is None:
-        return cls(poles, kv, km, c.degree, False)
+        return cls(poles, kv, km, c.degree, periodic)
     w = a["real1"](1, n)
-    for i, x in enumerate(np.asarray(c.weights, dtype=np.float64).tolist()):
+    for i, x in enumerate(np.asarray(c.weights, dtype=np.float64)[:n].tolist()):
         w.SetValue(i + 1, float(x))
-    return cls(poles, w, kv, km, c.degree, False)
+    return cls(poles, w, kv, km, c.degree, periodic)
 
 
 def _surface_to_occ(s: Surface) -> Any:
@@ -164,20 +194,24 @@ def _surface_to_occ(s: Surface) -> Any:
     _max_degree(max(p, q), "surface")
     a = _arrays()
     cp = np.asarray(s.control_points, dtype=np.float64)
-    nu, nv = int(cp.shape[0]), int(cp.shape[1])
+    lu, lv = _distinct_rows(s, 0), _distinct_rows(s, 1)
+    nu = int(cp.shape[0]) if lu is None else lu
+    nv = int(cp.shape[1]) if lv is None else lv
+    cp = cp[:nu, :nv]
+    pu, pv = lu is not None, lv is not None
     poles = a["pnt2"](1, nu, 1, nv)
     for i, plane in enumerate(cp.tolist()):
         for j, row in enumerate(plane):
             poles.SetValue(i + 1, j + 1, gp_Pnt(*row))
-    ku, mu = knots_to_occ(np.asarray(s.knots[0]), p)
-    kv, mv = knots_to_occ(np.asarray(s.knots[1]), q)
+    ku, mu = knots_to_occ(np.asarray(s.knots[0]), p, periodic=pu)
+    kv, mv = knots_to_occ(np.asarray(s.knots[1]), q, periodic=pv)
     if s.weights is None:
-        return Geom_BSplineSurface(poles, ku, kv, mu, mv, p, q, False, False)
+        return Geom_BSplineSurface(poles, ku, kv, mu, mv, p, q, pu, pv)
     w = a["real2"](1, nu, 1, nv)
-    for i, plane in enumerate(np.asarray(s.weights, dtype=np.float64).tolist()):
+    for i, plane in enumerate(np.asarray(s.weights, dtype=np.float64)[:nu, :nv].tolist()):
         for j, x in enumerate(plane):
             w.SetValue(i + 1, j + 1, float(x))
-    return Geom_BSplineSurface(poles, w, ku, kv, mu, mv, p, q, False, False)
+    return Geom_BSplineSurface(poles, w, ku, kv, mu, mv, p, q, pu, pv)
 
 
 def to_occ(obj: Curve | Surface) -> Any:
