@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from exchange_common import KINDS, curve_params, random_curve, random_surface, scale, surface_params
+from gnurbs import FormatError
 from gnurbs import io as gio
 
 r3 = pytest.importorskip("rhino3dm")
@@ -129,3 +130,13 @@ def test_trimmed_brep_face_loads_its_underlying_surface(tmp_path):
     assert result.trimmed == (True,)
     (plane,) = result.items
     np.testing.assert_allclose(np.asarray(plane.control_points)[..., 2], 0.0, atol=0)
+
+
+def test_an_object_gnurbs_cannot_represent(tmp_path):
+    f = r3.File3dm()
+    f.Objects.AddPoint(r3.Point3d(1, 2, 3))
+    path = tmp_path / "point.3dm"
+    f.Write(str(path), 0)
+    with pytest.raises(FormatError) as info:
+        gio.load(path)
+    assert "object 0: a Point is not a curve or a surface" in str(info.value)

@@ -226,14 +226,15 @@ def test_written_by_opencascade_read_by_gnurbs(tmp_path, models, name, ext):
             np.testing.assert_allclose(gnurbs_area(s), face_area(f), rtol=1e-7)  # quadrature
 
 
-def test_trimmed_face_loads_its_underlying_surface_with_a_warning(tmp_path):
+@pytest.mark.parametrize("ext", ["step", "igs"])
+def test_trimmed_face_loads_its_underlying_surface_with_a_warning(tmp_path, ext):
     from OCP.BRepAlgoAPI import BRepAlgoAPI_Cut
     from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox, BRepPrimAPI_MakeCylinder
     from OCP.gp import gp_Ax2, gp_Dir, gp_Pnt
 
     box = BRepPrimAPI_MakeBox(2.0, 2.0, 1.0).Shape()
     hole = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(1, 1, -1), gp_Dir(0, 0, 1)), 0.5, 3.0).Shape()
-    path = occ_write(BRepAlgoAPI_Cut(box, hole).Shape(), tmp_path / "holed.step")
+    path = occ_write(BRepAlgoAPI_Cut(box, hole).Shape(), tmp_path / f"holed.{ext}")
     with pytest.warns(gio.TrimmedFaceWarning, match="trimming curves dropped"):
         result = gio.read(path)
     # top and bottom faces have the hole: 2 trimmed planes; the 4 sides and the hole's wall not
