@@ -366,6 +366,12 @@ def _add_sculpt(sub: Any) -> None:
     sculpt_cli.add_parser(sub)
 
 
+def _add_lab(sub: Any) -> None:
+    from .lab import cli as lab_cli
+
+    lab_cli.add_parser(sub)
+
+
 _SUBCOMMANDS: tuple[Callable[[Any], None], ...] = (
     _add_demo,
     _add_info,
@@ -373,6 +379,7 @@ _SUBCOMMANDS: tuple[Callable[[Any], None], ...] = (
     _add_convert,
     _add_reproduce,
     _add_sculpt,
+    _add_lab,
 )
 
 

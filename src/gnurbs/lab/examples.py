@@ -1,0 +1,68 @@
+"""Built-in examples of the lab (curve mode).
+
+Each is built with gnurbs's public constructors from the papers' data:
+
+* ``fig1_arch``: the cubic arch of Taheri et al. Fig. 1(b), weights
+  ``w^x = {1, 5, 1, 1, 1, 1}``, ``w^y = 1`` (a GNURBS that leaves the convex hull of
+  its control polygon but not its bounding box);
+* ``fig4_gnurbs``: the quadratic 2-D GNURBS of Fig. 4 (``w^x = {1, 2.5, 1.5, 3}``,
+  ``w^y = {1, 1, 2.5, 2}``), whose equivalent quartic NURBS has the weights of the
+  caption;
+* ``quarter_circle``: the exact rational quarter circle of eq. 35;
+* ``fig5_lift``: a 3-D GNURBS over the exact cubic quarter arc (eq. 20-21, Fig. 5):
+  the in-plane weights are the arc's, the height has its own weights.
+
+>>> sorted(EXAMPLES)
+['fig1_arch', 'fig4_gnurbs', 'fig5_lift', 'quarter_circle']
+>>> example("fig4_gnurbs").to_nurbs().degree
+4
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+
+from .._errors import ParameterError
+from ..curve import Curve
+from ..domains import lift, quarter_circle
+
+__all__ = ["EXAMPLES", "example", "DEFAULT_EXAMPLE"]
+
+
+def _fig1_arch() -> Curve:
+    w = np.ones((6, 2))
+    w[1, 0] = 5.0
+    cp = [[0, 0], [1, 3], [3, 4], [5, 3], [6, 0], [7, -1.0]]
+    return Curve(3, [0, 0, 0, 0, 1 / 3, 2 / 3, 1, 1, 1, 1], cp, w)
+
+
+def _fig4_gnurbs() -> Curve:
+    w = np.array([[1, 1], [2.5, 1], [1.5, 2.5], [3, 2]], dtype=np.float64)
+    cp = [[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]]
+    return Curve(2, [0, 0, 0, 0.5, 1, 1, 1], cp, w)
+
+
+def _quarter_circle() -> Curve:
+    return quarter_circle(1.0)
+
+
+def _fig5_lift() -> Curve:
+    return lift(quarter_circle(1.0, degree=3), [0.0, 0.4, 0.8, 1.0], height_weights=[1, 2, 0.5, 1])
+
+
+EXAMPLES: dict[str, tuple[str, Callable[[], Curve]]] = {
+    "fig1_arch": ("Fig. 1(b) arch: GNURBS leaving its hull", _fig1_arch),
+    "fig4_gnurbs": ("Fig. 4 quadratic 2-D GNURBS", _fig4_gnurbs),
+    "quarter_circle": ("eq. 35 exact quarter circle (NURBS)", _quarter_circle),
+    "fig5_lift": ("Fig. 5 lifted arc: 3-D GNURBS over a circle", _fig5_lift),
+}
+DEFAULT_EXAMPLE = "fig4_gnurbs"
+
+
+def example(name: str) -> Curve:
+    """The built-in example ``name`` (one of :data:`EXAMPLES`)."""
+    if name not in EXAMPLES:
+        raise ParameterError(f"example must be one of {sorted(EXAMPLES)}: got {name!r}")
+    return EXAMPLES[name][1]()

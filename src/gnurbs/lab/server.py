@@ -1,0 +1,332 @@
+"""The lab's ASGI application (Starlette) and its security guard.
+
+Routes (the contract is documented in ``docs/lab.md``)::
+
+    GET  /                      the page (token required, as everywhere)
+    GET  /static/NAME           the built bundle (a fixed list of files, no paths)
+    GET  /api/document          the geometry as gnurbs JSON
+    PUT  /api/document          replace it (one undo step; 400 {"error"} when invalid)
+    GET  /api/equivalent        the exact equivalent NURBS as gnurbs JSON
+    GET  /api/export            [geometry, equivalent NURBS] as a gnurbs JSON collection
+    GET  /api/scene             what the page draws (query: deboor=T)
+    POST /api/op                {"op", "args", "view"}: one edit (see .operations)
+    POST /api/undo | /api/redo | /api/save
+    GET  /api/jobs/ID, POST /api/jobs/ID/stop    background jobs (live sculpting)
+    WS   /ws                    the page's channel: the same messages as /api/op
+
+:class:`Guard` checks every request and WebSocket before the application sees
+it: the Host header must name the server (DNS rebinding), an Origin header must
+be the server's own, the token must be given (query ``token=`` or header
+``X-Gnurbs-Token``) and bodies over 8 MiB get 413.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import hmac
+import json
+import logging
+from pathlib import Path
+from typing import Any
+from urllib.parse import parse_qs
+
+from starlette.applications import Starlette
+from starlette.concurrency import run_in_threadpool
+from starlette.requests import Request
+from starlette.responses import JSONResponse, Response
+from starlette.routing import Route, WebSocketRoute
+from starlette.websockets import WebSocket, WebSocketDisconnect
+
+from .. import io as _io
+from .._errors import GnurbsError
+from .document import Document
+from .examples import EXAMPLES
+from .jobs import Jobs
+from .operations import OPERATIONS
+from .protocol import MAX_MESSAGE_BYTES, TooLarge, loads, parse_message
+from .scene import parse_view, scene
+
+__all__ = ["Guard", "create_app", "allowed_hosts", "STATIC_DIR"]
+
+STATIC_DIR = Path(__file__).parent / "static"
+log = logging.getLogger("gnurbs.lab")
+_STATIC_TYPES = {
+    ".js": "text/javascript; charset=utf-8",
+    ".css": "text/css; charset=utf-8",
+    ".html": "text/html; charset=utf-8",
+    ".png": "image/png",
+}
+_CSP = (
+    "default-src 'self'; img-src 'self' data: blob:; style-src 'self' 'unsafe-inline'; "
+    "connect-src 'self'; script-src 'self'; object-src 'none'; base-uri 'none'; "
+    "frame-ancestors 'none'"
+)
+
+
+def allowed_hosts(host: str, port: int) -> set[str]:
+    """Host header values accepted for a server bound to ``host:port``."""
+    names = {"127.0.0.1", "localhost", "[::1]"}
+    if host not in ("0.0.0.0", "::", ""):
+        names.add(f"[{host}]" if ":" in host else host)
+    return {f"{h}:{port}" for h in names}
+
+
+class Guard:
+    """ASGI middleware: Host, Origin, token and body-size checks (403/401/413)."""
+
+    def __init__(self, app: Any, *, token: str, hosts: set[str], max_bytes: int) -> None:
+        self.app, self.token, self.hosts, self.max_bytes = app, token.encode(), hosts, max_bytes
+        self.origins = {f"http://{h}" for h in hosts}
+
+    def _refusal(self, scope: dict[str, Any]) -> tuple[int, str] | None:
+        headers = {k.decode("latin-1").lower(): v.decode("latin-1") for k, v in scope["headers"]}
+        host = headers.get("host", "")
+        if host not in self.hosts:
+            return 403, f"Host {host!r} is not this server (DNS rebinding protection)"
+        origin = headers.get("origin")
+        if origin is not None and origin not in self.origins:
+            return 403, f"Origin {origin!r} is foreign: requests must come from the lab page"
+        query = parse_qs(scope.get("query_string", b"").decode("latin-1"))
+        given = (query.get("token") or [headers.get("x-gnurbs-token", "")])[0]
+        if not hmac.compare_digest(given.encode("utf-8", "replace"), self.token):
+            return 401, "missing or wrong token (query token= or header X-Gnurbs-Token)"
+        length = headers.get("content-length", "0")
+        if scope["type"] == "http" and (not length.isdigit() or int(length) > self.max_bytes):
+            return 413, f"request body over the limit of {self.max_bytes} bytes (8 MiB)"
+        return None
+
+    async def __call__(self, scope: Any, receive: Any, send: Any) -> None:
+        if scope["type"] not in ("http", "websocket"):
+            return await self.app(scope, receive, send)
+        refusal = self._refusal(scope)
+        if refusal is None:
+            return await self.app(scope, receive, send)
+        status, message = refusal
+        log.warning("refused %s %s: %s", scope["type"], scope.get("path"), message)
+        if scope["type"] == "websocket":
+            await receive()
+            await send({"type": "websocket.close", "code": 1008, "reason": message[:120]})
+            return
+        await JSONResponse({"error": message}, status_code=status)(scope, receive, send)
+
+
+def _error(exc: Exception) -> JSONResponse:
+    status = 413 if isinstance(exc, TooLarge) else 400
+    return JSONResponse({"error": str(exc)}, status_code=status)
+
+
+async def _body(request: Request) -> bytes:
+    chunks, size = [], 0
+    async for chunk in request.stream():
+        size += len(chunk)
+        if size > MAX_MESSAGE_BYTES:
+            raise TooLarge(f"request body over the limit of {MAX_MESSAGE_BYTES} bytes (8 MiB)")
+        chunks.append(chunk)
+    return b"".join(chunks)
+
+
+class _Lab:
+    """The handlers, bound to one document, its jobs and its WebSockets."""
+
+    def __init__(self, doc: Document, *, token: str, static_dir: Path) -> None:
+        self.doc, self.token, self.jobs = doc, token, Jobs()
+        self.sockets: set[WebSocket] = set()
+        self.loop: asyncio.AbstractEventLoop | None = None
+        names = [p for p in static_dir.iterdir() if p.is_file()] if static_dir.is_dir() else []
+        self.static = {p.name: p.read_bytes() for p in names}
+        doc.subscribe(self._changed)
+
+    # ---------------------------------------------------------------- helpers
+
+    def _changed(self, version: int) -> None:
+        if self.loop is not None and self.sockets:
+            self.loop.call_soon_threadsafe(lambda: asyncio.ensure_future(self._broadcast(version)))
+
+    async def _broadcast(self, version: int) -> None:
+        text = json.dumps({"type": "changed", "version": version})
+        for ws in list(self.sockets):
+            try:
+                await ws.send_text(text)
+            except Exception:  # a closing socket: drop it
+                self.sockets.discard(ws)
+
+    def _scene_reply(self, view: dict[str, Any]) -> dict[str, Any]:
+        with self.doc._lock:
+            geometry, history = self.doc.geometry, self.doc.history()
+        return {"scene": scene(geometry, view=view), **history}
+
+    def _op(self, op: str, args: Any, view: Any) -> dict[str, Any]:
+        view = parse_view(view)
+        if op == "scene":
+            return {"ok": True, "note": "", **self._scene_reply(view)}
+        if op in ("undo", "redo"):
+            done = self.doc.undo() if op == "undo" else self.doc.redo()
+            note = "" if done else f"nothing to {op}"
+            return {"ok": True, "done": done, "note": note, **self._scene_reply(view)}
+        if op == "save":
+            return {"ok": True, "note": f"saved {self.doc.save()}", **self._scene_reply(view)}
+        edit = self.doc.apply(op, args)
+        return {"ok": True, "note": edit.note, **self._scene_reply(view)}
+
+    # ---------------------------------------------------------------- HTTP
+
+    async def index(self, request: Request) -> Response:
+        html = self.static.get("index.html", b"<!doctype html><title>GNURBS Lab</title>")
+        html = html.replace(b"__GNURBS_TOKEN__", self.token.encode())
+        headers = {"Content-Security-Policy": _CSP, "Cache-Control": "no-store"}
+        return Response(html, media_type="text/html; charset=utf-8", headers=headers)
+
+    async def static_file(self, request: Request) -> Response:
+        name = request.path_params["name"]
+        data = self.static.get(name)
+        if data is None or name == "index.html":
+            return JSONResponse({"error": f"no static file {name!r}"}, status_code=404)
+        media = _STATIC_TYPES.get(Path(name).suffix, "application/octet-stream")
+        return Response(data, media_type=media, headers={"Cache-Control": "no-store"})
+
+    async def get_document(self, request: Request) -> Response:
+        return Response(self.doc.dumps(), media_type="application/json")
+
+    async def put_document(self, request: Request) -> Response:
+        try:
+            body = await _body(request)
+            doc = loads(body)
+            edit = await run_in_threadpool(self.doc.apply, "replace", {"document": doc})
+        except (GnurbsError, RecursionError) as exc:
+            return _error(exc)
+        return JSONResponse({"ok": True, "note": edit.note, **self.doc.history()})
+
+    async def equivalent(self, request: Request) -> Response:
+        geometry = self.doc.geometry
+        text = await run_in_threadpool(lambda: _io.dumps(geometry.to_nurbs()))
+        return Response(text, media_type="application/json")
+
+    async def export(self, request: Request) -> Response:
+        geometry = self.doc.geometry
+        text = await run_in_threadpool(lambda: _io.dumps([geometry, geometry.to_nurbs()]))
+        return Response(
+            text,
+            media_type="application/json",
+            headers={"Content-Disposition": 'attachment; filename="gnurbs-lab.json"'},
+        )
+
+    async def get_scene(self, request: Request) -> Response:
+        try:
+            t = request.query_params.get("deboor")
+            view = {} if t is None else {"deboor": float(t)}
+            reply = await run_in_threadpool(self._op, "scene", {}, view)
+        except (GnurbsError, ValueError) as exc:
+            return _error(exc)
+        return JSONResponse(reply)
+
+    async def post_op(self, request: Request) -> Response:
+        try:
+            _, op, args, view = parse_message(await _body(request))
+            reply = await run_in_threadpool(self._op, op, args, view)
+        except (GnurbsError, RecursionError) as exc:
+            return _error(exc)
+        return JSONResponse(reply)
+
+    def _simple(self, op: str) -> Any:
+        async def handler(request: Request) -> Response:
+            try:
+                await _body(request)
+                reply = await run_in_threadpool(self._op, op, {}, {})
+            except GnurbsError as exc:
+                return _error(exc)
+            reply.pop("scene", None)
+            return JSONResponse(reply)
+
+        return handler
+
+    async def info(self, request: Request) -> Response:
+        return JSONResponse(
+            {
+                "file": None if self.doc.file is None else str(self.doc.file),
+                "examples": {k: v[0] for k, v in EXAMPLES.items()},
+                "operations": sorted(OPERATIONS),
+                "messages": self.doc.messages,
+                "limits": {"max_message_bytes": MAX_MESSAGE_BYTES},
+            }
+        )
+
+    async def job_state(self, request: Request) -> Response:
+        try:
+            return JSONResponse(self.jobs.get(request.path_params["id"]).state())
+        except GnurbsError as exc:
+            return JSONResponse({"error": str(exc)}, status_code=404)
+
+    async def job_stop(self, request: Request) -> Response:
+        try:
+            job = self.jobs.get(request.path_params["id"])
+        except GnurbsError as exc:
+            return JSONResponse({"error": str(exc)}, status_code=404)
+        job.stop()
+        return JSONResponse(job.state())
+
+    # ---------------------------------------------------------------- WebSocket
+
+    async def _message(self, ws: WebSocket, data: str | bytes) -> None:
+        mid = None
+        try:
+            if len(data) > MAX_MESSAGE_BYTES:
+                raise TooLarge(
+                    f"message of {len(data)} bytes exceeds the limit of {MAX_MESSAGE_BYTES} "
+                    "bytes (8 MiB)"
+                )
+            mid, op, args, view = parse_message(data)
+            reply = await run_in_threadpool(self._op, op, args, view)
+        except (GnurbsError, RecursionError) as exc:
+            status = 413 if isinstance(exc, TooLarge) else 400
+            reply = {"ok": False, "error": str(exc), "status": status}
+        except Exception as exc:  # a bug: report it, keep the socket and the document
+            log.exception("internal error on a WebSocket message")
+            reply = {"ok": False, "error": f"internal error: {exc}", "status": 500}
+        await ws.send_text(json.dumps({"type": "reply", "id": mid, **reply}))
+
+    async def websocket(self, ws: WebSocket) -> None:
+        self.loop = asyncio.get_running_loop()
+        await ws.accept()
+        self.sockets.add(ws)
+        try:
+            while True:
+                msg = await ws.receive()
+                if msg["type"] == "websocket.disconnect":
+                    break
+                data = msg.get("text") if msg.get("text") is not None else msg.get("bytes")
+                await self._message(ws, data or b"")
+        except WebSocketDisconnect:
+            pass
+        finally:
+            self.sockets.discard(ws)
+
+
+def create_app(
+    doc: Document,
+    *,
+    token: str,
+    hosts: set[str],
+    static_dir: Path = STATIC_DIR,
+) -> Any:
+    """The guarded ASGI application serving ``doc``."""
+    lab = _Lab(doc, token=token, static_dir=static_dir)
+    routes = [
+        Route("/", lab.index),
+        Route("/static/{name}", lab.static_file),
+        Route("/api/document", lab.get_document, methods=["GET"]),
+        Route("/api/document", lab.put_document, methods=["PUT"]),
+        Route("/api/equivalent", lab.equivalent),
+        Route("/api/export", lab.export),
+        Route("/api/scene", lab.get_scene),
+        Route("/api/info", lab.info),
+        Route("/api/op", lab.post_op, methods=["POST"]),
+        Route("/api/undo", lab._simple("undo"), methods=["POST"]),
+        Route("/api/redo", lab._simple("redo"), methods=["POST"]),
+        Route("/api/save", lab._simple("save"), methods=["POST"]),
+        Route("/api/jobs/{id}", lab.job_state),
+        Route("/api/jobs/{id}/stop", lab.job_stop, methods=["POST"]),
+        WebSocketRoute("/ws", lab.websocket),
+    ]
+    app = Starlette(routes=routes)
+    app.state.lab = lab
+    return Guard(app, token=token, hosts=hosts, max_bytes=MAX_MESSAGE_BYTES)

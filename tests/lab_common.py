@@ -1,0 +1,103 @@
+"""Helpers of the lab tests (tests/lab/): a ``gnurbs lab`` subprocess, headless Chromium."""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import os
+import signal
+import subprocess
+import sys
+import urllib.error
+import urllib.request
+from collections.abc import Iterator
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+CHROMIUM = Path("/usr/bin/chromium")
+_MAIN = "import sys; from gnurbs.cli import main; sys.exit(main(sys.argv[1:]))"
+SRC = Path(__file__).resolve().parents[1] / "src"
+
+
+@dataclass
+class LabProcess:
+    """A running ``gnurbs lab`` and its URL parts."""
+
+    proc: subprocess.Popen[str]
+    url: str
+    base: str
+    token: str
+    stderr_path: Path
+    rest: str = ""
+
+    def api(self, method: str, path: str, body: bytes | None = None) -> tuple[int, bytes]:
+        """One request with the token header; returns (status, body)."""
+        req = urllib.request.Request(
+            self.base + path, data=body, method=method, headers={"X-Gnurbs-Token": self.token}
+        )
+        try:
+            with urllib.request.urlopen(req, timeout=30) as r:
+                return r.status, r.read()
+        except urllib.error.HTTPError as e:
+            return e.code, e.read()
+
+    def document(self) -> dict:
+        status, body = self.api("GET", "/api/document")
+        assert status == 200, body
+        return json.loads(body)
+
+    def stderr(self) -> str:
+        return self.stderr_path.read_text()
+
+    def stop(self, sig: int = signal.SIGTERM) -> int:
+        if self.proc.poll() is None:
+            self.proc.send_signal(sig)
+        rc = self.proc.wait(timeout=30)
+        if self.proc.stdout and not self.proc.stdout.closed:
+            self.rest = self.proc.stdout.read()
+            self.proc.stdout.close()
+        return rc
+
+
+def start_lab(tmp: Path, *args: str) -> LabProcess:
+    """Start ``gnurbs lab ARGS`` and wait for its one stdout line."""
+    env = dict(os.environ, PYTHONPATH=str(SRC) + os.pathsep + os.environ.get("PYTHONPATH", ""))
+    err = tmp / f"lab-stderr-{len(list(tmp.glob('lab-stderr-*')))}.txt"
+    with err.open("w") as err_file:
+        proc = subprocess.Popen(
+            [sys.executable, "-c", _MAIN, "lab", *args, "--port", "0"],
+            stdout=subprocess.PIPE,
+            stderr=err_file,
+            text=True,
+            env=env,
+        )
+    assert proc.stdout is not None
+    line = proc.stdout.readline()
+    if not line.startswith("gnurbs lab: http://127.0.0.1:"):
+        proc.kill()
+        proc.wait()
+        proc.stdout.close()
+        raise AssertionError(f"unexpected first line {line!r}; stderr: {err.read_text()}")
+    url = line.removeprefix("gnurbs lab: ").strip()
+    base, token = url.split("/?token=")
+    return LabProcess(proc, url, base, token, err)
+
+
+@contextlib.contextmanager
+def chromium() -> Iterator[Any]:
+    """Headless Debian Chromium (never a downloaded browser), through Playwright."""
+    if not CHROMIUM.exists():
+        pytest.fail("/usr/bin/chromium is missing: apt-get install -y chromium")
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as pw:
+        b = pw.chromium.launch(
+            executable_path=str(CHROMIUM),
+            headless=True,
+            args=["--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader"],
+        )
+        yield b
+        b.close()

@@ -1,0 +1,82 @@
+// The scene the server sends (src/gnurbs/lab/scene.py); the page draws it and computes no geometry.
+
+export type Vec = number[];
+
+export interface CurvePart {
+  kind: "B-spline" | "NURBS" | "GNURBS";
+  degree: number;
+  knots: number[];
+  control_points: Vec[];
+  weights: number[] | number[][] | null;
+  points: Vec[];
+  hull: number[] | null;
+  bbox: [Vec, Vec];
+}
+
+export interface CurveScene extends CurvePart {
+  type: "curve";
+  dim: number;
+  n_ctrl: number;
+  domain: [number, number];
+  u: number[];
+  equivalent: CurvePart;
+  joints: { u: number[]; points: Vec[] };
+  comb: Vec[];
+  hodograph: Vec[];
+  basis: { u: number[]; columns: number[][][] };
+  support: [number, number][];
+  blossoms: number[][];
+  deboor: { t: number; levels: Vec[][]; point: Vec } | null;
+}
+
+export interface SurfaceScene {
+  type: "surface";
+  kind: string;
+  dim: number;
+  degrees: number[];
+  knots: number[][];
+  control_points: Vec[][];
+  weights: unknown;
+  grid: Vec[][];
+}
+
+export type Scene = CurveScene | SurfaceScene;
+
+export interface Reply {
+  type: "reply";
+  id: number | null;
+  ok: boolean;
+  error?: string;
+  status?: number;
+  note?: string;
+  scene?: Scene;
+  undo?: number;
+  redo?: number;
+  version?: number;
+}
+
+export interface Overlays {
+  polygon: boolean;
+  equivalent: boolean;
+  joints: boolean;
+  comb: boolean;
+  bbox: boolean;
+  hulls: boolean;
+  support: boolean;
+  labels: "none" | "indices" | "weights" | "blossoms" | "spans";
+  deboor: boolean;
+  grid: boolean;
+}
+
+export const defaultOverlays: Overlays = {
+  polygon: true,
+  equivalent: true,
+  joints: true,
+  comb: false,
+  bbox: false,
+  hulls: false,
+  support: true,
+  labels: "indices",
+  deboor: false,
+  grid: true,
+};
