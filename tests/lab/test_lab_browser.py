@@ -283,7 +283,7 @@ def test_overlays_and_exports(env):
     assert Path(d.value.path()).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     with page.expect_download() as d:
         page.click("#export-json")
-    items = gnurbs.io.load(d.value.path())
+    items = gnurbs.io.loads(Path(d.value.path()).read_text())
     assert len(items) == 2 and items[0].is_gnurbs and not items[1].is_gnurbs
     assert np.max(np.abs(items[0].evaluate(U200) - items[1].evaluate(U200))) < 1e-12
     for key in ("comb", "bbox", "hulls", "deboor"):

@@ -88,7 +88,7 @@ class Document:
             autosave = autosave_path(file)
         geometry: Any = None
         if file is not None and file.exists():
-            geometry = check_geometry(_io.load(file))
+            geometry = check_geometry(_io.json.load(file))
         if autosave is not None and autosave.exists():
             try:
                 saved = autosave.read_text(encoding="utf-8")
