@@ -349,3 +349,28 @@ def test_splipy_interop_keeps_periodic_bases():
     assert ss.periodic(0) and not ss.periodic(1)
     assert interop.from_splipy(ss).is_periodic == (True, False)
     assert np.allclose(ss(-3.2, 0.25).ravel(), s.evaluate([-3.2], [0.25])[0], atol=1e-13)
+
+
+def test_3dm_closed_curves_come_back_periodic(tmp_path):
+    import rhino3dm
+
+    from gnurbs import io as gio
+
+    pts = [(1, 0, 0), (0, 1, 0), (-1, 0, 0), (0, -1, 0), (0.5, -1, 0)]
+    rc = rhino3dm.NurbsCurve.Create(True, 3, [rhino3dm.Point3d(*q) for q in pts])
+    assert rc.IsPeriodic
+    model = rhino3dm.File3dm()
+    model.Objects.AddCurve(rc)
+    model.Write(str(tmp_path / "rhino.3dm"), 0)
+    (c,) = gio.read(tmp_path / "rhino.3dm").items
+    assert c.is_periodic and c.seam_continuity == 2 and c.domain == (0.0, 5.0)
+    u = np.linspace(0, 5, 11)
+    ref = np.array([[(q := rc.PointAt(x)).X, q.Y, q.Z] for x in u])
+    assert np.allclose(c.evaluate(u), ref, rtol=0, atol=1e-13)
+    assert np.allclose(c.evaluate(u + 15), ref, rtol=0, atol=1e-13)
+    ours = gnurbs.periodic_curve(3, np.array(pts, dtype=float), [1, 2, 1, 0.5, 1])
+    gio.save(ours, tmp_path / "ours.3dm")
+    (back,) = gio.read(tmp_path / "ours.3dm").items
+    g = rhino3dm.File3dm.Read(str(tmp_path / "ours.3dm")).Objects[0].Geometry
+    assert back.is_periodic and g.IsClosed and g.IsPeriodic
+    assert np.allclose(back.evaluate(u * 0.3 - 2), ours.evaluate(u * 0.3 - 2), atol=1e-14)

@@ -98,13 +98,33 @@ def _knots(rk: Any) -> Any:
     return np.concatenate([k[:1], k, k[-1:]])
 
 
+def _cyclic_ends(knots: Any, degree: int) -> Any:
+    """OpenNURBS drops the two outer knots; for a periodic curve they follow the period.
+
+    ``knots[0] = knots[L] - T`` and ``knots[-1] = knots[-1 - L] + T`` (they do not
+    change the geometry on the domain); the result is only used when the data
+    are then periodic (:attr:`gnurbs.Curve.is_periodic`).
+    """
+    k = np.array(knots, dtype=np.float64)
+    n = k.size - degree - 1
+    a, b = k[degree], k[n]
+    n_period = int(np.count_nonzero((k >= a) & (k < b)))
+    if degree < 1 or not degree + 1 <= n_period < n:
+        return k
+    k[0] = min(k[n_period] - (b - a), k[1])
+    k[-1] = max(k[-1 - n_period] + (b - a), k[-2])
+    return k
+
+
 def curve_from_rhino(nc: Any) -> Curve:
     """The exact gnurbs curve of a rhino3dm ``NurbsCurve``."""
     pts = [nc.Points[i] for i in range(len(nc.Points))]
     h = np.array([[p.X, p.Y, p.Z, p.W] for p in pts], dtype=np.float64)
     w = h[:, 3] if nc.IsRational else None
     cp = h[:, :3] / h[:, 3:] if nc.IsRational else h[:, :3]
-    return Curve(int(nc.Order) - 1, _knots(nc.Knots), cp, w)
+    p, knots = int(nc.Order) - 1, _knots(nc.Knots)
+    closed = Curve(p, _cyclic_ends(knots, p), cp, w)
+    return closed if closed.is_periodic else Curve(p, knots, cp, w)
 
 
 def surface_from_rhino(ns: Any) -> Surface:
@@ -118,9 +138,12 @@ def surface_from_rhino(ns: Any) -> Surface:
     rational = bool(ns.IsRational)
     cp = h[..., :3] / h[..., 3:] if rational else h[..., :3]
     knots = (_knots(ns.KnotsU), _knots(ns.KnotsV))
-    return Surface(
-        (int(ns.OrderU) - 1, int(ns.OrderV) - 1), knots, cp, h[..., 3] if rational else None
-    )
+    degrees = (int(ns.OrderU) - 1, int(ns.OrderV) - 1)
+    w = h[..., 3] if rational else None
+    cyclic = tuple(_cyclic_ends(k, d) for k, d in zip(knots, degrees, strict=True))
+    closed = Surface(degrees, (cyclic[0], cyclic[1]), cp, w).is_periodic
+    out = tuple(c if f else k for k, c, f in zip(knots, cyclic, closed, strict=True))
+    return Surface(degrees, (out[0], out[1]), cp, w)
 
 
 def _brep_faces(brep: Any) -> list[tuple[Any, bool]]:
