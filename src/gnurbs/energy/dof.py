@@ -41,6 +41,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._errors import ParameterError, ShapeError
+from .._guards import finite_scalar, real_array
 
 __all__ = [
     "Dof",
@@ -362,9 +363,25 @@ class Constraint:
     name : str
     """
 
-    def __init__(self, fn: Callable[[Any], Any], *, name: str = "constraint") -> None:
+    def __init__(
+        self,
+        fn: Callable[[Any], Any],
+        *,
+        name: str = "constraint",
+        check: Callable[[Any, str], None] | None = None,
+    ) -> None:
         self.fn = fn
         self.name = name
+        self._check = check
+
+    def check(self, geometry: Any, *, name: str = "constraint") -> None:
+        """Raise a :class:`~gnurbs.GnurbsError` when the constraint cannot apply to ``geometry``.
+
+        :func:`gnurbs.optimize.optimize` calls it before tracing anything (a
+        point constraint outside the domain, or of the wrong dimension).
+        """
+        if self._check is not None:
+            self._check(geometry, name)
 
     def __call__(self, geometry: Any) -> Any:
         """Residual, shape ``(m,)``."""
@@ -383,9 +400,51 @@ class Constraint:
         return f"Constraint({self.name})"
 
 
+def _in_domain(value: float, domain: tuple[float, float], periodic: bool, label: str) -> None:
+    lo, hi = float(domain[0]), float(domain[1])
+    if not periodic and not lo <= value <= hi:
+        raise ParameterError(f"{label} must be in the domain [{lo}, {hi}]: got {value}")
+
+
+def _point_check(t: NDArray[np.float64], u: float, v: float | None) -> Callable[[Any, str], None]:
+    def check(geometry: Any, name: str) -> None:
+        dim = int(np.shape(geometry.control_points)[-1])
+        if t.size != dim:
+            raise ShapeError(
+                f"{name}: target must have the geometry's dimension {dim}: got {t.size} values"
+            )
+        if _is_curve(geometry):
+            if v is not None:
+                raise ParameterError(f"{name}: v must be None for a curve: got {v}")
+            _in_domain(u, geometry.domain, bool(geometry.is_periodic), f"{name}: u")
+            return
+        if v is None:
+            raise ParameterError(f"{name}: a surface point constraint needs v")
+        per = geometry.is_periodic
+        _in_domain(u, geometry.domain[0], bool(per[0]), f"{name}: u")
+        _in_domain(v, geometry.domain[1], bool(per[1]), f"{name}: v")
+
+    return check
+
+
 def point_constraint(target: Any, u: float, v: float | None = None) -> Constraint:
-    """``C(u) - target`` (curve) or ``S(u, v) - target`` (surface); shape ``(dim,)``."""
-    t = np.asarray(target, dtype=np.float64).reshape(-1)
+    """``C(u) - target`` (curve) or ``S(u, v) - target`` (surface); shape ``(dim,)``.
+
+    ``target``, ``u`` and ``v`` are checked finite and real here;
+    :meth:`Constraint.check` (run by :func:`gnurbs.optimize.optimize`) checks
+    ``u`` (and ``v``) in the domain of a non-periodic direction and the target's
+    dimension.
+
+    Examples
+    --------
+    >>> point_constraint([0.0, 1.0], float("nan"))
+    Traceback (most recent call last):
+    ...
+    gnurbs._errors.ParameterError: u must be a finite real number: got nan
+    """
+    t = real_array(target, "target", ndim=(0, 1)).reshape(-1)
+    u = finite_scalar(u, "u")
+    v = None if v is None else finite_scalar(v, "v")
 
     def fn(geometry: Any) -> Any:
         if _is_curve(geometry):
@@ -394,13 +453,16 @@ def point_constraint(target: Any, u: float, v: float | None = None) -> Constrain
         vv = jnp.asarray([v], dtype=jnp.float64)
         return geometry.evaluate(uu, vv)[0] - t
 
-    return Constraint(fn, name="point")
+    return Constraint(fn, name="point", check=_point_check(t, u, v))
 
 
 def normal_constraint(target: Any, u: float, v: float) -> Constraint:
     """Unit normal of a surface at ``(u, v)`` minus the unit ``target``; shape ``(3,)``."""
-    t = np.asarray(target, dtype=np.float64).reshape(3)
+    t = real_array(target, "target", ndim=1)
+    if t.shape != (3,) or not np.linalg.norm(t) > 0:
+        raise ParameterError(f"target must be a nonzero 3-vector: got {t.tolist()}")
     t = t / np.linalg.norm(t)
+    u, v = finite_scalar(u, "u"), finite_scalar(v, "v")
 
     def fn(surface: Any) -> Any:
         from .motion import _unit_normal
@@ -410,7 +472,14 @@ def normal_constraint(target: Any, u: float, v: float) -> Constraint:
         )
         return _unit_normal(surface, d)[0] - t
 
-    return Constraint(fn, name="normal")
+    def check(surface: Any, name: str) -> None:
+        if _is_curve(surface) or np.shape(surface.control_points)[-1] != 3:
+            raise ShapeError(f"{name}: a normal constraint applies to a 3-D surface")
+        per = surface.is_periodic
+        _in_domain(u, surface.domain[0], bool(per[0]), f"{name}: u")
+        _in_domain(v, surface.domain[1], bool(per[1]), f"{name}: v")
+
+    return Constraint(fn, name="normal", check=check)
 
 
 def area_constraint(value: float, *, n_gauss: int = 6) -> Constraint:

@@ -33,17 +33,16 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from .._errors import ParameterError, WeightError
+from .._config import require_x64
+from .._errors import WeightError
 from .cg import conjugate_gradient
+from .checks import diagnose, validate_constraints, validate_options
 from .constraints import compiled_jacobian, compiled_objective, project
 from .freedom import Freedom
 from .quasi_newton import Reparameterization, lbfgs
 from .result import OptimizeResult, Report
 
 __all__ = ["optimize", "OptimizeResult", "Report", "Freedom"]
-
-_METHODS = ("cg", "lbfgs")
-
 
 def optimize(
     energy: Callable[[Any], Any],
@@ -118,14 +117,22 @@ def optimize(
     -------
     OptimizeResult
     """
-    if method not in _METHODS:
-        raise ParameterError(f"method must be one of {_METHODS}: got {method!r}")
-    if not weight_floor > 0:
-        raise ParameterError(f"weight_floor must be positive: got {weight_floor!r}")
-    if not 0 < knot_gap < 1:
-        raise ParameterError(f"knot_gap must be in (0, 1): got {knot_gap!r}")
+    require_x64()
+    validate_options(
+        energy=energy,
+        method=method,
+        max_iterations=max_iterations,
+        gtol=gtol,
+        ftol=ftol,
+        weight_floor=weight_floor,
+        knot_gap=knot_gap,
+        ctol=ctol,
+        max_outer=max_outer,
+        penalty=penalty,
+        callback=callback,
+    )
     t0 = time.perf_counter()
-    constraints = tuple(constraints)
+    constraints = validate_constraints(constraints, geometry)
     fr = Freedom(geometry, free, cyclic=cyclic)
     start = fr.geometry
     x = fr.pack(start)
@@ -214,6 +221,9 @@ def optimize(
             break
         c = np.asarray(res_fn(_leaf_arrays(fr, x)))
         viol = float(np.max(np.abs(c)))
+        if not np.isfinite(viol):  # NaN would run every outer iteration, never converging
+            out = {**out, "converged": False, "stop_reason": "non-finite constraint residual"}
+            break
         if viol <= ctol:
             break
         if viol <= 1e-4:
@@ -236,6 +246,10 @@ def optimize(
     viol = float(np.max(np.abs(np.asarray(res_fn(_leaf_arrays(fr, x)))))) if m else 0.0
     converged = bool(out["converged"]) and viol <= ctol
     reason = out["stop_reason"]
+    if reason.startswith("non-finite"):
+        converged = False
+        term = diagnose(energy, constraints, fr.unpack_np(x))
+        reason = f"{reason}: {term}" if term else reason
     if m and viol > ctol:
         reason = f"{reason}; constraint violation {viol:.3g} above ctol after {n_outer} outer"
     report = Report(

@@ -41,7 +41,7 @@ from numpy.typing import NDArray
 
 from .freedom import Freedom
 
-__all__ = ["tune_direction", "step_bound", "project", "conjugate_gradient"]
+__all__ = ["tune_direction", "step_bound", "project", "conjugate_gradient", "nonfinite"]
 
 FG = Callable[[NDArray[np.float64]], tuple[float, NDArray[np.float64]]]
 
@@ -201,6 +201,20 @@ def project(
     return x
 
 
+def nonfinite(f: float, g: NDArray[np.float64]) -> str:
+    """``""`` when the energy ``f`` and its gradient ``g`` are finite, else what is not.
+
+    The optimizers stop on this reason (``converged=False``), since a NaN
+    compares false with every tolerance and an infinite energy has no minimizer.
+    """
+    if not math.isfinite(f):
+        return f"non-finite energy ({f})"
+    if g.size and not np.all(np.isfinite(g)):
+        i = int(np.flatnonzero(~np.isfinite(g))[0])
+        return f"non-finite gradient (entry {i} of {g.size} is {float(g[i])})"
+    return ""
+
+
 def _cubic_min(a: float, fa: float, da: float, b: float, fb: float, db: float) -> float:
     """Minimizer of the cubic interpolating ``f, f'`` at ``a, b`` (N&W eq. 3.59)."""
     d1 = da + db - 3.0 * (fa - fb) / (a - b)
@@ -357,8 +371,12 @@ def conjugate_gradient(
     reason, converged, k = "maximum iterations reached", False, 0
     since_restart = 0
     while True:
-        if gnorm <= gtol or not math.isfinite(gnorm):
-            reason, converged = "gradient norm below gtol", math.isfinite(gnorm)
+        bad = nonfinite(float(f), g)
+        if bad:  # never "converged": NaN compares false with every tolerance
+            reason, converged = f"{bad} after {k} steps", False
+            break
+        if gnorm <= gtol:
+            reason, converged = "gradient norm below gtol", True
             break
         if k >= max_iterations:
             break
@@ -398,6 +416,11 @@ def conjugate_gradient(
         x, f, g = x_new, f_new, g_new
         k += 1
         since_restart += 1
+        if nonfinite(float(f), g):
+            hist_f.append(float(f))
+            hist_g.append(math.nan)
+            gnorm = math.nan
+            continue  # the check at the loop's top stops the run with the reason
         s_new = tune_direction(fr, x, -g, **opts)
         beta = max(0.0, float(s_new @ (s_new - s)) / max(float(s @ s), 1e-300))
         d = s_new + beta * d

@@ -27,6 +27,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._errors import WeightError
+from .cg import nonfinite
 from .freedom import Freedom
 
 __all__ = ["Reparameterization", "lbfgs"]
@@ -127,6 +128,32 @@ class Reparameterization:
         return g
 
 
+class _NonFinite(Exception):
+    """Raised inside the L-BFGS-B callbacks on a non-finite energy or gradient."""
+
+    def __init__(self, reason: str, step: int) -> None:
+        super().__init__(reason)
+        self.reason, self.step = reason, step
+
+
+def _stopped(
+    rep: Reparameterization, z: NDArray[np.float64], exc: _NonFinite, n_eval: int
+) -> dict[str, Any]:
+    """The result of a run stopped by a non-finite value at ``z`` (the last finite point)."""
+    return {
+        "x": rep.x_of_z(z),
+        "z": np.asarray(z),
+        "f": math.nan,
+        "gnorm": math.nan,
+        "n_iterations": exc.step,
+        "n_evaluations": n_eval,
+        "stop_reason": f"{exc.reason} after {exc.step} steps",
+        "converged": False,
+        "energy_history": [],
+        "gradient_norm_history": [],
+    }
+
+
 def lbfgs(
     fg: Callable[[NDArray[np.float64]], tuple[float, NDArray[np.float64]]],
     rep: Reparameterization,
@@ -168,12 +195,20 @@ def lbfgs(
         f, gx = fg(rep.x_of_z(z))
         n_eval[0] += 1
         g = rep.pullback(z, gx)
+        bad = nonfinite(float(f), g)
+        if bad:  # L-BFGS-B reports NaN (or inf) as convergence: stop here instead
+            where = " at a trial point (L-BFGS-B cannot step back from it)" if hist_f else ""
+            raise _NonFinite(bad + where, max(len(hist_f) - 1, 0))
         last["z"], last["g"] = np.array(z), g
         return float(f), g
 
     start = rep.z0 if z0 is None else z0
-    f0, g0 = fun(start)
-    hist_f = [f0]
+    hist_f: list[float] = []
+    try:
+        f0, g0 = fun(start)
+    except _NonFinite as exc:
+        return _stopped(rep, start, exc, n_eval[0])
+    hist_f.append(f0)
     hist_g = [float(np.max(np.abs(g0))) if g0.size else 0.0]
 
     def callback(intermediate_result: Any) -> None:
@@ -189,14 +224,19 @@ def lbfgs(
     if start.size == 0:
         res_x, msg, ok, nit = start, "no free variables", True, 0
     else:
-        res = minimize(
-            fun,
-            start,
-            jac=True,
-            method="L-BFGS-B",
-            callback=callback,
-            options={"maxiter": max_iterations, "gtol": gtol, "ftol": ftol, "maxcor": 20},
-        )
+        try:
+            res = minimize(
+                fun,
+                start,
+                jac=True,
+                method="L-BFGS-B",
+                callback=callback,
+                options={"maxiter": max_iterations, "gtol": gtol, "ftol": ftol, "maxcor": 20},
+            )
+        except _NonFinite as exc:
+            out = _stopped(rep, last["z"], exc, n_eval[0])
+            out["energy_history"], out["gradient_norm_history"] = hist_f, hist_g
+            return out
         res_x, msg, ok, nit = res.x, str(res.message), bool(res.success), int(res.nit)
     f, g = fun(res_x)
     gnorm = float(np.max(np.abs(g))) if g.size else 0.0
