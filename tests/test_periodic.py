@@ -374,3 +374,15 @@ def test_3dm_closed_curves_come_back_periodic(tmp_path):
     g = rhino3dm.File3dm.Read(str(tmp_path / "ours.3dm")).Objects[0].Geometry
     assert back.is_periodic and g.IsClosed and g.IsPeriodic
     assert np.allclose(back.evaluate(u * 0.3 - 2), ours.evaluate(u * 0.3 - 2), atol=1e-14)
+
+
+def test_lab_scene_marks_the_seam():
+    from gnurbs.lab.scene import curve_scene, surface_scene
+
+    c = issue_curve()
+    seam = curve_scene(c)["seam"]
+    assert seam["u"] == 0.0 and seam["continuity"] == 2
+    assert np.allclose(seam["point"], c.evaluate(7.0), atol=1e-15)  # both ends of the period
+    assert curve_scene(gnurbs.circle([0, 0], 1.0))["seam"] is None  # closed, clamped: no seam
+    assert curve_scene(gnurbs.make_periodic(gnurbs.circle([0, 0], 1.0)))["seam"]["continuity"] == 0
+    assert surface_scene(torus_like(np.random.default_rng(6)))["periodic"] == [True, False]

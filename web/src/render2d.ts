@@ -134,6 +134,11 @@ export function renderMain(s: CurveScene, v: Viewport, o: MainOptions): string {
       parts.push(`<path class="joint" d="M${f(x)} ${f(y - 5)}l5 5l-5 5l-5 -5z"/>`);
     }
   }
+  if (s.seam) {
+    const [x, y] = toScreen(v, s.seam.point);
+    parts.push(`<path class="seam" d="M${f(x - 7)} ${f(y - 7)}l14 14m0 -14l-14 14"/>`);
+    parts.push(`<text class="seam-label" x="${f(x + 9)}" y="${f(y - 9)}">seam C${s.seam.continuity}</text>`);
+  }
   if (ov.deboor && s.deboor) {
     s.deboor.levels.forEach((lev, r) => {
       parts.push(polyline(v, lev, `deboor level${r % 4}`));
@@ -189,6 +194,12 @@ export function renderRuler(s: CurveScene, g: RulerGeometry, deboor: number | nu
     const x = rulerX(k, a, b, g.left, g.right);
     const mult = m > 1 ? `×${m}` : "";
     parts.push(`<text class="knot-label" x="${f(x)}" y="${g.height - 4}">${fmt(k)}${mult}</text>`);
+  }
+  if (s.seam) {
+    for (const u of [s.domain[0], s.domain[1]]) {
+      const x = rulerX(u, a, b, g.left, g.right);
+      parts.push(`<path class="seam-mark" d="M${f(x)} 2v${g.height - 14}"/>`);
+    }
   }
   if (deboor !== null) {
     const x = rulerX(deboor, a, b, g.left, g.right);

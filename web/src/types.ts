@@ -27,6 +27,8 @@ export interface CurveScene extends CurvePart {
   support: [number, number][];
   blossoms: number[][];
   deboor: { t: number; levels: Vec[][]; point: Vec } | null;
+  /** Where a periodic curve closes (u = domain start) and its continuity C^r there. */
+  seam: { u: number; point: Vec; continuity: number } | null;
 }
 
 export interface SurfaceScene {
@@ -37,6 +39,7 @@ export interface SurfaceScene {
   knots: number[][];
   control_points: Vec[][];
   weights: unknown;
+  periodic: boolean[];
   grid: Vec[][];
 }
 

@@ -30,6 +30,7 @@ const scene: CurveScene = {
   support: [[0, 0.5], [0, 1], [0.5, 1]],
   blossoms: [[0], [0.5], [1]],
   deboor: null,
+  seam: null,
 };
 
 test("path maps world points to screen commands", () => {
@@ -61,6 +62,18 @@ test("the ruler draws every knot, interior ones draggable, multiplicities labell
   assert.equal((svg.match(/class="knot interior" data-k="2"/g) ?? []).length, 1);
   assert.ok(svg.includes(">0×2<") && svg.includes(">1×2<"));
   assert.ok(svg.includes("deboor-mark"));
+});
+
+test("a periodic curve's seam is marked in the view and on the ruler", () => {
+  const v = fit([0, 0], [2, 1], 240, 140, 20);
+  const open = renderMain(scene, v, { overlays: defaultOverlays, selected: null, pending: [] });
+  assert.ok(!open.includes('class="seam"'));
+  const closed = { ...scene, seam: { u: 0, point: [0, 0], continuity: 1 } };
+  const svg = renderMain(closed, v, { overlays: defaultOverlays, selected: null, pending: [] });
+  assert.ok(svg.includes('class="seam" d="M13 113l14 14m0 -14l-14 14"'));
+  assert.ok(svg.includes(">seam C1<"));
+  const ruler = renderRuler(closed, { width: 240, height: 60, left: 20, right: 220 }, null);
+  assert.equal((ruler.match(/class="seam-mark"/g) ?? []).length, 2);
 });
 
 test("the basis panel has one row per weight column and highlights the selection", () => {

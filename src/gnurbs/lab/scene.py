@@ -8,7 +8,8 @@ basis functions of every coordinate (eq. 5-6: ``R^c_i = N_i w^c_i / sum_j N_j
 w^c_j``, from :func:`gnurbs.basis.design_matrix`), the curvature vectors of the
 comb, the hodograph ``C'(u)``, the bounding box and the convex hulls of both
 control polygons (:mod:`gnurbs.properties`, Fig. 1), the local support of every
-control point, the blossom labels, and, at a chosen parameter, the de Boor
+control point, the blossom labels, the seam of a periodic curve (its point at
+the start of the period and its continuity ``C^r``), and, at a chosen parameter, the de Boor
 scaffolding: the control polygons of repeated insertion of that parameter
 (Piegl & Tiller A5.1 repeated up to multiplicity ``p``, which *is* de Boor's
 triangle). The page computes none of it.
@@ -117,6 +118,14 @@ def _deboor(c: Curve, t: float) -> dict[str, Any] | None:
     return {"t": t, "levels": levels, "point": _list(c.evaluate([t])[0])}
 
 
+def _seam(c: Curve) -> dict[str, Any] | None:
+    """Where a periodic curve closes: ``u = domain[0]``, the point, ``C^r`` across it."""
+    if not c.is_periodic:
+        return None
+    a = c.domain[0]
+    return {"u": a, "point": _list(c.evaluate([a])[0]), "continuity": c.seam_continuity}
+
+
 def _curve_part(c: Curve, u: np.ndarray) -> dict[str, Any]:
     cp = np.asarray(c.control_points, dtype=np.float64)
     return {
@@ -162,6 +171,7 @@ def curve_scene(c: Curve, *, view: dict[str, Any] | None = None) -> dict[str, An
         support=[list(weight_support(c, i)) for i in range(c.n_ctrl)],
         blossoms=[k[i + 1 : i + p + 1].tolist() for i in range(c.n_ctrl)],
         deboor=None if view["deboor"] is None else _deboor(c, view["deboor"]),
+        seam=_seam(c),
     )
     return out
 
@@ -181,6 +191,7 @@ def surface_scene(s: Surface, *, view: dict[str, Any] | None = None) -> dict[str
         "knots": [_list(k) for k in s.knots],
         "control_points": _list(s.control_points),
         "weights": _list(s.weights),
+        "periodic": list(s.is_periodic),
         "grid": _draw(grid),
     }
 
