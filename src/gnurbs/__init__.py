@@ -17,6 +17,7 @@ from . import _config as _config  # noqa: F401  (float64 policy, first)
 from . import basis as basis
 from . import knots as knots
 from . import properties as properties
+from ._config import PrecisionError
 from ._errors import (
     ControlPointError,
     DegreeError,
@@ -84,6 +85,7 @@ __all__ = [
     "ShapeError",
     "SchemaError",
     "OperationError",
+    "PrecisionError",
     "FormatError",
     "MissingDependencyError",
     "__version__",

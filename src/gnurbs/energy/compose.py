@@ -43,6 +43,7 @@ from typing import Any
 import jax
 import numpy as np
 
+from .._config import require_x64
 from .._errors import ParameterError
 from .._validation import is_traced
 
@@ -74,6 +75,7 @@ class Functional:
 
     def __call__(self, geometry: Any) -> Any:
         """Value at ``geometry`` (a float on the host, traced inside JAX transformations)."""
+        require_x64()  # every energy traces: never silently float32
         if _traced_geometry(geometry):
             return self._fn(geometry)
         if self._jitted is None:
@@ -85,6 +87,7 @@ class Functional:
 
         Compiled with ``jax.jit`` on first use (and again for new shapes).
         """
+        require_x64()
         if _traced_geometry(geometry):
             return jax.value_and_grad(self._fn)(geometry)
         if self._vg is None:
@@ -146,6 +149,7 @@ class Primitive(Functional):
         functools.update_wrapper(self, impl)
 
     def __call__(self, geometry: Any, /, **options: Any) -> Any:
+        require_x64()
         if _traced_geometry(geometry):
             return self._impl(geometry, **options)
         key = tuple(sorted(options.items()))

@@ -41,7 +41,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._errors import ParameterError, ShapeError
-from .._guards import finite_scalar, real_array
+from .._guards import finite_scalar, real_array, require_x64
 
 __all__ = [
     "Dof",
@@ -385,6 +385,7 @@ class Constraint:
 
     def __call__(self, geometry: Any) -> Any:
         """Residual, shape ``(m,)``."""
+        require_x64()
         return jnp.atleast_1d(self.fn(geometry))
 
     def jacobian(self, geometry: Any, dof: Dof | Reduction) -> tuple[Any, Any]:

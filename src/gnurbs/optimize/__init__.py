@@ -44,6 +44,7 @@ from .result import OptimizeResult, Report
 
 __all__ = ["optimize", "OptimizeResult", "Report", "Freedom"]
 
+
 def optimize(
     energy: Callable[[Any], Any],
     geometry: Any,
