@@ -76,6 +76,21 @@ def test_unpack_keeps_the_cyclic_relation_and_wrapped_rows():
         assert k[p] == s.knots[0][p] and k[n_u] == s.knots[0][n_u]  # domain fixed
 
 
+def test_c0_seam_reads_is_periodic_and_keeps_the_relation():
+    # a C^0 seam (multiplicity p): L = n_ctrl - 1 distinct rows, one wrapped; the ties follow
+    # the geometry's is_periodic, not a layout guess
+    rng = np.random.default_rng(4)
+    c = gnurbs.periodic_curve(3, rng.normal(size=(7, 2)), rng.uniform(0.5, 2, 7), continuity=0)
+    assert c.is_periodic and c.seam_continuity == 0 and c.n_ctrl == 8
+    fr = Freedom(c, {"control_points": True, "weights": True, "knots": True})
+    assert fr.cyclic == (True,) and fr.period == (7,)
+    assert fr.n_free == 7 * 2 + 7 + (7 - 3)  # distinct points, weights, interior knots
+    g = fr.unpack_np(fr.pack(c) + 0.01 * rng.normal(size=fr.n_free))
+    k = np.asarray(g.knots)
+    np.testing.assert_allclose(k[7:] - k[:-7], 1.0, rtol=0, atol=1e-15)
+    assert g.is_periodic and g.seam_continuity == 0
+
+
 def test_gather_matches_autodiff_through_the_ties():
     s = _closed_surface(seed=1)
     fr = Freedom(s, {"control_points": True, "weights": True, "knots": True})

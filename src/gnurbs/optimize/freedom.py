@@ -19,14 +19,15 @@ The flat vector ``x`` lists the free control point coordinates, then the free
 weights, then the free knots (``u`` then ``v``), each in C order.
 
 Closed (periodic) directions (Xie & Qin Sec. 7, Fig. 9: "cyclic knot vectors
-``u_i = u_{i+n}``"). A direction of degree ``p`` with ``n_ctrl = L + p``
-control rows is *cyclic* when its knots satisfy ``t_{i+L} - t_i = T`` (``T``
-the domain length) and its last ``p`` rows of control points (and weights)
-repeat the first ``p``, as :func:`gnurbs.periodic_surface` and
-:func:`gnurbs.periodic_curve` build them. ``cyclic=None`` detects this; then
-the wrapped rows are the same variables as the rows they repeat (a pair is
-free when either is marked free) and the free knots are the interior knots of
-one period, ``t_{p+1} .. t_{p+L-1}``: every other knot follows by
+``u_i = u_{i+n}``"). A direction is *cyclic* when the geometry is periodic
+there (:attr:`gnurbs.Curve.is_periodic`, :attr:`gnurbs.Surface.is_periodic`):
+its knots satisfy ``t_{i+L} - t_i = T`` (``T`` the domain length, ``L`` the
+knots of one period) and its last ``n_ctrl - L`` rows of control points (and
+weights) repeat the first, as :func:`gnurbs.periodic_surface` and
+:func:`gnurbs.periodic_curve` build them. ``cyclic=None`` reads that property;
+then the wrapped rows are the same variables as the rows they repeat (a pair
+is free when either is marked free) and the free knots are the interior knots
+of the domain (one period): every other knot follows by
 ``t_{m + kL} = t_m + kT``, so the knots left and right of the domain move
 with them and the geometry stays closed with its continuity at the seam.
 """
@@ -123,9 +124,9 @@ class Freedom:
         self.geometry = self._build_np(cp, w, knots)
         grid = cp.shape[:-1]
         dim = cp.shape[-1]
-        self.cyclic = _cyclic_directions(cyclic, self.degrees, knots, cp, w)
+        self.cyclic = _cyclic_directions(cyclic, geometry, len(self.degrees))
         self.period = tuple(
-            cp.shape[d] - self.degrees[d] if c else 0 for d, c in enumerate(self.cyclic)
+            _period_count(knots[d], self.degrees[d]) if c else 0 for d, c in enumerate(self.cyclic)
         )
         master = _master_grid(grid, self.period)
         cm = _tie_mask(_mask(free.get("control_points", False), grid, "control_points"), master)
@@ -155,7 +156,7 @@ class Freedom:
             km[len(k) - p - 1 :] = False
             self.knot_index.append(np.flatnonzero(km))
         self.knot_copies = [
-            _knot_copies(k, idx, self.period[d])
+            _knot_copies(k, idx, self.period[d], self.degrees[d])
             for d, (k, idx) in enumerate(zip(knots, self.knot_index, strict=True))
         ]
         sizes = [len(self.cp_index), len(self.w_index), *(len(i) for i in self.knot_index)]
@@ -296,33 +297,21 @@ class Freedom:
 
 
 # -- cyclic (periodic) ties --
-def _cyclic_directions(
-    spec: bool | tuple[bool, ...] | None,
-    degrees: tuple[int, ...],
-    knots: list[NDArray[np.float64]],
-    cp: NDArray[np.float64],
-    w: NDArray[np.float64] | None,
-) -> tuple[bool, ...]:
-    """Which directions are closed: detected (``None``) or given, checked either way."""
-    from ..knots import is_periodic
+def _period_count(knots: NDArray[np.float64], degree: int) -> int:
+    """``L``, the knots of one period of a periodic direction."""
+    from ..knots import cyclic_structure
 
-    nd = len(degrees)
-    found = []
-    for d in range(nd):
-        p, n = degrees[d], cp.shape[d]
-        L = n - p
-        ok = p >= 1 and L >= p + 1 and is_periodic(knots[d], p)
-        if ok:
-            head = np.take(cp, np.arange(p), axis=d)
-            tail = np.take(cp, np.arange(L, n), axis=d)
-            ok = bool(np.array_equal(head, tail))
-            if ok and w is not None:
-                ok = bool(
-                    np.array_equal(
-                        np.take(w, np.arange(p), axis=d), np.take(w, np.arange(L, n), axis=d)
-                    )
-                )
-        found.append(ok)
+    cs = cyclic_structure(knots, degree)
+    assert cs is not None
+    return cs[0]
+
+
+def _cyclic_directions(
+    spec: bool | tuple[bool, ...] | None, geometry: Any, nd: int
+) -> tuple[bool, ...]:
+    """Which directions are closed: the geometry's ``is_periodic``, or given and checked."""
+    periodic = geometry.is_periodic
+    found = [bool(periodic)] if isinstance(periodic, bool) else [bool(f) for f in periodic]
     if spec is None:
         return tuple(found)
     want = (bool(spec),) * nd if isinstance(spec, bool) else tuple(bool(c) for c in spec)
@@ -331,9 +320,9 @@ def _cyclic_directions(
     for d, (c, f) in enumerate(zip(want, found, strict=True)):
         if c and not f:
             raise ParameterError(
-                f"cyclic[{d}]=True but direction {d} is not closed: its knots must satisfy "
-                f"knots[i + L] - knots[i] = period and its last degree={degrees[d]} rows of "
-                "control points and weights must repeat the first (gnurbs.periodic_surface)"
+                f"cyclic[{d}]=True but direction {d} is not periodic (is_periodic): its knots "
+                "must satisfy knots[i + L] - knots[i] = period and its last rows of control "
+                "points and weights must repeat the first (gnurbs.periodic_surface)"
             )
     return want
 
@@ -376,7 +365,7 @@ def _ties(
 
 
 def _knot_copies(
-    knots: NDArray[np.float64], idx: NDArray[np.intp], period: int
+    knots: NDArray[np.float64], idx: NDArray[np.intp], period: int, degree: int
 ) -> tuple[NDArray[np.intp], NDArray[np.intp], NDArray[np.float64]]:
     """``(copy index, master position, shift)`` of the knots tied to free knots ``idx``.
 
@@ -387,8 +376,7 @@ def _knot_copies(
     if not period or not len(idx):
         return empty, empty, np.zeros(0)
     n_k = len(knots)
-    p = (n_k - 1 - period) // 2  # n_k = L + 2p + 1
-    t_len = float(knots[p + period] - knots[p])
+    t_len = float(knots[n_k - degree - 1] - knots[degree])
     rows, src, shift = [], [], []
     for j, m in enumerate(idx):
         for k in range(-(m // period) - 1, (n_k - m) // period + 2):
