@@ -1,0 +1,485 @@
+"""Least-squares approximation of points, and approximation to a tolerance (Piegl & Tiller 9.4).
+
+* :func:`least_squares_curve`: the curve with given knots (or ``n_ctrl`` and
+  the knots of eq. 9.68) minimizing ``sum_k c_k |C(t_k) - Q_k|^2`` (A9.6 without
+  derivative constraints), end points interpolated or not, and with given
+  weights for a NURBS or GNURBS (fixed rational basis: the linear problem of
+  :func:`gnurbs.fit.fit_linear`, solved by the same :func:`gnurbs.fit.lstsq_fixed`).
+* :func:`fit_curve`: to a tolerance. Start from one Bezier span, then repeat:
+  least squares, parameter correction (Hoschek 1988: every sample's parameter
+  moved to the foot of its perpendicular on the current curve, so residuals
+  become point-to-curve distances), and a knot inserted in every span that
+  holds a sample farther than the tolerance (at the median parameter of its
+  samples), until the largest distance is below the tolerance.
+* :func:`approximate`: the contract entry point, either form.
+
+Surfaces (:func:`least_squares_surface`, :func:`approximate_surface`) are in
+:mod:`gnurbs.toolkit.approximate_surface`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Literal
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .._errors import DegreeError, KnotVectorError, ParameterError, ShapeError, WeightError
+from ..basis import design_matrix
+from ..curve import Curve
+from ..knots import validate_degree, validate_knots
+from .interpolate import interpolate
+from .parameterize import approximation_knots, as_points, resolve_parameters
+
+__all__ = [
+    "ApproximationResult",
+    "approximate",
+    "fit_curve",
+    "least_squares_curve",
+    "correct_parameters",
+    "least_squares_rows",
+    "split_spans",
+]
+
+
+@dataclass(frozen=True)
+class ApproximationResult:
+    """A fit to a tolerance and how it was reached.
+
+    Attributes
+    ----------
+    geometry : Curve or Surface
+    parameters : ndarray or (ndarray, ndarray)
+        The final (corrected) sample parameters.
+    max_error : float
+        Largest sample residual ``|Q_k - C(t_k)|`` at the corrected parameters,
+        an upper bound of the true point-to-geometry distance.
+    iterations : int
+        Knot-insertion rounds.
+    """
+
+    geometry: Any
+    parameters: Any
+    max_error: float
+    iterations: int
+
+
+def least_squares_rows(
+    a: Any,
+    q: NDArray[np.float64],
+    *,
+    fix_ends: bool,
+    row_scale: NDArray[np.float64] | None,
+) -> NDArray[np.float64]:
+    """``min |S (A P - Q)|`` column by column with :func:`gnurbs.fit.lstsq_fixed`.
+
+    Parameters
+    ----------
+    a : sparse array, shape (m, n)
+    q : ndarray, shape (m, r)
+    fix_ends : bool
+        ``P[0] = Q[0]`` and ``P[-1] = Q[-1]`` (clamped ends interpolate).
+
+    Returns
+    -------
+    ndarray, shape (n, r)
+    """
+    from ..fit import lstsq_fixed  # gnurbs.fit is imported on first use
+
+    n = a.shape[1]
+    out = np.empty((n, q.shape[1]))
+    for j in range(q.shape[1]):  # coordinates
+        fixed = {0: float(q[0, j]), n - 1: float(q[-1, j])} if fix_ends else None
+        out[:, j] = lstsq_fixed(a, q[:, j], fixed, row_scale=row_scale)
+    return out
+
+
+def _row_scale(point_weights: ArrayLike | None, m: int) -> NDArray[np.float64] | None:
+    if point_weights is None:
+        return None
+    c = np.asarray(point_weights, dtype=np.float64).reshape(-1)
+    if c.size != m or not np.all(np.isfinite(c)) or np.any(c < 0):
+        raise WeightError(
+            f"point_weights must be {m} finite non-negative values: got shape {np.shape(c)}"
+        )
+    return np.sqrt(c)
+
+
+def _fit_fixed(
+    q: NDArray[np.float64],
+    t: NDArray[np.float64],
+    p: int,
+    knots: NDArray[np.float64],
+    *,
+    fix_ends: bool,
+    sw: NDArray[np.float64] | None,
+    weights: NDArray[np.float64] | None,
+) -> Curve:
+    n = knots.size - p - 1
+    if weights is None:
+        cp = least_squares_rows(design_matrix(knots, p, t), q, fix_ends=fix_ends, row_scale=sw)
+        return Curve(p, knots, cp)
+    from ..fit import rational_design_matrix
+
+    cols = [weights] if weights.ndim == 1 else [weights[:, j] for j in range(q.shape[1])]
+    cp = np.empty((n, q.shape[1]))
+    for j in range(q.shape[1]):  # coordinates (one rational basis each for a GNURBS)
+        base = Curve(p, knots, np.zeros((n, 1)), cols[min(j, len(cols) - 1)])
+        a = rational_design_matrix(base, t)
+        cp[:, j] = least_squares_rows(a, q[:, j : j + 1], fix_ends=fix_ends, row_scale=sw)[:, 0]
+    return Curve(p, knots, cp, weights)
+
+
+def least_squares_curve(
+    points: ArrayLike,
+    degree: int = 3,
+    *,
+    n_ctrl: int | None = None,
+    knots: ArrayLike | None = None,
+    parameters: Any = "chord",
+    fix_ends: bool = True,
+    point_weights: ArrayLike | None = None,
+    weights: ArrayLike | None = None,
+) -> Curve:
+    """Least-squares curve with given knots or control-point count (Piegl & Tiller A9.6, eq. 9.63-9.67).
+
+    Parameters
+    ----------
+    points : array_like, shape (m, dim)
+    degree : int
+    n_ctrl : int, optional
+        Knots by eq. 9.68 (:func:`~gnurbs.toolkit.approximation_knots`);
+        ``degree + 1 <= n_ctrl <= m``.
+    knots : array_like, shape (n_ctrl + degree + 1,), optional
+        Clamped knot vector (instead of ``n_ctrl``).
+    parameters : {"chord", "centripetal", "uniform"} or array_like, shape (m,)
+    fix_ends : bool
+        Interpolate the first and last point (the NURBS Book's setting).
+    point_weights : array_like, shape (m,), optional
+        Non-negative weight ``c_k`` of each point in the sum of squares.
+    weights : array_like, shape (n_ctrl,) or (n_ctrl, dim), optional
+        Fixed weights: the NURBS (or GNURBS, one rational basis per coordinate)
+        whose control points minimize the sum; a linear problem.
+
+    Returns
+    -------
+    Curve
+
+    Examples
+    --------
+    A cubic reproduced from samples of itself:
+
+    >>> c = Curve(3, [0, 0, 0, 0, .5, 1, 1, 1, 1], [[0, 0], [1, 2], [2, -1], [3, 1], [4, 0]])
+    >>> t = np.linspace(0, 1, 30)
+    >>> fit = least_squares_curve(c.evaluate(t), 3, knots=c.knots, parameters=t)
+    >>> bool(np.allclose(fit.control_points, c.control_points, atol=1e-12))
+    True
+    """
+    q = as_points(points)
+    m = q.shape[0]
+    p = validate_degree(degree)
+    t = resolve_parameters(q, parameters)
+    if (n_ctrl is None) == (knots is None):
+        raise ParameterError("least_squares_curve needs exactly one of n_ctrl and knots")
+    k = approximation_knots(t, p, n_ctrl) if knots is None else validate_knots(knots, p)  # type: ignore[arg-type]
+    if k.size - p - 1 > m:
+        raise KnotVectorError(f"at most m = {m} control points for m points: got {k.size - p - 1}")
+    w = None
+    if weights is not None:
+        w = np.asarray(weights, dtype=np.float64)
+        n = k.size - p - 1
+        if w.shape not in ((n,), (n, q.shape[1])) or not np.all(w > 0):
+            raise WeightError(
+                f"weights must be positive, shape ({n},) or ({n}, {q.shape[1]}): got {w.shape}"
+            )
+    return _fit_fixed(q, t, p, k, fix_ends=fix_ends, sw=_row_scale(point_weights, m), weights=w)
+
+
+def correct_parameters(
+    curve: Curve,
+    points: ArrayLike,
+    parameters: ArrayLike,
+    *,
+    iterations: int = 4,
+    keep_ends: bool = True,
+) -> NDArray[np.float64]:
+    """Hoschek's parameter correction: Newton steps to the foot of each perpendicular.
+
+    Each parameter moves by ``-(C - Q) . C' / (C' . C' + (C - Q) . C'')``
+    (a step that does not reduce ``|C(t) - Q|`` is halved), clipped to the
+    domain; vectorized over the samples.
+
+    Parameters
+    ----------
+    curve : Curve
+    points : array_like, shape (m, dim)
+    parameters : array_like, shape (m,)
+    iterations : int
+    keep_ends : bool
+        Leave the first and last parameter where they are.
+
+    Returns
+    -------
+    ndarray, shape (m,)
+
+    >>> c = Curve(1, [0, 0, 1, 1], [[0.0, 0.0], [1.0, 0.0]])
+    >>> correct_parameters(c, [[0.0, 0.0], [0.3, 1.0], [1.0, 0.0]], [0.0, 0.5, 1.0]).tolist()
+    [0.0, 0.3, 1.0]
+    """
+    q = as_points(points)
+    t = np.array(parameters, dtype=np.float64)
+    a, b = curve.domain
+    idx = np.arange(1, t.size - 1) if keep_ends else np.arange(t.size)
+    for _ in range(iterations):
+        d = curve.derivatives(t[idx], 2)
+        r = d[0] - q[idx]
+        g = np.sum(r * d[1], axis=1)
+        h = np.sum(d[1] * d[1], axis=1) + np.sum(r * d[2], axis=1)
+        h = np.where(h > 0, h, np.sum(d[1] * d[1], axis=1))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step = np.where(h > 0, -g / h, 0.0)
+        f0 = np.sum(r * r, axis=1)
+        for _half in range(4):
+            trial = np.clip(t[idx] + step, a, b)
+            f1 = np.sum((curve.evaluate(trial) - q[idx]) ** 2, axis=1)
+            ok = f1 <= f0
+            t[idx[ok]] = trial[ok]
+            idx, step, f0 = idx[~ok], 0.5 * step[~ok], f0[~ok]
+            if idx.size == 0:
+                break
+        idx = np.arange(1, t.size - 1) if keep_ends else np.arange(t.size)
+    return t
+
+
+def split_spans(
+    knots: NDArray[np.float64], p: int, t: NDArray[np.float64], bad: NDArray[np.bool_]
+) -> NDArray[np.float64]:
+    """New knots: one per span with a bad sample, at the median parameter of the span's samples."""
+    brk = np.unique(knots)
+    span = np.clip(np.searchsorted(brk, t, side="right") - 1, 0, brk.size - 2)
+    new = []
+    for s in np.unique(span[bad]):  # bad spans (a loop over spans, not points)
+        ts = t[span == s]
+        x = float(np.median(ts))
+        lo, hi = brk[s], brk[s + 1]
+        if not lo + 1e-9 * (hi - lo) < x < hi - 1e-9 * (hi - lo):
+            x = 0.5 * (lo + hi)
+        new.append(x)
+    return np.sort(np.concatenate([knots, new]))
+
+
+def _fit_corrected(
+    q: NDArray[np.float64],
+    t0: NDArray[np.float64],
+    p: int,
+    knots: NDArray[np.float64],
+    opts: dict[str, Any],
+) -> tuple[Curve, NDArray[np.float64], float]:
+    """Least squares, then ``corrections`` x (Hoschek correction + refit); the largest residual."""
+    t = t0
+    curve = _fit_fixed(q, t, p, knots, fix_ends=opts["fix_ends"], sw=opts["sw"], weights=None)
+    for _ in range(opts["corrections"]):
+        t = correct_parameters(curve, q, t, keep_ends=True)
+        curve = _fit_fixed(q, t, p, knots, fix_ends=opts["fix_ends"], sw=opts["sw"], weights=None)
+    err = np.linalg.norm(curve.evaluate(t) - q, axis=1)
+    if opts["sw"] is not None:
+        err = np.where(opts["sw"] > 0, err, 0.0)
+    return curve, t, float(err.max())
+
+
+def _by_count(
+    q: NDArray[np.float64], t0: NDArray[np.float64], p: int, tol: float, opts: dict[str, Any]
+) -> ApproximationResult:
+    """Smallest ``n_ctrl`` (knots by eq. 9.68) that meets ``tol``: growth, then bisection."""
+    m = q.shape[0]
+    n, bad, best, rounds = p + 1, p, None, 0
+    while best is None:
+        rounds += 1
+        if n >= m:
+            best = (interpolate(q, p, parameters=t0), t0, 0.0)
+            n = m
+            break
+        curve, t, err = _fit_corrected(q, t0, p, approximation_knots(t0, p, n), opts)
+        if err <= tol:
+            best = (curve, t, err)
+            break
+        bad = n
+        grow = (err / tol) ** (1.0 / (p + 1))
+        n = min(max(n + 1, int(np.ceil(1.1 * n * grow))), m)
+    good = n
+    while good - bad > 1:
+        rounds += 1
+        mid = (good + bad) // 2
+        curve, t, err = _fit_corrected(q, t0, p, approximation_knots(t0, p, mid), opts)
+        if err <= tol:
+            good, best = mid, (curve, t, err)
+        else:
+            bad = mid
+    return ApproximationResult(best[0], best[1], best[2], rounds)
+
+
+def _by_insertion(
+    q: NDArray[np.float64],
+    t0: NDArray[np.float64],
+    p: int,
+    tol: float,
+    opts: dict[str, Any],
+    max_rounds: int,
+) -> ApproximationResult:
+    """One knot per span holding a point beyond ``tol``, until none is left."""
+    m = q.shape[0]
+    knots = approximation_knots(t0, p, p + 1)
+    err, rounds = np.inf, 0
+    for rounds in range(1, max_rounds + 1):
+        curve, t, err = _fit_corrected(q, t0, p, knots, opts)
+        if err <= tol:
+            return ApproximationResult(curve, t, err, rounds)
+        r = np.linalg.norm(curve.evaluate(t) - q, axis=1)
+        knots = split_spans(knots, p, t, r > tol)
+        if knots.size - p - 1 >= m:
+            return ApproximationResult(interpolate(q, p, parameters=t0), t0, 0.0, rounds)
+    raise ParameterError(
+        f"tolerance {tol} not reached in max_rounds = {max_rounds} rounds (largest residual {err})"
+    )
+
+
+def fit_curve(
+    points: ArrayLike,
+    degree: int = 3,
+    *,
+    tolerance: float,
+    parameters: Any = "chord",
+    fix_ends: bool = True,
+    point_weights: ArrayLike | None = None,
+    correction_iterations: int = 3,
+    knot_placement: Literal["count", "insert"] = "count",
+    max_rounds: int = 64,
+) -> ApproximationResult:
+    """Least-squares curve within ``tolerance`` of every point (P&T Sec. 9.4.1; OCC PointsToBSpline).
+
+    Every trial fit is a least-squares solve followed by
+    ``correction_iterations`` passes of Hoschek parameter correction and refit,
+    and is accepted when every residual ``|Q_k - C(t_k)|`` at the corrected
+    parameters is at most ``tolerance``.
+
+    Parameters
+    ----------
+    points : array_like, shape (m, dim)
+    degree : int
+    tolerance : float
+        Required bound on the distance of every point from the curve (> 0).
+    parameters : {"chord", "centripetal", "uniform"} or array_like, shape (m,)
+        Starting parameters of every trial.
+    fix_ends : bool
+    point_weights : array_like, shape (m,), optional
+        Points of weight 0 are ignored by the fit and the tolerance.
+    correction_iterations : int
+        0: none (the residual is then a parameter-space residual).
+    knot_placement : {"count", "insert"}
+        ``"count"``: the smallest number of control points with knots by
+        eq. 9.68 (grown by the error's ``1 / (degree + 1)`` power law, then
+        bisected); ``"insert"``: start from one Bezier span and add a knot in
+        every span with a point beyond the tolerance, at the median of its
+        parameters (local refinement, for localized features).
+        When the control points would outnumber the points, the points are
+        interpolated (error 0).
+    max_rounds : int
+        Insertion rounds before giving up (``"insert"``).
+
+    Returns
+    -------
+    ApproximationResult
+        ``max_error <= tolerance``, an upper bound of each point's distance
+        from the curve.
+
+    Examples
+    --------
+    >>> t = np.linspace(0, np.pi, 200)
+    >>> res = fit_curve(np.c_[np.cos(t), np.sin(t)], 3, tolerance=1e-4)
+    >>> res.max_error <= 1e-4, res.geometry.n_ctrl
+    (True, 6)
+    """
+    q = as_points(points)
+    m = q.shape[0]
+    p = validate_degree(degree)
+    if p > m - 1:
+        raise DegreeError(f"degree must be at most the number of points - 1 = {m - 1}: got {p}")
+    if not (isinstance(tolerance, int | float) and np.isfinite(tolerance) and tolerance > 0):
+        raise ParameterError(f"tolerance must be a positive finite number: got {tolerance!r}")
+    opts = {
+        "fix_ends": fix_ends,
+        "sw": _row_scale(point_weights, m),
+        "corrections": int(correction_iterations),
+    }
+    t0 = resolve_parameters(q, parameters)
+    if knot_placement == "count":
+        return _by_count(q, t0, p, float(tolerance), opts)
+    if knot_placement == "insert":
+        return _by_insertion(q, t0, p, float(tolerance), opts, max_rounds)
+    raise ParameterError(f"knot_placement must be 'count' or 'insert': got {knot_placement!r}")
+
+
+def approximate(
+    points: ArrayLike,
+    degree: int = 3,
+    *,
+    n_ctrl: int | None = None,
+    tolerance: float | None = None,
+    parameters: Any = "chord",
+    fix_ends: bool = True,
+    point_weights: ArrayLike | None = None,
+) -> Curve:
+    """Least-squares B-spline curve through ``points``: ``n_ctrl`` control points or a tolerance.
+
+    Exactly one of ``n_ctrl`` (:func:`least_squares_curve`, knots by eq. 9.68)
+    and ``tolerance`` (:func:`fit_curve`: knots added and parameters corrected
+    until every point is within ``tolerance`` of the curve).
+
+    Parameters
+    ----------
+    points : array_like, shape (m, dim)
+    degree : int
+    n_ctrl : int, optional
+    tolerance : float, optional
+    parameters : {"chord", "centripetal", "uniform"} or array_like, shape (m,)
+    fix_ends : bool
+    point_weights : array_like, shape (m,), optional
+
+    Returns
+    -------
+    Curve
+
+    Examples
+    --------
+    >>> t = np.linspace(0, 1, 50)
+    >>> q = np.c_[t, t ** 2]
+    >>> c = approximate(q, 2, n_ctrl=3, parameters=t)
+    >>> bool(np.allclose(c.evaluate(t), q, atol=1e-12))
+    True
+    """
+    if (n_ctrl is None) == (tolerance is None):
+        raise ParameterError(
+            f"approximate needs exactly one of n_ctrl and tolerance: got n_ctrl={n_ctrl!r}, "
+            f"tolerance={tolerance!r}"
+        )
+    if tolerance is not None:
+        return fit_curve(
+            points,
+            degree,
+            tolerance=tolerance,
+            parameters=parameters,
+            fix_ends=fix_ends,
+            point_weights=point_weights,
+        ).geometry
+    q = as_points(points)
+    if not isinstance(n_ctrl, int | np.integer):
+        raise ShapeError(f"n_ctrl must be an integer: got {n_ctrl!r}")
+    return least_squares_curve(
+        q,
+        degree,
+        n_ctrl=int(n_ctrl),
+        parameters=parameters,
+        fix_ends=fix_ends,
+        point_weights=point_weights,
+    )

@@ -1,0 +1,241 @@
+"""Least-squares approximation of point grids by surfaces (Piegl & Tiller A9.7 scheme).
+
+The tensor-product least-squares problem on a grid separates: fitting every
+column of the grid along ``u`` (one curve least squares per column, the
+same matrix), then every row of the intermediate net along ``v``. Without
+fixed ends this is the exact minimizer of ``sum_kl |S(u_k, v_l) - Q_kl|^2``
+(``P = N_u^+ Q N_v^+T``); with fixed ends the boundary rows and columns
+interpolate the grid's corners and boundary least squares, as in the NURBS
+Book's A9.7.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .._errors import DegreeError, ParameterError, ShapeError
+from ..basis import design_matrix
+from ..knots import validate_degree, validate_knots
+from ..surface import Surface
+from .approximate import ApproximationResult, split_spans, least_squares_rows
+from .parameterize import approximation_knots, grid_parameters, resolve_parameters
+
+__all__ = ["least_squares_surface", "fit_surface", "approximate_surface"]
+
+
+def _grid(points: ArrayLike) -> NDArray[np.float64]:
+    q = np.asarray(points, dtype=np.float64)
+    if q.ndim != 3 or q.shape[0] < 2 or q.shape[1] < 2:
+        raise ShapeError(f"points must have shape (n_u, n_v, dim), n_u, n_v >= 2: got {q.shape}")
+    if not np.all(np.isfinite(q)):
+        raise ShapeError("points must be finite (no NaN or infinity)")
+    return q
+
+
+def _degrees(degrees: Any, q: NDArray[np.float64]) -> tuple[int, int]:
+    try:
+        p, r = (validate_degree(d, name="degrees") for d in degrees)
+    except TypeError as err:
+        raise DegreeError(f"degrees must be a pair of integers: got {degrees!r}") from err
+    for name, d, m in (("degrees[0]", p, q.shape[0]), ("degrees[1]", r, q.shape[1])):
+        if d > m - 1:
+            raise DegreeError(f"{name} must be at most the grid size - 1 = {m - 1}: got {d}")
+    return p, r
+
+
+def _params(q: NDArray[np.float64], parameters: Any) -> tuple[Any, Any]:
+    if isinstance(parameters, str):
+        return grid_parameters(q, parameters)  # type: ignore[arg-type]
+    return resolve_parameters(q[:, 0], parameters[0]), resolve_parameters(q[0], parameters[1])
+
+
+def _solve(
+    q: NDArray[np.float64],
+    degs: tuple[int, int],
+    tu: NDArray[np.float64],
+    tv: NDArray[np.float64],
+    knots: tuple[NDArray[np.float64], NDArray[np.float64]],
+    fix_ends: bool,
+) -> Surface:
+    (p, r), (ku, kv) = degs, knots
+    n_u, n_v, dim = q.shape
+    au, av = design_matrix(ku, p, tu), design_matrix(kv, r, tv)
+    mid = least_squares_rows(au, q.reshape(n_u, -1), fix_ends=fix_ends, row_scale=None)
+    nu = mid.shape[0]
+    rows = np.swapaxes(mid.reshape(nu, n_v, dim), 0, 1).reshape(n_v, -1)
+    net = least_squares_rows(av, rows, fix_ends=fix_ends, row_scale=None)
+    return Surface((p, r), (ku, kv), np.swapaxes(net.reshape(-1, nu, dim), 0, 1))
+
+
+def least_squares_surface(
+    points: ArrayLike,
+    degrees: tuple[int, int] = (3, 3),
+    *,
+    n_ctrl: tuple[int, int] | None = None,
+    knots: tuple[ArrayLike, ArrayLike] | None = None,
+    parameters: Any = "chord",
+    fix_ends: bool = True,
+) -> Surface:
+    """Least-squares surface over a point grid with given knots or control-net size.
+
+    Parameters
+    ----------
+    points : array_like, shape (n_u, n_v, dim)
+    degrees : (int, int)
+    n_ctrl : (int, int), optional
+        Control-net size; knots by eq. 9.68 in each direction.
+    knots : (array_like, array_like), optional
+        Clamped knot vectors (instead of ``n_ctrl``).
+    parameters : {"chord", "centripetal", "uniform"} or (array_like, array_like)
+        Averaged grid parameters (A9.3) or the values ``(u, v)``.
+    fix_ends : bool
+        Boundary control rows and columns from least squares of the boundary
+        (corners interpolated), as A9.7.
+
+    Returns
+    -------
+    Surface
+
+    Examples
+    --------
+    >>> u, v = np.linspace(0, 1, 12), np.linspace(0, 1, 9)
+    >>> g = np.stack(np.meshgrid(u, v, indexing="ij"), axis=-1)
+    >>> g = np.concatenate([g, (g[..., :1] * g[..., 1:]) ** 2], axis=-1)  # degree (2, 2)
+    >>> s = least_squares_surface(g, (2, 2), n_ctrl=(3, 3), parameters=(u, v))
+    >>> bool(np.allclose(s.evaluate_grid(u, v), g, atol=1e-12))
+    True
+    """
+    q = _grid(points)
+    degs = _degrees(degrees, q)
+    tu, tv = _params(q, parameters)
+    if (n_ctrl is None) == (knots is None):
+        raise ParameterError("least_squares_surface needs exactly one of n_ctrl and knots")
+    if knots is None:
+        assert n_ctrl is not None
+        kk = tuple(
+            approximation_knots(t, d, int(n)) for t, d, n in zip((tu, tv), degs, n_ctrl, strict=True)
+        )
+    else:
+        kk = tuple(validate_knots(k, d) for k, d in zip(knots, degs, strict=True))
+    return _solve(q, degs, tu, tv, (kk[0], kk[1]), fix_ends)
+
+
+def fit_surface(
+    points: ArrayLike,
+    degrees: tuple[int, int] = (3, 3),
+    *,
+    tolerance: float,
+    parameters: Any = "chord",
+    fix_ends: bool = True,
+    max_rounds: int = 64,
+) -> ApproximationResult:
+    """Least-squares surface within ``tolerance`` of every grid point.
+
+    Starts from one Bezier patch (knots by eq. 9.68) and adds a knot in every
+    ``u`` (``v``) span whose grid rows (columns) hold a point farther than the
+    tolerance, at the median parameter in the span. The grid parameters are not
+    corrected (they are shared by whole rows), so the reported residual
+    ``|S(u_k, v_l) - Q_kl|`` is an upper bound of the distance.
+
+    Parameters
+    ----------
+    points : array_like, shape (n_u, n_v, dim)
+    degrees : (int, int)
+    tolerance : float
+    parameters : {"chord", "centripetal", "uniform"} or (array_like, array_like)
+    fix_ends : bool
+    max_rounds : int
+
+    Returns
+    -------
+    ApproximationResult
+        ``parameters`` is the pair ``(u, v)``.
+
+    Examples
+    --------
+    >>> u, v = np.linspace(0, 1, 30), np.linspace(0, 1, 20)
+    >>> g = np.stack(np.meshgrid(u, v, indexing="ij"), axis=-1)
+    >>> g = np.concatenate([g, np.sin(3 * g[..., :1]) * np.cos(2 * g[..., 1:])], axis=-1)
+    >>> res = fit_surface(g, (3, 3), tolerance=1e-3)
+    >>> res.max_error <= 1e-3
+    True
+    """
+    q = _grid(points)
+    degs = _degrees(degrees, q)
+    if not (isinstance(tolerance, int | float) and np.isfinite(tolerance) and tolerance > 0):
+        raise ParameterError(f"tolerance must be a positive finite number: got {tolerance!r}")
+    tu, tv = _params(q, parameters)
+    ku = approximation_knots(tu, degs[0], degs[0] + 1)
+    kv = approximation_knots(tv, degs[1], degs[1] + 1)
+    for rounds in range(1, max_rounds + 1):
+        s = _solve(q, degs, tu, tv, (ku, kv), fix_ends)
+        err = np.linalg.norm(s.evaluate_grid(tu, tv) - q, axis=-1)
+        if err.max() <= tolerance:
+            return ApproximationResult(s, (tu, tv), float(err.max()), rounds)
+        bad_u, bad_v = (err > tolerance).any(axis=1), (err > tolerance).any(axis=0)
+        if ku.size - degs[0] - 1 < tu.size:
+            ku = split_spans(ku, degs[0], tu, bad_u)
+        if kv.size - degs[1] - 1 < tv.size:
+            kv = split_spans(kv, degs[1], tv, bad_v)
+        ku, kv = _cap(ku, degs[0], tu), _cap(kv, degs[1], tv)
+    raise ParameterError(
+        f"tolerance {float(tolerance)} not reached in max_rounds = {max_rounds} rounds"
+    )
+
+
+def _cap(knots: NDArray[np.float64], p: int, t: NDArray[np.float64]) -> NDArray[np.float64]:
+    """At most one control point per parameter: beyond that, the interpolation knots."""
+    if knots.size - p - 1 <= t.size:
+        return knots
+    from .parameterize import interpolation_knots
+
+    return interpolation_knots(t, p)
+
+
+def approximate_surface(
+    points: ArrayLike,
+    degrees: tuple[int, int] = (3, 3),
+    *,
+    n_ctrl: tuple[int, int] | None = None,
+    tolerance: float | None = None,
+    parameters: Any = "chord",
+    fix_ends: bool = True,
+) -> Surface:
+    """Least-squares surface over a grid: a control-net size or a tolerance (exactly one).
+
+    Parameters
+    ----------
+    points : array_like, shape (n_u, n_v, dim)
+    degrees : (int, int)
+    n_ctrl : (int, int), optional
+        :func:`least_squares_surface` with knots by eq. 9.68.
+    tolerance : float, optional
+        :func:`fit_surface`.
+    parameters : {"chord", "centripetal", "uniform"} or (array_like, array_like)
+    fix_ends : bool
+
+    Returns
+    -------
+    Surface
+
+    Examples
+    --------
+    >>> g = np.stack(np.meshgrid(np.linspace(0, 1, 6), np.linspace(0, 2, 5), indexing="ij"), -1)
+    >>> approximate_surface(g, (1, 1), n_ctrl=(2, 2)).n_ctrl
+    (2, 2)
+    """
+    if (n_ctrl is None) == (tolerance is None):
+        raise ParameterError(
+            f"approximate_surface needs exactly one of n_ctrl and tolerance: got "
+            f"n_ctrl={n_ctrl!r}, tolerance={tolerance!r}"
+        )
+    if tolerance is not None:
+        return fit_surface(
+            points, degrees, tolerance=tolerance, parameters=parameters, fix_ends=fix_ends
+        ).geometry
+    return least_squares_surface(
+        points, degrees, n_ctrl=n_ctrl, parameters=parameters, fix_ends=fix_ends
+    )

@@ -1,0 +1,341 @@
+"""Global closest points on curves and surfaces (B-spline, NURBS, GNURBS).
+
+The geometry is split into its Bezier elements (Piegl & Tiller A5.6, one
+per non-empty knot span). Every element lies in the axis-aligned box of its
+Cartesian Bezier control points: each coordinate of a NURBS *or GNURBS*
+element is a convex combination of that coordinate of its control points
+(positive weights; for a GNURBS the weights differ per coordinate, so the
+convex hull fails, Taheri et al. Fig. 1, but the box holds). The search, vectorized over
+the query points:
+
+1. dense samples of every element in a k-d tree give each query its nearest
+   sample, and a Newton descent from it (safeguarded: the step is clipped
+   to the element's parameter box, an active set keeps a parameter on a
+   bound where the gradient points outwards, and a step that does not reduce
+   the distance is halved) gives an upper bound ``d1`` of the distance;
+2. every other element whose box is closer than ``d1`` is a candidate (the
+   box bound is exact: an element outside the ball cannot hold a closer
+   point); a descent from the best sample of each candidate (curves: from
+   every local minimum of the sampled distance) and the smallest result win.
+
+Minima on an element edge, and on the boundary of the geometry (where the
+interior has no perpendicular foot), are reached by the active set.
+Inversion (:func:`invert_curve`, :func:`invert_surface`) is projection of
+points known to lie on the geometry, with a check of the distance.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .._errors import ParameterError, ShapeError
+from ..algorithms import bezier
+from ..curve import Curve
+from ..surface import Surface
+
+__all__ = ["project_curve", "project_surface", "invert_curve", "invert_surface"]
+
+_CHUNK = 1 << 15
+
+
+def _cartesian(h: NDArray[np.float64], dim: int) -> NDArray[np.float64]:
+    return h if h.shape[-1] == dim else h[..., :dim] / h[..., dim:]
+
+
+def _queries(points: ArrayLike, dim: int) -> NDArray[np.float64]:
+    q = np.asarray(points, dtype=np.float64)
+    if q.ndim == 1 and q.size == dim:
+        q = q[None]
+    if q.ndim != 2 or q.shape[1] != dim:
+        raise ShapeError(f"points must have shape (m, {dim}) for this geometry: got {q.shape}")
+    if not np.all(np.isfinite(q)):
+        raise ShapeError("points must be finite (no NaN or infinity)")
+    return q
+
+
+@dataclass(frozen=True)
+class _Elements:
+    lo: NDArray[np.float64]  # (E, dim) box of each element
+    hi: NDArray[np.float64]
+    pbox: NDArray[np.float64]  # (E, 2 * n_params): parameter box [a0, b0(, a1, b1)]
+    samples: NDArray[np.float64]  # (E, S, dim)
+    params: NDArray[np.float64]  # (E, S, n_params)
+
+
+def _box_d2(q: NDArray[np.float64], lo: NDArray[np.float64], hi: NDArray[np.float64]) -> Any:
+    gap = np.maximum(np.maximum(lo - q, q - hi), 0.0)
+    return np.sum(gap * gap, axis=-1)
+
+
+def _curve_elements(curve: Curve, n_samples: int) -> _Elements:
+    p, dim = curve.degree, curve.dim
+    segs = bezier.decompose(p, np.asarray(curve.knots), np.asarray(curve.homogeneous))
+    cart = np.stack([_cartesian(h, dim) for _, h in segs])
+    a = np.array([k[p] for k, _ in segs])
+    b = np.array([k[p + 1] for k, _ in segs])
+    s = np.linspace(0.0, 1.0, n_samples)
+    t = a[:, None] + (b - a)[:, None] * s[None, :]
+    t[:, -1] = b
+    x = curve.evaluate(t.reshape(-1)).reshape(t.shape + (dim,))
+    return _Elements(cart.min(axis=1), cart.max(axis=1), np.c_[a, b], x, t[..., None])
+
+
+def _surface_elements(surface: Surface, n_samples: int) -> _Elements:
+    (p, r), (ku, kv), dim = surface.degrees, surface.knots, surface.dim
+    h = np.asarray(surface.homogeneous)
+    lo, hi, boxes = [], [], []
+    for k_u, h_u in bezier.decompose(p, np.asarray(ku), h, axis=0):
+        for k_v, h_uv in bezier.decompose(r, np.asarray(kv), h_u, axis=1):
+            c = _cartesian(h_uv, dim).reshape(-1, dim)
+            lo.append(c.min(axis=0))
+            hi.append(c.max(axis=0))
+            boxes.append((k_u[p], k_u[p + 1], k_v[r], k_v[r + 1]))
+    pb = np.array(boxes)
+    s = np.linspace(0.0, 1.0, n_samples)
+    bu, bv = np.unique(pb[:, :2], axis=0), np.unique(pb[:, 2:], axis=0)
+    tu = (bu[:, :1] + (bu[:, 1:] - bu[:, :1]) * s).reshape(-1)
+    tv = (bv[:, :1] + (bv[:, 1:] - bv[:, :1]) * s).reshape(-1)
+    g = surface.evaluate_grid(tu, tv).reshape(bu.shape[0], n_samples, bv.shape[0], n_samples, dim)
+    x = np.swapaxes(g, 1, 2).reshape(-1, n_samples * n_samples, dim)
+    uu, vv = np.meshgrid(s, s, indexing="ij")
+    pu = pb[:, :1] + (pb[:, 1:2] - pb[:, :1]) * uu.reshape(1, -1)
+    pv = pb[:, 2:3] + (pb[:, 3:4] - pb[:, 2:3]) * vv.reshape(1, -1)
+    return _Elements(np.array(lo), np.array(hi), pb, x, np.stack([pu, pv], axis=-1))
+
+
+def _curve_step(curve: Curve, q: Any, t: Any) -> tuple[Any, Any, Any]:
+    """Distance squared, Newton step and point at ``t`` (Gauss-Newton where not convex)."""
+    d = curve.derivatives(t, 2)
+    r = d[0] - q
+    g = np.sum(r * d[1], axis=1)
+    gn = np.sum(d[1] * d[1], axis=1)
+    h = gn + np.sum(r * d[2], axis=1)
+    h = np.where(h > 0, h, gn)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        step = np.where(h > 0, -g / h, 0.0)
+    return np.sum(r * r, axis=1), step, d[0]
+
+
+def _surface_step(surface: Surface, q: Any, x: Any, box: Any) -> tuple[Any, Any, Any]:
+    """Distance squared, projected Newton step (active set on the box) and point at ``x``."""
+    d = surface.derivatives(x[:, 0], x[:, 1], 2)
+    r = d[0, 0] - q
+    su, sv = d[1, 0], d[0, 1]
+    gu, gv = np.sum(r * su, axis=1), np.sum(r * sv, axis=1)
+    a0, b0, c0 = np.sum(su * su, 1), np.sum(su * sv, 1), np.sum(sv * sv, 1)
+    a = a0 + np.sum(r * d[2, 0], 1)
+    b = b0 + np.sum(r * d[1, 1], 1)
+    c = c0 + np.sum(r * d[0, 2], 1)
+    convex = (a > 0) & (a * c - b * b > 0)
+    a, b, c = np.where(convex, a, a0), np.where(convex, b, b0), np.where(convex, c, c0)
+    mu = 1e-14 * (a + c) + 1e-300
+    a, c = a + mu, c + mu
+    fix_u = ((x[:, 0] <= box[:, 0]) & (gu > 0)) | ((x[:, 0] >= box[:, 1]) & (gu < 0))
+    fix_v = ((x[:, 1] <= box[:, 2]) & (gv > 0)) | ((x[:, 1] >= box[:, 3]) & (gv < 0))
+    det = a * c - b * b
+    du = np.where(fix_v, -gu / a, -(c * gu - b * gv) / det)
+    dv = np.where(fix_u, -gv / c, -(a * gv - b * gu) / det)
+    du, dv = np.where(fix_u, 0.0, du), np.where(fix_v, 0.0, dv)
+    step = np.stack([du, dv], axis=1)
+    return np.sum(r * r, axis=1), np.nan_to_num(step, nan=0.0, posinf=0.0, neginf=0.0), d[0, 0]
+
+
+def _descend(step_fn: Any, q: Any, x: Any, box: Any, max_iter: int) -> tuple[Any, Any, Any]:
+    """Safeguarded Newton descent from ``x`` (shape (P, n)) inside ``box`` (shape (P, 2n))."""
+    lo, hi = box[:, 0::2], box[:, 1::2]
+    x = np.clip(np.array(x, dtype=np.float64), lo, hi)
+    f, step, pt = step_fn(q, x, box)
+    scale = np.ones(x.shape[0])
+    act = np.arange(x.shape[0])
+    tiny = 4 * np.finfo(np.float64).eps * np.maximum(np.abs(hi - lo), 1.0)
+    for _ in range(max_iter):
+        trial = np.clip(x[act] + scale[act, None] * step[act], lo[act], hi[act])
+        moved = np.any(np.abs(trial - x[act]) > tiny[act], axis=1) & (f[act] > 0)
+        act, trial = act[moved], trial[moved]
+        if act.size == 0:
+            break
+        f1, s1, p1 = step_fn(q[act], trial, box[act])
+        ok = f1 <= f[act]
+        good = act[ok]
+        x[good], f[good], step[good], pt[good] = trial[ok], f1[ok], s1[ok], p1[ok]
+        scale[good] = 1.0
+        scale[act[~ok]] *= 0.25
+        act = act[ok | (scale[act] > 1e-6)]
+    return x, f, pt
+
+
+def _best_per_query(
+    n: int, qi: NDArray[np.int64], f: Any, x: Any, pt: Any
+) -> tuple[Any, Any, Any]:
+    order = np.lexsort((f, qi))
+    first = order[np.r_[True, qi[order][1:] != qi[order][:-1]]]
+    out = np.full(n, -1, dtype=np.int64)
+    out[qi[first]] = first
+    return f[out], x[out], pt[out]
+
+
+def _search(
+    el: _Elements, q: NDArray[np.float64], step_fn: Any, *, all_minima: bool, max_iter: int
+) -> tuple[Any, Any, Any]:
+    from scipy.spatial import cKDTree
+
+    e_count, s_count, n_par = el.params.shape
+    tree = cKDTree(el.samples.reshape(-1, el.samples.shape[-1]))
+    _, near = tree.query(q)
+    e1 = near // s_count
+    x1 = el.params.reshape(-1, n_par)[near]
+    x1, f1, p1 = _descend(step_fn, q, x1, el.pbox[e1], max_iter)
+    centers = 0.5 * (el.lo + el.hi)
+    half = 0.5 * float(np.max(np.linalg.norm(el.hi - el.lo, axis=1)))
+    ball = cKDTree(centers).query_ball_point(q, np.sqrt(f1) * (1 + 1e-12) + half + 1e-300)
+    lens = np.fromiter(map(len, ball), dtype=np.int64, count=q.shape[0])
+    qi = np.repeat(np.arange(q.shape[0]), lens)
+    ei = np.concatenate([np.asarray(b, dtype=np.int64) for b in ball]) if qi.size else qi
+    keep = (ei != e1[qi]) & (_box_d2(q[qi], el.lo[ei], el.hi[ei]) < f1[qi] * (1 - 1e-12))
+    qi, ei = qi[keep], ei[keep]
+    xs, fs, ps, qs = [x1], [f1], [p1], [np.arange(q.shape[0])]
+    for lo in range(0, qi.size, _CHUNK // max(s_count // 8, 1)):
+        sl = slice(lo, lo + _CHUNK // max(s_count // 8, 1))
+        qc, ec = qi[sl], ei[sl]
+        d2 = np.sum((el.samples[ec] - q[qc, None]) ** 2, axis=-1)  # (P, S)
+        if all_minima:
+            left = np.r_["1", np.full((d2.shape[0], 1), np.inf), d2[:, :-1]]
+            right = np.r_["1", d2[:, 1:], np.full((d2.shape[0], 1), np.inf)]
+            pi, si = np.nonzero((d2 < left) & (d2 <= right))
+        else:
+            pi, si = np.arange(d2.shape[0]), np.argmin(d2, axis=1)
+        xc, fc, pc = _descend(step_fn, q[qc[pi]], el.params[ec[pi], si], el.pbox[ec[pi]], max_iter)
+        xs.append(xc)
+        fs.append(fc)
+        ps.append(pc)
+        qs.append(qc[pi])
+    return _best_per_query(
+        q.shape[0], np.concatenate(qs), np.concatenate(fs), np.concatenate(xs), np.concatenate(ps)
+    )
+
+
+def project_curve(
+    curve: Curve, points: ArrayLike, *, n_samples: int | None = None, max_iter: int = 40
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """Closest points of a curve to many query points (global; B-spline, NURBS, GNURBS).
+
+    Parameters
+    ----------
+    curve : Curve
+    points : array_like, shape (m, dim)
+    n_samples : int, optional
+        Samples per Bezier element for the starts (default ``4 degree + 5``).
+    max_iter : int
+        Newton iterations per start.
+
+    Returns
+    -------
+    u : ndarray, shape (m,)
+        Parameter of the closest point (a domain end when that is closest).
+    closest : ndarray, shape (m, dim)
+    distance : ndarray, shape (m,)
+
+    Examples
+    --------
+    >>> import gnurbs
+    >>> c = gnurbs.circle([0, 0], 1.0)
+    >>> u, x, d = project_curve(c, [[2.0, 0.0], [0.0, 0.5]])
+    >>> np.round(x, 12).tolist(), np.round(d, 12).tolist()
+    ([[1.0, 0.0], [0.0, 1.0]], [1.0, 0.5])
+    """
+    q = _queries(points, curve.dim)
+    el = _curve_elements(curve, n_samples or 4 * curve.degree + 5)
+
+    def step_fn(qq: Any, x: Any, box: Any) -> tuple[Any, Any, Any]:
+        f, s, pt = _curve_step(curve, qq, x[:, 0])
+        return f, s[:, None], pt
+
+    f, x, pt = _search(el, q, step_fn, all_minima=True, max_iter=max_iter)
+    return x[:, 0], pt, np.sqrt(f)
+
+
+def project_surface(
+    surface: Surface, points: ArrayLike, *, n_samples: int | None = None, max_iter: int = 40
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """Closest points of a surface to many query points (global; B-spline, NURBS, GNURBS).
+
+    Parameters
+    ----------
+    surface : Surface
+    points : array_like, shape (m, dim)
+    n_samples : int, optional
+        Samples per element and direction for the starts (default
+        ``max(degrees) + 2``).
+    max_iter : int
+
+    Returns
+    -------
+    u, v : ndarray, shape (m,)
+    closest : ndarray, shape (m, dim)
+    distance : ndarray, shape (m,)
+        When no interior point has a perpendicular foot, the closest point lies
+        on the boundary curve or a corner (found by the active set).
+
+    Examples
+    --------
+    >>> import gnurbs
+    >>> s = gnurbs.sphere([0, 0, 0], 2.0)
+    >>> u, v, x, d = project_surface(s, [[0.0, 0.0, 5.0], [1.0, 1.0, 1.0]])
+    >>> np.round(d, 12).tolist()
+    [3.0, 0.267949192431]
+    """
+    q = _queries(points, surface.dim)
+    el = _surface_elements(surface, n_samples or max(surface.degrees) + 2)
+
+    def step_fn(qq: Any, x: Any, box: Any) -> tuple[Any, Any, Any]:
+        return _surface_step(surface, qq, x, box)
+
+    f, x, pt = _search(el, q, step_fn, all_minima=False, max_iter=max_iter)
+    return x[:, 0], x[:, 1], pt, np.sqrt(f)
+
+
+def _check_on(distance: NDArray[np.float64], tolerance: float, scale: float) -> None:
+    bad = np.flatnonzero(distance > tolerance * max(scale, 1.0))
+    if bad.size:
+        raise ParameterError(
+            f"points[{int(bad[0])}] is {float(distance[bad[0]])} away from the geometry; "
+            f"inversion needs points on it (tolerance {tolerance} x size)"
+        )
+
+
+def invert_curve(
+    curve: Curve, points: ArrayLike, *, tolerance: float = 1e-9
+) -> NDArray[np.float64]:
+    """Parameters of points that lie on the curve (point inversion, Piegl & Tiller Sec. 6.1).
+
+    Raises :class:`gnurbs.ParameterError` for a point farther than
+    ``tolerance`` times the control net's size from the curve.
+
+    >>> import gnurbs
+    >>> c = gnurbs.line([0, 0], [2, 0])
+    >>> invert_curve(c, [[0.5, 0.0]]).tolist()
+    [0.25]
+    """
+    u, _, d = project_curve(curve, points)
+    _check_on(d, tolerance, float(np.abs(np.asarray(curve.control_points)).max()))
+    return u
+
+
+def invert_surface(
+    surface: Surface, points: ArrayLike, *, tolerance: float = 1e-9
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Parameters ``(u, v)`` of points that lie on the surface (point inversion).
+
+    >>> import gnurbs
+    >>> s = gnurbs.Surface((1, 1), ([0, 0, 1, 1], [0, 0, 1, 1]),
+    ...                    [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 0]]])
+    >>> [t.tolist() for t in invert_surface(s, [[0.25, 0.75, 0.0]])]
+    [[0.25], [0.75]]
+    """
+    u, v, _, d = project_surface(surface, points)
+    _check_on(d, tolerance, float(np.abs(np.asarray(surface.control_points)).max()))
+    return u, v
