@@ -282,6 +282,8 @@ def _fit_corrected(
     for _ in range(opts["corrections"]):
         t = correct_parameters(curve, q, t, keep_ends=True)
         curve = _fit_fixed(q, t, p, knots, fix_ends=opts["fix_ends"], sw=opts["sw"], weights=None)
+    if opts["corrections"]:  # feet of the perpendiculars on the final curve: true distances
+        t = correct_parameters(curve, q, t, keep_ends=True, iterations=8)
     err = np.linalg.norm(curve.evaluate(t) - q, axis=1)
     if opts["sw"] is not None:
         err = np.where(opts["sw"] > 0, err, 0.0)

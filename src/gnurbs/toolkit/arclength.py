@@ -134,10 +134,10 @@ def arc_length_parameterization(
     """A B-spline ``D(s)``, ``s`` in ``[0, L]``, with ``|D(s) - C(u(s))| <= tolerance``.
 
     ``u(s)`` is the exact arc-length parameter (:func:`parameter_at_length`);
-    ``D`` is a least-squares fit to a tolerance of ``C(u(s_k))`` at the
+    ``D`` is a least-squares fit (to half the tolerance) of ``C(u(s_k))`` at the
     parameters ``s_k`` themselves (no parameter correction: the parameter is
-    what is approximated), checked at the samples and at the midpoints between
-    them.
+    what is approximated), checked at 8 times as many points; the samples are
+    doubled until the check passes.
 
     Parameters
     ----------
@@ -167,16 +167,19 @@ def arc_length_parameterization(
     total = float(length_table(curve)[1][-1])
     spans = np.unique(np.asarray(curve.knots)).size
     m = int(n_samples or max(101, 32 * spans))
-    s = np.linspace(0.0, total, 2 * m - 1)
-    x = curve.evaluate(parameter_at_length(curve, s))
-    tol = float(tolerance)
-    for _ in range(8):
-        res = fit_curve(x[::2], degree, tolerance=tol, parameters=s[::2] / total,
-                        correction_iterations=0)
+    for _ in range(8):  # densify the samples until the check between them passes
+        s = np.linspace(0.0, total, m)
+        x = curve.evaluate(parameter_at_length(curve, s))
+        res = fit_curve(
+            x, degree, tolerance=0.5 * float(tolerance), parameters=s / total,
+            correction_iterations=0,
+        )
         fit = res.geometry
-        err = np.linalg.norm(fit.evaluate(s / total) - x, axis=1).max()
+        check = np.linspace(0.0, total, 8 * m)
+        err = np.linalg.norm(fit.evaluate(check / total) - curve.evaluate(
+            parameter_at_length(curve, check)), axis=1).max()
         if err <= tolerance:
             break
-        tol *= 0.5
+        m *= 2
     k = np.asarray(fit.knots) * total
     return Curve(fit.degree, k, fit.control_points)

@@ -59,7 +59,10 @@ def hodograph(
     with np.errstate(divide="ignore", invalid="ignore"):
         factor = np.where(den > 0, p / den, 0.0)
     d = (c[1:] - c[:-1]) * factor.reshape((-1,) + (1,) * (c.ndim - 1))
-    return p - 1, k[1:-1], np.moveaxis(d, 0, axis)
+    keep = den > 0  # a zero-length support: that basis function and one copy of its knot go
+    k1 = k[1:-1]
+    k1 = np.delete(k1, np.flatnonzero(~keep))
+    return p - 1, k1, np.moveaxis(d[keep], 0, axis)
 
 
 def _union(knot_vectors: list[NDArray[np.float64]]) -> NDArray[np.float64]:

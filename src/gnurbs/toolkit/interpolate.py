@@ -18,7 +18,6 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy import sparse
 
 from .._errors import DegreeError, KnotVectorError, ParameterError, ShapeError
 from ..basis import design_matrix
@@ -42,6 +41,7 @@ def solve_collocation(a: Any, rhs: NDArray[np.float64]) -> NDArray[np.float64]:
     -------
     ndarray, shape (n, r)
     """
+    from scipy import sparse
     from scipy.sparse.linalg import splu
 
     try:
@@ -84,6 +84,8 @@ def _periodic(
             f"degree must be at most the number of distinct points - 1 = {n - 1} for a "
             f"periodic curve: got {p}"
         )
+    from scipy import sparse
+
     t = resolve_parameters(q, parameters, closed=True)
     k = interpolation_knots(t, p, periodic=True) if knots is None else _given_knots(knots, p, n + p)
     a = sparse.csr_array(design_matrix(k, p, t[:-1]))
@@ -161,6 +163,8 @@ def interpolate(
     k = interpolation_knots(t, p, end_derivatives=True) if knots is None else (
         _given_knots(knots, p, m + 2)
     )
+    from scipy import sparse
+
     a = design_matrix(k, p, t)
     da = design_matrix(k, p, t[[0, -1]], deriv=1)
     rows = sparse.vstack([a[:1], da[:1], a[1:-1], da[1:], a[-1:]])

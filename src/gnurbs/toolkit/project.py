@@ -13,10 +13,10 @@ the query points:
    to the element's parameter box, an active set keeps a parameter on a
    bound where the gradient points outwards, and a step that does not reduce
    the distance is halved) gives an upper bound ``d1`` of the distance;
-2. every other element whose box is closer than ``d1`` is a candidate (the
-   box bound is exact: an element outside the ball cannot hold a closer
-   point); a descent from the best sample of each candidate (curves: from
-   every local minimum of the sampled distance) and the smallest result win.
+2. every element whose box is closer than ``d1`` is a candidate (the box
+   bound is exact: an element outside the ball cannot hold a closer point);
+   descents from every discrete local minimum of the sampled distance on each
+   candidate, and the smallest result wins.
 
 Minima on an element edge, and on the boundary of the geometry (where the
 interior has no perpendicular foot), are reached by the active set.
@@ -71,12 +71,21 @@ def _box_d2(q: NDArray[np.float64], lo: NDArray[np.float64], hi: NDArray[np.floa
     return np.sum(gap * gap, axis=-1)
 
 
+def _left_of(b: NDArray[np.float64], end: float) -> NDArray[np.float64]:
+    """Upper parameter bounds of the elements, one ulp inside where another element follows.
+
+    The evaluator takes the span to the right at a knot, so an element's own
+    (one-sided) derivatives at its right end need the parameter just below it.
+    """
+    return np.where(b < end, np.nextafter(b, -np.inf), b)
+
+
 def _curve_elements(curve: Curve, n_samples: int) -> _Elements:
     p, dim = curve.degree, curve.dim
     segs = bezier.decompose(p, np.asarray(curve.knots), np.asarray(curve.homogeneous))
     cart = np.stack([_cartesian(h, dim) for _, h in segs])
     a = np.array([k[p] for k, _ in segs])
-    b = np.array([k[p + 1] for k, _ in segs])
+    b = _left_of(np.array([k[p + 1] for k, _ in segs]), curve.domain[1])
     s = np.linspace(0.0, 1.0, n_samples)
     t = a[:, None] + (b - a)[:, None] * s[None, :]
     t[:, -1] = b
@@ -95,6 +104,8 @@ def _surface_elements(surface: Surface, n_samples: int) -> _Elements:
             hi.append(c.max(axis=0))
             boxes.append((k_u[p], k_u[p + 1], k_v[r], k_v[r + 1]))
     pb = np.array(boxes)
+    (_, u_end), (_, v_end) = surface.domain
+    pb[:, 1], pb[:, 3] = _left_of(pb[:, 1], u_end), _left_of(pb[:, 3], v_end)
     s = np.linspace(0.0, 1.0, n_samples)
     bu, bv = np.unique(pb[:, :2], axis=0), np.unique(pb[:, 2:], axis=0)
     tu = (bu[:, :1] + (bu[:, 1:] - bu[:, :1]) * s).reshape(-1)
@@ -178,8 +189,23 @@ def _best_per_query(
     return f[out], x[out], pt[out]
 
 
+def _local_minima(d2: Any, n_par: int, s_count: int) -> tuple[Any, Any]:
+    """Indices ``(pair, sample)`` of the discrete local minima of sampled distances (plateaus once)."""
+    if n_par == 1:
+        g = d2[:, None, :]
+    else:
+        n = int(round(np.sqrt(s_count)))
+        g = d2.reshape(-1, n, n)
+    pad = np.pad(g, ((0, 0), (1, 1), (1, 1)), constant_values=np.inf)
+    c = pad[:, 1:-1, 1:-1]
+    lm = (c < pad[:, 1:-1, :-2]) & (c <= pad[:, 1:-1, 2:])
+    lm &= (c < pad[:, :-2, 1:-1]) & (c <= pad[:, 2:, 1:-1])
+    pi, i, j = np.nonzero(lm)
+    return pi, i * g.shape[2] + j
+
+
 def _search(
-    el: _Elements, q: NDArray[np.float64], step_fn: Any, *, all_minima: bool, max_iter: int
+    el: _Elements, q: NDArray[np.float64], step_fn: Any, *, max_iter: int
 ) -> tuple[Any, Any, Any]:
     from scipy.spatial import cKDTree
 
@@ -195,19 +221,14 @@ def _search(
     lens = np.fromiter(map(len, ball), dtype=np.int64, count=q.shape[0])
     qi = np.repeat(np.arange(q.shape[0]), lens)
     ei = np.concatenate([np.asarray(b, dtype=np.int64) for b in ball]) if qi.size else qi
-    keep = (ei != e1[qi]) & (_box_d2(q[qi], el.lo[ei], el.hi[ei]) < f1[qi] * (1 - 1e-12))
+    keep = (_box_d2(q[qi], el.lo[ei], el.hi[ei]) < f1[qi] * (1 - 1e-12))
     qi, ei = qi[keep], ei[keep]
     xs, fs, ps, qs = [x1], [f1], [p1], [np.arange(q.shape[0])]
     for lo in range(0, qi.size, _CHUNK // max(s_count // 8, 1)):
         sl = slice(lo, lo + _CHUNK // max(s_count // 8, 1))
         qc, ec = qi[sl], ei[sl]
         d2 = np.sum((el.samples[ec] - q[qc, None]) ** 2, axis=-1)  # (P, S)
-        if all_minima:
-            left = np.r_["1", np.full((d2.shape[0], 1), np.inf), d2[:, :-1]]
-            right = np.r_["1", d2[:, 1:], np.full((d2.shape[0], 1), np.inf)]
-            pi, si = np.nonzero((d2 < left) & (d2 <= right))
-        else:
-            pi, si = np.arange(d2.shape[0]), np.argmin(d2, axis=1)
+        pi, si = _local_minima(d2, n_par, s_count)
         xc, fc, pc = _descend(step_fn, q[qc[pi]], el.params[ec[pi], si], el.pbox[ec[pi]], max_iter)
         xs.append(xc)
         fs.append(fc)
@@ -254,7 +275,7 @@ def project_curve(
         f, s, pt = _curve_step(curve, qq, x[:, 0])
         return f, s[:, None], pt
 
-    f, x, pt = _search(el, q, step_fn, all_minima=True, max_iter=max_iter)
+    f, x, pt = _search(el, q, step_fn, max_iter=max_iter)
     return x[:, 0], pt, np.sqrt(f)
 
 
@@ -269,7 +290,7 @@ def project_surface(
     points : array_like, shape (m, dim)
     n_samples : int, optional
         Samples per element and direction for the starts (default
-        ``max(degrees) + 2``).
+        ``2 max(degrees) + 3``).
     max_iter : int
 
     Returns
@@ -289,12 +310,12 @@ def project_surface(
     [3.0, 0.267949192431]
     """
     q = _queries(points, surface.dim)
-    el = _surface_elements(surface, n_samples or max(surface.degrees) + 2)
+    el = _surface_elements(surface, n_samples or 2 * max(surface.degrees) + 3)
 
     def step_fn(qq: Any, x: Any, box: Any) -> tuple[Any, Any, Any]:
         return _surface_step(surface, qq, x, box)
 
-    f, x, pt = _search(el, q, step_fn, all_minima=False, max_iter=max_iter)
+    f, x, pt = _search(el, q, step_fn, max_iter=max_iter)
     return x[:, 0], x[:, 1], pt, np.sqrt(f)
 
 
