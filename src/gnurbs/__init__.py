@@ -17,6 +17,7 @@ from . import _config as _config  # noqa: F401  (float64 policy, first)
 from . import basis as basis
 from . import knots as knots
 from . import properties as properties
+from . import toolkit as toolkit
 from ._config import PrecisionError
 from ._errors import (
     ControlPointError,
@@ -50,6 +51,7 @@ from .shapes import (
     torus,
 )
 from .surface import Surface
+from .toolkit import approximate, approximate_surface, interpolate, interpolate_surface
 
 __version__ = "0.1.0"
 
@@ -57,6 +59,11 @@ __all__ = [
     "Curve",
     "Surface",
     "multiply",
+    "interpolate",
+    "interpolate_surface",
+    "approximate",
+    "approximate_surface",
+    "toolkit",
     "optimize",
     "line",
     "polyline",

@@ -23,7 +23,9 @@ from gnurbs.toolkit import (
 
 def _spiral(m: int) -> np.ndarray:
     t = np.linspace(0, 1, m)
-    return np.c_[np.cos(4 * np.pi * t) * (1 + t), np.sin(4 * np.pi * t) * (1 + t), np.sin(3 * np.pi * t) / 2]
+    return np.c_[
+        np.cos(4 * np.pi * t) * (1 + t), np.sin(4 * np.pi * t) * (1 + t), np.sin(3 * np.pi * t) / 2
+    ]
 
 
 def _walk(seed: int, m: int) -> np.ndarray:
@@ -32,7 +34,7 @@ def _walk(seed: int, m: int) -> np.ndarray:
 
 
 def _true_distance(curve: Curve, q: np.ndarray) -> np.ndarray:
-    """Independent dense projection: nearest of 20001 samples, refined by scipy's bounded minimizer."""
+    """Independent dense projection: nearest of 20001 samples, refined by scipy's minimizer."""
     s = np.linspace(*curve.domain, 20001)
     x = curve.evaluate(s)
     out = np.empty(len(q))
@@ -42,7 +44,9 @@ def _true_distance(curve: Curve, q: np.ndarray) -> np.ndarray:
         lo, hi = max(s[j] - h, s[0]), min(s[j] + h, s[-1])
         r = minimize_scalar(
             lambda u, p=p: float(np.sum((curve.evaluate([u])[0] - p) ** 2)),
-            bounds=(lo, hi), method="bounded", options={"xatol": 1e-13},
+            bounds=(lo, hi),
+            method="bounded",
+            options={"xatol": 1e-13},
         )
         out[i] = np.sqrt(min(r.fun, np.sum((x[j] - p) ** 2)))
     return out
@@ -165,8 +169,10 @@ def test_surface_tolerance_fit() -> None:
     res = fit_surface(g, (3, 3), tolerance=1e-4)
     tu, tv = res.parameters
     assert np.linalg.norm(res.geometry.evaluate_grid(tu, tv) - g, axis=-1).max() <= 1e-4
-    _, _, _, d = res.geometry.project(g.reshape(-1, 3)) if hasattr(res.geometry, "project") else (
-        gnurbs.toolkit.project_surface(res.geometry, g.reshape(-1, 3))
+    _, _, _, d = (
+        res.geometry.project(g.reshape(-1, 3))
+        if hasattr(res.geometry, "project")
+        else (gnurbs.toolkit.project_surface(res.geometry, g.reshape(-1, 3)))
     )
     assert d.max() <= 1e-4
     s = approximate_surface(g, (3, 3), tolerance=1e-4)

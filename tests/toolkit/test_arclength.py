@@ -4,10 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-import gnurbs
 from scipy.integrate import quad
 
+import gnurbs
 from gnurbs.toolkit import (
     arc_length_parameterization,
     equally_spaced,
@@ -41,9 +40,15 @@ def test_helix_length_closed_form() -> None:
 
 def _quad_length(c, a: float, b: float) -> float:
     """Reference arc length by adaptive quadrature (scipy.integrate.quad)."""
-    val, _ = quad(lambda u: float(np.linalg.norm(c.derivatives([u], 1)[1][0])), a, b,
-                  epsabs=1e-13, epsrel=1e-12, limit=500,
-                  points=np.unique(c.knots)[1:-1])
+    val, _ = quad(
+        lambda u: float(np.linalg.norm(c.derivatives([u], 1)[1][0])),
+        a,
+        b,
+        epsabs=1e-13,
+        epsrel=1e-12,
+        limit=500,
+        points=np.unique(c.knots)[1:-1],
+    )
     return val
 
 
@@ -61,9 +66,7 @@ def test_arc_length_parameterization_has_unit_speed() -> None:
     length = _quad_length(c, 0, 1)
     assert abs(d.domain[1] - length) < 1e-9 * length
     s = np.linspace(0, d.domain[1], 301)
-    np.testing.assert_allclose(
-        d.evaluate(s), c.evaluate(parameter_at_length(c, s)), atol=1e-4
-    )
+    np.testing.assert_allclose(d.evaluate(s), c.evaluate(parameter_at_length(c, s)), atol=1e-4)
     speed = np.linalg.norm(d.derivatives(s, 1)[1], axis=1)
     assert np.abs(speed - 1).max() < 1e-2
 

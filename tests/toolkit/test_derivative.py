@@ -20,7 +20,9 @@ def _curve(seed: int, kind: str) -> Curve:
         inner[1] = inner[0]  # a double knot
     knots = np.r_[[0.0] * (p + 1), inner, [1.0] * (p + 1)]
     cp = rng.normal(size=(n, 3))
-    w = {"bspline": None, "nurbs": rng.uniform(0.3, 3, n), "gnurbs": rng.uniform(0.3, 3, (n, 3))}[kind]
+    w = {"bspline": None, "nurbs": rng.uniform(0.3, 3, n), "gnurbs": rng.uniform(0.3, 3, (n, 3))}[
+        kind
+    ]
     return Curve(p, knots, cp, w)
 
 
@@ -64,13 +66,17 @@ def test_surface_partials(kind: str) -> None:
         np.r_[[0.0] * (d + 1), np.sort(rng.random(m - d - 1)), [1.0] * (d + 1)]
         for d, m in zip(degs, n, strict=True)
     )
-    w = {"bspline": None, "nurbs": rng.uniform(0.5, 2, n), "gnurbs": rng.uniform(0.5, 2, n + (3,))}[kind]
+    w = {"bspline": None, "nurbs": rng.uniform(0.5, 2, n), "gnurbs": rng.uniform(0.5, 2, n + (3,))}[
+        kind
+    ]
     s = Surface(degs, knots, rng.normal(size=n + (3,)), w)
     u, v = rng.random(40), rng.random(40)
     ref = s.derivatives(u, v, 2)
     for a, b in ((1, 0), (0, 1), (1, 1)):
         ds = derivative_surface(s, a, b)
-        np.testing.assert_allclose(ds.evaluate(u, v), ref[a, b], atol=1e-10 * np.abs(ref[a, b]).max())
+        np.testing.assert_allclose(
+            ds.evaluate(u, v), ref[a, b], atol=1e-10 * np.abs(ref[a, b]).max()
+        )
 
 
 def test_bad_order() -> None:

@@ -1,4 +1,4 @@
-"""Interpolation against geomdl (same algorithm, A9.1 / A9.4), scipy (same knots) and closed forms."""
+"""Interpolation against geomdl (A9.1 / A9.4), scipy and OCC (same knots), closed forms."""
 
 from __future__ import annotations
 
@@ -132,7 +132,9 @@ def test_occ_interpolate_same_problem() -> None:
     oc = occ.Curve()
     idx = range(1, oc.NbKnots() + 1)
     knots = np.repeat([oc.Knot(i) for i in idx], [oc.Multiplicity(i) for i in idx])
-    poles = np.array([[oc.Pole(i).X(), oc.Pole(i).Y(), oc.Pole(i).Z()] for i in range(1, oc.NbPoles() + 1)])
+    poles = np.array(
+        [[oc.Pole(i).X(), oc.Pole(i).Y(), oc.Pole(i).Z()] for i in range(1, oc.NbPoles() + 1)]
+    )
     np.testing.assert_allclose(knots, np.r_[[0.0] * 3, t, [1.0] * 3], atol=1e-15)
     c = interpolate(q, 3, knots=knots, end_derivatives=(d0, d1))
     np.testing.assert_allclose(c.control_points, poles, atol=1e-10)

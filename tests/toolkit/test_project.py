@@ -53,7 +53,10 @@ def _brute_curve(c: Curve, q: np.ndarray) -> np.ndarray:
         j = int(np.argmin(np.sum((x - p) ** 2, axis=1)))
         r = minimize(
             lambda u, p=p: float(np.sum((c.evaluate(np.clip(u, 0, 1))[0] - p) ** 2)),
-            [s[j]], bounds=[(0, 1)], method="L-BFGS-B", options={"ftol": 1e-15, "gtol": 1e-12},
+            [s[j]],
+            bounds=[(0, 1)],
+            method="L-BFGS-B",
+            options={"ftol": 1e-15, "gtol": 1e-12},
         )
         out.append(np.sqrt(min(r.fun, np.sum((x[j] - p) ** 2))))
     return np.array(out)
@@ -71,8 +74,13 @@ def _brute_surface(s: Surface, q: np.ndarray) -> np.ndarray:
             z = np.clip(z, 0, 1)
             return float(np.sum((s.evaluate(z[:1], z[1:])[0] - p) ** 2))
 
-        r = minimize(f, [uu[j], vv[j]], bounds=[(0, 1), (0, 1)], method="L-BFGS-B",
-                     options={"ftol": 1e-15, "gtol": 1e-12})
+        r = minimize(
+            f,
+            [uu[j], vv[j]],
+            bounds=[(0, 1), (0, 1)],
+            method="L-BFGS-B",
+            options={"ftol": 1e-15, "gtol": 1e-12},
+        )
         out.append(np.sqrt(min(r.fun, np.sum((x[j] - p) ** 2))))
     return np.array(out)
 
@@ -147,8 +155,9 @@ def test_boundary_fallback() -> None:
     u, x, d = project_curve(line, [[2.0, 1.0], [-1.0, 0.0]])
     assert u.tolist() == [1.0, 0.0]
     np.testing.assert_allclose(d, [np.sqrt(2), 1.0])
-    plane = Surface((1, 1), ([0, 0, 1, 1], [0, 0, 1, 1]),
-                    [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 0]]])
+    plane = Surface(
+        (1, 1), ([0, 0, 1, 1], [0, 0, 1, 1]), [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 0]]]
+    )
     u, v, x, d = project_surface(plane, [[2.0, 0.5, 1.0], [2.0, 3.0, 0.0], [0.3, 0.4, -2.0]])
     np.testing.assert_allclose(np.c_[u, v], [[1.0, 0.5], [1.0, 1.0], [0.3, 0.4]], atol=1e-15)
     np.testing.assert_allclose(d, [np.sqrt(2), np.sqrt(5), 2.0], atol=1e-15)

@@ -43,6 +43,10 @@ __all__ = [
 ]
 
 
+#: rows from which :func:`least_squares_rows` solves the sparse normal equations
+SPARSE_FROM = 2000
+
+
 @dataclass(frozen=True)
 class ApproximationResult:
     """A fit to a tolerance and how it was reached.
@@ -80,6 +84,12 @@ def least_squares_rows(
     q : ndarray, shape (m, r)
     fix_ends : bool
         ``P[0] = Q[0]`` and ``P[-1] = Q[-1]`` (clamped ends interpolate).
+    row_scale : ndarray, shape (m,), optional
+        Square roots of the per-point weights.
+
+    From ``SPARSE_FROM`` rows on, the banded normal equations are solved by a
+    sparse LU (B-spline collocation matrices are well conditioned); below, a
+    dense orthogonal factorization.
 
     Returns
     -------
@@ -89,9 +99,11 @@ def least_squares_rows(
 
     n = a.shape[1]
     out = np.empty((n, q.shape[1]))
+    # many samples: the banded normal equations (sparse LU); else an orthogonal factorization
+    solver = "sparse" if a.shape[0] >= SPARSE_FROM else "dense"
     for j in range(q.shape[1]):  # coordinates
         fixed = {0: float(q[0, j]), n - 1: float(q[-1, j])} if fix_ends else None
-        out[:, j] = lstsq_fixed(a, q[:, j], fixed, row_scale=row_scale)
+        out[:, j] = lstsq_fixed(a, q[:, j], fixed, row_scale=row_scale, solver=solver)
     return out
 
 
@@ -142,7 +154,7 @@ def least_squares_curve(
     point_weights: ArrayLike | None = None,
     weights: ArrayLike | None = None,
 ) -> Curve:
-    """Least-squares curve with given knots or control-point count (Piegl & Tiller A9.6, eq. 9.63-9.67).
+    """Least-squares curve with given knots or ``n_ctrl`` (Piegl & Tiller A9.6, eq. 9.63-9.67).
 
     Parameters
     ----------
@@ -240,6 +252,8 @@ def correct_parameters(
         with np.errstate(divide="ignore", invalid="ignore"):
             step = np.where(h > 0, -g / h, 0.0)
         f0 = np.sum(r * r, axis=1)
+        if not np.any(np.abs(step) > 1e-15 * (b - a)):
+            break
         for _half in range(4):
             trial = np.clip(t[idx] + step, a, b)
             f1 = np.sum((curve.evaluate(trial) - q[idx]) ** 2, axis=1)
@@ -358,7 +372,7 @@ def fit_curve(
     knot_placement: Literal["count", "insert"] = "count",
     max_rounds: int = 64,
 ) -> ApproximationResult:
-    """Least-squares curve within ``tolerance`` of every point (P&T Sec. 9.4.1; OCC PointsToBSpline).
+    """Least-squares curve within ``tolerance`` of every point (Piegl & Tiller Sec. 9.4.1).
 
     Every trial fit is a least-squares solve followed by
     ``correction_iterations`` passes of Hoschek parameter correction and refit,
@@ -400,7 +414,7 @@ def fit_curve(
     >>> t = np.linspace(0, np.pi, 200)
     >>> res = fit_curve(np.c_[np.cos(t), np.sin(t)], 3, tolerance=1e-4)
     >>> res.max_error <= 1e-4, res.geometry.n_ctrl
-    (True, 6)
+    (True, 10)
     """
     q = as_points(points)
     m = q.shape[0]

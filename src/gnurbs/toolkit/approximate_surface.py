@@ -20,7 +20,7 @@ from .._errors import DegreeError, ParameterError, ShapeError
 from ..basis import design_matrix
 from ..knots import validate_degree, validate_knots
 from ..surface import Surface
-from .approximate import ApproximationResult, split_spans, least_squares_rows
+from .approximate import ApproximationResult, least_squares_rows, split_spans
 from .parameterize import approximation_knots, grid_parameters, resolve_parameters
 
 __all__ = ["least_squares_surface", "fit_surface", "approximate_surface"]
@@ -116,7 +116,8 @@ def least_squares_surface(
     if knots is None:
         assert n_ctrl is not None
         kk = tuple(
-            approximation_knots(t, d, int(n)) for t, d, n in zip((tu, tv), degs, n_ctrl, strict=True)
+            approximation_knots(t, d, int(n))
+            for t, d, n in zip((tu, tv), degs, n_ctrl, strict=True)
         )
     else:
         kk = tuple(validate_knots(k, d) for k, d in zip(knots, degs, strict=True))

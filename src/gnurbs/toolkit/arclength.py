@@ -171,13 +171,17 @@ def arc_length_parameterization(
         s = np.linspace(0.0, total, m)
         x = curve.evaluate(parameter_at_length(curve, s))
         res = fit_curve(
-            x, degree, tolerance=0.5 * float(tolerance), parameters=s / total,
+            x,
+            degree,
+            tolerance=0.5 * float(tolerance),
+            parameters=s / total,
             correction_iterations=0,
         )
         fit = res.geometry
         check = np.linspace(0.0, total, 8 * m)
-        err = np.linalg.norm(fit.evaluate(check / total) - curve.evaluate(
-            parameter_at_length(curve, check)), axis=1).max()
+        err = np.linalg.norm(
+            fit.evaluate(check / total) - curve.evaluate(parameter_at_length(curve, check)), axis=1
+        ).max()
         if err <= tolerance:
             break
         m *= 2

@@ -13,7 +13,7 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 from numpy.typing import NDArray
@@ -46,7 +46,8 @@ def hodograph(
         (unchanged for degree 0, whose derivative is zero).
     coefs : ndarray, shape (..., n - 1, ...)
 
-    >>> hodograph(2, np.array([0., 0, 0, 1, 1, 1]), np.array([[0.], [1.], [3.]]))[2].ravel().tolist()
+    >>> k = np.array([0.0, 0, 0, 1, 1, 1])
+    >>> hodograph(2, k, np.array([[0.0], [1.0], [3.0]]))[2].ravel().tolist()
     [2.0, 4.0]
     """
     p = int(degree)
@@ -80,7 +81,7 @@ def _missing(knots: NDArray[np.float64], target: NDArray[np.float64]) -> NDArray
 def _duplicate(
     degree: int, knots: NDArray[np.float64], coefs: NDArray[np.float64], value: float, axis: int
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Raise a knot of multiplicity ``degree`` to ``degree + 1`` (A5.1 then copies a coefficient)."""
+    """Raise a knot of multiplicity ``degree`` to ``degree + 1`` (A5.1: a copied coefficient)."""
     r = int(np.searchsorted(knots, value, side="left"))
     c = np.moveaxis(coefs, axis, 0)
     c = np.concatenate([c[:r], c[r - 1 : r], c[r:]])
@@ -100,9 +101,10 @@ def _match_knots(
         have = int(np.count_nonzero(knots == x))
         if have + n > degree:
             full.append(x)
-    ins = np.concatenate([np.repeat(vals, counts)[~np.isin(np.repeat(vals, counts), full)]] + [
-        np.full(max(degree - int(np.count_nonzero(knots == x)), 0), x) for x in full
-    ])
+    ins = np.concatenate(
+        [np.repeat(vals, counts)[~np.isin(np.repeat(vals, counts), full)]]
+        + [np.full(max(degree - int(np.count_nonzero(knots == x)), 0), x) for x in full]
+    )
     if ins.size:
         knots, h = insertion.refine(degree, knots, h, np.sort(ins), axis=axis)
     for x in full:  # multiplicity degree + 1: a discontinuity of the derivative
@@ -124,11 +126,11 @@ def _quotient_curve(c: Curve) -> Curve:
         w = Curve(p, knots, h[:, dim + (d if kw > 1 else 0)][:, None])
         da = Curve(*hodograph(p, knots, h[:, d : d + 1]))
         dw = Curve(*hodograph(p, knots, w.control_points))
-        t1, t2 = multiply(da, w), multiply(a, dw)
+        t1, t2 = cast(Curve, multiply(da, w)), cast(Curve, multiply(a, dw))
         target = _union([np.asarray(t1.knots), np.asarray(t2.knots)])
         t1, t2 = _refine_curve(t1, target), _refine_curve(t2, target)
         nums.append(Curve(t1.degree, target, t1.control_points - t2.control_points))
-        dens.append(multiply(w, w) if d == 0 or kw > 1 else dens[0])
+        dens.append(cast(Curve, multiply(w, w)) if d == 0 or kw > 1 else dens[0])
     nums = [n.elevate_degree(1) for n in nums]
     target = _union([np.asarray(x.knots) for x in nums + dens])
     nums = [_refine_curve(x, target) for x in nums]
@@ -180,12 +182,17 @@ def derivative_curve(curve: Curve, order: int = 1) -> Curve:
 def _refine_to(s: Surface, target: tuple[NDArray[np.float64], NDArray[np.float64]]) -> Surface:
     knots, h = list(s.knots), np.asarray(s.homogeneous)
     for axis in (0, 1):
-        knots[axis], h = _match_knots(s.degrees[axis], np.asarray(knots[axis]), h, target[axis], axis)
+        knots[axis], h = _match_knots(
+            s.degrees[axis], np.asarray(knots[axis]), h, target[axis], axis
+        )
     return Surface._from_homogeneous(s.degrees, (knots[0], knots[1]), h, s.dim, s.n_weight_columns)
 
 
 def _unify(surfaces: list[Surface]) -> tuple[list[Surface], Any]:
-    target = tuple(_union([np.asarray(s.knots[i]) for s in surfaces]) for i in (0, 1))
+    target = (
+        _union([np.asarray(s.knots[0]) for s in surfaces]),
+        _union([np.asarray(s.knots[1]) for s in surfaces]),
+    )
     return [_refine_to(s, target) for s in surfaces], target
 
 
@@ -207,10 +214,11 @@ def _quotient_surface(s: Surface, axis: int) -> Surface:
     nums, dens = [], []
     for d in range(dim):  # coordinates
         a, w = scalar(h[..., d]), scalar(h[..., dim + (d if kw > 1 else 0)])
-        (t1, t2), _ = _unify([multiply(_partial_bspline(a, axis), w), multiply(a, _partial_bspline(w, axis))])
+        f1 = cast(Surface, multiply(_partial_bspline(a, axis), w))
+        (t1, t2), _ = _unify([f1, cast(Surface, multiply(a, _partial_bspline(w, axis)))])
         num = Surface(t1.degrees, t1.knots, t1.control_points - t2.control_points)
         nums.append(num.elevate_degree(*((1, 0) if axis == 0 else (0, 1))))
-        dens.append(multiply(w, w) if d == 0 or kw > 1 else dens[0])
+        dens.append(cast(Surface, multiply(w, w)) if d == 0 or kw > 1 else dens[0])
     allv, target = _unify(nums + dens)
     nums, dens = allv[:dim], allv[dim:]
     wts = np.stack([np.asarray(x.control_points)[..., 0] for x in dens], axis=-1)

@@ -73,9 +73,7 @@ def _given_knots(knots: ArrayLike, p: int, n_ctrl: int) -> NDArray[np.float64]:
     return k
 
 
-def _periodic(
-    q: NDArray[np.float64], p: int, parameters: Any, knots: ArrayLike | None
-) -> Curve:
+def _periodic(q: NDArray[np.float64], p: int, parameters: Any, knots: ArrayLike | None) -> Curve:
     if np.array_equal(q[0], q[-1]):
         q = q[:-1]
     n = q.shape[0]
@@ -160,8 +158,10 @@ def interpolate(
         )
     if p < 1:
         raise DegreeError("end_derivatives need degree >= 1: got 0")
-    k = interpolation_knots(t, p, end_derivatives=True) if knots is None else (
-        _given_knots(knots, p, m + 2)
+    k = (
+        interpolation_knots(t, p, end_derivatives=True)
+        if knots is None
+        else (_given_knots(knots, p, m + 2))
     )
     from scipy import sparse
 
@@ -229,4 +229,3 @@ def interpolate_surface(
     rows = np.swapaxes(mid, 0, 1).reshape(n_v, -1)
     net = solve_collocation(design_matrix(kv, r, tv), rows).reshape(n_v, n_u, dim)
     return Surface((p, r), (ku, kv), np.swapaxes(net, 0, 1))
-

@@ -141,15 +141,18 @@ def _surface_step(surface: Surface, q: Any, x: Any, box: Any) -> tuple[Any, Any,
     a = a0 + np.sum(r * d[2, 0], 1)
     b = b0 + np.sum(r * d[1, 1], 1)
     c = c0 + np.sum(r * d[0, 2], 1)
-    convex = (a > 0) & (a * c - b * b > 0)
-    a, b, c = np.where(convex, a, a0), np.where(convex, b, b0), np.where(convex, c, c0)
-    mu = 1e-14 * (a + c) + 1e-300
-    a, c = a + mu, c + mu
     fix_u = ((x[:, 0] <= box[:, 0]) & (gu > 0)) | ((x[:, 0] >= box[:, 1]) & (gu < 0))
     fix_v = ((x[:, 1] <= box[:, 2]) & (gv > 0)) | ((x[:, 1] >= box[:, 3]) & (gv < 0))
-    det = a * c - b * b
-    du = np.where(fix_v, -gu / a, -(c * gu - b * gv) / det)
-    dv = np.where(fix_u, -gv / c, -(a * gv - b * gu) / det)
+    # Newton where the (reduced) Hessian is positive definite, Gauss-Newton elsewhere
+    convex = (a > 0) & (a * c - b * b > 0)
+    a1 = np.where(convex | (fix_v & (a > 0)), a, a0)
+    c1 = np.where(convex | (fix_u & (c > 0)), c, c0)
+    b1 = np.where(convex, b, b0)
+    mu = 1e-14 * (a1 + c1) + 1e-300
+    a1, c1 = a1 + mu, c1 + mu
+    det = a1 * c1 - b1 * b1
+    du = np.where(fix_v, -gu / a1, -(c1 * gu - b1 * gv) / det)
+    dv = np.where(fix_u, -gv / c1, -(a1 * gv - b1 * gu) / det)
     du, dv = np.where(fix_u, 0.0, du), np.where(fix_v, 0.0, dv)
     step = np.stack([du, dv], axis=1)
     return np.sum(r * r, axis=1), np.nan_to_num(step, nan=0.0, posinf=0.0, neginf=0.0), d[0, 0]
@@ -179,9 +182,7 @@ def _descend(step_fn: Any, q: Any, x: Any, box: Any, max_iter: int) -> tuple[Any
     return x, f, pt
 
 
-def _best_per_query(
-    n: int, qi: NDArray[np.int64], f: Any, x: Any, pt: Any
-) -> tuple[Any, Any, Any]:
+def _best_per_query(n: int, qi: NDArray[np.int64], f: Any, x: Any, pt: Any) -> tuple[Any, Any, Any]:
     order = np.lexsort((f, qi))
     first = order[np.r_[True, qi[order][1:] != qi[order][:-1]]]
     out = np.full(n, -1, dtype=np.int64)
@@ -190,7 +191,7 @@ def _best_per_query(
 
 
 def _local_minima(d2: Any, n_par: int, s_count: int) -> tuple[Any, Any]:
-    """Indices ``(pair, sample)`` of the discrete local minima of sampled distances (plateaus once)."""
+    """Indices ``(pair, sample)`` of the discrete local minima of sampled distances."""
     if n_par == 1:
         g = d2[:, None, :]
     else:
@@ -207,21 +208,21 @@ def _local_minima(d2: Any, n_par: int, s_count: int) -> tuple[Any, Any]:
 def _search(
     el: _Elements, q: NDArray[np.float64], step_fn: Any, *, max_iter: int
 ) -> tuple[Any, Any, Any]:
-    from scipy.spatial import cKDTree
+    from scipy.spatial import KDTree
 
     e_count, s_count, n_par = el.params.shape
-    tree = cKDTree(el.samples.reshape(-1, el.samples.shape[-1]))
+    tree = KDTree(el.samples.reshape(-1, el.samples.shape[-1]))
     _, near = tree.query(q)
     e1 = near // s_count
     x1 = el.params.reshape(-1, n_par)[near]
     x1, f1, p1 = _descend(step_fn, q, x1, el.pbox[e1], max_iter)
     centers = 0.5 * (el.lo + el.hi)
     half = 0.5 * float(np.max(np.linalg.norm(el.hi - el.lo, axis=1)))
-    ball = cKDTree(centers).query_ball_point(q, np.sqrt(f1) * (1 + 1e-12) + half + 1e-300)
+    ball = KDTree(centers).query_ball_point(q, np.sqrt(f1) * (1 + 1e-12) + half + 1e-300)
     lens = np.fromiter(map(len, ball), dtype=np.int64, count=q.shape[0])
     qi = np.repeat(np.arange(q.shape[0]), lens)
     ei = np.concatenate([np.asarray(b, dtype=np.int64) for b in ball]) if qi.size else qi
-    keep = (_box_d2(q[qi], el.lo[ei], el.hi[ei]) < f1[qi] * (1 - 1e-12))
+    keep = _box_d2(q[qi], el.lo[ei], el.hi[ei]) < f1[qi] * (1 - 1e-12)
     qi, ei = qi[keep], ei[keep]
     xs, fs, ps, qs = [x1], [f1], [p1], [np.arange(q.shape[0])]
     for lo in range(0, qi.size, _CHUNK // max(s_count // 8, 1)):
