@@ -386,3 +386,54 @@ def test_lab_scene_marks_the_seam():
     assert curve_scene(gnurbs.circle([0, 0], 1.0))["seam"] is None  # closed, clamped: no seam
     assert curve_scene(gnurbs.make_periodic(gnurbs.circle([0, 0], 1.0)))["seam"]["continuity"] == 0
     assert surface_scene(torus_like(np.random.default_rng(6)))["periodic"] == [True, False]
+
+
+@st.composite
+def periodic_surfaces(draw):
+    p, q = draw(st.integers(1, 3)), draw(st.integers(1, 3))
+    r = draw(st.integers(0, p - 1))
+    seed = draw(st.integers(0, 2**31 - 1))
+    rng = np.random.default_rng(seed)
+    n_u, n_v = p + 2, q + 2
+    kind = draw(st.sampled_from(["nurbs", "gnurbs"]))
+    w = rng.uniform(0.5, 2, (n_u, n_v) if kind == "nurbs" else (n_u, n_v, 3))
+    s = gnurbs.periodic_surface(
+        (p, q), rng.normal(size=(n_u, n_v, 3)), w, periodic=(True, False), continuity=(r, None)
+    )
+    return s, seed
+
+
+def surface_seam_matches(s):
+    (a, b), _ = s.domain
+    r = s.seam_continuity[0]
+    v = np.linspace(0, 1, 5)
+    right = s.derivatives(np.full(5, a), v, r)
+    left = s.derivatives(np.full(5, b), v, r)
+    scale = np.abs(s.control_points).max() * (1 + 1 / (b - a)) ** r
+    return all(np.allclose(right[i, 0], left[i, 0], atol=1e-8 * scale) for i in range(r + 1))
+
+
+@given(periodic_surfaces(), st.integers(-4, 4), st.floats(0.05, 0.95))
+@settings(max_examples=20, deadline=None)
+def test_surfaces_evaluate_periodically_and_operations_keep_it(surface, k, where):
+    s, seed = surface
+    rng = np.random.default_rng(seed)
+    u, v = rng.uniform(0, 1, 10), rng.uniform(0, 1, 10)
+    assert np.allclose(s.evaluate(u + k, v), s.evaluate(u, v), rtol=0, atol=1e-11)
+    assert surface_seam_matches(s)
+    x = where + k
+    results = [
+        s.insert_knot(u=x),
+        s.refine(u=[x, x + 0.31]),
+        s.elevate_degree(1, 0),
+        s.insert_knot(u=x).remove_knot(u=x)[0],
+        s.reverse(u=True).reverse(u=True),
+    ]
+    if s.is_gnurbs:
+        results.append(s.to_nurbs())
+    scale = max(1.0, np.abs(s.control_points).max())
+    for t in results:
+        assert t.is_periodic == (True, False)
+        assert t.seam_continuity[0] == s.seam_continuity[0]
+        assert np.allclose(t.evaluate(u + k, v), s.evaluate(u, v), rtol=0, atol=1e-10 * scale)
+        assert surface_seam_matches(t)
