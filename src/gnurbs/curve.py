@@ -315,12 +315,26 @@ class Curve:
         return xp.sum(c * d[3], axis=-1) / xp.sum(c * c, axis=-1)
 
     def arc_length(
-        self, a: float | None = None, b: float | None = None, *, n_gauss: int = 16
+        self,
+        a: float | None = None,
+        b: float | None = None,
+        *,
+        n_gauss: int = 16,
+        rtol: float = 1e-12,
     ) -> float:
         """Arc length between parameters ``a`` and ``b`` (default: the whole domain).
 
-        Gauss-Legendre quadrature with ``n_gauss`` points on every knot span
-        inside ``[a, b]``.
+        Composite Gauss-Legendre quadrature, ``n_gauss`` points on each of
+        ``2**level`` equal pieces of every knot span inside ``[a, b]``, the
+        level doubled until two successive values agree to ``rtol`` (relative;
+        at most 2**12 pieces per span). For the error estimate and a
+        verdict, use :func:`gnurbs.energy.measure` with ``energy.arc_length``.
+
+        Examples
+        --------
+        >>> import gnurbs
+        >>> round(gnurbs.circle([0, 0], 1.0).arc_length() / 3.141592653589793, 13)
+        2.0
         """
         d0, d1 = self.domain
         a = d0 if a is None else float(a)
@@ -333,11 +347,20 @@ class Curve:
         if brk.size < 2:
             return 0.0
         x, wq = np.polynomial.legendre.leggauss(n_gauss)
-        lo, hi = brk[:-1], brk[1:]
-        half = 0.5 * (hi - lo)
-        t = (0.5 * (hi + lo))[:, None] + half[:, None] * x[None, :]
-        speed = np.linalg.norm(self.derivatives(t.reshape(-1), 1)[1], axis=-1).reshape(t.shape)
-        return float(np.sum(half[:, None] * wq[None, :] * speed))
+        prev = np.nan
+        for level in range(13):
+            cuts = np.linspace(0.0, 1.0, 2**level + 1)
+            lo = (brk[:-1, None] + np.diff(brk)[:, None] * cuts[None, :-1]).reshape(-1)
+            hi = (brk[:-1, None] + np.diff(brk)[:, None] * cuts[None, 1:]).reshape(-1)
+            half = 0.5 * (hi - lo)
+            t = (0.5 * (hi + lo))[:, None] + half[:, None] * x[None, :]
+            d = self.derivatives(t.reshape(-1), 1)[1]
+            speed = np.linalg.norm(d, axis=-1).reshape(t.shape)
+            value = float(np.sum(half[:, None] * wq[None, :] * speed))
+            if abs(value - prev) <= rtol * abs(value):
+                break
+            prev = value
+        return value
 
     # -- exact algorithms (array kernels in gnurbs.algorithms) --
     def _apply(self, fn: Any) -> Curve:

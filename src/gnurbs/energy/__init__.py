@@ -50,6 +50,7 @@ from .dof import (
     normal_constraint,
     point_constraint,
 )
+from .measure import Measurement, measure
 from .motion import hold_curvature, hold_normal, hold_position, least_motion
 from .quadrature import Rule, gauss_legendre, graded, simpson
 from .surfaces import (
@@ -93,6 +94,8 @@ curvature_variation = Primitive(_curvature_variation, name="curvature_variation"
 __all__ = [
     "Functional",
     "Primitive",
+    "measure",
+    "Measurement",
     "register",
     "derivative_energy",
     "arc_length",
