@@ -8,6 +8,7 @@ from scipy.interpolate import make_lsq_spline
 from scipy.optimize import minimize_scalar
 
 import gnurbs
+import gnurbs.toolkit as TK
 from gnurbs import Curve
 from gnurbs.toolkit import (
     approximate,
@@ -163,20 +164,35 @@ def test_insertion_strategy_and_weights() -> None:
     assert d[w > 0].max() <= 1e-3
 
 
-def test_surface_tolerance_fit() -> None:
+@pytest.mark.parametrize("tol", [1e-3, 1e-4])
+def test_surface_tolerance_fit_vs_occ(tol: float) -> None:
+    """Within the tolerance (independent projection), with no more control points than
+    GeomAPI_PointsToBSplineSurface (degrees 3, C2) on the same grid."""
+    pytest.importorskip("OCP.OCP.collections")
+    from OCP.GeomAbs import GeomAbs_C2
+    from OCP.GeomAPI import GeomAPI_PointsToBSplineSurface
+    from OCP.gp import gp_Pnt
+    from OCP.OCP.collections import Array2_gp_Pnt
+
     u, v = np.meshgrid(np.linspace(0, 1, 40), np.linspace(0, 1, 30), indexing="ij")
     g = np.stack([u, v, np.sin(3 * u) * np.cos(2 * v)], -1)
-    res = fit_surface(g, (3, 3), tolerance=1e-4)
+    res = fit_surface(g, (3, 3), tolerance=tol)
     tu, tv = res.parameters
-    assert np.linalg.norm(res.geometry.evaluate_grid(tu, tv) - g, axis=-1).max() <= 1e-4
-    _, _, _, d = (
-        res.geometry.project(g.reshape(-1, 3))
-        if hasattr(res.geometry, "project")
-        else (gnurbs.toolkit.project_surface(res.geometry, g.reshape(-1, 3)))
+    assert np.linalg.norm(res.geometry.evaluate_grid(tu, tv) - g, axis=-1).max() <= tol
+    d = TK.project_surface(res.geometry, g.reshape(-1, 3))[3]
+    assert d.max() <= tol
+    arr = Array2_gp_Pnt(1, 40, 1, 30)
+    for i in range(40):
+        for j in range(30):
+            arr.SetValue(i + 1, j + 1, gp_Pnt(*map(float, g[i, j])))
+    occ = GeomAPI_PointsToBSplineSurface(arr, 3, 3, GeomAbs_C2, tol).Surface()
+    ours = res.geometry.n_ctrl[0] * res.geometry.n_ctrl[1]
+    assert ours <= occ.NbUPoles() * occ.NbVPoles(), (
+        res.geometry.n_ctrl,
+        occ.NbUPoles(),
+        occ.NbVPoles(),
     )
-    assert d.max() <= 1e-4
-    s = approximate_surface(g, (3, 3), tolerance=1e-4)
-    assert s.n_ctrl == res.geometry.n_ctrl
+    assert approximate_surface(g, (3, 3), tolerance=tol).n_ctrl == res.geometry.n_ctrl
 
 
 def test_bad_input() -> None:
@@ -193,3 +209,21 @@ def test_bad_input() -> None:
         approximate(q, 3, n_ctrl=5, point_weights=np.ones(3))
     with pytest.raises(gnurbs.ParameterError, match="exactly one"):
         approximate_surface(np.zeros((5, 5, 3)), (2, 2))
+
+
+@pytest.mark.parametrize("degree", [2, 3, 4])
+def test_interpolation_and_least_squares_match_splipy(degree: int) -> None:
+    """splipy's curve_factory.interpolate / least_square_fit on the same basis and parameters."""
+    splipy = pytest.importorskip("splipy")
+    from splipy import curve_factory
+
+    q = _walk(20 + degree, 30)
+    t = curve_parameters(q)
+    k_int = gnurbs.toolkit.interpolation_knots(t, degree)
+    ref = curve_factory.interpolate(q, splipy.BSplineBasis(degree + 1, k_int), t)
+    ours = gnurbs.interpolate(q, degree)
+    np.testing.assert_allclose(ours.control_points, ref.controlpoints, atol=1e-10 * np.abs(q).max())
+    k_lsq = approximation_knots(t, degree, 12)
+    ref = curve_factory.least_square_fit(q, splipy.BSplineBasis(degree + 1, k_lsq), t)
+    ours = least_squares_curve(q, degree, knots=k_lsq, fix_ends=False)
+    np.testing.assert_allclose(ours.control_points, ref.controlpoints, atol=1e-10 * np.abs(q).max())

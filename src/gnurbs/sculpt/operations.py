@@ -254,8 +254,12 @@ def fit_sphere(samples: Any) -> tuple[NDArray[np.float64], float]:
 
 
 def least_squares_curve(samples: Any, *, degree: int, n_ctrl: int) -> Curve:
-    """Non-rational clamped uniform B-spline fit at chord-length parameters (least squares)."""
-    from ..basis import design_matrix
+    """Non-rational clamped uniform B-spline fit at chord-length parameters (least squares).
+
+    :func:`gnurbs.toolkit.least_squares_curve` with uniform knots and free ends.
+    """
+    from ..knots import clamped_uniform
+    from ..toolkit import least_squares_curve as fit
 
     q = np.asarray(samples, dtype=np.float64)
     if q.ndim != 2 or n_ctrl < degree + 1 or q.shape[0] < n_ctrl:
@@ -263,13 +267,8 @@ def least_squares_curve(samples: Any, *, degree: int, n_ctrl: int) -> Curve:
             f"need samples of shape (m, dim) with m >= n_ctrl >= degree + 1: got {q.shape}, "
             f"n_ctrl={n_ctrl}, degree={degree}"
         )
-    chord = np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(q, axis=0), axis=1))]
-    u = chord / chord[-1]
-    knots = np.r_[np.zeros(degree), np.linspace(0, 1, n_ctrl - degree + 1), np.ones(degree)]
-    a = design_matrix(knots, degree, u)
-    a = np.asarray(a.toarray() if hasattr(a, "toarray") else a)
-    p, *_ = np.linalg.lstsq(a, q, rcond=None)
-    return Curve(degree, knots, p)
+    knots = clamped_uniform(n_ctrl, degree)
+    return fit(q, degree, knots=knots, parameters="chord", fix_ends=False)
 
 
 def net_motion(start: Any, result: Any) -> dict[str, float]:

@@ -20,8 +20,13 @@ from .._errors import DegreeError, ParameterError, ShapeError
 from ..basis import design_matrix
 from ..knots import validate_degree, validate_knots
 from ..surface import Surface
-from .approximate import ApproximationResult, least_squares_rows, split_spans
-from .parameterize import approximation_knots, grid_parameters, resolve_parameters
+from .approximate import ApproximationResult, least_squares_rows
+from .parameterize import (
+    approximation_knots,
+    grid_parameters,
+    interpolation_knots,
+    resolve_parameters,
+)
 
 __all__ = ["least_squares_surface", "fit_surface", "approximate_surface"]
 
@@ -124,6 +129,38 @@ def least_squares_surface(
     return _solve(q, degs, tu, tv, (kk[0], kk[1]), fix_ends)
 
 
+def _rows_error(
+    q: NDArray[np.float64], t: NDArray[np.float64], p: int, n: int, fix_ends: bool
+) -> float:
+    """Largest point residual of the curve least squares of every grid column along axis 0."""
+    m, r, dim = q.shape
+    a = design_matrix(approximation_knots(t, p, n), p, t)
+    cp = least_squares_rows(a, q.reshape(m, -1), fix_ends=fix_ends, row_scale=None)
+    return float(np.linalg.norm((a @ cp - q.reshape(m, -1)).reshape(m, r, dim), axis=-1).max())
+
+
+def _smallest_count(
+    q: NDArray[np.float64], t: NDArray[np.float64], p: int, tol: float, fix_ends: bool
+) -> int:
+    """Fewest control points along axis 0 with every column within ``tol`` (grow, bisect)."""
+    m = q.shape[0]
+    n, bad = p + 1, p
+    while n < m:
+        err = _rows_error(q, t, p, n, fix_ends)
+        if err <= tol:
+            break
+        bad = n
+        n = min(max(n + 1, int(np.ceil(1.1 * n * (err / tol) ** (1.0 / (p + 1))))), m)
+    good = n
+    while good - bad > 1:
+        mid = (good + bad) // 2
+        if _rows_error(q, t, p, mid, fix_ends) <= tol:
+            good = mid
+        else:
+            bad = mid
+    return good
+
+
 def fit_surface(
     points: ArrayLike,
     degrees: tuple[int, int] = (3, 3),
@@ -135,9 +172,14 @@ def fit_surface(
 ) -> ApproximationResult:
     """Least-squares surface within ``tolerance`` of every grid point.
 
-    Starts from one Bezier patch (knots by eq. 9.68) and adds a knot in every
-    ``u`` (``v``) span whose grid rows (columns) hold a point farther than the
-    tolerance, at the median parameter in the span. The grid parameters are not
+    The tensor-product fit is a ``u`` fit of every column followed by a ``v``
+    fit of the result, so each direction gets the fewest control points (knots
+    by eq. 9.68; growth then bisection) with which its curve fits of the grid
+    stay within half the tolerance; while the surface misses the tolerance,
+    the direction with the larger one-directional error gets one more control
+    point; last, each direction loses control points, and rows of one
+    direction are traded for the other's where that lowers their product,
+    while the surface stays within the tolerance. The grid parameters are not
     corrected (they are shared by whole rows), so the reported residual
     ``|S(u_k, v_l) - Q_kl|`` is an upper bound of the distance.
 
@@ -149,6 +191,7 @@ def fit_surface(
     parameters : {"chord", "centripetal", "uniform"} or (array_like, array_like)
     fix_ends : bool
     max_rounds : int
+        Growth steps after the first estimate before giving up.
 
     Returns
     -------
@@ -169,31 +212,49 @@ def fit_surface(
     if not (isinstance(tolerance, int | float) and np.isfinite(tolerance) and tolerance > 0):
         raise ParameterError(f"tolerance must be a positive finite number: got {tolerance!r}")
     tu, tv = _params(q, parameters)
-    ku = approximation_knots(tu, degs[0], degs[0] + 1)
-    kv = approximation_knots(tv, degs[1], degs[1] + 1)
+    tol = float(tolerance)
+    qv = np.swapaxes(q, 0, 1)
+    n = [_smallest_count(q, tu, degs[0], tol / 2, fix_ends), 0]
+    n[1] = _smallest_count(qv, tv, degs[1], tol / 2, fix_ends)
+    sizes = (tu.size, tv.size)
+
+    def trial(n: list[int]) -> tuple[Surface, float]:
+        knots = tuple(
+            approximation_knots(t, d, k) if k < m else interpolation_knots(t, d)
+            for t, d, k, m in zip((tu, tv), degs, n, sizes, strict=True)
+        )
+        s = _solve(q, degs, tu, tv, (knots[0], knots[1]), fix_ends)
+        return s, float(np.linalg.norm(s.evaluate_grid(tu, tv) - q, axis=-1).max())
+
     for rounds in range(1, max_rounds + 1):
-        s = _solve(q, degs, tu, tv, (ku, kv), fix_ends)
-        err = np.linalg.norm(s.evaluate_grid(tu, tv) - q, axis=-1)
-        if err.max() <= tolerance:
-            return ApproximationResult(s, (tu, tv), float(err.max()), rounds)
-        bad_u, bad_v = (err > tolerance).any(axis=1), (err > tolerance).any(axis=0)
-        if ku.size - degs[0] - 1 < tu.size:
-            ku = split_spans(ku, degs[0], tu, bad_u)
-        if kv.size - degs[1] - 1 < tv.size:
-            kv = split_spans(kv, degs[1], tv, bad_v)
-        ku, kv = _cap(ku, degs[0], tu), _cap(kv, degs[1], tv)
-    raise ParameterError(
-        f"tolerance {float(tolerance)} not reached in max_rounds = {max_rounds} rounds"
-    )
-
-
-def _cap(knots: NDArray[np.float64], p: int, t: NDArray[np.float64]) -> NDArray[np.float64]:
-    """At most one control point per parameter: beyond that, the interpolation knots."""
-    if knots.size - p - 1 <= t.size:
-        return knots
-    from .parameterize import interpolation_knots
-
-    return interpolation_knots(t, p)
+        s, err = trial(n)
+        if err <= tol:
+            for axis in (0, 1):  # then the fewest per direction that still meet the tolerance
+                while n[axis] > degs[axis] + 1:
+                    s2, e2 = trial([n[0] - (axis == 0), n[1] - (axis == 1)])
+                    if e2 > tol:
+                        break
+                    n[axis] -= 1
+                    s, err = s2, e2
+            for du in (1, -1):  # trade a control row of one direction for the other's
+                while (n[0] + du) * (n[1] - du) < n[0] * n[1] and n[1] - du <= sizes[1]:
+                    cand = [n[0] + du, n[1] - du]
+                    if min(cand[0] - degs[0], cand[1] - degs[1]) < 1 or cand[0] > sizes[0]:
+                        break
+                    s2, e2 = trial(cand)
+                    if e2 > tol:
+                        break
+                    n, s, err = cand, s2, e2
+            return ApproximationResult(s, (tu, tv), err, rounds)
+        e = [
+            _rows_error(q, tu, degs[0], n[0], fix_ends) if n[0] < sizes[0] else -1.0,
+            _rows_error(qv, tv, degs[1], n[1], fix_ends) if n[1] < sizes[1] else -1.0,
+        ]
+        axis = int(np.argmax(e))
+        if e[axis] < 0:
+            break
+        n[axis] += 1
+    raise ParameterError(f"tolerance {tol} not reached in max_rounds = {max_rounds} rounds")
 
 
 def approximate_surface(
