@@ -437,3 +437,18 @@ def test_surfaces_evaluate_periodically_and_operations_keep_it(surface, k, where
         assert t.seam_continuity[0] == s.seam_continuity[0]
         assert np.allclose(t.evaluate(u + k, v), s.evaluate(u, v), rtol=0, atol=1e-10 * scale)
         assert surface_seam_matches(t)
+
+
+def test_generalized_elevation_by_a_periodic_multiplier_stays_periodic():
+    rng = np.random.default_rng(7)
+    c = gnurbs.periodic_curve(3, rng.normal(size=(6, 2)), rng.uniform(0.5, 2, 6))
+    f = gnurbs.periodic_curve(2, rng.uniform(0.5, 2, (5, 1)))  # C^1 seam
+    e = c.elevate_degree(2, multiplier=f)
+    u = np.linspace(-2, 3, 41)
+    assert e.degree == 5 and e.is_periodic and e.seam_continuity == 1
+    assert np.allclose(e.evaluate(u), c.evaluate(u), rtol=0, atol=1e-13)
+    # eq. 31: the new denominator is w * f, so the weights follow f: at u, W(u) = w(u) f(u)
+    w = gnurbs.Curve(3, c.knots, c.weights[:, None])
+    big = gnurbs.Curve(5, e.knots, e.weights[:, None])
+    assert np.allclose(big.evaluate(u), w.evaluate(u) * f.evaluate(u), rtol=1e-13)
+    assert seam_derivatives_match(e)

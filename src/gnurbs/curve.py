@@ -432,6 +432,8 @@ class Curve:
             denominator are multiplied by ``f`` (Lemma 1 / Lemma 2), so the curve and
             its parameterization are unchanged while the new weights depend on
             ``w^z``. ``f = 1`` gives the classic elevation. A B-spline becomes a NURBS.
+            A periodic curve stays periodic with a periodic ``f`` (``C^min(r, r_f)`` at
+            the seam); with an open ``f`` the weights are not periodic, nor the result.
         """
         from .algorithms import degree as _degree
 
@@ -448,6 +450,12 @@ class Curve:
         if k == 0:
             h = np.concatenate([h, np.ones((h.shape[0], 1))], axis=1)
             k = 1
+        s_f = multiplier._host_seam()
+        if s is not None and s_f is not None:  # periodic times periodic: periodic
+            p, kn, h2 = _periodic.elevate_with_multiplier(
+                self.degree, np.asarray(self.knots), h, int(times), f_knots, f_coefs, s, s_f
+            )
+            return Curve._from_homogeneous(p, kn, h2, self.dim, k)
         p, kn, h2 = elevate_with_multiplier(
             self.degree, np.asarray(self.knots), h, int(times), f_knots, f_coefs
         )

@@ -39,6 +39,7 @@ __all__ = [
     "knot_seam",
     "gnurbs_to_nurbs",
     "canonical",
+    "elevate_with_multiplier",
     "extend",
     "extract",
     "wrap_knots",
@@ -617,3 +618,34 @@ def canonical(
     n = a.shape[axis]
     kext, hext, _, _ = extend(degree, k, a, s, axis=axis)
     return extract(degree, kext, hext, float(k[degree]), float(k[n]), axis=axis)
+
+
+def elevate_with_multiplier(
+    degree: int,
+    knots: ArrayLike,
+    h: ArrayLike,
+    q: int,
+    multiplier_knots: ArrayLike,
+    multiplier: ArrayLike,
+    s: Seam,
+    s_f: Seam,
+    *,
+    axis: int = 0,
+) -> tuple[int, NDArray[np.float64], NDArray[np.float64]]:
+    """Generalized order elevation (Taheri et al. Sec. 3) by a *periodic* multiplier ``f``.
+
+    Both the spline and ``f`` (same domain, seam ``s_f``) are extended, multiplied
+    (:func:`gnurbs.algorithms.generalized.elevate_with_multiplier`, Lemma 2) and the
+    periodic window of the product is cut out: ``C^min(r, r_f)`` at the seam.
+    """
+    from .generalized import elevate_with_multiplier as _elevate
+
+    p = int(degree)
+    k = np.asarray(knots, dtype=np.float64)
+    a = np.asarray(h, dtype=np.float64)
+    n = a.shape[axis]
+    kext, hext, _, _ = extend(p, k, a, s, axis=axis)
+    fk, fc, _, _ = extend(q, np.asarray(multiplier_knots), np.asarray(multiplier)[:, None], s_f)
+    p2, k2, h2 = _elevate(p, kext, hext, q, fk, fc[:, 0], axis=axis)
+    kw, hw = extract(p2, k2, h2, float(k[p]), float(k[n]), axis=axis)
+    return p2, kw, hw
