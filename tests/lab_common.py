@@ -87,8 +87,12 @@ def start_lab(tmp: Path, *args: str) -> LabProcess:
 
 
 @contextlib.contextmanager
-def chromium() -> Iterator[Any]:
-    """Headless Debian Chromium (never a downloaded browser), through Playwright."""
+def chromium(*, webgl: bool = True) -> Iterator[Any]:
+    """Headless Debian Chromium (never a downloaded browser), through Playwright.
+
+    ``webgl``: software WebGL (SwiftShader) for the 3-D view; without it the page's 2-D views
+    render as usual and the 3-D view is unavailable.
+    """
     if not CHROMIUM.exists():
         pytest.fail("/usr/bin/chromium is missing: apt-get install -y chromium")
     from playwright.sync_api import sync_playwright
@@ -97,7 +101,8 @@ def chromium() -> Iterator[Any]:
         b = pw.chromium.launch(
             executable_path=str(CHROMIUM),
             headless=True,
-            args=["--no-sandbox", "--enable-unsafe-swiftshader", "--use-angle=swiftshader"],
+            args=["--no-sandbox"]
+            + (["--enable-unsafe-swiftshader", "--use-angle=swiftshader"] if webgl else []),
         )
         yield b
         b.close()

@@ -57,10 +57,16 @@ function handle(reply: Reply, refit: boolean): Reply {
   }
   if (reply.note) status(reply.note);
   else status("");
-  if (reply.scene) setScene(reply.scene, reply.version ?? state.version, refit, reply);
+  if (reply.scene) {
+    const t0 = performance.now();
+    setScene(reply.scene, reply.version ?? state.version, refit, reply);
+    renderTimes.push(performance.now() - t0);
+    if (renderTimes.length > 1000) renderTimes.shift();
+  }
   return reply;
 }
 
+const renderTimes: number[] = []; // ms spent drawing each received scene (benchmarks read them)
 let inFlight = 0;
 let idleWaiters: (() => void)[] = [];
 
@@ -90,7 +96,23 @@ const drags = new Coalescer<{ op: string; args: object }>(async (m) => {
 
 // --------------------------------------------------------------------------- drawing
 
+// element sizes, read together (one layout) and cached: reading them between DOM writes would
+// force a synchronous layout per panel on every drag step
+const sizes = new Map<Element, [number, number]>();
+
+function measure(): void {
+  for (const el of [main, ruler, basis, hodograph]) sizes.set(el, measured(el));
+}
+
 function size(el: Element): [number, number] {
+  const known = sizes.get(el);
+  if (known && known[0] > 50) return known;
+  const m = measured(el);
+  sizes.set(el, m);
+  return m;
+}
+
+function measured(el: Element): [number, number] {
   const r = el.getBoundingClientRect();
   return [Math.max(50, Math.round(r.width)), Math.max(50, Math.round(r.height))];
 }
@@ -141,6 +163,7 @@ function setScene(s: Scene, version: number, refit: boolean, reply?: Reply): voi
     ($("redo") as HTMLButtonElement).disabled = reply.redo === 0;
   }
   const three = s.type === "surface" || s.dim === 3;
+  const wasHidden = $("view2d-wrap").hidden;
   $("view2d-wrap").hidden = three;
   $("view3d").hidden = !three;
   if (s.type === "surface") {
@@ -149,6 +172,7 @@ function setScene(s: Scene, version: number, refit: boolean, reply?: Reply): voi
     return;
   }
   if (state.selected !== null && state.selected >= s.n_ctrl) state.selected = null;
+  if (first || $("view2d-wrap").hidden !== wasHidden) measure();
   if (three) void ensure3d().then((v) => { v.resize(); v.showCurve(s, state.overlays, state.selected, refit || first); });
   else {
     if (refit || first || !state.viewport) refitViews(s);
@@ -478,6 +502,7 @@ client.onChanged = (version) => {
   if (version !== state.version && !drags.inFlight && inFlight === 0) void request("scene");
 };
 window.addEventListener("resize", () => {
+  measure();
   const s = curve();
   if (s && s.dim === 2) { refitViews(s); drawCurve(s); }
   state.view3d?.resize();
@@ -523,6 +548,7 @@ declare global {
       idle: () => Promise<void>;
       version: () => number;
       scene: () => Scene | null;
+      renderTimes: () => number[];
     };
   }
 }
@@ -533,4 +559,5 @@ window.gnurbsLab = {
   idle,
   version: () => state.version,
   scene: () => state.scene,
+  renderTimes: () => renderTimes.slice(),
 };

@@ -39,6 +39,7 @@ from starlette.websockets import WebSocket, WebSocketDisconnect
 
 from .. import io as _io
 from .._errors import GnurbsError
+from ..curve import Curve
 from .document import Document
 from .examples import EXAMPLES
 from .jobs import Jobs
@@ -49,6 +50,7 @@ from .scene import parse_view, scene
 __all__ = ["Guard", "create_app", "allowed_hosts", "STATIC_DIR"]
 
 STATIC_DIR = Path(__file__).parent / "static"
+INLINE_MAX_CTRL = 200  # curves up to this size are edited on the event loop (milliseconds)
 log = logging.getLogger("gnurbs.lab")
 _STATIC_TYPES = {
     ".js": "text/javascript; charset=utf-8",
@@ -168,6 +170,10 @@ class _Lab:
         edit = self.doc.apply(op, args)
         return {"ok": True, "note": edit.note, **self._scene_reply(view)}
 
+    def _small(self) -> bool:
+        g = self.doc.geometry
+        return isinstance(g, Curve) and g.n_ctrl <= INLINE_MAX_CTRL
+
     # ---------------------------------------------------------------- HTTP
 
     async def index(self, request: Request) -> Response:
@@ -275,7 +281,10 @@ class _Lab:
                     "bytes (8 MiB)"
                 )
             mid, op, args, view = parse_message(data)
-            reply = await run_in_threadpool(self._op, op, args, view)
+            if self._small():  # a few ms: skip the thread hop (it costs more under load)
+                reply = self._op(op, args, view)
+            else:
+                reply = await run_in_threadpool(self._op, op, args, view)
         except (GnurbsError, RecursionError) as exc:
             status = 413 if isinstance(exc, TooLarge) else 400
             reply = {"ok": False, "error": str(exc), "status": status}

@@ -1,0 +1,196 @@
+"""GNURBS Lab responsiveness in Chromium: drag-step latency and time to interactive.
+
+Run: ``.venv/bin/python benchmarks/bench_lab.py [--steps 300] [--json]``
+
+Needs ``.[test]`` (starlette, uvicorn, playwright) and Debian's ``/usr/bin/chromium``.
+
+1. *Time to interactive*: wall time from starting ``gnurbs lab FILE`` (a new process) to the
+   stdout line, and to ``window.gnurbsLab.ready`` resolved in the page (first scene drawn),
+   with warm caches (a first run of the same command warms numba's on-disk cache first).
+2. *Drag step*: a 20-control-point quadratic 2-D GNURBS; control point 7 is dragged by pointer
+   events dispatched in the page; one step is the time from the pointermove event to the DOM
+   redrawn with the server's reply (WebSocket message, ``move_point``, the scene with
+   ``to_nurbs``, the basis panel, JSON, parse, SVG redraw of the view, ruler, basis panel and
+   hodograph), and to the next animation frame (what the user sees). The goal of issue 10 is a
+   95th percentile under 30 ms.
+3. The same step on the server alone, in this process (``Document.apply`` + ``scene`` +
+   ``json.dumps``), wall and CPU time, as the reference the page's figure is compared with.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+import gnurbs
+import gnurbs.io
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from lab_common import chromium, start_lab  # noqa: E402
+
+DRAG_JS = """async (n) => {
+  const lab = window.gnurbsLab;
+  const p = lab.controlPointScreen(7);
+  const el = document.querySelector('#main-view circle.ctrl[data-i="7"]');
+  el.dispatchEvent(new PointerEvent('pointerdown', {bubbles: true, clientX: p.x, clientY: p.y}));
+  const dom = [], frame = [];
+  for (let i = 0; i < n; i++) {
+    const t0 = performance.now();
+    window.dispatchEvent(new PointerEvent('pointermove',
+      {clientX: p.x + 40 * Math.sin(i / 15), clientY: p.y + 30 * Math.cos(i / 11)}));
+    await lab.idle();
+    dom.push(performance.now() - t0);
+    await new Promise((r) => requestAnimationFrame(() => r()));
+    frame.push(performance.now() - t0);
+  }
+  window.dispatchEvent(new PointerEvent('pointerup', {}));
+  await lab.idle();
+  return {dom, frame};
+}"""
+
+
+def gnurbs20() -> gnurbs.Curve:
+    """The benchmark's curve: 20 control points on a wave, degree 2, decoupled weights."""
+    rng = np.random.default_rng(10)
+    x = np.linspace(0, 10, 20)
+    cp = np.stack([x, np.sin(x) + 0.2 * rng.standard_normal(20)], axis=1)
+    w = rng.uniform(0.5, 2.0, (20, 2))
+    return gnurbs.Curve(2, gnurbs.knots.clamped_uniform(20, 2), cp, w)
+
+
+def pct(xs: list[float], q: float) -> float:
+    return float(np.percentile(np.asarray(xs), q))
+
+
+def time_to_interactive(browser, tmp: Path, file: Path) -> dict[str, float]:
+    t0 = time.perf_counter()
+    lab = start_lab(tmp, str(file))
+    t_line = time.perf_counter() - t0
+    page = browser.new_page(viewport={"width": 1300, "height": 900})
+    page.goto(lab.url)
+    page.evaluate("window.gnurbsLab.ready")
+    t_ready = time.perf_counter() - t0
+    cpu = _cpu_seconds(lab.proc.pid)
+    page.close()
+    lab.stop()
+    return {"stdout_line_s": t_line, "interactive_s": t_ready, "server_cpu_s": cpu}
+
+
+def _cpu_seconds(pid: int) -> float:
+    """User + system CPU time of a process so far (Linux /proc), NaN elsewhere."""
+    import os
+
+    try:
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    except OSError:
+        return float("nan")
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def server_step(n: int) -> dict[str, float]:
+    from gnurbs.lab.document import Document
+    from gnurbs.lab.scene import scene
+
+    doc = Document(geometry=gnurbs20())
+    p0 = np.asarray(doc.geometry.control_points)[7]
+    wall, cpu = [], []
+    for i in range(n):
+        t0, c0 = time.perf_counter(), time.process_time()
+        point = [float(p0[0] + 0.3 * np.sin(i / 15)), float(p0[1] + 0.2 * np.cos(i / 11))]
+        doc.apply("move_point", {"index": 7, "point": point, "drag": "bench"})
+        json.dumps(scene(doc.geometry))
+        wall.append((time.perf_counter() - t0) * 1e3)
+        cpu.append((time.process_time() - c0) * 1e3)
+    return {
+        "median_ms": statistics.median(wall),
+        "p95_ms": pct(wall, 95),
+        "cpu_median_ms": statistics.median(cpu),
+        "cpu_p95_ms": pct(cpu, 95),
+    }
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--steps", type=int, default=300)
+    ap.add_argument("--json", action="store_true")
+    ap.add_argument("--webgl", action="store_true", help="launch with SwiftShader WebGL")
+    args = ap.parse_args()
+    tmp = Path(tempfile.mkdtemp(prefix="bench-lab-"))
+    file = tmp / "gnurbs20.json"
+    gnurbs.io.save(gnurbs20(), file)
+    out: dict[str, object] = {}
+    with chromium(webgl=args.webgl) as browser:
+        time_to_interactive(browser, tmp, file)  # warms numba's cache and the OS caches
+        out["time_to_interactive"] = time_to_interactive(browser, tmp, file)
+        lab = start_lab(tmp, str(file))
+        page = browser.new_page(viewport={"width": 1300, "height": 900})
+        page.goto(lab.url)
+        page.evaluate("window.gnurbsLab.ready")
+        page.evaluate(DRAG_JS, 20)  # warm-up
+        cdp = page.context.new_cdp_session(page)
+        cdp.send("Performance.enable")
+
+        def busy() -> float:
+            metrics = cdp.send("Performance.getMetrics")["metrics"]
+            return next(m["value"] for m in metrics if m["name"] == "TaskDuration")
+
+        n0 = len(page.evaluate("window.gnurbsLab.renderTimes()"))
+        b0 = busy()
+        res = page.evaluate(DRAG_JS, args.steps)
+        b1 = busy()
+        draw = page.evaluate("window.gnurbsLab.renderTimes()")[n0:]
+        doc = gnurbs.io.loads(json.dumps(lab.document()))
+        page.close()
+        lab.stop()
+    moved = np.flatnonzero(np.any(doc.control_points != gnurbs20().control_points, axis=1))
+    assert moved.tolist() == [7], moved  # the drag edited exactly the dragged point
+    out["drag_step_ms"] = {
+        "steps": args.steps,
+        "to_dom_median": statistics.median(res["dom"]),
+        "to_dom_p95": pct(res["dom"], 95),
+        "to_frame_median": statistics.median(res["frame"]),
+        "to_frame_p95": pct(res["frame"], 95),
+        "page_draw_median": statistics.median(draw),
+        "page_draw_p95": pct(draw, 95),
+        "renderer_busy_per_step": (b1 - b0) * 1e3 / args.steps,
+    }
+    out["server_only_ms"] = server_step(args.steps)
+    if args.json:
+        print(json.dumps(out, indent=2))
+        return 0
+    tti, d, s = out["time_to_interactive"], out["drag_step_ms"], out["server_only_ms"]
+    print("GNURBS Lab, 20-control-point quadratic 2-D GNURBS (Chromium headless)")
+    print(
+        f"  time to interactive: stdout line {tti['stdout_line_s']:.2f} s, "  # type: ignore[index]
+        f"page ready {tti['interactive_s']:.2f} s (goal < 5 s); "  # type: ignore[index]
+        f"server CPU until then {tti['server_cpu_s']:.2f} s"
+    )  # type: ignore[index]
+    print(
+        f"  drag step to DOM:   median {d['to_dom_median']:.1f} ms, "  # type: ignore[index]
+        f"p95 {d['to_dom_p95']:.1f} ms (goal p95 < 30 ms)"
+    )  # type: ignore[index]
+    print(
+        f"  drag step to frame: median {d['to_frame_median']:.1f} ms, "  # type: ignore[index]
+        f"p95 {d['to_frame_p95']:.1f} ms"
+    )  # type: ignore[index]
+    print(
+        f"  page drawing a scene: median {d['page_draw_median']:.1f} ms, "  # type: ignore[index]
+        f"p95 {d['page_draw_p95']:.1f} ms; renderer main thread busy "  # type: ignore[index]
+        f"{d['renderer_busy_per_step']:.1f} ms per step"
+    )  # type: ignore[index]
+    print(
+        f"  server alone:       median {s['median_ms']:.1f} ms, p95 {s['p95_ms']:.1f} ms; "  # type: ignore[index]
+        f"CPU median {s['cpu_median_ms']:.1f} ms, p95 {s['cpu_p95_ms']:.1f} ms"
+    )  # type: ignore[index]
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
