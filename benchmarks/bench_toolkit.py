@@ -135,7 +135,7 @@ def tolerance_fit(m: int, repeat: int) -> None:
         np.cos(4 * np.pi * t) * (1 + t), np.sin(4 * np.pi * t) * (1 + t), np.sin(3 * np.pi * t) / 2
     ]
     print(f"\n2. tolerance fit of {m} samples (3-D spiral), degree 3")
-    head = f"{'tol':>8}{'gnurbs s':>10}{'cpu':>8}{'OCC s':>9}{'cpu':>8}{'ratio':>8}"
+    head = f"{'tol':>8}{'gnurbs s':>10}{'cpu':>8}{'OCC s':>9}{'cpu':>8}{'wall r':>8}{'cpu r':>7}"
     print(head + f"{'n_ctrl ours':>13}{'n_ctrl OCC':>12}{'max dist ours':>15}{'max dist OCC':>14}")
     fit_curve(q[:200], 3, tolerance=1e-2)  # compile outside the timing
     for tol in (1e-3, 1e-4):
@@ -144,7 +144,7 @@ def tolerance_fit(m: int, repeat: int) -> None:
         d_ours = project_curve(res.geometry, q)[2].max()
         d_occ = project_curve(_as_curve(oc), q)[2].max()
         print(
-            f"{tol:8.0e}{w:10.3f}{c:8.3f}{wo:9.3f}{co:8.3f}{w / wo:8.2f}"
+            f"{tol:8.0e}{w:10.3f}{c:8.3f}{wo:9.3f}{co:8.3f}{w / wo:8.2f}{c / co:7.2f}"
             f"{res.geometry.n_ctrl:13d}{oc.NbPoles():12d}{d_ours:15.2e}{d_occ:14.2e}"
         )
 

@@ -216,11 +216,12 @@ def correct_parameters(
     iterations: int = 4,
     keep_ends: bool = True,
 ) -> NDArray[np.float64]:
-    """Hoschek's parameter correction: Newton steps to the foot of each perpendicular.
+    """Hoschek's parameter correction: each parameter moved to the foot of its perpendicular.
 
-    Each parameter moves by ``-(C - Q) . C' / (C' . C' + (C - Q) . C'')``
-    (a step that does not reduce ``|C(t) - Q|`` is halved), clipped to the
-    domain; vectorized over the samples.
+    Safeguarded Newton steps ``-(C - Q) . C' / (C' . C' + (C - Q) . C'')``
+    (Gauss-Newton where that is not positive; a step that does not reduce
+    ``|C(t) - Q|`` is shortened) from the given parameters, clipped to the
+    domain (:func:`gnurbs.toolkit.project.refine_curve_parameters`).
 
     Parameters
     ----------
@@ -228,6 +229,7 @@ def correct_parameters(
     points : array_like, shape (m, dim)
     parameters : array_like, shape (m,)
     iterations : int
+        Newton iterations at most.
     keep_ends : bool
         Leave the first and last parameter where they are.
 
@@ -239,30 +241,13 @@ def correct_parameters(
     >>> correct_parameters(c, [[0.0, 0.0], [0.3, 1.0], [1.0, 0.0]], [0.0, 0.5, 1.0]).tolist()
     [0.0, 0.3, 1.0]
     """
+    from .project import refine_curve_parameters
+
     q = as_points(points)
     t = np.array(parameters, dtype=np.float64)
-    a, b = curve.domain
-    idx = np.arange(1, t.size - 1) if keep_ends else np.arange(t.size)
-    for _ in range(iterations):
-        d = curve.derivatives(t[idx], 2)
-        r = d[0] - q[idx]
-        g = np.sum(r * d[1], axis=1)
-        h = np.sum(d[1] * d[1], axis=1) + np.sum(r * d[2], axis=1)
-        h = np.where(h > 0, h, np.sum(d[1] * d[1], axis=1))
-        with np.errstate(divide="ignore", invalid="ignore"):
-            step = np.where(h > 0, -g / h, 0.0)
-        f0 = np.sum(r * r, axis=1)
-        if not np.any(np.abs(step) > 1e-15 * (b - a)):
-            break
-        for _half in range(4):
-            trial = np.clip(t[idx] + step, a, b)
-            f1 = np.sum((curve.evaluate(trial) - q[idx]) ** 2, axis=1)
-            ok = f1 <= f0
-            t[idx[ok]] = trial[ok]
-            idx, step, f0 = idx[~ok], 0.5 * step[~ok], f0[~ok]
-            if idx.size == 0:
-                break
-        idx = np.arange(1, t.size - 1) if keep_ends else np.arange(t.size)
+    sl = slice(1, t.size - 1) if keep_ends else slice(None)
+    if q[sl].shape[0]:
+        t[sl] = refine_curve_parameters(curve, q[sl], t[sl], max_iter=iterations)[0]
     return t
 
 

@@ -37,7 +37,13 @@ from ..algorithms import bezier
 from ..curve import Curve
 from ..surface import Surface
 
-__all__ = ["project_curve", "project_surface", "invert_curve", "invert_surface"]
+__all__ = [
+    "project_curve",
+    "project_surface",
+    "invert_curve",
+    "invert_surface",
+    "refine_curve_parameters",
+]
 
 _CHUNK = 1 << 15
 
@@ -318,6 +324,44 @@ def project_surface(
 
     f, x, pt = _search(el, q, step_fn, max_iter=max_iter)
     return x[:, 0], x[:, 1], pt, np.sqrt(f)
+
+
+def refine_curve_parameters(
+    curve: Curve, points: ArrayLike, u: ArrayLike, *, max_iter: int = 40
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """Local projection: safeguarded Newton from the parameters ``u`` (no global search).
+
+    The descent of :func:`project_curve` from given starts, clipped to the
+    domain: the foot of the perpendicular nearest to each start (Hoschek's
+    parameter correction when ``curve`` is a fit of ``points``).
+
+    Parameters
+    ----------
+    curve : Curve
+    points : array_like, shape (m, dim)
+    u : array_like, shape (m,)
+
+    Returns
+    -------
+    u : ndarray, shape (m,)
+    closest : ndarray, shape (m, dim)
+    distance : ndarray, shape (m,)
+
+    >>> c = Curve(1, [0, 0, 1, 1], [[0.0, 0.0], [1.0, 0.0]])
+    >>> np.round(refine_curve_parameters(c, [[0.3, 1.0]], [0.9])[0], 14).tolist()
+    [0.3]
+    """
+    q = _queries(points, curve.dim)
+    a, b = curve.domain
+    x = np.asarray(u, dtype=np.float64).reshape(-1, 1)
+    box = np.tile([a, b], (q.shape[0], 1))
+
+    def step_fn(qq: Any, xx: Any, bb: Any) -> tuple[Any, Any, Any]:
+        f, st, pt = _curve_step(curve, qq, xx[:, 0])
+        return f, st[:, None], pt
+
+    x, f, pt = _descend(step_fn, q, x, box, max_iter)
+    return x[:, 0], pt, np.sqrt(f)
 
 
 def _check_on(distance: NDArray[np.float64], tolerance: float, scale: float) -> None:
