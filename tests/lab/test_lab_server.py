@@ -378,3 +378,54 @@ def test_corrupt_autosave_is_ignored_with_a_message(tmp_path):
     assert "ignored" in doc.messages[0]
     assert isinstance(doc.geometry, gnurbs.Curve)
     assert doc.geometry.allclose(gnurbs.quarter_circle(), atol=0)
+
+
+def _inside(hull_points: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Point-in-convex-polygon by scipy's Delaunay triangulation (independent of the scene)."""
+    from scipy.spatial import Delaunay
+
+    return Delaunay(hull_points).find_simplex(points, tol=1e-12) >= 0
+
+
+def test_fig1_hulls_the_gnurbs_leaves_its_own_but_not_the_equivalents(lab):
+    client, _ = lab
+    assert _op(client, "load_example", name="fig1_arch").status_code == 200
+    s = client.get("/api/scene", headers=H).json()["scene"]
+    pts = np.array(s["points"])
+    own = np.array(s["control_points"])[s["hull"]]
+    eq = np.array(s["equivalent"]["control_points"])[s["equivalent"]["hull"]]
+    assert not _inside(own, pts).all()  # Fig. 1(b): outside the GNURBS polygon's hull
+    assert _inside(eq, pts).all()  # the equivalent NURBS keeps the strong hull property
+    c = _curve(client)
+    u = np.linspace(*s["domain"], len(pts))
+    assert np.max(np.abs(pts - c.evaluate(u))) < 1e-6  # the drawn points (7 decimals)
+
+
+def test_a_surface_document_and_the_jobs_slot(lab):
+    client, doc = lab
+    torus = gnurbs.torus([0, 0, 0], 2.0, 0.5)
+    assert client.put("/api/document", headers=H, content=gnurbs.io.dumps(torus)).status_code == 200
+    got = gnurbs.io.loads(client.get("/api/document", headers=H).text)
+    assert isinstance(got, gnurbs.Surface) and np.array_equal(
+        got.control_points, torus.control_points
+    )
+    s = client.get("/api/scene", headers=H).json()["scene"]
+    assert s["type"] == "surface" and len(s["grid"]) == 41
+    r = _op(client, "insert_knot", u=0.5)  # curve operations refuse a surface
+    assert r.status_code == 400 and "applies to ['curve']" in r.json()["error"]
+    jobs = client.app.app.state.lab.jobs  # type: ignore[attr-defined]
+
+    def slow(progress, stop):
+        for i in range(10_000):
+            progress(iterations=i + 1)
+            if stop.wait(0.01):
+                return "stopped"
+        return "done"
+
+    job = jobs.start("test", slow)
+    state = client.get(f"/api/jobs/{job.id}", headers=H).json()
+    assert state["id"] == job.id and state["done"] is False
+    assert client.post(f"/api/jobs/{job.id}/stop", headers=H).json()["stopped"] is True
+    assert job.wait(5.0) == "stopped"
+    assert client.get(f"/api/jobs/{job.id}", headers=H).json()["done"] is True
+    assert client.get("/api/jobs/nope", headers=H).status_code == 404

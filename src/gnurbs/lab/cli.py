@@ -95,8 +95,20 @@ def _server_class() -> Any:
     return Server
 
 
+def _require_server() -> None:
+    """The lab's optional dependencies, or an error saying how to get them."""
+    import importlib.util
+
+    from .._errors import OperationError
+
+    missing = [m for m in ("starlette", "uvicorn", "websockets") if not importlib.util.find_spec(m)]
+    if missing:
+        raise OperationError(f"gnurbs lab needs {', '.join(missing)}: pip install 'gnurbs[lab]'")
+
+
 def run(args: argparse.Namespace) -> int:
     """Serve the lab until SIGINT/SIGTERM; returns the exit status."""
+    _require_server()
     import uvicorn
 
     from .document import Document
