@@ -270,7 +270,7 @@ def test_overlays_and_exports(env):
         page.check(f'input[data-overlay="{key}"]')
     _idle(page)
     svg = page.locator("#main-view")
-    for cls in ("comb", "bbox", "hull", "hull-eq", "deboor-point", "joint"):
+    for cls in ("comb", "bbox", "span-box", "hull", "hull-eq", "deboor-point", "joint"):
         assert svg.locator(f".{cls}").count() >= 1, cls
     page.select_option("#labels", "blossoms")
     assert "P(0,0,0)" in svg.inner_html()

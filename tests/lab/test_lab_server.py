@@ -399,6 +399,14 @@ def test_fig1_hulls_the_gnurbs_leaves_its_own_but_not_the_equivalents(lab):
     c = _curve(client)
     u = np.linspace(*s["domain"], len(pts))
     assert np.max(np.abs(pts - c.evaluate(u))) < 1e-6  # the drawn points (7 decimals)
+    # bounding-box property span by span (Taheri et al. property 4): each span's points in its box
+    boxes = np.array(s["span_boxes"])
+    breaks = np.unique(c.knots)
+    assert len(boxes) == len(breaks) - 1 == 3
+    exact = c.evaluate(u)
+    for j, (lo, hi) in enumerate(boxes):
+        on = (u >= breaks[j]) & (u <= breaks[j + 1])
+        assert np.all(exact[on] >= lo - 1e-12) and np.all(exact[on] <= hi + 1e-12)
 
 
 def test_a_surface_document_and_the_jobs_slot(lab):

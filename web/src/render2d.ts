@@ -85,12 +85,14 @@ export function renderMain(s: CurveScene, v: Viewport, o: MainOptions): string {
   const parts: string[] = [`<rect class="bg" width="${v.width}" height="${v.height}"/>`];
   if (ov.grid) parts.push(grid(v));
   if (ov.bbox) {
-    const [lo, hi] = s.bbox;
-    const [x0, y0] = toScreen(v, lo);
-    const [x1, y1] = toScreen(v, hi);
-    parts.push(
-      `<rect class="bbox" x="${f(x0)}" y="${f(y1)}" width="${f(x1 - x0)}" height="${f(y0 - y1)}"/>`,
-    );
+    // the bounding-box property holds span by span (a GNURBS keeps it, Fig. 1)
+    for (const [cls, [lo, hi]] of [["bbox", s.bbox], ...(s.span_boxes ?? []).map((b) => ["span-box", b])] as [string, [Vec, Vec]][]) {
+      const [x0, y0] = toScreen(v, lo);
+      const [x1, y1] = toScreen(v, hi);
+      parts.push(
+        `<rect class="${cls}" x="${f(x0)}" y="${f(y1)}" width="${f(x1 - x0)}" height="${f(y0 - y1)}"/>`,
+      );
+    }
   }
   if (ov.hulls) {
     if (s.hull) parts.push(polyline(v, s.hull.map((i) => s.control_points[i]), "hull", true));

@@ -25,6 +25,7 @@ export interface CurveScene extends CurvePart {
   hodograph: Vec[];
   basis: { u: number[]; columns: number[][][] };
   support: [number, number][];
+  span_boxes: [Vec, Vec][]; // per non-empty knot span: the box of its p + 1 control points
   blossoms: number[][];
   deboor: { t: number; levels: Vec[][]; point: Vec } | null;
   /** Where a periodic curve closes (u = domain start) and its continuity C^r there. */

@@ -28,6 +28,7 @@ const scene: CurveScene = {
   hodograph: [[2, 2], [2, -2], [2, -2]],
   basis: { u: [0, 0.5, 1], columns: [[[1, 0, 0], [0, 1, 0], [0, 0, 1]], [[1, 0, 0], [0, 1, 0], [0, 0, 1]]] },
   support: [[0, 0.5], [0, 1], [0.5, 1]],
+  span_boxes: [[[0, 0], [1, 1]], [[1, 0], [2, 1]]],
   blossoms: [[0], [0.5], [1]],
   deboor: null,
   seam: null,
@@ -54,6 +55,9 @@ test("the main view draws the curve, one circle per control point, the selection
   assert.ok(!noEq.includes("polygon-eq"));
   assert.ok(noEq.includes("w1=(2, 1)"));
   assert.ok(noEq.includes('class="hull"') && noEq.includes('class="hull-eq"'));
+  const boxes = renderMain(scene, v, { overlays: { ...defaultOverlays, bbox: true }, selected: null, pending: [] });
+  assert.equal((boxes.match(/class="span-box"/g) ?? []).length, 2);
+  assert.ok(boxes.includes('class="bbox" x="20" y="20" width="200" height="100"'));
 });
 
 test("the ruler draws every knot, interior ones draggable, multiplicities labelled", () => {

@@ -30,7 +30,7 @@ import numpy as np
 from ..basis import design_matrix
 from ..curve import Curve
 from ..knots import unique_knots
-from ..properties import weight_support
+from ..properties import span_bounding_boxes, weight_support
 from ..surface import Surface
 from .protocol import ProtocolError
 
@@ -169,6 +169,7 @@ def curve_scene(c: Curve, *, view: dict[str, Any] | None = None) -> dict[str, An
         hodograph=_draw(d1),
         basis={"u": _draw(ub), "columns": _rational_basis(c, ub)},
         support=[list(weight_support(c, i)) for i in range(c.n_ctrl)],
+        span_boxes=_list(span_bounding_boxes(c)[1]),
         blossoms=[k[i + 1 : i + p + 1].tolist() for i in range(c.n_ctrl)],
         deboor=None if view["deboor"] is None else _deboor(c, view["deboor"]),
         seam=_seam(c),
