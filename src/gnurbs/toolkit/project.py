@@ -230,19 +230,25 @@ def _search(
     ei = np.concatenate([np.asarray(b, dtype=np.int64) for b in ball]) if qi.size else qi
     keep = _box_d2(q[qi], el.lo[ei], el.hi[ei]) < f1[qi] * (1 - 1e-12)
     qi, ei = qi[keep], ei[keep]
-    xs, fs, ps, qs = [x1], [f1], [p1], [np.arange(q.shape[0])]
-    for lo in range(0, qi.size, _CHUNK // max(s_count // 8, 1)):
-        sl = slice(lo, lo + _CHUNK // max(s_count // 8, 1))
-        qc, ec = qi[sl], ei[sl]
+    starts, owners = [], []
+    step = max(_CHUNK // max(s_count // 8, 1), 1)
+    for lo in range(0, qi.size, step):  # chunks bound the (pairs, samples) distance table
+        qc, ec = qi[lo : lo + step], ei[lo : lo + step]
         d2 = np.sum((el.samples[ec] - q[qc, None]) ** 2, axis=-1)  # (P, S)
         pi, si = _local_minima(d2, n_par, s_count)
-        xc, fc, pc = _descend(step_fn, q[qc[pi]], el.params[ec[pi], si], el.pbox[ec[pi]], max_iter)
-        xs.append(xc)
-        fs.append(fc)
-        ps.append(pc)
-        qs.append(qc[pi])
+        starts.append(ec[pi] * s_count + si)
+        owners.append(qc[pi])
+    flat = np.concatenate(starts) if starts else np.zeros(0, dtype=np.int64)
+    qs = np.concatenate(owners) if owners else flat
+    x2, f2, p2 = _descend(
+        step_fn, q[qs], el.params.reshape(-1, n_par)[flat], el.pbox[flat // s_count], max_iter
+    )
     return _best_per_query(
-        q.shape[0], np.concatenate(qs), np.concatenate(fs), np.concatenate(xs), np.concatenate(ps)
+        q.shape[0],
+        np.concatenate([np.arange(q.shape[0]), qs]),
+        np.concatenate([f1, f2]),
+        np.concatenate([x1, x2]),
+        np.concatenate([p1, p2]),
     )
 
 
