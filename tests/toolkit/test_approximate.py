@@ -227,3 +227,25 @@ def test_interpolation_and_least_squares_match_splipy(degree: int) -> None:
     ref = curve_factory.least_square_fit(q, splipy.BSplineBasis(degree + 1, k_lsq), t)
     ours = least_squares_curve(q, degree, knots=k_lsq, fix_ends=False)
     np.testing.assert_allclose(ours.control_points, ref.controlpoints, atol=1e-10 * np.abs(q).max())
+
+
+def test_periodic_least_squares_and_tolerance_fit() -> None:
+    """Closed fits: against a dense solve on scipy's design matrix with the wrapped columns
+    folded by hand; C^(p-1) seam; the tolerance by an independent projection."""
+    from scipy.interpolate import BSpline
+
+    a = np.linspace(0, 2 * np.pi, 120, endpoint=False)
+    r = 1 + 0.2 * np.cos(5 * a)
+    q = np.c_[r * np.cos(a), r * np.sin(a)]
+    c = approximate(q, 3, n_ctrl=24, periodic=True)
+    assert c.n_ctrl == 27 and gnurbs.knots.is_periodic(c.knots, 3)
+    t = curve_parameters(q, closed=True)[:-1]
+    full = BSpline.design_matrix(t, np.asarray(c.knots), 3).toarray()
+    folded = full[:, :24] + np.c_[full[:, 24:], np.zeros((120, 21))]
+    ref, *_ = np.linalg.lstsq(folded, q, rcond=None)
+    np.testing.assert_allclose(c.control_points[:24], ref, atol=1e-12)
+    ends = c.derivatives(np.array([0.0, 1.0]), 2)
+    np.testing.assert_allclose(ends[:, 0], ends[:, 1], atol=1e-9)
+    res = fit_curve(q, 3, tolerance=1e-3, periodic=True)
+    assert _true_distance(res.geometry, q).max() <= 1e-3
+    assert res.geometry.n_ctrl < approximate(q, 3, tolerance=1e-3).n_ctrl + 3

@@ -29,7 +29,7 @@ from .._errors import DegreeError, KnotVectorError, ParameterError, ShapeError, 
 from ..basis import design_matrix
 from ..curve import Curve
 from ..knots import validate_degree, validate_knots
-from .interpolate import interpolate
+from .interpolate import interpolate, periodic_design_matrix
 from .parameterize import approximation_knots, as_points, resolve_parameters
 
 __all__ = [
@@ -127,8 +127,13 @@ def _fit_fixed(
     fix_ends: bool,
     sw: NDArray[np.float64] | None,
     weights: NDArray[np.float64] | None,
+    periodic: bool = False,
 ) -> Curve:
     n = knots.size - p - 1
+    if periodic:  # distinct control points only; the first ``p`` are wrapped
+        a = periodic_design_matrix(knots, p, t)
+        cp = least_squares_rows(a, q, fix_ends=False, row_scale=sw)
+        return Curve(p, knots, np.concatenate([cp, cp[:p]]))
     if weights is None:
         cp = least_squares_rows(design_matrix(knots, p, t), q, fix_ends=fix_ends, row_scale=sw)
         return Curve(p, knots, cp)
@@ -153,6 +158,7 @@ def least_squares_curve(
     fix_ends: bool = True,
     point_weights: ArrayLike | None = None,
     weights: ArrayLike | None = None,
+    periodic: bool = False,
 ) -> Curve:
     """Least-squares curve with given knots or ``n_ctrl`` (Piegl & Tiller A9.6, eq. 9.63-9.67).
 
@@ -173,6 +179,11 @@ def least_squares_curve(
     weights : array_like, shape (n_ctrl,) or (n_ctrl, dim), optional
         Fixed weights: the NURBS (or GNURBS, one rational basis per coordinate)
         whose control points minimize the sum; a linear problem.
+    periodic : bool
+        A closed ``C^(degree-1)`` curve (no ends): ``n_ctrl`` counts the distinct
+        control points (the first ``degree`` are repeated at the end), knots by
+        the periodic eq. 9.68 over the closed parameters (``m + 1`` values when
+        given); a last point equal to the first is dropped.
 
     Returns
     -------
@@ -189,11 +200,23 @@ def least_squares_curve(
     True
     """
     q = as_points(points)
-    m = q.shape[0]
     p = validate_degree(degree)
-    t = resolve_parameters(q, parameters)
     if (n_ctrl is None) == (knots is None):
         raise ParameterError("least_squares_curve needs exactly one of n_ctrl and knots")
+    if periodic:
+        if weights is not None:
+            raise ParameterError("weights cannot be combined with periodic=True")
+        q = q[:-1] if np.array_equal(q[0], q[-1]) else q
+        tc = resolve_parameters(q, parameters, closed=True)
+        k = (
+            approximation_knots(tc, p, n_ctrl, periodic=True)  # type: ignore[arg-type]
+            if knots is None
+            else validate_knots(knots, p)
+        )
+        sw = _row_scale(point_weights, q.shape[0])
+        return _fit_fixed(q, tc[:-1], p, k, fix_ends=False, sw=sw, weights=None, periodic=True)
+    m = q.shape[0]
+    t = resolve_parameters(q, parameters)
     k = approximation_knots(t, p, n_ctrl) if knots is None else validate_knots(knots, p)  # type: ignore[arg-type]
     if k.size - p - 1 > m:
         raise KnotVectorError(f"at most m = {m} control points for m points: got {k.size - p - 1}")
@@ -277,16 +300,34 @@ def _fit_corrected(
 ) -> tuple[Curve, NDArray[np.float64], float]:
     """Least squares, then ``corrections`` x (Hoschek correction + refit); the largest residual."""
     t = t0
-    curve = _fit_fixed(q, t, p, knots, fix_ends=opts["fix_ends"], sw=opts["sw"], weights=None)
+    per, fe, sw = bool(opts["periodic"]), bool(opts["fix_ends"]), opts["sw"]
+    keep = not per
+    curve = _fit_fixed(q, t, p, knots, fix_ends=fe, sw=sw, weights=None, periodic=per)
     for _ in range(opts["corrections"]):
-        t = correct_parameters(curve, q, t, keep_ends=True)
-        curve = _fit_fixed(q, t, p, knots, fix_ends=opts["fix_ends"], sw=opts["sw"], weights=None)
+        t = correct_parameters(curve, q, t, keep_ends=keep)
+        curve = _fit_fixed(q, t, p, knots, fix_ends=fe, sw=sw, weights=None, periodic=per)
     if opts["corrections"]:  # feet of the perpendiculars on the final curve: true distances
-        t = correct_parameters(curve, q, t, keep_ends=True, iterations=8)
+        t = correct_parameters(curve, q, t, keep_ends=keep, iterations=8)
     err = np.linalg.norm(curve.evaluate(t) - q, axis=1)
     if opts["sw"] is not None:
         err = np.where(opts["sw"] > 0, err, 0.0)
     return curve, t, float(err.max())
+
+
+def _knots_for(
+    t0: NDArray[np.float64], p: int, n: int, opts: dict[str, Any]
+) -> NDArray[np.float64]:
+    if opts["periodic"]:
+        return approximation_knots(np.r_[t0, opts["period_end"]], p, n, periodic=True)
+    return approximation_knots(t0, p, n)
+
+
+def _interpolant(
+    q: NDArray[np.float64], p: int, t0: NDArray[np.float64], opts: dict[str, Any]
+) -> Curve:
+    if opts["periodic"]:
+        return interpolate(q, p, parameters=np.r_[t0, opts["period_end"]], periodic=True)
+    return interpolate(q, p, parameters=t0)
 
 
 def _by_count(
@@ -298,10 +339,10 @@ def _by_count(
     while best is None:
         rounds += 1
         if n >= m:
-            best = (interpolate(q, p, parameters=t0), t0, 0.0)
+            best = (_interpolant(q, p, t0, opts), t0, 0.0)
             n = m
             break
-        curve, t, err = _fit_corrected(q, t0, p, approximation_knots(t0, p, n), opts)
+        curve, t, err = _fit_corrected(q, t0, p, _knots_for(t0, p, n, opts), opts)
         if err <= tol:
             best = (curve, t, err)
             break
@@ -312,7 +353,7 @@ def _by_count(
     while good - bad > 1:
         rounds += 1
         mid = (good + bad) // 2
-        curve, t, err = _fit_corrected(q, t0, p, approximation_knots(t0, p, mid), opts)
+        curve, t, err = _fit_corrected(q, t0, p, _knots_for(t0, p, mid, opts), opts)
         if err <= tol:
             good, best = mid, (curve, t, err)
         else:
@@ -356,6 +397,7 @@ def fit_curve(
     correction_iterations: int = 3,
     knot_placement: Literal["count", "insert"] = "count",
     max_rounds: int = 64,
+    periodic: bool = False,
 ) -> ApproximationResult:
     """Least-squares curve within ``tolerance`` of every point (Piegl & Tiller Sec. 9.4.1).
 
@@ -387,6 +429,9 @@ def fit_curve(
         interpolated (error 0).
     max_rounds : int
         Insertion rounds before giving up (``"insert"``).
+    periodic : bool
+        A closed ``C^(degree-1)`` curve (``"count"`` placement, periodic eq.
+        9.68 knots; parameters of the closed sequence, ``m + 1`` when given).
 
     Returns
     -------
@@ -408,12 +453,22 @@ def fit_curve(
         raise DegreeError(f"degree must be at most the number of points - 1 = {m - 1}: got {p}")
     if not (isinstance(tolerance, int | float) and np.isfinite(tolerance) and tolerance > 0):
         raise ParameterError(f"tolerance must be a positive finite number: got {tolerance!r}")
+    if periodic and np.array_equal(q[0], q[-1]):
+        q = q[:-1]
+        m -= 1
     opts = {
-        "fix_ends": fix_ends,
+        "fix_ends": fix_ends and not periodic,
         "sw": _row_scale(point_weights, m),
         "corrections": int(correction_iterations),
+        "periodic": bool(periodic),
     }
-    t0 = resolve_parameters(q, parameters)
+    if periodic:
+        tc = resolve_parameters(q, parameters, closed=True)
+        t0, opts["period_end"] = tc[:-1], float(tc[-1])
+        if knot_placement != "count":
+            raise ParameterError("periodic fits use knot_placement='count'")
+    else:
+        t0 = resolve_parameters(q, parameters)
     if knot_placement == "count":
         return _by_count(q, t0, p, float(tolerance), opts)
     if knot_placement == "insert":
@@ -430,6 +485,7 @@ def approximate(
     parameters: Any = "chord",
     fix_ends: bool = True,
     point_weights: ArrayLike | None = None,
+    periodic: bool = False,
 ) -> Curve:
     """Least-squares B-spline curve through ``points``: ``n_ctrl`` control points or a tolerance.
 
@@ -446,6 +502,8 @@ def approximate(
     parameters : {"chord", "centripetal", "uniform"} or array_like, shape (m,)
     fix_ends : bool
     point_weights : array_like, shape (m,), optional
+    periodic : bool
+        A closed ``C^(degree-1)`` curve; ``n_ctrl`` then counts distinct control points.
 
     Returns
     -------
@@ -472,6 +530,7 @@ def approximate(
             parameters=parameters,
             fix_ends=fix_ends,
             point_weights=point_weights,
+            periodic=periodic,
         ).geometry
     q = as_points(points)
     if not isinstance(n_ctrl, int | np.integer):
@@ -483,4 +542,5 @@ def approximate(
         parameters=parameters,
         fix_ends=fix_ends,
         point_weights=point_weights,
+        periodic=periodic,
     )

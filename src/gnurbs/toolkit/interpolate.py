@@ -26,7 +26,7 @@ from ..knots import validate_degree, validate_knots
 from ..surface import Surface
 from .parameterize import as_points, grid_parameters, interpolation_knots, resolve_parameters
 
-__all__ = ["interpolate", "interpolate_surface", "solve_collocation"]
+__all__ = ["interpolate", "interpolate_surface", "solve_collocation", "periodic_design_matrix"]
 
 
 def solve_collocation(a: Any, rhs: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -82,16 +82,35 @@ def _periodic(q: NDArray[np.float64], p: int, parameters: Any, knots: ArrayLike 
             f"degree must be at most the number of distinct points - 1 = {n - 1} for a "
             f"periodic curve: got {p}"
         )
-    from scipy import sparse
-
     t = resolve_parameters(q, parameters, closed=True)
     k = interpolation_knots(t, p, periodic=True) if knots is None else _given_knots(knots, p, n + p)
-    a = sparse.csr_array(design_matrix(k, p, t[:-1]))
-    fold = sparse.csr_array(
-        (np.ones(n + p), (np.arange(n + p), np.arange(n + p) % n)), shape=(n + p, n)
-    )
-    ctrl = solve_collocation(a @ fold, q)
+    ctrl = solve_collocation(periodic_design_matrix(k, p, t[:-1]), q)
     return Curve(p, k, np.concatenate([ctrl, ctrl[:p]]))
+
+
+def periodic_design_matrix(knots: ArrayLike, degree: int, u: ArrayLike) -> Any:
+    """Collocation matrix of a periodic spline on its ``n_unique`` distinct control points.
+
+    The columns of the wrapped control points ``n_unique .. n_ctrl - 1`` (copies of
+    the first ``degree``) are added to those they repeat.
+
+    Returns
+    -------
+    scipy.sparse.csr_array, shape (m, n_ctrl - degree)
+
+    >>> a = periodic_design_matrix([-0.5, 0, 0.5, 1, 1.5], 1, [0.25, 0.75])
+    >>> a.toarray().tolist()
+    [[0.5, 0.5], [0.5, 0.5]]
+    """
+    from scipy import sparse
+
+    k = np.asarray(knots, dtype=np.float64)
+    n_ctrl = k.size - degree - 1
+    n = n_ctrl - degree
+    fold = sparse.csr_array(
+        (np.ones(n_ctrl), (np.arange(n_ctrl), np.arange(n_ctrl) % n)), shape=(n_ctrl, n)
+    )
+    return sparse.csr_array(design_matrix(k, degree, u) @ fold)
 
 
 def interpolate(
