@@ -259,6 +259,12 @@ def test_example_screenshots_have_structure(env, name):
         assert page.locator("#main-view circle.ctrl").count() == c.n_ctrl
     else:
         assert _count(img, (0x7F, 0x7F, 0x7F), 30) + _count(img, (0x33, 0x33, 0x33), 30) > 40
+        box = page.locator(view).bounding_box()
+        assert box is not None
+        for i in range(c.n_ctrl):  # every control point projects inside the 3-D view
+            p = page.evaluate(f"window.gnurbsLab.controlPointScreen({i})")
+            assert box["x"] < p["x"] < box["x"] + box["width"]
+            assert box["y"] < p["y"] < box["y"] + box["height"]
     if c.is_gnurbs:
         assert _count(img, (0xFF, 0x7F, 0x0E), 50) > 20  # the equivalent NURBS (orange)
 
