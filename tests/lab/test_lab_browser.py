@@ -315,5 +315,22 @@ def test_sigkill_and_restart_restore_the_last_edit(env):
     assert page.locator('#table input[data-i="3"][data-c="x"]').input_value() == "4.5"
 
 
+def test_drag_a_3d_control_point(env):
+    page, lab = env["page"], env["lab"]
+    c0 = _load(env, "fig5_lift")
+    page.wait_for_timeout(200)
+    p = page.evaluate("window.gnurbsLab.controlPointScreen(1)")
+    page.mouse.move(p["x"], p["y"])
+    page.mouse.down()
+    page.mouse.move(p["x"] + 40, p["y"] - 25, steps=5)
+    page.mouse.up()
+    _idle(page)
+    c1 = gnurbs.io.loads(json.dumps(lab.document()))
+    moved = np.flatnonzero(np.any(c1.control_points != c0.control_points, axis=1))
+    assert moved.tolist() == [1]  # that point only, not an orbit of the camera
+    q = page.evaluate("window.gnurbsLab.controlPointScreen(1)")
+    assert abs(q["x"] - p["x"] - 40) < 2 and abs(q["y"] - p["y"] + 25) < 2
+
+
 def test_no_console_errors_at_the_end(env):
     assert env["errors"] == []

@@ -150,6 +150,8 @@ function drawPanels(s: CurveScene): void {
 async function ensure3d(): Promise<View3D> {
   if (!state.view3d) {
     state.view3d = new View3D($("view3d"));
+    state.view3d.onSelect = (i) => { state.selected = i; };
+    state.view3d.onDrag = (i, p, drag) => drags.push({ op: "move_point", args: { index: i, point: p, drag } });
   }
   return state.view3d;
 }

@@ -21,6 +21,7 @@ export class View3D {
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.addEventListener("change", () => this.render());
     this.scene.add(this.group);
+    this.installDrag();
     this.scene.add(new THREE.AmbientLight(0xffffff, 0.7));
     const light = new THREE.DirectionalLight(0xffffff, 0.8);
     light.position.set(3, -2, 5);
@@ -47,7 +48,50 @@ export class View3D {
     this.group.add(l);
   }
 
-  private points(pts: Vec[], color: number, size: number, selected: number | null = null): void {
+  private ctrl: THREE.Mesh[] = [];
+  /** Called with (index, new world point, drag id) while a control point is dragged. */
+  onDrag: (i: number, p: Vec, drag: string) => void = () => {};
+  onSelect: (i: number) => void = () => {};
+  private dragSeq = 0;
+
+  /** Dragging a control point: it moves in the plane through it facing the camera. */
+  private installDrag(): void {
+    const el = this.renderer.domElement;
+    const ray = new THREE.Raycaster();
+    const ndc = (ev: PointerEvent): THREE.Vector2 => {
+      const r = el.getBoundingClientRect();
+      return new THREE.Vector2(((ev.clientX - r.left) / r.width) * 2 - 1, 1 - ((ev.clientY - r.top) / r.height) * 2);
+    };
+    // on the host, capturing: runs before OrbitControls' listener on the canvas and stops it
+    this.host.addEventListener("pointerdown", (ev) => {
+      ray.setFromCamera(ndc(ev), this.camera);
+      const hit = ray.intersectObjects(this.ctrl, false)[0];
+      if (!hit) return;
+      const i = this.ctrl.indexOf(hit.object as THREE.Mesh);
+      this.onSelect(i);
+      ev.stopPropagation();
+      ev.preventDefault();
+      this.controls.enabled = false;
+      const start = (hit.object as THREE.Mesh).position.clone();
+      const normal = this.camera.getWorldDirection(new THREE.Vector3());
+      const plane = new THREE.Plane().setFromNormalAndCoplanarPoint(normal, start);
+      const drag = `3d${++this.dragSeq}`;
+      const move = (e: PointerEvent): void => {
+        ray.setFromCamera(ndc(e), this.camera);
+        const q = ray.ray.intersectPlane(plane, new THREE.Vector3());
+        if (q) this.onDrag(i, [q.x, q.y, q.z], drag);
+      };
+      const up = (): void => {
+        window.removeEventListener("pointermove", move);
+        window.removeEventListener("pointerup", up);
+        this.controls.enabled = true;
+      };
+      window.addEventListener("pointermove", move);
+      window.addEventListener("pointerup", up);
+    }, { capture: true });
+  }
+
+  private points(pts: Vec[], color: number, size: number, selected: number | null = null, pick = false): void {
     pts.forEach((p, i) => {
       const mesh = new THREE.Mesh(
         new THREE.SphereGeometry(i === selected ? size * 1.6 : size, 12, 8),
@@ -55,6 +99,7 @@ export class View3D {
       );
       mesh.position.set(p[0], p[1], p[2] ?? 0);
       this.group.add(mesh);
+      if (pick) this.ctrl.push(mesh);
     });
   }
 
@@ -86,7 +131,8 @@ export class View3D {
     const size = Math.max(1e-3, 0.012 * Math.hypot(hi[0] - lo[0], hi[1] - lo[1], (hi[2] ?? 0) - (lo[2] ?? 0)));
     this.line(s.points, 0x1f77b4);
     if (ov.polygon) this.line(s.control_points, 0x7f7f7f, true);
-    this.points(s.control_points, 0x333333, size, selected);
+    this.ctrl = [];
+    this.points(s.control_points, 0x333333, size * 1.4, selected, true);
     if (ov.equivalent && s.kind === "GNURBS") {
       this.line(s.equivalent.control_points, 0xff7f0e, true);
       this.points(s.equivalent.control_points, 0xff7f0e, size * 0.6);
