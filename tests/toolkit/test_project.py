@@ -174,3 +174,35 @@ def test_inversion() -> None:
         invert_curve(c, [[3.0, 0.0]])
     with pytest.raises(gnurbs.ShapeError, match="points"):
         project_curve(c, np.zeros((3, 3)))
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_never_farther_than_opencascade(seed: int) -> None:
+    """GeomAPI_ProjectPointOnCurve / OnSurf on the same NURBS: never closer than gnurbs."""
+    pytest.importorskip("OCP.OCP.collections")
+    from OCP.GeomAPI import GeomAPI_ProjectPointOnCurve, GeomAPI_ProjectPointOnSurf
+    from OCP.gp import gp_Pnt
+
+    from gnurbs.interop import to_occ
+
+    rng = np.random.default_rng(seed)
+    c = _random_curve(seed)
+    q = rng.normal(size=(40, 3))
+    _, _, d = project_curve(c, q)
+    oc = to_occ(c)
+    d_occ = []
+    for p in q:  # OCC, point by point
+        pr = GeomAPI_ProjectPointOnCurve(gp_Pnt(*map(float, p)), oc)
+        ends = np.linalg.norm(c.evaluate(np.array([0.0, 1.0])) - p, axis=1).min()
+        d_occ.append(min(pr.LowerDistance() if pr.NbPoints() else np.inf, ends))
+    assert np.all(d <= np.array(d_occ) + 1e-12)
+    s = _random_surface(seed)
+    q = np.c_[rng.uniform(0, 2, (40, 2)), rng.normal(size=40) * 0.3]
+    *_, e = project_surface(s, q)
+    os_ = to_occ(s)
+    e_occ = []
+    for p in q:
+        pr = GeomAPI_ProjectPointOnSurf(gp_Pnt(*map(float, p)), os_)
+        e_occ.append(pr.LowerDistance() if pr.NbPoints() else np.inf)
+    assert np.all(e <= np.array(e_occ) + 1e-12)
+    assert np.median(np.abs(e - np.array(e_occ))) < 1e-12
