@@ -189,18 +189,22 @@ function list(xs: number[]): string {
   return xs.map(fmt).join(", ");
 }
 
+let lastInfo = "";
+
 function updateInfo(s: CurveScene): void {
   const e = s.equivalent;
   const w = e.weights === null ? "none" : (e.weights as number[]).map(fmt).join(", ");
-  $("info").innerHTML =
+  const html =
     `<b>${s.kind}</b>, ${s.dim}-D, degree ${s.degree}, ${s.n_ctrl} control points<br>` +
     `knots: [${esc(list(s.knots))}]<br>` +
     `<b>equivalent NURBS</b>: degree ${e.degree}, ${e.control_points.length} control points<br>` +
     `knots: [${esc(list(e.knots))}]<br>weights: [${esc(w)}]`;
+  if (html !== lastInfo) $("info").innerHTML = lastInfo = html;
   const knotsInput = $("knots-input") as HTMLInputElement;
-  if (document.activeElement !== knotsInput) knotsInput.value = s.knots.map(String).join(", ");
+  const knotsText = s.knots.map(String).join(", ");
+  if (document.activeElement !== knotsInput && knotsInput.value !== knotsText) knotsInput.value = knotsText;
   const degreeInput = $("degree-input") as HTMLInputElement;
-  if (document.activeElement !== degreeInput) degreeInput.value = String(s.degree);
+  if (document.activeElement !== degreeInput && degreeInput.value !== String(s.degree)) degreeInput.value = String(s.degree);
   ($("weight-mode") as HTMLSelectElement).value = s.kind === "B-spline" ? "bspline" : s.kind === "NURBS" ? "nurbs" : "gnurbs";
 }
 
@@ -235,7 +239,8 @@ function updateTable(s: CurveScene): void {
     if (k >= 0) val = s.control_points[i][k];
     else if (c === "w") val = (s.weights as number[])[i];
     else val = (s.weights as number[][])[i][["wx", "wy", "wz"].indexOf(c)];
-    input.value = String(val);
+    const text = String(val);
+    if (input.value !== text) input.value = text; // untouched inputs keep their style and layout
   }
   for (const tr of table.querySelectorAll("tbody tr")) {
     tr.classList.toggle("selected", Number((tr as HTMLElement).dataset.i) === state.selected);
