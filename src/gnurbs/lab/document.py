@@ -121,6 +121,11 @@ class Document:
         with self._lock:
             return {"undo": len(self._undo), "redo": len(self._redo), "version": self.version}
 
+    def snapshot(self) -> tuple[Geometry, dict[str, Any]]:
+        """The geometry and :meth:`history` of one consistent moment."""
+        with self._lock:
+            return self.geometry, self.history()
+
     def dumps(self) -> str:
         """The geometry as gnurbs JSON."""
         return _io.dumps(self.geometry)

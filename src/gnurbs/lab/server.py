@@ -153,8 +153,7 @@ class _Lab:
                 self.sockets.discard(ws)
 
     def _scene_reply(self, view: dict[str, Any]) -> dict[str, Any]:
-        with self.doc._lock:
-            geometry, history = self.doc.geometry, self.doc.history()
+        geometry, history = self.doc.snapshot()
         return {"scene": scene(geometry, view=view), **history}
 
     def _op(self, op: str, args: Any, view: Any) -> dict[str, Any]:
