@@ -328,7 +328,11 @@ def test_fuzzed_messages_are_refused_and_change_nothing(lab, channel):
         with client.websocket_connect(f"/ws?token={TOKEN}") as ws:
             for _ in range(n):
                 msg = _fuzzed(rng, doc)
-                ws.send_text(msg if isinstance(msg, str) else msg.decode("latin-1"))
+                text = msg if isinstance(msg, str) else msg.decode("latin-1")
+                if rng.random() < 0.15:  # binary frames too, some not UTF-8
+                    ws.send_bytes(text.encode() + (b"\xff\xfe" if rng.random() < 0.5 else b""))
+                else:
+                    ws.send_text(text)
                 reply = json.loads(ws.receive_text())
                 assert reply.get("ok") is False and reply["error"], (msg, reply)
                 assert reply["status"] in (400, 413)
