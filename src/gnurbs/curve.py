@@ -96,9 +96,13 @@ class Curve:
 
     # -- construction without validation (internal, and pytree unflattening) --
     @classmethod
-    def _make(cls, degree: int, knots: Any, control_points: Any, weights: Any) -> Curve:
+    def _make(
+        cls, degree: int, knots: Any, control_points: Any, weights: Any, *, seams: Any = None
+    ) -> Curve:
         obj = object.__new__(cls)
         _set(obj, degree, knots, control_points, weights)
+        if seams is not None:  # known periodicity (e.g. tied variables of traced geometry)
+            object.__setattr__(obj, "_seam", tuple(seams))
         return obj
 
     @classmethod

@@ -126,9 +126,13 @@ class Surface:
         _set(self, (p, q), (ku, kv), cp, w)
 
     @classmethod
-    def _make(cls, degrees: tuple[int, int], knots: Any, cp: Any, w: Any) -> Surface:
+    def _make(
+        cls, degrees: tuple[int, int], knots: Any, cp: Any, w: Any, *, seams: Any = None
+    ) -> Surface:
         obj = object.__new__(cls)
         _set(obj, degrees, tuple(knots), cp, w)
+        if seams is not None:  # known periodicity (e.g. tied variables of traced geometry)
+            object.__setattr__(obj, "_seam", tuple(seams))
         return obj
 
     @classmethod

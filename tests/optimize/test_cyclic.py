@@ -91,6 +91,17 @@ def test_c0_seam_reads_is_periodic_and_keeps_the_relation():
     assert g.is_periodic and g.seam_continuity == 0
 
 
+def test_traced_unpack_with_free_knots_evaluates_modulo_the_period():
+    # knots free: the traced geometry cannot be inspected, the ties say it stays periodic
+    c = _closed_curve()
+    fr = Freedom(c, {"control_points": True, "weights": True, "knots": True})
+    x = fr.pack(c) + 0.01 * np.random.default_rng(5).normal(size=fr.n_free)
+    traced = jax.jit(lambda xx: fr.unpack(xx).evaluate(jnp.array([0.25 + 3.0, -0.5])))(x)
+    host = fr.unpack_np(x)
+    assert host.is_periodic
+    np.testing.assert_allclose(traced, host.evaluate([0.25, 0.5]), rtol=0, atol=1e-13)
+
+
 def test_gather_matches_autodiff_through_the_ties():
     s = _closed_surface(seed=1)
     fr = Freedom(s, {"control_points": True, "weights": True, "knots": True})

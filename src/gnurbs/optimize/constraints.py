@@ -67,9 +67,10 @@ def _rebuild(template: Any, leaves: tuple[Any, ...]) -> Any:
     from ..surface import Surface
 
     cp, w, *knots = leaves
+    seams = getattr(template, "_seam", None)  # the template's known periodicity, if any
     if isinstance(template, Curve):
-        return Curve._make(template.degree, knots[0], cp, w)
-    return Surface._make(template.degrees, tuple(knots), cp, w)
+        return Curve._make(template.degree, knots[0], cp, w, seams=seams)
+    return Surface._make(template.degrees, tuple(knots), cp, w, seams=seams)
 
 
 _CACHE: OrderedDict[tuple[Any, ...], tuple[Any, ...]] = OrderedDict()

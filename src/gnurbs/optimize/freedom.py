@@ -128,6 +128,13 @@ class Freedom:
         self.period = tuple(
             _period_count(knots[d], self.degrees[d]) if c else 0 for d, c in enumerate(self.cyclic)
         )
+        from ..algorithms.periodic import knot_seam
+
+        # the ties keep the cyclic directions periodic: traced geometry knows it (and wraps u)
+        self.seams = tuple(
+            knot_seam(self.degrees[d], knots[d], cp.shape[d]) if c else None
+            for d, c in enumerate(self.cyclic)
+        )
         master = _master_grid(grid, self.period)
         cm = _tie_mask(_mask(free.get("control_points", False), grid, "control_points"), master)
         self.cp_index, self.cp_copies = _ties(cm, master, dim)
@@ -253,8 +260,9 @@ class Freedom:
 
         cp, w, knots = self._arrays(jnp.asarray(x), jnp)
         if self.is_curve:
-            return Curve._make(self.degrees[0], knots[0], cp, w)
-        return Surface._make((self.degrees[0], self.degrees[1]), tuple(knots), cp, w)
+            return Curve._make(self.degrees[0], knots[0], cp, w, seams=self.seams)
+        degrees = (self.degrees[0], self.degrees[1])
+        return Surface._make(degrees, tuple(knots), cp, w, seams=self.seams)
 
     def unpack_np(self, x: NDArray[np.float64]) -> Any:
         """Geometry with free variables ``x`` as NumPy arrays (no validation)."""
