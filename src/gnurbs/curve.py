@@ -27,7 +27,27 @@ from .algorithms import periodic as _periodic
 from .basis import _basis_derivatives_kernel, _basis_kernel, check_parameters
 from .knots import find_span, validate_degree, validate_knots, wrap_parameters
 
-__all__ = ["Curve"]
+__all__ = ["Curve", "TOOLKIT_METHODS", "toolkit_method"]
+
+#: Implementations of the methods ``Curve.project``, ``Curve.derivative``,
+#: ``Curve.parameter_at_length``, ``Surface.project`` and ``Surface.derivative``:
+#: :mod:`gnurbs.toolkit` (a higher layer, which the core may not import) registers
+#: them when it is imported, as ``import gnurbs`` does.
+TOOLKIT_METHODS: dict[str, Any] = {}
+
+
+def toolkit_method(name: str) -> Any:
+    """The registered implementation of ``name`` (e.g. ``"Curve.project"``).
+
+    >>> toolkit_method("Curve.project").__name__
+    'project_curve'
+    """
+    fn = TOOLKIT_METHODS.get(name)
+    if fn is None:
+        from ._errors import OperationError
+
+        raise OperationError(f"{name} is implemented by gnurbs.toolkit: import gnurbs.toolkit")
+    return fn
 
 
 def _curve_hders(knots: Any, degree: int, h: Any, u: Any, n_derivs: int, xp: Any) -> Any:
@@ -365,6 +385,39 @@ class Curve:
                 break
             prev = value
         return value
+
+    # -- toolkit methods (implemented in gnurbs.toolkit, see TOOLKIT_METHODS) --
+    def project(self, points: ArrayLike) -> tuple[Any, Any, Any]:
+        """Closest points on the curve (global, vectorized; :func:`gnurbs.toolkit.project_curve`).
+
+        Returns ``(u, closest, distance)`` of shapes ``(m,)``, ``(m, dim)``, ``(m,)``.
+
+        >>> import gnurbs
+        >>> gnurbs.line([0, 0], [2, 0]).project([[1.0, 1.0]])[0].tolist()
+        [0.5]
+        """
+        return toolkit_method("Curve.project")(self, points)
+
+    def derivative(self, order: int = 1) -> Curve:
+        """The ``order``-th derivative as an exact curve (:func:`gnurbs.toolkit.derivative_curve`).
+
+        >>> import gnurbs
+        >>> gnurbs.line([0, 0], [2, 0]).derivative().evaluate([0.5]).tolist()
+        [[2.0, 0.0]]
+        """
+        return toolkit_method("Curve.derivative")(self, order)
+
+    def parameter_at_length(self, s: ArrayLike) -> Any:
+        """Parameters at arc lengths ``s`` from the domain start (vectorized).
+
+        :func:`gnurbs.toolkit.parameter_at_length`.
+
+        >>> import gnurbs
+        >>> import numpy as np
+        >>> np.round(gnurbs.line([0, 0], [2, 0]).parameter_at_length([1.0]), 12).tolist()
+        [0.5]
+        """
+        return toolkit_method("Curve.parameter_at_length")(self, s)
 
     # -- exact algorithms (array kernels in gnurbs.algorithms) --
     def _apply(self, fn: Any) -> Curve:

@@ -21,7 +21,15 @@ from ._homogeneous import from_homogeneous, rational_surface_derivatives, to_hom
 from ._validation import as_control_points, as_weights, frozen, is_traced
 from .algorithms import periodic as _periodic
 from .basis import _basis_derivatives_kernel, check_parameters
-from .curve import Curve, _aux_seams, _homogeneous_of, _keep_seams, _owned, _seams_of
+from .curve import (
+    Curve,
+    _aux_seams,
+    _homogeneous_of,
+    _keep_seams,
+    _owned,
+    _seams_of,
+    toolkit_method,
+)
 from .knots import find_span, validate_degree, validate_knots, wrap_parameters
 
 __all__ = ["Surface"]
@@ -335,6 +343,34 @@ class Surface:
         return xp.stack([hm + disc, hm - disc])
 
     # -- iso-parametric curves --
+
+    # -- toolkit methods (implemented in gnurbs.toolkit, see TOOLKIT_METHODS) --
+    def project(self, points: ArrayLike) -> tuple[Any, Any, Any, Any]:
+        """Closest points on the surface (global; :func:`gnurbs.toolkit.project_surface`).
+
+        Returns ``(u, v, closest, distance)`` of shapes ``(m,)``, ``(m,)``,
+        ``(m, dim)``, ``(m,)``.
+
+        >>> import gnurbs
+        >>> s = gnurbs.sphere([0, 0, 0], 1.0)
+        >>> round(float(s.project([[0.0, 0.0, 3.0]])[3][0]), 12)
+        2.0
+        """
+        return toolkit_method("Surface.project")(self, points)
+
+    def derivative(self, u: int = 1, v: int = 0) -> Surface:
+        """The partial ``d^(u+v) S / du^u dv^v`` as an exact surface.
+
+        :func:`gnurbs.toolkit.derivative_surface`.
+
+        >>> import gnurbs
+        >>> s = gnurbs.sphere([0, 0, 0], 1.0)
+        >>> d = s.derivative(0, 1).evaluate([0.3], [0.6]) - s.derivatives([0.3], [0.6], 1)[0, 1]
+        >>> bool(abs(d).max() < 1e-12)
+        True
+        """
+        return toolkit_method("Surface.derivative")(self, u, v)
+
     def isocurve(self, *, u: float | None = None, v: float | None = None) -> Curve:
         """The exact curve ``S(u, .)`` (pass ``u``) or ``S(., v)`` (pass ``v``)."""
         if (u is None) == (v is None):

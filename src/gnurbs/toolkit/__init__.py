@@ -21,6 +21,7 @@ energies and sculpting.
 
 from __future__ import annotations
 
+from ..curve import TOOLKIT_METHODS
 from .approximate import (
     ApproximationResult,
     approximate,
@@ -40,6 +41,17 @@ from .parameterize import (
     periodic_knots_from_breaks,
 )
 from .project import invert_curve, invert_surface, project_curve, project_surface
+
+# the core's delegating methods (Curve.project, ...) find their implementations here
+TOOLKIT_METHODS.update(
+    {
+        "Curve.project": project_curve,
+        "Curve.derivative": derivative_curve,
+        "Curve.parameter_at_length": parameter_at_length,
+        "Surface.project": project_surface,
+        "Surface.derivative": derivative_surface,
+    }
+)
 
 __all__ = [
     "curve_parameters",
