@@ -11,6 +11,7 @@ import sys
 import numpy as np
 import pytest
 
+import gnurbs
 from gnurbs import Curve, Surface, shapes
 from gnurbs import io as gio
 from gnurbs.cli import main
@@ -258,3 +259,34 @@ def test_convert_writes_the_exact_nurbs(tmp_path, capsys):
         [BSpline(k, cp[:, d] * w[:, d], 3)(uu) / BSpline(k, w[:, d], 3)(uu) for d in range(3)], 1
     )
     np.testing.assert_allclose(n.evaluate(u), ref, rtol=0, atol=1e-12)
+
+
+def test_convert_and_info_across_formats(tmp_path, capsys):
+    """gnurbs convert between CAD and mesh formats by extension; gnurbs info on each."""
+    g = gnurbs.lift(
+        gnurbs.quarter_circle(2.0, degree=3, n_spans=4),
+        np.linspace(0, 1, 7),
+        height_weights=np.linspace(1, 3, 7),
+    )
+    src = tmp_path / "g.json"
+    gio.save(g, src)
+    assert main(["convert", str(src), str(tmp_path / "g.step")]) == 0
+    assert "GNURBS -> NURBS" in capsys.readouterr().out
+    assert main(["convert", str(tmp_path / "g.step"), str(tmp_path / "g.3dm")]) == 0
+    capsys.readouterr()
+    assert main(["info", str(tmp_path / "g.3dm"), "--json"]) == 0
+    (item,) = json.loads(capsys.readouterr().out)["items"]
+    assert item["kind"] == "NURBS" and item["degree"] == g.to_nurbs().degree and item["dim"] == 3
+    torus = tmp_path / "torus.json"
+    gio.save(shapes.torus([0.0, 0.0, 0.0], R, r), torus)
+    stl = tmp_path / "torus.stl"
+    assert main(["convert", str(torus), str(stl), "--sag", "0.01", "--max-edge", "0.5"]) == 0
+    capsys.readouterr()
+    assert main(["info", str(stl)]) == 0
+    out = capsys.readouterr().out
+    assert "triangle mesh" in out and "watertight: True" in out
+    assert main(["convert", str(stl), str(tmp_path / "torus.vtu")]) == 0
+    assert main(["convert", str(torus), str(tmp_path / "t.step"), "--sag", "0.1"]) == 1
+    assert "apply to mesh formats only" in capsys.readouterr().err
+    assert main(["info", str(tmp_path / "nothing.dxf")]) == 1
+    assert "unknown file extension" in capsys.readouterr().err

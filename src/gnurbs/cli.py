@@ -174,7 +174,17 @@ def _knot_summary(knots: Any, degree: int) -> str:
     return f"{k.size} knots, {values.size} distinct, {form}: " + ", ".join(parts)
 
 
-def _describe(obj: Curve | Surface) -> dict[str, Any]:
+def _describe(obj: Any) -> dict[str, Any]:
+    from .io.tessellate import Mesh
+
+    if isinstance(obj, Mesh):
+        return {
+            "type": "mesh",
+            "n_vertices": obj.n_vertices,
+            "n_triangles": obj.n_triangles,
+            "watertight": obj.is_watertight,
+            "normals": obj.normals is not None,
+        }
     if isinstance(obj, Curve):
         d: dict[str, Any] = {
             "type": "curve",
@@ -205,7 +215,11 @@ def _describe(obj: Curve | Surface) -> dict[str, Any]:
 
 
 def _add_info(sub: Any) -> None:
-    p = sub.add_parser("info", help="describe the curves and surfaces in a gnurbs JSON file")
+    p = sub.add_parser(
+        "info",
+        help="describe the curves, surfaces or mesh in a file of any format gnurbs reads "
+        "(.json, .step, .iges, .3dm, .stl, .obj, .ply, .vtk, .vtu)",
+    )
     p.add_argument("file", type=Path, metavar="FILE")
     p.add_argument("--json", action="store_true", help="print a JSON object instead of text")
     p.set_defaults(run=_run_info)
@@ -219,6 +233,11 @@ def _run_info(args: argparse.Namespace) -> int:
         return 0
     for i, d in enumerate(described):
         head = f"{args.file}" + (f" [{i}]" if len(items) > 1 else "")
+        if d["type"] == "mesh":
+            print(f"{head}: triangle mesh")
+            print(f"  vertices: {d['n_vertices']}, triangles: {d['n_triangles']}")
+            print(f"  watertight: {d['watertight']}, vertex normals: {d['normals']}")
+            continue
         print(f"{head}: {d['type']} ({d['kind']})")
         if d["type"] == "curve":
             (a, b) = d["domain"]
@@ -325,13 +344,17 @@ def _run_eval(args: argparse.Namespace) -> int:
 def _add_convert(sub: Any) -> None:
     p = sub.add_parser(
         "convert",
-        help="write the exact classic NURBS equivalent of every GNURBS in a file",
-        description="Convert GNURBS curves and surfaces to their exact equivalent classic NURBS "
-        "(Taheri et al., Theorem of Sec. 2.1: degree k * p for k distinct weight columns). "
-        "B-splines and NURBS are copied unchanged.",
+        help="convert between formats (by extension); GNURBS become their exact NURBS",
+        description="Read IN and write OUT, each in the format of its extension (.json, .step, "
+        ".iges, .3dm, .stl, .obj, .ply, .vtk, .vtu; docs/formats.md). GNURBS curves and "
+        "surfaces become their exact equivalent classic NURBS (Taheri et al., Theorem of Sec. "
+        "2.1: degree k * p for k distinct weight columns); B-splines and NURBS are copied "
+        "unchanged. To a mesh format, surfaces are tessellated (--sag, --max-edge).",
     )
     p.add_argument("input", type=Path, metavar="IN")
     p.add_argument("output", type=Path, metavar="OUT")
+    p.add_argument("--sag", type=float, metavar="S", help="mesh output: chord-height tolerance")
+    p.add_argument("--max-edge", type=float, metavar="L", help="mesh output: longest edge")
     p.set_defaults(run=_run_convert)
 
 
@@ -339,9 +362,12 @@ def _run_convert(args: argparse.Namespace) -> int:
     from . import io
 
     items = _load_items(args.input)
-    out = [o.to_nurbs() for o in items]
-    io.save(out[0] if len(out) == 1 else out, args.output)
+    out = [o.to_nurbs() if isinstance(o, Curve | Surface) else o for o in items]
+    io.save(out[0] if len(out) == 1 else out, args.output, sag=args.sag, max_edge=args.max_edge)
     for i, (a, b) in enumerate(zip(items, out, strict=True)):
+        if not isinstance(a, Curve | Surface):
+            print(f"[{i}] {type(a).__name__.lower()}: copied")
+            continue
         da = a.degree if isinstance(a, Curve) else a.degrees
         db = b.degree if isinstance(b, Curve) else b.degrees
         kind = "GNURBS -> NURBS" if a.is_gnurbs else "unchanged"

@@ -37,6 +37,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from .._errors import FormatError
 from . import json as json
 from ._formats import FORMATS, Format, ReadResult, TrimmedFaceWarning, atomic_write, format_for
 from .json import MAX_BYTES, MAX_NUMBERS, SCHEMA_VERSION, dumps, from_document, loads, to_document
@@ -109,7 +110,7 @@ def save(
     """
     fmt = format_for(path)
     if not fmt.mesh and (sag is not None or max_edge is not None):
-        raise TypeError(f"sag and max_edge apply to mesh formats only, not to {fmt.name}")
+        raise FormatError(f"{path}: sag and max_edge apply to mesh formats only, not {fmt.name}")
     if fmt.name == "json":  # atomic too
         return json.save(list(obj) if isinstance(obj, list | tuple) else obj, path)
     items = list(obj) if isinstance(obj, Sequence) else [obj]
