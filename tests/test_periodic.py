@@ -452,3 +452,14 @@ def test_generalized_elevation_by_a_periodic_multiplier_stays_periodic():
     big = gnurbs.Curve(5, e.knots, e.weights[:, None])
     assert np.allclose(big.evaluate(u), w.evaluate(u) * f.evaluate(u), rtol=1e-13)
     assert seam_derivatives_match(e)
+
+
+def test_surface_generalized_elevation_by_a_periodic_multiplier_stays_periodic():
+    s = torus_like(np.random.default_rng(8))
+    f = gnurbs.periodic_curve(
+        1, np.random.default_rng(9).uniform(0.5, 2, (4, 1)), knots=[0, 2, 3, 5, 7]
+    )
+    e = s.elevate_degree(1, 0, multiplier_u=f)
+    u, v = np.linspace(-3, 10, 7), np.linspace(0, 1, 5)
+    assert e.degrees == (4, 2) and e.is_periodic == (True, False) and e.seam_continuity[0] == 0
+    assert np.allclose(e.evaluate_grid(u, v), s.evaluate_grid(u, v), rtol=0, atol=1e-12)

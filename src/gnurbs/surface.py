@@ -497,7 +497,8 @@ class Surface:
         ``multiplier_u`` / ``multiplier_v`` (scalar curves of degree ``u`` / ``v``
         on that direction's domain) select the generalized order elevation of
         Taheri et al. Sec. 3 in that direction, as in :meth:`Curve.elevate_degree`:
-        every homogeneous coefficient is multiplied by ``f(u)`` (or ``f(v)``).
+        every homogeneous coefficient is multiplied by ``f(u)`` (or ``f(v)``). A
+        periodic direction stays periodic with a periodic multiplier.
         """
         from .algorithms import degree as _degree
         from .algorithms.generalized import elevate_with_multiplier
@@ -512,9 +513,23 @@ class Surface:
                 if k == 0:
                     h = np.concatenate([h, np.ones(h.shape[:-1] + (1,))], axis=-1)
                     k = 1
-                d, kn, h2 = elevate_with_multiplier(
-                    s.degrees[axis], np.asarray(s.knots[axis]), h, int(t), fk, fc, axis=axis
-                )
+                seam, seam_f = s._seams()[axis], mult._host_seam()
+                if seam is not None and seam_f is not None:  # periodic times periodic
+                    d, kn, h2 = _periodic.elevate_with_multiplier(
+                        s.degrees[axis],
+                        np.asarray(s.knots[axis]),
+                        h,
+                        int(t),
+                        fk,
+                        fc,
+                        seam,
+                        seam_f,
+                        axis=axis,
+                    )
+                else:
+                    d, kn, h2 = elevate_with_multiplier(
+                        s.degrees[axis], np.asarray(s.knots[axis]), h, int(t), fk, fc, axis=axis
+                    )
                 degs, kns = list(s.degrees), list(s.knots)
                 degs[axis], kns[axis] = d, kn
                 s = Surface._from_homogeneous((degs[0], degs[1]), tuple(kns), h2, s.dim, k)
