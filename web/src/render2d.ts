@@ -70,6 +70,13 @@ function labels(s: CurveScene, v: Viewport, mode: Overlays["labels"]): string {
     if (mode === "blossoms") t = `P(${s.blossoms[i].map(fmt).join(",")})`;
     out += `<text class="label" x="${f(x + 8)}" y="${f(y - 8)}">${esc(t)}</text>`;
   });
+  if (mode === "weights" && s.kind === "GNURBS") {
+    // the equivalent NURBS's own weights beside its control points (orange squares)
+    s.equivalent.control_points.forEach((p, i) => {
+      const [x, y] = toScreen(v, p);
+      out += `<text class="label label-eq" x="${f(x + 6)}" y="${f(y + 14)}">${esc(weightText(s.equivalent.weights, i))}</text>`;
+    });
+  }
   return out;
 }
 

@@ -54,6 +54,8 @@ test("the main view draws the curve, one circle per control point, the selection
   });
   assert.ok(!noEq.includes("polygon-eq"));
   assert.ok(noEq.includes("w1=(2, 1)"));
+  assert.equal((noEq.match(/class="label label-eq"/g) ?? []).length, 3); // the equivalent's weights
+  assert.ok(noEq.includes('class="label label-eq" x="126" y="34">2<'));
   assert.ok(noEq.includes('class="hull"') && noEq.includes('class="hull-eq"'));
   const boxes = renderMain(scene, v, { overlays: { ...defaultOverlays, bbox: true }, selected: null, pending: [] });
   assert.equal((boxes.match(/class="span-box"/g) ?? []).length, 2);
