@@ -43,19 +43,10 @@ def _surface_hders(
     sv = find_span(knots_v, q, v, xp=xp)
     nu = _basis_derivatives_kernel(knots_u, p, u, su, n, xp)  # (n+1, m, p+1)
     nv = _basis_derivatives_kernel(knots_v, q, v, sv, n, xp)  # (n+1, m, q+1)
-    rows = []
-    for a in range(n + 1):
-        row = []
-        for b in range(n + 1):
-            acc = 0.0
-            for i in range(p + 1):
-                inner = 0.0
-                for j in range(q + 1):
-                    inner = inner + nv[b, :, j, None] * h[su - p + i, sv - q + j]
-                acc = acc + nu[a, :, i, None] * inner
-            row.append(acc)
-        rows.append(xp.stack(row))
-    return xp.stack(rows)
+    iu = (su - p)[:, None] + xp.arange(p + 1)
+    iv = (sv - q)[:, None] + xp.arange(q + 1)
+    patch = h[iu[:, :, None], iv[:, None, :]]  # one gather: (m, p+1, q+1, c)
+    return xp.einsum("ami,bmj,mijc->abmc", nu, nv, patch)
 
 
 def _grid_hders(knots_u: Any, knots_v: Any, p: int, q: int, h: Any, u: Any, v: Any, n: int, xp):

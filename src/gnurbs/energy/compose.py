@@ -41,11 +41,13 @@ from collections.abc import Callable
 from typing import Any
 
 import jax
+import jax.numpy as jnp
 import numpy as np
 
 from .._config import require_x64
 from .._errors import ParameterError
 from .._validation import is_traced
+from .staging import Term, option_key, program
 
 __all__ = ["Functional", "Primitive", "register"]
 
@@ -54,6 +56,11 @@ def _to_float(x: Any) -> Any:
     if is_traced(x):
         return x
     return float(np.asarray(x))
+
+
+def _opaque(fn: Callable[[Any], Any]) -> Term:
+    # a user function: only the same object is known to compute the same thing
+    return Term(("fn", id(fn), fn), lambda g, _p, fn=fn: fn(g), ())
 
 
 class Functional:
@@ -65,34 +72,67 @@ class Functional:
         ``fn(geometry) -> scalar``, written with ``jax.numpy``.
     name : str
         Used in ``repr``.
+
+    Notes
+    -----
+    A functional is a linear combination ``sum_i c_i T_i`` of terms. Host calls
+    (:meth:`__call__` and :meth:`value_and_grad` on concrete geometries) are
+    compiled in stages (:mod:`gnurbs.energy.staging`) and cached by the terms'
+    structure and the geometry's shapes, with the coefficients as arguments: a
+    functional rebuilt from the same built-ins and options, or with other
+    coefficients, reuses the compiled code. Terms made from an arbitrary
+    ``fn`` are identified by the function object.
     """
 
-    def __init__(self, fn: Callable[[Any], Any], *, name: str = "functional") -> None:
+    def __init__(
+        self,
+        fn: Callable[[Any], Any],
+        *,
+        name: str = "functional",
+        terms: tuple[tuple[float, Term], ...] | None = None,
+    ) -> None:
         self._fn = fn
         self.name = name
-        self._jitted: Any = None
-        self._vg: Any = None
+        self._terms: tuple[tuple[float, Term], ...] = (
+            ((1.0, _opaque(fn)),) if terms is None else terms
+        )
+
+    @classmethod
+    def _from_terms(cls, terms: tuple[tuple[float, Term], ...], name: str) -> Functional:
+        def fn(geometry: Any) -> Any:
+            total: Any = 0.0
+            for c, t in terms:
+                total = total + c * t.fn(geometry, t.params)
+            return total
+
+        return cls(fn, name=name, terms=terms)
+
+    def _program(self, geometry: Any) -> tuple[Any, Any, tuple[Term, ...], Any]:
+        terms = tuple(t for _, t in self._terms)
+        coefs = jnp.asarray([c for c, _ in self._terms], dtype=jnp.float64)
+        leaves = jax.tree_util.tree_leaves(geometry)
+        return program(terms, geometry), leaves, terms, coefs
 
     def __call__(self, geometry: Any) -> Any:
         """Value at ``geometry`` (a float on the host, traced inside JAX transformations)."""
         require_x64()  # every energy traces: never silently float32
         if _traced_geometry(geometry):
             return self._fn(geometry)
-        if self._jitted is None:
-            self._jitted = jax.jit(self._fn)
-        return _to_float(self._jitted(geometry))
+        prog, leaves, terms, coefs = self._program(geometry)
+        return _to_float(prog.value(leaves, coefs, terms))
 
     def value_and_grad(self, geometry: Any) -> tuple[Any, Any]:
         """``(value, gradient)``; the gradient is geometry-shaped (knots included).
 
-        Compiled with ``jax.jit`` on first use (and again for new shapes).
+        Compiled on first use for each structure of functional and geometry
+        (staged, cached by structure: see the class notes).
         """
         require_x64()
         if _traced_geometry(geometry):
             return jax.value_and_grad(self._fn)(geometry)
-        if self._vg is None:
-            self._vg = jax.jit(jax.value_and_grad(self._fn))
-        return self._vg(geometry)
+        prog, leaves, terms, coefs = self._program(geometry)
+        value, grads = prog.value_and_grad(leaves, coefs, terms)
+        return value, jax.tree_util.tree_unflatten(prog.treedef, grads)
 
     def __repr__(self) -> str:
         return f"Functional({self.name})"
@@ -103,16 +143,19 @@ class Functional:
             return self  # sum() starts from 0
         if not isinstance(other, Functional):
             return NotImplemented
-        f, g = self._fn, other._fn
-        return Functional(lambda x: f(x) + g(x), name=f"{self.name} + {other.name}")
+        return Functional._from_terms(self._terms + other._terms, f"{self.name} + {other.name}")
 
     __radd__ = __add__
 
     def __mul__(self, scale: Any) -> Functional:
         if isinstance(scale, Functional) or not np.ndim(scale) == 0:
             return NotImplemented
-        f = self._fn
-        return Functional(lambda x: scale * f(x), name=f"{scale!r} * ({self.name})")
+        if is_traced(scale):
+            f = self._fn
+            return Functional(lambda x: scale * f(x), name=f"scaled ({self.name})")
+        c = float(scale)
+        terms = tuple((c * a, t) for a, t in self._terms)
+        return Functional._from_terms(terms, f"{scale!r} * ({self.name})")
 
     __rmul__ = __mul__
 
@@ -132,34 +175,37 @@ def _traced_geometry(geometry: Any) -> bool:
     return is_traced(*jax.tree_util.tree_leaves(geometry))
 
 
+def _primitive_term(impl: Callable[..., Any], name: str, options: dict[str, Any]) -> Term:
+    okey = option_key(options)
+    fn = functools.partial(impl, **options)
+    if okey is None:
+        return _opaque(fn)
+    key = ("primitive", impl, okey)  # impl: a module-level function (or a registered one)
+    return Term(key, lambda g, _p, fn=fn: fn(g), ())
+
+
 class Primitive(Functional):
     """A built-in functional with keyword options.
 
     ``primitive(geometry, **options)`` evaluates ``impl(geometry, **options)``;
     options are the keyword-only parameters of ``impl`` (its signature is
     shown by ``help``). ``primitive.using(**options)`` returns the functional
-    with those options fixed. Host calls are jit-compiled and cached per
-    option set.
+    with those options fixed. Host calls are compiled and cached by the
+    options' values (not by object identity).
     """
 
     def __init__(self, impl: Callable[..., Any], *, name: str) -> None:
-        super().__init__(impl, name=name)
+        super().__init__(impl, name=name, terms=((1.0, _primitive_term(impl, name, {})),))
         self._impl = impl
-        self._cache: dict[Any, Any] = {}
         functools.update_wrapper(self, impl)
 
     def __call__(self, geometry: Any, /, **options: Any) -> Any:
         require_x64()
         if _traced_geometry(geometry):
             return self._impl(geometry, **options)
-        key = tuple(sorted(options.items()))
-        try:
-            fn = self._cache.get(key)
-        except TypeError:  # unhashable option: evaluate without caching
-            return _to_float(jax.jit(functools.partial(self._impl, **options))(geometry))
-        if fn is None:
-            fn = self._cache[key] = jax.jit(functools.partial(self._impl, **options))
-        return _to_float(fn(geometry))
+        if not options:
+            return super().__call__(geometry)
+        return self.using(**options)(geometry)
 
     def using(self, **options: Any) -> Functional:
         """The functional with ``options`` fixed (checked now against the signature)."""
@@ -173,7 +219,12 @@ class Primitive(Functional):
                     f"{[p for p in params if params[p].kind.name == 'KEYWORD_ONLY']}"
                 )
         opts = ", ".join(f"{k}={v!r}" for k, v in options.items())
-        return Functional(functools.partial(self._impl, **options), name=f"{self.name}({opts})")
+        term = _primitive_term(self._impl, self.name, options)
+        return Functional(
+            functools.partial(self._impl, **options),
+            name=f"{self.name}({opts})",
+            terms=((1.0, term),),
+        )
 
     def __repr__(self) -> str:
         return f"Primitive({self.name})"

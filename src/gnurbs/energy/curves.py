@@ -21,6 +21,7 @@ from .._errors import OperationError, ParameterError
 from .compose import Primitive
 from .elements import CurveSamples, curve_samples
 from .quadrature import Rule, as_rule
+from .staging import integral, rule_key
 
 __all__ = [
     "integrate_curve",
@@ -107,20 +108,28 @@ def integrate_curve(
     """
     _check(curve, measure)
     n = max(n_derivs, 1 if measure == "arc_length" else 0)
-    s = curve_samples(curve, as_rule(rule, n_gauss), n)
-    f = integrand(s)
-    if measure == "arc_length":
-        f = f * speed(s.ders)
-    return jnp.sum(s.weights * f)
+    r = as_rule(rule, n_gauss)
+
+    def total(s: CurveSamples) -> Any:
+        f = integrand(s)
+        if measure == "arc_length":
+            f = f * speed(s.ders)
+        return jnp.sum(s.weights * f)
+
+    return integral(curve, ("curve", n, rule_key(r)), lambda g: curve_samples(g, r, n), total)
 
 
 def _rate(curve: Any, q: Callable[[Any], Any], m: int, measure: str, n_gauss: int, rule: Any):
     """``int (dq/du)^2 du`` or ``int (dq/ds)^2 ds`` for ``q`` a function of ``ders[:m]``."""
     _check(curve, measure)
-    s = curve_samples(curve, as_rule(rule, n_gauss), m)
-    dq = along(q, s.ders, m)
-    f = dq**2 if measure == "parameter" else safe_div(dq**2, speed(s.ders))
-    return jnp.sum(s.weights * f)
+    r = as_rule(rule, n_gauss)
+
+    def total(s: CurveSamples) -> Any:
+        dq = along(q, s.ders, m)
+        f = dq**2 if measure == "parameter" else safe_div(dq**2, speed(s.ders))
+        return jnp.sum(s.weights * f)
+
+    return integral(curve, ("curve", m, rule_key(r)), lambda g: curve_samples(g, r, m), total)
 
 
 def _arc_derivative(d: Any, order: int) -> Any:

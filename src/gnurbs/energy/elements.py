@@ -32,7 +32,6 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._homogeneous import rational_derivatives, to_homogeneous
-from ..basis import _basis_kernel
 from .quadrature import Rule
 
 __all__ = [
@@ -90,6 +89,56 @@ def _spans(degree: int, n_ctrl: int) -> NDArray[np.intp]:
     return np.arange(degree, n_ctrl, dtype=np.intp)
 
 
+def _offsets(degree: int) -> NDArray[np.intp]:
+    """Knot offsets ``t_{s+o}`` a span ``s`` reads: ``o = 1 - p .. p`` (and always 0, 1)."""
+    return np.arange(min(1 - degree, 0), max(degree, 1) + 1, dtype=np.intp)
+
+
+def _windows(degree: int, knots: Any) -> tuple[Any, int]:
+    """Knots ``t_{s+o}`` of every span ``s``, one gather: shape ``(n_el, n_offsets)``.
+
+    Returns the windows and the column of offset 0 (``t_s``).
+    """
+    n_ctrl = knots.shape[0] - degree - 1
+    off = _offsets(degree)
+    return knots[_spans(degree, n_ctrl)[:, None] + off[None, :]], int(-off[0])
+
+
+def _local_basis(win: Any, zero: int, degree: int, u: Any, xp: Any) -> Any:
+    """``N_{s-p+j,p}(u)`` for ``j = 0..p`` on each window's span (P&T A2.2, span given).
+
+    ``win`` has shape ``(n_el, n_offsets)`` (:func:`_windows`), ``u`` shape
+    ``(n_el, m)``; returns shape ``(n_el, m, p + 1)``.
+    """
+    p = degree
+    col = lambda o: win[:, zero + o, None]  # noqa: E731  t_{s+o}, shape (n_el, 1)
+    left: list[Any] = [None] + [u - col(1 - j) for j in range(1, p + 1)]
+    right: list[Any] = [None] + [col(j) - u for j in range(1, p + 1)]
+    n = [xp.ones_like(u)]
+    for j in range(1, p + 1):
+        saved = xp.zeros_like(u)
+        new = []
+        for r in range(j):
+            den = right[r + 1] + left[j - r]
+            nz = den != 0
+            temp = xp.where(nz, n[r] / xp.where(nz, den, 1.0), 0.0)
+            new.append(saved + right[r + 1] * temp)
+            saved = left[j - r] * temp
+        new.append(saved)
+        n = new
+    return xp.stack(n, axis=-1)
+
+
+def _extraction(degree: int, win: Any, zero: int, xp: Any) -> Any:
+    p = degree
+    a = win[:, zero]
+    length = win[:, zero + 1] - a
+    x, vinv = _interpolation(p)
+    u = a[:, None] + length[:, None] * xp.asarray(x)[None, :]
+    values = _local_basis(win, zero, p, u, xp)  # (n_el, p + 1 nodes, p + 1)
+    return xp.einsum("ij,ejk->eik", xp.asarray(vinv), values)
+
+
 def extraction_matrices(degree: int, knots: Any, *, xp: Any = jnp) -> Any:
     """Extraction matrices ``M_e`` of all spans (Xie & Qin eq. 7), differentiable in ``knots``.
 
@@ -108,15 +157,8 @@ def extraction_matrices(degree: int, knots: Any, *, xp: Any = jnp) -> Any:
     >>> (np.round(m[0], 12) + 0.0).tolist()
     [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.5, 0.5]]
     """
-    p = degree
-    n_ctrl = knots.shape[0] - p - 1
-    spans = _spans(p, n_ctrl)
-    a = knots[spans]
-    length = knots[spans + 1] - a
-    x, vinv = _interpolation(p)
-    u = a[:, None] + length[:, None] * xp.asarray(x)[None, :]
-    values = _basis_kernel(knots, p, u, spans[:, None], xp)  # (n_el, p + 1 nodes, p + 1)
-    return xp.einsum("ij,ejk->eik", xp.asarray(vinv), values)
+    win, zero = _windows(degree, knots)
+    return _extraction(degree, win, zero, xp)
 
 
 def bezier_elements(geometry: Any) -> Any:
@@ -203,16 +245,65 @@ class SurfaceSamples(NamedTuple):
     weights: Any
 
 
-def _span_data(degree: int, knots: Any, rule: Rule) -> tuple[Any, Any, Any, Any]:
-    n_ctrl = knots.shape[0] - degree - 1
-    spans = _spans(degree, n_ctrl)
-    a = knots[spans]
-    length = knots[spans + 1] - a
+class _Direction(NamedTuple):
+    """One parametric direction sampled at a rule's nodes on every span."""
+
+    basis: Any  # (n_derivs + 1, n_el, n_pts, n_ctrl): d^a N_I / du^a at the nodes
+    live: Any  # (n_el,): span of positive length
+    u: Any  # (n_el, n_pts): parameters of the nodes
+    weights: Any  # (n_el, n_pts): L_e w_g, 0 on dead spans
+
+
+@lru_cache(maxsize=64)
+def _scatter(degree: int, n_ctrl: int) -> NDArray[np.float64]:
+    """One-hot ``S[e, k, I] = [I == e + k]``: local basis index ``k`` of span ``e`` to ``I``."""
+    n_el = n_ctrl - degree
+    out = np.zeros((n_el, degree + 1, n_ctrl))
+    e, k = np.meshgrid(np.arange(n_el), np.arange(degree + 1), indexing="ij")
+    out[e, k, e + k] = 1.0
+    out.setflags(write=False)
+    return out
+
+
+def _direction(degree: int, knots: Any, rule: Rule, n_derivs: int) -> _Direction:
+    """Dense basis derivatives at the nodes of every span (Xie & Qin eq. 7, Sec. 5.1).
+
+    On span ``e`` the basis functions are ``B M_e`` (Bernstein polynomials of
+    the extraction matrix, :func:`extraction_matrices`) and ``d^a/du^a =
+    L_e^-a d^a/dx^a``; the local rows are scattered into a dense
+    ``(n_el, n_pts, n_ctrl)`` matrix per order by a constant one-hot tensor, so
+    the samples are plain matrix products of the control net (no gather of
+    control points, and a traced graph of fixed size whatever the number of
+    spans).
+    """
+    p = degree
+    n_ctrl = knots.shape[0] - p - 1
+    win, zero = _windows(p, knots)
+    a = win[:, zero]
+    length = win[:, zero + 1] - a
     live = length > 0
     inv = jnp.where(live, 1.0 / jnp.where(live, length, 1.0), 1.0)
     u = a[:, None] + length[:, None] * jnp.asarray(rule.nodes)[None, :]
     w = jnp.where(live, length, 0.0)[:, None] * jnp.asarray(rule.weights)[None, :]
-    return live, inv, u, w
+    table = jnp.asarray(bernstein_table(p, rule.nodes, n_derivs))  # (n+1, g, i)
+    scale = inv[None, :] ** jnp.arange(n_derivs + 1, dtype=np.float64)[:, None]  # (n+1, n_el)
+    local = jnp.einsum("agi,eik,ae->aegk", table, _extraction(p, win, zero, jnp), scale)
+    dense = jnp.einsum("aegk,ekI->aegI", local, jnp.asarray(_scatter(p, n_ctrl)))
+    return _Direction(dense, live, u, w)
+
+
+def _standin_table(
+    tables: tuple[NDArray[np.float64], ...], dim: int, k: int
+) -> NDArray[np.float64]:
+    """Homogeneous derivatives of :func:`_standin` at the nodes, component axis first.
+
+    ``tables[i]`` has shape ``(n + 1, n_pts_i, degree_i + 1)``; the result has
+    shape ``(n + 1,) * len(tables) + (dim + k,) + (n_pts_i, ...)``.
+    """
+    q = _standin(tuple(t.shape[2] for t in tables), dim, k)
+    if len(tables) == 1:
+        return np.einsum("agi,ic->acg", tables[0], q)
+    return np.einsum("agi,bhj,ijc->abcgh", tables[0], tables[1], q)
 
 
 def curve_samples(curve: Any, rule: Rule, n_derivs: int) -> CurveSamples:
@@ -221,65 +312,110 @@ def curve_samples(curve: Any, rule: Rule, n_derivs: int) -> CurveSamples:
     Differentiable (JAX) in control points, weights and knots.
     """
     p = curve.degree
-    knots = jnp.asarray(curve.knots)
     h = _homogeneous(curve)
     dim, k = curve.dim, curve.n_weight_columns
-    q = jnp.einsum("eij,ejc->eic", extraction_matrices(p, knots), h[_gather(p, h.shape[0])])
-    live, inv, u, w = _span_data(p, knots, rule)
-    q = jnp.where(live[:, None, None], q, jnp.asarray(_standin((p + 1,), dim, k))[None])
-    table = jnp.asarray(bernstein_table(p, rule.nodes, n_derivs))
-    scale = inv[None, :] ** jnp.arange(n_derivs + 1, dtype=np.float64)[:, None]  # (n+1, n_el)
-    hd = jnp.einsum("kgi,eic->kegc", table, q) * scale[:, :, None, None]
-    return CurveSamples(rational_derivatives(hd, dim, k, jnp), u, w)
+    d = _direction(p, jnp.asarray(curve.knots), rule, n_derivs)
+    hd = jnp.einsum("aegI,Ic->aegc", d.basis, h)
+    standin = _standin_table((bernstein_table(p, rule.nodes, n_derivs),), dim, k)
+    hd = jnp.where(d.live[None, :, None, None], hd, np.moveaxis(standin, 1, -1)[:, None])
+    return CurveSamples(rational_derivatives(hd, dim, k, jnp), d.u, d.weights)
 
 
-def _rational_triangle(hd: dict[tuple[int, int], Any], dim: int, k: int, n: int) -> Any:
+def _rational_triangle(hd: Any, dim: int, k: int, n: int) -> list[list[Any]]:
     """Cartesian partials ``d^(a+b) S`` for ``a + b <= n`` from homogeneous ones (P&T A4.4).
 
-    Returns shape ``(n + 1, n + 1, ..., dim)``; entries with ``a + b > n`` are zero.
+    ``hd`` has shape ``(n + 1, n + 1, dim + k, n_points)``; returns nested lists
+    ``d[a][b]``, a tuple of ``dim`` arrays of shape ``(n_points,)`` (one per
+    coordinate) for ``a + b <= n`` and ``None`` above.
     """
     skl: dict[tuple[int, int], Any] = {}
+    w = [[[hd[a, b, dim + c] for c in range(k)] for b in range(n + 1)] for a in range(n + 1)]
+    inv = [1.0 / x for x in w[0][0]] if k else []
     for a in range(n + 1):
         for b in range(n + 1 - a):
-            h = hd[a, b]
-            if k == 0:
-                skl[a, b] = h
-                continue
-            v = h[..., :dim]
-            for i in range(a + 1):
-                for j in range(b + 1):
-                    if i or j:
-                        v = v - comb(a, i) * comb(b, j) * hd[i, j][..., dim:] * skl[a - i, b - j]
-            skl[a, b] = v / hd[0, 0][..., dim:]
-    zero = jnp.zeros_like(skl[0, 0])
-    return jnp.stack(
-        [jnp.stack([skl.get((a, b), zero) for b in range(n + 1)]) for a in range(n + 1)]
+            out = []
+            for c in range(dim):
+                v = hd[a, b, c]
+                if k:
+                    wc = c if k > 1 else 0
+                    for i in range(a + 1):
+                        for j in range(b + 1):
+                            if i or j:
+                                v = v - comb(a, i) * comb(b, j) * w[i][j][wc] * skl[a - i, b - j][c]
+                    v = v * inv[wc]
+                out.append(v)
+            skl[a, b] = tuple(out)
+    return [[skl.get((a, b)) for b in range(n + 1)] for a in range(n + 1)]
+
+
+class _SurfaceData(NamedTuple):
+    """Samples at flattened points, one array per coordinate.
+
+    ``ders[a][b]`` (``a + b <= n``) is a tuple of ``dim`` arrays of shape
+    ``(n_points,)``, ``weights`` has shape ``(n_points,)`` with ``n_points = eu
+    * ev * gu * gv`` in the order of ``shape = (eu, ev, gu, gv)``; ``u``, ``v``
+    as in :class:`SurfaceSamples`.
+    """
+
+    ders: list[list[Any]]
+    u: Any
+    v: Any
+    weights: Any
+    shape: tuple[int, ...]
+
+
+def surface_data(surface: Any, rule_u: Rule, rule_v: Rule, n_derivs: int) -> _SurfaceData:
+    """Partials at the tensor nodes of every patch, one array per coordinate (Xie & Qin eq. 8).
+
+    The homogeneous partials are ``sum_IJ Nu^(a)[x, g, I] Nv^(b)[y, h, J] H[I, J]``
+    (two matrix products with the dense per-direction bases of
+    :func:`_direction`); patches of zero parameter area get the fixed regular
+    :func:`_standin` element (double ``where``: their weight is 0 and so are
+    their gradients). Coordinates are kept as separate arrays: the functionals
+    then compile to few, purely elementwise kernels.
+    """
+    (p, q), (ku, kv) = surface.degrees, surface.knots
+    dim, k = surface.dim, surface.n_weight_columns
+    du = _direction(p, jnp.asarray(ku), rule_u, n_derivs)
+    dv = _direction(q, jnp.asarray(kv), rule_v, n_derivs)
+    h = _homogeneous(surface)
+    t = jnp.einsum("byhJ,IJc->bcIyh", dv.basis, h)
+    hd = jnp.einsum("axgI,bcIyh->abcxygh", du.basis, t)
+    live = du.live[:, None, None, None] & dv.live[None, :, None, None]
+    tu = bernstein_table(p, rule_u.nodes, n_derivs)
+    tv = bernstein_table(q, rule_v.nodes, n_derivs)
+    standin = _standin_table((tu, tv), dim, k)[:, :, :, None, None]
+    hd = jnp.where(live, hd, standin)
+    shape = hd.shape[3:]  # (eu, ev, gu, gv)
+    hd = hd.reshape(hd.shape[:3] + (-1,))
+    ders = _rational_triangle(hd, dim, k, n_derivs)
+    weights = du.weights[:, None, :, None] * dv.weights[None, :, None, :]
+    return _SurfaceData(
+        ders, du.u[:, None, :, None], dv.u[None, :, None, :], weights.reshape(-1), shape
     )
+
+
+def stack_partials(ders: list[list[Any]], shape: tuple[int, ...]) -> Any:
+    """The nested per-coordinate partials as one array ``(n + 1, n + 1, *shape, dim)``."""
+    n = len(ders) - 1
+    dim = len(ders[0][0])
+    zero = jnp.zeros(shape + (dim,), dtype=ders[0][0][0].dtype)
+    rows = []
+    for a in range(n + 1):
+        row = []
+        for b in range(n + 1):
+            d = ders[a][b]
+            row.append(zero if d is None else jnp.stack(d, axis=-1).reshape(shape + (dim,)))
+        rows.append(jnp.stack(row))
+    return jnp.stack(rows)
 
 
 def surface_samples(surface: Any, rule_u: Rule, rule_v: Rule, n_derivs: int) -> SurfaceSamples:
     """Partial derivatives up to total order ``n_derivs`` per direction on every patch (eq. 8).
 
     Differentiable (JAX) in control points, weights and both knot vectors.
+    ``ders`` has the component axis last (:class:`SurfaceSamples`); the
+    built-in functionals read :func:`surface_data` (one array per coordinate).
     """
-    (p, q_deg), (ku, kv) = surface.degrees, surface.knots
-    ku, kv = jnp.asarray(ku), jnp.asarray(kv)
-    dim, k = surface.dim, surface.n_weight_columns
-    qc = bezier_elements(surface)
-    live_u, inv_u, u, wu = _span_data(p, ku, rule_u)
-    live_v, inv_v, v, wv = _span_data(q_deg, kv, rule_v)
-    live = live_u[:, None] & live_v[None, :]
-    standin = jnp.asarray(_standin((p + 1, q_deg + 1), dim, k))
-    qc = jnp.where(live[:, :, None, None, None], qc, standin[None, None])
-    tu = jnp.asarray(bernstein_table(p, rule_u.nodes, n_derivs))
-    tv = jnp.asarray(bernstein_table(q_deg, rule_v.nodes, n_derivs))
-    hd: dict[tuple[int, int], Any] = {}
-    for a in range(n_derivs + 1):
-        # contract u first: (eu, ev, gu, q+1, c)
-        r = jnp.einsum("gi,xyijc->xygjc", tu[a], qc) * (inv_u**a)[:, None, None, None, None]
-        for b in range(n_derivs + 1 - a):
-            s = jnp.einsum("hj,xygjc->xyghc", tv[b], r)
-            hd[a, b] = s * (inv_v**b)[None, :, None, None, None]
-    ders = _rational_triangle(hd, dim, k, n_derivs)
-    weights = wu[:, None, :, None] * wv[None, :, None, :]
-    return SurfaceSamples(ders, u[:, None, :, None], v[None, :, None, :], weights)
+    s = surface_data(surface, rule_u, rule_v, n_derivs)
+    return SurfaceSamples(stack_partials(s.ders, s.shape), s.u, s.v, s.weights.reshape(s.shape))

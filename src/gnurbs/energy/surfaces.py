@@ -25,9 +25,10 @@ import numpy as np
 from .._errors import OperationError, ParameterError
 from .._validation import is_traced
 from .compose import Primitive
-from .curves import dot, safe_div, safe_sqrt
-from .elements import SurfaceSamples, surface_samples
+from .curves import safe_div, safe_sqrt
+from .elements import SurfaceSamples, surface_data, surface_samples
 from .quadrature import Rule, as_rule
+from .staging import integral, rule_key
 
 __all__ = [
     "integrate_surface",
@@ -55,53 +56,110 @@ def _need_3d(surface: Any) -> None:
         raise OperationError(f"surface curvature needs dim == 3: dim={surface.dim}")
 
 
+def _dot(a: Any, b: Any) -> Any:
+    """Dot product of vectors given as tuples of coordinate arrays."""
+    out = a[0] * b[0]
+    for c in range(1, len(a)):
+        out = out + a[c] * b[c]
+    return out
+
+
+def _cross(a: Any, b: Any) -> tuple[Any, Any, Any]:
+    """Cross product of 3-vectors given as tuples of coordinate arrays."""
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def _split(d: Any) -> list[list[Any]]:
+    """Component-last partials ``d[a, b, ..., dim]`` as nested lists of coordinate tuples."""
+    d = jnp.asarray(d)
+    return [
+        [tuple(d[a, b, ..., c] for c in range(d.shape[-1])) for b in range(d.shape[1])]
+        for a in range(d.shape[0])
+    ]
+
+
+def _forms(su: Any, sv: Any, suu: Any, suv: Any, svv: Any) -> tuple[Any, ...]:
+    """``(E, F, G, L', M', N', W^2)`` with the unnormalized normal ``S_u x S_v``.
+
+    ``L = L' / W`` etc. with ``W = |S_u x S_v|`` and ``W^2 = E G - F^2``.
+    """
+    e, f, g = _dot(su, su), _dot(su, sv), _dot(sv, sv)
+    n = _cross(su, sv)
+    return e, f, g, _dot(suu, n), _dot(suv, n), _dot(svv, n), e * g - f * f
+
+
 def fundamental_forms(d: Any) -> tuple[Any, Any, Any, Any, Any, Any]:
     """``(E, F, G, L, M, N)`` from partial derivatives ``d[a, b]`` (``a + b <= 2``).
 
-    ``L, M, N`` are taken with respect to the unit normal ``S_u x S_v / |S_u x S_v|``.
+    ``d`` has shape ``(>= 3, >= 3, ..., 3)`` (component axis last). ``L, M, N``
+    are taken with respect to the unit normal ``S_u x S_v / |S_u x S_v|``
+    (0 where ``S_u x S_v = 0``).
     """
-    su, sv = d[1, 0], d[0, 1]
-    e, f, g = dot(su, su), dot(su, sv), dot(sv, sv)
-    n = jnp.cross(su, sv)
-    nn = safe_sqrt(dot(n, n))[..., None]
-    n = safe_div(n, nn)
-    return e, f, g, dot(d[2, 0], n), dot(d[1, 1], n), dot(d[0, 2], n)
+    t = _split(d)
+    e, f, g, ll, mm, nn, w2 = _forms(t[1][0], t[0][1], t[2][0], t[1][1], t[0][2])
+    w = safe_sqrt(w2)
+    return e, f, g, safe_div(ll, w), safe_div(mm, w), safe_div(nn, w)
 
 
-def _jac(d: Any) -> Any:
-    su, sv = d[1, 0], d[0, 1]
-    return dot(su, su) * dot(sv, sv) - dot(su, sv) ** 2
+def _hk_parts(su: Any, sv: Any, suu: Any, suv: Any, svv: Any) -> tuple[Any, Any]:
+    """Mean and Gaussian curvature ``H = (E N - 2 F M + G L) / (2 W^2)``, ``K = (L N - M^2) / W^2``."""
+    e, f, g, ll, mm, nn, w2 = _forms(su, sv, suu, suv, svv)
+    return (e * nn - 2 * f * mm + g * ll) / (2 * w2 * jnp.sqrt(w2)), (ll * nn - mm * mm) / (w2 * w2)
+
+
+def _second(t: Any) -> tuple[Any, Any, Any, Any, Any]:
+    return t[1][0], t[0][1], t[2][0], t[1][1], t[0][2]
 
 
 def _h(d: Any) -> Any:
-    e, f, g, ll, mm, nn = fundamental_forms(d)
-    return (e * nn - 2 * f * mm + g * ll) / (2 * (e * g - f * f))
+    """Mean curvature from component-last partials ``d[a, b]`` (``a + b <= 2``)."""
+    return _hk_parts(*_second(_split(d)))[0]
 
 
 def _k(d: Any) -> Any:
-    e, f, g, ll, mm, nn = fundamental_forms(d)
-    return (ll * nn - mm * mm) / (e * g - f * f)
+    """Gaussian curvature from component-last partials ``d[a, b]`` (``a + b <= 2``)."""
+    return _hk_parts(*_second(_split(d)))[1]
 
 
-def _du(f: Callable[[Any], Any], d: Any, m: int) -> Any:
-    import jax
-
-    return jax.jvp(f, (d[:m, :m],), (d[1 : m + 1, :m],))[1]
-
-
-def _dv(f: Callable[[Any], Any], d: Any, m: int) -> Any:
-    import jax
-
-    return jax.jvp(f, (d[:m, :m],), (d[:m, 1 : m + 1],))[1]
+def _jac_c(t: Any) -> Any:
+    su, sv = t[1][0], t[0][1]
+    return _dot(su, su) * _dot(sv, sv) - _dot(su, sv) ** 2
 
 
-def _grad2(d: Any, fu: Any, fv: Any, measure: str) -> Any:
+def _grad2(t: Any, fu: Any, fv: Any, measure: str) -> Any:
     """``f_u^2 + f_v^2`` (parameter) or the surface gradient norm ``|grad f|^2`` (area)."""
     if measure == "parameter":
         return fu**2 + fv**2
-    su, sv = d[1, 0], d[0, 1]
-    e, f, g = dot(su, su), dot(su, sv), dot(sv, sv)
+    su, sv = t[1][0], t[0][1]
+    e, f, g = _dot(su, su), _dot(su, sv), _dot(sv, sv)
     return (g * fu**2 - 2 * f * fu * fv + e * fv**2) / (e * g - f * f)
+
+
+def _integrate(
+    surface: Any,
+    integrand: Callable[[Any], Any],
+    n_derivs: int,
+    measure: str,
+    n_gauss: int,
+    rule: Rule | None,
+) -> Any:
+    """``sum w f(d)``, ``d[a][b]`` the per-coordinate partials (:func:`surface_data`)."""
+    _check(measure)
+    n = max(n_derivs, 1 if measure == "area" else 0)
+    r = as_rule(rule, n_gauss)
+
+    def sample(g: Any) -> Any:
+        s = surface_data(g, r, r, n)
+        return s.ders, s.weights
+
+    def total(data: Any) -> Any:
+        d, w = data
+        f = integrand(d)
+        if measure == "area":
+            f = f * safe_sqrt(_jac_c(d))
+        return jnp.sum(w * f)
+
+    return integral(surface, ("surface", n, rule_key(r)), sample, total)
 
 
 def integrate_surface(
@@ -113,15 +171,24 @@ def integrate_surface(
     n_gauss: int = 6,
     rule: Rule | None = None,
 ) -> Any:
-    """``sum_patches int int integrand dmu`` (Xie & Qin eq. 9); ``"area"`` multiplies by ``dA``."""
+    """``sum_patches int int integrand dmu`` (Xie & Qin eq. 9); ``"area"`` multiplies by ``dA``.
+
+    ``integrand`` receives a :class:`~gnurbs.energy.elements.SurfaceSamples`
+    (component axis last).
+    """
     _check(measure)
     n = max(n_derivs, 1 if measure == "area" else 0)
     r = as_rule(rule, n_gauss)
-    s = surface_samples(surface, r, r, n)
-    f = integrand(s)
-    if measure == "area":
-        f = f * safe_sqrt(_jac(s.ders))
-    return jnp.sum(s.weights * f)
+
+    def total(s: SurfaceSamples) -> Any:
+        f = integrand(s)
+        if measure == "area":
+            f = f * safe_sqrt(_jac_c(_split(s.ders)))
+        return jnp.sum(s.weights * f)
+
+    return integral(
+        surface, ("surface_samples", n, rule_key(r)), lambda g: surface_samples(g, r, r, n), total
+    )
 
 
 def _membrane_energy(
@@ -135,11 +202,10 @@ def _membrane_energy(
 ) -> Any:
     """``int int c1 |S_u|^2 + c2 |S_v|^2 du dv`` (Xie & Qin Sec. 3.3)."""
 
-    def f(s: SurfaceSamples) -> Any:
-        d = s.ders
-        return c1 * dot(d[1, 0], d[1, 0]) + c2 * dot(d[0, 1], d[0, 1])
+    def f(d: Any) -> Any:
+        return c1 * _dot(d[1][0], d[1][0]) + c2 * _dot(d[0][1], d[0][1])
 
-    return integrate_surface(surface, f, n_derivs=1, measure=measure, n_gauss=n_gauss, rule=rule)
+    return _integrate(surface, f, 1, measure, n_gauss, rule)
 
 
 def _thin_plate_energy(
@@ -157,11 +223,12 @@ def _thin_plate_energy(
     The default ``c2 = 2`` gives the usual thin-plate energy.
     """
 
-    def f(s: SurfaceSamples) -> Any:
-        d = s.ders
-        return c1 * dot(d[2, 0], d[2, 0]) + c2 * dot(d[1, 1], d[1, 1]) + c3 * dot(d[0, 2], d[0, 2])
+    def f(d: Any) -> Any:
+        return (
+            c1 * _dot(d[2][0], d[2][0]) + c2 * _dot(d[1][1], d[1][1]) + c3 * _dot(d[0][2], d[0][2])
+        )
 
-    return integrate_surface(surface, f, n_derivs=2, measure=measure, n_gauss=n_gauss, rule=rule)
+    return _integrate(surface, f, 2, measure, n_gauss, rule)
 
 
 def _principal_curvature_energy(
@@ -179,13 +246,13 @@ def _principal_curvature_energy(
     """
     _need_3d(surface)
 
-    def f(s: SurfaceSamples) -> Any:
-        h, k = _h(s.ders), _k(s.ders)
+    def f(d: Any) -> Any:
+        h, k = _hk_parts(*_second(d))
         total = 4 * h * h - 2 * k
         diff = 4 * h * safe_sqrt(h * h - k)
         return 0.5 * (c1 + c2) * total + 0.5 * (c1 - c2) * diff
 
-    return integrate_surface(surface, f, n_derivs=2, measure=measure, n_gauss=n_gauss, rule=rule)
+    return _integrate(surface, f, 2, measure, n_gauss, rule)
 
 
 def _area(
@@ -193,23 +260,17 @@ def _area(
 ) -> Any:
     """Area ``int int |S_u x S_v| du dv`` (the same for both measures; any dimension)."""
     _check(measure)
-    return integrate_surface(
-        surface, lambda s: safe_sqrt(_jac(s.ders)), n_derivs=1, n_gauss=n_gauss, rule=rule
-    )
-
-
-def _hk(d: Any) -> tuple[Any, Any]:
-    e, f, g, ll, mm, nn = fundamental_forms(d)
-    den = e * g - f * f
-    return (e * nn - 2 * f * mm + g * ll) / (2 * den), (ll * nn - mm * mm) / den
+    return _integrate(surface, lambda d: safe_sqrt(_jac_c(d)), 1, "parameter", n_gauss, rule)
 
 
 def _hk_both(d: Any) -> tuple[Any, Any, Any]:
     """``(H, K)`` and their ``u`` and ``v`` derivatives: one linearization, two tangents."""
     import jax
 
-    primal, lin = jax.linearize(_hk, d[:3, :3])
-    return primal, lin(d[1:4, :3]), lin(d[:3, 1:4])
+    primal, lin = jax.linearize(_hk_parts, *_second(d))
+    tu = (d[2][0], d[1][1], d[3][0], d[2][1], d[1][2])
+    tv = (d[1][1], d[0][2], d[2][1], d[1][2], d[0][3])
+    return primal, lin(*tu), lin(*tv)
 
 
 def _curvature_variation(
@@ -229,8 +290,7 @@ def _curvature_variation(
     _need_3d(surface)
     _check(measure)
 
-    def f(s: SurfaceSamples) -> Any:
-        d = s.ders
+    def f(d: Any) -> Any:
         (h, k), (hu, ku), (hv, kv) = _hk_both(d)
         disc = h * h - k
         du_, dv_ = 2 * h * hu - ku, 2 * h * hv - kv
@@ -240,7 +300,7 @@ def _curvature_variation(
             umbilic, 0.0, safe_div(_grad2(d, du_, dv_, measure), jnp.where(umbilic, 1.0, disc))
         )
 
-    return integrate_surface(surface, f, n_derivs=3, measure=measure, n_gauss=n_gauss, rule=rule)
+    return _integrate(surface, f, 3, measure, n_gauss, rule)
 
 
 def _area_variation(
@@ -249,12 +309,17 @@ def _area_variation(
     """``int int sum_i (d A / d u_i)^2`` with ``A = |S_u x S_v|`` the area density."""
     _check(measure)
 
-    def f(s: SurfaceSamples) -> Any:
-        d = s.ders
-        dens = lambda dd: safe_sqrt(_jac(dd))  # noqa: E731
-        return _grad2(d, _du(dens, d, 2), _dv(dens, d, 2), measure)
+    def f(d: Any) -> Any:
+        import jax
 
-    return integrate_surface(surface, f, n_derivs=2, measure=measure, n_gauss=n_gauss, rule=rule)
+        def dens(su: Any, sv: Any) -> Any:
+            return safe_sqrt(_dot(su, su) * _dot(sv, sv) - _dot(su, sv) ** 2)
+
+        fu = jax.jvp(dens, (d[1][0], d[0][1]), (d[2][0], d[1][1]))[1]
+        fv = jax.jvp(dens, (d[1][0], d[0][1]), (d[1][1], d[0][2]))[1]
+        return _grad2(d, fu, fv, measure)
+
+    return _integrate(surface, f, 2, measure, n_gauss, rule)
 
 
 def _pointwise(surface: Any, u: Any, v: Any, fn: Callable[[Any], Any]) -> Any:

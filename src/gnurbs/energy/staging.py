@@ -1,0 +1,303 @@
+"""Staged compilation of functionals: samples, integrands and their adjoint compiled apart.
+
+XLA's compile time grows faster than linearly with the size of a program: the
+value and gradient of the surface curvature variation compiled as one program
+take about twice as long as its three natural pieces compiled separately. A
+built-in energy is an integral ``sum_p w_p f(D_p)`` of an integrand ``f`` of
+the derivatives ``D`` sampled at the quadrature nodes (Xie & Qin eq. 9-10), so
+its value and gradient are computed in stages, each one jit-compiled on its
+own and cached by *structure* (never by object identity):
+
+* ``A``: the samples ``D(x)`` of the geometry ``x`` (one program per sampling:
+  rule, derivative order, geometry shapes; shared by every energy using it);
+* ``B``: ``sum_i c_i f_i(D)`` and its gradient with respect to ``D`` (one
+  program per combination of integrands; the coefficients ``c_i`` are traced
+  arguments, so changing them never recompiles);
+* ``C``: the adjoint ``(dD/dx)^T dE/dD`` (one program per sampling);
+* ``D``: the value and gradient of the terms that are not integrals
+  (least motion, point curvature, user functions), with their parameters
+  (reference geometry, targets) as traced arguments.
+
+The result equals ``jax.value_and_grad`` of the whole functional to rounding
+(the same operations, in the same order within each stage).
+
+:func:`n_traces` counts the traces of these programs (a trace precedes every
+compilation), so tests can check that an equal functional rebuilt from
+scratch, or one with new coefficients, compiles nothing.
+"""
+
+from __future__ import annotations
+
+import threading
+from collections import OrderedDict
+from collections.abc import Callable, Hashable
+from typing import Any, NamedTuple
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+__all__ = ["integral", "n_traces", "compiler_options", "Integral", "Program", "program"]
+
+
+class Integral(NamedTuple):
+    """An integral term: ``integrand(sample(geometry))``, ``key`` naming the sampling."""
+
+    key: Hashable
+    sample: Callable[[Any], Any]
+    integrand: Callable[[Any], Any]
+
+
+class _Recorded:
+    """Returned by :func:`integral` while a functional is being staged."""
+
+
+RECORDED = _Recorded()
+_LOCAL = threading.local()
+_TRACES = [0]
+_LOCK = threading.Lock()
+
+
+def n_traces() -> int:
+    """Number of staged programs traced so far in this process (each trace precedes a compile)."""
+    return _TRACES[0]
+
+
+def _count() -> None:
+    with _LOCK:
+        _TRACES[0] += 1
+
+
+def compiler_options() -> dict[str, Any]:
+    """XLA options of the staged programs.
+
+    On CPU the classic loop emitters compile elementwise kernels in about 60 %
+    of the time of the fusion emitters (measured on the curvature variation),
+    with the same arithmetic.
+    """
+    if jax.default_backend() == "cpu":
+        return {"xla_cpu_use_fusion_emitters": False}
+    return {}
+
+
+def integral(
+    geometry: Any,
+    key: Hashable,
+    sample: Callable[[Any], Any],
+    integrand: Callable[[Any], Any],
+) -> Any:
+    """``integrand(sample(geometry))``, or record the term while a functional is staged.
+
+    ``sample(geometry)`` returns a pytree of arrays (derivatives and
+    quadrature weights at the nodes), ``integrand(data)`` a scalar; ``key``
+    identifies ``sample`` (the same key must mean the same sampling).
+    """
+    parts = getattr(_LOCAL, "parts", None)
+    if parts is not None:
+        parts.append(Integral(key, sample, integrand))
+        return RECORDED
+    return integrand(sample(geometry))
+
+
+def record(fn: Callable[[Any], Any], geometry: Any) -> Integral | None:
+    """The :class:`Integral` that ``fn(geometry)`` returns directly, or ``None``.
+
+    ``fn`` is traced abstractly (``jax.eval_shape``): nothing is computed.
+    """
+    found: list[bool] = []
+
+    def probe(g: Any) -> Any:
+        try:
+            out = fn(g)
+        except TypeError:  # the integral's value was used in arithmetic: not a plain integral
+            out = None
+        found.append(out is RECORDED)
+        return jnp.zeros(())
+
+    _LOCAL.parts = parts = []
+    try:
+        jax.eval_shape(probe, geometry)
+    finally:
+        _LOCAL.parts = None
+    if found and found[0] and len(parts) == 1:
+        return parts[0]
+    return None
+
+
+class Term(NamedTuple):
+    """One term of a linear combination: ``coefficient * fn(geometry, params)``.
+
+    ``key`` is hashable and structural: two terms with equal keys compute the
+    same function of ``(geometry, params)``.
+    """
+
+    key: Hashable
+    fn: Callable[[Any, Any], Any]
+    params: Any
+
+
+def _leaf_spec(geometry: Any) -> tuple[Any, tuple[Any, ...]]:
+    leaves, treedef = jax.tree_util.tree_flatten(geometry)
+    return treedef, tuple((np.shape(x), np.result_type(x).str) for x in leaves)
+
+
+class Program:
+    """The staged value (and gradient) of a linear combination of terms on one geometry structure."""
+
+    def __init__(self, terms: tuple[Term, ...], template: Any) -> None:
+        self.treedef = jax.tree_util.tree_structure(template)
+        self.integrals: list[tuple[int, Integral, int]] = []  # (term, integral, sampling)
+        self.direct: list[tuple[int, Term]] = []
+        keys: list[Hashable] = []
+        samplers: list[Callable[[Any], Any]] = []
+        for i, t in enumerate(terms):
+            part = record(lambda g, t=t: t.fn(g, t.params), template)
+            if part is None:
+                self.direct.append((i, t))
+                continue
+            if part.key not in keys:
+                keys.append(part.key)
+                samplers.append(part.sample)
+            self.integrals.append((i, part, keys.index(part.key)))
+        self.n_terms = len(terms)
+        opts = compiler_options()
+        self._samplers = samplers
+
+        spec = _leaf_spec(template)
+        stages = [_sampling(k, s, spec) for k, s in zip(keys, samplers, strict=True)]
+
+        def samples(leaves: Any) -> Any:
+            g = jax.tree_util.tree_unflatten(self.treedef, leaves)
+            return tuple(s(g) for s in samplers)
+
+        def integrands(datas: Any, coefs: Any) -> Any:
+            _count()
+            total = jnp.zeros((), dtype=jnp.float64)
+            for i, part, j in self.integrals:
+                total = total + coefs[i] * part.integrand(datas[j])
+            return total
+
+        def direct(leaves: Any, coefs: Any, params: Any) -> Any:
+            _count()
+            g = jax.tree_util.tree_unflatten(self.treedef, leaves)
+            total = jnp.zeros((), dtype=jnp.float64)
+            for (i, t), p in zip(self.direct, params, strict=True):
+                total = total + coefs[i] * jnp.asarray(t.fn(g, p), dtype=jnp.float64).reshape(())
+            return total
+
+        def whole(leaves: Any, coefs: Any, params: Any) -> Any:
+            total = direct(leaves, coefs, params) if self.direct else 0.0
+            if self.integrals:
+                total = total + integrands(samples(leaves), coefs)
+            return total
+
+        self._stages = stages
+        self._integrands = jax.jit(jax.value_and_grad(integrands), compiler_options=opts)
+        self._direct = jax.jit(jax.value_and_grad(direct), compiler_options=opts)
+        self._value = jax.jit(whole, compiler_options=opts)
+
+    def _params(self, terms: tuple[Term, ...]) -> tuple[Any, ...]:
+        return tuple(terms[i].params for i, _ in self.direct)
+
+    def value(self, leaves: Any, coefs: Any, terms: tuple[Term, ...]) -> Any:
+        """The value (one compiled program, no gradient)."""
+        return self._value(leaves, coefs, self._params(terms))
+
+    def value_and_grad(self, leaves: Any, coefs: Any, terms: tuple[Term, ...]) -> tuple[Any, Any]:
+        """``(value, gradient leaves)``; the gradient has the structure of ``leaves``."""
+        value: Any = 0.0
+        grads: list[Any] | None = None
+        if self.integrals:
+            datas = tuple(st.samples(leaves) for st in self._stages)
+            value, cot = self._integrands(datas, coefs)
+            for st, c in zip(self._stages, cot, strict=True):
+                g = st.adjoint(leaves, c)
+                grads = list(g) if grads is None else [a + b for a, b in zip(grads, g, strict=True)]
+        if self.direct:
+            vd, gd = self._direct(leaves, coefs, self._params(terms))
+            value = value + vd
+            grads = list(gd) if grads is None else [a + b for a, b in zip(grads, gd, strict=True)]
+        assert grads is not None
+        return value, grads
+
+
+class _Sampling(NamedTuple):
+    samples: Callable[[Any], Any]
+    adjoint: Callable[[Any, Any], Any]
+
+
+_SAMPLINGS: OrderedDict[Hashable, _Sampling] = OrderedDict()
+
+
+def _sampling(key: Hashable, sample: Callable[[Any], Any], spec: Any) -> _Sampling:
+    """Compiled samples and their adjoint, shared by every functional using the sampling."""
+    full = (key, spec)
+    with _LOCK:
+        hit = _SAMPLINGS.get(full)
+        if hit is not None:
+            _SAMPLINGS.move_to_end(full)
+            return hit
+    treedef = spec[0]
+
+    def samples(leaves: Any) -> Any:
+        _count()
+        return sample(jax.tree_util.tree_unflatten(treedef, leaves))
+
+    def adjoint(leaves: Any, cot: Any) -> Any:
+        _count()
+        return jax.vjp(samples, leaves)[1](cot)[0]
+
+    opts = compiler_options()
+    out = _Sampling(jax.jit(samples, compiler_options=opts), jax.jit(adjoint, compiler_options=opts))
+    with _LOCK:
+        _SAMPLINGS[full] = out
+        while len(_SAMPLINGS) > _PROGRAMS_SIZE:
+            _SAMPLINGS.popitem(last=False)
+    return out
+
+
+_PROGRAMS: OrderedDict[Hashable, Program] = OrderedDict()
+_PROGRAMS_SIZE = 64
+
+
+def program(terms: tuple[Term, ...], geometry: Any) -> Program:
+    """The cached :class:`Program` of ``terms`` on geometries shaped like ``geometry``.
+
+    The cache key is the terms' structural keys and the geometry's pytree
+    structure and leaf shapes: coefficients and parameters are arguments.
+    """
+    key = (tuple(t.key for t in terms), _leaf_spec(geometry))
+    with _LOCK:
+        hit = _PROGRAMS.get(key)
+        if hit is not None:
+            _PROGRAMS.move_to_end(key)
+            return hit
+    prog = Program(terms, geometry)
+    with _LOCK:
+        _PROGRAMS[key] = prog
+        while len(_PROGRAMS) > _PROGRAMS_SIZE:
+            _PROGRAMS.popitem(last=False)
+    return prog
+
+
+def option_key(options: dict[str, Any]) -> Hashable | None:
+    """A hashable, content-based key of keyword options (``None`` if one is not hashable)."""
+    from .quadrature import Rule
+
+    items = []
+    for k, v in sorted(options.items()):
+        if isinstance(v, Rule):
+            v = ("rule", v.nodes.tobytes(), v.weights.tobytes())
+        elif isinstance(v, np.ndarray):
+            v = ("array", v.shape, v.tobytes())
+        try:
+            hash(v)
+        except TypeError:
+            return None
+        items.append((k, v))
+    return tuple(items)
+
+
+def rule_key(rule: Any) -> Hashable:
+    """Content key of a quadrature rule."""
+    return (rule.nodes.tobytes(), rule.weights.tobytes())
