@@ -32,6 +32,8 @@ True
 
 from __future__ import annotations
 
+import functools
+
 from collections.abc import Callable
 from typing import Any
 
@@ -359,20 +361,33 @@ class Constraint:
     Parameters
     ----------
     fn : callable
-        ``fn(geometry) -> residual`` of shape ``(m,)`` (``jax.numpy``).
+        ``fn(geometry) -> residual`` of shape ``(m,)`` (``jax.numpy``), or
+        ``fn(geometry, params)`` when ``key`` is given.
     name : str
+    check : callable, optional
+        ``check(geometry, name)`` raising when the constraint cannot apply.
+    key : hashable, optional
+        Structural key: constraints with equal keys compute the same function
+        of ``(geometry, params)``, so compiled code is shared between them
+        (``params`` are traced arguments: a new target does not recompile).
+    params : pytree of arrays, optional
+        The data of a keyed constraint (targets, parameters).
     """
 
     def __init__(
         self,
-        fn: Callable[[Any], Any],
+        fn: Callable[..., Any],
         *,
         name: str = "constraint",
         check: Callable[[Any, str], None] | None = None,
+        key: Any = None,
+        params: Any = None,
     ) -> None:
         self.fn = fn
         self.name = name
         self._check = check
+        self.key = key
+        self.params = params
 
     def check(self, geometry: Any, *, name: str = "constraint") -> None:
         """Raise a :class:`~gnurbs.GnurbsError` when the constraint cannot apply to ``geometry``.
@@ -385,8 +400,14 @@ class Constraint:
 
     def __call__(self, geometry: Any) -> Any:
         """Residual, shape ``(m,)``."""
+        return self.evaluate(geometry, self.params)
+
+    def evaluate(self, geometry: Any, params: Any) -> Any:
+        """Residual with the given ``params`` (ignored by an unkeyed constraint)."""
         require_x64()
-        return jnp.atleast_1d(self.fn(geometry))
+        if self.key is None:
+            return jnp.atleast_1d(self.fn(geometry))
+        return jnp.atleast_1d(self.fn(geometry, params))
 
     def jacobian(self, geometry: Any, dof: Dof | Reduction) -> tuple[Any, Any]:
         """``(residual, J)`` with ``J`` of shape ``(m, n_free)`` (or ``(m, n_reduced)``) by JAX."""
@@ -434,7 +455,8 @@ def point_constraint(target: Any, u: float, v: float | None = None) -> Constrain
     ``target``, ``u`` and ``v`` are checked finite and real here;
     :meth:`Constraint.check` (run by :func:`gnurbs.optimize.optimize`) checks
     ``u`` (and ``v``) in the domain of a non-periodic direction and the target's
-    dimension.
+    dimension. ``target``, ``u`` and ``v`` are the constraint's parameters:
+    constraints that differ only in them share compiled code.
 
     Examples
     --------
@@ -447,14 +469,17 @@ def point_constraint(target: Any, u: float, v: float | None = None) -> Constrain
     u = finite_scalar(u, "u")
     v = None if v is None else finite_scalar(v, "v")
 
-    def fn(geometry: Any) -> Any:
-        if _is_curve(geometry):
-            return geometry.evaluate(jnp.asarray([u], dtype=jnp.float64))[0] - t
-        uu = jnp.asarray([u], dtype=jnp.float64)
-        vv = jnp.asarray([v], dtype=jnp.float64)
-        return geometry.evaluate(uu, vv)[0] - t
+    params = (t, np.float64(u), np.float64(0.0 if v is None else v))
+    return Constraint(
+        _point, name="point", check=_point_check(t, u, v), key=("point", t.shape), params=params
+    )
 
-    return Constraint(fn, name="point", check=_point_check(t, u, v))
+
+def _point(geometry: Any, params: Any) -> Any:
+    t, u, v = params
+    if _is_curve(geometry):
+        return geometry.evaluate(jnp.reshape(u, (1,)))[0] - t
+    return geometry.evaluate(jnp.reshape(u, (1,)), jnp.reshape(v, (1,)))[0] - t
 
 
 def normal_constraint(target: Any, u: float, v: float) -> Constraint:
@@ -465,14 +490,6 @@ def normal_constraint(target: Any, u: float, v: float) -> Constraint:
     t = t / np.linalg.norm(t)
     u, v = finite_scalar(u, "u"), finite_scalar(v, "v")
 
-    def fn(surface: Any) -> Any:
-        from .motion import _unit_normal
-
-        d = surface.derivatives(
-            jnp.asarray([u], dtype=jnp.float64), jnp.asarray([v], jnp.float64), 1
-        )
-        return _unit_normal(surface, d)[0] - t
-
     def check(surface: Any, name: str) -> None:
         if _is_curve(surface) or np.shape(surface.control_points)[-1] != 3:
             raise ShapeError(f"{name}: a normal constraint applies to a 3-D surface")
@@ -480,17 +497,27 @@ def normal_constraint(target: Any, u: float, v: float) -> Constraint:
         _in_domain(u, surface.domain[0], bool(per[0]), f"{name}: u")
         _in_domain(v, surface.domain[1], bool(per[1]), f"{name}: v")
 
-    return Constraint(fn, name="normal", check=check)
+    params = (t, np.float64(u), np.float64(v))
+    return Constraint(_normal, name="normal", check=check, key=("normal",), params=params)
+
+
+def _normal(surface: Any, params: Any) -> Any:
+    from .motion import _unit_normal
+
+    t, u, v = params
+    d = surface.derivatives(jnp.reshape(u, (1,)), jnp.reshape(v, (1,)), 1)
+    return _unit_normal(surface, d)[0] - t
+
+
+def _area_residual(geometry: Any, params: Any, n_gauss: int) -> Any:
+    from .curves import _arc_length
+    from .surfaces import _area
+
+    f = _arc_length if _is_curve(geometry) else _area
+    return f(geometry, n_gauss=n_gauss) - params
 
 
 def area_constraint(value: float, *, n_gauss: int = 6) -> Constraint:
     """``area(surface) - value`` (or arc length of a curve); shape ``(1,)``."""
-
-    def fn(geometry: Any) -> Any:
-        from .curves import _arc_length
-        from .surfaces import _area
-
-        f = _arc_length if _is_curve(geometry) else _area
-        return f(geometry, n_gauss=n_gauss) - value
-
-    return Constraint(fn, name="area")
+    fn = functools.partial(_area_residual, n_gauss=int(n_gauss))
+    return Constraint(fn, name="area", key=("area", int(n_gauss)), params=np.float64(value))

@@ -16,6 +16,7 @@ import numpy as np
 
 from .._errors import OperationError, ParameterError
 from .compose import Functional
+from .staging import Term
 from .curves import curvature, dot, safe_div, safe_sqrt
 from .elements import curve_samples, surface_samples
 from .quadrature import Rule, as_rule
@@ -81,15 +82,25 @@ def least_motion(
         s_w = None if s_w is None else s_w * m_w
         s_k = [s * m for s, m in zip(s_k, m_k, strict=True)]
 
-    def fn(geometry: Any) -> Any:
-        total = jnp.sum(s_cp * (jnp.asarray(geometry.control_points) - ref_cp) ** 2)
-        if s_w is not None and ref_w is not None:
-            total = total + jnp.sum(s_w * (jnp.asarray(geometry.weights) - ref_w) ** 2)
-        for s, r, k in zip(s_k, ref_k, _knot_list(geometry), strict=True):
-            total = total + jnp.sum(s * (jnp.asarray(k) - r) ** 2)
-        return total
+    params = (
+        (s_cp, ref_cp),
+        None if s_w is None or ref_w is None else (s_w, ref_w),
+        tuple(zip(s_k, ref_k, strict=True)),
+    )
+    key = ("least_motion", params[1] is not None, len(ref_k))
+    term = Term(key, _motion, params)
+    return Functional(lambda g: _motion(g, params), name="least_motion", terms=((1.0, term),))
 
-    return Functional(fn, name="least_motion")
+
+def _motion(geometry: Any, params: Any) -> Any:
+    """``sum sigma (p - p0)^2`` over control points, weights and knots (``params``)."""
+    (s_cp, ref_cp), wts, knots = params
+    total = jnp.sum(s_cp * (jnp.asarray(geometry.control_points) - ref_cp) ** 2)
+    if wts is not None:
+        total = total + jnp.sum(wts[0] * (jnp.asarray(geometry.weights) - wts[1]) ** 2)
+    for (s, r), k in zip(knots, _knot_list(geometry), strict=True):
+        total = total + jnp.sum(s * (jnp.asarray(k) - r) ** 2)
+    return total
 
 
 def _knot_list(geometry: Any) -> list[Any]:

@@ -24,6 +24,7 @@ the geometry by ``O(|c|)``, so the energy changes only to that order.
 
 from __future__ import annotations
 
+import functools
 from collections import OrderedDict
 from collections.abc import Callable, Sequence
 from typing import Any
@@ -43,11 +44,36 @@ __all__ = [
 ]
 
 
-def residuals(constraints: Sequence[Callable[[Any], Any]], geometry: Any) -> Any:
-    """All residuals stacked, shape ``(m,)`` (``jax.numpy``)."""
+def residuals(
+    constraints: Sequence[Callable[[Any], Any]], geometry: Any, params: Any = None
+) -> Any:
+    """All residuals stacked, shape ``(m,)`` (``jax.numpy``).
+
+    ``params`` (one entry per constraint) replaces the parameters of keyed
+    constraints (:class:`gnurbs.energy.Constraint` with a ``key``).
+    """
     if not constraints:
         return jnp.zeros(0)
-    return jnp.concatenate([jnp.ravel(jnp.asarray(c(geometry))) for c in constraints])
+    if params is None:
+        params = _params(constraints)
+    out = []
+    for c, p in zip(constraints, params, strict=True):
+        r = c.evaluate(geometry, p) if _keyed(c) else c(geometry)
+        out.append(jnp.ravel(jnp.asarray(r)))
+    return jnp.concatenate(out)
+
+
+def _keyed(c: Any) -> bool:
+    return getattr(c, "key", None) is not None and hasattr(c, "evaluate")
+
+
+def _params(constraints: Sequence[Any]) -> tuple[Any, ...]:
+    return tuple(c.params if _keyed(c) else None for c in constraints)
+
+
+def _constraint_key(constraints: Sequence[Any]) -> tuple[Any, ...]:
+    # structural for keyed constraints (their parameters are arguments), identity otherwise
+    return tuple(("key", c.key) if _keyed(c) else ("id", id(c)) for c in constraints)
 
 
 def n_residuals(constraints: Sequence[Callable[[Any], Any]], geometry: Any) -> int:
@@ -82,41 +108,94 @@ def compiled_objective(
     constraints: Sequence[Callable[[Any], Any]],
     geometry: Any,
 ) -> tuple[Callable[..., Any], Callable[..., Any]]:
-    """Jit-compiled ``(value_and_grad, residuals)`` of the augmented Lagrangian.
+    """Compiled ``(value_and_grad, residuals)`` of the augmented Lagrangian.
 
     ``value_and_grad(leaves, lam, mu)`` returns ``L_A`` and its gradient with
     respect to every leaf ``(control_points, weights, knots...)`` of a geometry
     shaped like ``geometry``; ``residuals(leaves)`` the stacked ``c``. The
-    compiled functions depend only on ``energy``, ``constraints`` and the
-    geometry's structure (degrees and shapes), not on which entries are free,
-    so repeated optimizations reuse them: a small LRU cache (32 entries) keyed
-    by the identity of ``energy`` and ``constraints`` (which it keeps alive)
-    and the structure holds them.
+    compiled functions depend only on the structure of ``energy``,
+    ``constraints`` and the geometry (degrees and shapes), not on which entries
+    are free, so repeated optimizations reuse them. A
+    :class:`gnurbs.energy.Functional` is compiled in stages and cached by its
+    structure (:mod:`gnurbs.energy.staging`); keyed constraints (point, normal,
+    area) by their keys, with their targets as arguments; other energies and
+    constraints by identity (a small LRU cache of 32 entries keeps them alive).
     """
+    from ..energy.compose import Functional
+
+    params = _params(constraints)
+    cons_fns = _constraint_fns(constraints, geometry)
+    res = functools.partial(_call_residuals, cons_fns[1], params)
+    if isinstance(energy, Functional):
+
+        def vg(leaves: tuple[Any, ...], lam: Any, mu: Any) -> tuple[Any, Any]:
+            g = _rebuild(geometry, leaves)
+            f, grad = energy.value_and_grad(g)
+            grads = _leaves(grad)
+            if constraints:
+                fc, gc = cons_fns[0](leaves, params, lam, mu)
+                f = f + fc
+                grads = tuple(None if a is None else a + b for a, b in zip(grads, gc, strict=True))
+            return f, grads
+
+        return vg, res
+    key = (id(energy), _constraint_key(constraints), _structure(geometry))
+    hit = _CACHE.get(key)
+    if hit is None:
+
+        def objective(leaves: tuple[Any, ...], params: Any, lam: Any, mu: Any) -> Any:
+            g = _rebuild(geometry, leaves)
+            e = jnp.asarray(energy(g), dtype=jnp.float64).reshape(())
+            if not constraints:
+                return e
+            c = residuals(constraints, g, params)
+            return e + jnp.dot(lam, c) + 0.5 * mu * jnp.dot(c, c)
+
+        hit = (jax.jit(jax.value_and_grad(objective)), energy, tuple(constraints))
+        _CACHE[key] = hit
+        while len(_CACHE) > _CACHE_SIZE:
+            _CACHE.popitem(last=False)
+    _CACHE.move_to_end(key)
+    full = hit[0]
+    return (lambda leaves, lam, mu: full(leaves, params, lam, mu)), res
+
+
+def _structure(geometry: Any) -> tuple[Any, ...]:
     from ..curve import Curve
 
     shapes = tuple(None if a is None else np.shape(a) for a in _leaves(geometry))
     degrees = (geometry.degree,) if isinstance(geometry, Curve) else tuple(geometry.degrees)
-    key = (id(energy), tuple(id(c) for c in constraints), type(geometry).__name__, degrees, shapes)
-    hit = _CACHE.get(key)
-    if hit is not None:
-        _CACHE.move_to_end(key)
-        return hit[0], hit[1]
+    return (type(geometry).__name__, degrees, shapes, jax.tree_util.tree_structure(geometry))
 
-    def objective(leaves: tuple[Any, ...], lam: Any, mu: Any) -> Any:
-        g = _rebuild(geometry, leaves)
-        e = jnp.asarray(energy(g), dtype=jnp.float64).reshape(())
-        if not constraints:
-            return e
-        c = residuals(constraints, g)
-        return e + jnp.dot(lam, c) + 0.5 * mu * jnp.dot(c, c)
 
-    vg = jax.jit(jax.value_and_grad(objective))
-    res = jax.jit(lambda leaves: residuals(constraints, _rebuild(geometry, leaves)))
-    _CACHE[key] = (vg, res, energy, tuple(constraints))
-    while len(_CACHE) > _CACHE_SIZE:
-        _CACHE.popitem(last=False)
-    return vg, res
+def _call_residuals(fn: Callable[..., Any], params: Any, leaves: Any) -> Any:
+    return fn(leaves, params)
+
+
+_CONS_CACHE: OrderedDict[tuple[Any, ...], tuple[Any, ...]] = OrderedDict()
+
+
+def _constraint_fns(
+    constraints: Sequence[Callable[[Any], Any]], geometry: Any
+) -> tuple[Callable[..., Any], Callable[..., Any]]:
+    """Compiled ``(penalty value_and_grad(leaves, params, lam, mu), residuals(leaves, params))``."""
+    key = (_constraint_key(constraints), _structure(geometry))
+    hit = _CONS_CACHE.get(key)
+    if hit is None:
+
+        def penalty(leaves: tuple[Any, ...], params: Any, lam: Any, mu: Any) -> Any:
+            c = residuals(constraints, _rebuild(geometry, leaves), params)
+            return jnp.dot(lam, c) + 0.5 * mu * jnp.dot(c, c)
+
+        def res(leaves: tuple[Any, ...], params: Any) -> Any:
+            return residuals(constraints, _rebuild(geometry, leaves), params)
+
+        hit = (jax.jit(jax.value_and_grad(penalty)), jax.jit(res), tuple(constraints))
+        _CONS_CACHE[key] = hit
+        while len(_CONS_CACHE) > _CACHE_SIZE:
+            _CONS_CACHE.popitem(last=False)
+    _CONS_CACHE.move_to_end(key)
+    return hit[0], hit[1]
 
 
 _JAC_CACHE: OrderedDict[tuple[Any, ...], tuple[Any, ...]] = OrderedDict()
@@ -125,24 +204,28 @@ _JAC_CACHE: OrderedDict[tuple[Any, ...], tuple[Any, ...]] = OrderedDict()
 def compiled_jacobian(
     constraints: Sequence[Callable[[Any], Any]], geometry: Any
 ) -> Callable[..., Any]:
-    """Jit-compiled ``jacobian(leaves) -> tuple of d c / d leaf`` (reverse mode), cached.
+    """Compiled ``jacobian(leaves) -> tuple of d c / d leaf`` (reverse mode), cached.
 
     Each entry has shape ``(m, *leaf.shape)`` (``None`` for absent weights).
+    Keyed constraints share it across parameters (targets are arguments).
     """
-    from ..curve import Curve
-
-    shapes = tuple(None if a is None else np.shape(a) for a in _leaves(geometry))
-    degrees = (geometry.degree,) if isinstance(geometry, Curve) else tuple(geometry.degrees)
-    key = (tuple(id(c) for c in constraints), type(geometry).__name__, degrees, shapes)
+    params = _params(constraints)
+    key = (_constraint_key(constraints), _structure(geometry))
     hit = _JAC_CACHE.get(key)
-    if hit is not None:
-        _JAC_CACHE.move_to_end(key)
-        return hit[0]
-    jac = jax.jit(jax.jacrev(lambda leaves: residuals(constraints, _rebuild(geometry, leaves))))
-    _JAC_CACHE[key] = (jac, tuple(constraints))
-    while len(_JAC_CACHE) > _CACHE_SIZE:
-        _JAC_CACHE.popitem(last=False)
-    return jac
+    if hit is None:
+
+        def jac(leaves: tuple[Any, ...], params: Any) -> Any:
+            return jax.jacrev(lambda lv: residuals(constraints, _rebuild(geometry, lv), params))(
+                leaves
+            )
+
+        hit = (jax.jit(jac), tuple(constraints))
+        _JAC_CACHE[key] = hit
+        while len(_JAC_CACHE) > _CACHE_SIZE:
+            _JAC_CACHE.popitem(last=False)
+    _JAC_CACHE.move_to_end(key)
+    fn = hit[0]
+    return lambda leaves: fn(leaves, params)
 
 
 def project(
