@@ -33,7 +33,6 @@ True
 from __future__ import annotations
 
 import functools
-
 from collections.abc import Callable
 from typing import Any
 

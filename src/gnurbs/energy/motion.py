@@ -16,10 +16,10 @@ import numpy as np
 
 from .._errors import OperationError, ParameterError
 from .compose import Functional
-from .staging import Term
 from .curves import curvature, dot, safe_div, safe_sqrt
 from .elements import curve_samples, surface_samples
 from .quadrature import Rule, as_rule
+from .staging import Term
 from .surfaces import _h, _k, fundamental_forms  # noqa: F401
 
 __all__ = ["least_motion", "hold_position", "hold_normal", "hold_curvature"]

@@ -142,7 +142,7 @@ def _leaf_spec(geometry: Any) -> tuple[Any, tuple[Any, ...]]:
 
 
 class Program:
-    """The staged value (and gradient) of a linear combination of terms on one geometry structure."""
+    """Staged value (and gradient) of a linear combination of terms on one geometry structure."""
 
     def __init__(self, terms: tuple[Term, ...], template: Any) -> None:
         self.treedef = jax.tree_util.tree_structure(template)
@@ -248,7 +248,9 @@ def _sampling(key: Hashable, sample: Callable[[Any], Any], spec: Any) -> _Sampli
         return jax.vjp(samples, leaves)[1](cot)[0]
 
     opts = compiler_options()
-    out = _Sampling(jax.jit(samples, compiler_options=opts), jax.jit(adjoint, compiler_options=opts))
+    out = _Sampling(
+        jax.jit(samples, compiler_options=opts), jax.jit(adjoint, compiler_options=opts)
+    )
     with _LOCK:
         _SAMPLINGS[full] = out
         while len(_SAMPLINGS) > _PROGRAMS_SIZE:

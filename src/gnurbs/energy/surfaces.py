@@ -102,7 +102,10 @@ def fundamental_forms(d: Any) -> tuple[Any, Any, Any, Any, Any, Any]:
 
 
 def _hk_parts(su: Any, sv: Any, suu: Any, suv: Any, svv: Any) -> tuple[Any, Any]:
-    """Mean and Gaussian curvature ``H = (E N - 2 F M + G L) / (2 W^2)``, ``K = (L N - M^2) / W^2``."""
+    """``(H, K)``: ``H = (E N' - 2 F M' + G L') / (2 W^3)``, ``K = (L' N' - M'^2) / W^4``.
+
+    ``L', M', N'`` are taken about the unnormalized normal (:func:`_forms`).
+    """
     e, f, g, ll, mm, nn, w2 = _forms(su, sv, suu, suv, svv)
     return (e * nn - 2 * f * mm + g * ll) / (2 * w2 * jnp.sqrt(w2)), (ll * nn - mm * mm) / (w2 * w2)
 

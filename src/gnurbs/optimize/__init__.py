@@ -40,9 +40,10 @@ from .checks import diagnose, validate_constraints, validate_options
 from .constraints import compiled_jacobian, compiled_objective, project
 from .freedom import Freedom
 from .quasi_newton import Reparameterization, lbfgs
-from .result import OptimizeResult, Report
+from .result import OptimizeResult, Progress, Report
 
-__all__ = ["optimize", "OptimizeResult", "Report", "Freedom"]
+__all__ = ["optimize", "OptimizeResult", "Progress", "Report", "Freedom"]
+
 
 
 def optimize(
@@ -63,6 +64,8 @@ def optimize(
     penalty: float = 10.0,
     callback: Callable[[Any], None] | None = None,
     record: bool = False,
+    monitor: Callable[[Progress], None] | None = None,
+    stop: Callable[[], bool] | None = None,
 ) -> OptimizeResult:
     """Minimize ``energy`` over the free variables of ``geometry``.
 
@@ -113,6 +116,14 @@ def optimize(
         ``callback(geometry)`` after every accepted step (NumPy geometry).
     record : bool
         Keep every accepted iterate in ``result.iterates``.
+    monitor : callable, optional
+        ``monitor(progress)`` after every accepted step with a
+        :class:`~gnurbs.optimize.result.Progress` (geometry, energy without the
+        penalty terms, gradient norm, constraint violation).
+    stop : callable, optional
+        ``stop() -> bool``, asked before every evaluation and after every
+        accepted step; ``True`` ends the run at the last accepted iterate
+        (``stop_reason`` ``"stopped"``; no final projection).
 
     Returns
     -------
@@ -152,18 +163,29 @@ def optimize(
     iterates: list[Any] = []
     n_eval = 0
 
+    last = [x, 0]  # last accepted iterate, accepted steps so far
+
     def on_step(xk: NDArray[np.float64], f: float, gnorm: float) -> None:
-        del f, gnorm
-        if record or callback is not None:
+        last[0], last[1] = xk, last[1] + 1
+        if record or callback is not None or monitor is not None:
             g = fr.unpack_np(xk)
             if record:
                 iterates.append(g)
             if callback is not None:
                 callback(g)
+            if monitor is not None:
+                c = np.asarray(res_fn(_leaf_arrays(fr, xk))) if m else np.zeros(0)
+                e = f - float(lam @ c) - 0.5 * mu * float(c @ c)
+                v = float(np.max(np.abs(c))) if m else 0.0
+                monitor(Progress(g, last[1] + n_it, e, f, gnorm, v))
+        if stop is not None and stop():
+            raise _Stopped
 
     first_call: list[float] = []
 
     def fg(xk: NDArray[np.float64]) -> tuple[float, NDArray[np.float64]]:
+        if stop is not None and stop():
+            raise _Stopped
         t = time.perf_counter()
         f, grads = vg(_leaf_arrays(fr, xk), lam, mu)
         out = float(f), fr.gather(grads)
@@ -203,22 +225,28 @@ def optimize(
     hist_g: list[float] = []
     n_it, n_outer, viol, prev_viol = 0, 0, 0.0, np.inf
     out: dict[str, Any] = {}
+    stopped = False
     for n_outer in range(1, max_outer + 1):  # noqa: B007
-        if method == "cg":
-            out = conjugate_gradient(
-                fg, x, fr, weight_floor=weight_floor, knot_gap=knot_gap, on_step=on_step, **opts
-            )
-        else:
-            if rep is None:
-                rep = Reparameterization(fr, x, weight_floor=weight_floor, knot_gap=knot_gap)
-            out = lbfgs(fg, rep, z0=z, on_step=on_step, **opts)
-            z = out["z"]
+        last[1] = 0
+        try:
+            if method == "cg":
+                out = conjugate_gradient(
+                    fg, x, fr, weight_floor=weight_floor, knot_gap=knot_gap, on_step=on_step, **opts
+                )
+            else:
+                if rep is None:
+                    rep = Reparameterization(fr, x, weight_floor=weight_floor, knot_gap=knot_gap)
+                out = lbfgs(fg, rep, z0=z, on_step=on_step, **opts)
+                z = out["z"]
+        except _Stopped:
+            stopped = True
+            out = _stopped_out(last[0], last[1], out)
         x = out["x"]
         n_it += out["n_iterations"]
         n_eval += out["n_evaluations"]
         hist_f += out["energy_history"] if not hist_f else out["energy_history"][1:]
         hist_g += out["gradient_norm_history"] if not hist_g else out["gradient_norm_history"][1:]
-        if not m:
+        if not m or stopped:
             break
         c = np.asarray(res_fn(_leaf_arrays(fr, x)))
         viol = float(np.max(np.abs(c)))
@@ -237,7 +265,7 @@ def optimize(
         if viol > 0.25 * prev_viol:
             mu = min(mu * 10.0, 1e8 * float(penalty))
         prev_viol = viol
-    if m and viol > ctol:
+    if m and viol > ctol and not stopped:
         x_p, v_p, n_p = projector(x)
         n_proj += n_p
         if v_p < viol:
@@ -273,6 +301,24 @@ def optimize(
         report=report,
         iterates=iterates,
     )
+
+
+class _Stopped(Exception):
+    """Raised inside a run when ``stop()`` returns True."""
+
+
+def _stopped_out(x: NDArray[np.float64], n: int, prev: dict[str, Any]) -> dict[str, Any]:
+    """The inner solver's result dictionary for a run stopped at ``x`` after ``n`` steps."""
+    return {
+        "x": x,
+        "n_iterations": n,
+        "n_evaluations": 0,
+        "energy_history": [],
+        "gradient_norm_history": [],
+        "gnorm": prev.get("gnorm", float("nan")),
+        "converged": False,
+        "stop_reason": "stopped",
+    }
 
 
 def _leaf_arrays(fr: Freedom, x: NDArray[np.float64]) -> tuple[Any, ...]:

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, NamedTuple
 
-__all__ = ["OptimizeResult", "Report"]
+__all__ = ["OptimizeResult", "Progress", "Report"]
 
 
 @dataclass(frozen=True)
@@ -95,3 +95,30 @@ class OptimizeResult:
     n_iterations: int
     report: Report
     iterates: list[Any] = field(default_factory=list)
+
+
+class Progress(NamedTuple):
+    """One accepted step of a run, passed to ``optimize(..., monitor=...)``.
+
+    Attributes
+    ----------
+    geometry : Curve or Surface
+        The iterate (NumPy arrays).
+    iteration : int
+        Accepted steps so far (over all outer iterations).
+    energy : float
+        The energy, without the augmented Lagrangian's terms.
+    objective : float
+        The minimized objective (energy plus ``lam . c + mu / 2 |c|^2``).
+    gradient_norm : float
+        Infinity norm of the tuned gradient.
+    violation : float
+        ``|c|_inf`` (0 without constraints).
+    """
+
+    geometry: Any
+    iteration: int
+    energy: float
+    objective: float
+    gradient_norm: float
+    violation: float

@@ -331,6 +331,8 @@ def _opts(
     constraints: Any = (),
     *,
     gtol: float | None = None,
+    monitor: Any = None,
+    stop: Any = None,
 ) -> dict[str, Any]:
     out: dict[str, Any] = {
         "method": method,
@@ -338,6 +340,10 @@ def _opts(
         "callback": callback,
         "constraints": tuple(constraints),
     }
+    if monitor is not None:
+        out["monitor"] = monitor
+    if stop is not None:
+        out["stop"] = stop
     if gtol is not None:
         out["gtol"] = gtol
     return out
@@ -493,6 +499,8 @@ def move_point(
     method: str = "cg",
     max_iterations: int = 500,
     callback: Callable[[Any], None] | None = None,
+    monitor: Callable[[Any], None] | None = None,
+    stop: Callable[[], bool] | None = None,
     name: str = "move_point",
 ) -> SculptResult:
     """Move the point at ``u`` (curve) or ``(u, v)`` (surface) to ``target`` with least motion.
@@ -504,7 +512,9 @@ def move_point(
     :func:`curvature_constraint` (``curvature=("gaussian" | "mean", value)``)
     and an area constraint at the start's area (``keep_area``, Fig. 11c's
     area-preserving change). Control points outside ``fixed`` (default none)
-    and, with ``weights``, their weights are free.
+    and, with ``weights``, their weights are free. ``monitor`` and ``stop`` go
+    to :func:`gnurbs.optimize.optimize` (per-step progress, cancellation;
+    :mod:`gnurbs.sculpt.live` uses them).
 
     Metrics: ``landing_error`` (max norm of ``S(u, v) - target`` by host
     evaluation), ``normal_error`` / ``curvature_result`` (when set),
@@ -534,7 +544,8 @@ def move_point(
     if keep_area:
         area0 = float(en.area_constraint(0.0, n_gauss=10)(start)[0])
         cons.append(en.area_constraint(area0, n_gauss=10))
-    res = _optimize(lm, start, free, _opts(method, max_iterations, callback, cons))
+    opts = _opts(method, max_iterations, callback, cons, monitor=monitor, stop=stop)
+    res = _optimize(lm, start, free, opts)
     g = res.geometry
     pt = g.evaluate([u]) if is_curve else g.evaluate([u], [v])
     m = {"landing_error": float(np.max(np.abs(np.asarray(pt)[0] - tgt)))}
