@@ -45,7 +45,6 @@ from .result import OptimizeResult, Progress, Report
 __all__ = ["optimize", "OptimizeResult", "Progress", "Report", "Freedom"]
 
 
-
 def optimize(
     energy: Callable[[Any], Any],
     geometry: Any,
