@@ -50,10 +50,13 @@ def require_x64() -> None:
 def enable_compilation_cache(path: str | os.PathLike[str] | None = None) -> Path | None:
     """Turn on JAX's persistent compilation cache (opt-in; the ``gnurbs`` commands call it).
 
-    Compiling an energy's gradient (curvature variation of a surface: tens of
+    Compiling an energy's gradient (curvature variation of a surface: a few
     seconds) dominates short optimizations; with the cache a second process
-    reuses the compiled code. gnurbs never turns it on at import. Does nothing
-    when the user already configured a cache directory.
+    reuses the compiled code. Every program is kept, however fast it compiled:
+    the energies compile in several small stages
+    (:mod:`gnurbs.energy.staging`), each well under a second. gnurbs never
+    turns it on at import. Does nothing when the user already configured a
+    cache directory.
 
     Parameters
     ----------
@@ -79,7 +82,7 @@ def enable_compilation_cache(path: str | os.PathLike[str] | None = None) -> Path
     except OSError:
         return None
     jax.config.update("jax_compilation_cache_dir", str(p))
-    jax.config.update("jax_persistent_cache_min_compile_time_secs", 0.5)
+    jax.config.update("jax_persistent_cache_min_compile_time_secs", 0.0)
     return p
 
 
