@@ -82,6 +82,8 @@ def test_put_invalid_is_400_and_changes_nothing(lab):
 def test_insert_and_elevate_keep_the_curve_and_the_equivalent_matches(lab):
     client, _ = lab
     for name in EXAMPLES:
+        if not isinstance(example(name), gnurbs.Curve):
+            continue  # surface examples: tests/lab/test_lab_sculpt.py
         assert _op(client, "load_example", name=name).status_code == 200
         c0 = _curve(client)
         assert _op(client, "insert_knot", u=0.3, times=2).status_code == 200

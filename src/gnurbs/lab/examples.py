@@ -12,8 +12,17 @@ Each is built with gnurbs's public constructors from the papers' data:
 * ``fig5_lift``: a 3-D GNURBS over the exact cubic quarter arc (eq. 20-21, Fig. 5):
   the in-plane weights are the arc's, the height has its own weights.
 
+Surfaces (surface mode, issue 11):
+
+* ``fig8_patch``: Xie & Qin's Fig. 8 bicubic bump (:func:`gnurbs.sculpt.examples.bump_surface`);
+* ``weighted_surface``: the weighted dome of the area examples, Fig. 11
+  (:func:`gnurbs.sculpt.examples.weighted_surface`);
+* ``torus`` and ``sphere``: the exact rational torus (radii 2 and 0.7) and unit sphere of
+  :mod:`gnurbs.shapes`.
+
 >>> sorted(EXAMPLES)
-['fig1_arch', 'fig4_gnurbs', 'fig5_lift', 'quarter_circle']
+['fig1_arch', 'fig4_gnurbs', 'fig5_lift', 'fig8_patch', 'quarter_circle', 'sphere', 'torus', \
+'weighted_surface']
 >>> example("fig4_gnurbs").to_nurbs().degree
 4
 """
@@ -27,6 +36,7 @@ import numpy as np
 from .._errors import ParameterError
 from ..curve import Curve
 from ..domains import lift, quarter_circle
+from ..surface import Surface
 
 __all__ = ["EXAMPLES", "example", "DEFAULT_EXAMPLE"]
 
@@ -52,16 +62,44 @@ def _fig5_lift() -> Curve:
     return lift(quarter_circle(1.0, degree=3), [0.0, 0.4, 0.8, 1.0], height_weights=[1, 2, 0.5, 1])
 
 
-EXAMPLES: dict[str, tuple[str, Callable[[], Curve]]] = {
+def _fig8_patch() -> Surface:
+    from ..sculpt.examples import bump_surface
+
+    return bump_surface()
+
+
+def _weighted_surface() -> Surface:
+    from ..sculpt.examples import weighted_surface
+
+    return weighted_surface()
+
+
+def _torus() -> Surface:
+    from ..shapes import torus
+
+    return torus((0.0, 0.0, 0.0), 2.0, 0.7)
+
+
+def _sphere() -> Surface:
+    from ..shapes import sphere
+
+    return sphere((0.0, 0.0, 0.0), 1.0)
+
+
+EXAMPLES: dict[str, tuple[str, Callable[[], Curve | Surface]]] = {
     "fig1_arch": ("Fig. 1(b) arch: GNURBS leaving its hull", _fig1_arch),
     "fig4_gnurbs": ("Fig. 4 quadratic 2-D GNURBS", _fig4_gnurbs),
     "quarter_circle": ("eq. 35 exact quarter circle (NURBS)", _quarter_circle),
     "fig5_lift": ("Fig. 5 lifted arc: 3-D GNURBS over a circle", _fig5_lift),
+    "fig8_patch": ("Xie-Qin Fig. 8 bicubic bump patch (surface)", _fig8_patch),
+    "weighted_surface": ("Xie-Qin Fig. 11 weighted dome (surface)", _weighted_surface),
+    "torus": ("exact rational torus (surface)", _torus),
+    "sphere": ("exact rational sphere (surface)", _sphere),
 }
 DEFAULT_EXAMPLE = "fig4_gnurbs"
 
 
-def example(name: str) -> Curve:
+def example(name: str) -> Curve | Surface:
     """The built-in example ``name`` (one of :data:`EXAMPLES`)."""
     if name not in EXAMPLES:
         raise ParameterError(f"example must be one of {sorted(EXAMPLES)}: got {name!r}")

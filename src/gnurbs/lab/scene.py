@@ -177,13 +177,35 @@ def curve_scene(c: Curve, *, view: dict[str, Any] | None = None) -> dict[str, An
     return out
 
 
+def _finite(a: np.ndarray) -> list[Any]:
+    """Rows of floats with ``None`` where the value is not finite (a degenerate normal)."""
+    return [[float(x) if math.isfinite(x) else None for x in row] for row in a]
+
+
 def surface_scene(s: Surface, *, view: dict[str, Any] | None = None) -> dict[str, Any]:
-    """A minimal scene of a surface: its control net and a sampled grid (surface mode
-    comes with issue 11)."""
+    """The scene of a surface: a 41 x 41 grid of points at the parameters ``u`` x ``v``
+    (uniform over the domain), its Gaussian and mean curvature (``None`` where not finite),
+    their ranges for the colour legend (2nd to 98th percentile: a degenerate normal, at a
+    sphere's poles, gives huge values there), and the net.
+
+    >>> from .examples import example
+    >>> sc = surface_scene(example("sphere"))
+    >>> round(sc["gaussian_range"][0], 9), round(sc["gaussian_range"][1], 9)
+    (1.0, 1.0)
+    """
     parse_view(view or {})
     (a, b), (c, d) = s.domain
     uu, vv = np.linspace(a, b, 41), np.linspace(c, d, 41)
     grid = np.asarray(s.evaluate_grid(uu, vv))
+    gu, gv = (x.ravel() for x in np.meshgrid(uu, vv, indexing="ij"))
+    with np.errstate(all="ignore"):
+        k = np.asarray(s.gaussian_curvature(gu, gv), dtype=np.float64).reshape(41, 41)
+        h = np.asarray(s.mean_curvature(gu, gv), dtype=np.float64).reshape(41, 41)
+
+    def rng(x: np.ndarray) -> list[float]:  # 2nd-98th percentiles: poles give huge values
+        f = x[np.isfinite(x)]
+        return [float(t) for t in np.percentile(f, [2, 98])] if f.size else [0.0, 0.0]
+
     return {
         "type": "surface",
         "kind": _kind(s),
@@ -193,7 +215,13 @@ def surface_scene(s: Surface, *, view: dict[str, Any] | None = None) -> dict[str
         "control_points": _list(s.control_points),
         "weights": _list(s.weights),
         "periodic": list(s.is_periodic),
+        "u": _draw(uu),
+        "v": _draw(vv),
         "grid": _draw(grid),
+        "gaussian": _finite(k),
+        "mean": _finite(h),
+        "gaussian_range": rng(k),
+        "mean_range": rng(h),
     }
 
 

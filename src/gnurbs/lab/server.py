@@ -11,6 +11,8 @@ Routes (the contract is documented in ``docs/lab.md``)::
     GET  /api/scene             what the page draws (query: deboor=T)
     POST /api/op                {"op", "args", "view"}: one edit (see .operations)
     POST /api/undo | /api/redo | /api/save
+    POST /api/sculpt            {"op": "move_point" | "minimize" | ...}: a sculpting job (see
+                                .sculpting); answers {"job": ID}; its result is one undo step
     GET  /api/jobs/ID, POST /api/jobs/ID/stop    background jobs (live sculpting)
     WS   /ws                    the page's channel: the same messages as /api/op
 
@@ -40,10 +42,11 @@ from starlette.websockets import WebSocket, WebSocketDisconnect
 from .. import io as _io
 from .._errors import GnurbsError
 from ..curve import Curve
+from . import sculpting
 from .document import Document
 from .examples import EXAMPLES
 from .jobs import Jobs
-from .operations import OPERATIONS
+from .operations import OPERATIONS, Edit
 from .protocol import MAX_MESSAGE_BYTES, TooLarge, loads, parse_message
 from .scene import parse_view, scene
 
@@ -132,6 +135,7 @@ class _Lab:
 
     def __init__(self, doc: Document, *, token: str, static_dir: Path) -> None:
         self.doc, self.token, self.jobs = doc, token, Jobs()
+        self._sculpt_job: Any = None
         self.sockets: set[WebSocket] = set()
         self.loop: asyncio.AbstractEventLoop | None = None
         names = [p for p in static_dir.iterdir() if p.is_file()] if static_dir.is_dir() else []
@@ -255,6 +259,37 @@ class _Lab:
             }
         )
 
+    async def sculpt(self, request: Request) -> Response:
+        try:
+            body = loads(await _body(request))
+            geometry = self.doc.geometry
+            grid = (geometry.n_ctrl,) if isinstance(geometry, Curve) else tuple(geometry.n_ctrl)
+            req = sculpting.parse(body, dim=geometry.dim, grid=grid)
+        except (GnurbsError, RecursionError) as exc:
+            return _error(exc)
+        job = self._start_sculpt(req)
+        return JSONResponse({"ok": True, "job": job.id, **job.state()})
+
+    def _start_sculpt(self, req: sculpting.Request) -> Any:
+        previous, self._sculpt_job = self._sculpt_job, None
+
+        def fn(progress: Any, stop: Any) -> Any:
+            if previous is not None:  # one sculpting job at a time: the new target wins
+                previous.stop()
+                previous.wait()
+            if stop.is_set():
+                return None
+            return sculpting.job_function(req, self.doc.geometry)(progress, stop)
+
+        def done(result: Any) -> None:
+            if result is not None:
+                note = f"sculpt {req.op}" + (" (stopped)" if result[1] else "")
+                self.doc.commit(Edit(result[0], note=note, merge=req.drag))
+
+        job = self.jobs.start(f"sculpt:{req.op}", fn, on_done=done)
+        self._sculpt_job = job
+        return job
+
     async def job_state(self, request: Request) -> Response:
         try:
             return JSONResponse(self.jobs.get(request.path_params["id"]).state())
@@ -331,6 +366,7 @@ def create_app(
         Route("/api/undo", lab._simple("undo"), methods=["POST"]),
         Route("/api/redo", lab._simple("redo"), methods=["POST"]),
         Route("/api/save", lab._simple("save"), methods=["POST"]),
+        Route("/api/sculpt", lab.sculpt, methods=["POST"]),
         Route("/api/jobs/{id}", lab.job_state),
         Route("/api/jobs/{id}/stop", lab.job_stop, methods=["POST"]),
         WebSocketRoute("/ws", lab.websocket),

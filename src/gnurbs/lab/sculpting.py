@@ -1,0 +1,282 @@
+"""Sculpting jobs of the lab (issue 11): ``POST /api/sculpt`` run by :mod:`gnurbs.sculpt`.
+
+A request is a JSON object ``{"op": NAME, ...}``; :func:`parse` checks it and
+returns a :class:`Request`, whose :meth:`Request.run` calls the
+:mod:`gnurbs.sculpt` operation with the same options the request names (so a
+result equals the direct call). Operations:
+
+* ``move_point``: ``u``, ``v``, ``target`` (3 numbers), ``free`` (a list among
+  ``"control_points"``, ``"weights"``, ``"knots"``; default control points and
+  weights), ``fixed`` (a list of ``[i, j]`` control-point indices, default none),
+  optional ``normal`` and ``keep_area`` -> :func:`gnurbs.sculpt.move_point`;
+* ``set_normal``: ``u``, ``v``, ``normal`` (the point stays) -> ``move_point(normal=)``;
+* ``set_curvature``: ``u``, ``v``, ``kind`` (``"gaussian"`` | ``"mean"``), ``value``
+  -> ``move_point(curvature=(kind, value))``, the point stays;
+* ``change_area``: ``value`` -> :func:`gnurbs.sculpt.change_area`;
+* ``minimize``: ``terms``, a list of ``{"energy": NAME, "coefficient": c}`` with NAME
+  among :data:`ENERGIES` (``point_curvature`` also takes ``u``, ``v``, ``kind``). One
+  ``curvature_variation`` term of coefficient 1 is
+  :func:`gnurbs.sculpt.minimize_curvature_variation`, one ``point_curvature`` term
+  :func:`gnurbs.sculpt.minimize_point_curvature`; any other combination is minimized
+  by :func:`gnurbs.optimize.optimize` over the same free set.
+
+Every operation also takes ``max_iterations`` (default 200, at most 5000), ``method``
+(``"cg"`` | ``"lbfgs"``) and ``drag`` (a key: successive results of one drag merge
+into one undo step). The job stops between two iterations when asked; the last
+iterate (a valid geometry: the optimizer keeps knots ordered and weights above
+the floor) becomes the document.
+
+>>> r = parse({"op": "change_area", "value": 2.0}, dim=3, grid=(4, 4))
+>>> r.op, r.options["value"], r.fixed is None
+('change_area', 2.0, True)
+>>> parse({"op": "spin"}, dim=3, grid=(4, 4))
+Traceback (most recent call last):
+...
+gnurbs.lab.protocol.ProtocolError: op must be one of ['change_area', 'minimize', \
+'move_point', 'set_curvature', 'set_normal']: got 'spin'
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+import operator
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from ..curve import Curve
+from ..surface import Surface
+from .protocol import ProtocolError
+
+__all__ = ["Request", "parse", "ENERGIES", "OPS", "Stopped"]
+
+OPS = ("change_area", "minimize", "move_point", "set_curvature", "set_normal")
+ENERGIES = ("curvature_variation", "thin_plate", "membrane", "point_curvature", "least_motion")
+_FREE = ("control_points", "weights", "knots")
+MAX_ITERATIONS = 5000
+
+
+class Stopped(Exception):
+    """Raised inside the optimizer's callback when the job is asked to stop."""
+
+    def __init__(self, geometry: Any) -> None:
+        super().__init__("stopped")
+        self.geometry = geometry
+
+
+def _num(a: dict[str, Any], key: str, default: Any = None) -> float:
+    x = a.get(key, default)
+    if isinstance(x, bool) or not isinstance(x, int | float) or not math.isfinite(x):
+        raise ProtocolError(f"{key} must be a finite number: got {x!r}")
+    return float(x)
+
+
+def _vec(a: dict[str, Any], key: str, dim: int) -> tuple[float, ...]:
+    x = a.get(key)
+    if not isinstance(x, list) or len(x) != dim:
+        raise ProtocolError(f"{key} must be a list of {dim} numbers: got {x!r}")
+    return tuple(_num({key: t}, key) for t in x)
+
+
+def _fixed(a: dict[str, Any], grid: tuple[int, ...]) -> np.ndarray | None:
+    x = a.get("fixed")
+    if x is None:
+        return None
+    if not isinstance(x, list) or len(x) > math.prod(grid):
+        raise ProtocolError(f"fixed must be a list of control-point indices: got {x!r}")
+    mask = np.zeros(grid, dtype=bool)
+    for idx in x:
+        idx = [idx] if isinstance(idx, int) else idx
+        ok = isinstance(idx, list) and len(idx) == len(grid)
+        ok = ok and all(isinstance(i, int) and not isinstance(i, bool) for i in idx)
+        if not ok or not all(0 <= i < n for i, n in zip(idx, grid, strict=True)):
+            raise ProtocolError(
+                f"fixed indices must be {len(grid)} integers inside the grid {grid}: got {idx!r}"
+            )
+        mask[tuple(idx)] = True
+    return mask
+
+
+def _free(a: dict[str, Any], default: tuple[str, ...]) -> dict[str, bool]:
+    x = a.get("free", list(default))
+    if not isinstance(x, list) or not all(isinstance(t, str) and t in _FREE for t in x):
+        raise ProtocolError(f"free must be a list among {list(_FREE)}: got {x!r}")
+    if "control_points" not in x:
+        raise ProtocolError(f"free must include 'control_points': got {x!r}")
+    return {"weights": "weights" in x, "knots": "knots" in x}
+
+
+def _terms(a: dict[str, Any]) -> tuple[dict[str, Any], ...]:
+    x = a.get("terms")
+    if not isinstance(x, list) or not 1 <= len(x) <= 8:
+        raise ProtocolError(f"terms must be a list of 1 to 8 energy terms: got {x!r}")
+    out = []
+    for t in x:
+        if not isinstance(t, dict) or t.get("energy") not in ENERGIES:
+            raise ProtocolError(f"each term needs an energy among {list(ENERGIES)}: got {t!r}")
+        term = {"energy": t["energy"], "coefficient": _num(t, "coefficient", 1.0)}
+        if t["energy"] == "point_curvature":
+            term |= {"u": _num(t, "u"), "v": _num(t, "v"), "kind": _kind(t)}
+        out.append(term)
+    return tuple(out)
+
+
+def _kind(a: dict[str, Any]) -> str:
+    k = a.get("kind", "gaussian")
+    if k not in ("gaussian", "mean"):
+        raise ProtocolError(f"kind must be 'gaussian' or 'mean': got {k!r}")
+    return k
+
+
+@dataclass(frozen=True)
+class Request:
+    """A checked sculpting request (see the module docstring)."""
+
+    op: str
+    options: dict[str, Any]
+    fixed: np.ndarray | None = None
+    drag: str = ""
+    terms: tuple[dict[str, Any], ...] = field(default=())
+
+    def run(self, geometry: Any, callback: Callable[[Any], None] | None = None) -> Any:
+        """Call the :mod:`gnurbs.sculpt` operation; returns its ``SculptResult`` (or, for a
+        combined ``minimize``, the ``OptimizeResult``)."""
+        from .. import sculpt
+
+        o, fx = dict(self.options), self.fixed
+        if self.op in ("move_point", "set_normal", "set_curvature"):
+            u, v = o.pop("u"), o.pop("v")
+            target = o.pop("target", None)
+            if target is None:  # the point stays where it is
+                target = np.asarray(geometry.evaluate([u], [v]))[0]
+            return sculpt.move_point(geometry, u, v, target, fixed=fx, callback=callback, **o)
+        if self.op == "change_area":
+            return sculpt.change_area(geometry, o.pop("value"), fixed=fx, callback=callback, **o)
+        return self._minimize(geometry, callback)
+
+    def _minimize(self, geometry: Any, callback: Any) -> Any:
+        from .. import energy as en
+        from .. import sculpt
+        from ..optimize import optimize
+        from ..sculpt.operations import boundary_mask, point_curvature_energy
+
+        o, fx, t = dict(self.options), self.fixed, self.terms
+        if len(t) == 1 and t[0]["coefficient"] == 1.0 and t[0]["energy"] == "curvature_variation":
+            return sculpt.minimize_curvature_variation(geometry, fixed=fx, callback=callback, **o)
+        if len(t) == 1 and t[0]["coefficient"] == 1.0 and t[0]["energy"] == "point_curvature":
+            u, v, kind = t[0]["u"], t[0]["v"], t[0]["kind"]
+            return sculpt.minimize_point_curvature(
+                geometry, u, v, kind=kind, fixed=fx, callback=callback, **o
+            )
+        prim = {
+            "curvature_variation": lambda _: en.curvature_variation,
+            "thin_plate": lambda _: en.thin_plate_energy,
+            "membrane": lambda _: en.membrane_energy,
+            "least_motion": lambda _: en.least_motion(geometry),
+            "point_curvature": lambda s: point_curvature_energy(s["u"], s["v"], kind=s["kind"]),
+        }
+        parts = [s["coefficient"] * prim[s["energy"]](s) for s in t]
+        energy = functools.reduce(operator.add, parts[1:], parts[0])
+        fx = boundary_mask(geometry) if fx is None else fx
+        free: dict[str, Any] = {"control_points": ~fx}
+        if o.get("weights"):
+            free["weights"] = ~fx
+        if o.get("knots"):
+            free["knots"] = True
+        return optimize(
+            energy,
+            geometry,
+            free=free,
+            method=o["method"],
+            max_iterations=o["max_iterations"],
+            callback=callback,
+        )
+
+
+def parse(a: Any, *, dim: int, grid: tuple[int, ...]) -> Request:
+    """Check a request body (a decoded JSON object) against a geometry of ``dim`` coordinates
+    and control grid ``grid``; raises :class:`~gnurbs.lab.protocol.ProtocolError`."""
+    if not isinstance(a, dict):
+        raise ProtocolError(f"a sculpt request must be a JSON object: got {type(a).__name__}")
+    op = a.get("op")
+    if op not in OPS:
+        raise ProtocolError(f"op must be one of {list(OPS)}: got {op!r}")
+    method = a.get("method", "cg")
+    if method not in ("cg", "lbfgs"):
+        raise ProtocolError(f"method must be 'cg' or 'lbfgs': got {method!r}")
+    n = a.get("max_iterations", 200)
+    if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= MAX_ITERATIONS:
+        raise ProtocolError(
+            f"max_iterations must be an integer in [1, {MAX_ITERATIONS}]: got {n!r}"
+        )
+    drag = a.get("drag", "")
+    if not isinstance(drag, str) or len(drag) > 100:
+        raise ProtocolError(f"drag must be a string of at most 100 characters: got {drag!r}")
+    o: dict[str, Any] = {"method": method, "max_iterations": n}
+    surface = len(grid) == 2
+    if op in ("move_point", "set_normal", "set_curvature"):
+        o["u"] = _num(a, "u")
+        o["v"] = _num(a, "v") if surface else None
+        o |= _free(a, ("control_points", "weights"))
+        if op == "move_point":
+            o["target"] = _vec(a, "target", dim)
+            if a.get("normal") is not None:
+                o["normal"] = _vec(a, "normal", 3)
+            o["keep_area"] = bool(a.get("keep_area", False))
+        elif op == "set_normal":
+            o["normal"] = _vec(a, "normal", 3)
+        else:
+            o["curvature"] = (_kind(a), _num(a, "value"))
+    elif op == "change_area":
+        o["value"] = _num(a, "value")
+        o["weights"] = _free(a, ("control_points", "weights"))["weights"]
+    else:
+        o |= _free(a, ("control_points",))
+        return Request(op, o, _fixed(a, grid), drag, _terms(a))
+    if op in ("set_normal", "set_curvature") and not surface:
+        raise ProtocolError(f"{op} needs a surface document")
+    return Request(op, o, _fixed(a, grid), drag)
+
+
+def job_function(
+    request: Request, geometry: Curve | Surface
+) -> Callable[[Callable[..., None], threading.Event], Any]:
+    """``fn(progress, stop)`` for :meth:`gnurbs.lab.jobs.Jobs.start`: runs ``request`` from
+    ``geometry``, reports ``iterations`` (and, at the end, ``energy``, ``violation``,
+    ``metrics``) and returns ``(geometry, stopped)``."""
+
+    def fn(progress: Callable[..., None], stop: threading.Event) -> Any:
+        count = [0]
+        t0 = time.perf_counter()
+
+        def callback(g: Any) -> None:
+            count[0] += 1
+            progress(iterations=count[0], seconds=time.perf_counter() - t0)
+            if stop.is_set():
+                raise Stopped(g)
+
+        progress(iterations=0, energy=None, violation=None)
+        try:
+            res = request.run(geometry, callback)
+        except Stopped as s:
+            return s.geometry, True
+        report = getattr(res, "report", None)
+        if report is None:  # a SculptResult: its (last) optimizer step
+            report = res.steps[-1].result.report
+            m = {k: float(x) for k, x in res.metrics.items()}
+        else:
+            m = {}
+        progress(
+            energy=float(res.steps[-1].result.energy if hasattr(res, "steps") else res.energy),
+            violation=float(getattr(report, "constraint_violation", 0.0) or 0.0),
+            converged=bool(getattr(report, "converged", False)),
+            metrics=m,
+        )
+        return res.geometry, False
+
+    return fn
