@@ -9,6 +9,7 @@ import {
   type Constraint, type Viewport,
 } from "./viewport";
 import { View3D } from "./view3d";
+import { Sculptor } from "./sculpt";
 
 const $ = <T extends HTMLElement = HTMLElement>(id: string): T => document.getElementById(id) as T;
 const token = (document.querySelector('meta[name="gnurbs-token"]') as HTMLMetaElement | null)?.content
@@ -28,6 +29,7 @@ const state = {
   pending: [] as Vec[],
   deboorT: 0.5,
   view3d: null as View3D | null,
+  colour: "gaussian" as "gaussian" | "mean",
   tableKey: "",
 };
 
@@ -152,6 +154,9 @@ async function ensure3d(): Promise<View3D> {
     state.view3d = new View3D($("view3d"));
     state.view3d.onSelect = (i) => { state.selected = i; };
     state.view3d.onDrag = (i, p, drag) => drags.push({ op: "move_point", args: { index: i, point: p, drag } });
+    state.view3d.onSurfacePick = (u, v) => { $("pick-info").textContent = `picked (u, v) = (${fmt(u)}, ${fmt(v)})`; };
+    state.view3d.onSurfaceDrag = (u, v, target, drag, last) =>
+      sculptor.push({ op: "move_point", u, v, target, drag, free: surfaceFree(), max_iterations: 500 }, last);
   }
   return state.view3d;
 }
@@ -168,9 +173,15 @@ function setScene(s: Scene, version: number, refit: boolean, reply?: Reply): voi
   const wasHidden = $("view2d-wrap").hidden;
   $("view2d-wrap").hidden = three;
   $("view3d").hidden = !three;
+  $("surface-tools").hidden = s.type !== "surface";
   if (s.type === "surface") {
-    void ensure3d().then((v) => { v.resize(); v.showSurface(s, refit || first); });
-    $("info").textContent = `${s.kind} surface, degrees ${s.degrees.join(" x ")}`;
+    void ensure3d().then((v) => { v.resize(); v.showSurface(s, refit || first, state.colour); });
+    $("info").textContent = `${s.kind} surface, degrees ${s.degrees.join(" x ")}, ` +
+      `${s.control_points.length} x ${s.control_points[0].length} control points`;
+    const [lo, hi] = state.colour === "mean" ? s.mean_range : s.gaussian_range;
+    $("legend-lo").textContent = fmt(lo);
+    $("legend-hi").textContent = fmt(hi);
+    $("legend-name").textContent = state.colour === "mean" ? "H" : "K";
     return;
   }
   if (state.selected !== null && state.selected >= s.n_ctrl) state.selected = null;
@@ -502,6 +513,42 @@ on("export-json", async () => {
   download("gnurbs-lab.json", new Blob([await r.text()], { type: "application/json" }));
 });
 
+// --------------------------------------------------------------------------- surface mode
+
+const sculptor = new Sculptor(client);
+sculptor.onState = (j) => {
+  ($("stop-job") as HTMLButtonElement).disabled = j.done;
+  const e = j.energy === undefined || j.energy === null ? "" : `, energy ${fmt(j.energy)}`;
+  const c = j.violation === undefined || j.violation === null ? "" : `, violation ${j.violation.toExponential(2)}`;
+  $("job-status").textContent = `job ${j.id}: ${j.iterations ?? 0} iterations${e}${c}` +
+    (j.done ? (j.stopped ? " (stopped)" : " (done)") : " ...");
+};
+sculptor.onError = (m) => status(m, true);
+
+function surfaceFree(): string[] {
+  const f = ($("surface-free") as HTMLSelectElement).value;
+  return ["control_points", ...(f.includes("w") ? ["weights"] : []), ...(f.includes("k") ? ["knots"] : [])];
+}
+
+$("surface-colour").addEventListener("change", () => {
+  state.colour = ($("surface-colour") as HTMLSelectElement).value as "gaussian" | "mean";
+  if (state.scene) setScene(state.scene, state.version, false);
+});
+on("fair-surface", () =>
+  sculptor.push({
+    op: "minimize",
+    terms: [{ energy: "curvature_variation", coefficient: 1.0 }],
+    free: surfaceFree(),
+    max_iterations: 200,
+  }),
+);
+on("stop-job", () => void sculptor.stop());
+
+function surfacePointScreen(u: number, v: number): { x: number; y: number } {
+  if (!state.scene || state.scene.type !== "surface" || !state.view3d) throw new Error("no surface is open");
+  return state.view3d.screenOf(state.view3d.surfacePoint(u, v));
+}
+
 // --------------------------------------------------------------------------- boot
 
 client.onChanged = (version) => {
@@ -552,6 +599,10 @@ declare global {
     gnurbsLab: {
       ready: Promise<void>;
       controlPointScreen: (i: number) => { x: number; y: number };
+      surfacePointScreen: (u: number, v: number) => { x: number; y: number };
+      surfacePick: (x: number, y: number) => [number, number] | null;
+      sculptIdle: () => Promise<void>;
+      lastSculpt: () => { request: object; job: string } | null;
       idle: () => Promise<void>;
       version: () => number;
       scene: () => Scene | null;
@@ -563,6 +614,10 @@ declare global {
 window.gnurbsLab = {
   ready: boot(),
   controlPointScreen,
+  surfacePointScreen,
+  surfacePick: (x: number, y: number) => state.view3d?.surfacePick(x, y) ?? null,
+  sculptIdle: () => sculptor.idle(),
+  lastSculpt: () => sculptor.last,
   idle,
   version: () => state.version,
   scene: () => state.scene,

@@ -41,7 +41,13 @@ export interface SurfaceScene {
   control_points: Vec[][];
   weights: unknown;
   periodic: boolean[];
+  u: number[];
+  v: number[];
   grid: Vec[][];
+  gaussian: (number | null)[][];
+  mean: (number | null)[][];
+  gaussian_range: [number, number];
+  mean_range: [number, number];
 }
 
 export type Scene = CurveScene | SurfaceScene;

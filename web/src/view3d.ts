@@ -1,4 +1,6 @@
-// The 3-D view of curves (and, later, surfaces): three.js with orbit, pan and zoom.
+// The 3-D view of curves and surfaces: three.js with orbit, pan and zoom; surfaces shaded
+// and coloured by a curvature (the server computes it), a surface point dragged in the plane
+// facing the camera.
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import type { CurveScene, Overlays, SurfaceScene, Vec } from "./types";
@@ -49,6 +51,13 @@ export class View3D {
   }
 
   private ctrl: THREE.Mesh[] = [];
+  private surfaceMesh: THREE.Mesh | null = null;
+  private surfaceScene: SurfaceScene | null = null;
+  /** Called with (u, v, target, drag id) while a surface point is dragged; (u, v) is where
+   * the pointer went down, the target the pointer's point in the plane facing the camera. */
+  onSurfaceDrag: (u: number, v: number, target: Vec, drag: string, last: boolean) => void = () => {};
+  /** Called with (u, v) when the surface is picked. */
+  onSurfacePick: (u: number, v: number) => void = () => {};
   /** Called with (index, new world point, drag id) while a control point is dragged. */
   onDrag: (i: number, p: Vec, drag: string) => void = () => {};
   onSelect: (i: number) => void = () => {};
@@ -66,7 +75,10 @@ export class View3D {
     this.host.addEventListener("pointerdown", (ev) => {
       ray.setFromCamera(ndc(ev), this.camera);
       const hit = ray.intersectObjects(this.ctrl, false)[0];
-      if (!hit) return;
+      if (!hit) {
+        if (this.surfaceMesh && !ev.shiftKey) this.surfacePointerDown(ev, ray, ndc);
+        return;
+      }
       const i = this.ctrl.indexOf(hit.object as THREE.Mesh);
       this.onSelect(i);
       ev.stopPropagation();
@@ -91,6 +103,45 @@ export class View3D {
     }, { capture: true });
   }
 
+  /** A drag on the surface: the hit's (u, v) (interpolated from the mesh's parameters). */
+  private surfacePointerDown(
+    ev: PointerEvent,
+    ray: THREE.Raycaster,
+    ndc: (e: PointerEvent) => THREE.Vector2,
+  ): void {
+    const hit = ray.intersectObject(this.surfaceMesh!, false)[0];
+    if (!hit || !hit.uv) return;
+    const u = hit.uv.x;
+    const v = hit.uv.y;
+    this.onSurfacePick(u, v);
+    ev.stopPropagation();
+    ev.preventDefault();
+    this.controls.enabled = false;
+    const normal = this.camera.getWorldDirection(new THREE.Vector3());
+    const plane = new THREE.Plane().setFromNormalAndCoplanarPoint(normal, hit.point.clone());
+    const drag = `surface${++this.dragSeq}`;
+    let last: Vec | null = null;
+    const move = (e: PointerEvent): void => {
+      ray.setFromCamera(ndc(e), this.camera);
+      const q = ray.ray.intersectPlane(plane, new THREE.Vector3());
+      if (q) {
+        last = [q.x, q.y, q.z];
+        this.onSurfaceDrag(u, v, last, drag, false);
+      }
+    };
+    const up = (e: PointerEvent): void => {
+      window.removeEventListener("pointermove", move);
+      window.removeEventListener("pointerup", up);
+      this.controls.enabled = true;
+      ray.setFromCamera(ndc(e), this.camera);
+      const q = ray.ray.intersectPlane(plane, new THREE.Vector3());
+      if (q) last = [q.x, q.y, q.z];
+      if (last) this.onSurfaceDrag(u, v, last, drag, true);
+    };
+    window.addEventListener("pointermove", move);
+    window.addEventListener("pointerup", up);
+  }
+
   private points(pts: Vec[], color: number, size: number, selected: number | null = null, pick = false): void {
     pts.forEach((p, i) => {
       const mesh = new THREE.Mesh(
@@ -104,6 +155,7 @@ export class View3D {
   }
 
   private clear(): void {
+    this.surfaceMesh = null;
     for (const child of [...this.group.children]) {
       this.group.remove(child);
       const any = child as THREE.Mesh;
@@ -142,13 +194,24 @@ export class View3D {
     this.render();
   }
 
-  showSurface(s: SurfaceScene, refit: boolean): void {
+  showSurface(s: SurfaceScene, refit: boolean, colour: "gaussian" | "mean" = "gaussian"): void {
     this.clear();
+    this.ctrl = [];
     const rows = s.grid;
     const pos: number[] = [];
+    const uv: number[] = [];
+    const col: number[] = [];
     const idx: number[] = [];
     const n = rows[0].length;
-    for (const row of rows) for (const p of row) pos.push(p[0], p[1], p[2]);
+    const values = colour === "mean" ? s.mean : s.gaussian;
+    const [lo, hi] = colour === "mean" ? s.mean_range : s.gaussian_range;
+    rows.forEach((row, i) =>
+      row.forEach((p, j) => {
+        pos.push(p[0], p[1], p[2]);
+        uv.push(s.u[i], s.v[j]);
+        col.push(...colourOf(values[i][j], lo, hi));
+      }),
+    );
     for (let i = 0; i + 1 < rows.length; i++)
       for (let j = 0; j + 1 < n; j++) {
         const a = i * n + j;
@@ -156,14 +219,50 @@ export class View3D {
       }
     const g = new THREE.BufferGeometry();
     g.setAttribute("position", new THREE.Float32BufferAttribute(pos, 3));
+    g.setAttribute("uv", new THREE.Float32BufferAttribute(uv, 2));
+    g.setAttribute("color", new THREE.Float32BufferAttribute(col, 3));
     g.setIndex(idx);
     g.computeVertexNormals();
-    this.group.add(
-      new THREE.Mesh(g, new THREE.MeshStandardMaterial({ color: 0x8fb3d9, side: THREE.DoubleSide })),
+    const mesh = new THREE.Mesh(
+      g,
+      new THREE.MeshStandardMaterial({ vertexColors: true, side: THREE.DoubleSide, roughness: 0.8 }),
     );
+    this.group.add(mesh);
+    this.surfaceMesh = mesh;
+    this.surfaceScene = s;
     for (const row of s.control_points) this.line(row, 0x7f7f7f);
+    for (let j = 0; j < s.control_points[0].length; j++) this.line(s.control_points.map((r) => r[j]), 0x7f7f7f);
     this.fit(s.control_points.flat(), refit);
     this.render();
+  }
+
+  /** The (u, v) of the surface under the CSS-pixel point (x, y), or null. */
+  surfacePick(x: number, y: number): [number, number] | null {
+    if (!this.surfaceMesh) return null;
+    const r = this.renderer.domElement.getBoundingClientRect();
+    const ray = new THREE.Raycaster();
+    ray.setFromCamera(new THREE.Vector2(((x - r.left) / r.width) * 2 - 1, 1 - ((y - r.top) / r.height) * 2), this.camera);
+    const hit = ray.intersectObject(this.surfaceMesh, false)[0];
+    return hit && hit.uv ? [hit.uv.x, hit.uv.y] : null;
+  }
+
+  /** The drawn surface's point at (u, v): the mesh's own (linear) interpolation of its
+   * triangle, so it is where the page shows that parameter. */
+  surfacePoint(u: number, v: number): Vec {
+    const s = this.surfaceScene;
+    if (!s) throw new Error("no surface is shown");
+    const cell = (t: number, ts: number[]): [number, number] => {
+      const m = ts.length - 1;
+      if (!(t >= ts[0] && t <= ts[m])) throw new Error(`parameter ${t} is outside [${ts[0]}, ${ts[m]}]`);
+      const i = Math.min(m - 1, Math.max(0, Math.floor(((t - ts[0]) / (ts[m] - ts[0])) * m)));
+      return [i, (t - ts[i]) / (ts[i + 1] - ts[i])];
+    };
+    const [i, fu] = cell(u, s.u);
+    const [j, fv] = cell(v, s.v);
+    const P = (a: number, b: number): Vec => s.grid[i + a][j + b];
+    const mix = (o: Vec, a: Vec, b: Vec, ta: number, tb: number): Vec =>
+      [0, 1, 2].map((k) => o[k] + ta * (a[k] - o[k]) + tb * (b[k] - o[k])) as Vec;
+    return fu + fv <= 1 ? mix(P(0, 0), P(1, 0), P(0, 1), fu, fv) : mix(P(1, 1), P(0, 1), P(1, 0), 1 - fu, 1 - fv);
   }
 
   /** CSS-pixel position of a world point in the page. */
@@ -176,4 +275,25 @@ export class View3D {
   render(): void {
     this.renderer.render(this.scene, this.camera);
   }
+}
+
+const STOPS: [number, number, number][] = [
+  [0x3b, 0x4c, 0xc0],
+  [0x8d, 0xb0, 0xfe],
+  [0xdd, 0xdd, 0xdd],
+  [0xf4, 0x9a, 0x7b],
+  [0xb4, 0x04, 0x26],
+];
+
+/** Linear RGB (0..1) of ``value`` on the legend's five stops from ``lo`` to ``hi`` (grey when
+ * the value is missing). */
+export function colourOf(value: number | null, lo: number, hi: number): [number, number, number] {
+  if (value === null || !Number.isFinite(value)) return [0.5, 0.5, 0.5];
+  const t = hi > lo ? Math.min(1, Math.max(0, (value - lo) / (hi - lo))) : 0.5;
+  const x = t * (STOPS.length - 1);
+  const k = Math.min(STOPS.length - 2, Math.floor(x));
+  const f = x - k;
+  const c = [0, 1, 2].map((m) => (STOPS[k][m] + f * (STOPS[k + 1][m] - STOPS[k][m])) / 255);
+  const lin = (x: number): number => (x <= 0.04045 ? x / 12.92 : ((x + 0.055) / 1.055) ** 2.4);
+  return [lin(c[0]), lin(c[1]), lin(c[2])];
 }
