@@ -54,8 +54,8 @@ def test_drag_a_point_of_the_fig8_patch_lands_on_the_target(env):
     assert lo < 0 < hi  # the bump has saddles around its dome
     p = page.evaluate("window.gnurbsLab.surfacePointScreen(1.5, 1.5)")
     page.mouse.move(p["x"], p["y"])
-    picked = page.evaluate("window.gnurbsLab.surfacePick(%r, %r)" % (p["x"], p["y"]))
-    back = page.evaluate("window.gnurbsLab.surfacePointScreen(%r, %r)" % tuple(picked))
+    picked = page.evaluate("([x, y]) => window.gnurbsLab.surfacePick(x, y)", [p["x"], p["y"]])
+    back = page.evaluate("([u, v]) => window.gnurbsLab.surfacePointScreen(u, v)", picked)
     assert abs(back["x"] - p["x"]) < 0.5 and abs(back["y"] - p["y"]) < 0.5  # pick = inverse
     page.mouse.down()
     page.mouse.move(p["x"] + 30, p["y"] - 20, steps=4)

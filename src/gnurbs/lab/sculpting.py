@@ -143,9 +143,17 @@ class Request:
     drag: str = ""
     terms: tuple[dict[str, Any], ...] = field(default=())
 
-    def run(self, geometry: Any, callback: Callable[[Any], None] | None = None) -> Any:
+    def run(
+        self,
+        geometry: Any,
+        callback: Callable[[Any], None] | None = None,
+        *,
+        monitor: Callable[[Any], None] | None = None,
+        stop: Callable[[], bool] | None = None,
+    ) -> Any:
         """Call the :mod:`gnurbs.sculpt` operation; returns its ``SculptResult`` (or, for a
-        combined ``minimize``, the ``OptimizeResult``)."""
+        combined ``minimize``, the ``OptimizeResult``). ``monitor`` and ``stop`` (the
+        optimizer's per-step progress and cancel) reach the ``move_point`` family."""
         from .. import sculpt
 
         o, fx = dict(self.options), self.fixed
@@ -154,7 +162,9 @@ class Request:
             target = o.pop("target", None)
             if target is None:  # the point stays where it is
                 target = np.asarray(geometry.evaluate([u], [v]))[0]
-            return sculpt.move_point(geometry, u, v, target, fixed=fx, callback=callback, **o)
+            return sculpt.move_point(
+                geometry, u, v, target, fixed=fx, callback=callback, monitor=monitor, stop=stop, **o
+            )
         if self.op == "change_area":
             return sculpt.change_area(geometry, o.pop("value"), fixed=fx, callback=callback, **o)
         return self._minimize(geometry, callback)
@@ -257,12 +267,20 @@ def job_function(
         def callback(g: Any) -> None:
             count[0] += 1
             progress(iterations=count[0], seconds=time.perf_counter() - t0)
-            if stop.is_set():
+            if stop.is_set() and not monitored:
                 raise Stopped(g)
 
+        def monitor(p: Any) -> None:
+            progress(
+                energy=float(p.energy),
+                violation=float(p.violation),
+                gradient_norm=float(p.gradient_norm),
+            )
+
+        monitored = request.op in ("move_point", "set_normal", "set_curvature")
         progress(iterations=0, energy=None, violation=None)
         try:
-            res = request.run(geometry, callback)
+            res = request.run(geometry, callback, monitor=monitor, stop=stop.is_set)
         except Stopped as s:
             return s.geometry, True
         report = getattr(res, "report", None)
@@ -277,6 +295,6 @@ def job_function(
             converged=bool(getattr(report, "converged", False)),
             metrics=m,
         )
-        return res.geometry, False
+        return res.geometry, stop.is_set()
 
     return fn
