@@ -39,6 +39,8 @@ __all__ = [
     "require_x64",
     "PrecisionError",
     "atomic_write",
+    "real_vector",
+    "finite_points",
     "MAX_DERIVATIVE_ORDER",
     "MAX_GRID_POINTS",
     "MAX_ELEVATION",
@@ -126,12 +128,11 @@ def real_array(
             raise error(
                 f"{name} must have {' or '.join(map(str, allowed))} axes: got shape {a.shape}"
             )
-    if finite:
-        bad = np.argwhere(~np.isfinite(a))
-        if bad.size:
-            idx = tuple(int(i) for i in bad[0])
-            where = f"{name}[{', '.join(map(str, idx))}]" if idx else name
-            raise error(f"{name} must be finite: {where}={float(a[idx])}")
+    if finite and not np.all(np.isfinite(a)):
+        flat = int(np.flatnonzero(~np.isfinite(a.reshape(-1)))[0])
+        idx = tuple(int(i) for i in np.unravel_index(flat, a.shape))
+        where = f"{name}[{', '.join(map(str, idx))}]" if idx else name
+        raise error(f"{name} must be finite: {where}={float(a[idx])}")
     return a
 
 
@@ -238,3 +239,37 @@ def atomic_write(path: str | os.PathLike[str], data: str | bytes) -> Path:
             pass
         raise
     return p
+
+
+def real_vector(value: Any, name: str, dim: int, *, broadcast: bool = False) -> NDArray[np.float64]:
+    """A finite real vector of length ``dim`` (a scalar too when ``broadcast``).
+
+    Examples
+    --------
+    >>> real_vector([1, 2], "offset", 2).tolist()
+    [1.0, 2.0]
+    >>> real_vector([1, 2, 3], "offset", 2)
+    Traceback (most recent call last):
+    ...
+    gnurbs._errors.ShapeError: offset must have shape (2,): got shape (3,)
+    """
+    from ._errors import ShapeError
+
+    a = real_array(value, name)
+    if broadcast and a.ndim == 0:
+        return np.full(dim, float(a))
+    if a.shape != (dim,):
+        raise ShapeError(f"{name} must have shape ({dim},): got shape {a.shape}")
+    return a
+
+
+def finite_points(points: NDArray[np.float64], operation: str) -> NDArray[np.float64]:
+    """``points`` read-only, or :class:`~gnurbs.ControlPointError` when an entry overflowed."""
+    from ._errors import ControlPointError
+
+    if not np.all(np.isfinite(points)):
+        raise ControlPointError(
+            f"{operation} overflows float64: the resulting control points are not finite"
+        )
+    points.setflags(write=False)
+    return points

@@ -9,6 +9,7 @@ from jax.core import Tracer
 from numpy.typing import NDArray
 
 from ._errors import ControlPointError, ShapeError, WeightError
+from ._guards import real_array
 
 __all__ = ["is_traced", "as_control_points", "as_weights", "frozen"]
 
@@ -28,10 +29,7 @@ def as_control_points(
     control_points: Any, *, grid_ndim: int, name: str = "control_points"
 ) -> NDArray[np.float64]:
     """Float64 copy of control points of shape ``grid + (dim,)``, checked finite."""
-    try:
-        p = np.array(control_points, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise ControlPointError(f"{name} must be an array of real numbers: {exc}") from None
+    p = np.array(real_array(control_points, name, error=ControlPointError, finite=False))
     if p.ndim != grid_ndim + 1:
         shape = "(n_ctrl, dim)" if grid_ndim == 1 else "(n_u, n_v, dim)"
         raise ControlPointError(f"{name} must have shape {shape}: got shape {p.shape}")
@@ -54,10 +52,7 @@ def as_weights(
     """
     if weights is None:
         return None
-    try:
-        w = np.array(weights, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise WeightError(f"{name} must be an array of real numbers: {exc}") from None
+    w = np.array(real_array(weights, name, error=WeightError, finite=False))
     grid = control_points.shape[:-1]
     if w.shape != grid and w.shape != control_points.shape:
         raise ShapeError(
@@ -68,4 +63,16 @@ def as_weights(
     if bad.size:
         idx = tuple(int(i) for i in bad[0])
         raise WeightError(f"{name} must be finite and positive: {name}[{idx}]={w[idx]}")
+    # The homogeneous form W * P must be finite (docs/limits.md): a common factor of the
+    # weights (per column for a GNURBS) leaves the geometry unchanged, so scale them down.
+    with np.errstate(over="ignore"):
+        wp = (w[..., None] if w.shape == grid else w) * control_points
+    bad = np.argwhere(~np.isfinite(wp))
+    if bad.size:
+        idx = tuple(int(i) for i in bad[0])
+        raise WeightError(
+            f"{name} times control_points overflows float64 at {idx}: "
+            f"{float(w[idx[: w.ndim]])} * {float(control_points[idx])} (divide the weights by a "
+            "common factor: that leaves the geometry unchanged)"
+        )
     return frozen(w)

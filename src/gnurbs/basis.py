@@ -15,6 +15,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ._errors import ParameterError
+from ._guards import real_array
 from .knots import domain, find_span, validate_degree, validate_knots
 
 __all__ = [
@@ -45,14 +46,14 @@ def check_parameters(
     ParameterError
         If a parameter is NaN, infinite or outside the closed domain.
     """
-    x = np.asarray(u, dtype=np.float64)
+    x = real_array(u, name, finite=False)
     a, b = dom
     if x.size and a <= x.min() and x.max() <= b:  # fast path: NaN and inf fail these tests
         return x
     bad = ~np.isfinite(x)
     if bad.any():
         i = int(np.flatnonzero(bad.reshape(-1))[0])
-        raise ParameterError(f"{name} must be finite: {name}[{i}]={x.reshape(-1)[i]}")
+        raise ParameterError(f"{name} must be finite: {name}[{i}]={float(x.reshape(-1)[i])}")
     out = (x < a) | (x > b)
     if out.any():
         i = int(np.flatnonzero(out.reshape(-1))[0])

@@ -261,14 +261,17 @@ def _run_info(args: argparse.Namespace) -> int:
 # --------------------------------------------------------------------------- eval
 
 
+_MAX_PARAMETERS = 10**6  # values one start:stop:num range may ask for (docs/limits.md)
+
+
 def _parameter_token(text: str) -> NDArray[np.float64]:
     """``"0.5"`` or ``"start:stop:num"`` (``numpy.linspace``, ends included)."""
     try:
         if ":" in text:
             a, b, n = text.split(":")
             num = int(n)
-            if num < 1:
-                raise ValueError("num must be positive")
+            if not 1 <= num <= _MAX_PARAMETERS:
+                raise ValueError(f"num must be in [1, {_MAX_PARAMETERS}]")
             return np.linspace(float(a), float(b), num)
         return np.array([float(text)])
     except ValueError:
@@ -278,6 +281,8 @@ def _parameter_token(text: str) -> NDArray[np.float64]:
 
 
 def _params(tokens: Sequence[NDArray[np.float64]] | None) -> NDArray[np.float64] | None:
+    if tokens is not None and not tokens:
+        raise ParameterError("--u and --v need at least one value")
     return None if tokens is None else np.concatenate(list(tokens))
 
 
@@ -355,12 +360,20 @@ def _add_convert(sub: Any) -> None:
     p.add_argument("output", type=Path, metavar="OUT")
     p.add_argument("--sag", type=float, metavar="S", help="mesh output: chord-height tolerance")
     p.add_argument("--max-edge", type=float, metavar="L", help="mesh output: longest edge")
+    p.add_argument(
+        "--force", action="store_true", help="allow OUT to be IN (overwrite the input file)"
+    )
     p.set_defaults(run=_run_convert)
 
 
 def _run_convert(args: argparse.Namespace) -> int:
     from . import io
 
+    same = args.output.exists() and args.input.exists() and args.output.samefile(args.input)
+    if same and not args.force:
+        raise ParameterError(
+            f"OUT {args.output} is the input file: refusing to overwrite it (pass --force)"
+        )
     items = _load_items(args.input)
     out = [o.to_nurbs() if isinstance(o, Curve | Surface) else o for o in items]
     io.save(out[0] if len(out) == 1 else out, args.output, sag=args.sag, max_edge=args.max_edge)

@@ -20,6 +20,16 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import _config, _kernels
 from ._errors import ParameterError
+from ._guards import (
+    MAX_DERIVATIVE_ORDER,
+    MAX_ELEVATION,
+    MAX_GRID_POINTS,
+    bounded_int,
+    finite_scalar,
+    real_array,
+)
+from ._guards import finite_points as _moved
+from ._guards import real_vector as _vector
 from ._homogeneous import from_homogeneous, rational_derivatives, to_homogeneous
 from ._validation import as_control_points, as_weights, frozen, is_traced
 from .algorithms import insertion as _insertion
@@ -239,6 +249,8 @@ class Curve:
         ----------
         u : array_like, shape (m,)
         n_derivs : int
+            At most ``MAX_DERIVATIVE_ORDER`` (64, docs/limits.md); above the
+            degree of a B-spline the rows are zeros, computed without more work.
 
         Returns
         -------
@@ -247,6 +259,15 @@ class Curve:
         """
         if isinstance(n_derivs, bool) or not isinstance(n_derivs, int | np.integer) or n_derivs < 0:
             raise ParameterError(f"n_derivs must be a non-negative integer: got {n_derivs!r}")
+        n_derivs = bounded_int(
+            n_derivs, "n_derivs", high=MAX_DERIVATIVE_ORDER, limit_name="MAX_DERIVATIVE_ORDER"
+        )
+        if n_derivs > self.degree and not self.is_rational:
+            # a polynomial's derivatives above its degree vanish: no larger graph or table
+            low = self.derivatives(u, self.degree)
+            xp = jnp if is_traced(low) else np
+            pad = xp.zeros((n_derivs - self.degree, *low.shape[1:]), dtype=low.dtype)
+            return xp.concatenate([low, pad], axis=0)
         x, xp = self._params(u)
         scalar = x.ndim == 0
         x = xp.atleast_1d(x)
@@ -267,6 +288,10 @@ class Curve:
         else:
             hd = _curve_hders(knots, self.degree, h, x, int(n_derivs), xp)
             out = rational_derivatives(hd, self.dim, self.n_weight_columns, xp)
+            # Traced policy outside the domain (docs/limits.md): NaN, as scipy's
+            # extrapolate=False, never the extended end polynomials.
+            outside = (x < knots[self.degree]) | (x > knots[self.n_ctrl]) | ~jnp.isfinite(x)
+            out = jnp.where(outside[None, :, None], jnp.nan, out)
         return out[:, 0] if scalar else out
 
     def evaluate(self, u: ArrayLike) -> Any:
@@ -276,7 +301,9 @@ class Curve:
         ----------
         u : array_like, shape (m,)
             Parameters in the closed domain; any real values for a periodic
-            curve (taken modulo the period).
+            curve (taken modulo the period). Outside the domain the host path
+            raises :class:`~gnurbs.ParameterError`; traced (``jit``, ``grad``)
+            the points there are NaN (no silent extrapolation).
 
         Returns
         -------
@@ -306,6 +333,12 @@ class Curve:
         b = xp.sum(d2 * d2, axis=-1)
         c = xp.sum(d1 * d2, axis=-1)
         cross2 = xp.maximum(a * b - c * c, 0.0)
+        if xp is np and np.any(a == 0):
+            i = int(np.flatnonzero(np.reshape(a == 0, -1))[0])
+            raise ParameterError(
+                f"curvature is undefined where the curve's speed vanishes: at u[{i}]="
+                f"{float(np.reshape(np.asarray(u, dtype=np.float64), -1)[i])}"
+            )
         return xp.sqrt(cross2) / a**1.5
 
     def normal(self, u: ArrayLike) -> Any:
@@ -429,6 +462,8 @@ class Curve:
         """Insert ``u`` ``times`` times (Piegl & Tiller A5.1); the geometry is unchanged."""
         from .algorithms import insertion
 
+        u = finite_scalar(u, "u")
+        times = bounded_int(times, "times", low=1, high=self.degree + 1)
         s = self._host_seam()
         if s is not None:  # the cyclic copies too
             return self._apply(lambda p, k, h: (p, *_periodic.insert_knot(p, k, h, u, times, s)))
@@ -436,6 +471,11 @@ class Curve:
 
     def refine(self, new_knots: ArrayLike) -> Curve:
         """Insert many knots at once (Piegl & Tiller A5.4); periodic: with their cyclic copies."""
+        size = real_array(new_knots, "new_knots", finite=False).size  # real numbers only
+        if size > MAX_GRID_POINTS:
+            raise ParameterError(
+                f"new_knots: {size} knots exceed MAX_GRID_POINTS={MAX_GRID_POINTS} (docs/limits.md)"
+            )
         s = self._host_seam()
         if s is not None:
             return self._apply(lambda p, k, h: (p, *_periodic.refine(p, k, h, new_knots, s)))
@@ -460,6 +500,9 @@ class Curve:
         """
         from .algorithms import removal
 
+        u = finite_scalar(u, "u")
+        times = bounded_int(times, "times", low=1, high=self.degree + 1)
+        tol = finite_scalar(tol, "tol", low=0.0)
         out: list[int] = []
         s = self._host_seam()
 
@@ -494,6 +537,7 @@ class Curve:
         """
         from .algorithms import degree as _degree
 
+        times = bounded_int(times, "times", high=MAX_ELEVATION, limit_name="MAX_ELEVATION")
         s = self._host_seam()
         if multiplier is None and s is not None:
             return self._apply(lambda p, k, h: _periodic.elevate_degree(p, k, h, times, s))
@@ -615,7 +659,7 @@ class Curve:
             pieces = _periodic.split_periodic(p, k, h, u, s)
         else:
             pieces = []
-            for t in np.unique(np.atleast_1d(np.asarray(u, dtype=np.float64))).tolist():
+            for t in np.unique(real_array(u, "u", ndim=(0, 1)).reshape(-1)).tolist():
                 left, (k, h) = split.split(p, k, h, t)
                 pieces.append(left)
             pieces.append((k, h))
@@ -637,14 +681,18 @@ class Curve:
     # -- transformations (honest about GNURBS) --
     def translate(self, offset: ArrayLike) -> Curve:
         """Translate by ``offset`` (exact for NURBS and GNURBS)."""
-        o = np.asarray(offset, dtype=np.float64).reshape(self.dim)
-        cp = frozen(np.asarray(self.control_points) + o)
+        o = _vector(offset, "offset", self.dim)
+        with np.errstate(all="ignore"):  # overflow is reported below
+            raw = np.asarray(self.control_points) + o
+        cp = _moved(raw, "translate")
         return Curve._make(self.degree, self.knots, cp, self.weights)
 
     def scale(self, factors: ArrayLike) -> Curve:
         """Axis-aligned scaling about the origin (exact for NURBS and GNURBS)."""
-        f = np.broadcast_to(np.asarray(factors, dtype=np.float64), (self.dim,))
-        cp = frozen(np.asarray(self.control_points) * f)
+        f = _vector(factors, "factors", self.dim, broadcast=True)
+        with np.errstate(all="ignore"):  # overflow is reported below
+            raw = np.asarray(self.control_points) * f
+        cp = _moved(raw, "scale")
         return Curve._make(self.degree, self.knots, cp, self.weights)
 
     def transform(self, matrix: ArrayLike, offset: ArrayLike | None = None) -> Curve:
@@ -657,10 +705,10 @@ class Curve:
         """
         from ._errors import OperationError, ShapeError
 
-        m = np.asarray(matrix, dtype=np.float64)
+        m = real_array(matrix, "matrix", error=ShapeError)
         if m.shape != (self.dim, self.dim):
             raise ShapeError(f"matrix must have shape {(self.dim, self.dim)}: got {m.shape}")
-        o = np.zeros(self.dim) if offset is None else np.asarray(offset, dtype=np.float64)
+        o = np.zeros(self.dim) if offset is None else _vector(offset, "offset", self.dim)
         if self.is_gnurbs and not np.all(m == np.diag(np.diag(m))):
             to_nurbs = getattr(self, "to_nurbs", None)
             if to_nurbs is None:
@@ -669,7 +717,9 @@ class Curve:
                     "control points; convert it with to_nurbs() first"
                 )
             return to_nurbs().transform(m, o)
-        cp = frozen(np.asarray(self.control_points) @ m.T + o)
+        with np.errstate(all="ignore"):  # overflow is reported below
+            raw = np.asarray(self.control_points) @ m.T + o
+        cp = _moved(raw, "transform")
         return Curve._make(self.degree, self.knots, cp, self.weights)
 
     # -- comparisons --

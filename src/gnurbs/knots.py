@@ -16,6 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ._errors import DegreeError, KnotVectorError, ParameterError, ShapeError
+from ._guards import real_array
 
 __all__ = [
     "validate_degree",
@@ -85,10 +86,7 @@ def validate_knots(
     >>> validate_knots([0, 0, 0.5, 1, 1], 1).tolist()
     [0.0, 0.0, 0.5, 1.0, 1.0]
     """
-    try:
-        k = np.array(knots, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise KnotVectorError(f"{name} must be an array of real numbers: {exc}") from None
+    k = np.array(real_array(knots, name, error=KnotVectorError, finite=False))
     if k.ndim != 1:
         raise KnotVectorError(f"{name} must be one-dimensional: got shape {k.shape}")
     bad = np.flatnonzero(~np.isfinite(k))
@@ -620,10 +618,16 @@ def reparameterize(
     """
     k = np.asarray(knots, dtype=np.float64)
     a, b = domain(k, degree)
-    a2, b2 = float(new_domain[0]), float(new_domain[1])
+    nd = real_array(new_domain, "new_domain", error=KnotVectorError)
+    if nd.shape != (2,):
+        raise KnotVectorError(f"new_domain must be a pair (a, b): got shape {nd.shape}")
+    a2, b2 = float(nd[0]), float(nd[1])
     if not a2 < b2:
-        raise KnotVectorError(f"new_domain must satisfy a < b: got {new_domain}")
-    out = a2 + (k - a) * ((b2 - a2) / (b - a))
+        raise KnotVectorError(f"new_domain must satisfy a < b: got ({a2}, {b2})")
+    with np.errstate(all="ignore"):
+        out = a2 + (k - a) * ((b2 - a2) / (b - a))
+    if not np.all(np.isfinite(out)):
+        raise KnotVectorError(f"new_domain ({a2}, {b2}) makes the knots overflow float64")
     out[degree] = a2
     out[k.size - degree - 1] = b2
     if is_clamped(k, degree):

@@ -17,6 +17,9 @@ from numpy.typing import ArrayLike
 
 from . import _config, _kernels
 from ._errors import ControlPointError, ParameterError, ShapeError
+from ._guards import MAX_DERIVATIVE_ORDER, bounded_int, real_array
+from ._guards import finite_points as _moved
+from ._guards import real_vector as _vector
 from ._homogeneous import from_homogeneous, rational_surface_derivatives, to_homogeneous
 from ._validation import as_control_points, as_weights, frozen, is_traced
 from .algorithms import periodic as _periodic
@@ -257,7 +260,12 @@ class Surface:
                 ku, kv, p, q, h, x, y, n, self.dim, self.n_weight_columns
             )
         hd = _surface_hders(ku, kv, p, q, h, x, y, n, xp)
-        return rational_surface_derivatives(hd, self.dim, self.n_weight_columns, xp)
+        out = rational_surface_derivatives(hd, self.dim, self.n_weight_columns, xp)
+        # traced outside the domain: NaN (the host path raises), see Curve.evaluate
+        nu, nv = self.n_ctrl
+        outside = (x < ku[p]) | (x > ku[nu]) | (y < kv[q]) | (y > kv[nv])
+        outside = outside | ~jnp.isfinite(x) | ~jnp.isfinite(y)
+        return jnp.where(outside[None, None, :, None], jnp.nan, out)
 
     def evaluate(self, u: ArrayLike, v: ArrayLike) -> Any:
         """Points at paired parameters ``(u[i], v[i])``; shape ``(m, dim)``."""
@@ -639,26 +647,28 @@ class Surface:
 
     def translate(self, offset: ArrayLike) -> Surface:
         """Translate by ``offset`` (exact for NURBS and GNURBS)."""
-        o = np.asarray(offset, dtype=np.float64).reshape(self.dim)
-        return Surface._make(
-            self.degrees, self.knots, frozen(np.asarray(self.control_points) + o), self.weights
-        )
+        o = _vector(offset, "offset", self.dim)
+        with np.errstate(all="ignore"):  # overflow is reported below
+            raw = np.asarray(self.control_points) + o
+        cp = _moved(raw, "translate")
+        return Surface._make(self.degrees, self.knots, cp, self.weights)
 
     def scale(self, factors: ArrayLike) -> Surface:
         """Axis-aligned scaling about the origin (exact for NURBS and GNURBS)."""
-        f = np.broadcast_to(np.asarray(factors, dtype=np.float64), (self.dim,))
-        return Surface._make(
-            self.degrees, self.knots, frozen(np.asarray(self.control_points) * f), self.weights
-        )
+        f = _vector(factors, "factors", self.dim, broadcast=True)
+        with np.errstate(all="ignore"):  # overflow is reported below
+            raw = np.asarray(self.control_points) * f
+        cp = _moved(raw, "scale")
+        return Surface._make(self.degrees, self.knots, cp, self.weights)
 
     def transform(self, matrix: ArrayLike, offset: ArrayLike | None = None) -> Surface:
         """Affine map ``x -> matrix @ x + offset`` (GNURBS: see :meth:`Curve.transform`)."""
         from ._errors import OperationError
 
-        m = np.asarray(matrix, dtype=np.float64)
+        m = real_array(matrix, "matrix", error=ShapeError)
         if m.shape != (self.dim, self.dim):
             raise ShapeError(f"matrix must have shape {(self.dim, self.dim)}: got {m.shape}")
-        o = np.zeros(self.dim) if offset is None else np.asarray(offset, dtype=np.float64)
+        o = np.zeros(self.dim) if offset is None else _vector(offset, "offset", self.dim)
         if self.is_gnurbs and not np.all(m == np.diag(np.diag(m))):
             to_nurbs = getattr(self, "to_nurbs", None)
             if to_nurbs is None:
@@ -667,14 +677,18 @@ class Surface:
                     "control points; convert it with to_nurbs() first"
                 )
             return to_nurbs().transform(m, o)
-        cp = frozen(np.asarray(self.control_points) @ m.T + o)
+        with np.errstate(all="ignore"):  # overflow is reported below
+            raw = np.asarray(self.control_points) @ m.T + o
+        cp = _moved(raw, "transform")
         return Surface._make(self.degrees, self.knots, cp, self.weights)
 
 
 def _check_n(n_derivs: Any) -> int:
     if isinstance(n_derivs, bool) or not isinstance(n_derivs, int | np.integer) or n_derivs < 0:
         raise ParameterError(f"n_derivs must be a non-negative integer: got {n_derivs!r}")
-    return int(n_derivs)
+    return bounded_int(
+        n_derivs, "n_derivs", high=MAX_DERIVATIVE_ORDER, limit_name="MAX_DERIVATIVE_ORDER"
+    )
 
 
 def _set(obj: Surface, degrees: Any, knots: Any, cp: Any, w: Any) -> None:

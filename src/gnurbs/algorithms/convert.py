@@ -69,9 +69,14 @@ def gnurbs_to_nurbs(
     control_points : ndarray, shape (m_1, ..., m_d, dim)
     weights : ndarray, shape (m_1, ..., m_d)
     """
+    # A GNURBS is unchanged by scaling a whole weight column: when a column's weights reach
+    # far from 1 (their products would overflow or underflow), bring its largest to 1 first.
+    dim = control_points.shape[-1]
+    cols = weights.reshape(-1, dim)
+    if np.any(cols.max(axis=0) > 1e100) or np.any(cols.min(axis=0) < 1e-100):
+        weights = weights / cols.max(axis=0)
     groups = weight_groups(weights)
     k = len(groups)
-    dim = control_points.shape[-1]
     w = [weights[..., grp[0]] for grp in groups]
     if k == 1:
         return tuple(degrees), tuple(knots), control_points, w[0]

@@ -95,7 +95,9 @@ def insert_knot(
     n_ctrl = h.shape[axis]
     lo, hi = knots[p], knots[n_ctrl]
     if not (lo <= u <= hi):
-        raise ParameterError(f"u must lie in the domain [{lo!r}, {hi!r}]: got u={u!r}")
+        raise ParameterError(
+            f"u must lie in the domain [{float(lo)}, {float(hi)}]: got u={float(u)}"
+        )
     if times == 0:
         return knots, h
     s = int(np.count_nonzero(knots == u))

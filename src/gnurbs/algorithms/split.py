@@ -71,7 +71,9 @@ def split(
     n_ctrl = h.shape[axis]
     a, b = knots[p], knots[n_ctrl]
     if not (a < u < b):
-        raise ParameterError(f"u must lie strictly inside the domain ({a!r}, {b!r}): got u={u!r}")
+        raise ParameterError(
+            f"u must lie strictly inside the domain ({float(a)}, {float(b)}): got u={float(u)}"
+        )
     s = int(np.count_nonzero(knots == u))
     k2, h2 = insert_knot(p, knots, h, u, max(p - s, 0), axis=axis)
     j0 = int(np.searchsorted(k2, u, side="left"))

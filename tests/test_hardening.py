@@ -1,0 +1,173 @@
+"""Regression tests of issue 13, items 2, 5, 6, 7 and 9 (each failed on main before the fix).
+
+References: closed forms (a line, the control points of a translated curve),
+the GNURBS itself (a whole weight column's factor leaves it unchanged), and
+the host path (which raises where the traced path now gives NaN).
+"""
+
+from __future__ import annotations
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+
+import gnurbs
+from gnurbs import (
+    ControlPointError,
+    Curve,
+    KnotVectorError,
+    ParameterError,
+    ShapeError,
+    Surface,
+    WeightError,
+)
+from gnurbs.cli import main
+
+PARABOLA = Curve(2, [0, 0, 0, 1, 1, 1], [[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]])
+
+
+# ---------------------------------------------------------------- item 2: traced extrapolation
+def test_traced_evaluation_outside_the_domain_is_nan():
+    out = jax.jit(PARABOLA.evaluate)(jnp.array([1.5, -3.0, 0.5]))
+    assert np.all(np.isnan(out[:2]))
+    np.testing.assert_allclose(out[2], [1.0, 0.5], rtol=0, atol=1e-15)  # B(0.5) by hand
+    with pytest.raises(ParameterError):
+        PARABOLA.evaluate([1.5])  # the host path raises
+    s = Surface((1, 1), ([0, 0, 1, 1], [0, 0, 1, 1]), np.arange(12.0).reshape(2, 2, 3))
+    out = jax.jit(s.evaluate)(jnp.array([1.5, 0.5]), jnp.array([0.5, 0.5]))
+    assert np.all(np.isnan(out[0])) and np.allclose(out[1], [4.5, 5.5, 6.5])
+
+
+# ---------------------------------------------------------------- item 5: extreme but valid input
+@pytest.mark.parametrize("factor", [1e160, 1e-170, 1e300, 1e-300])
+def test_to_nurbs_with_a_weight_column_scaled_to_the_float64_ends(factor):
+    rng = np.random.default_rng(5)
+    knots = [0, 0, 0, 0, 0.3, 0.6, 1, 1, 1, 1]
+    base = Curve(3, knots, rng.standard_normal((6, 3)), rng.uniform(0.2, 3.0, (6, 3)))
+    w = np.array(base.weights)
+    w[:, 1] *= factor  # the same GNURBS: each coordinate is its own rational function
+    c = Curve(3, knots, base.control_points, w)
+    nurbs = c.to_nurbs()
+    u = np.linspace(0, 1, 11)
+    assert np.all(np.isfinite(nurbs.weights)) and np.all(nurbs.weights > 0)
+    np.testing.assert_allclose(nurbs.evaluate(u), base.evaluate(u), rtol=1e-12, atol=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("method", "arg", "error"),
+    [
+        ("translate", [np.nan, 0.0], ParameterError),
+        ("translate", [np.inf, 0.0], ParameterError),
+        ("translate", [1.0, 2.0, 3.0], ShapeError),
+        ("translate", [1j, 0.0], ParameterError),
+        ("scale", [np.nan, 1.0], ParameterError),
+        ("scale", np.inf, ParameterError),
+        ("transform", [[np.nan, 0.0], [0.0, 1.0]], ShapeError),
+    ],
+)
+def test_affine_maps_refuse_non_finite_and_wrong_arguments(method, arg, error):
+    with pytest.raises(error):
+        getattr(PARABOLA, method)(arg)
+
+
+def test_affine_map_overflow_is_an_error_not_inf():
+    c = Curve(1, [0, 0, 1, 1], [[1e300, 0.0], [1.0, 1.0]])
+    with pytest.raises(ControlPointError, match="scale overflows float64"):
+        c.scale(1e10)
+    assert c.translate([1.0, 2.0]).control_points.tolist() == [[1e300, 2.0], [2.0, 3.0]]
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "error", "pattern"),
+    [
+        ({"control_points": [[0.0, 1j], [1.0, 1.0]]}, ControlPointError, "must be real numbers"),
+        ({"knots": [0, 0, 1j, 1]}, KnotVectorError, "must be real numbers"),
+        ({"weights": [1.0, 1 + 1j]}, WeightError, "must be real numbers"),
+        (
+            {"weights": [1e307, 1.0], "control_points": [[100.0, 0.0], [1.0, 1.0]]},
+            WeightError,
+            "overflows float64",
+        ),
+    ],
+)
+def test_complex_and_overflowing_inputs_are_refused(kwargs, error, pattern):
+    args = {"knots": [0, 0, 1, 1], "control_points": [[0.0, 0.0], [1.0, 1.0]], "weights": None}
+    args.update(kwargs)
+    with pytest.raises(error, match=pattern):
+        Curve(1, args["knots"], args["control_points"], args["weights"])
+
+
+# ---------------------------------------------------------------- item 6: work limits
+def test_derivative_order_above_the_degree_is_zero_and_bounded():
+    d = PARABOLA.derivatives([0.25], 40)
+    assert d.shape == (41, 1, 2)
+    np.testing.assert_array_equal(d[3:], 0.0)
+    np.testing.assert_allclose(d[2, 0], [0.0, -4.0])  # C'' of the parabola by hand
+    traced = jax.jit(lambda c: c.derivatives(jnp.array([0.25]), 40))(PARABOLA)
+    np.testing.assert_array_equal(np.asarray(traced), d)
+    with pytest.raises(ParameterError, match=r"n_derivs must be <= 64 \(MAX_DERIVATIVE_ORDER"):
+        PARABOLA.derivatives([0.25], 10**9)
+
+
+@pytest.mark.parametrize(
+    ("call", "pattern"),
+    [
+        (lambda: PARABOLA.elevate_degree(10**6), r"times must be <= 64 \(MAX_ELEVATION"),
+        (lambda: PARABOLA.insert_knot(0.5, 10**9), "times must be <= 3"),
+        (lambda: PARABOLA.refine(np.full(10**8 + 1, 0.5)), "exceed MAX_GRID_POINTS"),
+    ],
+)
+def test_work_arguments_are_checked_before_allocation(call, pattern):
+    with pytest.raises(ParameterError, match=pattern):
+        call()
+
+
+# ---------------------------------------------------------------- item 7: bare exceptions
+@pytest.mark.parametrize(
+    ("call", "error", "pattern"),
+    [
+        (lambda: PARABOLA.evaluate(["a"]), ParameterError, "^u must be an array of real numbers"),
+        (lambda: PARABOLA.evaluate([0.5j]), ParameterError, "^u must be real numbers"),
+        (lambda: PARABOLA.insert_knot([0.5]), ParameterError, "^u must be a real number"),
+        (lambda: PARABOLA.insert_knot("0.5"), ParameterError, "^u must be a real number"),
+        (lambda: PARABOLA.insert_knot(None), ParameterError, "^u must be a real number"),
+        (lambda: PARABOLA.refine([1j]), ParameterError, "^new_knots must be real numbers"),
+        (lambda: PARABOLA.split(1j), ParameterError, "^u must be real numbers"),
+        (
+            lambda: PARABOLA.insert_knot(-1.0),
+            ParameterError,
+            r"^u must lie in the domain \[0.0, 1.0\]: got u=-1.0$",
+        ),
+        (
+            lambda: PARABOLA.split(0.0),
+            ParameterError,
+            r"^u must lie strictly inside the domain \(0.0, 1.0\): got u=0.0$",
+        ),
+        (lambda: PARABOLA.reparameterize((0.0, 1j)), KnotVectorError, "must be real numbers"),
+        (lambda: PARABOLA.curvature([0.5j]), ParameterError, "^u must be real numbers"),
+    ],
+)
+def test_public_methods_raise_gnurbs_errors_naming_the_argument(call, error, pattern):
+    with pytest.raises(error, match=pattern):
+        call()
+
+
+def test_curvature_where_the_speed_vanishes_is_an_error():
+    line = Curve(1, [0, 0, 1, 1], [[0.0], [0.0]])
+    with pytest.raises(ParameterError, match="speed vanishes"):
+        line.curvature([0.5])
+
+
+# ---------------------------------------------------------------- item 9: commands that lose work
+def test_convert_refuses_to_overwrite_its_input(tmp_path, capsys):
+    g = Curve(1, [0, 0, 1, 1], [[0.0, 1.0], [2.0, 3.0]], [[1.0, 2.0], [3.0, 0.5]])
+    p = gnurbs.io.save(g, tmp_path / "a.json")
+    before = p.read_bytes()
+    assert main(["convert", str(p), str(p)]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "refusing to overwrite it (pass --force)" in err[0]
+    assert p.read_bytes() == before
+    assert main(["convert", str(p), str(tmp_path / "." / "a.json")]) == 1  # the same file
+    assert main(["convert", "--force", str(p), str(p)]) == 0
+    assert not gnurbs.io.load(p).is_gnurbs  # converted in place when asked
