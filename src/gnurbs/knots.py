@@ -93,7 +93,7 @@ def validate_knots(
     if bad.size:
         i = int(bad[0])
         raise KnotVectorError(f"{name} must be finite: {name}[{i}]={k[i]}")
-    dec = np.flatnonzero(np.diff(k) < 0)
+    dec = np.flatnonzero(k[1:] < k[:-1])  # no subtraction: knots may span all of float64
     if dec.size:
         i = int(dec[0]) + 1
         raise KnotVectorError(
@@ -404,6 +404,7 @@ def _period_knots(period_knots: ArrayLike) -> NDArray[np.float64]:
     return t
 
 
+@np.errstate(over="ignore", invalid="ignore")  # knots may span all of float64
 def cyclic_structure(
     knots: ArrayLike, degree: int, *, rtol: float = 1e-12
 ) -> tuple[int, float] | None:
@@ -427,9 +428,9 @@ def cyclic_structure(
     if n_ctrl < 1 or p < 1:
         return None
     a, b = float(k[p]), float(k[n_ctrl])
-    period = b - a
-    if not period > 0:
+    if not 0 < b - a < np.inf:  # an empty domain, or one wider than float64 (no period)
         return None
+    period = b - a
     tol = rtol * max(abs(period), 1.0)
     L = int(np.count_nonzero((k >= a - tol) & (k < b - tol)))
     if L < p + 1 or L >= n_ctrl:

@@ -20,6 +20,10 @@ from gnurbs import io as gio
 # Every finite float64, subnormals, -0.0 and the extremes included.
 FLOATS = st.floats(allow_nan=False, allow_infinity=False, width=64)
 POSITIVE = st.floats(min_value=5e-324, max_value=1.7976931348623157e308, allow_subnormal=True)
+# Weights of generated geometry: weights * control_points must stay finite (docs/limits.md), so
+# with coordinates up to float64's largest the weights stay <= 1 (the ends of the range are
+# covered by test_extreme_floats_round_trip_bitwise).
+WEIGHTS = st.floats(min_value=5e-324, max_value=1.0, allow_subnormal=True)
 EXTREMES = [5e-324, -5e-324, 2.2250738585072014e-308, 1.7976931348623157e308, -0.0, 0.1, 1 / 3]
 
 
@@ -65,7 +69,7 @@ def curves(draw, kind: str):
     shape = {"bspline": None, "nurbs": (n_ctrl,), "gnurbs": (n_ctrl, dim)}[kind]
     w = None
     if shape is not None:
-        w = np.array(draw(st.lists(POSITIVE, min_size=math.prod(shape), max_size=math.prod(shape))))
+        w = np.array(draw(st.lists(WEIGHTS, min_size=math.prod(shape), max_size=math.prod(shape))))
         w = w.reshape(shape)
     try:
         return Curve(degree, knots, cp, w)
@@ -85,7 +89,7 @@ def surfaces(draw, kind: str):
     shape = {"bspline": None, "nurbs": (n_u, n_v), "gnurbs": (n_u, n_v, dim)}[kind]
     w = None
     if shape is not None:
-        w = np.array(draw(st.lists(POSITIVE, min_size=math.prod(shape), max_size=math.prod(shape))))
+        w = np.array(draw(st.lists(WEIGHTS, min_size=math.prod(shape), max_size=math.prod(shape))))
         w = w.reshape(shape)
     try:
         return Surface((p, q), (ku, kv), cp, w)
@@ -117,8 +121,11 @@ def test_extreme_floats_round_trip_bitwise():
     # Subnormals, the largest float, -0.0 and non-terminating binary fractions.
     n = len(EXTREMES)
     knots = [-1.0, -1.0, *sorted(EXTREMES), 1.7976931348623157e308]
-    cp = np.array([[x, -x] for x in EXTREMES] + [[0.0, 1.0]])
-    w = np.array([[abs(x) or 5e-324, 1.0] for x in EXTREMES] + [[3.0, 7.0]])
+    cp = np.array([[x, -x] for x in EXTREMES] + [[0.5, 1.0]])
+    # weights at both ends of the range, each with coordinates that keep w * P finite
+    w = np.array(
+        [[min(abs(x), 1.0) or 5e-324, 1.0] for x in EXTREMES] + [[1.7976931348623157e308, 7.0]]
+    )
     c = Curve(1, knots, cp, w)
     assert c.n_ctrl == n + 1
     back = gio.loads(gio.dumps(c))

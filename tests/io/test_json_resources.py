@@ -37,7 +37,7 @@ def _reference(text: str):
 @given(st.lists(FLOATS, min_size=3 * 60, max_size=3 * 60), st.sampled_from([None, "n", "g"]))
 def test_bulk_path_is_bitwise_the_standard_parser(values, kind):
     cp = np.array(values).reshape(60, 3)
-    w = {None: None, "n": np.full(60, 0.5), "g": np.full((60, 3), 2.0)}[kind]
+    w = {None: None, "n": np.full(60, 0.5), "g": np.full((60, 3), 0.25)}[kind]
     c = Curve(2, np.r_[0, 0, np.linspace(0, 1, 59), 1, 1], cp, w)
     text = gio.dumps(c)
     a, b = gio.loads(text), _reference(text)
