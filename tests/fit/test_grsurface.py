@@ -13,6 +13,7 @@ from fit_helpers import arc_points, dense_fixed_lstsq
 from numpy.typing import ArrayLike
 from scipy import sparse
 
+from compile_options import quick_jit
 from gnurbs import Curve, OperationError, Surface, WeightError
 from gnurbs.fit import fit_surface_linear
 from gnurbs.fit.grsurface import (
@@ -213,7 +214,7 @@ def test_jacobian_matches_jax_and_central_differences() -> None:
     x = p0 + np.random.default_rng(8).uniform(-0.5, 0.5, p0.size)
     assert np.allclose(fun(x), fun_jax(jnp.asarray(x)), atol=1e-13)
     j = jac(x)
-    jj = np.asarray(jax.jit(jax.jacfwd(fun_jax))(jnp.asarray(x)))
+    jj = np.asarray(quick_jit(jax.jacfwd(fun_jax))(jnp.asarray(x)))
     assert np.allclose(j, jj, atol=1e-12)
     h = 1e-6
     fd = np.stack([(fun(x + h * e) - fun(x - h * e)) / (2 * h) for e in np.eye(x.size)], axis=1)

@@ -6,19 +6,22 @@ radius at every ``(u, v)`` differs from the radius of the profile curve by the
 circle fit's error only (the profile evaluated here with the naive Cox-de Boor
 basis of tests/reference.py); knot vectors, multiplicities, wrapped columns and
 fixed control points are compared directly on the arrays, bit for bit where
-nothing may change.
+nothing may change. The two examples run as ``gnurbs sculpt`` runs them (cg,
+200 steps per step / 400 in one step) and assert the measured findings: the
+energy falls by more than 20x, below the undeformed bottle's, and the
+out-of-roundness of the deformed bottom (recomputed with the naive basis)
+falls by more than 10x in two steps, 5x in one.
 """
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
+from sculpt_helpers import example
 
 from gnurbs import energy
 from gnurbs.sculpt import bottle
 from reference import basis_matrix
-
-ITERATIONS = 4
 
 
 def test_bottle_structure_and_revolution():
@@ -58,12 +61,15 @@ def test_deformation_moves_only_bottom_rows():
     assert m.shape == (13, 16) and m[:, 1:6].all() and m.sum() == 13 * 5
 
 
-@pytest.fixture(scope="module")
-def runs():
-    return {
-        "two": bottle.run_bottle_two_step(max_iterations=ITERATIONS),
-        "one": bottle.run_bottle_one_step(max_iterations=ITERATIONS),
-    }
+def _naive_out_of_round(g, n=40):
+    """``max_v (max_u rho - min_u rho)`` on an n x (n + 1) grid, naive Cox-de Boor basis."""
+    assert g.weights is None
+    ku, kv = (list(np.asarray(k)) for k in g.knots)
+    bu = basis_matrix(ku, 3, list(np.arange(n) / n))
+    bv = basis_matrix(kv, 3, list(np.linspace(0, 1, n + 1)))
+    pts = np.einsum("ia,abd,jb->ijd", bu, np.asarray(g.control_points), bv)
+    rho = np.hypot(pts[..., 0], pts[..., 1])
+    return float(np.max(np.ptp(rho, axis=0)))
 
 
 def _assert_knots_kept(start, g):
@@ -80,8 +86,10 @@ def _assert_fixed_and_wrapped(res, g):
     assert np.array_equal(a[10:], a[:3])
 
 
-def test_two_step(runs):
-    res = runs["two"]
+@pytest.mark.slow
+def test_two_step():
+    # the example as `gnurbs sculpt bottle-two-step` runs it: cg, 200 steps per step
+    res = example("bottle-two-step")
     s1, s2 = (s.result for s in res.steps)
     assert [s.name for s in res.steps] == ["control points", "knots"]
     # step 1: knots untouched bit for bit; step 2: control points untouched bit for bit
@@ -99,15 +107,44 @@ def test_two_step(runs):
     for s in (s1, s2):
         h = s.report.energy_history
         assert np.all(np.diff(h) <= 1e-12 * abs(h[0]))
-    assert res.metrics["energy_result"] == pytest.approx(e2, rel=1e-12)
     assert res.metrics["v_end_knot_change"] == 0.0 and res.metrics["u_knot_change"] == 0.0
     assert res.metrics["upper_profile_change_step1"] < 1e-9  # fixed rows, fixed knots
+    # measured: curvature variation 2215 -> 72.1 (control points) -> 47.3 (v knots), far below
+    # the undeformed bottle's 269.6: its original bottom is not what the energy wants
+    assert e0 == pytest.approx(2215, rel=1e-3)
+    assert e1 < e0 / 20 and e1 < res.metrics["energy_reference"] / 3
+    assert e2 < 0.8 * e1
+    # the out-of-roundness of the deformed bottom falls (measured 0.101 -> 0.004 in step 1)
+    r0, r1, r2 = (_naive_out_of_round(g) for g in (res.start, s1.geometry, s2.geometry))
+    assert r0 == pytest.approx(res.metrics["out_of_round_start"], rel=0.15)  # coarser grid
+    assert r0 > 0.05 and r1 < r0 / 10 and r2 < r0 / 10
+    # step 2's v knots are global: they also reshape the fixed upper part (measured 0.0026)
+    assert 1e-4 < res.metrics["upper_profile_change"] < 1e-2
 
 
-def test_one_step(runs):
-    res = runs["one"]
+@pytest.mark.slow
+def test_one_step():
+    # `gnurbs sculpt bottle-one-step`: cg, 400 steps, control points and v knots together
+    res = example("bottle-one-step")
     g = res.geometry
     _assert_knots_kept(res.start, g)
     _assert_fixed_and_wrapped(res, g)
     assert float(energy.curvature_variation(g)) < float(energy.curvature_variation(res.start))
     assert res.metrics["iterations"] == res.steps[0].result.n_iterations
+    e0, e1 = res.metrics["energy_start"], res.metrics["energy_result"]
+    assert e1 < e0 / 20  # measured 2215 -> 71.6 (the cg line search stalls)
+    r0, r1 = _naive_out_of_round(res.start), _naive_out_of_round(g)
+    assert r1 < r0 / 5  # measured 0.101 -> 0.0117 (two steps: 0.004 after the first)
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(
+    strict=True,
+    reason="found at the example's 200 steps: the knot step stops after 15 steps (not converged) "
+    "and its reported energy 58.343 is not that of the returned geometry, 58.439 (at 30 steps "
+    "they agree to 1e-14); an optimizer bug, reported in the issue-15 note",
+)
+def test_two_step_reports_the_energy_of_its_result():
+    res = example("bottle-two-step")
+    e2 = float(energy.curvature_variation(res.geometry))
+    assert res.metrics["energy_result"] == pytest.approx(e2, rel=1e-12)

@@ -20,10 +20,15 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from sculpt_helpers import check_invariants as _check_invariants
+from sculpt_helpers import fd_normal as _fd_normal
+from sculpt_helpers import ref_area as _ref_area
+from sculpt_helpers import ref_curvatures as _ref_curvatures
+from sculpt_helpers import ref_ders as _ref_ders
 
 import gnurbs
 from gnurbs.sculpt import operations as ops
-from reference import nurbs_curve_derivatives, nurbs_surface_derivatives
+from reference import nurbs_curve_derivatives
 
 METHODS = ["cg", "lbfgs"]
 
@@ -34,39 +39,6 @@ def _surface() -> gnurbs.Surface:
     cp = np.stack([i, j, 0.8 * np.sin(0.9 * i) * np.sin(1.1 * j + 0.3)], axis=-1)
     w = 1.0 + 0.3 * np.cos(i + 2 * j)
     return gnurbs.Surface((3, 2), ([0, 0, 0, 0, 0.4, 1, 1, 1, 1], [0, 0, 0, 0.6, 1, 1, 1]), cp, w)
-
-
-def _ref_ders(g, u, v, n):
-    return nurbs_surface_derivatives(
-        tuple(np.asarray(k) for k in g.knots),
-        g.degrees,
-        np.asarray(g.control_points),
-        None if g.weights is None else np.asarray(g.weights),
-        [u],
-        [v],
-        n,
-    )[:, :, 0]
-
-
-def _ref_curvatures(g, u, v):
-    d = _ref_ders(g, u, v, 2)
-    su, sv = d[1, 0], d[0, 1]
-    n = np.cross(su, sv)
-    n /= np.linalg.norm(n)
-    e, f, gg = su @ su, su @ sv, sv @ sv
-    ll, mm, nn = d[2, 0] @ n, d[1, 1] @ n, d[0, 2] @ n
-    k = (ll * nn - mm * mm) / (e * gg - f * f)
-    h = (e * nn - 2 * f * mm + gg * ll) / (2 * (e * gg - f * f))
-    return k, h
-
-
-def _check_invariants(g, floor=1e-4) -> bool:
-    knots = [g.knots] if isinstance(g, gnurbs.Curve) else list(g.knots)
-    for k in knots:
-        assert np.all(np.diff(np.asarray(k)) >= 0)
-    if g.weights is not None:
-        assert np.all(np.asarray(g.weights) >= floor)
-    return True
 
 
 U0, V0 = 0.45, 0.55
@@ -90,16 +62,6 @@ def test_point_lands_within_1e_9_with_invariants(method):
     assert not np.allclose(np.asarray(g.weights), np.asarray(s.weights))  # weights did move
     for k0, k1 in zip(s.knots, g.knots, strict=True):
         assert np.array_equal(k0, k1)
-
-
-def _fd_normal(g, u, v, h=1e-5):
-    def p(a, b):
-        return np.asarray(g.evaluate([a], [b]))[0]
-
-    su = (p(u + h, v) - p(u - h, v)) / (2 * h)
-    sv = (p(u, v + h) - p(u, v - h)) / (2 * h)
-    n = np.cross(su, sv)
-    return n / np.linalg.norm(n)
 
 
 @pytest.mark.parametrize("method", METHODS)
@@ -139,29 +101,6 @@ def test_curvature_constraint_closed_forms():
 # ---------------------------------------------------------------------------
 # area (Fig. 11c)
 # ---------------------------------------------------------------------------
-def _ref_area(g, n=16):
-    x, w = np.polynomial.legendre.leggauss(n)
-
-    def nodes(k):
-        k = np.unique(np.asarray(k))
-        a, b = k[:-1, None], k[1:, None]
-        return ((b - a) / 2 * x + (a + b) / 2).ravel(), ((b - a) / 2 * w).ravel()
-
-    (uq, wu), (vq, wv) = nodes(g.knots[0]), nodes(g.knots[1])
-    uu, vv = (a.ravel() for a in np.meshgrid(uq, vq, indexing="ij"))
-    d = nurbs_surface_derivatives(
-        tuple(np.asarray(k) for k in g.knots),
-        g.degrees,
-        np.asarray(g.control_points),
-        np.asarray(g.weights),
-        list(uu),
-        list(vv),
-        1,
-    )
-    dens = np.linalg.norm(np.cross(d[1, 0], d[0, 1]), axis=-1)
-    return float(np.sum(np.outer(wu, wv).ravel() * dens))
-
-
 @pytest.mark.parametrize("method", METHODS)
 def test_area_reaches_target(method):
     s = _surface()

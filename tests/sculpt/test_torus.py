@@ -6,16 +6,21 @@ the fit evaluated by the naive Cox-de Boor basis of tests/reference.py from a
 least-squares fit solved here by NumPy; the cyclic relation and the wrapped
 rows are checked directly on the knot and control arrays; fixed control
 points are compared bit for bit; a central difference of the energy shows
-that the undeformed fit is not a stationary point. The paper's claim of an
-accurate recovery is *not* asserted: measured, the minimizer of (b) and (c)
-lies far from the torus with a lower energy (see the module docstring and the
-report).
+that the undeformed fit is not a stationary point.
+
+The experiments run at their own iteration counts (``gnurbs sculpt``'s) and
+assert what the README and the project note report, with the numbers measured
+and the distances recomputed by the naive evaluation: (a) knots-only recovery
+returns to within the fit's accuracy; (b), the paper's setting, does not
+recover the torus (the free half inflates to a lower energy); (c) a
+least-motion term keeps it bounded but farther from the torus than the start.
 """
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
+from sculpt_helpers import example
 
 import gnurbs
 from gnurbs import energy
@@ -23,7 +28,6 @@ from gnurbs.sculpt import torus
 from reference import basis_matrix
 
 R, r = torus.MAJOR_RADIUS, torus.MINOR_RADIUS
-ITERATIONS = 6
 
 
 def _naive_distance(cp, knots, t):
@@ -99,18 +103,17 @@ def _assert_cyclic(g):
         assert (k[3], k[9]) == (0.0, 1.0)
 
 
-@pytest.fixture(scope="module")
-def runs():
-    return {
-        "knots": torus.run_torus_knots(max_iterations=ITERATIONS),
-        "half": torus.run_torus_half(max_iterations=ITERATIONS),
-        "half-lbfgs": torus.run_torus_half(method="lbfgs", max_iterations=ITERATIONS),
-    }
+# name: (example, method); each runs once, at the example's own 200 iterations (the counts that
+# give the numbers in the project note and the README)
+EXPERIMENTS = {
+    "knots": ("torus-knots", "cg"),
+    "half": ("torus-half", "cg"),
+    "half-lbfgs": ("torus-half", "lbfgs"),
+    "motion": ("torus-half-motion", "cg"),
+}
 
 
-@pytest.mark.parametrize("name", ["knots", "half", "half-lbfgs"])
-def test_experiment_invariants(runs, name):
-    res = runs[name]
+def _assert_invariants(res, name):
     _assert_cyclic(res.geometry)
     _assert_cyclic(res.start)
     start, out = np.asarray(res.start.control_points), np.asarray(res.geometry.control_points)
@@ -124,12 +127,57 @@ def test_experiment_invariants(runs, name):
     e_start = float(energy.curvature_variation(res.start))
     e_out = float(energy.curvature_variation(res.geometry))
     assert e_out < e_start
-    assert res.metrics["energy_result"] == pytest.approx(e_out, rel=1e-12)
+    assert res.metrics["curvature_variation_result"] == pytest.approx(e_out, rel=1e-12)
     assert res.metrics["knot_period_error"] < 1e-13 and res.metrics["wrap_error"] == 0.0
     assert res.metrics["distance_max_reference"] == pytest.approx(
         float(torus.torus_distance(res.reference).max()), rel=1e-12
     )
-    assert res.verdict
+
+
+def _naive_max_distance(g, n=40):
+    """Max closed-form torus distance on an n x n grid (a subset of the metrics' 200 x 200)."""
+    knots = tuple(np.asarray(k) for k in g.knots)
+    return float(_naive_distance(np.asarray(g.control_points), knots, np.arange(n) / n).max())
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", list(EXPERIMENTS))
+def test_experiment(name):
+    res = example(*EXPERIMENTS[name])
+    _assert_invariants(res, name)
+    m = res.metrics
+    d = {key: _naive_max_distance(g) for key, g in (("start", res.start), ("result", res.geometry))}
+    for key in d:  # the grid is a subset of the metrics' grid, and (much) denser than a patch
+        assert 0.9 * m[f"distance_max_{key}"] <= d[key] <= m[f"distance_max_{key}"] + 1e-12
+    d_ref = m["distance_max_reference"]  # the least-squares fit's own distance: 0.0086
+    cp = np.asarray(res.geometry.control_points)
+    size = np.linalg.norm(cp, axis=-1)
+    size_ref = float(np.linalg.norm(np.asarray(res.reference.control_points), axis=-1).max())
+    if name == "knots":
+        # (a) knots only: comes back to within the fit's accuracy (measured 0.092 -> 0.0117,
+        # fit 0.0086), to lower energy than the undeformed knots (not a stationary point there);
+        # started at the undeformed surface it reaches the same knots
+        assert d["start"] > 5 * d["result"]
+        assert d["result"] <= 1.5 * d_ref
+        assert m["energy_result"] < m["energy_reference"]
+        assert m["gradient_norm_reference"] > 1.0
+        assert m["gap_result_from_reference"] < 1e-5
+    elif name in ("half", "half-lbfgs"):
+        # (b) the paper's setting does not recover the torus: the free half inflates (curvature
+        # variation scales as 1 / L^2) to an energy below the torus fit's. Measured: distance
+        # 0.258 -> 2.1 (cg) / 5.0 (lbfgs), energy 41.3 -> 9.4 / 8.4 against 16.5
+        assert d["result"] > 4 * d["start"] and d["result"] > 100 * d_ref
+        assert m["energy_result"] < m["energy_reference"]
+        assert size[~res.fixed].max() > 1.5 * size[res.fixed].max()  # measured 6.9 against 3.85
+    else:
+        # (c) a least-motion term keeps the free half bounded, but the result ends farther from
+        # the torus than the start, at an energy below the torus fit's (measured 0.258 -> 0.567,
+        # 13.9 against 16.9)
+        assert d["start"] < d["result"] < 1.0
+        assert size.max() < 1.5 * size_ref
+        assert m["energy_result"] < m["energy_reference"]
+        # the least-motion term is zero at the start (its own reference)
+        assert m["energy_start"] == pytest.approx(m["curvature_variation_start"])
 
 
 def test_undeformed_fit_is_not_stationary():
@@ -150,17 +198,6 @@ def test_undeformed_fit_is_not_stationary():
 
     slope = (e(h) - e(-h)) / (2 * h)
     assert abs(slope) > 1.0
-
-
-def test_motion_experiment_runs():
-    res = torus.run_torus_half_motion(max_iterations=3)
-    _assert_cyclic(res.geometry)
-    start, out = np.asarray(res.start.control_points), np.asarray(res.geometry.control_points)
-    assert np.array_equal(out[res.fixed], start[res.fixed])
-    hist = res.steps[0].result.report.energy_history
-    assert hist[-1] < hist[0]
-    # the least-motion term is zero at the start (its own reference)
-    assert res.metrics["energy_start"] == pytest.approx(res.metrics["curvature_variation_start"])
 
 
 def test_energy_favours_inflation():
