@@ -22,6 +22,7 @@ import jax.numpy as jnp
 import numpy as np
 import pytest
 
+from compile_options import quick_jit
 from gnurbs import Curve, Surface
 from reference import fd_gradient
 
@@ -68,7 +69,7 @@ def surface_objective(s, xp=jnp):
 
 def _three_ways(f):
     """grad, jacfwd and jacrev of ``f`` in one compiled function (one compilation)."""
-    return jax.jit(lambda x: (jax.grad(f)(x), jax.jacfwd(f)(x), jax.jacrev(f)(x)))
+    return quick_jit(lambda x: (jax.grad(f)(x), jax.jacfwd(f)(x), jax.jacrev(f)(x)))
 
 
 def _close(a, b, tol):
@@ -127,7 +128,7 @@ def test_curve_gradient_through_derivatives():
         d = c.derivatives(U, 2)
         return xp.sum(d[1] ** 2) + 0.01 * xp.sum(d[2] * d[0])
 
-    g = jax.jit(jax.grad(f))(c)
+    g = quick_jit(jax.grad(f))(c)
 
     def host(knots, cp, w):
         return float(f(Curve._make(c.degree, knots, cp, w), np))
@@ -180,12 +181,14 @@ def test_gradient_finite_at_repeated_knots_and_ends():
     # above the degree: 0/0 terms of A2.3 must not leak NaN into gradients
     c = make_curve("gnurbs", degree=2)
     u = np.array([0.0, 0.25, 0.56, 1.0])
-    g = jax.jit(jax.grad(lambda c: jnp.sum(c.derivatives(u, 3) ** 2)))(c)
+    g = quick_jit(jax.grad(lambda c: jnp.sum(c.derivatives(u, 3) ** 2)))(c)
     for leaf in _leaves(g):
         assert bool(jnp.all(jnp.isfinite(leaf)))
     # an interior knot of multiplicity degree + 1 (a discontinuous curve)
     c2 = Curve(1, [0, 0, 0.5, 0.5, 1, 1], np.arange(8.0).reshape(4, 2))
-    g2 = jax.jit(jax.grad(lambda c: jnp.sum(c.derivatives(np.array([0.0, 0.5, 1.0]), 2) ** 2)))(c2)
+    g2 = quick_jit(jax.grad(lambda c: jnp.sum(c.derivatives(np.array([0.0, 0.5, 1.0]), 2) ** 2)))(
+        c2
+    )
     for leaf in _leaves(g2):
         assert bool(jnp.all(jnp.isfinite(leaf)))
 
@@ -197,7 +200,7 @@ def test_gradient_wrt_parameter_is_the_derivative():
     def point(t):
         return c.evaluate(t[None])[0]
 
-    jac, hess = jax.jit(jax.vmap(lambda t: (jax.jacfwd(point)(t), jax.hessian(point)(t))))(
+    jac, hess = quick_jit(jax.vmap(lambda t: (jax.jacfwd(point)(t), jax.hessian(point)(t))))(
         jnp.asarray(U)
     )
     _close(jac, d[1], 1e-12)
@@ -210,7 +213,7 @@ def test_gradient_wrt_parameter_is_the_derivative():
 @pytest.mark.parametrize("kind", ["bspline", "nurbs", "gnurbs"])
 def test_traced_and_host_paths_agree_curve(kind):
     u = np.concatenate([U, [0.0, 0.25, 1.0]])
-    traced_fn = jax.jit(lambda c: c.derivatives(u, 3))  # same shapes: compiled once
+    traced_fn = quick_jit(lambda c: c.derivatives(u, 3))  # same shapes: compiled once
     for seed in range(3):
         c = make_curve(kind, seed, degree=3)
         host = c.derivatives(u, 3)
@@ -227,7 +230,9 @@ def test_traced_and_host_paths_agree_surface(kind):
     v = np.concatenate([V, [1.0, 0.0]])
     host = s.derivatives(u, v, 2)
     grid_h = s.derivatives_grid(u, v[:4], 1)
-    traced, grid_t = jax.jit(lambda s: (s.derivatives(u, v, 2), s.derivatives_grid(u, v[:4], 1)))(s)
+    traced, grid_t = quick_jit(lambda s: (s.derivatives(u, v, 2), s.derivatives_grid(u, v[:4], 1)))(
+        s
+    )
     assert traced.dtype == jnp.float64 and grid_t.dtype == jnp.float64
     for a in range(3):
         for b in range(3):
@@ -241,7 +246,7 @@ def test_vmap_over_a_batch_of_curves(kind):
     curves = [make_curve(kind, seed) for seed in range(4)]
     batch = jax.tree.map(lambda *x: jnp.stack(x), *curves)
     assert isinstance(batch, Curve) and batch.control_points.shape[0] == 4
-    out = jax.jit(jax.vmap(lambda c: c.evaluate(U)))(batch)
+    out = quick_jit(jax.vmap(lambda c: c.evaluate(U)))(batch)
     assert out.shape == (4, U.size, 3) and out.dtype == jnp.float64
     for i, c in enumerate(curves):
         _close(out[i], c.evaluate(U), 1e-13)
@@ -250,8 +255,8 @@ def test_vmap_over_a_batch_of_curves(kind):
 def test_vmap_of_grad_and_jit_of_grad():
     curves = [make_curve("gnurbs", seed) for seed in range(3)]
     batch = jax.tree.map(lambda *x: jnp.stack(x), *curves)
-    grads = jax.jit(jax.vmap(jax.grad(curve_objective)))(batch)
-    single = jax.jit(jax.grad(curve_objective))
+    grads = quick_jit(jax.vmap(jax.grad(curve_objective)))(batch)
+    single = quick_jit(jax.grad(curve_objective))
     for i, c in enumerate(curves):
         gi = single(c)
         for a, b in zip(
@@ -263,7 +268,7 @@ def test_vmap_of_grad_and_jit_of_grad():
 def test_vmap_over_a_batch_of_surfaces():
     surfaces = [make_surface("nurbs", seed) for seed in range(3)]
     batch = jax.tree.map(lambda *x: jnp.stack(x), *surfaces)
-    out = jax.jit(jax.vmap(lambda s: s.evaluate(U, V)))(batch)
+    out = quick_jit(jax.vmap(lambda s: s.evaluate(U, V)))(batch)
     for i, s in enumerate(surfaces):
         _close(out[i], s.evaluate(U, V), 1e-13)
 

@@ -9,6 +9,7 @@ import pytest
 from energy_helpers import random_curve, random_surface, sphere
 
 import gnurbs
+from compile_options import quick_jit
 from gnurbs import energy
 from gnurbs.energy import Dof, Reduction
 
@@ -35,8 +36,8 @@ def test_gradient_over_free_vector_matches_geometry_gradient():
     c = random_curve(3, degree=3, n_ctrl=6, dim=3, kind="gnurbs")
     dof = Dof(c, weights=np.array([True, False, True, False, True, False]))
     f = energy.curvature_variation.using(n_gauss=4)
-    gx = jax.jit(jax.grad(dof.objective(f._fn)))(dof.pack(c))
-    gg = jax.jit(jax.grad(f._fn))(c)
+    gx = quick_jit(jax.grad(dof.objective(f._fn)))(dof.pack(c))
+    gg = quick_jit(jax.grad(f._fn))(c)
     np.testing.assert_allclose(gx, dof.pack(gg), rtol=1e-13, atol=1e-13)
 
 
@@ -89,7 +90,7 @@ def test_constraint_jacobians_against_finite_differences():
         energy.area_constraint(1.0, n_gauss=3),
     ):
         r, jac = con.jacobian(s, dof)
-        f = jax.jit(lambda xx, con=con: con(dof.unpack(xx)))
+        f = quick_jit(lambda xx, con=con: con(dof.unpack(xx)))
         h = 1e-6
         rng = np.random.default_rng(0)
         for _ in range(2):

@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 from energy_helpers import random_curve, random_surface
 
+from compile_options import quick_jit
 from gnurbs import energy
 
 CURVE_FUNCTIONALS = {
@@ -85,9 +86,9 @@ def _check_all(functionals, geometry, seed):
     def vec(g):
         return jnp.stack([fn(g) for fn in fns])
 
-    f = jax.jit(vec)
-    fwd = jax.jit(jax.jacfwd(vec))(geometry)
-    rev = jax.jit(jax.jacrev(vec))(geometry)
+    f = quick_jit(vec)
+    fwd = quick_jit(jax.jacfwd(vec))(geometry)
+    rev = quick_jit(jax.jacrev(vec))(geometry)
     for a, b in zip(jax.tree_util.tree_leaves(fwd), jax.tree_util.tree_leaves(rev), strict=True):
         a, b = np.asarray(a), np.asarray(b)
         assert np.all(np.isfinite(a)) and np.all(np.isfinite(b))
@@ -147,11 +148,11 @@ def test_zero_length_span_gradients_are_finite():
     k[3] = k[4]  # interior knot of multiplicity 2: span 3 has zero length
     c2 = type(c)(2, k, c.control_points, c.weights)
     for fn in (energy.curvature_variation, energy.curvature_energy, energy.arc_length):
-        g = jax.jit(jax.grad(fn._fn))(c2)
+        g = quick_jit(jax.grad(fn._fn))(c2)
         for leaf in jax.tree_util.tree_leaves(g):
             assert np.all(np.isfinite(np.asarray(leaf)))
     fully = np.array([0, 0, 0, 0.5, 0.5, 0.5, 1, 1, 1.0])
     cp = np.random.default_rng(1).normal(size=(6, 3))
     c3 = type(c)(2, fully, cp)
-    g = jax.jit(jax.grad(energy.curvature_energy._fn))(c3)
+    g = quick_jit(jax.grad(energy.curvature_energy._fn))(c3)
     assert all(np.all(np.isfinite(np.asarray(x))) for x in jax.tree_util.tree_leaves(g))

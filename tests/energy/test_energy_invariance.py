@@ -8,6 +8,7 @@ import pytest
 from energy_helpers import elevate_bezier, insert_knot, smooth_curve
 
 import gnurbs
+from compile_options import quick_jit
 from gnurbs import energy
 
 GEOMETRIC = {
@@ -38,7 +39,7 @@ def test_invariant_under_insertion_and_reparameterization(name, curve):
     assert f(c3) == pytest.approx(ref, rel=1e-11)
     # knot-gradient consistency: the value is invariant under t -> a + b t, so the
     # knot gradient is orthogonal to (1, ..., 1) and to the knots themselves
-    g = jax.jit(jax.grad(f._fn))(curve).knots
+    g = quick_jit(jax.grad(f._fn))(curve).knots
     scale = np.abs(g).max() * np.abs(curve.knots).max() * len(g)
     assert abs(float(np.sum(g))) <= 1e-10 * scale
     assert abs(float(np.dot(g, curve.knots))) <= 1e-10 * scale
@@ -73,10 +74,10 @@ def test_polyline_arc_length_ignores_interior_knots():
     c = gnurbs.Curve(1, [0, 0, 0.2, 0.7, 1, 1], cp)
     exact = 1 + 2 + np.sqrt(5)
     assert energy.arc_length(c) == pytest.approx(exact, rel=1e-14)
-    g = jax.jit(jax.grad(energy.arc_length._fn))(c)
+    g = quick_jit(jax.grad(energy.arc_length._fn))(c)
     np.testing.assert_allclose(np.asarray(g.knots), 0.0, atol=1e-13)
     # while the parameter-measure energy |c'|^2 depends on them
-    g2 = jax.jit(jax.grad(energy.derivative_energy.using(order=1)._fn))(c)
+    g2 = quick_jit(jax.grad(energy.derivative_energy.using(order=1)._fn))(c)
     assert np.abs(np.asarray(g2.knots)[2:4]).max() > 1e-3
 
 
