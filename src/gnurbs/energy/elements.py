@@ -324,18 +324,27 @@ def curve_samples(curve: Any, rule: Rule, n_derivs: int) -> CurveSamples:
 def _rational_triangle(hd: Any, dim: int, k: int, n: int) -> list[list[Any]]:
     """Cartesian partials ``d^(a+b) S`` for ``a + b <= n`` from homogeneous ones (P&T A4.4).
 
-    ``hd`` has shape ``(n + 1, n + 1, dim + k, n_points)``; returns nested lists
+    ``hd`` has shape ``(n + 1, n + 1, dim + k, ...)``; returns nested lists
     ``d[a][b]``, a tuple of ``dim`` arrays of shape ``(n_points,)`` (one per
     coordinate) for ``a + b <= n`` and ``None`` above.
     """
     skl: dict[tuple[int, int], Any] = {}
-    w = [[[hd[a, b, dim + c] for c in range(k)] for b in range(n + 1)] for a in range(n + 1)]
+    n_c = dim + k
+    # one split, not many slices: the adjoint of a split is one concatenation, whereas
+    # each slice's adjoint pads a full-size array (measured 60 ms on the bottle)
+    flat = jnp.split(hd.reshape(((n + 1) * (n + 1) * n_c, -1)), (n + 1) * (n + 1) * n_c)
+    part = [x.reshape(-1) for x in flat]
+
+    def at(a: int, b: int, c: int) -> Any:
+        return part[(a * (n + 1) + b) * n_c + c]
+
+    w = [[[at(a, b, dim + c) for c in range(k)] for b in range(n + 1)] for a in range(n + 1)]
     inv = [1.0 / x for x in w[0][0]] if k else []
     for a in range(n + 1):
         for b in range(n + 1 - a):
             out = []
             for c in range(dim):
-                v = hd[a, b, c]
+                v = at(a, b, c)
                 if k:
                     wc = c if k > 1 else 0
                     for i in range(a + 1):
