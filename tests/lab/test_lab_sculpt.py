@@ -175,3 +175,46 @@ def test_surface_examples_and_their_curvature_colours():
     # torus R = 2, r = 0.7: K = cos(phi) / (r (R + r cos(phi))) from -1/(0.7*1.3) to 1/(0.7*2.7)
     k = np.array([x for row in torus["gaussian"] for x in row if x is not None])
     assert abs(k.min() + 1 / (0.7 * 1.3)) < 1e-6 and abs(k.max() - 1 / (0.7 * 2.7)) < 1e-6
+
+
+@pytest.mark.parametrize(
+    ("body", "direct"),
+    [
+        (
+            {"op": "set_normal", "u": 1.5, "v": 1.4, "normal": [0.2, -0.1, 1.0]},
+            lambda s: gnurbs.sculpt.move_point(
+                s,
+                1.5,
+                1.4,
+                np.asarray(s.evaluate([1.5], [1.4]))[0],
+                normal=[0.2, -0.1, 1.0],
+                max_iterations=8,
+            ),
+        ),
+        (
+            {"op": "set_curvature", "u": 1.5, "v": 1.4, "kind": "mean", "value": -1.0},
+            lambda s: gnurbs.sculpt.move_point(
+                s,
+                1.5,
+                1.4,
+                np.asarray(s.evaluate([1.5], [1.4]))[0],
+                curvature=("mean", -1.0),
+                max_iterations=8,
+            ),
+        ),
+        (
+            {"op": "change_area", "value": 12.0},
+            lambda s: gnurbs.sculpt.change_area(s, 12.0, max_iterations=8),
+        ),
+    ],
+    ids=["set_normal", "set_curvature", "change_area"],
+)
+def test_other_operations_equal_the_direct_calls(lab, body, direct):
+    client, _ = lab
+    s0 = _doc(client)
+    _sculpt(client, {**body, "max_iterations": 8})
+    s1 = _doc(client)
+    g = direct(s0).geometry
+    assert np.max(np.abs(np.asarray(s1.control_points) - np.asarray(g.control_points))) < 1e-10
+    assert np.max(np.abs(np.asarray(s1.weights) - np.asarray(g.weights))) < 1e-10
+    assert not _same(s1, s0)

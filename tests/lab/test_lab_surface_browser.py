@@ -41,37 +41,54 @@ def _surface(lab) -> gnurbs.Surface:
     return gnurbs.io.loads(json.dumps(lab.document()))
 
 
-def test_drag_a_point_of_the_fig8_patch_lands_on_the_target(env):
+def _visible_point(page, s: gnurbs.Surface, first: tuple[float, float]) -> tuple[dict, list]:
+    """A parameter whose drawn point is the front-most surface point under it (round trip
+    through surfacePick within half a pixel): ``first``, else a point of a 9 x 9 grid."""
+    (a, b), (c, d) = s.domain
+    grid = [
+        (a + (b - a) * i / 10, c + (d - c) * j / 10) for i in range(1, 10) for j in range(1, 10)
+    ]
+    for u, v in [first, *grid]:
+        p = page.evaluate("([u, v]) => window.gnurbsLab.surfacePointScreen(u, v)", [u, v])
+        picked = page.evaluate("([x, y]) => window.gnurbsLab.surfacePick(x, y)", [p["x"], p["y"]])
+        if picked is None:
+            continue
+        back = page.evaluate("([u, v]) => window.gnurbsLab.surfacePointScreen(u, v)", picked)
+        if abs(back["x"] - p["x"]) < 0.5 and abs(back["y"] - p["y"]) < 0.5:
+            return p, picked
+    raise AssertionError("no visible surface point")
+
+
+@pytest.mark.parametrize(("name", "first"), [("fig8_patch", (1.5, 1.5)), ("torus", (0.5, 0.5))])
+def test_drag_a_surface_point_lands_on_the_target(env, name, first):
     page, lab = env["page"], env["lab"]
-    page.select_option("#example", "fig8_patch")
+    page.select_option("#example", name)
     page.evaluate("window.gnurbsLab.idle()")
     s0 = _surface(lab)
-    assert gnurbs.io.dumps(s0) == gnurbs.io.dumps(bump_surface())
+    if name == "fig8_patch":
+        assert gnurbs.io.dumps(s0) == gnurbs.io.dumps(bump_surface())
     page.wait_for_timeout(200)
     assert page.locator("#surface-tools").is_visible()
     assert page.locator("#legend-name").inner_text() == "K"
     lo, hi = (float(page.locator(f"#legend-{x}").inner_text()) for x in ("lo", "hi"))
-    assert lo < 0 < hi  # the bump has saddles around its dome
-    p = page.evaluate("window.gnurbsLab.surfacePointScreen(1.5, 1.5)")
+    assert lo < 0 < hi  # both have saddle (K < 0) and elliptic (K > 0) regions
+    p, picked = _visible_point(page, s0, first)
     page.mouse.move(p["x"], p["y"])
-    picked = page.evaluate("([x, y]) => window.gnurbsLab.surfacePick(x, y)", [p["x"], p["y"]])
-    back = page.evaluate("([u, v]) => window.gnurbsLab.surfacePointScreen(u, v)", picked)
-    assert abs(back["x"] - p["x"]) < 0.5 and abs(back["y"] - p["y"]) < 0.5  # pick = inverse
     page.mouse.down()
     page.mouse.move(p["x"] + 30, p["y"] - 20, steps=4)
     page.mouse.up()
     page.evaluate("window.gnurbsLab.sculptIdle()")
     page.evaluate("window.gnurbsLab.idle()")
-    last = page.evaluate("window.gnurbsLab.lastSculpt()")
-    req = last["request"]
-    assert req["op"] == "move_point" and abs(req["u"] - 1.5) < 0.2 and abs(req["v"] - 1.5) < 0.2
+    req = page.evaluate("window.gnurbsLab.lastSculpt()")["request"]
+    assert req["op"] == "move_point"
+    assert abs(req["u"] - picked[0]) < 1e-3 and abs(req["v"] - picked[1]) < 1e-3
     s1 = _surface(lab)
     landed = np.asarray(s1.evaluate([req["u"]], [req["v"]]))[0]
     assert np.max(np.abs(landed - np.asarray(req["target"]))) < 1e-9
     assert np.max(np.abs(landed - np.asarray(s0.evaluate([req["u"]], [req["v"]]))[0])) > 0.05
     # the page shows the moved surface: the point is under the released pointer
     page.wait_for_function(f"window.gnurbsLab.version() >= {lab_version(lab)}")
-    q = page.evaluate(f"window.gnurbsLab.surfacePointScreen({req['u']}, {req['v']})")
+    q = page.evaluate("([u, v]) => window.gnurbsLab.surfacePointScreen(u, v)", [req["u"], req["v"]])
     assert abs(q["x"] - p["x"] - 30) < 4 and abs(q["y"] - p["y"] + 20) < 4
     # the whole drag is one undo step
     status, _ = lab.api("POST", "/api/undo")
