@@ -191,7 +191,7 @@ def test_surface_examples_and_their_curvature_colours():
                 max_iterations=8,
             ),
         ),
-        (
+        pytest.param(
             {"op": "set_curvature", "u": 1.5, "v": 1.4, "kind": "mean", "value": -1.0},
             lambda s: gnurbs.sculpt.move_point(
                 s,
@@ -201,6 +201,8 @@ def test_surface_examples_and_their_curvature_colours():
                 curvature=("mean", -1.0),
                 max_iterations=8,
             ),
+            marks=pytest.mark.slow,  # the curvature constraint compiles ~1-2 min here
+            id="set_curvature",
         ),
         (
             {"op": "change_area", "value": 12.0},
