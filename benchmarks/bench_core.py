@@ -627,7 +627,7 @@ def main(argv: list[str] | None = None) -> int:
         os.sched_setaffinity(0, {0})
     except (AttributeError, OSError):
         pass
-    from gnurbs import _kernels
+    from gnurbs.core import kernels as _kernels
 
     print(
         f"gnurbs {gnurbs.__version__}, numpy {np.__version__}, numba kernels: "

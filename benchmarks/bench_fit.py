@@ -44,7 +44,7 @@ from gnurbs.fit import (  # noqa: E402
     fit_surface_ma,
 )
 from gnurbs.knots import clamped_uniform  # noqa: E402
-from gnurbs.reproduce import polar_angle, rapid  # noqa: E402
+from gnurbs.paper.reproduce import polar_angle, rapid  # noqa: E402
 
 
 def _timed(fn, repeat: int = 1):

@@ -24,7 +24,7 @@ import jax.numpy as jnp  # noqa: E402
 import numpy as np  # noqa: E402
 
 import gnurbs  # noqa: E402
-from gnurbs.optimize import optimize  # noqa: E402
+from gnurbs.optimize import minimize  # noqa: E402
 
 
 def torus_like(
@@ -66,9 +66,9 @@ def main(n_iterations: int = 30) -> None:
     free = {"control_points": True, "weights": True, "knots": True}
     print(f"torus-like 6x6 bicubic patches, n_ctrl={s.n_ctrl}, energy: {name}")
     for method in ("cg", "lbfgs"):
-        optimize(energy, s, free=free, method=method, max_iterations=1)  # compile
+        minimize(energy, s, free=free, method=method, max_iterations=1)  # compile
         t = time.perf_counter()
-        r = optimize(energy, s, free=free, method=method, max_iterations=n_iterations)
+        r = minimize(energy, s, free=free, method=method, max_iterations=n_iterations)
         dt = time.perf_counter() - t
         it = max(r.n_iterations, 1)
         print(

@@ -6,7 +6,7 @@ points, weights, knots; cyclic ties on), curvature variation and thin-plate
 energies. Time per iteration excludes the first (compiling) evaluation
 (``Report.time_per_iteration``). Target: under 20 ms per iteration on one core.
 
-Part 2, every built-in example of ``gnurbs sculpt`` (``gnurbs.sculpt.catalog``)
+Part 2, every built-in example of ``gnurbs sculpt`` (``gnurbs.paper.catalog``)
 with both methods in the same run: iterations, evaluations, time per
 iteration, total time with and without the first (compiling) evaluation.
 
@@ -30,8 +30,8 @@ import numpy as np  # noqa: E402
 
 import gnurbs  # noqa: E402
 from gnurbs import energy  # noqa: E402
-from gnurbs.optimize import optimize  # noqa: E402
-from gnurbs.sculpt import catalog  # noqa: E402
+from gnurbs.optimize import minimize  # noqa: E402
+from gnurbs.paper import catalog  # noqa: E402
 
 
 def _torus(n: int = 6, major: float = 2.0, minor: float = 0.7) -> gnurbs.Surface:
@@ -46,7 +46,7 @@ def _torus(n: int = 6, major: float = 2.0, minor: float = 0.7) -> gnurbs.Surface
 
 def _bottle() -> gnurbs.Surface | None:
     try:
-        from gnurbs.sculpt import bottle
+        from gnurbs.paper import bottle
     except ImportError:  # pragma: no cover
         return None
     build = getattr(bottle, "bottle_surface", None) or getattr(bottle, "deformed_bottle", None)
@@ -67,8 +67,8 @@ def interactive(n_iterations: int = 20) -> None:
             ("thin_plate_energy", energy.thin_plate_energy),
         ):
             for method in ("cg", "lbfgs"):
-                optimize(fn, s, free=free, method=method, max_iterations=1)  # compile
-                r = optimize(fn, s, free=free, method=method, max_iterations=n_iterations)
+                minimize(fn, s, free=free, method=method, max_iterations=1)  # compile
+                r = minimize(fn, s, free=free, method=method, max_iterations=n_iterations)
                 rep = r.report
                 it = max(r.n_iterations, 1)
                 print(

@@ -1,8 +1,8 @@
 """The numba host kernels against the generic NumPy kernels and naive references.
 
-The generic array-namespace code (``gnurbs.curve._curve_hders``,
-``gnurbs.surface._surface_hders`` / ``_grid_hders`` with ``xp=numpy``, and
-``gnurbs._homogeneous.rational_*derivatives``) is the reference for every
+The generic array-namespace code (``gnurbs.core.evaluation.curve_hders``,
+``gnurbs.core.evaluation.surface_hders`` / ``_grid_hders`` with ``xp=numpy``, and
+``gnurbs.core.homogeneous.rational_*derivatives``) is the reference for every
 fast path: the four-lane point loops, the per-span Taylor form used for
 degree <= 3 and many points, the A3.3/A3.4 derivative path and the fused
 rational division. Inputs have repeated knots, unclamped ends, parameters
@@ -18,11 +18,13 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import reference
-from gnurbs import Curve, Surface, _kernels
-from gnurbs._homogeneous import rational_derivatives, rational_surface_derivatives
-from gnurbs.curve import _curve_hders
+from gnurbs import Curve, Surface
+from gnurbs.core import kernels as _kernels
+from gnurbs.core.evaluation import curve_hders as _curve_hders
+from gnurbs.core.evaluation import grid_hders as _grid_hders
+from gnurbs.core.evaluation import surface_hders as _surface_hders
+from gnurbs.core.homogeneous import rational_derivatives, rational_surface_derivatives
 from gnurbs.knots import find_span
-from gnurbs.surface import _grid_hders, _surface_hders
 
 TOL = 1e-13
 
@@ -84,8 +86,8 @@ def test_span_search_matches_find_span(degree: int, clamped: bool) -> None:
     u = _params(knots, degree, 2000, rng)
     a, b = knots[degree], knots[n_ctrl]
     u = np.r_[u, np.nextafter(knots[degree : n_ctrl + 1], a).clip(a, b)]
-    table, scale = _kernels._span_table(knots, degree, n_ctrl)
-    got = np.array([_kernels._find(knots, degree, table, scale, x) for x in u])
+    table, scale = _kernels.span_table(knots, degree, n_ctrl)
+    got = np.array([_kernels.find_in_table(knots, degree, table, scale, x) for x in u])
     np.testing.assert_array_equal(got, find_span(knots, degree, u))
     naive = [reference.naive_span(knots.tolist(), degree, float(x)) for x in u[:300]]
     np.testing.assert_array_equal(got[:300], naive)
@@ -94,9 +96,9 @@ def test_span_search_matches_find_span(degree: int, clamped: bool) -> None:
 def test_repeated_knot_at_domain_end() -> None:
     """Unclamped, domain [2, 3] with knots[3] == knots[4] == 3: the end is in span 2."""
     knots = np.array([0, 1, 2, 3, 3, 4, 5.0])
-    table, scale = _kernels._span_table(knots, 2, 4)
+    table, scale = _kernels.span_table(knots, 2, 4)
     u = np.array([2.0, 2.5, np.nextafter(3.0, 0.0), 3.0])
-    got = [_kernels._find(knots, 2, table, scale, x) for x in u]
+    got = [_kernels.find_in_table(knots, 2, table, scale, x) for x in u]
     assert got == [reference.naive_span(knots.tolist(), 2, float(x)) for x in u] == [2, 2, 2, 2]
     pts = np.array([[0.0, 1.0], [2.0, 3.0], [5.0, -1.0], [7.0, 4.0]])
     x = np.r_[np.linspace(2, 3, 40), 3.0]  # > 4 n_ctrl points: Taylor path too
@@ -278,7 +280,7 @@ def test_fallback_without_numba(monkeypatch: pytest.MonkeyPatch) -> None:
     v = np.resize(v, u.size)
     fast_s = _kernels.surface_derivatives(knots, kv, 2, 1, hs, u, v, 1, 2, 1)
     fast_g = _kernels.grid_derivatives(knots, kv, 2, 1, hs, u[:5], v[:4], 1, 2, 1)
-    monkeypatch.setattr(_kernels, "_numba", None)
+    monkeypatch.setattr(_kernels, "numba_module", None)
     assert _rel(_kernels.curve_derivatives(knots, 2, h, u, 2, 2, 1), fast) <= TOL
     assert _rel(_kernels.surface_derivatives(knots, kv, 2, 1, hs, u, v, 1, 2, 1), fast_s) <= TOL
     slow_g = _kernels.grid_derivatives(knots, kv, 2, 1, hs, u[:5], v[:4], 1, 2, 1)

@@ -32,7 +32,7 @@ _SCRIPT = textwrap.dedent(
         "combination": lambda: (1.0 * E.arc_length + 0.5 * E.curvature_energy)(c),
         "surface energy": lambda: E.area(s),
         "constraint": lambda: E.point_constraint([1.0, 1.0], 0.5)(c),
-        "optimize": lambda: gnurbs.optimize(E.curvature_energy, c),
+        "optimize": lambda: gnurbs.minimize(E.curvature_energy, c),
         "sculpt": lambda: sculpt.minimize_curvature_variation(s),
     }
     for name, fn in cases.items():

@@ -16,6 +16,7 @@ from __future__ import annotations
 from . import _config as _config  # noqa: F401  (float64 policy, first)
 from . import basis as basis
 from . import knots as knots
+from . import optimize as optimize  # the module (calling it is deprecated)
 from . import properties as properties
 from . import toolkit as toolkit
 from ._config import PrecisionError
@@ -32,10 +33,12 @@ from ._errors import (
     ShapeError,
     WeightError,
 )
-from .curve import Curve
+from ._version import __version__ as __version__  # noqa: E402
+from .core.curve import Curve
+from .core.surface import Surface
 from .domains import lift, lift_surface, quarter_circle
 from .operations import multiply
-from .optimize import optimize as optimize  # noqa: E402  (the function hides the subpackage)
+from .optimize import minimize
 from .periodic import make_periodic
 from .shapes import (
     arc,
@@ -50,15 +53,13 @@ from .shapes import (
     sphere,
     torus,
 )
-from .surface import Surface
 from .toolkit import approximate, approximate_surface, interpolate, interpolate_surface
-
-__version__ = "0.1.0"
 
 __all__ = [
     "Curve",
     "Surface",
     "multiply",
+    "minimize",
     "interpolate",
     "interpolate_surface",
     "approximate",
@@ -95,6 +96,7 @@ __all__ = [
     "PrecisionError",
     "FormatError",
     "MissingDependencyError",
+    "PrecisionError",
     "__version__",
 ]
 

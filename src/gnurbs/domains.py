@@ -18,8 +18,8 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ._errors import DegreeError, OperationError, ParameterError, ShapeError, WeightError
-from .curve import Curve
-from .surface import Surface
+from .core.curve import Curve
+from .core.surface import Surface
 
 __all__ = ["quarter_circle", "lift", "lift_surface"]
 

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 
 from ._errors import OperationError
-from ._homogeneous import to_homogeneous
-from .curve import Curve
-from .surface import Surface
+from .core.curve import Curve
+from .core.homogeneous import to_homogeneous
+from .core.surface import Surface
 
 __all__ = ["multiply"]
 

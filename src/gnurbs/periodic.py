@@ -17,10 +17,10 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ._errors import ControlPointError, DegreeError, KnotVectorError, ShapeError
-from ._validation import as_control_points
-from .curve import Curve
-from .knots import clamped_uniform, periodic_knots, periodic_window, validate_degree
-from .surface import Surface
+from .core.curve import Curve
+from .core.knots import clamped_uniform, periodic_knots, periodic_window, validate_degree
+from .core.surface import Surface
+from .core.validation import as_control_points
 
 __all__ = ["periodic_curve", "periodic_surface", "make_periodic"]
 

@@ -16,8 +16,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ._errors import OperationError, ParameterError
-from .curve import Curve
-from .surface import Surface
+from .core.curve import Curve
+from .core.surface import Surface
 
 __all__ = ["surface_grid", "plot_surface", "plot_curve", "save_surface_png", "save_curve_png"]
 

@@ -16,7 +16,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ._errors import ParameterError
-from .curve import Curve
+from .core.curve import Curve
 
 __all__ = [
     "span_bounding_boxes",
@@ -61,7 +61,7 @@ def in_bounding_boxes(curve: Curve, u: NDArray, *, atol: float = 1e-12) -> NDArr
     -------
     ndarray of bool, shape (m,)
     """
-    from .knots import find_span
+    from .core.knots import find_span
 
     p = curve.degree
     x = curve.evaluate(u)
@@ -85,7 +85,7 @@ def in_convex_hull(curve: Curve, u: NDArray, *, atol: float = 1e-9) -> NDArray[n
     """
     from scipy.optimize import linprog
 
-    from .knots import find_span
+    from .core.knots import find_span
 
     p = curve.degree
     uu = np.atleast_1d(np.asarray(u, dtype=np.float64))

@@ -38,11 +38,11 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ._errors import ControlPointError, OperationError, ParameterError, ShapeError
-from ._validation import as_control_points
-from .curve import Curve
-from .knots import chord_length_parameters, uniform_parameters
+from .core.curve import Curve
+from .core.knots import chord_length_parameters, uniform_parameters
+from .core.surface import Surface
+from .core.validation import as_control_points
 from .periodic import periodic_curve, periodic_surface
-from .surface import Surface
 
 __all__ = [
     "line",

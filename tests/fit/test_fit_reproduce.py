@@ -13,9 +13,9 @@ import numpy as np
 import pytest
 from fit_helpers import arc_angle, arc_speed, dense_fixed_lstsq, quad_error, rational_basis
 
-from gnurbs import reproduce
 from gnurbs.domains import quarter_circle
 from gnurbs.fit import fit_ma
+from gnurbs.paper import reproduce
 from reference import basis_matrix
 
 

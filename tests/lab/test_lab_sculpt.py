@@ -10,6 +10,7 @@ import pytest
 pytest.importorskip("starlette")
 pytest.importorskip("httpx")
 
+from gnurbs.sculpt.examples import bump_surface  # noqa: E402
 from starlette.testclient import TestClient  # noqa: E402
 
 import gnurbs  # noqa: E402
@@ -19,7 +20,6 @@ from gnurbs.lab.document import Document  # noqa: E402
 from gnurbs.lab.examples import EXAMPLES, example  # noqa: E402
 from gnurbs.lab.scene import surface_scene  # noqa: E402
 from gnurbs.lab.server import create_app  # noqa: E402
-from gnurbs.sculpt.examples import bump_surface  # noqa: E402
 
 TOKEN = "test-token-0123456789"
 H = {"X-Gnurbs-Token": TOKEN}

@@ -16,7 +16,7 @@ import pytest
 
 import gnurbs
 from gnurbs._errors import ParameterError
-from gnurbs.optimize import _leaf_arrays, optimize
+from gnurbs.optimize import _leaf_arrays, minimize
 from gnurbs.optimize.constraints import compiled_objective
 from gnurbs.optimize.freedom import Freedom
 
@@ -128,7 +128,7 @@ def test_closed_curve_stays_closed_with_knots_free(method):
         return jnp.sum((g.evaluate(u) - target) ** 2)
 
     free = {"control_points": True, "weights": True, "knots": True}
-    r = optimize(misfit, c, free=free, method=method, max_iterations=40, record=True)
+    r = minimize(misfit, c, free=free, method=method, max_iterations=40, record=True)
     assert r.energy < 0.5 * float(misfit(c))
     L = c.n_ctrl - c.degree
     for g in [*r.iterates, r.geometry]:
@@ -149,7 +149,7 @@ def test_untied_optimization_opens_the_curve():
     def misfit(g):
         return jnp.sum((g.evaluate(u) - target) ** 2)
 
-    tied = optimize(misfit, c, method="lbfgs", max_iterations=30).geometry
-    untied = optimize(misfit, c, method="lbfgs", max_iterations=30, cyclic=False).geometry
+    tied = minimize(misfit, c, method="lbfgs", max_iterations=30).geometry
+    untied = minimize(misfit, c, method="lbfgs", max_iterations=30, cyclic=False).geometry
     assert _seam_gap(tied) < 1e-11
     assert _seam_gap(untied) > 1e-3

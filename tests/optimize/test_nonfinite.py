@@ -9,7 +9,7 @@ import pytest
 import gnurbs
 from gnurbs import GnurbsError, ParameterError, ShapeError
 from gnurbs import energy as E
-from gnurbs.optimize import optimize
+from gnurbs.optimize import minimize
 
 CURVE = gnurbs.Curve(2, [0, 0, 0, 1, 1, 1], [[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]])
 MIDDLE = {"control_points": np.array([False, True, False])}
@@ -21,7 +21,7 @@ def _sag(g):
 
 @pytest.mark.parametrize("method", ["cg", "lbfgs"])
 def test_nan_energy_is_not_convergence(method):
-    r = optimize(lambda g: _sag(g) * jnp.nan, CURVE, method=method)
+    r = minimize(lambda g: _sag(g) * jnp.nan, CURVE, method=method)
     assert not r.converged
     assert r.report.stop_reason == "non-finite energy (nan) after 0 steps: the energy is nan"
     assert r.n_iterations == 0
@@ -31,7 +31,7 @@ def test_nan_energy_is_not_convergence(method):
 def test_nan_target_stops_at_the_first_outer_iteration_naming_the_constraint(method):
     # a hand-made constraint (point_constraint itself refuses a NaN target, see below)
     nan_point = E.Constraint(lambda g: g.evaluate(jnp.array([0.5]))[0] - jnp.nan, name="nanpoint")
-    r = optimize(_sag, CURVE, method=method, constraints=[nan_point], max_outer=30)
+    r = minimize(_sag, CURVE, method=method, constraints=[nan_point], max_outer=30)
     assert not r.converged
     assert r.report.n_outer == 1  # not all 30 outer iterations
     assert r.report.stop_reason.endswith("constraints[0] (nanpoint) residual is nan")
@@ -39,14 +39,14 @@ def test_nan_target_stops_at_the_first_outer_iteration_naming_the_constraint(met
 
 def test_infinite_gradient_stops_with_the_reason():
     # sqrt(y - 0.5) has its minimum 0 at y = 0.5, where the gradient is infinite
-    r = optimize(lambda g: jnp.sqrt(g.control_points[1, 1] - 0.5), CURVE, free=MIDDLE)
+    r = minimize(lambda g: jnp.sqrt(g.control_points[1, 1] - 0.5), CURVE, free=MIDDLE)
     assert not r.converged
     assert r.report.stop_reason.startswith("non-finite gradient (entry 1 of 2 is inf)")
     assert r.geometry.control_points[1, 1] == pytest.approx(0.5, abs=1e-12)
 
 
 def test_lbfgs_trial_point_in_a_nan_region_is_not_convergence():
-    r = optimize(
+    r = minimize(
         lambda g: jnp.sqrt(g.control_points[1, 1] - 0.5), CURVE, free=MIDDLE, method="lbfgs"
     )
     assert not r.converged
@@ -97,12 +97,12 @@ def test_lbfgs_trial_point_in_a_nan_region_is_not_convergence():
 )
 def test_bad_options_raise_before_any_work(options, error, pattern):
     with pytest.raises(error, match=pattern):
-        optimize(_sag, CURVE, **options)
+        minimize(_sag, CURVE, **options)
 
 
 def test_optimize_refuses_a_non_callable_energy():
     with pytest.raises(ParameterError, match="^energy must be a callable"):
-        optimize(3.0, CURVE)  # type: ignore[arg-type]
+        minimize(3.0, CURVE)  # type: ignore[arg-type]
 
 
 @pytest.mark.parametrize(

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 import gnurbs
-from gnurbs.optimize import optimize
+from gnurbs.optimize import minimize
 from gnurbs.optimize.cg import step_bound, tune_direction
 from gnurbs.optimize.freedom import Freedom
 from reference import basis_derivative_matrix, basis_matrix, nurbs_surface_derivatives
@@ -42,7 +42,7 @@ def test_circle_recovered_from_samples(method):
     rng = np.random.default_rng(3)
     cp = np.array([[R, 0], [R, R], [0, R]]) + 0.1 * rng.standard_normal((3, 2))
     start = gnurbs.Curve(2, [0, 0, 0, 1, 1, 1], cp, [1.0, 1.0, 1.0])
-    res = optimize(_misfit, start, method=method, free={"control_points": True, "weights": True})
+    res = minimize(_misfit, start, method=method, free={"control_points": True, "weights": True})
     assert res.converged
     u = np.linspace(0, 1, 2001)
     pts = np.asarray(res.geometry.evaluate(u))
@@ -85,7 +85,7 @@ def _check_invariants(g, floor=1e-4) -> bool:
 @pytest.mark.parametrize("method", METHODS)
 def test_surface_point_moved_to_target(method):
     seen = []
-    res = optimize(
+    res = minimize(
         _least_motion,
         _SURF,
         free={"control_points": True, "weights": True},
@@ -115,7 +115,7 @@ def test_point_move_matches_minimum_norm_solution(method):
     n = np.outer(nu, nv)
     r = _TARGET - np.einsum("ij,ijd->d", n, _CP)
     expected = _CP + n[..., None] * r / np.sum(n**2)
-    res = optimize(
+    res = minimize(
         _least_motion, _SURF, free={"control_points": True}, constraints=[_point], method=method
     )
     assert np.max(np.abs(np.asarray(res.geometry.control_points) - expected)) < 1e-8
@@ -179,7 +179,7 @@ def test_quadratic_minimum_matches_linear_solve(method, kind):
     p_star, e_star, k_ff = _reference_minimum(interior, kind)
     assert np.min(np.linalg.eigvalsh(k_ff)) > 0  # convex: a unique minimizer
     fn = energy.membrane_energy if kind == "membrane" else energy.thin_plate_energy
-    res = optimize(
+    res = minimize(
         fn, _MSURF, free={"control_points": interior}, method=method, max_iterations=2000
     )
     assert res.converged
@@ -239,7 +239,7 @@ def test_end_knots_never_free_and_bad_input():
     fr = Freedom(c, {"knots": np.ones(8, dtype=bool)})
     assert list(fr.knot_index[0]) == [3, 4]
     with pytest.raises(gnurbs.ParameterError):
-        optimize(_misfit, c, method="newton")
+        minimize(_misfit, c, method="newton")
     with pytest.raises(gnurbs.ShapeError):
         Freedom(c, {"knots": np.ones(3, dtype=bool)})
 
@@ -257,7 +257,7 @@ def test_record_and_iterates_feasible_with_knots_free():
         return jnp.sum(d[2] ** 2) * 1e-3 + jnp.sum((d[0] - jnp.asarray(_SAMPLES[:40] / 2)) ** 2)
 
     for method in METHODS:
-        res = optimize(
+        res = minimize(
             bend,
             c,
             free={"knots": True, "control_points": True},

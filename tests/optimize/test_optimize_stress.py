@@ -17,7 +17,7 @@ import jax.numpy as jnp
 import numpy as np
 
 import gnurbs
-from gnurbs.optimize import optimize
+from gnurbs.optimize import minimize
 
 _U = jnp.linspace(0.0, 1.0, 23)
 _TARGET2 = np.c_[np.linspace(0, 3, 23), np.sin(np.linspace(0, 3, 23))]
@@ -142,7 +142,7 @@ def test_random_optimizations_keep_invariants():
             _check(start, g, free, floor)
             steps.append(1)
 
-        res = optimize(
+        res = minimize(
             energy,
             start,
             free=free,

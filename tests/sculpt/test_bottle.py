@@ -1,4 +1,4 @@
-"""Fig. 10 bottle (gnurbs.sculpt.bottle): structure, deformation and the two-step optimization.
+"""Fig. 10 bottle (gnurbs.paper.bottle): structure, deformation and the two-step optimization.
 
 Independent checks: the undeformed bottle is a surface of revolution, so its
 height is constant around every ``v`` (partition of unity in ``u``) and its
@@ -20,7 +20,7 @@ import pytest
 from sculpt_helpers import example
 
 from gnurbs import energy
-from gnurbs.sculpt import bottle
+from gnurbs.paper import bottle
 from reference import basis_matrix
 
 

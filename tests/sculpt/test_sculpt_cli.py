@@ -19,9 +19,10 @@ import gnurbs
 from gnurbs import energy
 from gnurbs import io as gio
 from gnurbs.cli import main
-from gnurbs.optimize import optimize
-from gnurbs.sculpt import SculptResult, Step, catalog
-from gnurbs.sculpt.figures import denominator
+from gnurbs.optimize import minimize
+from gnurbs.paper import catalog
+from gnurbs.paper.figures import denominator
+from gnurbs.sculpt import SculptResult, Step
 from reference import basis_matrix
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
@@ -43,7 +44,7 @@ def run_tiny(*, method: str = "cg", max_iterations: int = 50, callback=None) -> 
     s = _patch()
     free = np.zeros((4, 4), dtype=bool)
     free[1:3, 1:3] = True
-    r = optimize(
+    r = minimize(
         energy.membrane_energy,
         s,
         free={"control_points": free},

@@ -1,4 +1,4 @@
-"""Fig. 9 torus (gnurbs.sculpt.torus): fit, distance, cyclic deformations and the three experiments.
+"""Fig. 9 torus (gnurbs.paper.torus): fit, distance, cyclic deformations and the three experiments.
 
 Independent checks: the closed-form torus distance is 0 on the exact rational
 torus of gnurbs.shapes.torus (Piegl & Tiller A8.1) and agrees with points of
@@ -24,7 +24,7 @@ from sculpt_helpers import example
 
 import gnurbs
 from gnurbs import energy
-from gnurbs.sculpt import torus
+from gnurbs.paper import torus
 from reference import basis_matrix
 
 R, r = torus.MAJOR_RADIUS, torus.MINOR_RADIUS

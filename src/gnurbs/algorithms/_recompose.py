@@ -20,7 +20,7 @@ import numpy as np
 from numba import njit
 from numpy.typing import NDArray
 
-from .removal import _a58
+from .removal import remove_curve_knot
 
 __all__ = ["remove_exact_sorted"]
 
@@ -58,7 +58,7 @@ def _recompose(r, knots, coefs, xs, times):  # pragma: no cover - compiled
         while q >= 0 and wk[q] == x:
             s += 1
             q -= 1
-        _a58(r, wk, wp, lk + mk, lk + mp, ri, s, t, np.inf, c, 0, c)  # exact: no test
+        remove_curve_knot(r, wk, wp, lk + mk, lk + mp, ri, s, t, np.inf, c, 0, c)  # exact: no test
         nwk = lk + mk - t
         nwp = lk + mp - t
         sp = ri - t + 1

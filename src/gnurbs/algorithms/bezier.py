@@ -20,7 +20,7 @@ import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .insertion import _refine_kernel, refine
+from .insertion import refine, refine_kernel
 
 __all__ = ["decompose", "extraction_operators"]
 
@@ -120,7 +120,7 @@ def _extraction_kernel(p: int, knots: Any, spans: Any, out: Any) -> None:  # pra
             x[n_left + j] = b
         k_out = np.empty(2 * p + 2 + r)
         t = np.empty((p + 1 + r, p + 1))
-        _refine_kernel(p, local, eye, x, k_out, t)
+        refine_kernel(p, local, eye, x, k_out, t)
         for j in range(p + 1):
             for c in range(p + 1):
                 out[e, j, c] = t[n_left + c, j]

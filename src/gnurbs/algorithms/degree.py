@@ -2,7 +2,7 @@
 
 Raising the degree of a spline from ``p`` to ``p + t`` without changing it is
 a linear map on the coefficients. For the homogeneous coefficients
-``H = [W * P, W]`` (:mod:`gnurbs._homogeneous`) it is the same map for
+``H = [W * P, W]`` (:mod:`gnurbs.core.homogeneous`) it is the same map for
 B-splines, NURBS and GNURBS, curves and surfaces (along ``axis``). Every
 distinct interior knot has its multiplicity raised by ``t``, and so have the
 end knots.

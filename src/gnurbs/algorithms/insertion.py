@@ -183,14 +183,14 @@ def _check_multiplicity(knots: Any, x: Any, limit: int) -> int:  # pragma: no co
 
 
 @numba.njit(cache=True)
-def _refine_kernel(
+def refine_kernel(
     p: int, knots: Any, h: Any, x: Any, knots_out: Any, h_out: Any
 ) -> None:  # pragma: no cover - compiled
     """Piegl & Tiller A5.4 (RefineKnotVectCurve) on a block ``h`` of shape ``(n_ctrl, n_cols)``.
 
     ``x`` is sorted and non-empty; ``knots_out`` (``len(knots) + len(x)``) and ``h_out``
     (``(n_ctrl + len(x), n_cols)``) are filled in place. The pure-Python version
-    (``_refine_kernel.py_func``) runs on object arrays of fractions.
+    (``refine_kernel.py_func``) runs on object arrays of fractions.
     """
     n_ctrl = h.shape[0]
     n_cols = h.shape[1]
@@ -269,7 +269,7 @@ def _refine_fused(
     the specific error. With ``k = 0`` ``points`` is the refined block itself (pass
     ``dim = n_cols``); otherwise ``points = h_out[:, :dim] / weights`` (coordinate
     ``d`` over weight column ``dim`` for NURBS, ``dim + d`` for GNURBS) and ``weights``
-    is ``h_out[:, dim:]`` flattened row by row, as :func:`gnurbs._homogeneous.from_homogeneous`.
+    is ``h_out[:, dim:]`` flattened row by row, as :func:`gnurbs.core.homogeneous.from_homogeneous`.
     """
     n_ctrl = h.shape[0]
     n_cols = h.shape[1]
@@ -289,7 +289,7 @@ def _refine_fused(
     n_out = n_ctrl + r
     knots_out = np.empty(knots.shape[0] + r)
     h_out = np.empty((n_out, n_cols))
-    _refine_kernel(p, knots, h, x, knots_out, h_out)
+    refine_kernel(p, knots, h, x, knots_out, h_out)
     if k == 0:
         return True, knots_out, h_out, np.empty(0)
     pts = np.empty((n_out, dim))
@@ -329,9 +329,9 @@ def _refine_block(
     knots_out = np.empty(knots.shape[0] + x.shape[0], dtype=dtype)
     h_out = np.empty((block.shape[0] + x.shape[0], block.shape[1]), dtype=dtype)
     if exact:
-        _refine_kernel.py_func(p, knots, block, x, knots_out, h_out)
+        refine_kernel.py_func(p, knots, block, x, knots_out, h_out)
     else:
-        _refine_kernel(p, knots, block, x, knots_out, h_out)
+        refine_kernel(p, knots, block, x, knots_out, h_out)
     return knots_out, h_out
 
 

@@ -29,7 +29,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._errors import OperationError, ParameterError
-from ..knots import cyclic_structure, periodic_window
+from ..core.knots import cyclic_structure, periodic_window
 from . import degree as _degree
 from . import insertion, removal, split
 

@@ -4,9 +4,9 @@ Knot removal (Piegl & Tiller Sec. 5.4, A5.8 RemoveCurveKnot) is the inverse
 of knot insertion: it finds coefficients for the knot vector without one
 copy of ``u`` and succeeds when the spline is (within a tolerance) still in
 the smaller space. It runs on the host (the result's shape depends on the
-data), as one compiled kernel (:func:`_a58`, shared with the exact
+data), as one compiled kernel (:func:`remove_curve_knot`, shared with the exact
 recomposition of :mod:`gnurbs.algorithms._recompose`), on the homogeneous
-coefficients ``H = [W * P, W]`` (:mod:`gnurbs._homogeneous`), along one
+coefficients ``H = [W * P, W]`` (:mod:`gnurbs.core.homogeneous`), along one
 axis, so one implementation serves curves and both directions of surfaces: a
 surface knot is removed only when every row of the other direction passes the
 same test.
@@ -108,7 +108,7 @@ def _error_bound(
 
 
 @numba.njit(cache=True)
-def _a58(
+def remove_curve_knot(
     p: int,
     uk: Any,
     pw: Any,
@@ -221,13 +221,13 @@ def _remove(
     dim: int,
     k: int,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], int, float]:
-    """:func:`_a58` on ``cur`` (n_ctrl, n_rows, n_cols), C-contiguous, changed in place.
+    """:func:`remove_curve_knot` on ``cur`` (n_ctrl, n_rows, n_cols), C-contiguous, in place.
 
     Returns ``(knots, cur, n_removed, error_used)``, the arrays trimmed views.
     """
     n_ctrl, n_rows, n_cols = cur.shape
     flat = cur.reshape(n_ctrl, n_rows * n_cols)
-    t, used = _a58(
+    t, used = remove_curve_knot(
         int(degree),
         knots,
         flat,

@@ -129,7 +129,7 @@ def run(args: argparse.Namespace) -> int:
     """Run the examples named in ``args``; print reports; write files; return 0."""
     from .._config import enable_compilation_cache
     from ..io import load, save
-    from . import catalog
+    from ..paper import catalog
 
     if not args.no_cache:
         enable_compilation_cache()
@@ -172,7 +172,7 @@ def run(args: argparse.Namespace) -> int:
             stem = name if len(methods) == 1 else f"{name}-{method}"
             save([result.start, result.geometry], args.out / f"{stem}.json")
             if not args.no_figures:
-                from .figures import save_result_png
+                from ..paper.figures import save_result_png
 
                 save_result_png(result, args.out / f"{stem}.png")
             entries.append(_entry(result, method))

@@ -14,8 +14,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._errors import ParameterError
-from ._guards import real_array
+from .._errors import ParameterError
+from .._guards import real_array
 from .knots import domain, find_span, validate_degree, validate_knots
 
 __all__ = [
@@ -64,7 +64,7 @@ def check_parameters(
     return x
 
 
-def _basis_kernel(knots: Any, degree: int, u: Any, span: Any, xp: Any) -> Any:
+def basis_kernel(knots: Any, degree: int, u: Any, span: Any, xp: Any) -> Any:
     """Non-zero basis functions at ``u`` in ``span`` (Piegl & Tiller A2.2).
 
     Returns an array of shape ``u.shape + (degree + 1,)`` holding
@@ -86,7 +86,7 @@ def _basis_kernel(knots: Any, degree: int, u: Any, span: Any, xp: Any) -> Any:
     return xp.stack(n, axis=-1)
 
 
-def _basis_derivatives_kernel(
+def basis_derivatives_kernel(
     knots: Any, degree: int, u: Any, span: Any, n_derivs: int, xp: Any
 ) -> Any:
     """Basis functions and derivatives (Piegl & Tiller A2.3).
@@ -141,7 +141,7 @@ def _basis_derivatives_kernel(
     return xp.stack(out, axis=0)
 
 
-def _prepare(knots: ArrayLike, degree: int, u: ArrayLike):
+def prepare_samples(knots: ArrayLike, degree: int, u: ArrayLike):
     p = validate_degree(degree)
     k = validate_knots(knots, p)
     x = check_parameters(u, domain(k, p))
@@ -170,8 +170,8 @@ def basis_functions(
     >>> vals.tolist(), span.tolist()
     ([[0.25, 0.5, 0.25]], [2])
     """
-    p, k, x, span = _prepare(knots, degree, u)
-    return _basis_kernel(k, p, x, span, np), span
+    p, k, x, span = prepare_samples(knots, degree, u)
+    return basis_kernel(k, p, x, span, np), span
 
 
 def basis_derivatives(
@@ -189,8 +189,8 @@ def basis_derivatives(
     >>> d[:, 0].tolist()
     [[0.75, 0.25], [-1.0, 1.0]]
     """
-    p, k, x, span = _prepare(knots, degree, u)
-    return _basis_derivatives_kernel(k, p, x, span, int(n_derivs), np), span
+    p, k, x, span = prepare_samples(knots, degree, u)
+    return basis_derivatives_kernel(k, p, x, span, int(n_derivs), np), span
 
 
 def design_matrix(knots: ArrayLike, degree: int, u: ArrayLike, *, deriv: int = 0):
@@ -205,10 +205,10 @@ def design_matrix(knots: ArrayLike, degree: int, u: ArrayLike, *, deriv: int = 0
     """
     from scipy import sparse
 
-    p, k, x, span = _prepare(knots, degree, np.atleast_1d(u))
+    p, k, x, span = prepare_samples(knots, degree, np.atleast_1d(u))
     x = x.reshape(-1)
     span = span.reshape(-1)
-    vals = _basis_derivatives_kernel(k, p, x, span, deriv, np)[deriv]
+    vals = basis_derivatives_kernel(k, p, x, span, deriv, np)[deriv]
     n_ctrl = k.size - p - 1
     rows = np.repeat(np.arange(x.size), p + 1)
     cols = (span[:, None] - p + np.arange(p + 1)).reshape(-1)

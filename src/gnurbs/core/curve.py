@@ -18,9 +18,9 @@ import jax.numpy as jnp
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import _config, _kernels
-from ._errors import ParameterError
-from ._guards import (
+from .. import _config
+from .._errors import ParameterError
+from .._guards import (
     MAX_DERIVATIVE_ORDER,
     MAX_ELEVATION,
     MAX_GRID_POINTS,
@@ -28,14 +28,21 @@ from ._guards import (
     finite_scalar,
     real_array,
 )
-from ._guards import finite_points as _moved
-from ._guards import real_vector as _vector
-from ._homogeneous import from_homogeneous, rational_derivatives, to_homogeneous
-from ._validation import as_control_points, as_weights, frozen, is_traced
-from .algorithms import insertion as _insertion
-from .algorithms import periodic as _periodic
-from .basis import _basis_derivatives_kernel, _basis_kernel, check_parameters
-from .knots import find_span, validate_degree, validate_knots, wrap_parameters
+from .._guards import finite_points as _moved
+from .._guards import real_vector as _vector
+from ..algorithms import insertion as _insertion
+from ..algorithms import periodic as _periodic
+from . import kernels as _kernels
+from .basis import check_parameters
+from .evaluation import curve_hders as _curve_hders
+from .geometry import aux_seams as _aux_seams
+from .geometry import homogeneous_of as _homogeneous_of
+from .geometry import keep_seams as _keep_seams
+from .geometry import owned as _owned
+from .geometry import seams_of as _seams_of
+from .homogeneous import from_homogeneous, rational_derivatives, to_homogeneous
+from .knots import validate_degree, validate_knots, wrap_parameters
+from .validation import as_control_points, as_weights, frozen, is_traced
 
 __all__ = ["Curve", "TOOLKIT_METHODS", "toolkit_method"]
 
@@ -54,23 +61,10 @@ def toolkit_method(name: str) -> Any:
     """
     fn = TOOLKIT_METHODS.get(name)
     if fn is None:
-        from ._errors import OperationError
+        from .._errors import OperationError
 
         raise OperationError(f"{name} is implemented by gnurbs.toolkit: import gnurbs.toolkit")
     return fn
-
-
-def _curve_hders(knots: Any, degree: int, h: Any, u: Any, n_derivs: int, xp: Any) -> Any:
-    """Derivatives of the homogeneous curve: shape ``(n_derivs + 1, m, c)`` (P&T A3.2)."""
-    span = find_span(knots, degree, u, xp=xp)
-    if n_derivs == 0:
-        nb = _basis_kernel(knots, degree, u, span, xp)[None]
-    else:
-        nb = _basis_derivatives_kernel(knots, degree, u, span, n_derivs, xp)
-    out = 0.0
-    for j in range(degree + 1):
-        out = out + nb[..., j, None] * h[span - degree + j]
-    return out
 
 
 class Curve:
@@ -115,7 +109,7 @@ class Curve:
         cp = as_control_points(control_points, grid_ndim=1)
         n_ctrl = cp.shape[0]
         if n_ctrl < p + 1:
-            from ._errors import ControlPointError
+            from .._errors import ControlPointError
 
             raise ControlPointError(
                 f"control_points must have at least degree + 1 = {p + 1} rows: got {n_ctrl}"
@@ -351,7 +345,7 @@ class Curve:
 
     def binormal(self, u: ArrayLike) -> Any:
         """Unit binormal ``T x N`` of a 3-D curve, shape ``(m, 3)``."""
-        from ._errors import OperationError
+        from .._errors import OperationError
 
         if self.dim != 3:
             raise OperationError(f"binormal needs a 3-D curve: dim={self.dim}")
@@ -362,7 +356,7 @@ class Curve:
 
     def torsion(self, u: ArrayLike) -> Any:
         """Torsion ``(C' x C'') . C''' / |C' x C''|^2`` of a 3-D curve, shape ``(m,)``."""
-        from ._errors import OperationError
+        from .._errors import OperationError
 
         if self.dim != 3:
             raise OperationError(f"torsion needs a 3-D curve: dim={self.dim}")
@@ -460,7 +454,7 @@ class Curve:
 
     def insert_knot(self, u: float, times: int = 1) -> Curve:
         """Insert ``u`` ``times`` times (Piegl & Tiller A5.1); the geometry is unchanged."""
-        from .algorithms import insertion
+        from ..algorithms import insertion
 
         u = finite_scalar(u, "u")
         times = bounded_int(times, "times", low=1, high=self.degree + 1)
@@ -498,7 +492,7 @@ class Curve:
         n_removed : int
             How many times the knot was actually removed.
         """
-        from .algorithms import removal
+        from ..algorithms import removal
 
         u = finite_scalar(u, "u")
         times = bounded_int(times, "times", low=1, high=self.degree + 1)
@@ -535,7 +529,7 @@ class Curve:
             A periodic curve stays periodic with a periodic ``f`` (``C^min(r, r_f)`` at
             the seam); with an open ``f`` the weights are not periodic, nor the result.
         """
-        from .algorithms import degree as _degree
+        from ..algorithms import degree as _degree
 
         times = bounded_int(times, "times", high=MAX_ELEVATION, limit_name="MAX_ELEVATION")
         s = self._host_seam()
@@ -543,9 +537,9 @@ class Curve:
             return self._apply(lambda p, k, h: _periodic.elevate_degree(p, k, h, times, s))
         if multiplier is None:
             return self._apply(lambda p, k, h: _degree.elevate_degree(p, k, h, times))
-        from .algorithms.generalized import elevate_with_multiplier
+        from ..algorithms.generalized import elevate_with_multiplier
 
-        f_knots, f_coefs = _check_multiplier(multiplier, times, self.domain)
+        f_knots, f_coefs = check_multiplier(multiplier, times, self.domain)
         h = np.asarray(self.homogeneous)
         k = self.n_weight_columns
         if k == 0:
@@ -571,7 +565,7 @@ class Curve:
         """
         if not self.is_gnurbs:
             return self
-        from .algorithms.convert import gnurbs_to_nurbs
+        from ..algorithms.convert import gnurbs_to_nurbs
 
         s = self._host_seam()
         if s is not None:  # built on the extended spline, the periodic window cut out
@@ -599,7 +593,7 @@ class Curve:
         values : array_like, shape (n_ctrl,)
             The new coordinate of each control point (e.g. a height ``Z_i``).
         """
-        from ._errors import OperationError, ShapeError
+        from .._errors import OperationError, ShapeError
 
         z = np.asarray(values, dtype=np.float64)
         if z.shape != (self.n_ctrl,):
@@ -614,7 +608,7 @@ class Curve:
 
     def to_bezier(self) -> list[Curve]:
         """Bezier segments, one per non-empty knot span (Piegl & Tiller A5.6)."""
-        from .algorithms import bezier
+        from ..algorithms import bezier
 
         p = self.degree
         segs = bezier.decompose(p, np.asarray(self.knots), np.asarray(self.homogeneous))
@@ -633,7 +627,7 @@ class Curve:
         first : ndarray of int, shape (n_elements,)
             Index of the first control point of each element.
         """
-        from .algorithms import bezier
+        from ..algorithms import bezier
 
         return bezier.extraction_operators(self.degree, np.asarray(self.knots))
 
@@ -650,7 +644,7 @@ class Curve:
         -------
         tuple of Curve
         """
-        from .algorithms import split
+        from ..algorithms import split
 
         p, d, kw = self.degree, self.dim, self.n_weight_columns
         s = self._host_seam()
@@ -667,7 +661,7 @@ class Curve:
 
     def reverse(self) -> Curve:
         """The same curve traversed backwards on the same domain."""
-        from .algorithms import split
+        from ..algorithms import split
 
         return self._apply(lambda p, k, h: (p, *split.reverse(p, k, h)))
 
@@ -703,7 +697,7 @@ class Curve:
         an axis-aligned (diagonal) map still acts on the control points; any
         other map is applied to the exact equivalent NURBS (``to_nurbs``).
         """
-        from ._errors import OperationError, ShapeError
+        from .._errors import OperationError, ShapeError
 
         m = real_array(matrix, "matrix", error=ShapeError)
         if m.shape != (self.dim, self.dim):
@@ -741,21 +735,11 @@ class Curve:
         return bool(ok)
 
 
-def _owned(a: Any) -> NDArray[np.float64]:
-    """A read-only float64 array that no caller can mutate: ``a`` itself when it is a
-    fresh float64 result of a kernel (not user input), else a copy."""
-    if isinstance(a, np.ndarray) and a.dtype == np.float64:
-        out = a.view()
-        out.setflags(write=False)
-        return out
-    return frozen(np.array(a, dtype=np.float64))
-
-
-def _check_multiplier(
+def check_multiplier(
     multiplier: Any, times: int, dom: tuple[float, float]
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Validate the multiplier of generalized order elevation; return its knots and coefficients."""
-    from ._errors import OperationError, WeightError
+    from .._errors import OperationError, WeightError
 
     if not isinstance(multiplier, Curve):
         raise OperationError(f"multiplier must be a gnurbs.Curve: got {type(multiplier).__name__}")
@@ -783,56 +767,6 @@ def _check_multiplier(
     return np.asarray(multiplier.knots, dtype=np.float64), coefs
 
 
-def _homogeneous_of(obj: Any) -> Any:
-    """``[w P, w]`` of a curve or surface; computed once for host (NumPy) geometry."""
-    h = obj._h
-    if h is not None:
-        return h
-    if is_traced(obj.control_points, obj.weights):
-        return to_homogeneous(obj.control_points, obj.weights, jnp)
-    h = to_homogeneous(np.asarray(obj.control_points), _np_or_none(obj.weights), np)
-    if h is not obj.control_points:
-        h.setflags(write=False)
-    if isinstance(obj.control_points, np.ndarray):
-        object.__setattr__(obj, "_h", h)
-    return h
-
-
-def _np_or_none(w: Any) -> Any:
-    return None if w is None else np.asarray(w)
-
-
-def _seams_of(obj: Any, degrees: tuple[int, ...], knots: tuple[Any, ...]) -> tuple[Any, ...]:
-    """Per direction the :class:`~gnurbs.algorithms.periodic.Seam` or None, cached on host data.
-
-    Traced control points with concrete knots: the knots' structure alone (the
-    rows cannot be compared); traced knots: None.
-    """
-    cached = obj._seam
-    if cached is not None:
-        return cached
-    if is_traced(*knots):
-        return (None,) * len(degrees)
-    grid = np.shape(obj.control_points)
-    if is_traced(obj.control_points, obj.weights):
-        return tuple(
-            _periodic.knot_seam(p, np.asarray(k), grid[ax])
-            for ax, (p, k) in enumerate(zip(degrees, knots, strict=True))
-        )
-    cp = np.asarray(obj.control_points)
-    if obj.weights is not None:  # compare points and weights (no products: no overflow)
-        w = np.asarray(obj.weights)
-        cp = np.concatenate([cp, w[..., None] if w.ndim == cp.ndim - 1 else w], axis=-1)
-    h = cp
-    out = tuple(
-        _periodic.seam(p, np.asarray(k), h, axis=ax)
-        for ax, (p, k) in enumerate(zip(degrees, knots, strict=True))
-    )
-    if isinstance(obj.control_points, np.ndarray):
-        object.__setattr__(obj, "_seam", out)
-    return out
-
-
 def _set(obj: Curve, degree: int, knots: Any, cp: Any, w: Any) -> None:
     object.__setattr__(obj, "_h", None)
     object.__setattr__(obj, "_seam", None)
@@ -857,21 +791,6 @@ def _unflatten(aux: Any, children: Any) -> Curve:
     c = Curve._make(aux[0], knots, cp, w)
     _keep_seams(c, aux[1], children)
     return c
-
-
-def _aux_seams(obj: Any, degrees: tuple[int, ...], knots: tuple[Any, ...]) -> tuple[Any, ...]:
-    """The seams recorded in the pytree structure: None where they cannot be told (pytrees
-    of other shapes that JAX builds from a geometry's structure, e.g. Jacobians)."""
-    try:
-        return _seams_of(obj, degrees, knots)
-    except (ValueError, TypeError, IndexError):
-        return (None,) * len(degrees)
-
-
-def _keep_seams(obj: Any, seams: Any, children: Any) -> None:
-    """Traced leaves carry the periodicity of the geometry they were flattened from."""
-    if is_traced(*jax.tree_util.tree_leaves(children)):
-        object.__setattr__(obj, "_seam", seams)
 
 
 jax.tree_util.register_pytree_with_keys(Curve, _flatten, _unflatten)

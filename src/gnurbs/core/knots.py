@@ -15,8 +15,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._errors import DegreeError, KnotVectorError, ParameterError, ShapeError
-from ._guards import real_array
+from .._errors import DegreeError, KnotVectorError, ParameterError, ShapeError
+from .._guards import real_array
 
 __all__ = [
     "validate_degree",

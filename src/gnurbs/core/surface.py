@@ -15,63 +15,27 @@ import jax.numpy as jnp
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _config, _kernels
-from ._errors import ControlPointError, ParameterError, ShapeError
-from ._guards import MAX_DERIVATIVE_ORDER, bounded_int, real_array
-from ._guards import finite_points as _moved
-from ._guards import real_vector as _vector
-from ._homogeneous import from_homogeneous, rational_surface_derivatives, to_homogeneous
-from ._validation import as_control_points, as_weights, frozen, is_traced
-from .algorithms import periodic as _periodic
-from .basis import _basis_derivatives_kernel, check_parameters
-from .curve import (
-    Curve,
-    _aux_seams,
-    _homogeneous_of,
-    _keep_seams,
-    _owned,
-    _seams_of,
-    toolkit_method,
-)
-from .knots import find_span, validate_degree, validate_knots, wrap_parameters
+from .. import _config
+from .._errors import ControlPointError, ParameterError, ShapeError
+from .._guards import MAX_DERIVATIVE_ORDER, bounded_int, real_array
+from .._guards import finite_points as _moved
+from .._guards import real_vector as _vector
+from ..algorithms import periodic as _periodic
+from . import kernels as _kernels
+from .basis import check_parameters
+from .curve import Curve, check_multiplier, toolkit_method
+from .evaluation import grid_hders as _grid_hders
+from .evaluation import surface_hders as _surface_hders
+from .geometry import aux_seams as _aux_seams
+from .geometry import homogeneous_of as _homogeneous_of
+from .geometry import keep_seams as _keep_seams
+from .geometry import owned as _owned
+from .geometry import seams_of as _seams_of
+from .homogeneous import from_homogeneous, rational_surface_derivatives, to_homogeneous
+from .knots import validate_degree, validate_knots, wrap_parameters
+from .validation import as_control_points, as_weights, frozen, is_traced
 
 __all__ = ["Surface"]
-
-
-def _surface_hders(
-    knots_u: Any, knots_v: Any, p: int, q: int, h: Any, u: Any, v: Any, n: int, xp: Any
-) -> Any:
-    """Homogeneous derivatives at paired ``(u, v)``: shape ``(n+1, n+1, m, c)`` (P&T A3.6)."""
-    su = find_span(knots_u, p, u, xp=xp)
-    sv = find_span(knots_v, q, v, xp=xp)
-    nu = _basis_derivatives_kernel(knots_u, p, u, su, n, xp)  # (n+1, m, p+1)
-    nv = _basis_derivatives_kernel(knots_v, q, v, sv, n, xp)  # (n+1, m, q+1)
-    iu = (su - p)[:, None] + xp.arange(p + 1)
-    iv = (sv - q)[:, None] + xp.arange(q + 1)
-    patch = h[iu[:, :, None], iv[:, None, :]]  # one gather: (m, p+1, q+1, c)
-    return xp.einsum("ami,bmj,mijc->abmc", nu, nv, patch)
-
-
-def _grid_hders(knots_u: Any, knots_v: Any, p: int, q: int, h: Any, u: Any, v: Any, n: int, xp):
-    """Homogeneous derivatives on the grid ``u x v``: shape ``(n+1, n+1, m_u, m_v, c)``."""
-    su = find_span(knots_u, p, u, xp=xp)
-    sv = find_span(knots_v, q, v, xp=xp)
-    nu = _basis_derivatives_kernel(knots_u, p, u, su, n, xp)
-    nv = _basis_derivatives_kernel(knots_v, q, v, sv, n, xp)
-    rows = []
-    for a in range(n + 1):
-        # contract u first: (m_u, n_v, c)
-        r = nu[a, :, 0, None, None] * h[su - p]
-        for i in range(1, p + 1):
-            r = r + nu[a, :, i, None, None] * h[su - p + i]
-        row = []
-        for b in range(n + 1):
-            acc = 0.0
-            for j in range(q + 1):
-                acc = acc + nv[b, None, :, j, None] * r[:, sv - q + j]
-            row.append(acc)
-        rows.append(xp.stack(row))
-    return xp.stack(rows)
 
 
 class Surface:
@@ -291,7 +255,7 @@ class Surface:
     # -- differential geometry --
     def _fundamental(self, u: ArrayLike, v: ArrayLike) -> tuple[Any, ...]:
         if self.dim != 3:
-            from ._errors import OperationError
+            from .._errors import OperationError
 
             raise OperationError(f"surface differential geometry needs dim == 3: dim={self.dim}")
         d = self.derivatives(u, v, 2)
@@ -406,7 +370,7 @@ class Surface:
         self, u: float | None = None, v: float | None = None, times: int = 1
     ) -> Surface:
         """Insert the knot ``u`` and/or ``v`` ``times`` times (A5.3); geometry unchanged."""
-        from .algorithms import insertion
+        from ..algorithms import insertion
 
         s = self
         for axis, t in ((0, u), (1, v)):
@@ -432,7 +396,7 @@ class Surface:
 
     def refine(self, u: ArrayLike | None = None, v: ArrayLike | None = None) -> Surface:
         """Insert many knots in u and/or v (Piegl & Tiller A5.5)."""
-        from .algorithms import insertion
+        from ..algorithms import insertion
 
         s = self
         for axis, t in ((0, u), (1, v)):
@@ -459,7 +423,7 @@ class Surface:
 
         Returns the surface and how many times the knot was removed.
         """
-        from .algorithms import removal
+        from ..algorithms import removal
 
         if (u is None) == (v is None):
             raise ParameterError("remove_knot needs exactly one of u= or v=")
@@ -499,14 +463,13 @@ class Surface:
         every homogeneous coefficient is multiplied by ``f(u)`` (or ``f(v)``). A
         periodic direction stays periodic with a periodic multiplier.
         """
-        from .algorithms import degree as _degree
-        from .algorithms.generalized import elevate_with_multiplier
-        from .curve import _check_multiplier
+        from ..algorithms import degree as _degree
+        from ..algorithms.generalized import elevate_with_multiplier
 
         s = self
         for axis, t, mult in ((0, u, multiplier_u), (1, v, multiplier_v)):
             if mult is not None:
-                fk, fc = _check_multiplier(mult, t, s.domain[axis])
+                fk, fc = check_multiplier(mult, t, s.domain[axis])
                 h = np.asarray(s.homogeneous)
                 k = s.n_weight_columns
                 if k == 0:
@@ -555,7 +518,7 @@ class Surface:
         """
         if not self.is_gnurbs:
             return self
-        from .algorithms.convert import gnurbs_to_nurbs
+        from ..algorithms.convert import gnurbs_to_nurbs
 
         seams = self._seams()
         if seams != (None, None):  # built on the extended spline, the periodic windows cut out
@@ -589,7 +552,7 @@ class Surface:
         periodic direction is opened: one parameter gives one surface open and
         clamped over the full period from there, ``k`` parameters ``k`` pieces.
         """
-        from .algorithms import split
+        from ..algorithms import split
 
         if (u is None) == (v is None):
             raise ParameterError("split needs exactly one of u= or v=")
@@ -617,7 +580,7 @@ class Surface:
 
     def reverse(self, *, u: bool = False, v: bool = False) -> Surface:
         """Reverse the u and/or v direction."""
-        from .algorithms import split
+        from ..algorithms import split
 
         s = self
         for axis, t in ((0, u), (1, v)):
@@ -627,7 +590,7 @@ class Surface:
 
     def to_bezier(self) -> list[list[Surface]]:
         """Bezier patches ``[i][j]`` for u-span ``i`` and v-span ``j``."""
-        from .algorithms import bezier
+        from ..algorithms import bezier
 
         (p, q), (ku, kv) = self.degrees, self.knots
         h = np.asarray(self.homogeneous)
@@ -663,7 +626,7 @@ class Surface:
 
     def transform(self, matrix: ArrayLike, offset: ArrayLike | None = None) -> Surface:
         """Affine map ``x -> matrix @ x + offset`` (GNURBS: see :meth:`Curve.transform`)."""
-        from ._errors import OperationError
+        from .._errors import OperationError
 
         m = real_array(matrix, "matrix", error=ShapeError)
         if m.shape != (self.dim, self.dim):

@@ -8,8 +8,8 @@ import numpy as np
 from jax.core import Tracer
 from numpy.typing import NDArray
 
-from ._errors import ControlPointError, ShapeError, WeightError
-from ._guards import real_array
+from .._errors import ControlPointError, ShapeError, WeightError
+from .._guards import real_array
 
 __all__ = ["is_traced", "as_control_points", "as_weights", "frozen"]
 

@@ -31,7 +31,7 @@ from typing import Any
 from . import dof as dof
 from . import elements as elements
 from . import quadrature as quadrature
-from .compose import Functional, Primitive, register
+from .compose import Functional, Primitive
 from .curves import (
     arc_length,
     arc_length_variation,
@@ -41,6 +41,7 @@ from .curves import (
     torsion_energy,
     torsion_variation,
 )
+from .custom import register
 from .dof import (
     Constraint,
     Dof,
@@ -78,7 +79,7 @@ def _curvature_variation(
     :func:`~gnurbs.energy.surfaces.surface_curvature_variation`.
     ``n_gauss`` defaults to 8 (curves) and 6 (surfaces, per direction).
     """
-    from ..curve import Curve
+    from ..core.curve import Curve
 
     if isinstance(geometry, Curve):
         return curve_curvature_variation._impl(

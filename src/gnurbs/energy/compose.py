@@ -1,4 +1,4 @@
-"""Composable functionals: sums, scalar multiples and user-registered integrands.
+"""Composable functionals: sums and scalar multiples (user integrands: :mod:`.custom`).
 
 A :class:`Functional` maps a geometry (a :class:`~gnurbs.Curve` or
 :class:`~gnurbs.Surface`) to a scalar and is differentiable with JAX. The
@@ -46,10 +46,10 @@ import numpy as np
 
 from .._config import require_x64
 from .._errors import ParameterError
-from .._validation import is_traced
+from ..core.validation import is_traced
 from .staging import Term, option_key, program
 
-__all__ = ["Functional", "Primitive", "register"]
+__all__ = ["Functional", "Primitive"]
 
 
 def _to_float(x: Any) -> Any:
@@ -228,56 +228,3 @@ class Primitive(Functional):
 
     def __repr__(self) -> str:
         return f"Primitive({self.name})"
-
-
-def register(
-    integrand: Callable[[Any], Any],
-    *,
-    n_derivs: int,
-    name: str = "user",
-) -> Primitive:
-    """A functional ``int integrand`` from a user's integrand (Xie & Qin, Sec. 3.4).
-
-    Parameters
-    ----------
-    integrand : callable
-        ``integrand(samples) -> array`` of the shape of ``samples.weights``.
-        ``samples`` is a :class:`~gnurbs.energy.elements.CurveSamples` (fields
-        ``ders`` of shape ``(n_derivs + 1, n_el, n_pts, dim)``, ``u``,
-        ``weights``) for a curve or a
-        :class:`~gnurbs.energy.elements.SurfaceSamples` (``ders`` of shape
-        ``(n_derivs + 1, n_derivs + 1, n_el_u, n_el_v, n_pts_u, n_pts_v, dim)``,
-        ``u``, ``v``, ``weights``) for a surface. Written with ``jax.numpy``.
-    n_derivs : int
-        Highest derivative order the integrand reads.
-    name : str
-
-    Returns
-    -------
-    Primitive
-        Options ``measure`` (``"parameter"``, ``"arc_length"`` for curves,
-        ``"area"`` for surfaces: the integrand is multiplied by ``|C'|`` or by
-        ``|S_u x S_v|``), ``n_gauss`` and ``rule``.
-    """
-    from .curves import integrate_curve
-    from .surfaces import integrate_surface
-
-    if isinstance(n_derivs, bool) or not isinstance(n_derivs, int) or n_derivs < 0:
-        raise ParameterError(f"n_derivs must be a non-negative integer: got {n_derivs!r}")
-
-    def impl(
-        geometry: Any, *, measure: str = "parameter", n_gauss: int = 8, rule: Any = None
-    ) -> Any:
-        from ..curve import Curve
-
-        if isinstance(geometry, Curve):
-            return integrate_curve(
-                geometry, integrand, n_derivs=n_derivs, measure=measure, n_gauss=n_gauss, rule=rule
-            )
-        return integrate_surface(
-            geometry, integrand, n_derivs=n_derivs, measure=measure, n_gauss=n_gauss, rule=rule
-        )
-
-    impl.__name__ = name
-    impl.__doc__ = f"User-registered functional {name!r} (see gnurbs.energy.register)."
-    return Primitive(impl, name=name)

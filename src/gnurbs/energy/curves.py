@@ -173,7 +173,7 @@ def _derivative_energy(
     )
 
 
-def _arc_length(
+def arc_length_impl(
     curve: Any, *, measure: str = "parameter", n_gauss: int = 8, rule: Rule | None = None
 ) -> Any:
     """Arc length ``int |C'| du`` (the same for both measures)."""
@@ -238,7 +238,7 @@ def _torsion_variation(
 
 
 derivative_energy = Primitive(_derivative_energy, name="derivative_energy")
-arc_length = Primitive(_arc_length, name="arc_length")
+arc_length = Primitive(arc_length_impl, name="arc_length")
 curvature_energy = Primitive(_curvature_energy, name="curvature_energy")
 curve_curvature_variation = Primitive(_curvature_variation, name="curve_curvature_variation")
 arc_length_variation = Primitive(_arc_length_variation, name="arc_length_variation")

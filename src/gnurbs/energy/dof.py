@@ -56,7 +56,7 @@ __all__ = [
 
 
 def _is_curve(geometry: Any) -> bool:
-    from ..curve import Curve
+    from ..core.curve import Curve
 
     return isinstance(geometry, Curve)
 
@@ -501,18 +501,18 @@ def normal_constraint(target: Any, u: float, v: float) -> Constraint:
 
 
 def _normal(surface: Any, params: Any) -> Any:
-    from .motion import _unit_normal
+    from .motion import unit_normal
 
     t, u, v = params
     d = surface.derivatives(jnp.reshape(u, (1,)), jnp.reshape(v, (1,)), 1)
-    return _unit_normal(surface, d)[0] - t
+    return unit_normal(surface, d)[0] - t
 
 
 def _area_residual(geometry: Any, params: Any, n_gauss: int) -> Any:
-    from .curves import _arc_length
-    from .surfaces import _area
+    from .curves import arc_length_impl
+    from .surfaces import area_impl
 
-    f = _arc_length if _is_curve(geometry) else _area
+    f = arc_length_impl if _is_curve(geometry) else area_impl
     return f(geometry, n_gauss=n_gauss) - params
 
 

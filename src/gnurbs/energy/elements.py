@@ -31,7 +31,7 @@ import jax.numpy as jnp
 import numpy as np
 from numpy.typing import NDArray
 
-from .._homogeneous import rational_derivatives, to_homogeneous
+from ..core.homogeneous import rational_derivatives, to_homogeneous
 from .quadrature import Rule
 
 __all__ = [
@@ -171,7 +171,7 @@ def bezier_elements(geometry: Any) -> Any:
         ``(n_el_u, n_el_v, p + 1, q + 1, dim + k)`` (Xie & Qin eq. 7-8). Rows of
         zero-length spans are included (their coefficients are meaningless).
     """
-    from ..curve import Curve
+    from ..core.curve import Curve
 
     if isinstance(geometry, Curve):
         p = geometry.degree

@@ -20,13 +20,13 @@ from .curves import curvature, dot, safe_div, safe_sqrt
 from .elements import curve_samples, surface_samples
 from .quadrature import Rule, as_rule
 from .staging import Term
-from .surfaces import _h, _k, fundamental_forms  # noqa: F401
+from .surfaces import fundamental_forms, gaussian_curvature_of, mean_curvature_of  # noqa: F401
 
 __all__ = ["least_motion", "hold_position", "hold_normal", "hold_curvature"]
 
 
 def _is_curve(geometry: Any) -> bool:
-    from ..curve import Curve
+    from ..core.curve import Curve
 
     return isinstance(geometry, Curve)
 
@@ -107,7 +107,7 @@ def _knot_list(geometry: Any) -> list[Any]:
     return [geometry.knots] if _is_curve(geometry) else list(geometry.knots)
 
 
-def _unit_normal(geometry: Any, d: Any) -> Any:
+def unit_normal(geometry: Any, d: Any) -> Any:
     """Unit normal from derivatives: surface ``S_u x S_v``; 2-D curve rotated tangent;
     other curves the Frenet principal normal."""
     if not _is_curve(geometry):
@@ -127,13 +127,13 @@ def _quantity(kind: str, geometry: Any, d: Any) -> Any:
     if kind == "position":
         return d[0] if _is_curve(geometry) else d[0, 0]
     if kind == "normal":
-        return _unit_normal(geometry, d)
+        return unit_normal(geometry, d)
     if _is_curve(geometry):
         return curvature(d)[..., None]
     if geometry.dim != 3:
         raise OperationError(f"surface curvature needs dim == 3: dim={geometry.dim}")
     dd = d[:3, :3]
-    return jnp.stack([_h(dd), _k(dd)], axis=-1)
+    return jnp.stack([mean_curvature_of(dd), gaussian_curvature_of(dd)], axis=-1)
 
 
 def _hold(

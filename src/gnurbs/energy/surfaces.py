@@ -23,7 +23,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from .._errors import OperationError, ParameterError
-from .._validation import is_traced
+from ..core.validation import is_traced
 from .compose import Primitive
 from .curves import safe_div, safe_sqrt
 from .elements import SurfaceSamples, surface_data, surface_samples
@@ -114,12 +114,12 @@ def _second(t: Any) -> tuple[Any, Any, Any, Any, Any]:
     return t[1][0], t[0][1], t[2][0], t[1][1], t[0][2]
 
 
-def _h(d: Any) -> Any:
+def mean_curvature_of(d: Any) -> Any:
     """Mean curvature from component-last partials ``d[a, b]`` (``a + b <= 2``)."""
     return _hk_parts(*_second(_split(d)))[0]
 
 
-def _k(d: Any) -> Any:
+def gaussian_curvature_of(d: Any) -> Any:
     """Gaussian curvature from component-last partials ``d[a, b]`` (``a + b <= 2``)."""
     return _hk_parts(*_second(_split(d)))[1]
 
@@ -258,7 +258,7 @@ def _principal_curvature_energy(
     return _integrate(surface, f, 2, measure, n_gauss, rule)
 
 
-def _area(
+def area_impl(
     surface: Any, *, measure: str = "parameter", n_gauss: int = 6, rule: Rule | None = None
 ) -> Any:
     """Area ``int int |S_u x S_v| du dv`` (the same for both measures; any dimension)."""
@@ -337,12 +337,12 @@ def gaussian_curvature(surface: Any, u: Any, v: Any) -> Any:
 
     Differentiable in the surface's variables (and in ``u``, ``v``).
     """
-    return _pointwise(surface, u, v, _k)
+    return _pointwise(surface, u, v, gaussian_curvature_of)
 
 
 def mean_curvature(surface: Any, u: Any, v: Any) -> Any:
     """Mean curvature ``H = (EN - 2FM + GL) / (2 (EG - F^2))`` (normal ``S_u x S_v``)."""
-    return _pointwise(surface, u, v, _h)
+    return _pointwise(surface, u, v, mean_curvature_of)
 
 
 membrane_energy = Primitive(_membrane_energy, name="membrane_energy")
@@ -350,6 +350,6 @@ thin_plate_energy = Primitive(_thin_plate_energy, name="thin_plate_energy")
 principal_curvature_energy = Primitive(
     _principal_curvature_energy, name="principal_curvature_energy"
 )
-area = Primitive(_area, name="area")
+area = Primitive(area_impl, name="area")
 surface_curvature_variation = Primitive(_curvature_variation, name="surface_curvature_variation")
 area_variation = Primitive(_area_variation, name="area_variation")

@@ -30,8 +30,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._errors import ParameterError
-from ..curve import Curve
-from ..surface import Surface
+from ..core.curve import Curve
+from ..core.surface import Surface
 
 __all__ = ["relative_l2_error", "error_pair", "span_gauss_points", "DEFAULT_N_GAUSS"]
 

@@ -39,8 +39,8 @@ from scipy import sparse
 
 from .._errors import OperationError, ParameterError
 from ..algorithms.product import multiply
-from ..basis import design_matrix
-from ..curve import Curve
+from ..core.basis import design_matrix
+from ..core.curve import Curve
 from .error import DEFAULT_N_GAUSS
 from .linear import DENSE_LIMIT, check_samples, end_values, lstsq_fixed, make_result
 from .results import SolverReport, check_positive

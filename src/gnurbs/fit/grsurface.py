@@ -41,13 +41,13 @@ from scipy import sparse
 
 from .._errors import OperationError, ParameterError, ShapeError, WeightError
 from ..algorithms.product import multiply_tensor
-from ..surface import Surface
+from ..core.surface import Surface
 from .error import DEFAULT_N_GAUSS
 from .grbezier import Initial
 from .linear import DENSE_LIMIT, lstsq_fixed, make_result
 from .results import FitResult, SolverReport, check_positive
 from .sparse_lm import bounded_sparse_lm
-from .surfaces import _prepare, surface_design_matrix
+from .surfaces import prepare_samples, surface_design_matrix
 
 __all__ = ["elevate_surface_with_multiplier", "surface_elevation_operator", "fit_gr_surface"]
 
@@ -396,7 +396,9 @@ def fit_gr_surface(
     # the classically elevated basis (w^z = 1): its grid carries the constraints
     w1 = (lam @ np.ones(n_f)).reshape(grid)
     template = Surface._make(degrees, kh, np.zeros(grid + (1,)), w1)
-    x, y, z, sw, flat = _prepare(template, u, v, values, sample_weights, exact, fixed, fix_corners)
+    x, y, z, sw, flat = prepare_samples(
+        template, u, v, values, sample_weights, exact, fixed, fix_corners
+    )
     nb = surface_design_matrix(template, x, y, rational=False)
     idx = np.array(sorted(flat), dtype=np.int64)
     free = np.setdiff1d(np.arange(n_new), idx)

@@ -25,8 +25,8 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import sparse
 
 from .._errors import OperationError, ParameterError, ShapeError
-from ..basis import design_matrix
-from ..curve import Curve
+from ..core.basis import design_matrix
+from ..core.curve import Curve
 from .error import DEFAULT_N_GAUSS, error_pair
 from .results import FitResult, SolverReport
 

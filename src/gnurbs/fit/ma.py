@@ -74,8 +74,8 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import sparse
 
 from .._errors import OperationError, ParameterError, WeightError
-from ..basis import design_matrix
-from ..curve import Curve
+from ..core.basis import design_matrix
+from ..core.curve import Curve
 from ..domains import lift
 from .error import DEFAULT_N_GAUSS
 from .linear import DENSE_LIMIT, check_samples, end_values, lstsq_fixed, make_result

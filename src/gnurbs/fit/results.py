@@ -12,8 +12,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._errors import WeightError
-from ..curve import Curve
-from ..surface import Surface
+from ..core.curve import Curve
+from ..core.surface import Surface
 
 __all__ = ["SolverReport", "FitResult", "check_positive"]
 

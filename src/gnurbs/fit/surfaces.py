@@ -33,9 +33,9 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import sparse
 
 from .._errors import OperationError, ParameterError, ShapeError
-from ..basis import basis_functions
+from ..core.basis import basis_functions
+from ..core.surface import Surface
 from ..domains import lift_surface
-from ..surface import Surface
 from .error import DEFAULT_N_GAUSS
 from .linear import DENSE_LIMIT, lstsq_fixed, make_result
 from .ma import Positivity, ma_solve, rational_polish
@@ -81,7 +81,7 @@ def surface_design_matrix(
     return sparse.csr_array((vals.reshape(-1), (rows, cols.reshape(-1))), shape=(m, n_u * n_v))
 
 
-def _prepare(
+def prepare_samples(
     base: Surface,
     u: ArrayLike,
     v: ArrayLike,
@@ -163,7 +163,9 @@ def fit_surface_linear(
     FitResult
         ``geometry`` is the base with the height as an extra coordinate (NURBS).
     """
-    x, y, z, sw, flat = _prepare(base, u, v, values, sample_weights, exact, fixed, fix_corners)
+    x, y, z, sw, flat = prepare_samples(
+        base, u, v, values, sample_weights, exact, fixed, fix_corners
+    )
     a = surface_design_matrix(base, x, y)
     coef = lstsq_fixed(a, z, flat, row_scale=sw)
     grid = base.n_ctrl
@@ -206,7 +208,9 @@ def fit_surface_ma(
         ``geometry`` is :func:`gnurbs.domains.lift_surface` of the base with the
         fitted heights and out-of-plane weights ``w^z`` (shape ``(n_u, n_v)``).
     """
-    x, y, z, sw, flat = _prepare(base, u, v, values, sample_weights, exact, fixed, fix_corners)
+    x, y, z, sw, flat = prepare_samples(
+        base, u, v, values, sample_weights, exact, fixed, fix_corners
+    )
     n_mat = surface_design_matrix(base, x, y, rational=False)
     coef, w, info = ma_solve(
         n_mat, z, flat, row_scale=sw, positivity=positivity, min_weight=min_weight

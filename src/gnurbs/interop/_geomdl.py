@@ -12,8 +12,9 @@ from typing import Any
 
 import numpy as np
 
-from .. import Curve, Surface
 from .._errors import MissingDependencyError, OperationError
+from ..core.curve import Curve
+from ..core.surface import Surface
 
 __all__ = ["to_geomdl", "from_geomdl"]
 

@@ -22,9 +22,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from .. import Curve, Surface
-from .. import knots as _knots
 from .._errors import MissingDependencyError, OperationError
+from ..core import knots as _knots
+from ..core.curve import Curve
+from ..core.surface import Surface
 
 __all__ = ["to_occ", "from_occ", "knots_to_occ", "knots_from_occ", "occ_module"]
 

@@ -16,8 +16,9 @@ from typing import Any
 
 import numpy as np
 
-from .. import Curve, Surface
 from .._errors import MissingDependencyError, OperationError, ShapeError
+from ..core.curve import Curve
+from ..core.surface import Surface
 
 __all__ = ["to_scipy", "from_scipy"]
 

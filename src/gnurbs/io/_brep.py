@@ -14,8 +14,9 @@ from __future__ import annotations
 
 from typing import Any
 
-from .. import Curve, Surface
 from .._errors import FormatError
+from ..core.curve import Curve
+from ..core.surface import Surface
 from ..interop._occ import from_occ, occ_module, to_occ
 
 __all__ = ["shape_of", "read_shape"]

@@ -19,8 +19,9 @@ from typing import Any
 
 import numpy as np
 
-from .. import Curve, Surface
 from .._errors import FormatError, GnurbsError
+from ..core.curve import Curve
+from ..core.surface import Surface
 
 __all__ = [
     "Format",

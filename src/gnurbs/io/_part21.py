@@ -15,8 +15,9 @@ from typing import Any
 
 import numpy as np
 
-from .. import Curve, Surface
-from .. import knots as _knots
+from ..core import knots as _knots
+from ..core.curve import Curve
+from ..core.surface import Surface
 
 __all__ = ["exact_step", "step_real"]
 

@@ -19,8 +19,9 @@ from typing import Any
 
 import numpy as np
 
-from .. import Curve, Surface
 from .._errors import FormatError
+from ..core.curve import Curve
+from ..core.surface import Surface
 from ..interop._occ import occ_module
 from ._brep import read_shape
 from ._formats import ReadResult, build_result, prepare_for_cad

@@ -42,8 +42,8 @@ from .._errors import (
     WeightError,
 )
 from .._guards import atomic_write
-from ..curve import Curve
-from ..surface import Surface
+from ..core.curve import Curve
+from ..core.surface import Surface
 from ._numeric import Numeric, restore, split_numeric
 
 __all__ = [

@@ -19,8 +19,9 @@ from typing import Any
 
 import numpy as np
 
-from .. import Curve, Surface
 from .._errors import FormatError, MissingDependencyError
+from ..core.curve import Curve
+from ..core.surface import Surface
 from ._formats import ReadResult
 from .tessellate import Mesh, tessellate
 

@@ -21,8 +21,9 @@ from typing import Any
 
 import numpy as np
 
-from .. import Curve, Surface
 from .._errors import FormatError, GnurbsError, MissingDependencyError
+from ..core.curve import Curve
+from ..core.surface import Surface
 from ._formats import ReadResult, prepare_for_cad, restore_dim
 
 __all__ = ["write", "read", "rhino_module"]

@@ -25,9 +25,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from .. import Surface
-from .. import knots as _knots
 from .._errors import OperationError, ParameterError
+from ..core import knots as _knots
+from ..core.surface import Surface
 
 __all__ = ["Mesh", "tessellate"]
 

@@ -27,8 +27,8 @@ from pathlib import Path
 from typing import Any
 
 from .. import io as _io
-from ..curve import Curve
-from ..surface import Surface
+from ..core.curve import Curve
+from ..core.surface import Surface
 from .examples import DEFAULT_EXAMPLE, example
 from .operations import Edit, apply, check_geometry
 

@@ -34,7 +34,7 @@ from collections.abc import Callable
 import numpy as np
 
 from .._errors import ParameterError
-from ..curve import Curve
+from ..core.curve import Curve
 from ..domains import lift, quarter_circle
 from ..surface import Surface
 

@@ -23,11 +23,11 @@ from typing import Any
 
 import numpy as np
 
-from .. import knots as _knots
 from .._errors import OperationError, ParameterError, ShapeError
-from ..curve import Curve
+from ..core import knots as _knots
+from ..core.curve import Curve
+from ..core.surface import Surface
 from ..io import from_document
-from ..surface import Surface
 from .examples import EXAMPLES, example
 from .protocol import MAX_CURVE_CTRL, MAX_DEGREE, MAX_SURFACE_CTRL, ProtocolError, Spec, parse_args
 

@@ -27,11 +27,11 @@ from typing import Any
 
 import numpy as np
 
-from ..basis import design_matrix
-from ..curve import Curve
-from ..knots import unique_knots
+from ..core.basis import design_matrix
+from ..core.curve import Curve
+from ..core.knots import unique_knots
+from ..core.surface import Surface
 from ..properties import span_bounding_boxes, weight_support
-from ..surface import Surface
 from .protocol import ProtocolError
 
 __all__ = ["scene", "curve_scene", "surface_scene", "parse_view", "N_SAMPLES", "N_BASIS"]

@@ -41,7 +41,7 @@ from starlette.websockets import WebSocket, WebSocketDisconnect
 
 from .. import io as _io
 from .._errors import GnurbsError
-from ..curve import Curve
+from ..core.curve import Curve
 from . import sculpting
 from .document import Document
 from .examples import EXAMPLES

@@ -1,32 +1,38 @@
 """Energy-based optimization of curves and surfaces (Xie & Qin 2001, Sec. 3.4, 5.2-5.3, 6).
 
-:func:`optimize` minimizes any scalar JAX-traceable ``energy(geometry)`` over
-the free control points, weights and knots of a :class:`~gnurbs.Curve` or
-:class:`~gnurbs.Surface`, keeping the hard constraints (weights above a floor,
-knots non-decreasing with the end knots fixed) after every accepted step, and
-optionally equality constraints ``c(geometry) = 0`` by an augmented
-Lagrangian. Methods: ``"cg"``, the paper's tuned Polak-Ribiere conjugate
-gradient (:mod:`.cg`), and ``"lbfgs"``, L-BFGS on a reparameterization that
-makes the hard constraints automatic (:mod:`.quasi_newton`).
+A module, as :mod:`scipy.optimize` is: :func:`minimize` (re-exported as
+:func:`gnurbs.minimize`) minimizes any scalar JAX-traceable
+``energy(geometry)`` over the free control points, weights and knots of a
+:class:`~gnurbs.Curve` or :class:`~gnurbs.Surface`, keeping the hard
+constraints (weights above a floor, knots non-decreasing with the end knots
+fixed) after every accepted step, and optionally equality constraints
+``c(geometry) = 0`` by an augmented Lagrangian. Methods: ``"cg"``, the paper's
+tuned Polak-Ribiere conjugate gradient (:mod:`.cg`), and ``"lbfgs"``, L-BFGS
+on a reparameterization that makes the hard constraints automatic
+(:mod:`.quasi_newton`). The model of free variables is in :mod:`.freedom`,
+the result type in :mod:`.result`.
+
+Deprecated: calling the module, ``gnurbs.optimize(energy, geometry, ...)``,
+and the name ``gnurbs.optimize.optimize`` still work for one release with a
+:class:`DeprecationWarning`; use :func:`minimize`.
 
 Examples
 --------
-Pull the middle control point of a quadratic toward a line, ends fixed:
-
 >>> import jax.numpy as jnp, numpy as np
 >>> import gnurbs
->>> from gnurbs.optimize import optimize
 >>> c = gnurbs.Curve(2, [0, 0, 0, 1, 1, 1], [[0, 0], [1, 1], [2, 0]])
 >>> energy = lambda g: jnp.sum(g.evaluate(jnp.linspace(0, 1, 9))[:, 1] ** 2)
->>> free = {"control_points": np.array([False, True, False])}
->>> r = optimize(energy, c, free=free)
+>>> r = gnurbs.optimize.minimize(energy, c, free={"control_points": np.array([False, True, False])})
 >>> bool(r.converged and abs(r.geometry.control_points[1, 1]) < 1e-8)
 True
 """
 
 from __future__ import annotations
 
+import sys
 import time
+import types
+import warnings
 from collections.abc import Callable, Sequence
 from typing import Any
 
@@ -42,10 +48,10 @@ from .freedom import Freedom
 from .quasi_newton import Reparameterization, lbfgs
 from .result import OptimizeResult, Progress, Report
 
-__all__ = ["optimize", "OptimizeResult", "Progress", "Report", "Freedom"]
+__all__ = ["minimize", "OptimizeResult", "Progress", "Report", "Freedom"]
 
 
-def optimize(
+def minimize(
     energy: Callable[[Any], Any],
     geometry: Any,
     *,
@@ -323,3 +329,33 @@ def _stopped_out(x: NDArray[np.float64], n: int, prev: dict[str, Any]) -> dict[s
 def _leaf_arrays(fr: Freedom, x: NDArray[np.float64]) -> tuple[Any, ...]:
     cp, w, knots = fr._arrays(x, np)
     return (cp, w, *knots)
+
+
+_DEPRECATION = (
+    "calling gnurbs.optimize(...) (or gnurbs.optimize.optimize) is deprecated and will be "
+    "removed in the next release; use gnurbs.minimize(...) (gnurbs.optimize.minimize)"
+)
+
+
+class _CallableModule(types.ModuleType):
+    """This module's class: calling it (the old function) forwards to :func:`minimize`."""
+
+    def __call__(self, *args: Any, **kwargs: Any) -> OptimizeResult:
+        warnings.warn(_DEPRECATION, DeprecationWarning, stacklevel=2)
+        return minimize(*args, **kwargs)
+
+
+def __getattr__(name: str) -> Any:
+    """The deprecated name ``optimize`` (the old function), resolved lazily."""
+    if name == "optimize":
+        return _deprecated_optimize_entry
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def _deprecated_optimize_entry(*args: Any, **kwargs: Any) -> OptimizeResult:
+    """Deprecated: ``gnurbs.optimize.optimize`` is :func:`minimize`."""
+    warnings.warn(_DEPRECATION, DeprecationWarning, stacklevel=2)
+    return minimize(*args, **kwargs)
+
+
+sys.modules[__name__].__class__ = _CallableModule

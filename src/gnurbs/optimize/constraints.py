@@ -89,8 +89,8 @@ def _leaves(geometry: Any) -> tuple[Any, ...]:
 
 
 def _rebuild(template: Any, leaves: tuple[Any, ...]) -> Any:
-    from ..curve import Curve
-    from ..surface import Surface
+    from ..core.curve import Curve
+    from ..core.surface import Surface
 
     cp, w, *knots = leaves
     seams = getattr(template, "_seam", None)  # the template's known periodicity, if any
@@ -161,7 +161,7 @@ def compiled_objective(
 
 
 def _structure(geometry: Any) -> tuple[Any, ...]:
-    from ..curve import Curve
+    from ..core.curve import Curve
 
     shapes = tuple(None if a is None else np.shape(a) for a in _leaves(geometry))
     degrees = (geometry.degree,) if isinstance(geometry, Curve) else tuple(geometry.degrees)

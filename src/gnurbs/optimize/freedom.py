@@ -41,7 +41,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._errors import ParameterError, ShapeError
-from .._validation import frozen
+from ..core.validation import frozen
 
 __all__ = ["Freedom"]
 
@@ -49,7 +49,7 @@ _KEYS = ("control_points", "weights", "knots")
 
 
 def _is_curve(geometry: Any) -> bool:
-    from ..curve import Curve
+    from ..core.curve import Curve
 
     return isinstance(geometry, Curve)
 
@@ -95,8 +95,8 @@ class Freedom:
         *,
         cyclic: bool | tuple[bool, ...] | None = None,
     ) -> None:
-        from ..curve import Curve
-        from ..surface import Surface
+        from ..core.curve import Curve
+        from ..core.surface import Surface
 
         if not isinstance(geometry, Curve | Surface):
             raise ParameterError(f"geometry must be a Curve or Surface: got {type(geometry)}")
@@ -243,8 +243,8 @@ class Freedom:
         return np.concatenate(parts).astype(np.float64)
 
     def _build_np(self, cp: Any, w: Any, knots: list[Any]) -> Any:
-        from ..curve import Curve
-        from ..surface import Surface
+        from ..core.curve import Curve
+        from ..core.surface import Surface
 
         cp = frozen(np.array(cp, dtype=np.float64))
         w = None if w is None else frozen(np.array(w, dtype=np.float64))
@@ -255,8 +255,8 @@ class Freedom:
 
     def unpack(self, x: Any) -> Any:
         """Geometry with free variables ``x`` (``jax.numpy``, traceable, differentiable)."""
-        from ..curve import Curve
-        from ..surface import Surface
+        from ..core.curve import Curve
+        from ..core.surface import Surface
 
         cp, w, knots = self._arrays(jnp.asarray(x), jnp)
         if self.is_curve:
@@ -270,8 +270,8 @@ class Freedom:
 
     def finish(self, x: NDArray[np.float64]) -> Any:
         """Validated geometry (public constructor) with free variables ``x``."""
-        from ..curve import Curve
-        from ..surface import Surface
+        from ..core.curve import Curve
+        from ..core.surface import Surface
 
         cp, w, knots = self._arrays(np.asarray(x, dtype=np.float64), np)
         if self.is_curve:
@@ -307,7 +307,7 @@ class Freedom:
 # -- cyclic (periodic) ties --
 def _period_count(knots: NDArray[np.float64], degree: int) -> int:
     """``L``, the knots of one period of a periodic direction."""
-    from ..knots import cyclic_structure
+    from ..core.knots import cyclic_structure
 
     cs = cyclic_structure(knots, degree)
     assert cs is not None

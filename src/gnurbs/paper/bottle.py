@@ -11,7 +11,7 @@ points and knots together) for comparison.
 
 * :func:`bottle_surface`: the undeformed bottle, a surface of revolution whose
   circle is the least-squares periodic cubic through 10 distinct control
-  points (:func:`gnurbs.sculpt.torus.periodic_fit_matrix`) and whose profile
+  points (:func:`gnurbs.paper.torus.periodic_fit_matrix`) and whose profile
   is a clamped cubic with 13 spans and control points on a coke-bottle radius
   function at the Greville abscissae;
 * :func:`deform_bottom`: the fancy bottom, a five-lobed, twisted, wavy
@@ -43,7 +43,7 @@ Metrics (keys of :attr:`SculptResult.metrics`)
 ``v_knot_change``
     ``max |change|`` of the interior ``v`` knots.
 ``knot_period_error``, ``wrap_error``
-    Cyclic structure of ``u`` at the result (see :func:`~gnurbs.sculpt.torus.cyclic_errors`).
+    Cyclic structure of ``u`` at the result (see :func:`~gnurbs.paper.torus.cyclic_errors`).
 
 Examples
 --------
@@ -62,11 +62,11 @@ from numpy.typing import NDArray
 
 from .. import energy as _energy
 from .._errors import ParameterError
-from ..knots import clamped_uniform
-from ..optimize import optimize
+from ..core.knots import clamped_uniform
+from ..core.surface import Surface
+from ..optimize import minimize
+from ..sculpt.result import SculptResult, Step
 from ..shapes import periodic_surface
-from ..surface import Surface
-from .result import SculptResult, Step
 from .torus import cyclic_errors, periodic_fit_matrix
 
 __all__ = [
@@ -261,8 +261,8 @@ def run_bottle_two_step(
     """
     cv = _energy.curvature_variation
     reference, start, free = _setup()
-    optimize(cv, start, free={"control_points": free}, max_iterations=0)  # compile once
-    s1 = optimize(
+    minimize(cv, start, free={"control_points": free}, max_iterations=0)  # compile once
+    s1 = minimize(
         cv,
         start,
         free={"control_points": free},
@@ -270,7 +270,7 @@ def run_bottle_two_step(
         max_iterations=max_iterations,
         callback=callback,
     )
-    s2 = optimize(
+    s2 = minimize(
         cv,
         s1.geometry,
         free={"knots": _V_KNOTS},
@@ -336,8 +336,8 @@ def run_bottle_one_step(
     cv = _energy.curvature_variation
     reference, start, free = _setup()
     spec = {"control_points": free, "knots": _V_KNOTS}
-    optimize(cv, start, free=spec, max_iterations=0)  # compile once
-    r = optimize(
+    minimize(cv, start, free=spec, max_iterations=0)  # compile once
+    r = minimize(
         cv, start, free=spec, method=method, max_iterations=max_iterations, callback=callback
     )
     m = {

@@ -2,8 +2,8 @@
 
 Every example is a function ``run_<name>(*, method, max_iterations, callback)``
 returning a :class:`~gnurbs.sculpt.result.SculptResult`, defined in
-:mod:`gnurbs.sculpt.examples` (Figs 8 and 11 and reverse engineering),
-:mod:`gnurbs.sculpt.torus` (Fig. 9) and :mod:`gnurbs.sculpt.bottle`
+:mod:`gnurbs.paper.examples` (Figs 8 and 11 and reverse engineering),
+:mod:`gnurbs.paper.torus` (Fig. 9) and :mod:`gnurbs.paper.bottle`
 (Fig. 10). Its command-line name drops ``run_`` and writes ``-`` for ``_``.
 """
 

@@ -33,10 +33,10 @@ from numpy.typing import NDArray
 
 from .. import energy as en
 from .._errors import OperationError
-from ..curve import Curve
-from ..surface import Surface
-from . import operations as ops
-from .result import SculptResult
+from ..core.curve import Curve
+from ..core.surface import Surface
+from ..sculpt import operations as ops
+from ..sculpt.result import SculptResult
 
 __all__ = [
     "EXAMPLES",

@@ -18,9 +18,9 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..curve import Curve
-from ..surface import Surface
-from .result import SculptResult
+from ..core.curve import Curve
+from ..core.surface import Surface
+from ..sculpt.result import SculptResult
 
 __all__ = ["denominator", "save_result_png"]
 

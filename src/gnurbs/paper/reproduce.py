@@ -67,7 +67,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from .domains import quarter_circle
+from ..domains import quarter_circle
 
 __all__ = [
     "add_parser",
@@ -178,7 +178,7 @@ def table1(
     keep: bool = False,
 ) -> list[dict[str, Any]]:
     """Table 1: helix height, R-Bezier (linear) vs 2nd GR-Bezier (``q = degree - 2``)."""
-    from .fit import fit_gr, fit_linear
+    from ..fit import fit_gr, fit_linear
 
     z = helix(_phi(phi, radius))
     u = np.linspace(0.0, 1.0, samples)
@@ -230,7 +230,7 @@ def table2(
     QP keeps ``w >= min_weight`` at mean weight 1, the polish
     ``min w / max w >= min_weight``).
     """
-    from .fit import fit_linear, fit_ma
+    from ..fit import fit_linear, fit_ma
 
     z = rapid(_phi(phi, radius), alpha)
     u = np.linspace(0.0, 1.0, samples)
@@ -291,7 +291,7 @@ def fig11(
     phi: str = "angle",
 ) -> dict[str, Any]:
     """Fig. 11: helix, NURBS vs 1st GNURBS under uniform refinement, convergence rates."""
-    from .fit import fit_linear, fit_ma
+    from ..fit import fit_linear, fit_ma
 
     z = helix(_phi(phi, radius))
     u = np.linspace(0.0, 1.0, samples)
@@ -333,7 +333,7 @@ def fig11(
 
 def fig4() -> dict[str, Any]:
     """Fig. 4: weights of the quartic NURBS equal to a quadratic 2-D GNURBS (Theorem, eq. 15)."""
-    from .algorithms.convert import gnurbs_to_nurbs
+    from ..algorithms.convert import gnurbs_to_nurbs
 
     knots = np.array([0, 0, 0, 0.5, 1, 1, 1], dtype=np.float64)
     wx, wy = [1, 2.5, 1.5, 3], [1, 1, 2.5, 2]
@@ -439,7 +439,7 @@ def _figures(out: Path, args: argparse.Namespace, results: dict[str, Any]) -> li
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
-    from .basis import design_matrix
+    from ..core.basis import design_matrix
 
     out.mkdir(parents=True, exist_ok=True)
     written: list[Path] = []
@@ -592,7 +592,7 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
 
 def run(args: argparse.Namespace) -> int:
     """Run the experiments named in ``args``; print text or JSON; return 0."""
-    from ._errors import ParameterError
+    from .._errors import ParameterError
 
     names = list(args.experiments) or list(EXPERIMENTS)
     if args.samples < 3 or args.spans < 1 or not args.degrees or min(args.degrees) < 2:

@@ -18,7 +18,7 @@ whether that holds:
   cyclic structure (deform the distinct control points, then re-wrap; deform
   the interior knots of one period, then ``t_{i+L} = t_i + T``);
 * the experiments :func:`run_torus_knots` (a), :func:`run_torus_half` (b) and
-  :func:`run_torus_half_motion` (c) run :func:`gnurbs.optimize` (whose cyclic
+  :func:`run_torus_half_motion` (c) run :func:`gnurbs.minimize` (whose cyclic
   ties keep the wrapped control points with their originals and the knots
   cyclic) and report distances, energies and whether the minimization is well
   posed: the energy of the result is compared with the energy of the
@@ -80,12 +80,12 @@ from numpy.typing import NDArray
 
 from .. import energy as _energy
 from .._errors import ParameterError
-from ..basis import design_matrix
-from ..knots import periodic_knots
-from ..optimize import optimize
+from ..core.basis import design_matrix
+from ..core.knots import periodic_knots
+from ..core.surface import Surface
+from ..optimize import minimize
+from ..sculpt.result import SculptResult, Step
 from ..shapes import periodic_surface
-from ..surface import Surface
-from .result import SculptResult, Step
 
 __all__ = [
     "MAJOR_RADIUS",
@@ -368,12 +368,12 @@ def _experiment(
     cv = _energy.curvature_variation
     # the gradient at the undeformed surface (this also compiles the objective, so the
     # timings below are of iterations only)
-    at_ref = optimize(energy, reference, free=free, method="cg", max_iterations=0)
-    res = optimize(
+    at_ref = minimize(energy, reference, free=free, method="cg", max_iterations=0)
+    res = minimize(
         energy, start, free=free, method=method, max_iterations=max_iterations, callback=callback
     )
     # the same run from the undeformed surface: does the optimizer stay at the torus?
-    ref_run = optimize(energy, reference, free=free, method=method, max_iterations=max_iterations)
+    ref_run = minimize(energy, reference, free=free, method=method, max_iterations=max_iterations)
     geoms = {
         "reference": reference,
         "start": start,

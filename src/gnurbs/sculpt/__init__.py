@@ -1,4 +1,4 @@
-"""Sculpting operations of Xie & Qin (2001, Sec. 7) on top of :func:`gnurbs.optimize`.
+"""Sculpting operations of Xie & Qin (2001, Sec. 7) on top of :func:`gnurbs.minimize`.
 
 Each operation is a function of a geometry that sets up an energy, a free set
 and constraints, runs the optimizer and returns a
@@ -10,9 +10,11 @@ optimizer reports and the measured quantities:
   :func:`change_area` (Fig. 11c),
 - :func:`fit_samples` (reverse engineering from samples, knots and weights free).
 
-The paper's examples are ``run_*`` functions in :mod:`.examples` (Figs 8, 11,
-the circle), :mod:`.torus` (Fig. 9) and :mod:`.bottle` (Fig. 10), listed by
-:mod:`.catalog` and run by ``gnurbs sculpt``; :mod:`.figures` draws them.
+The paper's examples are applications of these operations, in
+:mod:`gnurbs.paper`: ``run_*`` functions in :mod:`gnurbs.paper.examples` (Figs
+8, 11, the circle), :mod:`gnurbs.paper.torus` (Fig. 9) and
+:mod:`gnurbs.paper.bottle` (Fig. 10), listed by :mod:`gnurbs.paper.catalog`
+and run by ``gnurbs sculpt``; :mod:`gnurbs.paper.figures` draws them.
 """
 
 from __future__ import annotations

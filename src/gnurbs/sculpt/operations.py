@@ -37,9 +37,9 @@ from numpy.typing import NDArray
 
 from .. import energy as en
 from .._errors import OperationError, ParameterError, ShapeError
-from ..curve import Curve
-from ..optimize import OptimizeResult, optimize
-from ..surface import Surface
+from ..core.curve import Curve
+from ..core.surface import Surface
+from ..optimize import OptimizeResult, minimize
 from .result import SculptResult, Step
 
 __all__ = [
@@ -258,7 +258,7 @@ def least_squares_curve(samples: Any, *, degree: int, n_ctrl: int) -> Curve:
 
     :func:`gnurbs.toolkit.least_squares_curve` with uniform knots and free ends.
     """
-    from ..knots import clamped_uniform
+    from ..core.knots import clamped_uniform
     from ..toolkit import least_squares_curve as fit
 
     q = np.asarray(samples, dtype=np.float64)
@@ -321,7 +321,7 @@ def _free(
 def _optimize(
     energy: Callable[[Any], Any], start: Any, free: dict[str, Any], opts: dict[str, Any]
 ) -> OptimizeResult:
-    return optimize(energy, start, free=free, **opts)
+    return minimize(energy, start, free=free, **opts)
 
 
 def _opts(
@@ -697,7 +697,7 @@ def fit_samples(
         free["weights"] = True
     if knots:
         free["knots"] = True
-    res = optimize(
+    res = minimize(
         e,
         start,
         free=free,

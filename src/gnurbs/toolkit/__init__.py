@@ -21,7 +21,7 @@ energies and sculpting.
 
 from __future__ import annotations
 
-from ..curve import TOOLKIT_METHODS
+from ..core.curve import TOOLKIT_METHODS
 from .approximate import (
     ApproximationResult,
     approximate,

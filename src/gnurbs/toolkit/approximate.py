@@ -26,9 +26,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._errors import DegreeError, KnotVectorError, ParameterError, ShapeError, WeightError
-from ..basis import design_matrix
-from ..curve import Curve
-from ..knots import validate_degree, validate_knots
+from ..core.basis import design_matrix
+from ..core.curve import Curve
+from ..core.knots import validate_degree, validate_knots
 from .interpolate import interpolate, periodic_design_matrix
 from .parameterize import approximation_knots, as_points, resolve_parameters
 

@@ -17,9 +17,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._errors import DegreeError, ParameterError, ShapeError
-from ..basis import design_matrix
-from ..knots import validate_degree, validate_knots
-from ..surface import Surface
+from ..core.basis import design_matrix
+from ..core.knots import validate_degree, validate_knots
+from ..core.surface import Surface
 from .approximate import ApproximationResult, least_squares_rows
 from .parameterize import (
     approximation_knots,

@@ -16,7 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._errors import ParameterError
-from ..curve import Curve
+from ..core.curve import Curve
 
 __all__ = ["parameter_at_length", "equally_spaced", "arc_length_parameterization", "length_table"]
 

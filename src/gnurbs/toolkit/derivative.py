@@ -19,9 +19,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._errors import ParameterError
-from ..curve import Curve
+from ..core.curve import Curve
+from ..core.surface import Surface
 from ..operations import multiply
-from ..surface import Surface
 
 __all__ = ["derivative_curve", "derivative_surface", "hodograph"]
 

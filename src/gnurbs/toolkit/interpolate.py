@@ -20,10 +20,10 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._errors import DegreeError, KnotVectorError, ParameterError, ShapeError
-from ..basis import design_matrix
-from ..curve import Curve
-from ..knots import validate_degree, validate_knots
-from ..surface import Surface
+from ..core.basis import design_matrix
+from ..core.curve import Curve
+from ..core.knots import validate_degree, validate_knots
+from ..core.surface import Surface
 from .parameterize import as_points, grid_parameters, interpolation_knots, resolve_parameters
 
 __all__ = ["interpolate", "interpolate_surface", "solve_collocation", "periodic_design_matrix"]

@@ -21,7 +21,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._errors import KnotVectorError, ParameterError, ShapeError
-from ..knots import averaging_knots, clamped, validate_degree
+from ..core.knots import averaging_knots, clamped, validate_degree
 
 __all__ = [
     "Method",

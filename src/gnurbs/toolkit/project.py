@@ -34,8 +34,8 @@ from numpy.typing import ArrayLike, NDArray
 
 from .._errors import ParameterError, ShapeError
 from ..algorithms import bezier
-from ..curve import Curve
-from ..surface import Surface
+from ..core.curve import Curve
+from ..core.surface import Surface
 
 __all__ = [
     "project_curve",

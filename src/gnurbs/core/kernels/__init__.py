@@ -1,8 +1,8 @@
 """Host evaluation kernels behind ``Curve`` and ``Surface`` (numba, NumPy fallback).
 
 These are the fast paths for concrete float64 inputs. The reference
-implementation is the array-namespace-generic code in :mod:`gnurbs.curve`
-and :mod:`gnurbs.surface` (also used, with ``jax.numpy``, for differentiable
+implementation is the array-namespace-generic code in :mod:`gnurbs.core.evaluation`
+(also used, with ``jax.numpy``, for differentiable
 evaluation); the tests check that both agree to rounding.
 
 Each kernel loops over the parameters in compiled code. Per call it builds
@@ -34,8 +34,8 @@ wrappers pass one array type only (C-contiguous, writable float64; int
 scalars), so each kernel has a single signature.
 
 This module holds the entry points; the compiled loops live in
-:mod:`gnurbs._kernels_curve` and :mod:`gnurbs._kernels_surface`, the shared
-tables, basis functions and lane helpers in :mod:`gnurbs._kernels_common`.
+:mod:`gnurbs.core.kernels.curve` and :mod:`gnurbs.core.kernels.surface`, the shared
+tables, basis functions and lane helpers in :mod:`gnurbs.core.kernels.common`.
 """
 
 from __future__ import annotations
@@ -44,11 +44,11 @@ from typing import Any
 
 import numpy as np
 
-from ._kernels_common import HAVE_NUMBA, _binom, _f64, _lanes, _numba
-from ._kernels_common import _find as _find  # re-exported for the tests
-from ._kernels_common import _span_table as _span_table
-from ._kernels_curve import _curve_ders_taylor, _curve_general, _curve_points
-from ._kernels_surface import _grid_general, _grid_points, _surface_general, _surface_points
+from .common import HAVE_NUMBA, as_f64, as_lanes, binomial_table, numba_module
+from .common import find_in_table as find_in_table  # re-exported for the tests
+from .common import span_table as span_table
+from .curve import curve_ders_taylor, curve_general, curve_points
+from .surface import grid_general, grid_points, surface_general, surface_points
 
 __all__ = [
     "HAVE_NUMBA",
@@ -94,37 +94,37 @@ def curve_derivatives(
     >>> bool(np.isclose(np.hypot(*d[0, 0]), 1.0)), bool(np.isclose(d[0, 0] @ d[1, 0], 0.0))
     (True, True)
     """
-    if _numba is None:
-        from ._homogeneous import rational_derivatives
-        from .curve import _curve_hders
+    if numba_module is None:
+        from ..evaluation import curve_hders as _curve_hders
+        from ..homogeneous import rational_derivatives
 
         hd = _curve_hders(knots, degree, h, u, n_derivs, np)
         return rational_derivatives(hd, dim, n_weight_columns, np)
-    x = _f64(u)
+    x = as_f64(u)
     shape = x.shape
     x = x.reshape(-1)
     m = x.shape[0]
     n = int(n_derivs)
     p = int(degree)
-    k = _f64(knots)
-    h4 = _lanes(h) if n <= 2 else None
+    k = as_f64(knots)
+    h4 = as_lanes(h) if n <= 2 else None
     if h4 is not None and n == 0:
         out = np.empty((m, 1, dim))
-        _curve_points(k, p, h4, x, dim, n_weight_columns, out)
+        curve_points(k, p, h4, x, dim, n_weight_columns, out)
         return out.reshape((1, *shape, dim))
     if h4 is not None and p <= 3 and m > 4 * h4.shape[0]:
         out = np.empty((n + 1, m, dim))
-        _curve_ders_taylor(k, p, h4, x, n, dim, n_weight_columns, _binom(n), out)
+        curve_ders_taylor(k, p, h4, x, n, dim, n_weight_columns, binomial_table(n), out)
     else:
         out = np.empty((n + 1, m, dim))
-        _curve_general(k, p, _f64(h), x, n, dim, n_weight_columns, _binom(n), out)
+        curve_general(k, p, as_f64(h), x, n, dim, n_weight_columns, binomial_table(n), out)
     return out.reshape((n + 1, *shape, dim))
 
 
 def curve_hders(knots: Any, degree: int, h: Any, u: Any, n_derivs: int) -> Any:
     """Homogeneous curve derivatives (P&T A3.2), shape ``(n_derivs + 1, m, c)``.
 
-    Same contract as :func:`gnurbs.curve._curve_hders` with ``xp=numpy``.
+    Same contract as :func:`gnurbs.core.evaluation.curve_hders` with ``xp=numpy``.
     """
     return curve_derivatives(knots, degree, h, u, n_derivs, int(np.shape(h)[-1]), 0)
 
@@ -159,23 +159,23 @@ def surface_derivatives(
     ndarray, shape (n + 1, n + 1, m, dim)
         ``[a, b, i]`` is ``d^(a+b) S / du^a dv^b`` at ``(u[i], v[i])``.
     """
-    if _numba is None:
-        from ._homogeneous import rational_surface_derivatives
-        from .surface import _surface_hders
+    if numba_module is None:
+        from ..evaluation import surface_hders as _surface_hders
+        from ..homogeneous import rational_surface_derivatives
 
         hd = _surface_hders(ku, kv, p, q, h, u, v, n, np)
         return rational_surface_derivatives(hd, dim, n_weight_columns, np)
-    x = _f64(u).reshape(-1)
-    y = _f64(v).reshape(-1)
+    x = as_f64(u).reshape(-1)
+    y = as_f64(v).reshape(-1)
     n = int(n)
-    args = (_f64(ku), _f64(kv), int(p), int(q))
-    h4 = _lanes(h) if n == 0 else None
+    args = (as_f64(ku), as_f64(kv), int(p), int(q))
+    h4 = as_lanes(h) if n == 0 else None
     if h4 is not None:
         out = np.empty((x.shape[0], 1, dim))
-        _surface_points(*args, h4, x, y, dim, n_weight_columns, out)
+        surface_points(*args, h4, x, y, dim, n_weight_columns, out)
         return out.reshape((1, 1, x.shape[0], dim))
     out = np.empty((n + 1, n + 1, x.shape[0], 1, dim))
-    _surface_general(*args, _f64(h), x, y, n, dim, n_weight_columns, _binom(n), out)
+    surface_general(*args, as_f64(h), x, y, n, dim, n_weight_columns, binomial_table(n), out)
     return out[:, :, :, 0]
 
 
@@ -205,23 +205,23 @@ def grid_derivatives(
     -------
     ndarray, shape (n + 1, n + 1, m_u, m_v, dim)
     """
-    if _numba is None or np.ndim(u) != 1 or np.ndim(v) != 1:
-        from ._homogeneous import rational_surface_derivatives
-        from .surface import _grid_hders
+    if numba_module is None or np.ndim(u) != 1 or np.ndim(v) != 1:
+        from ..evaluation import grid_hders as _grid_hders
+        from ..homogeneous import rational_surface_derivatives
 
         hd = _grid_hders(ku, kv, p, q, h, u, v, n, np)
         return rational_surface_derivatives(hd, dim, n_weight_columns, np)
-    x = _f64(u)
-    y = _f64(v)
+    x = as_f64(u)
+    y = as_f64(v)
     n = int(n)
-    args = (_f64(ku), _f64(kv), int(p), int(q))
-    h4 = _lanes(h) if n == 0 else None
+    args = (as_f64(ku), as_f64(kv), int(p), int(q))
+    h4 = as_lanes(h) if n == 0 else None
     if h4 is not None:
         out = np.empty((x.shape[0], y.shape[0], dim))
-        _grid_points(*args, h4, x, y, dim, n_weight_columns, out)
+        grid_points(*args, h4, x, y, dim, n_weight_columns, out)
         return out[None, None]
     out = np.empty((n + 1, n + 1, x.shape[0], y.shape[0], dim))
-    _grid_general(*args, _f64(h), x, y, n, dim, n_weight_columns, _binom(n), out)
+    grid_general(*args, as_f64(h), x, y, n, dim, n_weight_columns, binomial_table(n), out)
     return out
 
 

@@ -1,10 +1,10 @@
-"""Shared pieces of the host evaluation kernels (:mod:`gnurbs._kernels`).
+"""Shared pieces of the host evaluation kernels (:mod:`gnurbs.core.kernels`).
 
 The numba switch and decorator, the per-knot-vector tables (bucketed span
 search, P&T A2.1; reciprocal knot differences of A2.2), the per-point basis
 functions (A2.2, A2.3), the four-lane helpers of the point kernels, and the
 argument normalization of the entry points. Curve loops live in
-:mod:`gnurbs._kernels_curve`, surface loops in :mod:`gnurbs._kernels_surface`.
+:mod:`gnurbs.core.kernels.curve`, surface loops in :mod:`gnurbs.core.kernels.surface`.
 """
 
 from __future__ import annotations
@@ -15,18 +15,18 @@ from typing import Any
 import numpy as np
 
 try:
-    import numba as _numba
+    import numba as numba_module
 except ImportError:  # pragma: no cover - exercised only without numba
-    _numba = None
+    numba_module = None
 
-HAVE_NUMBA = _numba is not None
+HAVE_NUMBA = numba_module is not None
 
 
-def _jit(fn: Any) -> Any:
+def jit_kernel(fn: Any) -> Any:
     """``numba.njit`` with the project options, or ``fn`` unchanged without numba."""
-    if _numba is None:  # pragma: no cover
+    if numba_module is None:  # pragma: no cover
         return fn
-    return _numba.njit(cache=True, fastmath=False, error_model="numpy", nogil=True)(fn)
+    return numba_module.njit(cache=True, fastmath=False, error_model="numpy", nogil=True)(fn)
 
 
 # ---------------------------------------------------------------------------
@@ -34,8 +34,8 @@ def _jit(fn: Any) -> Any:
 # ---------------------------------------------------------------------------
 
 
-@_jit
-def _span_table(knots: Any, degree: int, n_ctrl: int) -> Any:
+@jit_kernel
+def span_table(knots: Any, degree: int, n_ctrl: int) -> Any:
     """Span ranges of ``4 (n_ctrl - degree)`` equal buckets of the domain ``[a, b]``.
 
     ``table[t] = (lo, hi)``: the spans of the first and of the last parameter
@@ -68,13 +68,13 @@ def _span_table(knots: Any, degree: int, n_ctrl: int) -> Any:
     return table, n_buckets / (b - a)
 
 
-@_jit
-def _find(knots: Any, degree: int, table: Any, scale: float, x: float) -> int:
+@jit_kernel
+def find_in_table(knots: Any, degree: int, table: Any, scale: float, x: float) -> int:
     """Knot span of ``x`` (P&T A2.1): bucket look-up, then binary search inside the bucket.
 
     Returns the largest ``i`` in ``[degree, top]`` with ``knots[i] <= x``,
     i.e. :func:`gnurbs.knots.find_span` (the right end of the domain belongs
-    to the last non-empty span ``top``, see :func:`_span_table`). The halving
+    to the last non-empty span ``top``, see :func:`span_table`). The halving
     is branch-free, and it is skipped when the bucket holds no knot (the
     usual case); the two fix-up loops, almost never entered, make the result
     exact whatever the rounding of the bucket index.
@@ -96,8 +96,8 @@ def _find(knots: Any, degree: int, table: Any, scale: float, x: float) -> int:
     return base
 
 
-@_jit
-def _inv_table(knots: Any, degree: int, n_ctrl: int) -> Any:
+@jit_kernel
+def inv_table(knots: Any, degree: int, n_ctrl: int) -> Any:
     """Reciprocal knot differences of A2.2: ``inv[s, j, r] = 1 / (U[s+r+1] - U[s+r+1-j])``.
 
     For every span ``s`` in ``[degree, n_ctrl - 1]``, ``1 <= j <= degree`` and
@@ -114,8 +114,8 @@ def _inv_table(knots: Any, degree: int, n_ctrl: int) -> Any:
     return inv
 
 
-@_jit
-def _basis_levels(
+@jit_kernel
+def basis_levels(
     inv: Any,
     knots: Any,
     degree: int,
@@ -151,8 +151,8 @@ def _basis_levels(
                 levels[p - j, r] = nb[r]
 
 
-@_jit
-def _basis_ders(
+@jit_kernel
+def basis_ders(
     knots: Any,
     degree: int,
     span: int,
@@ -219,8 +219,8 @@ def _basis_ders(
         fac *= p - k
 
 
-@_jit
-def _lane(a0: float, a1: float, a2: float, a3: float, i: int) -> float:
+@jit_kernel
+def lane_value(a0: float, a1: float, a2: float, a3: float, i: int) -> float:
     """``(a0, a1, a2, a3)[i]`` without memory traffic."""
     if i == 0:
         return a0
@@ -231,8 +231,8 @@ def _lane(a0: float, a1: float, a2: float, a3: float, i: int) -> float:
     return a3
 
 
-@_jit
-def _store4(
+@jit_kernel
+def store4(
     out: Any, i: int, j: int, a0: float, a1: float, a2: float, a3: float, dim: int, k: int
 ) -> None:
     """Write the Cartesian point of homogeneous lanes ``a`` to ``out[i, j, :]``.
@@ -251,7 +251,7 @@ def _store4(
         if dim > 3:
             out[i, j, 3] = a3
     elif k == 1:
-        inv = 1.0 / _lane(a0, a1, a2, a3, dim)
+        inv = 1.0 / lane_value(a0, a1, a2, a3, dim)
         out[i, j, 0] = a0 * inv
         if dim > 1:
             out[i, j, 1] = a1 * inv
@@ -269,7 +269,7 @@ def _store4(
 # ---------------------------------------------------------------------------
 
 
-def _f64(a: Any) -> Any:
+def as_f64(a: Any) -> Any:
     """C-contiguous, writable float64 array (copy only when needed)."""
     a = np.asarray(a, dtype=np.float64)
     if not (a.flags.c_contiguous and a.flags.writeable):
@@ -277,14 +277,14 @@ def _f64(a: Any) -> Any:
     return a
 
 
-def _lanes(h: Any) -> Any:
+def as_lanes(h: Any) -> Any:
     """``h`` zero-padded to four columns (``c <= 4``), or None when it has more."""
     h = np.asarray(h, dtype=np.float64)
     c = h.shape[-1]
     if c > 4:
         return None
     if c == 4:
-        return _f64(h)
+        return as_f64(h)
     out = np.zeros((*h.shape[:-1], 4))
     out[..., :c] = h
     return out
@@ -293,7 +293,7 @@ def _lanes(h: Any) -> Any:
 _BINOM: dict[int, Any] = {}
 
 
-def _binom(n: int) -> Any:
+def binomial_table(n: int) -> Any:
     """Binomial table ``B[i, j] = comb(i, j)``, shape (n + 1, n + 1), memoized."""
     b = _BINOM.get(n)
     if b is None:

@@ -1,4 +1,4 @@
-"""Curve loops of the host evaluation kernels (:mod:`gnurbs._kernels`).
+"""Curve loops of the host evaluation kernels (:mod:`gnurbs.core.kernels`).
 
 Derivative control points (P&T A3.3), the Taylor form of the spans for
 low-degree curves (Horner, A1.1), the rational quotient rule per point (A4.2)
@@ -12,10 +12,18 @@ from typing import Any
 
 import numpy as np
 
-from ._kernels_common import _basis_levels, _find, _inv_table, _jit, _lane, _span_table, _store4
+from .common import (
+    basis_levels,
+    find_in_table,
+    inv_table,
+    jit_kernel,
+    lane_value,
+    span_table,
+    store4,
+)
 
 
-@_jit
+@jit_kernel
 def _deriv_cpts(knots: Any, degree: int, h: Any, nd: int) -> Any:
     """Control points of the derivative curves (P&T A3.3, eq. 3.8), shape (nd + 1, n_ctrl, c).
 
@@ -37,7 +45,7 @@ def _deriv_cpts(knots: Any, degree: int, h: Any, nd: int) -> Any:
     return pk
 
 
-@_jit
+@jit_kernel
 def _taylor(knots: Any, degree: int, h: Any, inv: Any) -> Any:
     """Taylor coefficients of the curve on every span, about the span midpoint.
 
@@ -61,7 +69,7 @@ def _taylor(knots: Any, degree: int, h: Any, inv: Any) -> Any:
         if not knots[s] < knots[s + 1]:
             continue
         mid = 0.5 * (knots[s] + knots[s + 1])
-        _basis_levels(inv, knots, p, s, mid, p + 1, nb, left, right, levels)
+        basis_levels(inv, knots, p, s, mid, p + 1, nb, left, right, levels)
         fac = 1.0
         for d in range(p + 1):
             if d > 0:
@@ -74,7 +82,7 @@ def _taylor(knots: Any, degree: int, h: Any, inv: Any) -> Any:
     return coef
 
 
-@_jit
+@jit_kernel
 def _rational_point(hd: Any, n_derivs: int, dim: int, k: int, binom: Any, out: Any, i: int) -> None:
     """Cartesian ``out[:, i, :]`` from homogeneous ``hd[:, :]`` (P&T A4.2, eq. 4.8).
 
@@ -100,8 +108,8 @@ def _rational_point(hd: Any, n_derivs: int, dim: int, k: int, binom: Any, out: A
 # ---------------------------------------------------------------------------
 
 
-@_jit
-def _curve_points(knots: Any, degree: int, h: Any, u: Any, dim: int, k: int, out: Any) -> None:
+@jit_kernel
+def curve_points(knots: Any, degree: int, h: Any, u: Any, dim: int, k: int, out: Any) -> None:
     """Curve points ``out[i, 0]`` at every ``u[i]`` (P&T A3.1, A4.1), four lanes.
 
     ``h``: (n_ctrl, 4) homogeneous coefficients (zero-padded); ``out``: (m, 1,
@@ -112,13 +120,13 @@ def _curve_points(knots: Any, degree: int, h: Any, u: Any, dim: int, k: int, out
     p = degree
     n_ctrl = h.shape[0]
     m = u.shape[0]
-    table, scale = _span_table(knots, p, n_ctrl)
-    inv = _inv_table(knots, p, n_ctrl)
+    table, scale = span_table(knots, p, n_ctrl)
+    inv = inv_table(knots, p, n_ctrl)
     if p <= 3 and m > 4 * n_ctrl:
         coef = _taylor(knots, p, h, inv)
         for i in range(m):
             x = u[i]
-            s = _find(knots, p, table, scale, x)
+            s = find_in_table(knots, p, table, scale, x)
             t = x - 0.5 * (knots[s] + knots[s + 1])
             a0 = coef[s, p, 0]
             a1 = coef[s, p, 1]
@@ -129,7 +137,7 @@ def _curve_points(knots: Any, degree: int, h: Any, u: Any, dim: int, k: int, out
                 a1 = a1 * t + coef[s, d, 1]
                 a2 = a2 * t + coef[s, d, 2]
                 a3 = a3 * t + coef[s, d, 3]
-            _store4(out, i, 0, a0, a1, a2, a3, dim, k)
+            store4(out, i, 0, a0, a1, a2, a3, dim, k)
         return
     nb = np.empty(p + 1)
     left = np.empty(p + 1)
@@ -137,8 +145,8 @@ def _curve_points(knots: Any, degree: int, h: Any, u: Any, dim: int, k: int, out
     dummy = np.empty((1, 1))
     for i in range(m):
         x = u[i]
-        s = _find(knots, p, table, scale, x)
-        _basis_levels(inv, knots, p, s, x, 0, nb, left, right, dummy)
+        s = find_in_table(knots, p, table, scale, x)
+        basis_levels(inv, knots, p, s, x, 0, nb, left, right, dummy)
         f = s - p
         a0 = a1 = a2 = a3 = 0.0
         for jj in range(p + 1):
@@ -147,11 +155,11 @@ def _curve_points(knots: Any, degree: int, h: Any, u: Any, dim: int, k: int, out
             a1 += b * h[f + jj, 1]
             a2 += b * h[f + jj, 2]
             a3 += b * h[f + jj, 3]
-        _store4(out, i, 0, a0, a1, a2, a3, dim, k)
+        store4(out, i, 0, a0, a1, a2, a3, dim, k)
 
 
-@_jit
-def _curve_ders_taylor(
+@jit_kernel
+def curve_ders_taylor(
     knots: Any, degree: int, h: Any, u: Any, n_derivs: int, dim: int, k: int, binom: Any, out: Any
 ) -> None:
     """Point and up to two derivatives by Horner's rule on the Taylor form (P&T A1.1, A4.2).
@@ -163,12 +171,12 @@ def _curve_ders_taylor(
     p = degree
     n_ctrl = h.shape[0]
     m = u.shape[0]
-    table, scale = _span_table(knots, p, n_ctrl)
-    coef = _taylor(knots, p, h, _inv_table(knots, p, n_ctrl))
+    table, scale = span_table(knots, p, n_ctrl)
+    coef = _taylor(knots, p, h, inv_table(knots, p, n_ctrl))
     hd = np.empty((3, 4))
     for i in range(m):
         x = u[i]
-        s = _find(knots, p, table, scale, x)
+        s = find_in_table(knots, p, table, scale, x)
         t = x - 0.5 * (knots[s] + knots[s + 1])
         p0 = p1 = p2 = p3 = 0.0
         q0 = q1 = q2 = q3 = 0.0
@@ -189,16 +197,16 @@ def _curve_ders_taylor(
         r0, r1, r2, r3 = 2.0 * r0, 2.0 * r1, 2.0 * r2, 2.0 * r3
         if k == 1 and n_derivs == 2:
             # NURBS: quotient rule of A4.2 on registers
-            w0 = _lane(p0, p1, p2, p3, dim)
-            w1 = _lane(q0, q1, q2, q3, dim)
-            w2 = _lane(r0, r1, r2, r3, dim)
+            w0 = lane_value(p0, p1, p2, p3, dim)
+            w1 = lane_value(q0, q1, q2, q3, dim)
+            w2 = lane_value(r0, r1, r2, r3, dim)
             inv = 1.0 / w0
             for d in range(dim):
-                c0 = _lane(p0, p1, p2, p3, d) * inv
-                c1 = (_lane(q0, q1, q2, q3, d) - w1 * c0) * inv
+                c0 = lane_value(p0, p1, p2, p3, d) * inv
+                c1 = (lane_value(q0, q1, q2, q3, d) - w1 * c0) * inv
                 out[0, i, d] = c0
                 out[1, i, d] = c1
-                out[2, i, d] = (_lane(r0, r1, r2, r3, d) - 2.0 * w1 * c1 - w2 * c0) * inv
+                out[2, i, d] = (lane_value(r0, r1, r2, r3, d) - 2.0 * w1 * c1 - w2 * c0) * inv
             continue
         hd[0, 0], hd[0, 1], hd[0, 2], hd[0, 3] = p0, p1, p2, p3
         hd[1, 0], hd[1, 1], hd[1, 2], hd[1, 3] = q0, q1, q2, q3
@@ -206,22 +214,22 @@ def _curve_ders_taylor(
         _rational_point(hd, n_derivs, dim, k, binom, out, i)
 
 
-@_jit
-def _curve_general(
+@jit_kernel
+def curve_general(
     knots: Any, degree: int, h: Any, u: Any, n_derivs: int, dim: int, k: int, binom: Any, out: Any
 ) -> None:
     """Curve derivatives of any order, any number of columns (P&T A3.3/A3.4, then A4.2).
 
     ``h``: (n_ctrl, c); ``out``: (n_derivs + 1, m, dim). The derivative
     control points are computed once; per point, the lower-degree basis
-    functions come from the same A2.2 triangle (:func:`_basis_levels`).
+    functions come from the same A2.2 triangle (:func:`basis_levels`).
     ``k = 0`` with ``dim = c`` gives the homogeneous derivatives themselves.
     """
     p = degree
     n_ctrl, c = h.shape
     m = u.shape[0]
-    table, scale = _span_table(knots, p, n_ctrl)
-    inv = _inv_table(knots, p, n_ctrl)
+    table, scale = span_table(knots, p, n_ctrl)
+    inv = inv_table(knots, p, n_ctrl)
     nd = min(n_derivs, p)
     pk = _deriv_cpts(knots, p, h, nd)
     nb = np.empty(p + 1)
@@ -231,8 +239,8 @@ def _curve_general(
     hd = np.zeros((n_derivs + 1, c))
     for i in range(m):
         x = u[i]
-        s = _find(knots, p, table, scale, x)
-        _basis_levels(inv, knots, p, s, x, nd + 1, nb, left, right, levels)
+        s = find_in_table(knots, p, table, scale, x)
+        basis_levels(inv, knots, p, s, x, nd + 1, nb, left, right, levels)
         f = s - p
         for kk in range(nd + 1):
             for col in range(c):

@@ -1,4 +1,4 @@
-"""Surface loops of the host evaluation kernels (:mod:`gnurbs._kernels`).
+"""Surface loops of the host evaluation kernels (:mod:`gnurbs.core.kernels`).
 
 The rational quotient rule per point (P&T A4.4, eq. 4.20) and the loops over
 paired parameters (A3.5/A3.6) and over grids (the u direction contracted once
@@ -11,18 +11,18 @@ from typing import Any
 
 import numpy as np
 
-from ._kernels_common import (
-    _basis_ders,
-    _basis_levels,
-    _find,
-    _inv_table,
-    _jit,
-    _span_table,
-    _store4,
+from .common import (
+    basis_ders,
+    basis_levels,
+    find_in_table,
+    inv_table,
+    jit_kernel,
+    span_table,
+    store4,
 )
 
 
-@_jit
+@jit_kernel
 def _rational_surface_point(
     hd: Any, n: int, dim: int, k: int, binom: Any, skl: Any, out: Any, i: int, j: int
 ) -> None:
@@ -61,8 +61,8 @@ def _rational_surface_point(
 # ---------------------------------------------------------------------------
 
 
-@_jit
-def _surface_points(
+@jit_kernel
+def surface_points(
     ku: Any, kv: Any, p: int, q: int, h: Any, u: Any, v: Any, dim: int, k: int, out: Any
 ) -> None:
     """Surface points at paired ``(u[i], v[i])`` (P&T A3.5, A4.3), four lanes.
@@ -70,18 +70,18 @@ def _surface_points(
     ``h``: (n_u, n_v, 4) zero-padded homogeneous grid; ``out``: (m, 1, dim).
     """
     n_u, n_v, _ = h.shape
-    tu, scu = _span_table(ku, p, n_u)
-    tv, scv = _span_table(kv, q, n_v)
-    iu = _inv_table(ku, p, n_u)
-    iv = _inv_table(kv, q, n_v)
+    tu, scu = span_table(ku, p, n_u)
+    tv, scv = span_table(kv, q, n_v)
+    iu = inv_table(ku, p, n_u)
+    iv = inv_table(kv, q, n_v)
     nu, lu, ru = np.empty(p + 1), np.empty(p + 1), np.empty(p + 1)
     nv, lv, rv = np.empty(q + 1), np.empty(q + 1), np.empty(q + 1)
     dummy = np.empty((1, 1))
     for i in range(u.shape[0]):
-        su = _find(ku, p, tu, scu, u[i])
-        sv = _find(kv, q, tv, scv, v[i])
-        _basis_levels(iu, ku, p, su, u[i], 0, nu, lu, ru, dummy)
-        _basis_levels(iv, kv, q, sv, v[i], 0, nv, lv, rv, dummy)
+        su = find_in_table(ku, p, tu, scu, u[i])
+        sv = find_in_table(kv, q, tv, scv, v[i])
+        basis_levels(iu, ku, p, su, u[i], 0, nu, lu, ru, dummy)
+        basis_levels(iv, kv, q, sv, v[i], 0, nv, lv, rv, dummy)
         fu = su - p
         fv = sv - q
         a0 = a1 = a2 = a3 = 0.0
@@ -98,11 +98,11 @@ def _surface_points(
             a1 += bu * b1
             a2 += bu * b2
             a3 += bu * b3
-        _store4(out, i, 0, a0, a1, a2, a3, dim, k)
+        store4(out, i, 0, a0, a1, a2, a3, dim, k)
 
 
-@_jit
-def _surface_general(
+@jit_kernel
+def surface_general(
     ku: Any,
     kv: Any,
     p: int,
@@ -119,11 +119,11 @@ def _surface_general(
     """Surface derivatives at paired ``(u[i], v[i])`` (P&T A3.6, then A4.4).
 
     ``h``: (n_u, n_v, c); ``out``: (n + 1, n + 1, m, 1, dim). The v direction
-    is contracted first, then u, as in :func:`gnurbs.surface._surface_hders`.
+    is contracted first, then u, as in :func:`gnurbs.core.evaluation.surface_hders`.
     """
     n_u, n_v, c = h.shape
-    tu, scu = _span_table(ku, p, n_u)
-    tv, scv = _span_table(kv, q, n_v)
+    tu, scu = span_table(ku, p, n_u)
+    tv, scv = span_table(kv, q, n_v)
     lu, ru = np.empty(p + 1), np.empty(p + 1)
     lv, rv = np.empty(q + 1), np.empty(q + 1)
     du, dv = np.empty((n + 1, p + 1)), np.empty((n + 1, q + 1))
@@ -133,10 +133,10 @@ def _surface_general(
     hd = np.empty((n + 1, n + 1, c))
     skl = np.empty((n + 1, n + 1))
     for i in range(u.shape[0]):
-        su = _find(ku, p, tu, scu, u[i])
-        sv = _find(kv, q, tv, scv, v[i])
-        _basis_ders(ku, p, su, u[i], n, du, ndu_u, au, lu, ru)
-        _basis_ders(kv, q, sv, v[i], n, dv, ndu_v, av, lv, rv)
+        su = find_in_table(ku, p, tu, scu, u[i])
+        sv = find_in_table(kv, q, tv, scv, v[i])
+        basis_ders(ku, p, su, u[i], n, du, ndu_u, au, lu, ru)
+        basis_ders(kv, q, sv, v[i], n, dv, ndu_v, av, lv, rv)
         fu = su - p
         fv = sv - q
         for b in range(n + 1):
@@ -156,8 +156,8 @@ def _surface_general(
         _rational_surface_point(hd, n, dim, k, binom, skl, out, i, 0)
 
 
-@_jit
-def _grid_points(
+@jit_kernel
+def grid_points(
     ku: Any, kv: Any, p: int, q: int, h: Any, u: Any, v: Any, dim: int, k: int, out: Any
 ) -> None:
     """Surface points on the grid ``u x v`` (P&T A3.5, A4.3), four lanes.
@@ -169,22 +169,22 @@ def _grid_points(
     """
     n_u, n_v, _ = h.shape
     m_v = v.shape[0]
-    tu, scu = _span_table(ku, p, n_u)
-    tv, scv = _span_table(kv, q, n_v)
-    iu = _inv_table(ku, p, n_u)
-    iv = _inv_table(kv, q, n_v)
+    tu, scu = span_table(ku, p, n_u)
+    tv, scv = span_table(kv, q, n_v)
+    iu = inv_table(ku, p, n_u)
+    iv = inv_table(kv, q, n_v)
     nu, lu, ru = np.empty(p + 1), np.empty(p + 1), np.empty(p + 1)
     lv, rv = np.empty(q + 1), np.empty(q + 1)
     dummy = np.empty((1, 1))
     sv = np.empty(m_v, dtype=np.int64)
     bv = np.empty((m_v, q + 1))
     for j in range(m_v):
-        sv[j] = _find(kv, q, tv, scv, v[j])
-        _basis_levels(iv, kv, q, sv[j], v[j], 0, bv[j], lv, rv, dummy)
+        sv[j] = find_in_table(kv, q, tv, scv, v[j])
+        basis_levels(iv, kv, q, sv[j], v[j], 0, bv[j], lv, rv, dummy)
     r = np.empty((n_v, 4))
     for i in range(u.shape[0]):
-        su = _find(ku, p, tu, scu, u[i])
-        _basis_levels(iu, ku, p, su, u[i], 0, nu, lu, ru, dummy)
+        su = find_in_table(ku, p, tu, scu, u[i])
+        basis_levels(iu, ku, p, su, u[i], 0, nu, lu, ru, dummy)
         fu = su - p
         for jv in range(n_v):
             for col in range(4):
@@ -201,11 +201,11 @@ def _grid_points(
                 a1 += b * r[fv + jj, 1]
                 a2 += b * r[fv + jj, 2]
                 a3 += b * r[fv + jj, 3]
-            _store4(out, i, j, a0, a1, a2, a3, dim, k)
+            store4(out, i, j, a0, a1, a2, a3, dim, k)
 
 
-@_jit
-def _grid_general(
+@jit_kernel
+def grid_general(
     ku: Any,
     kv: Any,
     p: int,
@@ -223,12 +223,12 @@ def _grid_general(
 
     ``h``: (n_u, n_v, c); ``out``: (n + 1, n + 1, m_u, m_v, dim). The u
     direction is contracted once per ``u[i]`` (rows ``r[a]`` of shape (n_v,
-    c)), then v per grid point, as in :func:`gnurbs.surface._grid_hders`.
+    c)), then v per grid point, as in :func:`gnurbs.core.evaluation.grid_hders`.
     """
     n_u, n_v, c = h.shape
     m_v = v.shape[0]
-    tu, scu = _span_table(ku, p, n_u)
-    tv, scv = _span_table(kv, q, n_v)
+    tu, scu = span_table(ku, p, n_u)
+    tv, scv = span_table(kv, q, n_v)
     lu, ru = np.empty(p + 1), np.empty(p + 1)
     lv, rv = np.empty(q + 1), np.empty(q + 1)
     ndu_u, ndu_v = np.empty((p + 1, p + 1)), np.empty((q + 1, q + 1))
@@ -237,14 +237,14 @@ def _grid_general(
     sv = np.empty(m_v, dtype=np.int64)
     dv = np.empty((m_v, n + 1, q + 1))
     for j in range(m_v):
-        sv[j] = _find(kv, q, tv, scv, v[j])
-        _basis_ders(kv, q, sv[j], v[j], n, dv[j], ndu_v, av, lv, rv)
+        sv[j] = find_in_table(kv, q, tv, scv, v[j])
+        basis_ders(kv, q, sv[j], v[j], n, dv[j], ndu_v, av, lv, rv)
     r = np.empty((n + 1, n_v, c))
     hd = np.empty((n + 1, n + 1, c))
     skl = np.empty((n + 1, n + 1))
     for i in range(u.shape[0]):
-        su = _find(ku, p, tu, scu, u[i])
-        _basis_ders(ku, p, su, u[i], n, du, ndu_u, au, lu, ru)
+        su = find_in_table(ku, p, tu, scu, u[i])
+        basis_ders(ku, p, su, u[i], n, du, ndu_u, au, lu, ru)
         fu = su - p
         for a in range(n + 1):
             for jv in range(n_v):

@@ -1,0 +1,69 @@
+"""Reference evaluation of homogeneous B-spline curves and surfaces, in any array namespace.
+
+The array-namespace-generic code (``xp`` is :mod:`numpy` or :mod:`jax.numpy`)
+behind :meth:`gnurbs.Curve.derivatives` and :meth:`gnurbs.Surface.derivatives`
+on traced values, and the reference of the compiled host kernels of
+:mod:`gnurbs.core.kernels` (which fall back to it without numba). Inputs are
+the homogeneous coefficients ``h = [W * P, W]`` (:mod:`.homogeneous`); loops
+run over the degree, never over the evaluation points.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from .basis import basis_derivatives_kernel, basis_kernel
+from .knots import find_span
+
+__all__ = ["curve_hders", "surface_hders", "grid_hders"]
+
+
+def curve_hders(knots: Any, degree: int, h: Any, u: Any, n_derivs: int, xp: Any) -> Any:
+    """Derivatives of the homogeneous curve: shape ``(n_derivs + 1, m, c)`` (P&T A3.2)."""
+    span = find_span(knots, degree, u, xp=xp)
+    if n_derivs == 0:
+        nb = basis_kernel(knots, degree, u, span, xp)[None]
+    else:
+        nb = basis_derivatives_kernel(knots, degree, u, span, n_derivs, xp)
+    out = 0.0
+    for j in range(degree + 1):
+        out = out + nb[..., j, None] * h[span - degree + j]
+    return out
+
+
+def surface_hders(
+    knots_u: Any, knots_v: Any, p: int, q: int, h: Any, u: Any, v: Any, n: int, xp: Any
+) -> Any:
+    """Homogeneous derivatives at paired ``(u, v)``: shape ``(n+1, n+1, m, c)`` (P&T A3.6)."""
+    su = find_span(knots_u, p, u, xp=xp)
+    sv = find_span(knots_v, q, v, xp=xp)
+    nu = basis_derivatives_kernel(knots_u, p, u, su, n, xp)  # (n+1, m, p+1)
+    nv = basis_derivatives_kernel(knots_v, q, v, sv, n, xp)  # (n+1, m, q+1)
+    iu = (su - p)[:, None] + xp.arange(p + 1)
+    iv = (sv - q)[:, None] + xp.arange(q + 1)
+    patch = h[iu[:, :, None], iv[:, None, :]]  # one gather: (m, p+1, q+1, c)
+    return xp.einsum("ami,bmj,mijc->abmc", nu, nv, patch)
+
+
+def grid_hders(
+    knots_u: Any, knots_v: Any, p: int, q: int, h: Any, u: Any, v: Any, n: int, xp: Any
+) -> Any:
+    """Homogeneous derivatives on the grid ``u x v``: shape ``(n+1, n+1, m_u, m_v, c)``."""
+    su = find_span(knots_u, p, u, xp=xp)
+    sv = find_span(knots_v, q, v, xp=xp)
+    nu = basis_derivatives_kernel(knots_u, p, u, su, n, xp)
+    nv = basis_derivatives_kernel(knots_v, q, v, sv, n, xp)
+    rows = []
+    for a in range(n + 1):
+        # contract u first: (m_u, n_v, c)
+        r = nu[a, :, 0, None, None] * h[su - p]
+        for i in range(1, p + 1):
+            r = r + nu[a, :, i, None, None] * h[su - p + i]
+        row = []
+        for b in range(n + 1):
+            acc = 0.0
+            for j in range(q + 1):
+                acc = acc + nv[b, None, :, j, None] * r[:, sv - q + j]
+            row.append(acc)
+        rows.append(xp.stack(row))
+    return xp.stack(rows)
