@@ -36,7 +36,7 @@ def test_surface_methods() -> None:
 
 
 def test_unregistered_method_names_the_toolkit() -> None:
-    from gnurbs.curve import toolkit_method
+    from gnurbs.core.curve import toolkit_method
 
     with pytest.raises(gnurbs.OperationError, match="gnurbs.toolkit"):
         toolkit_method("Curve.no_such_method")
