@@ -9,7 +9,7 @@ import numpy as np
 import gnurbs
 from gnurbs import energy, sculpt
 from gnurbs.energy import staging
-from gnurbs.optimize import optimize
+from gnurbs.optimize import minimize
 from gnurbs.sculpt.live import Session
 
 
@@ -112,7 +112,7 @@ def test_minimize_to_the_end_equals_optimize():
     f = energy.membrane_energy
     sess.minimize(f, max_iterations=40)
     res = sess.wait(timeout=300)
-    direct = optimize(f, s0, free=sess.free(s0), max_iterations=40)
+    direct = minimize(f, s0, free=sess.free(s0), max_iterations=40)
     np.testing.assert_allclose(
         np.asarray(res.geometry.control_points),
         np.asarray(direct.geometry.control_points),

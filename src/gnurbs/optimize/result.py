@@ -98,7 +98,7 @@ class OptimizeResult:
 
 
 class Progress(NamedTuple):
-    """One accepted step of a run, passed to ``optimize(..., monitor=...)``.
+    """One accepted step of a run, passed to ``minimize(..., monitor=...)``.
 
     Attributes
     ----------

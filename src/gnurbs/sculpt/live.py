@@ -201,14 +201,14 @@ class Session:
     def minimize(self, energy: Any, *, max_iterations: int = 500) -> int:
         """Minimize ``energy`` over the session's free set; returns the job number.
 
-        The result of a job run to its end equals ``gnurbs.optimize.optimize(
+        The result of a job run to its end equals ``gnurbs.minimize(
         energy, start, free=session.free(start), method=...,
         max_iterations=...)``.
         """
-        from ..optimize import optimize
+        from ..optimize import minimize
 
         def run(start: Any, monitor: Any, stop: Any) -> Any:
-            return optimize(
+            return minimize(
                 energy,
                 start,
                 free=self.free(start),
