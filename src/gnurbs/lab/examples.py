@@ -35,8 +35,8 @@ import numpy as np
 
 from .._errors import ParameterError
 from ..core.curve import Curve
+from ..core.surface import Surface
 from ..domains import lift, quarter_circle
-from ..surface import Surface
 
 __all__ = ["EXAMPLES", "example", "DEFAULT_EXAMPLE"]
 

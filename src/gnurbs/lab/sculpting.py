@@ -49,8 +49,8 @@ from typing import Any
 
 import numpy as np
 
-from ..curve import Curve
-from ..surface import Surface
+from ..core.curve import Curve
+from ..core.surface import Surface
 from .protocol import ProtocolError
 
 __all__ = ["Request", "parse", "ENERGIES", "OPS", "Stopped"]
@@ -172,7 +172,7 @@ class Request:
     def _minimize(self, geometry: Any, callback: Any) -> Any:
         from .. import energy as en
         from .. import sculpt
-        from ..optimize import optimize
+        from ..optimize import minimize
         from ..sculpt.operations import boundary_mask, point_curvature_energy
 
         o, fx, t = dict(self.options), self.fixed, self.terms
@@ -198,7 +198,7 @@ class Request:
             free["weights"] = ~fx
         if o.get("knots"):
             free["knots"] = True
-        return optimize(
+        return minimize(
             energy,
             geometry,
             free=free,
