@@ -10,7 +10,7 @@ import pytest
 pytest.importorskip("starlette")
 pytest.importorskip("httpx")
 
-from gnurbs.sculpt.examples import bump_surface  # noqa: E402
+from gnurbs.paper.examples import bump_surface  # noqa: E402
 from starlette.testclient import TestClient  # noqa: E402
 
 import gnurbs  # noqa: E402

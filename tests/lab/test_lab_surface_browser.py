@@ -11,7 +11,7 @@ import pytest
 pytest.importorskip("playwright")
 pytest.importorskip("uvicorn")
 
-from gnurbs.sculpt.examples import bump_surface  # noqa: E402
+from gnurbs.paper.examples import bump_surface  # noqa: E402
 
 import gnurbs  # noqa: E402
 import gnurbs.io  # noqa: E402

@@ -14,9 +14,9 @@ Each is built with gnurbs's public constructors from the papers' data:
 
 Surfaces (surface mode, issue 11):
 
-* ``fig8_patch``: Xie & Qin's Fig. 8 bicubic bump (:func:`gnurbs.sculpt.examples.bump_surface`);
+* ``fig8_patch``: Xie & Qin's Fig. 8 bicubic bump (:func:`gnurbs.paper.examples.bump_surface`);
 * ``weighted_surface``: the weighted dome of the area examples, Fig. 11
-  (:func:`gnurbs.sculpt.examples.weighted_surface`);
+  (:func:`gnurbs.paper.examples.weighted_surface`);
 * ``torus`` and ``sphere``: the exact rational torus (radii 2 and 0.7) and unit sphere of
   :mod:`gnurbs.shapes`.
 
@@ -63,13 +63,13 @@ def _fig5_lift() -> Curve:
 
 
 def _fig8_patch() -> Surface:
-    from ..sculpt.examples import bump_surface
+    from ..paper.examples import bump_surface
 
     return bump_surface()
 
 
 def _weighted_surface() -> Surface:
-    from ..sculpt.examples import weighted_surface
+    from ..paper.examples import weighted_surface
 
     return weighted_surface()
 
