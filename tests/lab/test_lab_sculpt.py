@@ -10,7 +10,6 @@ import pytest
 pytest.importorskip("starlette")
 pytest.importorskip("httpx")
 
-from gnurbs.paper.examples import bump_surface  # noqa: E402
 from starlette.testclient import TestClient  # noqa: E402
 
 import gnurbs  # noqa: E402
@@ -20,6 +19,7 @@ from gnurbs.lab.document import Document  # noqa: E402
 from gnurbs.lab.examples import EXAMPLES, example  # noqa: E402
 from gnurbs.lab.scene import surface_scene  # noqa: E402
 from gnurbs.lab.server import create_app  # noqa: E402
+from gnurbs.paper.examples import bump_surface  # noqa: E402
 
 TOKEN = "test-token-0123456789"
 H = {"X-Gnurbs-Token": TOKEN}

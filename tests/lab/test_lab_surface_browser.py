@@ -11,10 +11,9 @@ import pytest
 pytest.importorskip("playwright")
 pytest.importorskip("uvicorn")
 
-from gnurbs.paper.examples import bump_surface  # noqa: E402
-
 import gnurbs  # noqa: E402
 import gnurbs.io  # noqa: E402
+from gnurbs.paper.examples import bump_surface  # noqa: E402
 from lab_common import CHROMIUM, chromium, start_lab  # noqa: E402
 
 if not CHROMIUM.exists():  # pragma: no cover
