@@ -56,10 +56,10 @@ GEOMETRIES = ("torus", "bottle")
 
 def _geometry(name: str):
     if name == "torus":
-        from gnurbs.sculpt import torus
+        from gnurbs.paper import torus
 
         return torus.torus_surface()
-    from gnurbs.sculpt import bottle
+    from gnurbs.paper import bottle
 
     return bottle.bottle_surface()
 

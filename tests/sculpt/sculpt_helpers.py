@@ -96,6 +96,6 @@ def ref_area(g, n=16):
 @functools.cache
 def example(name: str, method: str = "cg"):
     """``gnurbs sculpt NAME``'s run (its default iteration count), once per worker."""
-    from gnurbs.sculpt import catalog
+    from gnurbs.paper import catalog
 
     return catalog.get(name)(method=method)

@@ -24,7 +24,8 @@ from sculpt_helpers import (
     ref_point,
 )
 
-from gnurbs.sculpt import catalog, examples, operations
+from gnurbs.paper import catalog, examples
+from gnurbs.sculpt import operations
 from reference import nurbs_curve_derivatives
 
 pytestmark = pytest.mark.slow
