@@ -19,7 +19,7 @@ from hypothesis import strategies as st
 
 from exact import interpolate, spline
 from gnurbs import Curve, Surface
-from gnurbs._errors import DegreeError, ShapeError
+from gnurbs._errors import DegreeError, ParameterError, ShapeError
 from gnurbs.algorithms import degree
 
 # -- independent references ---------------------------------------------------------
@@ -333,7 +333,7 @@ def test_times_zero_and_errors():
     assert c.elevate_degree(0).allclose(c, atol=0)
     p, k, h = degree.elevate_degree(2, c.knots, np.asarray(c.homogeneous), 0)
     assert p == 2 and np.array_equal(k, c.knots) and np.array_equal(h, c.homogeneous)
-    with pytest.raises(DegreeError, match="times=-1"):
+    with pytest.raises(ParameterError, match="times must be >= 0: got -1"):
         c.elevate_degree(-1)
     with pytest.raises(DegreeError, match="integer"):
         degree.elevate_degree(2, c.knots, np.asarray(c.homogeneous), 1.5)

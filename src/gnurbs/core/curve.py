@@ -495,7 +495,8 @@ class Curve:
         from ..algorithms import removal
 
         u = finite_scalar(u, "u")
-        times = bounded_int(times, "times", low=1, high=self.degree + 1)
+        # "up to times": a knot has multiplicity <= degree + 1, so more is the same request
+        times = min(bounded_int(times, "times", low=1), self.degree + 1)
         tol = finite_scalar(tol, "tol", low=0.0)
         out: list[int] = []
         s = self._host_seam()

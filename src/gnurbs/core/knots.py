@@ -81,7 +81,8 @@ def validate_knots(
     ------
     KnotVectorError
         If the vector is not 1-D, not finite, decreasing, of the wrong length,
-        has a knot of multiplicity above ``degree + 1`` or an empty domain.
+        has a knot of multiplicity above ``degree + 1``, a positive gap below the
+        smallest normal float64 (``2.2e-308``) or an empty domain.
 
     >>> validate_knots([0, 0, 0.5, 1, 1], 1).tolist()
     [0.0, 0.0, 0.5, 1.0, 1.0]
@@ -99,6 +100,16 @@ def validate_knots(
         raise KnotVectorError(
             f"{name} must be non-decreasing: {name}[{i}]={float(k[i])!r} < "
             f"{name}[{i - 1}]={float(k[i - 1])!r}"
+        )
+    with np.errstate(over="ignore"):  # knots spanning all of float64: an infinite gap is fine
+        gaps = np.diff(k)
+    tiny = np.flatnonzero((gaps > 0) & (gaps < np.finfo(np.float64).tiny))
+    if tiny.size:  # 1 / gap would overflow in the basis recurrences (NaN, not geometry)
+        i = int(tiny[0]) + 1
+        raise KnotVectorError(
+            f"{name}: the gap {name}[{i}] - {name}[{i - 1}] = {float(gaps[i - 1])!r} is below "
+            f"the smallest normal float64 {float(np.finfo(np.float64).tiny)!r}: merge the two "
+            "knots or space them further apart"
         )
     p = validate_degree(degree)
     if n_ctrl is not None and k.size != n_ctrl + p + 1:
