@@ -120,7 +120,12 @@ def test_surface_round_trip_is_bitwise(kind, data):
 def test_extreme_floats_round_trip_bitwise():
     # Subnormals, the largest float, -0.0 and non-terminating binary fractions.
     n = len(EXTREMES)
-    knots = [-1.0, -1.0, *sorted(EXTREMES), 1.7976931348623157e308]
+    # knots: no positive gap below the smallest normal float64 (a KnotVectorError); the
+    # subnormals stay in the control points and weights
+    tiny = 2.2250738585072014e-308
+    knots = [-1.0, -1.0, -tiny, -0.0, tiny, 0.1, 1 / 3, 1.0, 1.7976931348623157e308] + [
+        1.7976931348623157e308
+    ]
     cp = np.array([[x, -x] for x in EXTREMES] + [[0.5, 1.0]])
     # weights at both ends of the range, each with coordinates that keep w * P finite
     w = np.array(
