@@ -7,6 +7,11 @@ the host path (which raises where the traced path now gives NaN).
 
 from __future__ import annotations
 
+import os
+import re
+import stat
+from pathlib import Path
+
 import jax
 import jax.numpy as jnp
 import numpy as np
@@ -22,6 +27,7 @@ from gnurbs import (
     Surface,
     WeightError,
 )
+from gnurbs._guards import atomic_write
 from gnurbs.cli import main
 
 PARABOLA = Curve(2, [0, 0, 0, 1, 1, 1], [[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]])
@@ -171,3 +177,71 @@ def test_convert_refuses_to_overwrite_its_input(tmp_path, capsys):
     assert main(["convert", str(p), str(tmp_path / "." / "a.json")]) == 1  # the same file
     assert main(["convert", "--force", str(p), str(p)]) == 0
     assert not gnurbs.io.load(p).is_gnurbs  # converted in place when asked
+
+
+def _failing_writer(tmp):
+    tmp.write_bytes(b"half a file")
+    raise OSError("disk full")
+
+
+def test_a_failing_write_leaves_the_old_file_and_no_temporary(tmp_path):
+    p = atomic_write(tmp_path / "r.json", "old\n")
+    for data in (_failing_writer, lambda tmp: None):  # raises / writes nothing
+        with pytest.raises((OSError, gnurbs.GnurbsError)):
+            atomic_write(p, data)
+        assert p.read_text() == "old\n"
+        assert [x.name for x in tmp_path.iterdir()] == ["r.json"]
+
+
+def test_atomic_write_keeps_the_mode_or_applies_the_umask(tmp_path):
+    old = os.umask(0o027)
+    try:
+        new = atomic_write(tmp_path / "new.txt", b"x")
+        assert stat.S_IMODE(new.stat().st_mode) == 0o640  # 0o666 & ~umask, as open() gives
+        os.chmod(new, 0o604)
+        atomic_write(new, "y")
+        assert stat.S_IMODE(new.stat().st_mode) == 0o604 and new.read_text() == "y"
+    finally:
+        os.umask(old)
+    link = tmp_path / "link.txt"
+    link.symlink_to(new)
+    atomic_write(link, "z")  # the link stays a link; its target is replaced
+    assert link.is_symlink() and new.read_text() == "z"
+
+
+def test_every_file_writer_goes_through_atomic_write():
+    """No direct file writes in src/gnurbs outside gnurbs._guards (figures, reports, CAD, JSON)."""
+    src = Path(gnurbs.__file__).parent
+    direct = re.compile(r"\.savefig\(\s*(?!tmp)|\.write_(text|bytes)\(|open\([^)]*[\"'][wax]b?[\"']")
+    found = [
+        f"{f.relative_to(src)}:{i}: {line.strip()}"
+        for f in sorted(src.rglob("*.py"))
+        if f.name != "_guards.py"
+        for i, line in enumerate(f.read_text().splitlines(), 1)
+        if direct.search(line) and "tmp" not in line
+    ]
+    assert found == []
+
+
+def test_a_failing_figure_write_keeps_the_old_png(tmp_path, monkeypatch):
+    pytest.importorskip("matplotlib")
+    from matplotlib.figure import Figure
+
+    from gnurbs.plotting import save_curve_png
+
+    p = save_curve_png(PARABOLA, tmp_path / "c.png", resolution=8, dpi=20)
+    before = p.read_bytes()
+    assert before[:8] == b"\x89PNG\r\n\x1a\n"
+    monkeypatch.setattr(Figure, "savefig", lambda self, path, **kw: _failing_writer(Path(path)))
+    with pytest.raises(OSError, match="disk full"):
+        save_curve_png(PARABOLA, p, resolution=8, dpi=20)
+    assert p.read_bytes() == before and [x.name for x in tmp_path.iterdir()] == ["c.png"]
+
+
+def test_a_failing_cad_write_keeps_the_old_file(tmp_path, monkeypatch):
+    p = gnurbs.io.save(PARABOLA, tmp_path / "c.igs")  # written by gnurbs itself (no library)
+    before = p.read_bytes()
+    monkeypatch.setattr(os, "replace", lambda a, b: _failing_writer(Path(a)))
+    with pytest.raises(OSError, match="disk full"):
+        gnurbs.io.iges.write([PARABOLA.translate([1.0, 0.0])], p)  # the module's own writer
+    assert p.read_bytes() == before and [x.name for x in tmp_path.iterdir()] == ["c.igs"]

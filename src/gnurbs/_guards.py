@@ -13,15 +13,17 @@ defaults and errors, in ``docs/limits.md``:
 - :func:`require_x64` (re-exported from :mod:`gnurbs._config`): raises
   :class:`~gnurbs.PrecisionError` in traced entry points when JAX's 64-bit
   mode was switched off;
-- :func:`atomic_write`: write a file through a temporary file in the same
-  directory and :func:`os.replace`, so a crash never leaves a half-written file.
+- :func:`atomic_write`: the one file writer of gnurbs (JSON, CAD, meshes,
+  figures, reports): a temporary file in the same directory, fsync and
+  :func:`os.replace`, so a crash never leaves a half-written file.
 """
 
 from __future__ import annotations
 
 import numbers
 import os
-import tempfile
+import secrets
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -201,11 +203,50 @@ def bounded_int(
     return n
 
 
-def atomic_write(path: str | os.PathLike[str], data: str | bytes) -> Path:
-    """Write ``data`` to ``path`` atomically: a temporary file in the same directory, then rename.
+def atomic_write(
+    path: str | os.PathLike[str],
+    data: str | bytes | Callable[[Path], object],
+    *,
+    fsync: bool = True,
+) -> Path:
+    """Write a file atomically: a temporary file beside ``path``, fsync, then :func:`os.replace`.
 
-    Text is written as UTF-8. On any failure the temporary file is removed and
-    ``path`` keeps its previous content.
+    The one writer every gnurbs file output goes through (JSON, CAD and mesh
+    files, PNG figures, reports). On any failure (an exception in the writer, a
+    full disk, an interrupt) the temporary file is removed and ``path`` keeps its
+    previous content.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The target. A symbolic link is followed: its target file is replaced and
+        the link kept.
+    data : str, bytes or callable
+        Text (written as UTF-8), bytes, or ``write(tmp)``, a function that writes
+        the file at the temporary path ``tmp`` itself (a library writer). ``tmp``
+        keeps ``path``'s extension, since libraries choose formats by it.
+    fsync : bool
+        Flush the new file to the disk before the rename (default). ``False``
+        suits a frequent autosave: still atomic, not durable across a power cut.
+
+    Returns
+    -------
+    Path
+        ``path``.
+
+    Raises
+    ------
+    GnurbsError
+        When ``write(tmp)`` left no file or an empty one (the target is kept).
+    OSError
+        From the file system (the target is kept).
+
+    Notes
+    -----
+    The new file has the mode of the file it replaces, or for a new file
+    ``0o666`` less the process umask, as :func:`open` would give it (the
+    temporary file is created by :func:`os.open` with mode ``0o666``, so the
+    kernel applies the umask; ``mkstemp``'s ``0o600`` is never used).
 
     Examples
     --------
@@ -213,32 +254,51 @@ def atomic_write(path: str | os.PathLike[str], data: str | bytes) -> Path:
     >>> d = pathlib.Path(tempfile.mkdtemp())
     >>> atomic_write(d / "a.txt", "hello").read_text()
     'hello'
+    >>> atomic_write(d / "b.bin", lambda tmp: tmp.write_bytes(b"ab")).read_bytes()
+    b'ab'
     """
     p = Path(path)
-    payload = data.encode("utf-8") if isinstance(data, str) else data
-    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent or ".")
+    target = Path(os.path.realpath(p)) if p.is_symlink() else p
+    tmp, fd = _temporary_beside(target)
     try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(payload)
-            f.flush()
-            os.fsync(f.fileno())
-        if p.exists():
-            try:
-                os.chmod(tmp, p.stat().st_mode & 0o7777)
-            except OSError:
-                pass
+        if callable(data):
+            os.close(fd)
+            fd = -1
+            data(tmp)
+            if not tmp.exists() or tmp.stat().st_size == 0:
+                raise GnurbsError(f"{p}: the writer produced no data")
+            fd = os.open(tmp, os.O_RDONLY) if fsync else -1
         else:
-            umask = os.umask(0)
-            os.umask(umask)
-            os.chmod(tmp, 0o666 & ~umask)
-        os.replace(tmp, p)
+            payload = data.encode("utf-8") if isinstance(data, str) else bytes(data)
+            view = memoryview(payload)
+            while view:
+                view = view[os.write(fd, view) :]
+        if fd >= 0:
+            if fsync:
+                os.fsync(fd)
+            os.close(fd)
+            fd = -1
+        if target.exists():
+            os.chmod(tmp, target.stat().st_mode & 0o7777)
+        os.replace(tmp, target)
     except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
+        if fd >= 0:
+            os.close(fd)
+        tmp.unlink(missing_ok=True)
         raise
     return p
+
+
+def _temporary_beside(target: Path) -> tuple[Path, int]:
+    """A new file ``.STEM.RANDOM.SUFFIX`` beside ``target``, open to write, mode 0o666 & ~umask."""
+    folder = target.parent if str(target.parent) else Path(".")
+    for _ in range(100):
+        tmp = folder / f".{target.stem}.{secrets.token_hex(4)}{target.suffix}"
+        try:
+            return tmp, os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
+        except FileExistsError:
+            continue
+    raise FileExistsError(f"{target}: no free temporary name beside it")
 
 
 def real_vector(value: Any, name: str, dim: int, *, broadcast: bool = False) -> NDArray[np.float64]:

@@ -16,6 +16,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ._errors import OperationError, ParameterError
+from ._guards import atomic_write
 from .core.curve import Curve
 from .core.surface import Surface
 
@@ -170,8 +171,7 @@ def save_surface_png(
     if title:
         ax.set_title(title)
     p = Path(path)
-    ax.figure.savefig(p, dpi=dpi, format="png")
-    return p
+    return atomic_write(p, lambda tmp: ax.figure.savefig(tmp, dpi=dpi, format="png"))
 
 
 def plot_curve(
@@ -223,5 +223,4 @@ def save_curve_png(
     """Render :func:`plot_curve` to a PNG file and return its path."""
     ax = plot_curve(curve, resolution=resolution)
     p = Path(path)
-    ax.figure.savefig(p, dpi=dpi, format="png")
-    return p
+    return atomic_write(p, lambda tmp: ax.figure.savefig(tmp, dpi=dpi, format="png"))

@@ -35,6 +35,7 @@ from pathlib import Path
 from typing import Any
 
 from .._errors import ParameterError
+from .._guards import atomic_write
 
 __all__ = ["add_parser", "run"]
 
@@ -181,7 +182,7 @@ def run(args: argparse.Namespace) -> int:
                 print(f"  wrote {args.out / (stem + '.json')}", end="")
                 print("" if args.no_figures else f" and {stem}.png")
     report = {"examples": entries}
-    (args.out / "report.json").write_text(json.dumps(report, indent=2) + "\n")
+    atomic_write(args.out / "report.json", json.dumps(report, indent=2) + "\n")
     if args.json:
         print(json.dumps(report, indent=2))
     return 0

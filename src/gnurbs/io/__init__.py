@@ -39,7 +39,7 @@ from typing import Any
 
 from .._errors import FormatError
 from . import json as json
-from ._formats import FORMATS, Format, ReadResult, TrimmedFaceWarning, atomic_write, format_for
+from ._formats import FORMATS, Format, ReadResult, TrimmedFaceWarning, format_for
 from .json import MAX_BYTES, MAX_NUMBERS, SCHEMA_VERSION, dumps, from_document, loads, to_document
 
 __all__ = [
@@ -114,10 +114,12 @@ def save(
     if fmt.name == "json":  # atomic too
         return json.save(list(obj) if isinstance(obj, list | tuple) else obj, path)
     items = list(obj) if isinstance(obj, Sequence) else [obj]
-    mod = _module(fmt)
+    mod = _module(fmt)  # each module's write is atomic (gnurbs._guards.atomic_write)
     if fmt.mesh:
-        return atomic_write(path, lambda tmp: mod.write(items, tmp, sag=sag, max_edge=max_edge))
-    return atomic_write(path, lambda tmp: mod.write(items, tmp))
+        mod.write(items, path, sag=sag, max_edge=max_edge)
+    else:
+        mod.write(items, path)
+    return Path(path)
 
 
 def read(path: str | os.PathLike[str]) -> ReadResult:

@@ -2,17 +2,15 @@
 
 Every format is a :class:`Format`: a name, its file extensions, the module
 that reads and writes it and the optional dependency it needs. Files are
-written through :func:`atomic_write` (a temporary file in the target's
-folder, renamed over the target only once complete), so a failing write
-never leaves a half-written file.
+written through :func:`gnurbs._guards.atomic_write` (re-exported here: a
+temporary file in the target's folder, renamed over the target only once
+complete), so a failing write never leaves a half-written file.
 """
 
 from __future__ import annotations
 
 import os
 import re
-import tempfile
-from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -20,6 +18,7 @@ from typing import Any
 import numpy as np
 
 from .._errors import FormatError, GnurbsError
+from .._guards import atomic_write
 from ..core.curve import Curve
 from ..core.surface import Surface
 
@@ -115,38 +114,6 @@ class ReadResult:
     def value(self) -> Any:
         """The single item, or a list of the items when there are several (as ``load``)."""
         return self.items[0] if len(self.items) == 1 else list(self.items)
-
-
-def atomic_write(path: str | os.PathLike[str], write: Callable[[Path], object]) -> Path:
-    """Call ``write(tmp)`` on a temporary file beside ``path``, then rename it to ``path``.
-
-    The temporary file keeps ``path``'s extension (libraries choose formats by
-    it). On any failure it is removed and ``path`` is left as it was.
-    """
-    target = Path(path)
-    fd, name = tempfile.mkstemp(
-        dir=target.parent if str(target.parent) else ".",
-        prefix=f".{target.stem}.",
-        suffix=target.suffix,
-    )
-    os.close(fd)
-    tmp = Path(name)
-    try:
-        write(tmp)
-        if not tmp.exists() or tmp.stat().st_size == 0:
-            raise FormatError(f"{target}: the writer produced no data")
-        # mkstemp makes the file 0600: give it the target's mode, or the umask's default.
-        if target.exists():
-            os.chmod(tmp, target.stat().st_mode & 0o7777)
-        else:
-            umask = os.umask(0)
-            os.umask(umask)
-            os.chmod(tmp, 0o666 & ~umask)
-        os.replace(tmp, target)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
-    return target
 
 
 # --------------------------------------------------------------------------- metadata

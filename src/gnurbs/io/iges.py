@@ -20,6 +20,7 @@ from typing import Any
 import numpy as np
 
 from .._errors import FormatError
+from .._guards import atomic_write
 from ..core.curve import Curve
 from ..core.surface import Surface
 from ..interop._occ import occ_module
@@ -138,7 +139,7 @@ def write(items: list[Any], path: str | os.PathLike[str]) -> None:
     """Write curves and surfaces to an IGES file (see the module docstring)."""
     prepared = [prepare_for_cad(o, f"{path}: item {i}") for i, o in enumerate(items)]
     notes = [f"gnurbs item {i}: {n}" for i, (_, n) in enumerate(prepared)]
-    Path(path).write_text(iges_text([g for g, _ in prepared], notes), encoding="ascii")
+    atomic_write(path, iges_text([g for g, _ in prepared], notes).encode("ascii"))
 
 
 def _start_text(data: str) -> str:

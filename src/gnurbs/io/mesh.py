@@ -20,6 +20,7 @@ from typing import Any
 import numpy as np
 
 from .._errors import FormatError, MissingDependencyError
+from .._guards import atomic_write
 from ..core.curve import Curve
 from ..core.surface import Surface
 from ._formats import ReadResult
@@ -104,12 +105,10 @@ def write(
             data["Normals"] = n
     tris = np.asarray(m.triangles, dtype=np.int32 if fmt == "ply" else np.int64)
     mesh = meshio.Mesh(np.asarray(m.vertices), [("triangle", tris)], point_data=data)
-    if fmt == "stl":
-        meshio.write(str(p), mesh, file_format="stl", binary=binary)
-    elif fmt == "ply":
-        meshio.write(str(p), mesh, file_format="ply", binary=binary)
+    if fmt in ("stl", "ply"):
+        atomic_write(p, lambda tmp: meshio.write(str(tmp), mesh, file_format=fmt, binary=binary))
     else:
-        meshio.write(str(p), mesh, file_format=fmt)
+        atomic_write(p, lambda tmp: meshio.write(str(tmp), mesh, file_format=fmt))
 
 
 def read(path: str | os.PathLike[str]) -> ReadResult:

@@ -22,6 +22,7 @@ from typing import Any
 import numpy as np
 
 from .._errors import FormatError, GnurbsError, MissingDependencyError
+from .._guards import atomic_write
 from ..core.curve import Curve
 from ..core.surface import Surface
 from ._formats import ReadResult, prepare_for_cad, restore_dim
@@ -90,8 +91,12 @@ def write(items: list[Any], path: str | os.PathLike[str]) -> None:
             model.Objects.AddCurve(rg, attributes)
         else:
             model.Objects.AddSurface(rg, attributes)
-    if not model.Write(str(path), 0):
-        raise FormatError(f"{path}: rhino3dm could not write the file")
+
+    def write_tmp(tmp: Path) -> None:
+        if not model.Write(str(tmp), 0):
+            raise FormatError(f"{path}: rhino3dm could not write the file")
+
+    atomic_write(path, write_tmp)
 
 
 def _knots(rk: Any) -> Any:

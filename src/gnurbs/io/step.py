@@ -22,6 +22,7 @@ from pathlib import Path
 from typing import Any
 
 from .._errors import FormatError, OperationError
+from .._guards import atomic_write
 from ..interop._occ import occ_module
 from . import _part21
 from ._brep import read_shape, shape_of
@@ -53,12 +54,17 @@ def write(items: list[Any], path: str | os.PathLike[str]) -> None:
         status = writer.Transfer(shape, stepc.STEPControl_StepModelType.STEPControl_AsIs)
         if status != iface.IFSelect_ReturnStatus.IFSelect_RetDone:
             raise FormatError(f"{path}: item {i}: OpenCASCADE could not transfer it to STEP")
-    if writer.Write(str(path)) != iface.IFSelect_ReturnStatus.IFSelect_RetDone:
-        raise FormatError(f"{path}: OpenCASCADE could not write the STEP file")
-    text = Path(path).read_text(encoding="latin-1")
     notes = [f"gnurbs item {i}: {note}" for i, (_, note) in enumerate(prepared)]
-    text = _part21.exact_step(text, [g for g, _ in prepared], notes)
-    Path(path).write_text(text, encoding="latin-1")
+
+    def write_tmp(tmp: Path) -> None:
+        if writer.Write(str(tmp)) != iface.IFSelect_ReturnStatus.IFSelect_RetDone:
+            raise FormatError(f"{path}: OpenCASCADE could not write the STEP file")
+        text = _part21.exact_step(
+            tmp.read_text(encoding="latin-1"), [g for g, _ in prepared], notes
+        )
+        tmp.write_text(text, encoding="latin-1")
+
+    atomic_write(path, write_tmp)
 
 
 def read(path: str | os.PathLike[str]) -> ReadResult:

@@ -18,8 +18,6 @@ writes only FILE and its autosave ``.FILE.lab-autosave.json`` beside it.
 
 from __future__ import annotations
 
-import os
-import tempfile
 import threading
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -27,6 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from .. import io as _io
+from .._guards import atomic_write
 from ..core.curve import Curve
 from ..core.surface import Surface
 from .examples import DEFAULT_EXAMPLE, example
@@ -45,17 +44,7 @@ def autosave_path(file: Path) -> Path:
 
 def write_atomic(path: Path, text: str, *, sync: bool = False) -> None:
     """Write ``text`` to ``path`` through a temporary file in the same folder and a rename."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-            if sync:
-                f.flush()
-                os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    atomic_write(path, text, fsync=sync)  # the one gnurbs writer (mode kept, umask applied)
 
 
 @dataclass

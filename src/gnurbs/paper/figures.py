@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from .._guards import atomic_write
 from ..core.curve import Curve
 from ..core.surface import Surface
 from ..sculpt.result import SculptResult
@@ -173,6 +174,4 @@ def save_result_png(
         ax.legend(loc="best")
     _knots_panel(fig.add_subplot(1, 3, 3), start, end)
     fig.suptitle(f"{result.name}: {result.description}", fontsize=9)
-    p = Path(path)
-    fig.savefig(p, dpi=dpi, format="png")
-    return p
+    return atomic_write(Path(path), lambda tmp: fig.savefig(tmp, dpi=dpi, format="png"))

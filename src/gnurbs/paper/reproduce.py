@@ -67,6 +67,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from .._guards import atomic_write
 from ..domains import quarter_circle
 
 __all__ = [
@@ -448,7 +449,7 @@ def _figures(out: Path, args: argparse.Namespace, results: dict[str, Any]) -> li
     def save(fig: Any, name: str) -> None:
         FigureCanvasAgg(fig)
         path = out / name
-        fig.savefig(path, dpi=120)
+        atomic_write(path, lambda tmp: fig.savefig(tmp, dpi=120, format="png"))
         written.append(path)
 
     def rational_basis(curve: Any) -> NDArray[np.float64]:
