@@ -212,7 +212,7 @@ def test_atomic_write_keeps_the_mode_or_applies_the_umask(tmp_path):
 def test_every_file_writer_goes_through_atomic_write():
     """No direct file writes in src/gnurbs outside gnurbs._guards (figures, reports, CAD, JSON)."""
     src = Path(gnurbs.__file__).parent
-    direct = re.compile(r"\.savefig\(\s*(?!tmp)|\.write_(text|bytes)\(|open\([^)]*[\"'][wax]b?[\"']")
+    direct = re.compile(r"\.savefig\(|\.write_(text|bytes)\(|open\([^)]*[\"'][wax]b?[\"']")
     found = [
         f"{f.relative_to(src)}:{i}: {line.strip()}"
         for f in sorted(src.rglob("*.py"))
