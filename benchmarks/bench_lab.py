@@ -14,7 +14,7 @@ Needs ``.[test]`` (starlette, uvicorn, playwright) and Debian's ``/usr/bin/chrom
    hodograph), and to the next animation frame (what the user sees). The goal of issue 10 is a
    95th percentile under 30 ms.
 3. The same step on the server alone, in this process (``Document.apply`` + ``scene`` +
-   ``json.dumps``), wall and CPU time, as the reference the page's figure is compared with.
+   the reply's JSON encoding), wall and CPU time, the reference for the page's figure.
 """
 
 from __future__ import annotations
@@ -97,6 +97,7 @@ def _cpu_seconds(pid: int) -> float:
 def server_step(n: int) -> dict[str, float]:
     from gnurbs.lab.document import Document
     from gnurbs.lab.scene import scene
+    from gnurbs.lab.server import _dumps
 
     doc = Document(geometry=gnurbs20())
     p0 = np.asarray(doc.geometry.control_points)[7]
@@ -105,7 +106,7 @@ def server_step(n: int) -> dict[str, float]:
         t0, c0 = time.perf_counter(), time.process_time()
         point = [float(p0[0] + 0.3 * np.sin(i / 15)), float(p0[1] + 0.2 * np.cos(i / 11))]
         doc.apply("move_point", {"index": 7, "point": point, "drag": "bench"})
-        json.dumps(scene(doc.geometry))
+        _dumps({"type": "reply", "scene": scene(doc.geometry)})
         wall.append((time.perf_counter() - t0) * 1e3)
         cpu.append((time.process_time() - c0) * 1e3)
     return {

@@ -127,26 +127,41 @@ function refitViews(s: CurveScene): void {
 
 function drawCurve(s: CurveScene): void {
   const v = state.viewport!;
-  main.setAttribute("viewBox", `0 0 ${v.width} ${v.height}`);
-  main.innerHTML = renderMain(s, v, { overlays: state.overlays, selected: state.selected, pending: state.pending });
+  setAttr(main, "viewBox", `0 0 ${v.width} ${v.height}`);
+  setHTML(main, renderMain(s, v, { overlays: state.overlays, selected: state.selected, pending: state.pending }));
   drawPanels(s);
 }
 
 function drawPanels(s: CurveScene): void {
   const [rw, rh] = size(ruler);
-  ruler.setAttribute("viewBox", `0 0 ${rw} ${rh}`);
-  ruler.innerHTML = renderRuler(s, { width: rw, height: rh, left: 20, right: rw - 20 }, state.overlays.deboor ? state.deboorT : null);
+  setAttr(ruler, "viewBox", `0 0 ${rw} ${rh}`);
+  setHTML(ruler, renderRuler(s, { width: rw, height: rh, left: 20, right: rw - 20 }, state.overlays.deboor ? state.deboorT : null));
   const [bw] = size(basis);
   const rowH = 110;
   const bh = rowH * s.basis.columns.length;
-  basis.setAttribute("viewBox", `0 0 ${bw} ${bh}`);
-  basis.style.height = `${bh}px`;
-  basis.innerHTML = renderBasis(s, bw, rowH, state.selected);
+  setAttr(basis, "viewBox", `0 0 ${bw} ${bh}`);
+  if (basis.style.height !== `${bh}px`) basis.style.height = `${bh}px`;
+  setHTML(basis, renderBasis(s, bw, rowH, state.selected));
   const [hw, hh] = size(hodograph);
   const [lo, hi] = bounds([s.hodograph, [[0, 0]]]);
   state.hodo = fit(lo, hi, hw, hh, 12);
-  hodograph.setAttribute("viewBox", `0 0 ${hw} ${hh}`);
-  hodograph.innerHTML = renderHodograph(s, state.hodo);
+  setAttr(hodograph, "viewBox", `0 0 ${hw} ${hh}`);
+  setHTML(hodograph, renderHodograph(s, state.hodo));
+}
+
+// A panel's markup is rebuilt from every scene, but handed to the DOM only when it changed: while
+// a control point is dragged the basis functions and the knot ruler stay the same, and re-parsing
+// their ~60 KB of SVG (and laying it out again) was most of the page's time per drag step.
+const shown = new WeakMap<Element, string>();
+
+function setHTML(el: Element, html: string): void {
+  if (shown.get(el) === html) return;
+  shown.set(el, html);
+  el.innerHTML = html;
+}
+
+function setAttr(el: Element, name: string, value: string): void {
+  if (el.getAttribute(name) !== value) el.setAttribute(name, value);
 }
 
 async function ensure3d(): Promise<View3D> {

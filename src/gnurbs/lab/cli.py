@@ -144,6 +144,9 @@ def run(args: argparse.Namespace) -> int:
         lifespan="off",
         ws="websockets-sansio",
         ws_max_size=16 * 1024 * 1024,
+        # loopback: compressing each ~70 KB scene cost more than sending it (measured 43 vs 28 ms
+        # per round trip, benchmarks/bench_lab.py)
+        ws_per_message_deflate=False,
         timeout_graceful_shutdown=2,
     )
     server = _server_class()(config)
