@@ -381,18 +381,49 @@ class Curve:
         at most 2**12 pieces per span). For the error estimate and a
         verdict, use :func:`gnurbs.energy.measure` with ``energy.arc_length``.
 
+        The length is that of the path traced while the parameter runs from
+        ``a`` to ``b``, so ``arc_length(a, b) == arc_length(b, a) >= 0``. On an
+        open curve ``a`` and ``b`` must lie in the domain. On a periodic curve
+        (:attr:`is_periodic`, period ``T``) they may be any real numbers: the
+        curve is followed around its period, so a parameter interval holding
+        ``k`` whole periods plus a remainder ``r`` has length
+        ``k L + L(a', a' + r)`` (``L`` the length of one period, ``a'`` the
+        smaller of ``a, b`` wrapped into the domain, the piece past the domain
+        end continued from its start).
+
         Examples
         --------
         >>> import gnurbs
         >>> round(gnurbs.circle([0, 0], 1.0).arc_length() / 3.141592653589793, 13)
         2.0
+        >>> c = gnurbs.periodic_curve(2, [[1, 0], [0, 1], [-1, 0], [0, -1]])
+        >>> t0, t1 = c.domain
+        >>> one = c.arc_length()
+        >>> round(c.arc_length(t1 + 0.25 * (t1 - t0), t0 - 2 * (t1 - t0)) / one, 10)
+        3.25
         """
         d0, d1 = self.domain
         a = d0 if a is None else float(a)
         b = d1 if b is None else float(b)
-        check_parameters(np.array([a, b]), self.domain, name="(a, b)")
         if b < a:
             a, b = b, a
+        if not self.is_periodic:
+            check_parameters(np.array([a, b]), self.domain, name="(a, b)")
+            return self._span_length(a, b, n_gauss, rtol)
+        check_parameters(np.array([a, b]), (-np.inf, np.inf), name="(a, b)")
+        period = d1 - d0
+        turns = np.floor((b - a) / period)
+        rest = (b - a) - turns * period
+        start = float(wrap_parameters(np.array([a]), self.domain)[0])
+        end = start + rest
+        length = turns * self._span_length(d0, d1, n_gauss, rtol) if turns else 0.0
+        if end <= d1:
+            return float(length + self._span_length(start, end, n_gauss, rtol))
+        head = self._span_length(start, d1, n_gauss, rtol)
+        return float(length + head + self._span_length(d0, min(d0 + end - d1, d1), n_gauss, rtol))
+
+    def _span_length(self, a: float, b: float, n_gauss: int, rtol: float) -> float:
+        """Length over ``[a, b]`` inside the domain, ``a <= b`` (see :meth:`arc_length`)."""
         brk = np.unique(np.concatenate([[a, b], np.asarray(self.knots, dtype=np.float64)]))
         brk = brk[(brk >= a) & (brk <= b)]
         if brk.size < 2:

@@ -63,7 +63,12 @@ def parameter_at_length(
     ----------
     curve : Curve
     s : array_like, shape (m,) or scalar
-        Lengths in ``[0, L]`` (``L`` the total length).
+        Lengths in ``[0, L]`` (``L`` the length of the domain). On a periodic
+        curve any real ``s``: ``s = k L + r`` with ``0 <= r < L`` and integer
+        ``k`` gives ``u(r) + k T`` (``T`` the period), the parameter reached
+        after ``k`` more (or, for ``k < 0``, fewer) turns; negative lengths run
+        backwards from the domain start. The result may then lie outside the
+        domain; the periodic curve evaluates there.
     n_sub, n_gauss : int
         Pieces per knot span and Gauss nodes per piece of the length table.
     max_iter : int
@@ -84,6 +89,10 @@ def parameter_at_length(
     flat = sv.reshape(-1)
     tu, tl = length_table(curve, n_sub=n_sub, n_gauss=n_gauss)
     total = float(tl[-1])
+    turns = np.zeros_like(flat)
+    if curve.is_periodic and np.all(np.isfinite(flat)) and total > 0:
+        turns = np.floor(flat / total)
+        flat = np.clip(flat - turns * total, 0.0, total)
     bad = ~np.isfinite(flat) | (flat < 0) | (flat > total * (1 + 1e-12))
     if np.any(bad):
         raise ParameterError(
@@ -105,7 +114,8 @@ def parameter_at_length(
             u = nxt
             break
         u = nxt
-    return u.reshape(sv.shape)
+    d0, d1 = curve.domain
+    return (u + turns * (d1 - d0)).reshape(sv.shape)
 
 
 def equally_spaced(curve: Curve, n: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
