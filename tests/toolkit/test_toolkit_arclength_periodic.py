@@ -31,7 +31,10 @@ def _quad_length(c: gnurbs.Curve, a: float, b: float) -> float:
     def speed(t: float) -> float:
         return float(np.linalg.norm(c.derivatives([t], 1)[1, 0]))
 
-    return sum(quad(speed, x0, x1, epsabs=0, epsrel=1e-13)[0] for x0, x1 in zip(brk, brk[1:]))
+    return sum(
+        quad(speed, x0, x1, epsabs=0, epsrel=1e-13)[0]
+        for x0, x1 in zip(brk[:-1], brk[1:], strict=True)
+    )
 
 
 def test_periodic_arc_length_wraps_and_counts_turns(closed: gnurbs.Curve) -> None:
@@ -49,7 +52,9 @@ def test_periodic_arc_length_wraps_and_counts_turns(closed: gnurbs.Curve) -> Non
         assert closed.arc_length(a, b) == pytest.approx(ref, rel=1e-11)
         assert closed.arc_length(b, a) == closed.arc_length(a, b)
     whole = closed.arc_length()
-    assert closed.arc_length(d0 + 0.1 * period, d0 + 3.1 * period) == pytest.approx(3 * whole, 1e-12)
+    assert closed.arc_length(d0 + 0.1 * period, d0 + 3.1 * period) == pytest.approx(
+        3 * whole, 1e-12
+    )
 
 
 def test_open_curve_keeps_domain_check() -> None:
@@ -63,6 +68,6 @@ def test_parameter_at_length_beyond_one_period(closed: gnurbs.Curve) -> None:
     whole = closed.arc_length()
     s = np.array([-1.3, 0.4, 2.5, 7.25]) * whole
     u = parameter_at_length(closed, s)
-    for si, ui in zip(s, u):  # the signed length from d0 to u equals s
+    for si, ui in zip(s, u, strict=True):  # the signed length from d0 to u equals s
         ref = _quad_length(closed, d0, float(ui))
         assert np.sign(ui - d0) * ref == pytest.approx(si, rel=1e-10)

@@ -291,6 +291,10 @@ def split_spans(
     return np.sort(np.concatenate([knots, new]))
 
 
+#: a trial whose first distance exceeds this multiple of the tolerance is not corrected
+HOPELESS = 4.0
+
+
 def _fit_corrected(
     q: NDArray[np.float64],
     t0: NDArray[np.float64],
@@ -298,20 +302,72 @@ def _fit_corrected(
     knots: NDArray[np.float64],
     opts: dict[str, Any],
 ) -> tuple[Curve, NDArray[np.float64], float]:
-    """Least squares, then ``corrections`` x (Hoschek correction + refit); the largest residual."""
-    t = t0
-    per, fe, sw = bool(opts["periodic"]), bool(opts["fix_ends"]), opts["sw"]
-    keep = not per
-    curve = _fit_fixed(q, t, p, knots, fix_ends=fe, sw=sw, weights=None, periodic=per)
+    """Least squares, feet of the perpendiculars, refits (Hoschek); the largest distance.
+
+    Each round fits the control points at the current parameters and moves
+    every parameter to the foot of its perpendicular on that fit (a local
+    safeguarded Newton descent), so the error of a round is the distance of
+    each sample from the curve returned. Rounds stop at the tolerance, when a
+    round does not lower the error by 1 %, after ``corrections`` refits, or at
+    once when the first error is beyond ``HOPELESS`` times the tolerance.
+    """
+    solve, feet = _round_functions(q, p, knots, opts)
+    curve = solve(t0)
+    if not opts["corrections"]:  # parameter-space residuals at the given parameters
+        return curve, t0, _largest(np.linalg.norm(curve.evaluate(t0) - q, axis=1), opts)
+    t, err = feet(curve, t0)
     for _ in range(opts["corrections"]):
-        t = correct_parameters(curve, q, t, keep_ends=keep)
-        curve = _fit_fixed(q, t, p, knots, fix_ends=fe, sw=sw, weights=None, periodic=per)
-    if opts["corrections"]:  # feet of the perpendiculars on the final curve: true distances
-        t = correct_parameters(curve, q, t, keep_ends=keep, iterations=8)
-    err = np.linalg.norm(curve.evaluate(t) - q, axis=1)
-    if opts["sw"] is not None:
-        err = np.where(opts["sw"] > 0, err, 0.0)
-    return curve, t, float(err.max())
+        if err <= opts["tol"] or err > HOPELESS * opts["tol"]:
+            break
+        c2 = solve(t)
+        t2, e2 = feet(c2, t)
+        if e2 >= err:
+            break
+        improved = e2 < 0.99 * err
+        curve, t, err = c2, t2, e2
+        if not improved:
+            break
+    return curve, t, err
+
+
+def _largest(d: NDArray[np.float64], opts: dict[str, Any]) -> float:
+    sw = opts["sw"]
+    return float((d if sw is None else np.where(sw > 0, d, 0.0)).max())
+
+
+def _round_functions(
+    q: NDArray[np.float64], p: int, knots: NDArray[np.float64], opts: dict[str, Any]
+) -> tuple[Any, Any]:
+    """``solve(t) -> Curve`` and ``feet(curve, t) -> (t, largest distance)`` of one fit."""
+    from .kernels import banded_least_squares, curve_feet
+
+    per, fe, sw = bool(opts["periodic"]), bool(opts["fix_ends"]), opts["sw"]
+    rational = opts.get("rational")
+
+    def general(t: NDArray[np.float64]) -> Curve:
+        if rational is not None:
+            return rational(q, t, p, knots)
+        return _fit_fixed(q, t, p, knots, fix_ends=fe, sw=sw, weights=None, periodic=per)
+
+    if not opts["fast"] or rational is not None:
+
+        def feet(curve: Curve, t: NDArray[np.float64]) -> tuple[Any, float]:
+            t = correct_parameters(curve, q, t, keep_ends=not per, iterations=16)
+            return t, _largest(np.linalg.norm(curve.evaluate(t) - q, axis=1), opts)
+
+        return general, feet
+
+    w = None if sw is None else sw * sw
+
+    def solve(t: NDArray[np.float64]) -> Curve:
+        cp = banded_least_squares(knots, p, t, q, fix_ends=fe, w=w)
+        return general(t) if cp is None else Curve(p, knots, cp)
+
+    def fast_feet(curve: Curve, t: NDArray[np.float64]) -> tuple[Any, float]:
+        t, d = curve_feet(knots, p, np.asarray(curve.control_points), q, t, iterations=16)
+        return t, _largest(d, opts)
+
+    return solve, fast_feet
 
 
 def _knots_for(
@@ -461,6 +517,8 @@ def fit_curve(
         "sw": _row_scale(point_weights, m),
         "corrections": int(correction_iterations),
         "periodic": bool(periodic),
+        "fast": not periodic,
+        "tol": float(tolerance),
     }
     if periodic:
         tc = resolve_parameters(q, parameters, closed=True)
