@@ -206,15 +206,7 @@ def least_squares_curve(
     if periodic:
         if weights is not None:
             raise ParameterError("weights cannot be combined with periodic=True")
-        q = q[:-1] if np.array_equal(q[0], q[-1]) else q
-        tc = resolve_parameters(q, parameters, closed=True)
-        k = (
-            approximation_knots(tc, p, n_ctrl, periodic=True)  # type: ignore[arg-type]
-            if knots is None
-            else validate_knots(knots, p)
-        )
-        sw = _row_scale(point_weights, q.shape[0])
-        return _fit_fixed(q, tc[:-1], p, k, fix_ends=False, sw=sw, weights=None, periodic=True)
+        return _periodic_least_squares(q, p, n_ctrl, knots, parameters, point_weights)
     m = q.shape[0]
     t = resolve_parameters(q, parameters)
     k = approximation_knots(t, p, n_ctrl) if knots is None else validate_knots(knots, p)  # type: ignore[arg-type]
@@ -229,6 +221,26 @@ def least_squares_curve(
                 f"weights must be positive, shape ({n},) or ({n}, {q.shape[1]}): got {w.shape}"
             )
     return _fit_fixed(q, t, p, k, fix_ends=fix_ends, sw=_row_scale(point_weights, m), weights=w)
+
+
+def _periodic_least_squares(
+    q: NDArray[np.float64],
+    p: int,
+    n_ctrl: int | None,
+    knots: ArrayLike | None,
+    parameters: Any,
+    point_weights: ArrayLike | None,
+) -> Curve:
+    """The ``periodic=True`` branch of :func:`least_squares_curve`."""
+    q = q[:-1] if np.array_equal(q[0], q[-1]) else q
+    tc = resolve_parameters(q, parameters, closed=True)
+    k = (
+        approximation_knots(tc, p, n_ctrl, periodic=True)  # type: ignore[arg-type]
+        if knots is None
+        else validate_knots(knots, p)
+    )
+    sw = _row_scale(point_weights, q.shape[0])
+    return _fit_fixed(q, tc[:-1], p, k, fix_ends=False, sw=sw, weights=None, periodic=True)
 
 
 def correct_parameters(
@@ -330,6 +342,32 @@ def _fit_corrected(
     return curve, t, err
 
 
+def _gnurbs_solver(opts: dict[str, Any]) -> Any:
+    """``solve(q, t, p, knots) -> Curve``: a GNURBS by Ma's method, one coordinate at a time.
+
+    Each coordinate of a GNURBS is its own rational function
+    ``x_j(t) = N(t) . (w_j P_j) / N(t) . w_j`` (decoupled weights), so the
+    linearized fit of every coordinate is the two-step method of
+    :func:`gnurbs.fit.ma_solve` (Ma & Kruth; Taheri et al. eq. 38-49) on the
+    B-spline collocation matrix at the current parameters, end points
+    interpolated as its fixed values.
+    """
+    from ..fit import ma_solve
+
+    fe, sw = bool(opts["fix_ends"]), opts["sw"]
+
+    def solve(q: Any, t: Any, p: int, knots: Any) -> Curve:
+        a = design_matrix(knots, p, t)
+        n = knots.size - p - 1
+        cp, w = np.empty((n, q.shape[1])), np.empty((n, q.shape[1]))
+        for j in range(q.shape[1]):  # coordinates, each with its own weights
+            fixed = {0: float(q[0, j]), n - 1: float(q[-1, j])} if fe else None
+            cp[:, j], w[:, j], _ = ma_solve(a, q[:, j], fixed, row_scale=sw)
+        return Curve(p, knots, cp, w)
+
+    return solve
+
+
 def _largest(d: NDArray[np.float64], opts: dict[str, Any]) -> float:
     sw = opts["sw"]
     return float((d if sw is None else np.where(sw > 0, d, 0.0)).max())
@@ -342,7 +380,7 @@ def _round_functions(
     from .kernels import banded_least_squares, curve_feet
 
     per, fe, sw = bool(opts["periodic"]), bool(opts["fix_ends"]), opts["sw"]
-    rational = opts.get("rational")
+    rational = _gnurbs_solver(opts) if opts.get("kind") == "gnurbs" else None
 
     def general(t: NDArray[np.float64]) -> Curve:
         if rational is not None:
@@ -454,13 +492,17 @@ def fit_curve(
     knot_placement: Literal["count", "insert"] = "count",
     max_rounds: int = 64,
     periodic: bool = False,
+    kind: Literal["bspline", "gnurbs"] = "bspline",
 ) -> ApproximationResult:
-    """Least-squares curve within ``tolerance`` of every point (Piegl & Tiller Sec. 9.4.1).
+    """Least-squares curve within ``tolerance`` of every point (Piegl & Tiller Sec. 9.4.1, A9.7).
 
-    Every trial fit is a least-squares solve followed by
-    ``correction_iterations`` passes of Hoschek parameter correction and refit,
-    and is accepted when every residual ``|Q_k - C(t_k)|`` at the corrected
-    parameters is at most ``tolerance``.
+    Every trial (a knot vector) fits the points, moves each parameter to the
+    foot of its perpendicular on the fit and refits, up to
+    ``correction_iterations`` times (Hoschek 1988, parameter correction); it
+    is accepted when every point's distance from the curve is within
+    ``tolerance``. B-spline trials solve banded normal equations
+    (:func:`gnurbs.toolkit.kernels.banded_least_squares`); GNURBS trials fit
+    every coordinate by Ma's method (:func:`gnurbs.fit.ma_solve`).
 
     Parameters
     ----------
@@ -474,34 +516,65 @@ def fit_curve(
     point_weights : array_like, shape (m,), optional
         Points of weight 0 are ignored by the fit and the tolerance.
     correction_iterations : int
-        0: none (the residual is then a parameter-space residual).
+        Refits after a correction; 0: none (the error is then the residual at
+        the given parameters).
     knot_placement : {"count", "insert"}
-        ``"count"``: the smallest number of control points with knots by
-        eq. 9.68 (grown by the error's ``1 / (degree + 1)`` power law, then
-        bisected); ``"insert"``: start from one Bezier span and add a knot in
-        every span with a point beyond the tolerance, at the median of its
-        parameters (local refinement, for localized features).
-        When the control points would outnumber the points, the points are
-        interpolated (error 0).
+        ``"count"``: the fewest control points with knots by eq. 9.68 (grown
+        by the error's ``1 / (degree + 1)`` power law, then bisected);
+        ``"insert"``: from one Bezier span, a knot added in every span with a
+        point beyond the tolerance, at its median parameter (local features).
+        Past ``m`` control points, the points are interpolated (error 0).
     max_rounds : int
         Insertion rounds before giving up (``"insert"``).
     periodic : bool
-        A closed ``C^(degree-1)`` curve (``"count"`` placement, periodic eq.
-        9.68 knots; parameters of the closed sequence, ``m + 1`` when given).
+        A closed ``C^(degree-1)`` curve (``"count"``, periodic eq. 9.68 knots,
+        ``m + 1`` closed parameters when given).
+    kind : {"bspline", "gnurbs"}
+        ``"gnurbs"``: rational, one weight vector per coordinate (shape
+        ``(n_ctrl, dim)``), fitted with the control points; it represents
+        conics exactly, so arcs need far fewer control points.
 
     Returns
     -------
     ApproximationResult
-        ``max_error <= tolerance``, an upper bound of each point's distance
-        from the curve.
+        ``max_error <= tolerance``: the largest distance of a point from the
+        curve, at the foot of its perpendicular (local Newton descent).
 
     Examples
     --------
-    >>> t = np.linspace(0, np.pi, 200)
-    >>> res = fit_curve(np.c_[np.cos(t), np.sin(t)], 3, tolerance=1e-4)
-    >>> res.max_error <= 1e-4, res.geometry.n_ctrl
-    (True, 10)
+    >>> t = np.linspace(0, np.pi / 2, 200)
+    >>> arc = np.c_[np.cos(t), np.sin(t)]
+    >>> res = fit_curve(arc, 3, tolerance=1e-5)
+    >>> res.max_error <= 1e-5, res.geometry.n_ctrl
+    (True, 9)
+    >>> fit_curve(arc, 3, tolerance=1e-5, kind="gnurbs").geometry.n_ctrl
+    4
     """
+    if periodic and knot_placement != "count":
+        raise ParameterError("periodic fits use knot_placement='count'")
+    q, p, t0, opts = _tolerance_options(
+        points, degree, tolerance, parameters, fix_ends, point_weights, correction_iterations,
+        periodic, kind,
+    )  # fmt: skip
+    if knot_placement == "count":
+        return _by_count(q, t0, p, float(tolerance), opts)
+    if knot_placement == "insert":
+        return _by_insertion(q, t0, p, float(tolerance), opts, max_rounds)
+    raise ParameterError(f"knot_placement must be 'count' or 'insert': got {knot_placement!r}")
+
+
+def _tolerance_options(
+    points: ArrayLike,
+    degree: int,
+    tolerance: Any,
+    parameters: Any,
+    fix_ends: bool,
+    point_weights: ArrayLike | None,
+    corrections: int,
+    periodic: bool,
+    kind: str,
+) -> tuple[NDArray[np.float64], int, NDArray[np.float64], dict[str, Any]]:
+    """Checked points (a periodic fit's closing duplicate dropped), degree, parameters, options."""
     q = as_points(points)
     m = q.shape[0]
     p = validate_degree(degree)
@@ -509,29 +582,27 @@ def fit_curve(
         raise DegreeError(f"degree must be at most the number of points - 1 = {m - 1}: got {p}")
     if not (isinstance(tolerance, int | float) and np.isfinite(tolerance) and tolerance > 0):
         raise ParameterError(f"tolerance must be a positive finite number: got {tolerance!r}")
+    if kind not in ("bspline", "gnurbs"):
+        raise ParameterError(f"kind must be 'bspline' or 'gnurbs': got {kind!r}")
+    if kind == "gnurbs" and periodic:
+        raise ParameterError("kind='gnurbs' cannot be combined with periodic=True")
     if periodic and np.array_equal(q[0], q[-1]):
         q = q[:-1]
         m -= 1
     opts = {
         "fix_ends": fix_ends and not periodic,
         "sw": _row_scale(point_weights, m),
-        "corrections": int(correction_iterations),
+        "corrections": int(corrections),
         "periodic": bool(periodic),
-        "fast": not periodic,
+        "fast": not periodic and kind == "bspline",
         "tol": float(tolerance),
+        "kind": kind,
     }
-    if periodic:
-        tc = resolve_parameters(q, parameters, closed=True)
-        t0, opts["period_end"] = tc[:-1], float(tc[-1])
-        if knot_placement != "count":
-            raise ParameterError("periodic fits use knot_placement='count'")
-    else:
-        t0 = resolve_parameters(q, parameters)
-    if knot_placement == "count":
-        return _by_count(q, t0, p, float(tolerance), opts)
-    if knot_placement == "insert":
-        return _by_insertion(q, t0, p, float(tolerance), opts, max_rounds)
-    raise ParameterError(f"knot_placement must be 'count' or 'insert': got {knot_placement!r}")
+    if not periodic:
+        return q, p, resolve_parameters(q, parameters), opts
+    tc = resolve_parameters(q, parameters, closed=True)
+    opts["period_end"] = float(tc[-1])
+    return q, p, tc[:-1], opts
 
 
 def approximate(
