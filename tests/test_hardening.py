@@ -165,6 +165,84 @@ def test_curvature_where_the_speed_vanishes_is_an_error():
         line.curvature([0.5])
 
 
+# ------------------------------------- item 5: derivatives and curvature of extreme valid input
+NEAR = [0, 0, 0, 0, 0.5, 0.5 + 2**-52, 0.5 + 2**-51, 1, 1, 1, 1]  # near-duplicate knots
+P7 = np.random.default_rng(5).standard_normal((7, 2))
+AT = np.array([0.5 + 2**-52, 0.25])
+
+
+def test_huge_coordinates_over_near_duplicate_knots_give_exact_derivatives_or_an_error():
+    small, big = Curve(3, NEAR, P7), Curve(3, NEAR, np.ldexp(P7, 960))
+    d = big.derivatives(AT, 2)  # |d2| ~ 2**(960 + 56): finite
+    np.testing.assert_array_equal(d, np.ldexp(small.derivatives(AT, 2), 960))  # linear in P
+    with pytest.raises(
+        gnurbs.OperationError, match=r"d\^3/du\^3 at u=0\.5000000000000002 is outside"
+    ):
+        big.derivatives(AT, 3)  # |d3| ~ 2**(960 + 108): beyond float64 (was inf)
+
+
+def test_huge_weights_over_near_duplicate_knots_leave_the_derivatives_unchanged():
+    w = np.random.default_rng(6).uniform(1, 2, 7)
+    ref = Curve(3, NEAR, P7, w).derivatives(AT, 3)
+    for e in (1000, -1000):  # a common factor of the weights leaves a NURBS unchanged
+        np.testing.assert_array_equal(Curve(3, NEAR, P7, np.ldexp(w, e)).derivatives(AT, 3), ref)
+    g = np.c_[np.ldexp(w, 1000), w]  # GNURBS: one column scaled
+    np.testing.assert_array_equal(Curve(3, NEAR, P7, g).derivatives(AT, 3), ref)
+
+
+@pytest.mark.parametrize("r", [1e-150, 1e150, 2.0**-1000, 2.0**1000])
+def test_circle_and_sphere_curvature_at_extreme_radii(r):
+    """Closed forms: kappa = 1/r, K = 1/r^2, H = -1/r (was NaN: |C'|^2 under/overflowed)."""
+    u = np.array([0.1, 0.3, 0.8])
+    np.testing.assert_allclose(gnurbs.circle([0, 0], r).curvature(u), 1 / r, rtol=1e-14)
+    s = gnurbs.sphere([0, 0, 0], r)
+    v = np.array([0.2, 0.45, 0.7])
+    with np.errstate(over="ignore", divide="ignore"):  # 1/r^2 of 2**-1000 overflows: the point
+        k_exact = 1 / np.float64(r) ** 2
+    if np.isfinite(k_exact):
+        np.testing.assert_allclose(s.gaussian_curvature(u, v), k_exact, rtol=1e-13)
+    else:
+        with pytest.raises(gnurbs.OperationError, match="Gaussian curvature is outside"):
+            s.gaussian_curvature(u, v)
+    np.testing.assert_allclose(s.mean_curvature(u, v), -1 / r, rtol=1e-13)
+    # k1,2 = H +- sqrt(H^2 - K): H^2 - K = 0 on a sphere, so sqrt(rounding) ~ 1e-8 |H| at any r
+    np.testing.assert_allclose(s.principal_curvatures(u, v), -1 / r, rtol=1e-7)
+    n = s.normal(u, v)
+    np.testing.assert_allclose(n, s.evaluate(u, v) / r, atol=1e-14)  # outward (H < 0)
+
+
+@pytest.mark.parametrize("e", [-1000, 1000])
+def test_curvature_and_frames_do_not_depend_on_the_parameter_scale(e):
+    """A knot vector times 2**e is the same curve: equal curvature, torsion, frames."""
+    rng = np.random.default_rng(7)
+    kn = np.array([0, 0, 0, 0, 0.4, 1, 1, 1, 1.0])
+    pts, w = rng.standard_normal((5, 3)), rng.uniform(1, 2, 5)
+    u = np.array([0.3, 0.7])
+    ref, c = Curve(3, kn, pts, w), Curve(3, np.ldexp(kn, e), pts, w)
+    for name in ("curvature", "torsion", "tangent", "normal", "binormal"):
+        got, want = getattr(c, name)(np.ldexp(u, e)), getattr(ref, name)(u)
+        np.testing.assert_allclose(got, want, rtol=1e-13, atol=1e-15, err_msg=name)
+    d, d_ref = c.derivatives(np.ldexp(u, e), 1), ref.derivatives(u, 1)
+    np.testing.assert_array_equal(d, np.ldexp(d_ref, [[[0]], [[-e]]]))  # dC/du scales by 2**-e
+    if e < 0:  # d2 = 2**2000 d2_ref exists only beyond float64: an error, not inf
+        with pytest.raises(gnurbs.OperationError, match="d\\^2/du\\^2 at u=.* is outside"):
+            c.derivatives(np.ldexp(u, e), 2)
+
+
+def test_surface_derivative_overflow_names_u_and_v():
+    g = 2.0**-52
+    s = Surface(
+        (2, 2),
+        ([0, 0, 0, 0.5, 0.5 + g, 1, 1, 1], [0, 0, 0, 1, 1, 1]),
+        np.ldexp(np.random.default_rng(8).standard_normal((5, 3, 3)), 1000),
+    )
+    assert np.isfinite(s.derivatives([0.5 + g / 2], [0.5], 1)).all()
+    with pytest.raises(gnurbs.OperationError, match=r"d\^2/du\^2 at u=0\.5000000000000001, v=0\.5"):
+        s.derivatives([0.5 + g / 2], [0.5], 2)
+    with pytest.raises(gnurbs.OperationError, match=r"at u=0\.5000000000000001, v=0\.25"):
+        s.derivatives_grid([0.5 + g / 2], [0.25], 2)
+
+
 # ---------------------------------------------------------------- item 9: commands that lose work
 def test_convert_refuses_to_overwrite_its_input(tmp_path, capsys):
     g = Curve(1, [0, 0, 1, 1], [[0.0, 1.0], [2.0, 3.0]], [[1.0, 2.0], [3.0, 0.5]])

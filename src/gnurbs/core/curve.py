@@ -41,6 +41,7 @@ from .geometry import keep_seams as _keep_seams
 from .geometry import owned as _owned
 from .geometry import seams_of as _seams_of
 from .homogeneous import from_homogeneous, rational_derivatives, to_homogeneous
+from .kernels.scaled import unit, unscale
 from .knots import validate_degree, validate_knots, wrap_parameters
 from .validation import as_control_points, as_weights, frozen, is_traced
 
@@ -308,40 +309,64 @@ class Curve:
     __call__ = evaluate
 
     # -- differential geometry --
-    def tangent(self, u: ArrayLike) -> Any:
-        """Unit tangent, shape ``(m, dim)``."""
-        d = self.derivatives(u, 1)
-        xp = jnp if is_traced(d) else np
-        return d[1] / xp.linalg.norm(d[1], axis=-1, keepdims=True)
+    def _geometry_derivatives(self, u: ArrayLike, n: int) -> tuple[Any, Any, int]:
+        """Derivatives for curvature and frames: host exactly rescaled (kernels.scaled), ``e_h``.
 
-    def curvature(self, u: ArrayLike) -> Any:
-        """Curvature ``|C' x C''| / |C'|^3`` in any dimension, shape ``(m,)``.
-
-        Uses ``|C' x C''|^2 = |C'|^2 |C''|^2 - (C' . C'')^2`` so it holds in any
-        dimension.
+        On the host the curve is ``2**e_h`` times the rescaled curve whose
+        derivatives (in a rescaled parameter) are returned; curvatures are
+        ``kappa(d) * 2**-e_h``, directions are those of ``d``. Traced: the
+        plain derivatives and ``e_h = 0``.
         """
-        d = self.derivatives(u, 2)
-        xp = jnp if is_traced(d) else np
-        d1, d2 = d[1], d[2]
-        a = xp.sum(d1 * d1, axis=-1)
-        b = xp.sum(d2 * d2, axis=-1)
-        c = xp.sum(d1 * d2, axis=-1)
-        cross2 = xp.maximum(a * b - c * c, 0.0)
-        if xp is np and np.any(a == 0):
-            i = int(np.flatnonzero(np.reshape(a == 0, -1))[0])
+        if is_traced(u, self.knots, self.control_points, self.weights):
+            return self.derivatives(u, n), jnp, 0
+        x, _ = self._params(u)
+        d, e_h = _kernels.curve_derivatives_normalized(
+            self.knots, self.degree, self.homogeneous, x, n, self.dim, self.n_weight_columns
+        )
+        return d, np, e_h
+
+    def _speed_check(self, u: ArrayLike, speed: Any, xp: Any) -> None:
+        if xp is np and np.any(speed == 0):
+            i = int(np.flatnonzero(np.reshape(speed == 0, -1))[0])
             raise ParameterError(
                 f"curvature is undefined where the curve's speed vanishes: at u[{i}]="
                 f"{float(np.reshape(np.asarray(u, dtype=np.float64), -1)[i])}"
             )
-        return xp.sqrt(cross2) / a**1.5
+
+    def tangent(self, u: ArrayLike) -> Any:
+        """Unit tangent, shape ``(m, dim)``."""
+        d, xp, _ = self._geometry_derivatives(u, 1)
+        return unit(d[1], xp)[0]
+
+    def curvature(self, u: ArrayLike) -> Any:
+        """Curvature ``|C' x C''| / |C'|^3`` in any dimension, shape ``(m,)``.
+
+        Computed as ``|C''_perp| / |C'|^2`` with ``C''_perp`` the part of ``C''``
+        normal to ``C'``, from exactly rescaled derivatives on the host (huge or
+        tiny coordinates and parameters neither overflow nor underflow).
+
+        Raises
+        ------
+        ParameterError
+            Where the speed ``|C'|`` vanishes (host).
+        OperationError
+            Where ``C''`` is outside the float64 range even rescaled (host).
+        """
+        d, xp, e_h = self._geometry_derivatives(u, 2)
+        t, speed = unit(d[1], xp)
+        self._speed_check(u, speed, xp)
+        s = xp.where(speed > 0, speed, 1.0)[..., None]
+        a2 = d[2] / s
+        perp = unit(a2 - xp.sum(a2 * t, axis=-1, keepdims=True) * t, xp)[1]
+        kappa = perp / s[..., 0]
+        return unscale(kappa, -e_h, "curvature") if xp is np else kappa
 
     def normal(self, u: ArrayLike) -> Any:
         """Unit principal normal (Frenet frame), shape ``(m, dim)``, ``dim >= 2``."""
-        d = self.derivatives(u, 2)
-        xp = jnp if is_traced(d) else np
-        t = d[1] / xp.linalg.norm(d[1], axis=-1, keepdims=True)
-        n = d[2] - xp.sum(d[2] * t, axis=-1, keepdims=True) * t
-        return n / xp.linalg.norm(n, axis=-1, keepdims=True)
+        d, xp, _ = self._geometry_derivatives(u, 2)
+        t = unit(d[1], xp)[0]
+        a2 = unit(d[2], xp)[0]
+        return unit(a2 - xp.sum(a2 * t, axis=-1, keepdims=True) * t, xp)[0]
 
     def binormal(self, u: ArrayLike) -> Any:
         """Unit binormal ``T x N`` of a 3-D curve, shape ``(m, 3)``."""
@@ -349,21 +374,26 @@ class Curve:
 
         if self.dim != 3:
             raise OperationError(f"binormal needs a 3-D curve: dim={self.dim}")
-        d = self.derivatives(u, 2)
-        xp = jnp if is_traced(d) else np
-        b = xp.cross(d[1], d[2])
-        return b / xp.linalg.norm(b, axis=-1, keepdims=True)
+        d, xp, _ = self._geometry_derivatives(u, 2)
+        return unit(xp.cross(unit(d[1], xp)[0], unit(d[2], xp)[0]), xp)[0]
 
     def torsion(self, u: ArrayLike) -> Any:
-        """Torsion ``(C' x C'') . C''' / |C' x C''|^2`` of a 3-D curve, shape ``(m,)``."""
+        """Torsion ``(C' x C'') . C''' / |C' x C''|^2`` of a 3-D curve, shape ``(m,)``.
+
+        From exactly rescaled derivatives on the host, as :meth:`curvature`:
+        with ``t = C'/|C'|``, ``b = C''/|C'|``, ``c = C'''/|C'|`` it is
+        ``(t x b) . c / |t x b|^2 / |C'|`` (no product of large values).
+        """
         from .._errors import OperationError
 
         if self.dim != 3:
             raise OperationError(f"torsion needs a 3-D curve: dim={self.dim}")
-        d = self.derivatives(u, 3)
-        xp = jnp if is_traced(d) else np
-        c = xp.cross(d[1], d[2])
-        return xp.sum(c * d[3], axis=-1) / xp.sum(c * c, axis=-1)
+        d, xp, e_h = self._geometry_derivatives(u, 3)
+        t, speed = unit(d[1], xp)
+        s = xp.where(speed > 0, speed, 1.0)[..., None]
+        cr = xp.cross(t, d[2] / s)
+        tau = xp.sum(cr * (d[3] / s), axis=-1) / xp.sum(cr * cr, axis=-1) / s[..., 0]
+        return unscale(tau, -e_h, "torsion") if xp is np else tau
 
     def arc_length(
         self,

@@ -32,6 +32,7 @@ from .geometry import keep_seams as _keep_seams
 from .geometry import owned as _owned
 from .geometry import seams_of as _seams_of
 from .homogeneous import from_homogeneous, rational_surface_derivatives, to_homogeneous
+from .kernels.scaled import unit, unscale
 from .knots import validate_degree, validate_knots, wrap_parameters
 from .validation import as_control_points, as_weights, frozen, is_traced
 
@@ -253,57 +254,96 @@ class Surface:
         return self.derivatives_grid(u, v, 0)[0, 0]
 
     # -- differential geometry --
-    def _fundamental(self, u: ArrayLike, v: ArrayLike) -> tuple[Any, ...]:
+    def _fundamental(self, u: ArrayLike, v: ArrayLike, *, invariant: bool) -> tuple[Any, ...]:
+        """Normal, ``E, F, G, L, M, N`` and ``e_h``.
+
+        ``invariant=True``: the forms after a reparameterization at each point
+        that makes ``|S_u| = |S_v| = 1`` (curvatures and the normal do not
+        change), on the host from exactly rescaled derivatives of the surface
+        divided by ``2**e_h`` (kernels.scaled): Gaussian curvature is then
+        ``K * 2**(-2 e_h)``, mean curvature ``H * 2**-e_h``. Huge or tiny
+        coordinates and parameters neither overflow nor underflow.
+        """
         if self.dim != 3:
             from .._errors import OperationError
 
             raise OperationError(f"surface differential geometry needs dim == 3: dim={self.dim}")
-        d = self.derivatives(u, v, 2)
+        e_h = 0
+        if invariant and not is_traced(u, v, *self.knots, self.control_points, self.weights):
+            x, y, ku, kv, (h, _) = self._setup(u, v)
+            x, y = np.atleast_1d(x), np.atleast_1d(y)
+            if x.ndim != 1 or y.ndim != 1 or (x.size != y.size and 1 not in (x.size, y.size)):
+                raise ShapeError(
+                    f"u and v must be 1-D of one length: got shapes {x.shape} and {y.shape}"
+                )
+            x, y = np.broadcast_arrays(x, y)
+            (p, q), dim, nwc = self.degrees, self.dim, self.n_weight_columns
+            d, e_h = _kernels.surface_derivatives_normalized(ku, kv, p, q, h, x, y, 2, dim, nwc)
+        else:
+            d = self.derivatives(u, v, 2)
         xp = jnp if is_traced(d) else np
         su, sv = d[1, 0], d[0, 1]
         suu, suv, svv = d[2, 0], d[1, 1], d[0, 2]
-        nrm = xp.cross(su, sv)
-        nrm = nrm / xp.linalg.norm(nrm, axis=-1, keepdims=True)
+        if invariant:
+            su, a = unit(su, xp)
+            sv, b = unit(sv, xp)
+            a = xp.where(a > 0, a, 1.0)[..., None]
+            b = xp.where(b > 0, b, 1.0)[..., None]
+            suu, suv, svv = suu / a / a, suv / a / b, svv / b / b
+        nrm = unit(xp.cross(su, sv), xp)[0]
         e = xp.sum(su * su, -1)
         f = xp.sum(su * sv, -1)
         g = xp.sum(sv * sv, -1)
         ll = xp.sum(suu * nrm, -1)
         mm = xp.sum(suv * nrm, -1)
         nn = xp.sum(svv * nrm, -1)
-        return xp, nrm, e, f, g, ll, mm, nn
+        return xp, nrm, e, f, g, ll, mm, nn, e_h
+
+    def _forms(self, u: ArrayLike, v: ArrayLike, which: slice) -> Any:
+        xp, *rest, _ = self._fundamental(u, v, invariant=False)
+        out = xp.stack(rest[which])
+        if xp is np and not np.isfinite(out).all():
+            from .._errors import OperationError
+
+            raise OperationError(
+                "the fundamental form is outside the float64 range (|S_u|^2 or |S_v|^2 above "
+                "1.8e308): scale the geometry or the parameters; the curvatures stay available"
+            )
+        return out
 
     def normal(self, u: ArrayLike, v: ArrayLike) -> Any:
         """Unit normal ``S_u x S_v / |S_u x S_v|``; shape ``(m, 3)``."""
-        return self._fundamental(u, v)[1]
+        return self._fundamental(u, v, invariant=True)[1]
 
     def first_fundamental_form(self, u: ArrayLike, v: ArrayLike) -> Any:
         """``(E, F, G)``, each of shape ``(m,)``: stacked as ``(3, m)``."""
-        xp, _, e, f, g, *_ = self._fundamental(u, v)
-        return xp.stack([e, f, g])
+        return self._forms(u, v, slice(1, 4))
 
     def second_fundamental_form(self, u: ArrayLike, v: ArrayLike) -> Any:
         """``(L, M, N)`` with respect to the unit normal: stacked as ``(3, m)``."""
-        xp, _, _, _, _, ll, mm, nn = self._fundamental(u, v)
-        return xp.stack([ll, mm, nn])
+        return self._forms(u, v, slice(4, 7))
 
     def gaussian_curvature(self, u: ArrayLike, v: ArrayLike) -> Any:
         """``K = (LN - M^2) / (EG - F^2)``; shape ``(m,)``."""
-        _, _, e, f, g, ll, mm, nn = self._fundamental(u, v)
-        return (ll * nn - mm * mm) / (e * g - f * f)
+        xp, _, e, f, g, ll, mm, nn, e_h = self._fundamental(u, v, invariant=True)
+        k = (ll * nn - mm * mm) / (e * g - f * f)
+        return unscale(k, -2 * e_h, "Gaussian curvature") if xp is np else k
 
     def mean_curvature(self, u: ArrayLike, v: ArrayLike) -> Any:
         """``H = (EN - 2FM + GL) / (2 (EG - F^2))`` (sign follows the normal); shape ``(m,)``."""
-        _, _, e, f, g, ll, mm, nn = self._fundamental(u, v)
-        return (e * nn - 2 * f * mm + g * ll) / (2 * (e * g - f * f))
+        xp, _, e, f, g, ll, mm, nn, e_h = self._fundamental(u, v, invariant=True)
+        hm = (e * nn - 2 * f * mm + g * ll) / (2 * (e * g - f * f))
+        return unscale(hm, -e_h, "mean curvature") if xp is np else hm
 
     def principal_curvatures(self, u: ArrayLike, v: ArrayLike) -> Any:
         """``(k1, k2)`` with ``k1 >= k2``, stacked as ``(2, m)``."""
-        xp, _, e, f, g, ll, mm, nn = self._fundamental(u, v)
+        xp, _, e, f, g, ll, mm, nn, e_h = self._fundamental(u, v, invariant=True)
         den = e * g - f * f
         k = (ll * nn - mm * mm) / den
         hm = (e * nn - 2 * f * mm + g * ll) / (2 * den)
         disc = xp.sqrt(xp.maximum(hm * hm - k, 0.0))
-        return xp.stack([hm + disc, hm - disc])
+        out = xp.stack([hm + disc, hm - disc])
+        return unscale(out, -e_h, "principal curvature") if xp is np else out
 
     # -- iso-parametric curves --
 

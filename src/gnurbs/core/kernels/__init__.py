@@ -48,6 +48,7 @@ from .common import HAVE_NUMBA, as_f64, as_lanes, binomial_table, numba_module
 from .common import find_in_table as find_in_table  # re-exported for the tests
 from .common import span_table as span_table
 from .curve import curve_ders_taylor, curve_general, curve_points
+from .scaled import finite_or_rescaled, normalized_derivatives
 from .surface import grid_general, grid_points, surface_general, surface_points
 
 __all__ = [
@@ -58,6 +59,8 @@ __all__ = [
     "curve_derivatives",
     "surface_derivatives",
     "grid_derivatives",
+    "curve_derivatives_normalized",
+    "surface_derivatives_normalized",
 ]
 
 
@@ -94,6 +97,22 @@ def curve_derivatives(
     >>> bool(np.isclose(np.hypot(*d[0, 0]), 1.0)), bool(np.isclose(d[0, 0] @ d[1, 0], 0.0))
     (True, True)
     """
+    nwc = n_weight_columns
+    out = _curve_derivatives(knots, degree, h, u, n_derivs, dim, nwc)
+    return finite_or_rescaled(  # exact power-of-two rescaling, else OperationError (scaled.py)
+        out,
+        lambda k, hh, x: _curve_derivatives(k[0], degree, hh, x[0], n_derivs, dim, nwc),
+        [knots],
+        [u],
+        h,
+        dim,
+        n_weight_columns,
+    )
+
+
+def _curve_derivatives(
+    knots: Any, degree: int, h: Any, u: Any, n_derivs: int, dim: int, n_weight_columns: int
+) -> Any:
     if numba_module is None:
         from ..evaluation import curve_hders as _curve_hders
         from ..homogeneous import rational_derivatives
@@ -159,6 +178,22 @@ def surface_derivatives(
     ndarray, shape (n + 1, n + 1, m, dim)
         ``[a, b, i]`` is ``d^(a+b) S / du^a dv^b`` at ``(u[i], v[i])``.
     """
+    out = _surface_derivatives(ku, kv, p, q, h, u, v, n, dim, n_weight_columns)
+    return finite_or_rescaled(
+        out,
+        lambda k, hh, x: _surface_derivatives(*k, p, q, hh, *x, n, dim, n_weight_columns),
+        [ku, kv],
+        [u, v],
+        h,
+        dim,
+        n_weight_columns,
+    )
+
+
+def _surface_derivatives(
+    ku: Any, kv: Any, p: int, q: int, h: Any, u: Any, v: Any, n: int, dim: int, nwc: int
+) -> Any:
+    n_weight_columns = nwc
     if numba_module is None:
         from ..evaluation import surface_hders as _surface_hders
         from ..homogeneous import rational_surface_derivatives
@@ -205,6 +240,23 @@ def grid_derivatives(
     -------
     ndarray, shape (n + 1, n + 1, m_u, m_v, dim)
     """
+    out = _grid_derivatives(ku, kv, p, q, h, u, v, n, dim, n_weight_columns)
+    return finite_or_rescaled(
+        out,
+        lambda k, hh, x: _grid_derivatives(*k, p, q, hh, *x, n, dim, n_weight_columns),
+        [ku, kv],
+        [u, v],
+        h,
+        dim,
+        n_weight_columns,
+        grid=True,
+    )
+
+
+def _grid_derivatives(
+    ku: Any, kv: Any, p: int, q: int, h: Any, u: Any, v: Any, n: int, dim: int, nwc: int
+) -> Any:
+    n_weight_columns = nwc
     if numba_module is None or np.ndim(u) != 1 or np.ndim(v) != 1:
         from ..evaluation import grid_hders as _grid_hders
         from ..homogeneous import rational_surface_derivatives
@@ -228,3 +280,38 @@ def grid_derivatives(
 def grid_hders(ku: Any, kv: Any, p: int, q: int, h: Any, u: Any, v: Any, n: int) -> Any:
     """Homogeneous surface derivatives on a grid, ``(n+1, n+1, m_u, m_v, c)`` (P&T A3.6)."""
     return grid_derivatives(ku, kv, p, q, h, u, v, n, int(np.shape(h)[-1]), 0)
+
+
+def curve_derivatives_normalized(
+    knots: Any, degree: int, h: Any, u: Any, n_derivs: int, dim: int, n_weight_columns: int
+) -> tuple[Any, int]:
+    """Curve derivatives of the exactly rescaled curve in its rescaled parameter, and ``e_h``.
+
+    For differential geometry without overflow or underflow of ``C'``, ``C''``
+    (:func:`gnurbs.core.kernels.scaled.normalized_derivatives`): the curve is
+    ``2**e_h`` times the rescaled one, whose derivatives are returned, shape
+    ``(n_derivs + 1, m, dim)``.
+    """
+    nwc = n_weight_columns
+    return normalized_derivatives(
+        lambda k, hh, x: _curve_derivatives(k[0], degree, hh, x[0], n_derivs, dim, nwc),
+        [knots],
+        [u],
+        h,
+        dim,
+        nwc,
+    )
+
+
+def surface_derivatives_normalized(
+    ku: Any, kv: Any, p: int, q: int, h: Any, u: Any, v: Any, n: int, dim: int, nwc: int
+) -> tuple[Any, int]:
+    """Surface counterpart of :func:`curve_derivatives_normalized` at paired ``(u[i], v[i])``."""
+    return normalized_derivatives(
+        lambda k, hh, x: _surface_derivatives(*k, p, q, hh, *x, n, dim, nwc),
+        [ku, kv],
+        [u, v],
+        h,
+        dim,
+        nwc,
+    )
