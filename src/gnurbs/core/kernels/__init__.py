@@ -181,7 +181,9 @@ def surface_derivatives(
     out = _surface_derivatives(ku, kv, p, q, h, u, v, n, dim, n_weight_columns)
     return finite_or_rescaled(
         out,
-        lambda k, hh, x: _surface_derivatives(*k, p, q, hh, *x, n, dim, n_weight_columns),
+        lambda k, hh, x: _surface_derivatives(
+            k[0], k[1], p, q, hh, x[0], x[1], n, dim, n_weight_columns
+        ),
         [ku, kv],
         [u, v],
         h,
@@ -243,7 +245,9 @@ def grid_derivatives(
     out = _grid_derivatives(ku, kv, p, q, h, u, v, n, dim, n_weight_columns)
     return finite_or_rescaled(
         out,
-        lambda k, hh, x: _grid_derivatives(*k, p, q, hh, *x, n, dim, n_weight_columns),
+        lambda k, hh, x: _grid_derivatives(
+            k[0], k[1], p, q, hh, x[0], x[1], n, dim, n_weight_columns
+        ),
         [ku, kv],
         [u, v],
         h,
@@ -308,7 +312,7 @@ def surface_derivatives_normalized(
 ) -> tuple[Any, int]:
     """Surface counterpart of :func:`curve_derivatives_normalized` at paired ``(u[i], v[i])``."""
     return normalized_derivatives(
-        lambda k, hh, x: _surface_derivatives(*k, p, q, hh, *x, n, dim, nwc),
+        lambda k, hh, x: _surface_derivatives(k[0], k[1], p, q, hh, x[0], x[1], n, dim, nwc),
         [ku, kv],
         [u, v],
         h,

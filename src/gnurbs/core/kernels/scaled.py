@@ -142,7 +142,7 @@ def finite_or_rescaled(
         return out
     d, e_k, e_h = _rescaled(compute, knots, params, h, dim, n_weight_columns)
     orders = np.indices(d.shape[: len(knots)])
-    expo = e_h - sum(e * o for e, o in zip(e_k, orders, strict=True))
+    expo = np.asarray(e_h - sum(e * o for e, o in zip(e_k, orders, strict=True)))
     with np.errstate(over="ignore"):
         res = np.ldexp(d, np.reshape(expo, expo.shape + (1,) * (d.ndim - expo.ndim)))
     bad = ~np.isfinite(res)
