@@ -177,8 +177,10 @@ def test_surface_tolerance_fit_vs_occ(tol: float) -> None:
     u, v = np.meshgrid(np.linspace(0, 1, 40), np.linspace(0, 1, 30), indexing="ij")
     g = np.stack([u, v, np.sin(3 * u) * np.cos(2 * v)], -1)
     res = fit_surface(g, (3, 3), tolerance=tol)
-    tu, tv = res.parameters
-    assert np.linalg.norm(res.geometry.evaluate_grid(tu, tv) - g, axis=-1).max() <= tol
+    uu, vv = res.parameters  # the feet of the perpendiculars (Hoschek correction)
+    assert uu.shape == vv.shape == (40, 30)
+    feet = np.linalg.norm(res.geometry.evaluate(uu.ravel(), vv.ravel()) - g.reshape(-1, 3), axis=1)
+    assert feet.max() == pytest.approx(res.max_error, rel=1e-12)
     d = TK.project_surface(res.geometry, g.reshape(-1, 3))[3]
     assert d.max() <= tol
     arr = Array2_gp_Pnt(1, 40, 1, 30)
@@ -193,6 +195,38 @@ def test_surface_tolerance_fit_vs_occ(tol: float) -> None:
         occ.NbVPoles(),
     )
     assert approximate_surface(g, (3, 3), tolerance=tol).n_ctrl == res.geometry.n_ctrl
+
+
+@pytest.fixture(scope="module")
+def wavy_grid() -> np.ndarray:
+    u, v = np.meshgrid(np.linspace(0, 1, 24), np.linspace(0, 1, 18), indexing="ij")
+    return np.stack([u + 0.1 * np.sin(2 * v), v, np.sin(3 * u) * np.cos(2 * v)], -1)
+
+
+def test_surface_fit_error_is_the_true_distance(wavy_grid: np.ndarray) -> None:
+    """The reported error equals the point-to-surface distance by OCC GeomAPI_ProjectPointOnSurf
+    of every grid point; the correction needs fewer control points than the grid residual."""
+    pytest.importorskip("OCP.OCP.collections")
+    from OCP.GeomAPI import GeomAPI_ProjectPointOnSurf
+    from OCP.gp import gp_Pnt
+
+    from gnurbs.interop import to_occ
+
+    tol = 1e-3
+    res = fit_surface(wavy_grid, (3, 3), tolerance=tol)
+    plain = fit_surface(wavy_grid, (3, 3), tolerance=tol, correction_iterations=0)
+    occ = to_occ(res.geometry)
+    (u0, u1), (v0, v1) = res.geometry.domain
+    proj = GeomAPI_ProjectPointOnSurf()
+    proj.Init(occ, u0, u1, v0, v1)
+    d = []
+    for p in wavy_grid.reshape(-1, 3):  # OCC, point by point
+        proj.Perform(gp_Pnt(*map(float, p)))
+        d.append(proj.LowerDistance())
+    assert max(d) == pytest.approx(res.max_error, rel=1e-9)
+    assert max(d) <= tol
+    ours, theirs = np.prod(res.geometry.n_ctrl), np.prod(plain.geometry.n_ctrl)
+    assert ours < theirs, (res.geometry.n_ctrl, plain.geometry.n_ctrl)
 
 
 def test_bad_input() -> None:

@@ -161,6 +161,108 @@ def _smallest_count(
     return good
 
 
+def _scattered(
+    q: NDArray[np.float64],
+    base: Surface,
+    uu: NDArray[np.float64],
+    vv: NDArray[np.float64],
+    fix_ends: bool,
+) -> Surface:
+    """Least squares at per-point parameters (no tensor structure left): one sparse solve.
+
+    The collocation matrix ``N_i(u_kl) N_j(v_kl)`` is
+    :func:`gnurbs.fit.surface_design_matrix` of the trial's knots, solved by
+    :func:`gnurbs.fit.lstsq_fixed` per coordinate; with ``fix_ends`` the four
+    corner control points interpolate the grid's corners.
+    """
+    from ..fit import lstsq_fixed, surface_design_matrix
+
+    n_u, n_v = base.n_ctrl
+    a = surface_design_matrix(base, uu.reshape(-1), vv.reshape(-1), rational=False)
+    flat = q.reshape(-1, q.shape[-1])
+    corners = {0: q[0, 0], n_v - 1: q[0, -1], (n_u - 1) * n_v: q[-1, 0], n_u * n_v - 1: q[-1, -1]}
+    net = np.empty((n_u * n_v, q.shape[-1]))
+    for j in range(q.shape[-1]):  # coordinates
+        fixed = {i: float(c[j]) for i, c in corners.items()} if fix_ends else None
+        net[:, j] = lstsq_fixed(a, flat[:, j], fixed, solver="sparse")
+    return Surface(base.degrees, base.knots, net.reshape(n_u, n_v, -1))
+
+
+def _corrected_trial(
+    q: NDArray[np.float64], s: Surface, tu: Any, tv: Any, corrections: int, tol: float, fe: bool
+) -> tuple[Surface, tuple[Any, Any], float]:
+    """Feet of the perpendiculars on ``s`` and refits at them (Hoschek), as for curves.
+
+    Stops at the tolerance, when a round lowers the largest distance by less
+    than 1 %, or at once beyond ``HOPELESS`` times the tolerance; the error is
+    every grid point's distance at its foot on the returned surface.
+    """
+    from .approximate import HOPELESS
+    from .project import refine_surface_parameters
+
+    flat = q.reshape(-1, q.shape[-1])
+    uu, vv = np.meshgrid(tu, tv, indexing="ij")
+
+    def feet(surf: Surface, uu: Any, vv: Any) -> tuple[Any, Any, float]:
+        u1, v1, _, d = refine_surface_parameters(surf, flat, uu.reshape(-1), vv.reshape(-1))
+        return u1.reshape(q.shape[:2]), v1.reshape(q.shape[:2]), float(d.max())
+
+    uu, vv, err = feet(s, uu, vv)
+    for _ in range(corrections):
+        if err <= tol or err > HOPELESS * tol:
+            break
+        s2 = _scattered(q, s, uu, vv, fe)
+        u2, v2, e2 = feet(s2, uu, vv)
+        if e2 >= err:
+            break
+        improved = e2 < 0.99 * err
+        s, uu, vv, err = s2, u2, v2, e2
+        if not improved:
+            break
+    return s, (uu, vv), err
+
+
+def _surface_trial(
+    q: NDArray[np.float64], n: list[int], ctx: dict[str, Any]
+) -> tuple[Surface, Any, float]:
+    """Fit with ``n`` control points per direction: separable solve, then corrections."""
+    tu, tv, degs, fe = ctx["tu"], ctx["tv"], ctx["degrees"], ctx["fix_ends"]
+    knots = tuple(
+        approximation_knots(t, d, k) if k < t.size else interpolation_knots(t, d)
+        for t, d, k in zip((tu, tv), degs, n, strict=True)
+    )
+    s = _solve(q, degs, tu, tv, (knots[0], knots[1]), fe)
+    if not ctx["corrections"]:
+        return s, (tu, tv), float(np.linalg.norm(s.evaluate_grid(tu, tv) - q, axis=-1).max())
+    return _corrected_trial(q, s, tu, tv, ctx["corrections"], ctx["tol"], fe)
+
+
+def _shrink(
+    q: NDArray[np.float64], n: list[int], best: tuple[Surface, Any, float], ctx: dict[str, Any]
+) -> tuple[list[int], tuple[Surface, Any, float]]:
+    """Fewest per direction that still meet the tolerance, then rows traded between directions."""
+    degs, tol, sizes = ctx["degrees"], ctx["tol"], (ctx["tu"].size, ctx["tv"].size)
+    for axis in (0, 1):
+        while n[axis] > degs[axis] + 1:
+            cand = [n[0] - (axis == 0), n[1] - (axis == 1)]
+            trial = _surface_trial(q, cand, ctx)
+            if trial[2] > tol:
+                break
+            n, best = cand, trial
+    for du in (1, -1):  # a control row of one direction for the other's, while the product falls
+        while (n[0] + du) * (n[1] - du) < n[0] * n[1]:
+            cand = [n[0] + du, n[1] - du]
+            if min(cand[0] - degs[0], cand[1] - degs[1]) < 1 or cand[0] > sizes[0]:
+                break
+            if cand[1] > sizes[1]:
+                break
+            trial = _surface_trial(q, cand, ctx)
+            if trial[2] > tol:
+                break
+            n, best = cand, trial
+    return n, best
+
+
 def fit_surface(
     points: ArrayLike,
     degrees: tuple[int, int] = (3, 3),
@@ -168,20 +270,21 @@ def fit_surface(
     tolerance: float,
     parameters: Any = "chord",
     fix_ends: bool = True,
+    correction_iterations: int = 3,
     max_rounds: int = 64,
 ) -> ApproximationResult:
-    """Least-squares surface within ``tolerance`` of every grid point.
+    """Least-squares surface within ``tolerance`` of every grid point (P&T A9.7 with Hoschek).
 
-    The tensor-product fit is a ``u`` fit of every column followed by a ``v``
-    fit of the result, so each direction gets the fewest control points (knots
-    by eq. 9.68; growth then bisection) with which its curve fits of the grid
-    stay within half the tolerance; while the surface misses the tolerance,
-    the direction with the larger one-directional error gets one more control
-    point; last, each direction loses control points, and rows of one
-    direction are traded for the other's where that lowers their product,
-    while the surface stays within the tolerance. The grid parameters are not
-    corrected (they are shared by whole rows), so the reported residual
-    ``|S(u_k, v_l) - Q_kl|`` is an upper bound of the distance.
+    Each direction first gets the fewest control points (knots by eq. 9.68;
+    growth then bisection) with which its curve fits of the grid stay within
+    half the tolerance; while the surface misses the tolerance, the direction
+    with the larger one-directional error gets one more; last, each direction
+    loses control points, and rows are traded between the directions, while
+    the surface stays within the tolerance. A trial is the separable tensor
+    fit at the grid parameters, then up to ``correction_iterations`` rounds of
+    parameter correction (Hoschek 1988: every grid point's ``(u, v)`` moved to
+    the foot of its perpendicular, :func:`gnurbs.toolkit.project.refine_surface_parameters`)
+    and refit at those (now scattered) parameters.
 
     Parameters
     ----------
@@ -190,13 +293,18 @@ def fit_surface(
     tolerance : float
     parameters : {"chord", "centripetal", "uniform"} or (array_like, array_like)
     fix_ends : bool
+        Boundary rows by A9.7 in the separable fit; the corners interpolated.
+    correction_iterations : int
+        0: none; the error is then the residual at the grid parameters.
     max_rounds : int
         Growth steps after the first estimate before giving up.
 
     Returns
     -------
     ApproximationResult
-        ``parameters`` is the pair ``(u, v)``.
+        ``max_error``: the largest distance of a grid point from the surface
+        (at its foot). ``parameters``: ``(u, v)``, the feet, each of shape
+        ``(n_u, n_v)`` (the grid vectors ``(n_u,)``, ``(n_v,)`` without correction).
 
     Examples
     --------
@@ -204,8 +312,8 @@ def fit_surface(
     >>> g = np.stack(np.meshgrid(u, v, indexing="ij"), axis=-1)
     >>> g = np.concatenate([g, np.sin(3 * g[..., :1]) * np.cos(2 * g[..., 1:])], axis=-1)
     >>> res = fit_surface(g, (3, 3), tolerance=1e-3)
-    >>> res.max_error <= 1e-3
-    True
+    >>> res.max_error <= 1e-3, res.parameters[0].shape
+    (True, (30, 20))
     """
     q = _grid(points)
     degs = _degrees(degrees, q)
@@ -213,42 +321,19 @@ def fit_surface(
         raise ParameterError(f"tolerance must be a positive finite number: got {tolerance!r}")
     tu, tv = _params(q, parameters)
     tol = float(tolerance)
+    ctx = {"tu": tu, "tv": tv, "degrees": degs, "fix_ends": fix_ends, "tol": tol}
+    ctx["corrections"] = int(correction_iterations)
     qv = np.swapaxes(q, 0, 1)
     n = [_smallest_count(q, tu, degs[0], tol / 2, fix_ends), 0]
     n[1] = _smallest_count(qv, tv, degs[1], tol / 2, fix_ends)
-    sizes = (tu.size, tv.size)
-
-    def trial(n: list[int]) -> tuple[Surface, float]:
-        knots = tuple(
-            approximation_knots(t, d, k) if k < m else interpolation_knots(t, d)
-            for t, d, k, m in zip((tu, tv), degs, n, sizes, strict=True)
-        )
-        s = _solve(q, degs, tu, tv, (knots[0], knots[1]), fix_ends)
-        return s, float(np.linalg.norm(s.evaluate_grid(tu, tv) - q, axis=-1).max())
-
     for rounds in range(1, max_rounds + 1):
-        s, err = trial(n)
-        if err <= tol:
-            for axis in (0, 1):  # then the fewest per direction that still meet the tolerance
-                while n[axis] > degs[axis] + 1:
-                    s2, e2 = trial([n[0] - (axis == 0), n[1] - (axis == 1)])
-                    if e2 > tol:
-                        break
-                    n[axis] -= 1
-                    s, err = s2, e2
-            for du in (1, -1):  # trade a control row of one direction for the other's
-                while (n[0] + du) * (n[1] - du) < n[0] * n[1] and n[1] - du <= sizes[1]:
-                    cand = [n[0] + du, n[1] - du]
-                    if min(cand[0] - degs[0], cand[1] - degs[1]) < 1 or cand[0] > sizes[0]:
-                        break
-                    s2, e2 = trial(cand)
-                    if e2 > tol:
-                        break
-                    n, s, err = cand, s2, e2
-            return ApproximationResult(s, (tu, tv), err, rounds)
+        trial = _surface_trial(q, n, ctx)
+        if trial[2] <= tol:
+            n, (s, par, err) = _shrink(q, n, trial, ctx)
+            return ApproximationResult(s, par, err, rounds)
         e = [
-            _rows_error(q, tu, degs[0], n[0], fix_ends) if n[0] < sizes[0] else -1.0,
-            _rows_error(qv, tv, degs[1], n[1], fix_ends) if n[1] < sizes[1] else -1.0,
+            _rows_error(q, tu, degs[0], n[0], fix_ends) if n[0] < tu.size else -1.0,
+            _rows_error(qv, tv, degs[1], n[1], fix_ends) if n[1] < tv.size else -1.0,
         ]
         axis = int(np.argmax(e))
         if e[axis] < 0:

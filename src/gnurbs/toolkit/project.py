@@ -43,6 +43,7 @@ __all__ = [
     "invert_curve",
     "invert_surface",
     "refine_curve_parameters",
+    "refine_surface_parameters",
 ]
 
 _CHUNK = 1 << 15
@@ -368,6 +369,48 @@ def refine_curve_parameters(
 
     x, f, pt = _descend(step_fn, q, x, box, max_iter)
     return x[:, 0], pt, np.sqrt(f)
+
+
+def refine_surface_parameters(
+    surface: Surface, points: ArrayLike, u: ArrayLike, v: ArrayLike, *, max_iter: int = 40
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """Local projection onto a surface: safeguarded Newton from ``(u, v)`` (no global search).
+
+    The descent of :func:`project_surface` (Newton where the Hessian of the
+    squared distance is positive definite, Gauss-Newton elsewhere, steps
+    shortened until the distance does not grow, an active set on the domain
+    boundary) from given starts: the foot of the perpendicular nearest to each
+    start (Hoschek's parameter correction when ``surface`` fits ``points``).
+
+    Parameters
+    ----------
+    surface : Surface
+    points : array_like, shape (m, dim)
+    u, v : array_like, shape (m,)
+
+    Returns
+    -------
+    u, v : ndarray, shape (m,)
+    closest : ndarray, shape (m, dim)
+    distance : ndarray, shape (m,)
+
+    >>> import gnurbs
+    >>> s = gnurbs.Surface((1, 1), ([0, 0, 1, 1], [0, 0, 1, 1]),
+    ...                    [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 0]]])
+    >>> u, v, _, d = refine_surface_parameters(s, [[0.25, 0.5, 2.0]], [0.9], [0.1])
+    >>> np.round([u[0], v[0], d[0]], 14).tolist()
+    [0.25, 0.5, 2.0]
+    """
+    q = _queries(points, surface.dim)
+    (a, b), (c, d) = surface.domain
+    x = np.stack([np.asarray(u, dtype=np.float64), np.asarray(v, dtype=np.float64)], axis=1)
+    box = np.tile([a, b, c, d], (q.shape[0], 1))
+
+    def step_fn(qq: Any, xx: Any, bb: Any) -> tuple[Any, Any, Any]:
+        return _surface_step(surface, qq, xx, bb)
+
+    x, f, pt = _descend(step_fn, q, x, box, max_iter)
+    return x[:, 0], x[:, 1], pt, np.sqrt(f)
 
 
 def _check_on(distance: NDArray[np.float64], tolerance: float, scale: float) -> None:
