@@ -15,8 +15,16 @@ the query points:
    the distance is halved) gives an upper bound ``d1`` of the distance;
 2. every element whose box is closer than ``d1`` is a candidate (the box
    bound is exact: an element outside the ball cannot hold a closer point);
-   descents from every discrete local minimum of the sampled distance on each
-   candidate, and the smallest result wins.
+   each candidate is halved by de Casteljau (on the homogeneous control
+   points) ``_DEPTH`` times per parameter (4 for curves: 16 pieces, 2 for
+   surfaces: 16 patches), every piece whose control-point box is farther than
+   the best distance so far is dropped (hull-distance pruning; the bound
+   falls with the pieces' corner points, which lie on the geometry), and a
+   Newton descent confined to each surviving piece starts at its centre; the
+   smallest result wins. Every point closer than ``d1`` lies in a surviving
+   piece, so the global minimum is missed only if its piece (1/16 of an
+   element for curves, 1/4 per direction for surfaces) holds a second local
+   minimum of the distance and the descent from the centre ends there.
 
 Minima on an element edge, and on the boundary of the geometry (where the
 interior has no perpendicular foot), are reached by the active set.
@@ -47,6 +55,8 @@ __all__ = [
 ]
 
 _CHUNK = 1 << 15
+#: de Casteljau halvings of a candidate element per parameter direction (curves, surfaces)
+_DEPTH = {1: 4, 2: 2}
 
 
 def _cartesian(h: NDArray[np.float64], dim: int) -> NDArray[np.float64]:
@@ -71,6 +81,8 @@ class _Elements:
     pbox: NDArray[np.float64]  # (E, 2 * n_params): parameter box [a0, b0(, a1, b1)]
     samples: NDArray[np.float64]  # (E, S, dim)
     params: NDArray[np.float64]  # (E, S, n_params)
+    hull: NDArray[np.float64]  # (E, p + 1[, r + 1], dim + k) homogeneous Bezier control points
+    dim: int
 
 
 def _box_d2(q: NDArray[np.float64], lo: NDArray[np.float64], hi: NDArray[np.float64]) -> Any:
@@ -97,19 +109,21 @@ def _curve_elements(curve: Curve, n_samples: int) -> _Elements:
     t = a[:, None] + (b - a)[:, None] * s[None, :]
     t[:, -1] = b
     x = curve.evaluate(t.reshape(-1)).reshape(t.shape + (dim,))
-    return _Elements(cart.min(axis=1), cart.max(axis=1), np.c_[a, b], x, t[..., None])
+    hull = np.stack([h for _, h in segs])
+    return _Elements(cart.min(axis=1), cart.max(axis=1), np.c_[a, b], x, t[..., None], hull, dim)
 
 
 def _surface_elements(surface: Surface, n_samples: int) -> _Elements:
     (p, r), (ku, kv), dim = surface.degrees, surface.knots, surface.dim
     h = np.asarray(surface.homogeneous)
-    lo, hi, boxes = [], [], []
+    lo, hi, boxes, hulls = [], [], [], []
     for k_u, h_u in bezier.decompose(p, np.asarray(ku), h, axis=0):
         for k_v, h_uv in bezier.decompose(r, np.asarray(kv), h_u, axis=1):
             c = _cartesian(h_uv, dim).reshape(-1, dim)
             lo.append(c.min(axis=0))
             hi.append(c.max(axis=0))
             boxes.append((k_u[p], k_u[p + 1], k_v[r], k_v[r + 1]))
+            hulls.append(h_uv)
     pb = np.array(boxes)
     (_, u_end), (_, v_end) = surface.domain
     pb[:, 1], pb[:, 3] = _left_of(pb[:, 1], u_end), _left_of(pb[:, 3], v_end)
@@ -122,7 +136,8 @@ def _surface_elements(surface: Surface, n_samples: int) -> _Elements:
     uu, vv = np.meshgrid(s, s, indexing="ij")
     pu = pb[:, :1] + (pb[:, 1:2] - pb[:, :1]) * uu.reshape(1, -1)
     pv = pb[:, 2:3] + (pb[:, 3:4] - pb[:, 2:3]) * vv.reshape(1, -1)
-    return _Elements(np.array(lo), np.array(hi), pb, x, np.stack([pu, pv], axis=-1))
+    params = np.stack([pu, pv], axis=-1)
+    return _Elements(np.array(lo), np.array(hi), pb, x, params, np.stack(hulls), dim)
 
 
 def _curve_step(curve: Curve, q: Any, t: Any) -> tuple[Any, Any, Any]:
@@ -197,19 +212,60 @@ def _best_per_query(n: int, qi: NDArray[np.int64], f: Any, x: Any, pt: Any) -> t
     return f[out], x[out], pt[out]
 
 
-def _local_minima(d2: Any, n_par: int, s_count: int) -> tuple[Any, Any]:
-    """Indices ``(pair, sample)`` of the discrete local minima of sampled distances."""
-    if n_par == 1:
-        g = d2[:, None, :]
-    else:
-        n = int(round(np.sqrt(s_count)))
-        g = d2.reshape(-1, n, n)
-    pad = np.pad(g, ((0, 0), (1, 1), (1, 1)), constant_values=np.inf)
-    c = pad[:, 1:-1, 1:-1]
-    lm = (c < pad[:, 1:-1, :-2]) & (c <= pad[:, 1:-1, 2:])
-    lm &= (c < pad[:, :-2, 1:-1]) & (c <= pad[:, 2:, 1:-1])
-    pi, i, j = np.nonzero(lm)
-    return pi, i * g.shape[2] + j
+def _halves(c: NDArray[np.float64], axis: int) -> tuple[Any, Any]:
+    """De Casteljau split of Bezier control points at the parameter midpoint along ``axis``.
+
+    Homogeneous coefficients: valid for NURBS and GNURBS alike (every
+    coordinate's numerator and denominator are polynomials of the piece).
+    """
+    w = np.moveaxis(c, axis, -2)
+    p = w.shape[-2] - 1
+    left, right = [w[..., 0, :]], [w[..., p, :]]
+    for _ in range(p):  # a loop over the degree
+        w = 0.5 * (w[..., :-1, :] + w[..., 1:, :])
+        left.append(w[..., 0, :])
+        right.append(w[..., -1, :])
+    lh = np.moveaxis(np.stack(left, axis=-2), -2, axis)
+    rh = np.moveaxis(np.stack(right[::-1], axis=-2), -2, axis)
+    return lh, rh
+
+
+def _split_pieces(hull: Any, box: Any) -> tuple[Any, Any]:
+    """Every piece cut in two along each parameter: ``2**n_par`` children per piece."""
+    for ax in range(box.shape[1] // 2):
+        lh, rh = _halves(hull, 1 + ax)
+        mid = 0.5 * (box[:, 2 * ax] + box[:, 2 * ax + 1])
+        bl, br = box.copy(), box.copy()
+        bl[:, 2 * ax + 1], br[:, 2 * ax] = mid, mid
+        hull, box = np.concatenate([lh, rh]), np.concatenate([bl, br])
+    return hull, box
+
+
+def _leaves(
+    el: _Elements, q: NDArray[np.float64], qi: Any, ei: Any, best: Any, depth: int
+) -> tuple[Any, Any]:
+    """Parameter boxes of the pieces that may hold a point closer than ``best`` (hull pruning).
+
+    Each candidate element is cut ``depth`` times by de Casteljau; a piece is
+    dropped as soon as the box of its Cartesian control points is farther from
+    the query than the best distance so far (the piece lies in that box, so it
+    cannot hold a closer point), and ``best`` falls with the corner control
+    points of the pieces, which lie on the geometry. Returns the owners and
+    parameter boxes of the surviving pieces (their union holds every closer point).
+    """
+    hull, box, owner = el.hull[ei], el.pbox[ei], qi
+    n_par = box.shape[1] // 2
+    corners = (slice(None), *([np.array([0, -1])] * n_par))
+    for _ in range(depth):
+        hull, box = _split_pieces(hull, box)
+        owner = np.concatenate([owner] * 2**n_par)
+        pts = _cartesian(hull[corners], el.dim).reshape(hull.shape[0], -1, el.dim)
+        d2 = np.min(np.sum((pts - q[owner, None]) ** 2, axis=-1), axis=1)
+        np.minimum.at(best, owner, d2)
+        cart = _cartesian(hull, el.dim).reshape(hull.shape[0], -1, el.dim)
+        keep = _box_d2(q[owner], cart.min(axis=1), cart.max(axis=1)) <= best[owner]
+        hull, box, owner = hull[keep], box[keep], owner[keep]
+    return owner, box
 
 
 def _search(
@@ -231,19 +287,18 @@ def _search(
     ei = np.concatenate([np.asarray(b, dtype=np.int64) for b in ball]) if qi.size else qi
     keep = _box_d2(q[qi], el.lo[ei], el.hi[ei]) < f1[qi] * (1 - 1e-12)
     qi, ei = qi[keep], ei[keep]
-    starts, owners = [], []
-    step = max(_CHUNK // max(s_count // 8, 1), 1)
-    for lo in range(0, qi.size, step):  # chunks bound the (pairs, samples) distance table
-        qc, ec = qi[lo : lo + step], ei[lo : lo + step]
-        d2 = np.sum((el.samples[ec] - q[qc, None]) ** 2, axis=-1)  # (P, S)
-        pi, si = _local_minima(d2, n_par, s_count)
-        starts.append(ec[pi] * s_count + si)
-        owners.append(qc[pi])
-    flat = np.concatenate(starts) if starts else np.zeros(0, dtype=np.int64)
-    qs = np.concatenate(owners) if owners else flat
-    x2, f2, p2 = _descend(
-        step_fn, q[qs], el.params.reshape(-1, n_par)[flat], el.pbox[flat // s_count], max_iter
-    )
+    depth = _DEPTH[n_par]
+    best = f1.copy()
+    owners, boxes = [], []
+    step = max(_CHUNK // (2**depth), 1)
+    for lo in range(0, qi.size, step):  # chunks bound the pieces in memory
+        o, b = _leaves(el, q, qi[lo : lo + step], ei[lo : lo + step], best, depth)
+        owners.append(o)
+        boxes.append(b)
+    qs = np.concatenate(owners) if owners else np.zeros(0, dtype=np.int64)
+    pb = np.concatenate(boxes) if boxes else np.zeros((0, 2 * n_par))
+    start = 0.5 * (pb[:, 0::2] + pb[:, 1::2])  # Newton from each piece's centre, inside it
+    x2, f2, p2 = _descend(step_fn, q[qs], start, pb, max_iter)
     return _best_per_query(
         q.shape[0],
         np.concatenate([np.arange(q.shape[0]), qs]),
