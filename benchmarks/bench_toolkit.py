@@ -13,6 +13,10 @@ Run: ``.venv/bin/python benchmarks/bench_toolkit.py [--quick]``
    ``GeomAPI_PointsToBSpline(points, 3, 3, C2, tol)``; control-point counts of
    both and the largest distance of the samples from each result (by gnurbs's
    projection; OCC's curve converted exactly to a gnurbs ``Curve``).
+3. Surface tolerance fit: a ``40 x 30`` grid of ``sin(3u) cos(2v)``, degrees 3,
+   tolerances ``1e-3`` and ``1e-4``: ``gnurbs.toolkit.fit_surface`` (with
+   Hoschek parameter correction) vs ``GeomAPI_PointsToBSplineSurface``; control
+   nets and the largest distance of the grid points from each result.
 
 Wall and CPU (``time.process_time``) seconds, best of the repeats; one
 thread. The ratio is gnurbs / OpenCASCADE (below 1: gnurbs faster).
@@ -32,7 +36,7 @@ import numpy as np  # noqa: E402
 
 from gnurbs import Curve, Surface  # noqa: E402
 from gnurbs.knots import clamped_uniform  # noqa: E402
-from gnurbs.toolkit import fit_curve, project_curve, project_surface  # noqa: E402
+from gnurbs.toolkit import fit_curve, fit_surface, project_curve, project_surface  # noqa: E402
 
 
 def _timed(fn, repeat: int = 1):
@@ -149,6 +153,39 @@ def tolerance_fit(m: int, repeat: int) -> None:
         )
 
 
+def surface_fit(repeat: int) -> None:
+    from OCP.GeomAbs import GeomAbs_C2
+    from OCP.GeomAPI import GeomAPI_PointsToBSplineSurface
+    from OCP.gp import gp_Pnt
+    from OCP.OCP.collections import Array2_gp_Pnt
+
+    from gnurbs.interop import from_occ
+
+    u, v = np.meshgrid(np.linspace(0, 1, 40), np.linspace(0, 1, 30), indexing="ij")
+    g = np.stack([u, v, np.sin(3 * u) * np.cos(2 * v)], -1)
+
+    def occ(tol: float):
+        arr = Array2_gp_Pnt(1, 40, 1, 30)
+        for i in range(40):
+            for j in range(30):
+                arr.SetValue(i + 1, j + 1, gp_Pnt(*map(float, g[i, j])))
+        return GeomAPI_PointsToBSplineSurface(arr, 3, 3, GeomAbs_C2, tol).Surface()
+
+    print("\n3. surface tolerance fit of a 40 x 30 grid, degrees 3")
+    head = f"{'tol':>8}{'gnurbs s':>10}{'cpu':>8}{'OCC s':>9}{'cpu':>8}{'wall r':>8}{'cpu r':>7}"
+    print(head + f"{'net ours':>10}{'net OCC':>10}{'max dist ours':>15}{'max dist OCC':>14}")
+    for tol in (1e-3, 1e-4):
+        w, c, res = _timed(lambda tol=tol: fit_surface(g, (3, 3), tolerance=tol), repeat)
+        wo, co, oc = _timed(lambda tol=tol: occ(tol), repeat)
+        d_ours = project_surface(res.geometry, g.reshape(-1, 3))[3].max()
+        d_occ = project_surface(from_occ(oc), g.reshape(-1, 3))[3].max()
+        nu, nv = res.geometry.n_ctrl
+        print(
+            f"{tol:8.0e}{w:10.3f}{c:8.3f}{wo:9.3f}{co:8.3f}{w / wo:8.2f}{c / co:7.2f}"
+            f"{f'{nu}x{nv}':>10}{f'{oc.NbUPoles()}x{oc.NbVPoles()}':>10}{d_ours:15.2e}{d_occ:14.2e}"
+        )
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true", help="10^4 query points, 2000 samples")
@@ -156,6 +193,7 @@ def main() -> None:
     args = ap.parse_args()
     projection(10_000 if args.quick else 100_000, args.repeats)
     tolerance_fit(2_000 if args.quick else 10_000, args.repeats)
+    surface_fit(args.repeats)
 
 
 if __name__ == "__main__":

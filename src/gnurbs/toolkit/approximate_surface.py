@@ -67,12 +67,28 @@ def _solve(
 ) -> Surface:
     (p, r), (ku, kv) = degs, knots
     n_u, n_v, dim = q.shape
-    au, av = design_matrix(ku, p, tu), design_matrix(kv, r, tv)
-    mid = least_squares_rows(au, q.reshape(n_u, -1), fix_ends=fix_ends, row_scale=None)
+    mid = _curve_rows(ku, p, tu, q.reshape(n_u, -1), fix_ends)
     nu = mid.shape[0]
     rows = np.swapaxes(mid.reshape(nu, n_v, dim), 0, 1).reshape(n_v, -1)
-    net = least_squares_rows(av, rows, fix_ends=fix_ends, row_scale=None)
+    net = _curve_rows(kv, r, tv, rows, fix_ends)
     return Surface((p, r), (ku, kv), np.swapaxes(net.reshape(-1, nu, dim), 0, 1))
+
+
+def _curve_rows(
+    knots: NDArray[np.float64], p: int, t: NDArray[np.float64], q: NDArray[np.float64], fe: bool
+) -> NDArray[np.float64]:
+    """Curve least squares of all columns of ``q`` at once (banded normal equations).
+
+    :func:`gnurbs.toolkit.kernels.banded_least_squares`, one assembly for every
+    column; the column-by-column :func:`least_squares_rows` where the banded
+    matrix is singular (a span without parameters).
+    """
+    from .kernels import banded_least_squares
+
+    cp = banded_least_squares(knots, p, t, q, fix_ends=fe)
+    if cp is None:
+        return least_squares_rows(design_matrix(knots, p, t), q, fix_ends=fe, row_scale=None)
+    return cp
 
 
 def least_squares_surface(
@@ -134,8 +150,9 @@ def _rows_error(
 ) -> float:
     """Largest point residual of the curve least squares of every grid column along axis 0."""
     m, r, dim = q.shape
-    a = design_matrix(approximation_knots(t, p, n), p, t)
-    cp = least_squares_rows(a, q.reshape(m, -1), fix_ends=fix_ends, row_scale=None)
+    knots = approximation_knots(t, p, n)
+    cp = _curve_rows(knots, p, t, q.reshape(m, -1), fix_ends)
+    a = design_matrix(knots, p, t)
     return float(np.linalg.norm((a @ cp - q.reshape(m, -1)).reshape(m, r, dim), axis=-1).max())
 
 
