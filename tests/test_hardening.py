@@ -243,6 +243,19 @@ def test_surface_derivative_overflow_names_u_and_v():
         s.derivatives_grid([0.5 + g / 2], [0.25], 2)
 
 
+def test_exact_derivative_orders_are_bounded_before_any_work():
+    """A B-spline's hodographs end at the zero curve (degree + 1 steps, not 10**9); a rational
+    derivative doubles the degree per order, so its order is checked (was a hang)."""
+    zero = PARABOLA.derivative(10**9)
+    assert zero.degree == 0 and np.all(zero.control_points == 0)
+    arc = Curve(2, [0, 0, 0, 1, 1, 1], [[1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], [1, 0.5**0.5, 1])
+    with pytest.raises(ParameterError, match=r"<= 256 \(MAX_RESULT_DEGREE.*got 1000000000"):
+        arc.derivative(10**9)
+    assert arc.derivative(7).degree == 256  # 2 * 2**7, the limit itself
+    with pytest.raises(ParameterError, match="MAX_RESULT_DEGREE.*got u=1000000000, v=0"):
+        gnurbs.sphere([0, 0, 0], 1.0).derivative(10**9, 0)
+
+
 # ---------------------------------------------------------------- item 9: commands that lose work
 def test_convert_refuses_to_overwrite_its_input(tmp_path, capsys):
     g = Curve(1, [0, 0, 1, 1], [[0.0, 1.0], [2.0, 3.0]], [[1.0, 2.0], [3.0, 0.5]])

@@ -48,6 +48,7 @@ __all__ = [
     "MAX_ELEVATION",
     "MAX_QUADRATURE_POINTS",
     "MAX_ITERATIONS",
+    "MAX_RESULT_DEGREE",
 ]
 
 MAX_DERIVATIVE_ORDER = 64
@@ -64,6 +65,10 @@ MAX_QUADRATURE_POINTS = 64
 
 MAX_ITERATIONS = 10**7
 """Largest iteration count an optimizer option may ask for."""
+
+MAX_RESULT_DEGREE = 256
+"""Largest degree of a curve (product of the two degrees of a surface) that an exact
+construction may build: an exact rational derivative doubles the degree per order."""
 
 
 def plain(x: Any) -> Any:

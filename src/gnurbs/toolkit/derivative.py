@@ -19,6 +19,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._errors import ParameterError
+from .._guards import MAX_RESULT_DEGREE
 from ..core.curve import Curve
 from ..core.surface import Surface
 from ..operations import multiply
@@ -141,9 +142,18 @@ def _quotient_curve(c: Curve) -> Curve:
     return Curve(2 * p, target, cp, wts[:, 0] if kw == 1 else wts)
 
 
-def _check_order(order: Any, name: str = "order") -> int:
+def _check_order(order: Any, name: str = "order", *, degree: int, rational: bool) -> int:
+    """Differentiation steps: ``order``, at most ``degree + 1`` for a B-spline (the zero
+    curve after that); a rational step doubles the degree (``MAX_RESULT_DEGREE``)."""
     if isinstance(order, bool) or not isinstance(order, int | np.integer) or order < 0:
         raise ParameterError(f"{name} must be a non-negative integer: got {order!r}")
+    if not rational:
+        return min(int(order), degree + 1)
+    if order > 0 and degree * 2 ** min(int(order), 64) > MAX_RESULT_DEGREE:
+        raise ParameterError(
+            f"{name} must keep the exact derivative's degree (here {degree} * 2**{name}) "
+            f"<= {MAX_RESULT_DEGREE} (MAX_RESULT_DEGREE, docs/limits.md): got {int(order)}"
+        )
     return int(order)
 
 
@@ -171,7 +181,7 @@ def derivative_curve(curve: Curve, order: int = 1) -> Curve:
     True
     """
     c = curve
-    for _ in range(_check_order(order)):
+    for _ in range(_check_order(order, degree=curve.degree, rational=curve.weights is not None)):
         if c.weights is None:
             c = Curve(*hodograph(c.degree, np.asarray(c.knots), np.asarray(c.control_points)))
         else:
@@ -252,7 +262,18 @@ def derivative_surface(surface: Surface, u: int = 1, v: int = 0) -> Surface:
     True
     """
     s = surface
-    for axis, n in ((0, _check_order(u, "u")), (1, _check_order(v, "v"))):
+    (p, q), rational = surface.degrees, surface.weights is not None
+    orders = [_check_order(u, "u", degree=p, rational=False)]
+    orders.append(_check_order(v, "v", degree=q, rational=False))
+    if rational:  # each step doubles both degrees
+        orders = [int(u), int(v)]
+        if sum(orders) and p * q * 4 ** min(sum(orders), 64) > MAX_RESULT_DEGREE:
+            raise ParameterError(
+                f"u + v must keep the exact derivative's degrees ({p} and {q} times 2**(u + v)) "
+                f"at a product <= {MAX_RESULT_DEGREE} (MAX_RESULT_DEGREE, docs/limits.md): "
+                f"got u={orders[0]}, v={orders[1]}"
+            )
+    for axis, n in ((0, orders[0]), (1, orders[1])):
         for _ in range(n):
             s = _partial_bspline(s, axis) if s.weights is None else _quotient_surface(s, axis)
     return s
