@@ -328,16 +328,18 @@ def _fit_corrected(
     if not opts["corrections"]:  # parameter-space residuals at the given parameters
         return curve, t0, _largest(np.linalg.norm(curve.evaluate(t0) - q, axis=1), opts)
     t, err = feet(curve, t0)
-    for _ in range(opts["corrections"]):
+    for k in range(opts["corrections"]):
         if err <= opts["tol"] or err > HOPELESS * opts["tol"]:
             break
         c2 = solve(t)
         t2, e2 = feet(c2, t)
         if e2 >= err:
             break
-        improved = e2 < 0.99 * err
+        left = opts["corrections"] - k - 1  # refits still allowed
+        # the rounds shrink the error about geometrically: stop when the rest cannot reach tol
+        hopeless = e2 * (e2 / err) ** left > opts["tol"] or e2 > 0.99 * err
         curve, t, err = c2, t2, e2
-        if not improved:
+        if hopeless:
             break
     return curve, t, err
 
@@ -427,9 +429,16 @@ def _interpolant(
 def _by_count(
     q: NDArray[np.float64], t0: NDArray[np.float64], p: int, tol: float, opts: dict[str, Any]
 ) -> ApproximationResult:
-    """Smallest ``n_ctrl`` (knots by eq. 9.68) that meets ``tol``: growth, then bisection."""
+    """Fewest control points (knots by eq. 9.68) that meet ``tol``: growth, then a search.
+
+    The search between the largest failing and the smallest passing count
+    tries the count where the log-log line through their errors reaches the
+    tolerance (the error falls like a power of ``n_ctrl``; at least the count
+    of the asymptotic rate ``n^-(p+1)`` from the passing end), and bisects
+    after two tries that did not halve the interval.
+    """
     m = q.shape[0]
-    n, bad, best, rounds = p + 1, p, None, 0
+    n, bad, e_bad, best, rounds = p + 1, p, np.inf, None, 0
     while best is None:
         rounds += 1
         if n >= m:
@@ -440,18 +449,25 @@ def _by_count(
         if err <= tol:
             best = (curve, t, err)
             break
-        bad = n
+        bad, e_bad = n, err
         grow = (err / tol) ** (1.0 / (p + 1))
         n = min(max(n + 1, int(np.ceil(1.1 * n * grow))), m)
-    good = n
+    good, e_good, stalls = n, best[2], 0
     while good - bad > 1:
         rounds += 1
         mid = (good + bad) // 2
+        if stalls < 2 and np.isfinite(e_bad) and e_good > 0:
+            slope = np.log(e_bad / e_good) / np.log(good / bad)
+            guess = bad * (e_bad / tol) ** (1.0 / slope) if slope > 0 else mid
+            guess = max(guess, good * (e_good / tol) ** (1.0 / (p + 1)))  # the asymptotic rate
+            mid = int(min(max(np.ceil(guess), bad + 1), good - 1))
+        width = good - bad
         curve, t, err = _fit_corrected(q, t0, p, _knots_for(t0, p, mid, opts), opts)
         if err <= tol:
-            good, best = mid, (curve, t, err)
+            good, e_good, best = mid, err, (curve, t, err)
         else:
-            bad = mid
+            bad, e_bad = mid, err
+        stalls = stalls + 1 if 2 * (good - bad) > width else 0
     return ApproximationResult(best[0], best[1], best[2], rounds)
 
 
