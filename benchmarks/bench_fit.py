@@ -77,7 +77,7 @@ def table2_setting(alphas: tuple[float, ...]) -> None:
                 e = error_pair(r.geometry, z)[0]
                 w = r.height_weights
                 print(
-                    f"  {p:>3}  {name:<10} {t:9.4f}  {r.report.iterations:>10}  "
+                    f"  {p:>3}  {name:<10} {t:9.4f}  {r.report.n_iterations:>10}  "
                     f"{str(r.report.converged):>9}  {e:.4e}      {w.min() / w.max():.1e}"
                 )
 
@@ -143,9 +143,9 @@ def surface(quick: bool) -> None:
     ):
         t, r = _timed(fn)
         e = error_pair(r.geometry, _surface_height)[0]
-        note = r.report.message[:70] or "-"
+        note = r.report.stop_reason[:70] or "-"
         print(
-            f"  {name:<11} {t:9.3f}  {r.report.iterations:>10}  {str(r.report.converged):>9}  "
+            f"  {name:<11} {t:9.3f}  {r.report.n_iterations:>10}  {str(r.report.converged):>9}  "
             f"{e:.4e}      {note}"
         )
 

@@ -11,12 +11,12 @@ from energy_helpers import random_curve, random_surface, sphere
 import gnurbs
 from compile_options import quick_jit
 from gnurbs import energy
-from gnurbs.energy import Dof, Reduction
+from gnurbs.energy import Dof, Freedom, Reduction
 
 
 def test_pack_unpack_round_trip_and_masks():
     s = random_surface(1, degrees=(2, 2), n_ctrl=(4, 5), kind="nurbs")
-    dof = Dof(s, control_points=[[1, 2], [2, 2]], weights=False, knots=("interior", None))
+    dof = Freedom(s, {"control_points": [[1, 2], [2, 2]], "knots": ("interior", None)})
     # 2 points x 3 coordinates + interior u knots (n_u - p - 1 = 1)
     assert dof.n_free == 2 * 3 + 1
     x = dof.pack(s)
@@ -28,13 +28,15 @@ def test_pack_unpack_round_trip_and_masks():
     np.testing.assert_allclose(np.asarray(s2.knots[1]), s.knots[1])
     # end knots are kept by default
     c = random_curve(2, degree=3, n_ctrl=7, dim=2)
-    d = Dof(c)
+    d = Freedom(c, {"control_points": True, "weights": True, "knots": True})
     assert d.n_free == 7 * 2 + 7 + 3
 
 
 def test_gradient_over_free_vector_matches_geometry_gradient():
     c = random_curve(3, degree=3, n_ctrl=6, dim=3, kind="gnurbs")
-    dof = Dof(c, weights=np.array([True, False, True, False, True, False]))
+    dof = Freedom(
+        c, {"control_points": True, "weights": np.array([1, 0, 1, 0, 1, 0], bool), "knots": True}
+    )
     f = energy.curvature_variation.using(n_gauss=4)
     gx = quick_jit(jax.grad(dof.objective(f._fn)))(dof.pack(c))
     gg = quick_jit(jax.grad(f._fn))(c)
@@ -50,7 +52,7 @@ def test_cyclic_reduction_keeps_periodicity():
     n_ctrl = n_distinct + p
     knots = np.arange(n_ctrl + p + 1, dtype=float) - p
     c = gnurbs.Curve(p, knots, cp)
-    dof = Dof(c, knots="all")
+    dof = Freedom(c, {"control_points": True, "knots": "all"}, cyclic=False)
     a, b = energy.cyclic_constraints(dof)
     red = Reduction(dof, a, b)
     z = red.pack(c) + 0.05 * np.random.default_rng(0).normal(size=red.n_reduced)
@@ -69,7 +71,7 @@ def test_cyclic_reduction_keeps_periodicity():
 
 def test_linear_constraint_by_reduction():
     c = random_curve(4, degree=2, n_ctrl=5, dim=2, kind="bspline")
-    dof = Dof(c, knots=None)
+    dof = Freedom(c, {"control_points": True})
     # keep the first control point's x equal to the last one's y
     a = np.zeros((1, dof.n_full))
     a[0, dof.position("control_points", (0, 0))] = 1
@@ -82,7 +84,7 @@ def test_linear_constraint_by_reduction():
 
 def test_constraint_jacobians_against_finite_differences():
     s = random_surface(5, degrees=(2, 2), n_ctrl=(3, 4), kind="nurbs")
-    dof = Dof(s)
+    dof = Freedom(s, {"control_points": True, "weights": True, "knots": True})
     x = np.asarray(dof.pack(s))
     for con in (
         energy.point_constraint([0.1, 0.2, 0.3], 0.3, 0.6),
@@ -117,7 +119,7 @@ def test_least_motion_by_hand():
     f = energy.least_motion(c0, control_points=sigma, weights=5.0, knots=7.0)
     expected = 2.0 * 0.01 + 3.0 * 0.04 + 5.0 * 0.09 + 7.0 * 0.0025
     assert f(c) == pytest.approx(expected, rel=1e-13)
-    dof = Dof(c0, control_points=[1], weights=False, knots=None)
+    dof = Freedom(c0, {"control_points": [1]})
     assert energy.least_motion(c0, dof=dof)(c) == pytest.approx(0.01, rel=1e-13)
 
 
@@ -154,3 +156,58 @@ def test_functional_algebra():
     val, grad = f.value_and_grad(c)
     assert float(val) == pytest.approx(a - 2 * b, rel=1e-13)
     assert grad.knots.shape == c.knots.shape
+
+
+def test_dof_is_a_deprecated_keyword_form_of_freedom():
+    c = random_curve(10, degree=3, n_ctrl=6, dim=2, kind="nurbs")
+    with pytest.warns(DeprecationWarning, match="Dof is deprecated"):
+        dof = Dof(c, control_points=[1, 2], knots="interior")
+    fr = Freedom(c, {"control_points": [1, 2], "weights": True, "knots": True}, cyclic=False)
+    assert isinstance(dof, Freedom) and dof.reference is c
+    np.testing.assert_array_equal(dof.pack(c), fr.pack(c))
+    # 2 points x 2 coordinates, 6 weights, 2 interior knots
+    assert dof.n_free == fr.n_free == 4 + 6 + 2
+    b = random_curve(11, degree=2, n_ctrl=4, dim=2, kind="bspline")
+    with pytest.warns(DeprecationWarning):
+        assert Dof(b).unpack(Dof(b).pack(b)).weights is None  # a B-spline's weights are ignored
+    from gnurbs.optimize import freedom
+
+    assert freedom.Freedom is Freedom is gnurbs.optimize.Freedom
+
+
+def test_periodic_knots_stay_periodic_when_free_and_traced():
+    """Issue 16: the tied knots follow the free ones; traced geometry evaluates modulo T."""
+    rng = np.random.default_rng(12)
+    c = gnurbs.periodic_curve(3, rng.normal(size=(7, 2)), rng.uniform(0.5, 2, 7))
+    fr = Freedom(c, {"control_points": True, "weights": True, "knots": True})
+    u = jnp.linspace(0.0, 1.0, 33)
+    target = jnp.stack([jnp.cos(2 * jnp.pi * u), jnp.sin(2 * jnp.pi * u)], -1)
+
+    def misfit(x):
+        return jnp.sum((fr.unpack(x).evaluate(u) - target) ** 2)
+
+    # gradient descent on the free vector (knots included), independent of gnurbs.optimize:
+    # a step is halved until the knots stay increasing and the misfit falls
+    step = quick_jit(jax.value_and_grad(misfit))
+    x = np.asarray(fr.pack(c))
+    f0, g = step(x)
+    f = f0
+    for _ in range(15):
+        t = 1e-2
+        while t > 1e-12:
+            trial = x - t * np.asarray(g)
+            ft, gt = step(trial)
+            if np.all(np.diff(fr.unpack_np(trial).knots) > 0) and ft < f:
+                x, f, g = trial, ft, gt
+                break
+            t /= 2
+    assert float(f) < 0.9 * float(f0)
+    end = fr.unpack_np(x)
+    k = np.asarray(end.knots)
+    L = 7
+    assert not np.allclose(k, c.knots)  # the knots moved
+    np.testing.assert_allclose(k[L:] - k[:-L], 1.0, rtol=0, atol=1e-14)
+    assert end.is_periodic
+    # traced, with free knots: u + 2T and u - T give the points at u (host evaluation)
+    got = quick_jit(lambda xx: fr.unpack(xx).evaluate(jnp.array([2.3, -0.6])))(x)
+    np.testing.assert_allclose(got, end.evaluate([0.3, 0.4]), rtol=0, atol=1e-13)

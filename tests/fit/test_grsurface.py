@@ -16,8 +16,8 @@ from scipy import sparse
 from compile_options import quick_jit
 from gnurbs import Curve, OperationError, Surface, WeightError
 from gnurbs.fit import fit_surface_linear
+from gnurbs.fit.grsolve import gr_problem
 from gnurbs.fit.grsurface import (
-    _gr_surface_problem,
     elevate_surface_with_multiplier,
     fit_gr_surface,
     surface_elevation_operator,
@@ -200,8 +200,8 @@ def test_jacobian_matches_jax_and_central_differences() -> None:
     z_start = np.zeros(n_new)
     z_start[fixed] = [1.0, 2.0, 2.0, 3.0]
     sw = np.sqrt(np.linspace(0.5, 2.0, u.size))
-    fun, jac, _, p0 = _gr_surface_problem(
-        sparse.csr_array(nb), lam, z, sw, z_start, free, dense=True
+    fun, jac, _, p0 = gr_problem(
+        sparse.csr_array(nb), sparse.csr_array(lam), z, sw, z_start, free, dense=True
     )
     nj, lj = jnp.asarray(nb), jnp.asarray(lam)
 
@@ -320,7 +320,7 @@ def test_sparse_route_matches_dense_route(monkeypatch: pytest.MonkeyPatch) -> No
     u, v = rng.uniform(0, 1, 200), rng.uniform(0, 1, 200)
     z = np.exp(u * v) + 0.3 * np.sin(3 * u)
     dense = fit_gr_surface(base, u, v, z, q=(1, 1), initial="linear")
-    monkeypatch.setattr("gnurbs.fit.grsurface.DENSE_LIMIT", 0)
+    monkeypatch.setattr("gnurbs.fit.grsolve.DENSE_LIMIT", 0)
     sparse_ = fit_gr_surface(base, u, v, z, q=(1, 1), initial="linear")
     assert "sparse" in sparse_.report.method and dense.report.converged
     assert sparse_.report.converged

@@ -30,6 +30,7 @@ from typing import Any
 
 from . import dof as dof
 from . import elements as elements
+from . import freedom as freedom
 from . import quadrature as quadrature
 from .compose import Functional, Primitive
 from .curves import (
@@ -45,6 +46,7 @@ from .custom import register
 from .dof import (
     Constraint,
     Dof,
+    Freedom,
     Reduction,
     area_constraint,
     cyclic_constraints,
@@ -118,6 +120,7 @@ __all__ = [
     "hold_position",
     "hold_normal",
     "hold_curvature",
+    "Freedom",
     "Dof",
     "Reduction",
     "cyclic_constraints",
@@ -131,5 +134,6 @@ __all__ = [
     "simpson",
     "dof",
     "elements",
+    "freedom",
     "quadrature",
 ]

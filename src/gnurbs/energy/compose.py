@@ -46,6 +46,9 @@ import numpy as np
 
 from .._config import require_x64
 from .._errors import ParameterError
+from .._guards import MAX_QUADRATURE_POINTS, bounded_int
+from ..core.curve import Curve
+from ..core.surface import Surface
 from ..core.validation import is_traced
 from .staging import Term, option_key, program
 
@@ -72,6 +75,10 @@ class Functional:
         ``fn(geometry) -> scalar``, written with ``jax.numpy``.
     name : str
         Used in ``repr``.
+    requires : tuple of (str, str)
+        ``(kind, term name)`` pairs, ``kind`` ``"curve"``, ``"surface"`` or ``"any"``: the
+        geometry every call is checked against (a surface energy applied to a
+        curve raises :class:`~gnurbs.ParameterError` naming ``geometry``).
 
     Notes
     -----
@@ -90,22 +97,46 @@ class Functional:
         *,
         name: str = "functional",
         terms: tuple[tuple[float, Term], ...] | None = None,
+        requires: tuple[tuple[str, str], ...] = (),
     ) -> None:
         self._fn = fn
         self.name = name
+        self._requires = requires
         self._terms: tuple[tuple[float, Term], ...] = (
             ((1.0, _opaque(fn)),) if terms is None else terms
         )
 
     @classmethod
-    def _from_terms(cls, terms: tuple[tuple[float, Term], ...], name: str) -> Functional:
+    def _from_terms(
+        cls,
+        terms: tuple[tuple[float, Term], ...],
+        name: str,
+        requires: tuple[tuple[str, str], ...] = (),
+    ) -> Functional:
         def fn(geometry: Any) -> Any:
             total: Any = 0.0
             for c, t in terms:
                 total = total + c * t.fn(geometry, t.params)
             return total
 
-        return cls(fn, name=name, terms=terms)
+        return cls(fn, name=name, terms=terms, requires=requires)
+
+    def _check(self, geometry: Any) -> None:
+        """A :class:`~gnurbs.ParameterError` unless ``geometry`` is a geometry this applies to."""
+        if not self._requires:
+            return  # a user's function: any pytree it accepts
+        if not isinstance(geometry, Curve | Surface):
+            raise ParameterError(
+                f"geometry of {self.name} must be a gnurbs Curve or Surface: got "
+                f"{type(geometry).__name__}"
+            )
+        got = "curve" if isinstance(geometry, Curve) else "surface"
+        for kind, term in self._requires:
+            if kind not in (got, "any"):
+                raise ParameterError(
+                    f"geometry: {term} is a {kind} energy, it does not apply to a {got} "
+                    f"({type(geometry).__name__} of dimension {geometry.dim})"
+                )
 
     def _program(self, geometry: Any) -> tuple[Any, Any, tuple[Term, ...], Any]:
         terms = tuple(t for _, t in self._terms)
@@ -116,6 +147,7 @@ class Functional:
     def __call__(self, geometry: Any) -> Any:
         """Value at ``geometry`` (a float on the host, traced inside JAX transformations)."""
         require_x64()  # every energy traces: never silently float32
+        self._check(geometry)
         if _traced_geometry(geometry):
             return self._fn(geometry)
         prog, leaves, terms, coefs = self._program(geometry)
@@ -128,6 +160,7 @@ class Functional:
         (staged, cached by structure: see the class notes).
         """
         require_x64()
+        self._check(geometry)
         if _traced_geometry(geometry):
             return jax.value_and_grad(self._fn)(geometry)
         prog, leaves, terms, coefs = self._program(geometry)
@@ -143,7 +176,11 @@ class Functional:
             return self  # sum() starts from 0
         if not isinstance(other, Functional):
             return NotImplemented
-        return Functional._from_terms(self._terms + other._terms, f"{self.name} + {other.name}")
+        return Functional._from_terms(
+            self._terms + other._terms,
+            f"{self.name} + {other.name}",
+            self._requires + other._requires,
+        )
 
     __radd__ = __add__
 
@@ -152,10 +189,12 @@ class Functional:
             return NotImplemented
         if is_traced(scale):
             f = self._fn
-            return Functional(lambda x: scale * f(x), name=f"scaled ({self.name})")
+            return Functional(
+                lambda x: scale * f(x), name=f"scaled ({self.name})", requires=self._requires
+            )
         c = float(scale)
         terms = tuple((c * a, t) for a, t in self._terms)
-        return Functional._from_terms(terms, f"{scale!r} * ({self.name})")
+        return Functional._from_terms(terms, f"{scale!r} * ({self.name})", self._requires)
 
     __rmul__ = __mul__
 
@@ -175,6 +214,18 @@ def _traced_geometry(geometry: Any) -> bool:
     return is_traced(*jax.tree_util.tree_leaves(geometry))
 
 
+def _check_options(options: dict[str, Any]) -> None:
+    """The documented limit of ``n_gauss`` (``MAX_QUADRATURE_POINTS``), before any tracing."""
+    if options.get("n_gauss") is not None:
+        bounded_int(
+            options["n_gauss"],
+            "n_gauss",
+            low=1,
+            high=MAX_QUADRATURE_POINTS,
+            limit_name="MAX_QUADRATURE_POINTS",
+        )
+
+
 def _primitive_term(impl: Callable[..., Any], name: str, options: dict[str, Any]) -> Term:
     okey = option_key(options)
     fn = functools.partial(impl, **options)
@@ -191,17 +242,24 @@ class Primitive(Functional):
     options are the keyword-only parameters of ``impl`` (its signature is
     shown by ``help``). ``primitive.using(**options)`` returns the functional
     with those options fixed. Host calls are compiled and cached by the
-    options' values (not by object identity).
+    options' values (not by object identity). ``kind`` (``"curve"``,
+    ``"surface"`` or None for both) is checked on every call, and ``n_gauss``
+    against ``MAX_QUADRATURE_POINTS`` (docs/limits.md) when it is given.
     """
 
-    def __init__(self, impl: Callable[..., Any], *, name: str) -> None:
-        super().__init__(impl, name=name, terms=((1.0, _primitive_term(impl, name, {})),))
+    def __init__(self, impl: Callable[..., Any], *, name: str, kind: str | None = None) -> None:
+        requires = (("any" if kind is None else kind, name),)
+        super().__init__(
+            impl, name=name, terms=((1.0, _primitive_term(impl, name, {})),), requires=requires
+        )
         self._impl = impl
         functools.update_wrapper(self, impl)
 
     def __call__(self, geometry: Any, /, **options: Any) -> Any:
         require_x64()
+        self._check(geometry)
         if _traced_geometry(geometry):
+            _check_options(options)
             return self._impl(geometry, **options)
         if not options:
             return super().__call__(geometry)
@@ -218,12 +276,14 @@ class Primitive(Functional):
                     f"{self.name} has no option {k!r}: options are "
                     f"{[p for p in params if params[p].kind.name == 'KEYWORD_ONLY']}"
                 )
+        _check_options(options)
         opts = ", ".join(f"{k}={v!r}" for k, v in options.items())
         term = _primitive_term(self._impl, self.name, options)
         return Functional(
             functools.partial(self._impl, **options),
             name=f"{self.name}({opts})",
             terms=((1.0, term),),
+            requires=self._requires,
         )
 
     def __repr__(self) -> str:

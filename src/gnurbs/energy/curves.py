@@ -237,10 +237,12 @@ def _torsion_variation(
     return _rate(curve, torsion, 4, measure, n_gauss, rule)
 
 
-derivative_energy = Primitive(_derivative_energy, name="derivative_energy")
-arc_length = Primitive(arc_length_impl, name="arc_length")
-curvature_energy = Primitive(_curvature_energy, name="curvature_energy")
-curve_curvature_variation = Primitive(_curvature_variation, name="curve_curvature_variation")
-arc_length_variation = Primitive(_arc_length_variation, name="arc_length_variation")
-torsion_energy = Primitive(_torsion_energy, name="torsion_energy")
-torsion_variation = Primitive(_torsion_variation, name="torsion_variation")
+derivative_energy = Primitive(_derivative_energy, name="derivative_energy", kind="curve")
+arc_length = Primitive(arc_length_impl, name="arc_length", kind="curve")
+curvature_energy = Primitive(_curvature_energy, name="curvature_energy", kind="curve")
+curve_curvature_variation = Primitive(
+    _curvature_variation, name="curve_curvature_variation", kind="curve"
+)
+arc_length_variation = Primitive(_arc_length_variation, name="arc_length_variation", kind="curve")
+torsion_energy = Primitive(_torsion_energy, name="torsion_energy", kind="curve")
+torsion_variation = Primitive(_torsion_variation, name="torsion_variation", kind="curve")

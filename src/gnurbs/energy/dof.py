@@ -1,12 +1,11 @@
-"""Degrees of freedom, linear reduction and constraint functions (Xie & Qin, Sec. 3.4, 4.1).
+"""Linear reduction of free variables and constraint functions (Xie & Qin, Sec. 3.4, 4.1).
 
-A :class:`Dof` says which entries of a geometry are free: control point
-coordinates, weights (or GNURBS weight columns) and knots. The free entries
-form one vector ``x`` (the paper's ``p`` of eq. 4); :meth:`Dof.pack` and
-:meth:`Dof.unpack` convert between a geometry and ``x`` and are
-differentiable, so ``jax.grad(lambda x: f(dof.unpack(x)))`` is the gradient
-over exactly the free variables. By default the end knots (the first and last
-``degree + 1``, which carry the clamping and the domain) stay fixed.
+The free variables of a geometry are a :class:`~gnurbs.energy.freedom.Freedom`
+(the one model of free variables, shared with the optimizer): which control
+point coordinates, weights and knots move, packed into one vector ``x`` (the
+paper's ``p`` of eq. 4). ``Freedom.pack`` and ``Freedom.unpack`` are
+differentiable, so ``jax.grad(lambda x: f(fr.unpack(x)))`` is the gradient over
+exactly the free variables. :class:`Dof` is its deprecated keyword form.
 
 Linear equality constraints ``A y = b`` on the full raw vector ``y`` of a
 geometry (its control points, weights and knots, flattened in that order) are
@@ -22,17 +21,20 @@ Examples
 >>> import numpy as np
 >>> import gnurbs
 >>> c = gnurbs.Curve(2, [0, 0, 0, 0.5, 1, 1, 1], [[0, 0], [1, 1], [2, 1], [3, 0]])
->>> dof = Dof(c, weights=False)
->>> dof.n_free  # 8 coordinates and the one interior knot
-9
->>> x = dof.pack(c)
->>> bool(np.allclose(dof.unpack(x).knots, c.knots))
-True
+>>> fr = Freedom(c, {"control_points": True, "knots": "all"}, cyclic=False)
+>>> a = np.zeros((1, fr.n_full))
+>>> a[0, fr.position("knots", 3)] = 1.0  # keep the interior knot at 0.5
+>>> red = Reduction(fr, a, [0.5])
+>>> red.n_reduced  # 8 coordinates and 7 knots, one relation
+14
+>>> float(red.unpack(np.zeros(red.n_reduced)).knots[3])
+0.5
 """
 
 from __future__ import annotations
 
 import functools
+import warnings
 from collections.abc import Callable
 from typing import Any
 
@@ -43,8 +45,12 @@ from numpy.typing import NDArray
 
 from .._errors import ParameterError, ShapeError
 from .._guards import finite_scalar, real_array, require_x64
+from ..core.curve import Curve
+from ..core.surface import Surface
+from .freedom import Freedom
 
 __all__ = [
+    "Freedom",
     "Dof",
     "Reduction",
     "cyclic_constraints",
@@ -56,211 +62,57 @@ __all__ = [
 
 
 def _is_curve(geometry: Any) -> bool:
-    from ..core.curve import Curve
-
     return isinstance(geometry, Curve)
 
 
-def _knot_mask(spec: Any, knots: NDArray[np.float64], degree: int, name: str) -> NDArray[np.bool_]:
-    n = knots.size
-    if spec is None or spec is False:
-        return np.zeros(n, dtype=bool)
-    if isinstance(spec, str):
-        if spec == "all":
-            return np.ones(n, dtype=bool)
-        if spec == "interior":
-            m = np.zeros(n, dtype=bool)
-            m[degree + 1 : n - degree - 1] = True
-            return m
-        raise ParameterError(
-            f"{name} must be 'interior', 'all', None, a mask or indices: got {spec!r}"
-        )
-    if spec is True:
-        return _knot_mask("interior", knots, degree, name)
-    return _mask(spec, (n,), name)
+class Dof(Freedom):
+    """Deprecated keyword form of :class:`~gnurbs.energy.freedom.Freedom`.
 
-
-def _mask(spec: Any, shape: tuple[int, ...], name: str) -> NDArray[np.bool_]:
-    """A boolean mask of ``shape`` from True/False, a boolean array (broadcast) or indices."""
-    if spec is None or spec is False:
-        return np.zeros(shape, dtype=bool)
-    if spec is True:
-        return np.ones(shape, dtype=bool)
-    a = np.asarray(spec)
-    if a.dtype == bool:
-        try:
-            while a.ndim < len(shape):
-                a = a[..., None]
-            return np.broadcast_to(a, shape).copy()
-        except ValueError:
-            raise ShapeError(
-                f"{name} mask of shape {np.shape(spec)} does not fit {shape}"
-            ) from None
-    if not np.issubdtype(a.dtype, np.integer):
-        raise ParameterError(
-            f"{name} must be a bool, a boolean mask or integer indices: got {spec!r}"
-        )
-    m = np.zeros(shape, dtype=bool)
-    idx = a.reshape(-1, a.shape[-1]) if a.ndim > 1 else a.reshape(-1, 1)
-    lead = idx.shape[1]
-    if lead > len(shape):
-        raise ShapeError(f"{name} indices have {lead} components for shape {shape}")
-    for row in idx:
-        m[tuple(int(i) for i in row)] = True
-    return m
-
-
-class Dof:
-    """Free entries of a geometry.
+    ``Dof(g, control_points=c, weights=w, knots=k)`` is
+    ``Freedom(g, {"control_points": c, "weights": w, "knots": k}, cyclic=False)``
+    (weights ignored for a B-spline); it will be removed in the next release.
 
     Parameters
     ----------
     reference : Curve or Surface
         Supplies the shapes and the values of the fixed entries.
-    control_points : bool, mask or indices
-        ``True`` (all), ``False``, a boolean mask of shape ``(n_ctrl,)`` /
-        ``(n_u, n_v)`` (per point) or of the full ``control_points`` shape (per
-        coordinate), or integer indices of points (``[i, ...]`` for a curve,
-        ``[[i, j], ...]`` for a surface).
-    weights : bool, mask or indices
-        As for control points (ignored for a B-spline).
+    control_points, weights : bool, mask or indices
+        As in :class:`~gnurbs.energy.freedom.Freedom`.
     knots : "interior", "all", None, mask or indices; for a surface a pair for (U, V)
-        ``"interior"`` (default) frees all knots but the first and last
-        ``degree + 1``, keeping the ends and the clamping.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> import gnurbs
+    >>> c = gnurbs.Curve(1, [0, 0, 1, 1], [[0, 0], [1, 0]])
+    >>> with warnings.catch_warnings(record=True):
+    ...     warnings.simplefilter("always")
+    ...     Dof(c, knots=None).n_free
+    4
     """
 
     def __init__(
         self,
-        reference: Any,
+        reference: Curve | Surface,
         *,
         control_points: Any = True,
         weights: Any = True,
         knots: Any = "interior",
     ) -> None:
-        self.reference = reference
-        cp = np.asarray(reference.control_points, dtype=np.float64)
-        self._cp = _mask(control_points, cp.shape, "control_points")
-        if reference.weights is None:
-            self._w = None
-        else:
-            self._w = _mask(weights, np.shape(reference.weights), "weights")
-        if _is_curve(reference):
-            ks = [np.asarray(reference.knots, dtype=np.float64)]
-            degs = [reference.degree]
-            specs = [knots]
-        else:
-            ks = [np.asarray(k, dtype=np.float64) for k in reference.knots]
-            degs = list(reference.degrees)
-            specs = (
-                list(knots)
-                if isinstance(knots, tuple | list)
-                and len(knots) == 2
-                and not (all(isinstance(x, int | np.integer) for x in knots))
-                else [knots, knots]
-            )
-        self._k = [
-            _knot_mask(s, k, p, f"knots[{i}]")
-            for i, (s, k, p) in enumerate(zip(specs, ks, degs, strict=True))
-        ]
-        leaves = (
-            [cp] + ([] if self._w is None else [np.asarray(reference.weights, np.float64)]) + ks
+        warnings.warn(
+            "gnurbs.energy.Dof is deprecated and will be removed in the next release; use "
+            "gnurbs.energy.Freedom(geometry, {'control_points': ..., 'weights': ..., "
+            "'knots': ...}, cyclic=False)",
+            DeprecationWarning,
+            stacklevel=2,
         )
-        masks = [self._cp] + ([] if self._w is None else [self._w]) + self._k
-        self._values = [np.asarray(v).reshape(-1) for v in leaves]
-        self._shapes = [v.shape for v in leaves]
-        self._idx = [np.flatnonzero(m.reshape(-1)) for m in masks]
-        self._offsets = np.cumsum([0] + [v.size for v in self._values])
-
-    def masks(self) -> tuple[Any, Any, list[Any]]:
-        """``(control_points_mask, weights_mask_or_None, [knot masks])`` as float arrays."""
-        w = None if self._w is None else self._w.astype(np.float64)
-        return self._cp.astype(np.float64), w, [k.astype(np.float64) for k in self._k]
-
-    @property
-    def n_free(self) -> int:
-        """Length of the free vector ``x``."""
-        return int(sum(i.size for i in self._idx))
-
-    @property
-    def n_full(self) -> int:
-        """Length of the full raw vector ``y`` (all control points, weights, knots)."""
-        return int(self._offsets[-1])
-
-    def _leaves(self, geometry: Any) -> list[Any]:
-        out = [geometry.control_points]
-        if self._w is not None:
-            out.append(geometry.weights)
-        out.extend([geometry.knots] if _is_curve(geometry) else list(geometry.knots))
-        return out
-
-    def pack(self, geometry: Any) -> Any:
-        """The free vector ``x``, shape ``(n_free,)`` (differentiable)."""
-        parts = [
-            jnp.asarray(v).reshape(-1)[i]
-            for v, i in zip(self._leaves(geometry), self._idx, strict=True)
-        ]
-        return jnp.concatenate(parts) if parts else jnp.zeros(0)
-
-    def full(self, geometry: Any) -> Any:
-        """The full raw vector ``y``, shape ``(n_full,)``."""
-        return jnp.concatenate([jnp.asarray(v).reshape(-1) for v in self._leaves(geometry)])
-
-    def selection(self) -> NDArray[np.float64]:
-        """Matrix ``S`` of shape ``(n_full, n_free)`` with ``y = y_fixed + S x``."""
-        s = np.zeros((self.n_full, self.n_free))
-        col = 0
-        for off, idx in zip(self._offsets[:-1], self._idx, strict=True):
-            s[off + idx, col + np.arange(idx.size)] = 1.0
-            col += idx.size
-        return s
-
-    def fixed_vector(self) -> NDArray[np.float64]:
-        """``y_fixed``: the reference's raw vector with the free entries zeroed."""
-        y = np.concatenate(self._values).copy()
-        for off, idx in zip(self._offsets[:-1], self._idx, strict=True):
-            y[off + idx] = 0.0
-        return y
-
-    def position(self, leaf: str, index: Any, *, direction: int = 0) -> int:
-        """Position in the full raw vector ``y`` of an entry.
-
-        ``leaf`` is ``"control_points"``, ``"weights"`` or ``"knots"`` (``direction``
-        0/1 picks U/V for a surface); ``index`` indexes that array.
-        """
-        names = ["control_points"] + ([] if self._w is None else ["weights"])
-        k0 = len(names)
-        if leaf == "knots":
-            j = k0 + direction
-        elif leaf in names:
-            j = names.index(leaf)
-        else:
-            raise ParameterError(
-                f"leaf must be 'control_points', 'weights' or 'knots': got {leaf!r}"
-            )
-        flat = int(np.ravel_multi_index(tuple(np.atleast_1d(index)), self._shapes[j]))
-        return int(self._offsets[j]) + flat
-
-    def unpack(self, x: Any) -> Any:
-        """The geometry with free entries from ``x`` and the others from the reference."""
-        out = []
-        start = 0
-        for v, i, shp in zip(self._values, self._idx, self._shapes, strict=True):
-            leaf = jnp.asarray(v)
-            if i.size:
-                leaf = leaf.at[i].set(x[start : start + i.size])
-            start += i.size
-            out.append(leaf.reshape(shp))
-        ref = self.reference
-        cp = out[0]
-        w = None if self._w is None else out[1]
-        kn = out[1 if self._w is None else 2 :]
-        if _is_curve(ref):
-            return type(ref)._make(ref.degree, kn[0], cp, w)
-        return type(ref)._make(ref.degrees, tuple(kn), cp, w)
-
-    def objective(self, functional: Callable[[Any], Any]) -> Callable[[Any], Any]:
-        """``x -> functional(unpack(x))``: a function of the free vector for an optimizer."""
-        return lambda x: functional(self.unpack(x))
+        free = {
+            "control_points": control_points,
+            "weights": False if reference.weights is None else weights,
+            "knots": knots,
+        }
+        super().__init__(reference, free, cyclic=False)
+        self.reference = reference
 
 
 class Reduction:
@@ -268,7 +120,7 @@ class Reduction:
 
     Parameters
     ----------
-    dof : Dof
+    dof : Freedom
     a : array_like, shape (n_rows, n_full)
         Constraint rows on the full raw vector ``y`` (see :meth:`Dof.position`).
     b : array_like, shape (n_rows,)
@@ -276,7 +128,7 @@ class Reduction:
         Relative singular-value cutoff for the rank.
     """
 
-    def __init__(self, dof: Dof, a: Any, b: Any, *, tol: float = 1e-12) -> None:
+    def __init__(self, dof: Freedom, a: Any, b: Any, *, tol: float = 1e-12) -> None:
         a = np.atleast_2d(np.asarray(a, dtype=np.float64))
         b = np.asarray(b, dtype=np.float64).reshape(-1)
         if a.shape != (b.size, dof.n_full):
@@ -297,11 +149,11 @@ class Reduction:
         """Length of the reduced vector ``z``."""
         return int(self.basis.shape[1])
 
-    def pack(self, geometry: Any) -> Any:
+    def pack(self, geometry: Curve | Surface) -> jax.Array:
         """``z = N^T (x - x0)`` (exact when the geometry meets the constraints)."""
         return jnp.asarray(self.basis.T) @ (self.dof.pack(geometry) - self.x0)
 
-    def unpack(self, z: Any) -> Any:
+    def unpack(self, z: Any) -> Curve | Surface:
         """The geometry for the reduced vector ``z``; it meets the constraints exactly."""
         return self.dof.unpack(jnp.asarray(self.x0) + jnp.asarray(self.basis) @ z)
 
@@ -311,7 +163,7 @@ class Reduction:
 
 
 def cyclic_constraints(
-    dof: Dof, *, direction: int = 0, wrap_control_points: bool = True
+    dof: Freedom, *, direction: int = 0, wrap_control_points: bool = True
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Rows ``(a, b)`` of a periodic geometry's linear relations.
 
@@ -322,9 +174,9 @@ def cyclic_constraints(
     points (and weights) equal the first ``p``. For a surface ``direction``
     picks U (0) or V (1) and rows wrap along that direction.
     """
-    ref = dof.reference
-    p = ref.degree if _is_curve(ref) else ref.degrees[direction]
-    n_ctrl = ref.n_ctrl if _is_curve(ref) else ref.n_ctrl[direction]
+    ref = dof.geometry
+    p = dof.degrees[direction]
+    n_ctrl = int(np.shape(ref.control_points)[direction])
     per = n_ctrl - p
     rows: list[NDArray[np.float64]] = []
     n_knots = n_ctrl + p + 1
@@ -397,18 +249,18 @@ class Constraint:
         if self._check is not None:
             self._check(geometry, name)
 
-    def __call__(self, geometry: Any) -> Any:
+    def __call__(self, geometry: Curve | Surface) -> jax.Array:
         """Residual, shape ``(m,)``."""
         return self.evaluate(geometry, self.params)
 
-    def evaluate(self, geometry: Any, params: Any) -> Any:
+    def evaluate(self, geometry: Curve | Surface, params: Any) -> jax.Array:
         """Residual with the given ``params`` (ignored by an unkeyed constraint)."""
         require_x64()
         if self.key is None:
             return jnp.atleast_1d(self.fn(geometry))
         return jnp.atleast_1d(self.fn(geometry, params))
 
-    def jacobian(self, geometry: Any, dof: Dof | Reduction) -> tuple[Any, Any]:
+    def jacobian(self, geometry: Any, dof: Freedom | Reduction) -> tuple[Any, Any]:
         """``(residual, J)`` with ``J`` of shape ``(m, n_free)`` (or ``(m, n_reduced)``) by JAX."""
         x = dof.pack(geometry)
 

@@ -49,8 +49,9 @@ def least_motion(
         Stiffness ``sigma``, broadcast against the corresponding leaf (control
         points of shape ``(n_ctrl, dim)`` accept a per-point ``(n_ctrl, 1)``;
         for a surface ``knots`` may be a pair for ``(U, V)``).
-    dof : Dof, optional
-        Only the free entries of this :class:`~gnurbs.energy.dof.Dof` count.
+    dof : Freedom, optional
+        Only the entries that this :class:`~gnurbs.energy.freedom.Freedom`
+        moves (free ones and their tied copies) count.
 
     Returns
     -------
@@ -89,7 +90,17 @@ def least_motion(
     )
     key = ("least_motion", params[1] is not None, len(ref_k))
     term = Term(key, _motion, params)
-    return Functional(lambda g: _motion(g, params), name="least_motion", terms=((1.0, term),))
+    return Functional(
+        lambda g: _motion(g, params),
+        name="least_motion",
+        terms=((1.0, term),),
+        requires=_like(reference, "least_motion"),
+    )
+
+
+def _like(reference: Any, name: str) -> tuple[tuple[str, str], ...]:
+    """The functional applies to geometry of the reference's kind (checked on every call)."""
+    return (("curve" if _is_curve(reference) else "surface", name),)
 
 
 def _motion(geometry: Any, params: Any) -> Any:
@@ -172,7 +183,7 @@ def _hold(
                 q = _quantity(kind, geometry, d)
                 return jnp.sum(sigma * jnp.sum((q - target) ** 2, axis=-1))
 
-        return Functional(fn, name=f"hold_{kind}")
+        return Functional(fn, name=f"hold_{kind}", requires=_like(reference, f"hold_{kind}"))
     r = as_rule(rule, n_gauss)
 
     def fn_int(geometry: Any) -> Any:
@@ -187,7 +198,8 @@ def _hold(
         q0 = _quantity(kind, reference, d0)
         return jnp.sum(s.weights * sigma * jnp.sum((q - q0) ** 2, axis=-1))
 
-    return Functional(fn_int, name=f"hold_{kind}(integral)")
+    name = f"hold_{kind}(integral)"
+    return Functional(fn_int, name=name, requires=_like(reference, name))
 
 
 def hold_position(

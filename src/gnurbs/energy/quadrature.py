@@ -24,6 +24,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._errors import ParameterError
+from .._guards import MAX_QUADRATURE_POINTS, bounded_int
 
 __all__ = ["Rule", "gauss_legendre", "graded", "simpson", "as_rule", "integrate", "adaptive"]
 
@@ -117,9 +118,19 @@ def _composite(base: Rule, cuts: NDArray[np.float64], name: str) -> Rule:
 
 
 def as_rule(rule: Rule | None, n_gauss: int) -> Rule:
-    """``rule`` if given, else the Gauss-Legendre rule with ``n_gauss`` nodes."""
+    """``rule`` if given, else the Gauss-Legendre rule with ``n_gauss`` nodes.
+
+    ``n_gauss`` is checked against ``MAX_QUADRATURE_POINTS`` (docs/limits.md).
+    """
     if rule is None:
-        return gauss_legendre(n_gauss)
+        n = bounded_int(
+            n_gauss,
+            "n_gauss",
+            low=1,
+            high=MAX_QUADRATURE_POINTS,
+            limit_name="MAX_QUADRATURE_POINTS",
+        )
+        return gauss_legendre(n)
     if not isinstance(rule, Rule):
         raise ParameterError(f"rule must be a gnurbs.energy.quadrature.Rule: got {rule!r}")
     return rule

@@ -345,11 +345,13 @@ def mean_curvature(surface: Any, u: Any, v: Any) -> Any:
     return _pointwise(surface, u, v, mean_curvature_of)
 
 
-membrane_energy = Primitive(_membrane_energy, name="membrane_energy")
-thin_plate_energy = Primitive(_thin_plate_energy, name="thin_plate_energy")
+membrane_energy = Primitive(_membrane_energy, name="membrane_energy", kind="surface")
+thin_plate_energy = Primitive(_thin_plate_energy, name="thin_plate_energy", kind="surface")
 principal_curvature_energy = Primitive(
-    _principal_curvature_energy, name="principal_curvature_energy"
+    _principal_curvature_energy, name="principal_curvature_energy", kind="surface"
 )
-area = Primitive(area_impl, name="area")
-surface_curvature_variation = Primitive(_curvature_variation, name="surface_curvature_variation")
-area_variation = Primitive(_area_variation, name="area_variation")
+area = Primitive(area_impl, name="area", kind="surface")
+surface_curvature_variation = Primitive(
+    _curvature_variation, name="surface_curvature_variation", kind="surface"
+)
+area_variation = Primitive(_area_variation, name="area_variation", kind="surface")

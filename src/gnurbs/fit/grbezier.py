@@ -42,8 +42,9 @@ from ..algorithms.product import multiply
 from ..core.basis import design_matrix
 from ..core.curve import Curve
 from .error import DEFAULT_N_GAUSS
-from .linear import DENSE_LIMIT, check_samples, end_values, lstsq_fixed, make_result
-from .results import SolverReport, check_positive
+from .grsolve import solve_gr, start_heights
+from .linear import check_samples, end_values, make_result
+from .results import FitResult
 
 __all__ = ["elevation_operator", "fit_gr"]
 
@@ -110,7 +111,7 @@ def fit_gr(
     max_nfev: int = 2000,
     tol: float = 1e-15,
     n_gauss: int = DEFAULT_N_GAUSS,
-) -> Any:
+) -> FitResult:
     """Fit a height with the 2nd (isoparametric) GNURBS: GR-Bezier, or GR-NURBS.
 
     Parameters
@@ -132,13 +133,17 @@ def fit_gr(
     initial : {"paper", "linear"}
         Eq. 51, or the linear fit on the classically elevated basis.
     max_nfev : int
+        Most residual evaluations of the solver.
     tol : float
         ``xtol = ftol = gtol`` of :func:`scipy.optimize.least_squares`.
     n_gauss : int
+        Gauss points per span of the error integral (eq. 52).
 
     Returns
     -------
     FitResult
+        Solved by :func:`gnurbs.fit.grsolve.solve_gr`, the driver shared with
+        :func:`gnurbs.fit.fit_gr_surface`.
         ``geometry``: the elevated base (in-plane control points rearranged,
         same in-plane curve) with the heights ``Z`` as third coordinate; a NURBS.
         ``height_weights`` are the multiplier coefficients ``w^z`` (mean 1).
@@ -157,8 +162,6 @@ def fit_gr(
     >>> bool(np.allclose(a, b, atol=1e-10))
     True
     """
-    from scipy.optimize import least_squares
-
     x, z, sw = check_samples(u, values, sample_weights, base.domain)
     deg, kh, lam, fk = elevation_operator(base, q, multiplier_knots=multiplier_knots)
     n_new, n_f = lam.shape
@@ -167,77 +170,15 @@ def fit_gr(
     if fix_ends:
         z0, z1 = end_values(x, z, base.domain, exact)
         fixed = {0: z0, n_new - 1: z1}
-    idx = np.array(sorted(fixed), dtype=np.int64)
-    free = np.setdiff1d(np.arange(n_new), idx)
-    nfree = free.size
-    z_start = np.zeros(n_new)
-    z_start[idx] = [fixed[i] for i in idx]
-    if initial == "linear":
+
+    def linear_basis() -> Any:  # the classically elevated basis (w^z = 1)
         w_lin = lam @ np.ones(n_f)
-        r = sparse.diags_array(1.0 / (nb @ w_lin)) @ nb @ sparse.diags_array(w_lin)
-        z_start = lstsq_fixed(r, z, fixed, row_scale=sw)
-    elif initial != "paper":
-        raise ParameterError(f"initial must be 'paper' or 'linear': got {initial!r}")
-    dense = x.size * (nfree + n_f) <= DENSE_LIMIT
+        return sparse.diags_array(1.0 / (nb @ w_lin)) @ nb @ sparse.diags_array(w_lin)
 
-    # w^z is defined up to a common factor: hold theta of the middle weight at 0 (gauge)
-    gauge = n_f // 2
-    tfree = np.setdiff1d(np.arange(n_f), [gauge])
-
-    def unpack(p: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        zz = z_start.copy()
-        zz[free] = p[:nfree]
-        theta = np.zeros(n_f)
-        theta[tfree] = p[nfree:]
-        return zz, np.exp(theta)
-
-    def model(p: NDArray[np.float64]) -> tuple[Any, ...]:
-        zz, f = unpack(p)
-        w = lam @ f
-        den = nb @ w
-        zh = (nb @ (w * zz)) / den
-        return zz, f, w, den, zh
-
-    def fun(p: NDArray[np.float64]) -> NDArray[np.float64]:
-        return sw * (model(p)[4] - z)
-
-    def jac(p: NDArray[np.float64]) -> Any:
-        zz, f, w, den, zh = model(p)
-        rs = sparse.diags_array(sw / den)
-        jz = sparse.csr_array(rs @ nb @ sparse.diags_array(w))  # R^_i, scaled
-        jw = rs @ nb @ sparse.diags_array(zz) - sparse.diags_array(sw * zh / den) @ nb
-        jf = (sparse.csr_array(jw) @ (lam * f[None, :]))[:, tfree]  # eq. 50 times dw/dtheta
-        j = sparse.hstack([jz[:, free], sparse.csr_array(jf)], format="csr")
-        return j.toarray() if dense else j
-
-    p0 = np.concatenate([z_start[free], np.zeros(tfree.size)])
-    method = "lm" if dense and x.size >= p0.size else "trf"
-    opts: dict[str, Any] = {} if method == "lm" else {"tr_solver": "exact" if dense else "lsmr"}
-    res = least_squares(
-        fun,
-        p0,
-        jac=jac,  # pyright: ignore[reportArgumentType]
-        method=method,
-        xtol=tol,
-        ftol=tol,
-        gtol=tol,
-        max_nfev=max_nfev,
-        x_scale="jac",
-        **opts,
+    z_start = start_heights(n_new, z, sw, fixed, initial=initial, linear_basis=linear_basis)
+    sol = solve_gr(nb, lam, z, sw, z_start, fixed, max_nfev=max_nfev, tol=tol)
+    mult = Curve(q, fk, sol.multiplier[:, None])
+    geometry = base.elevate_degree(q, multiplier=mult).add_coordinate(sol.heights)
+    return make_result(
+        geometry, sol.multiplier, sol.residual, z, exact, sol.report, n_gauss, {"lambda": lam}
     )
-    zz, f = unpack(res.x)
-    f = f * (n_f / f.sum())
-    check_positive(f, name="height_weights (w^z)")
-    mult = Curve(q, fk, f[:, None])
-    elevated = base.elevate_degree(q, multiplier=mult)
-    geometry = elevated.add_coordinate(zz)
-    w = lam @ f
-    residual = (nb @ (w * zz)) / (nb @ w) - z
-    report = SolverReport(
-        method=f"gr ({method})",
-        iterations=int(res.nfev),
-        converged=bool(res.status > 0),
-        message=str(res.message),
-        cost=float(0.5 * np.sum((sw * residual) ** 2)),
-    )
-    return make_result(geometry, f, residual, z, exact, report, n_gauss, {"lambda": lam})

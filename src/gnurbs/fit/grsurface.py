@@ -37,16 +37,15 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy import sparse
 
 from .._errors import OperationError, ParameterError, ShapeError, WeightError
 from ..algorithms.product import multiply_tensor
 from ..core.surface import Surface
 from .error import DEFAULT_N_GAUSS
 from .grbezier import Initial
-from .linear import DENSE_LIMIT, lstsq_fixed, make_result
-from .results import FitResult, SolverReport, check_positive
-from .sparse_lm import bounded_sparse_lm
+from .grsolve import GRSolution, solve_gr, start_heights
+from .linear import make_result
+from .results import FitResult, check_positive
 from .surfaces import prepare_samples, surface_design_matrix
 
 __all__ = ["elevate_surface_with_multiplier", "surface_elevation_operator", "fit_gr_surface"]
@@ -216,95 +215,6 @@ def surface_elevation_operator(
     return degrees, (knots[0], knots[1]), lam.reshape(-1, n_fu * n_fv), fk
 
 
-def _gr_surface_problem(
-    nb: sparse.csr_array,
-    lam: NDArray[np.float64],
-    z: NDArray[np.float64],
-    sw: NDArray[np.float64],
-    z_start: NDArray[np.float64],
-    free: NDArray[np.int64],
-    *,
-    dense: bool,
-) -> tuple[Callable[..., Any], Callable[..., Any], Callable[..., Any], NDArray[np.float64]]:
-    """Residual, analytic Jacobian, unpacking and start vector of the GR surface fit.
-
-    Unknowns ``p = [Z_free, theta_free]`` with ``w^z = exp(theta)`` and the
-    middle ``theta`` held at 0 (gauge).
-    """
-    n_f = lam.shape[1]
-    nfree = free.size
-    gauge = n_f // 2
-    tfree = np.setdiff1d(np.arange(n_f), [gauge])
-    lam_sp = sparse.csr_array(lam)
-
-    def unpack(p: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        zz = z_start.copy()
-        zz[free] = p[:nfree]
-        theta = np.zeros(n_f)
-        theta[tfree] = p[nfree:]
-        return zz, np.exp(theta)
-
-    def model(p: NDArray[np.float64]) -> tuple[Any, ...]:
-        zz, f = unpack(p)
-        w = lam_sp @ f
-        den = nb @ w
-        return zz, f, w, den, (nb @ (w * zz)) / den
-
-    def fun(p: NDArray[np.float64]) -> NDArray[np.float64]:
-        return sw * (model(p)[4] - z)
-
-    def jac(p: NDArray[np.float64]) -> Any:
-        zz, f, w, den, zh = model(p)
-        rs = sparse.diags_array(sw / den)
-        jz = sparse.csr_array(rs @ nb @ sparse.diags_array(w))  # R^_IJ, scaled
-        jw = sparse.csr_array(
-            rs @ nb @ sparse.diags_array(zz) - sparse.diags_array(sw * zh / den) @ nb
-        )
-        jf = sparse.csr_array(jw @ (lam_sp @ sparse.diags_array(f)))[:, tfree]  # eq. 50 x dw/dθ
-        j = sparse.hstack([jz[:, free], jf], format="csr")
-        return j.toarray() if dense else j
-
-    p0 = np.concatenate([z_start[free], np.zeros(tfree.size)])
-    return fun, jac, unpack, p0
-
-
-def _solve(
-    fun: Callable[..., Any],
-    jac: Callable[..., Any],
-    p0: NDArray[np.float64],
-    *,
-    dense: bool,
-    method: str,
-    max_nfev: int,
-    tol: float,
-) -> Any:
-    """``least_squares`` on the dense route; LM on sparse normal equations beyond it.
-
-    For a sparse Jacobian ``least_squares`` offers only LSMR trust-region steps,
-    far too slow at ``10^5`` samples (:mod:`gnurbs.fit.sparse_lm`).
-    """
-    from scipy.optimize import least_squares
-
-    if not dense:
-        inf = np.full(p0.size, np.inf)
-        return bounded_sparse_lm(
-            fun, jac, p0, -inf, inf, max_nfev=max_nfev, ftol=tol, xtol=tol, gtol=tol
-        )
-    opts: dict[str, Any] = {} if method == "lm" else {"tr_solver": "exact"}
-    return least_squares(
-        fun,
-        p0,
-        jac=jac,  # pyright: ignore[reportArgumentType]
-        method=method,  # pyright: ignore[reportArgumentType]
-        xtol=tol,
-        ftol=tol,
-        gtol=tol,
-        max_nfev=max_nfev,
-        x_scale="jac",
-        **opts,
-    )
-
-
 def fit_gr_surface(
     base: Surface,
     u: ArrayLike,
@@ -358,13 +268,17 @@ def fit_gr_surface(
         the classically elevated basis (``w^z = 1``), which makes the result no
         worse than that fit.
     max_nfev : int
+        Most residual evaluations of the solver.
     tol : float
         ``xtol = ftol = gtol`` of :func:`scipy.optimize.least_squares`.
     n_gauss : int
+        Gauss points per direction and span of the error integral (eq. 52).
 
     Returns
     -------
     FitResult
+        Solved by :func:`gnurbs.fit.grsolve.solve_gr`, the driver shared with
+        :func:`gnurbs.fit.fit_gr`.
         ``geometry``: the base elevated with the optimal multiplier
         (:func:`elevate_surface_with_multiplier`; in-plane control points
         rearranged, the same in-plane surface and parameterization) with the
@@ -390,8 +304,7 @@ def fit_gr_surface(
     if base.is_gnurbs:
         raise OperationError("the base surface must be B-spline or NURBS, not GNURBS")
     degrees, kh, lam, fk = surface_elevation_operator(base, q, multiplier_knots=multiplier_knots)
-    n_fu, n_fv = fk[0].size - q[0] - 1, fk[1].size - q[1] - 1
-    n_new, n_f = lam.shape
+    n_f = lam.shape[1]
     grid = (kh[0].size - degrees[0] - 1, kh[1].size - degrees[1] - 1)
     # the classically elevated basis (w^z = 1): its grid carries the constraints
     w1 = (lam @ np.ones(n_f)).reshape(grid)
@@ -400,45 +313,34 @@ def fit_gr_surface(
         template, u, v, values, sample_weights, exact, fixed, fix_corners
     )
     nb = surface_design_matrix(template, x, y, rational=False)
-    idx = np.array(sorted(flat), dtype=np.int64)
-    free = np.setdiff1d(np.arange(n_new), idx)
-    z_start = np.zeros(n_new)
-    z_start[idx] = [flat[i] for i in idx]
-    if initial == "linear":
-        r = surface_design_matrix(template, x, y, rational=True)
-        z_start = lstsq_fixed(r, z, flat, row_scale=sw)
-    elif initial != "paper":
-        raise ParameterError(f"initial must be 'paper' or 'linear': got {initial!r}")
-    n_unknowns = free.size + n_f - 1
-    dense = x.size * n_unknowns <= DENSE_LIMIT
-    fun, jac, unpack, p0 = _gr_surface_problem(nb, lam, z, sw, z_start, free, dense=dense)
-    method = "lm" if dense and x.size >= p0.size else "trf"
-    if p0.size == 0:
-        zz, f = z_start, np.ones(n_f)
-        nfev, converged, message = 0, True, "no free unknowns"
-    else:
-        res = _solve(fun, jac, p0, dense=dense, method=method, max_nfev=max_nfev, tol=tol)
-        zz, f = unpack(res.x)
-        nfev, converged, message = int(res.nfev), bool(res.status > 0), str(res.message)
-        method = method if dense else "sparse lm"
-    f = f * (n_f / f.sum())
-    check_positive(f, name="height_weights (w^z)")
-    mult = Surface((int(q[0]), int(q[1])), fk, f.reshape(n_fu, n_fv, 1))
+    z_start = start_heights(
+        lam.shape[0],
+        z,
+        sw,
+        flat,
+        initial=initial,
+        linear_basis=lambda: surface_design_matrix(template, x, y, rational=True),
+    )
+    sol = solve_gr(nb, lam, z, sw, z_start, flat, max_nfev=max_nfev, tol=tol, sparse_operator=True)
+    geometry = _elevated_with_heights(base, q, fk, sol, grid)
+    f = sol.multiplier.reshape(fk[0].size - q[0] - 1, fk[1].size - q[1] - 1)
+    return make_result(geometry, f, sol.residual, z, exact, sol.report, n_gauss, {"lambda": lam})
+
+
+def _elevated_with_heights(
+    base: Surface,
+    q: tuple[int, int],
+    fk: tuple[NDArray[np.float64], NDArray[np.float64]],
+    sol: GRSolution,
+    grid: tuple[int, int],
+) -> Surface:
+    """The base elevated with the optimal multiplier, the heights as last coordinate."""
+    n_fu, n_fv = fk[0].size - q[0] - 1, fk[1].size - q[1] - 1
+    mult = Surface((int(q[0]), int(q[1])), fk, sol.multiplier.reshape(n_fu, n_fv, 1))
     elevated = elevate_surface_with_multiplier(base, mult)
     if elevated.n_ctrl != grid:  # the product knots are those of the operator
         raise OperationError(f"internal: elevated grid {elevated.n_ctrl} != {grid}")
     check_positive(np.asarray(elevated.weights), name="elevated weights (W)")
-    cp = np.concatenate([np.asarray(elevated.control_points), zz.reshape(grid)[..., None]], -1)
-    geometry = Surface(elevated.degrees, elevated.knots, cp, elevated.weights)
-    w = lam @ f
-    residual = (nb @ (w * zz)) / (nb @ w) - z
-    report = SolverReport(
-        method=f"gr ({method})",
-        iterations=nfev,
-        converged=converged,
-        message=message,
-        cost=float(0.5 * np.sum((sw * residual) ** 2)),
-    )
-    return make_result(
-        geometry, f.reshape(n_fu, n_fv), residual, z, exact, report, n_gauss, {"lambda": lam}
-    )
+    zz = sol.heights.reshape(grid)[..., None]
+    cp = np.concatenate([np.asarray(elevated.control_points), zz], -1)
+    return Surface(elevated.degrees, elevated.knots, cp, elevated.weights)

@@ -232,9 +232,9 @@ def fit_linear(
     residual = a @ coef - z
     report = SolverReport(
         method="linear",
-        iterations=1,
+        n_iterations=1,
         converged=True,
-        message=f"{'dense' if x.size * base.n_ctrl <= DENSE_LIMIT else 'sparse'} solve",
+        stop_reason=f"{'dense' if x.size * base.n_ctrl <= DENSE_LIMIT else 'sparse'} solve",
         cost=float(0.5 * np.sum((sw * residual) ** 2)),
     )
     return make_result(geometry, np.ones(base.n_ctrl), residual, z, exact, report, n_gauss)

@@ -79,7 +79,7 @@ from ..core.curve import Curve
 from ..domains import lift
 from .error import DEFAULT_N_GAUSS
 from .linear import DENSE_LIMIT, check_samples, end_values, lstsq_fixed, make_result
-from .results import SolverReport, check_positive
+from .results import FitResult, SolverReport, check_positive
 from .sparse_lm import bounded_sparse_lm
 
 __all__ = ["ma_weights", "ma_solve", "rational_polish", "fit_ma"]
@@ -367,16 +367,7 @@ def ma_weights(
     fixed = fixed or {}
     if dense is None:
         dense = n < 3 or m_rows * (2 * n - len(fixed)) <= DENSE_LIMIT
-    b: NDArray[np.float64] | None = None
-    g: Any = None
-    nf = n - len(fixed)
-    if dense:
-        a_z, a_w, _ = _split_columns(n_mat, zbar, fixed, sw)
-        b, lam, vec = _schur_dense(a_z, a_w)
-        route = "dense QR + SVD"
-    else:
-        g, nf = _bordered(n_mat, zbar, fixed, sw)
-        lam, vec, route = _schur_sparse(g, nf)
+    lam, vec, route, bounded_qp = _eigen(n_mat, zbar, fixed, sw, dense=dense)
     v = vec[:, 0]
     v = v * (1.0 if v.sum() >= 0 else -1.0)
     info: dict[str, Any] = {
@@ -396,10 +387,7 @@ def ma_weights(
         )
     if positivity != "qp":
         raise ParameterError(f"positivity must be 'qp' or 'raise': got {positivity!r}")
-    if b is not None:
-        w, ok, nit, msg = _positive_nnls(b, min_weight)
-    else:
-        w, ok, nit, msg = _positive_sparse(g, nf, min_weight)
+    w, ok, nit, msg = bounded_qp(min_weight)
     info.update(
         strategy="qp",
         qp_success=ok,
@@ -407,6 +395,29 @@ def ma_weights(
         message=f"smallest eigenvector had mixed signs; bounded QP: {msg}",
     )
     return w, info
+
+
+def _eigen(
+    n_mat: sparse.csc_array,
+    zbar: NDArray[np.float64],
+    fixed: dict[int, float],
+    sw: NDArray[np.float64],
+    *,
+    dense: bool,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], str, Callable[[float], Any]]:
+    """Eigenvalues and eigenvectors of ``M`` (eq. 46-48), the route, and its bounded QP.
+
+    The QP (``min_weight -> (w, ok, n_iterations, message)``) is the fallback
+    when the smallest eigenvector has mixed signs: NNLS on the dense Schur
+    factor, or the sparse active-set method on the bordered system.
+    """
+    if dense:
+        a_z, a_w, _ = _split_columns(n_mat, zbar, fixed, sw)
+        b, lam, vec = _schur_dense(a_z, a_w)
+        return lam, vec, "dense QR + SVD", lambda mw: _positive_nnls(b, mw)
+    g, nf = _bordered(n_mat, zbar, fixed, sw)
+    lam, vec, route = _schur_sparse(g, nf)
+    return lam, vec, route, lambda mw: _positive_sparse(g, nf, mw)
 
 
 def ma_solve(
@@ -489,6 +500,45 @@ def rational_polish(
     nm: Any = sparse.csr_array(n_mat).toarray() if dense else sparse.csr_array(n_mat)
     w_start = np.asarray(w0, dtype=np.float64)
     w_start = np.clip(w_start / w_start.max(), min_weight, 1.0)
+    fun, jac, unpack = _polish_problem(nm, zbar, zeta, free, sw, dense=dense)
+    zs = np.asarray(z0, dtype=np.float64) * w_start
+    x0 = np.concatenate([zs[free], w_start])
+    lower = np.concatenate([np.full(nf, -np.inf), np.full(n, min_weight)])
+    upper = np.concatenate([np.full(nf, np.inf), np.ones(n)])
+    tols = {"xtol": tol, "ftol": tol, "gtol": tol, "max_nfev": max_nfev}
+    if dense:
+        bounds = (lower, upper)
+        res = least_squares(
+            fun,
+            x0,
+            jac=jac,  # pyright: ignore[reportArgumentType]
+            bounds=bounds,
+            method="trf",
+            x_scale="jac",
+            tr_solver="exact",
+            **tols,
+        )
+    else:
+        res = bounded_sparse_lm(fun, jac, x0, lower, upper, **tols)
+    zw, w = unpack(res.x)
+    return zw / w, w * (n / w.sum()), res
+
+
+def _polish_problem(
+    nm: Any,
+    zbar: NDArray[np.float64],
+    zeta: NDArray[np.float64],
+    free: NDArray[np.int64],
+    sw: NDArray[np.float64],
+    *,
+    dense: bool,
+) -> tuple[Callable[..., Any], Callable[..., Any], Callable[..., Any]]:
+    """Residual, analytic Jacobian and unpacking of :func:`rational_polish`'s unknowns.
+
+    Unknowns ``x = [z^w_free, w]``; a prescribed height ``zeta_i`` gives
+    ``z^w_i = zeta_i w_i``.
+    """
+    nf = free.size
 
     def unpack(x: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         w = x[nf:]
@@ -512,30 +562,7 @@ def rational_polish(
         jw = jz @ sparse.diags_array(zeta) - sparse.diags_array(zh) @ jz
         return sparse.hstack([jz[:, free], jw], format="csr")
 
-    zs = np.asarray(z0, dtype=np.float64) * w_start
-    x0 = np.concatenate([zs[free], w_start])
-    lower = np.concatenate([np.full(nf, -np.inf), np.full(n, min_weight)])
-    upper = np.concatenate([np.full(nf, np.inf), np.ones(n)])
-    if dense:
-        res = least_squares(
-            fun,
-            x0,
-            jac=jac,  # pyright: ignore[reportArgumentType]
-            bounds=(lower, upper),
-            method="trf",
-            x_scale="jac",
-            xtol=tol,
-            ftol=tol,
-            gtol=tol,
-            max_nfev=max_nfev,
-            tr_solver="exact",
-        )
-    else:
-        res = bounded_sparse_lm(
-            fun, jac, x0, lower, upper, max_nfev=max_nfev, ftol=tol, xtol=tol, gtol=tol
-        )
-    zw, w = unpack(res.x)
-    return zw / w, w * (n / w.sum()), res
+    return fun, jac, unpack
 
 
 def polish_best(
@@ -595,7 +622,7 @@ def fit_ma(
     n_random_starts: int = 0,
     seed: int = 0,
     n_gauss: int = DEFAULT_N_GAUSS,
-) -> Any:
+) -> FitResult:
     """Fit a height over a fixed base curve with the 1st GNURBS (Ma's method, eq. 38-49).
 
     Parameters
@@ -660,18 +687,9 @@ def fit_ma(
         "route": info["route"],
     }
     if polish:
-        coef, w, res, start = polish_best(
-            n_mat,
-            z,
-            coef,
-            w,
-            fixed,
-            sw,
-            max_nfev=max_nfev,
-            min_weight=min_weight,
-            n_random_starts=n_random_starts,
-            seed=seed,
-        )
+        opts = {"max_nfev": max_nfev, "min_weight": min_weight}
+        opts |= {"n_random_starts": n_random_starts, "seed": seed}
+        coef, w, res, start = polish_best(n_mat, z, coef, w, fixed, sw, **opts)
         check_positive(w)
         method, iters, converged = "ma+polish", int(res.nfev), bool(res.status > 0)
         msg = (msg + "; " if msg else "") + f"polish from the {start} start: {res.message}"
@@ -681,9 +699,9 @@ def fit_ma(
     geometry = lift(base, coef, height_weights=w)
     report = SolverReport(
         method=method,
-        iterations=iters,
+        n_iterations=iters,
         converged=converged,
-        message=msg,
+        stop_reason=msg,
         cost=float(0.5 * np.sum((sw * residual) ** 2)),
     )
     return make_result(geometry, w, residual, z, exact, report, n_gauss, extra)

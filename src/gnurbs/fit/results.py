@@ -1,11 +1,17 @@
 """The value every fit returns: :class:`FitResult` with a :class:`SolverReport`.
 
+Result naming is shared with :class:`gnurbs.optimize.OptimizeResult`:
+``n_iterations``, ``converged``, ``stop_reason``. The old names
+``SolverReport.iterations`` and ``SolverReport.message`` are deprecated aliases
+for one release.
+
 A fit never hands back non-positive weights silently: :func:`check_positive`
 raises :class:`~gnurbs.WeightError` before a result is built.
 """
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -26,21 +32,42 @@ class SolverReport:
     ----------
     method : str
         ``"linear"``, ``"ma"``, ``"ma+polish"``, ``"gr"`` (with the solver name).
-    iterations : int
+    n_iterations : int
         Iterations (function evaluations of the nonlinear solver; 1 for a linear solve).
     converged : bool
         True when the solver met its tolerance (always True for a linear solve).
-    message : str
+    stop_reason : str
         Solver message, plus notes such as the positivity strategy that was used.
     cost : float
         Final ``0.5 * sum(sample_weight * residual**2)`` (eq. 36).
+
+    Examples
+    --------
+    >>> r = SolverReport("linear", 1, True, "solve", 0.0)
+    >>> r.n_iterations, r.stop_reason
+    (1, 'solve')
     """
 
     method: str
-    iterations: int
+    n_iterations: int
     converged: bool
-    message: str = ""
+    stop_reason: str = ""
     cost: float = float("nan")
+
+    @property
+    def iterations(self) -> int:
+        """Deprecated alias of :attr:`n_iterations` (removed in the next release)."""
+        warnings.warn(_ALIAS.format("iterations", "n_iterations"), DeprecationWarning, 2)
+        return self.n_iterations
+
+    @property
+    def message(self) -> str:
+        """Deprecated alias of :attr:`stop_reason` (removed in the next release)."""
+        warnings.warn(_ALIAS.format("message", "stop_reason"), DeprecationWarning, 2)
+        return self.stop_reason
+
+
+_ALIAS = "SolverReport.{} is deprecated and will be removed in the next release; use .{}"
 
 
 @dataclass(frozen=True)

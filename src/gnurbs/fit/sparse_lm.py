@@ -80,12 +80,6 @@ def bounded_sparse_lm(
     njev += 1
     mu, nu = 1e-3, 2.0
     g0: float | None = None
-    messages = {
-        0: "The maximum number of function evaluations is exceeded.",
-        1: "`gtol` termination condition is satisfied.",
-        2: "`ftol` termination condition is satisfied.",
-        3: "`xtol` termination condition is satisfied.",
-    }
     while True:
         g = np.asarray(j.T @ r, dtype=np.float64)
         pg = x - np.clip(x - g, lower, upper)
@@ -96,18 +90,7 @@ def bounded_sparse_lm(
             break
         if nfev >= max_nfev:
             break
-        held = ((x <= lower) & (g > 0)) | ((x >= upper) & (g < 0))
-        free = np.flatnonzero(~held)
-        jtj = sparse.csc_array(j.T @ j)
-        d = jtj.diagonal()
-        d = np.where(d > 0, d, 1.0)
-        a = sparse.csc_array(jtj[free][:, free] + sparse.diags_array(mu * d[free]))
-        step = np.zeros_like(x)
-        step[free] = -_solve_spd(a, g[free])
-        x_new = np.clip(x + step, lower, upper)
-        s = x_new - x
-        js = j @ s
-        predicted = -(float(g @ s) + 0.5 * float(js @ js))
+        x_new, s, predicted = _step(j, g, x, lower, upper, mu)
         r_new = fun(x_new)
         nfev += 1
         cost_new = 0.5 * float(r_new @ r_new)
@@ -132,15 +115,43 @@ def bounded_sparse_lm(
     active = np.zeros(x.size, dtype=np.int64)
     active[x <= lower] = -1
     active[x >= upper] = 1
+    out = {"x": x, "cost": cost, "fun": r, "nfev": nfev, "njev": njev, "status": status}
     return OptimizeResult(
-        x=x,
-        cost=cost,
-        fun=r,
-        nfev=nfev,
-        njev=njev,
-        status=status,
-        success=status > 0,
-        message=messages[status],
-        active_mask=active,
-        optimality=opt,
+        **out, success=status > 0, message=_MESSAGES[status], active_mask=active, optimality=opt
     )
+
+
+_MESSAGES = {
+    0: "The maximum number of function evaluations is exceeded.",
+    1: "`gtol` termination condition is satisfied.",
+    2: "`ftol` termination condition is satisfied.",
+    3: "`xtol` termination condition is satisfied.",
+}
+
+
+def _step(
+    j: sparse.csr_array,
+    g: NDArray[np.float64],
+    x: NDArray[np.float64],
+    lower: NDArray[np.float64],
+    upper: NDArray[np.float64],
+    mu: float,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], float]:
+    """One damped step ``(J^T J + mu diag(J^T J)) p = -g`` on the unheld unknowns, projected.
+
+    Unknowns at a bound whose gradient points out of the box are held
+    (Bertsekas 1982). Returns the trial point, the projected step and the
+    model's predicted cost decrease.
+    """
+    held = ((x <= lower) & (g > 0)) | ((x >= upper) & (g < 0))
+    free = np.flatnonzero(~held)
+    jtj = sparse.csc_array(j.T @ j)
+    d = jtj.diagonal()
+    d = np.where(d > 0, d, 1.0)
+    a = sparse.csc_array(jtj[free][:, free] + sparse.diags_array(mu * d[free]))
+    step = np.zeros_like(x)
+    step[free] = -_solve_spd(a, g[free])
+    x_new = np.clip(x + step, lower, upper)
+    s = x_new - x
+    js = j @ s
+    return x_new, s, -(float(g @ s) + 0.5 * float(js @ js))

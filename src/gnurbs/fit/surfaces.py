@@ -39,7 +39,7 @@ from ..domains import lift_surface
 from .error import DEFAULT_N_GAUSS
 from .linear import DENSE_LIMIT, lstsq_fixed, make_result
 from .ma import Positivity, ma_solve, rational_polish
-from .results import SolverReport, check_positive
+from .results import FitResult, SolverReport, check_positive
 
 __all__ = ["surface_design_matrix", "fit_surface_linear", "fit_surface_ma"]
 
@@ -141,7 +141,7 @@ def fit_surface_linear(
     fixed: dict[tuple[int, int], float] | None = None,
     fix_corners: bool = False,
     n_gauss: int = DEFAULT_N_GAUSS,
-) -> Any:
+) -> FitResult:
     """Height on the base surface's rational basis by linear least squares.
 
     Parameters
@@ -196,7 +196,7 @@ def fit_surface_ma(
     polish: bool = False,
     max_nfev: int = 100,
     n_gauss: int = DEFAULT_N_GAUSS,
-) -> Any:
+) -> FitResult:
     """Height as a 1st GNURBS over a fixed surface: Ma's method (eq. 38-49) per control value.
 
     Parameters are those of :func:`fit_surface_linear` plus ``positivity``,

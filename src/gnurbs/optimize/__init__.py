@@ -9,7 +9,7 @@ fixed) after every accepted step, and optionally equality constraints
 ``c(geometry) = 0`` by an augmented Lagrangian. Methods: ``"cg"``, the paper's
 tuned Polak-Ribiere conjugate gradient (:mod:`.cg`), and ``"lbfgs"``, L-BFGS
 on a reparameterization that makes the hard constraints automatic
-(:mod:`.quasi_newton`). The model of free variables is in :mod:`.freedom`,
+(:mod:`.quasi_newton`). The model of free variables is :class:`gnurbs.energy.freedom.Freedom`,
 the result type in :mod:`.result`.
 
 Deprecated: calling the module, ``gnurbs.optimize(energy, geometry, ...)``,
@@ -41,10 +41,10 @@ from numpy.typing import NDArray
 
 from .._config import require_x64
 from .._errors import WeightError
+from ..energy.freedom import Freedom
 from .cg import conjugate_gradient
 from .checks import diagnose, validate_constraints, validate_options
 from .constraints import compiled_jacobian, compiled_objective, project
-from .freedom import Freedom
 from .quasi_newton import Reparameterization, lbfgs
 from .result import OptimizeResult, Progress, Report
 
@@ -84,7 +84,7 @@ def minimize(
     free : dict, optional
         ``{"control_points": True | mask, "weights": True | mask, "knots": True |
         mask}``; a missing key means fixed; ``None`` frees control points and
-        weights. End knots are never free (see :mod:`.freedom`).
+        weights. End knots are never free (see :mod:`gnurbs.energy.freedom`).
     constraints : sequence of callable
         Equality constraints ``c(geometry) -> residual array``, e.g.
         :func:`gnurbs.energy.point_constraint`; imposed by an augmented
@@ -94,7 +94,7 @@ def minimize(
         reparameterization.
     cyclic : bool or tuple of bool, optional
         Closed directions whose wrapped control rows and cyclic knots stay tied
-        (Xie & Qin Fig. 9, ``u_i = u_{i+n}``; see :mod:`.freedom`). ``None``
+        (Xie & Qin Fig. 9, ``u_i = u_{i+n}``; see :mod:`gnurbs.energy.freedom`). ``None``
         detects them (knots cyclic and the last ``degree`` rows repeating the
         first), ``False`` unties everything.
     max_iterations : int
@@ -150,62 +150,105 @@ def minimize(
     )
     t0 = time.perf_counter()
     constraints = validate_constraints(constraints, geometry)
-    fr = Freedom(geometry, free, cyclic=cyclic)
-    start = fr.geometry
-    x = fr.pack(start)
-    w = x[fr.block(1)]
-    if np.any(w < weight_floor):
-        i = int(np.flatnonzero(w < weight_floor)[0])
-        raise WeightError(
-            f"free weights must start at or above weight_floor={weight_floor}: got {w[i]}"
-        )
-    vg, res_fn = compiled_objective(energy, constraints, start)
-    t_res = time.perf_counter()
-    m = int(np.shape(res_fn(_leaf_arrays(fr, x)))[0]) if constraints else 0
-    t_res = time.perf_counter() - t_res  # the residuals' compilation, with constraints
-    lam = np.zeros(m)
-    mu = float(penalty) if m else 0.0
-    iterates: list[Any] = []
-    n_eval = 0
+    run = _Run(
+        energy,
+        constraints,
+        Freedom(geometry, free, cyclic=cyclic),
+        weight_floor=weight_floor,
+        knot_gap=knot_gap,
+        penalty=penalty,
+        hooks=(callback, record, monitor, stop),
+    )
+    x, out, n_outer = run.outer_loop(
+        method, max_outer=max_outer, ctol=ctol, options=(max_iterations, gtol, ftol)
+    )
+    return run.result(x, out, method=method, n_outer=n_outer, ctol=ctol, t0=t0)
 
-    last = [x, 0]  # last accepted iterate, accepted steps so far
 
-    def on_step(xk: NDArray[np.float64], f: float, gnorm: float) -> None:
-        last[0], last[1] = xk, last[1] + 1
-        if record or callback is not None or monitor is not None:
-            g = fr.unpack_np(xk)
-            if record:
-                iterates.append(g)
-            if callback is not None:
-                callback(g)
-            if monitor is not None:
-                c = np.asarray(res_fn(_leaf_arrays(fr, xk))) if m else np.zeros(0)
+class _Run:
+    """The state of one :func:`minimize` run, in named steps.
+
+    The augmented Lagrangian's multipliers ``lam`` and penalty ``mu``, the
+    counters and the histories live here; :meth:`outer_loop` runs the inner
+    solver (:func:`~gnurbs.optimize.cg.conjugate_gradient` or
+    :func:`~gnurbs.optimize.quasi_newton.lbfgs`) per outer iteration and
+    :meth:`result` builds the :class:`OptimizeResult`.
+    """
+
+    def __init__(
+        self,
+        energy: Callable[[Any], Any],
+        constraints: Sequence[Callable[[Any], Any]],
+        fr: Freedom,
+        *,
+        weight_floor: float,
+        knot_gap: float,
+        penalty: float,
+        hooks: tuple[Any, bool, Any, Any],
+    ) -> None:
+        self.energy, self.constraints, self.fr = energy, constraints, fr
+        self.weight_floor, self.knot_gap, self.penalty = weight_floor, knot_gap, penalty
+        self.callback, self.record, self.monitor, self.stop = hooks
+        self.start = fr.geometry
+        self.x0 = np.asarray(fr.pack(self.start), dtype=np.float64)
+        w = self.x0[fr.block(1)]
+        if np.any(w < weight_floor):
+            i = int(np.flatnonzero(w < weight_floor)[0])
+            raise WeightError(
+                f"free weights must start at or above weight_floor={weight_floor}: got {w[i]}"
+            )
+        self.vg, self.res_fn = compiled_objective(energy, constraints, self.start)
+        t_res = time.perf_counter()
+        self.m = int(np.shape(self.res_fn(_leaf_arrays(fr, self.x0)))[0]) if constraints else 0
+        self.t_res = time.perf_counter() - t_res  # the residuals' compilation, with constraints
+        self.lam = np.zeros(self.m)
+        self.mu = float(penalty) if self.m else 0.0
+        self.iterates: list[Any] = []
+        self.n_eval = self.n_it = self.n_proj = 0
+        self.last: list[Any] = [self.x0, 0]  # last accepted iterate, accepted steps so far
+        self.first_call: list[float] = []
+        self.first_jac: list[float] = []
+        self.hist_f: list[float] = []
+        self.hist_g: list[float] = []
+        self.viol = 0.0
+
+    def on_step(self, xk: NDArray[np.float64], f: float, gnorm: float) -> None:
+        """After every accepted step: record, callback, monitor, stop."""
+        self.last[0], self.last[1] = xk, self.last[1] + 1
+        if self.record or self.callback is not None or self.monitor is not None:
+            g = self.fr.unpack_np(xk)
+            if self.record:
+                self.iterates.append(g)
+            if self.callback is not None:
+                self.callback(g)
+            if self.monitor is not None:
+                m, lam, mu = self.m, self.lam, self.mu
+                c = np.asarray(self.res_fn(_leaf_arrays(self.fr, xk))) if m else np.zeros(0)
                 e = f - float(lam @ c) - 0.5 * mu * float(c @ c)
                 v = float(np.max(np.abs(c))) if m else 0.0
-                monitor(Progress(g, last[1] + n_it, e, f, gnorm, v))
-        if stop is not None and stop():
+                self.monitor(Progress(g, self.last[1] + self.n_it, e, f, gnorm, v))
+        if self.stop is not None and self.stop():
             raise _Stopped
 
-    first_call: list[float] = []
-
-    def fg(xk: NDArray[np.float64]) -> tuple[float, NDArray[np.float64]]:
-        if stop is not None and stop():
+    def fg(self, xk: NDArray[np.float64]) -> tuple[float, NDArray[np.float64]]:
+        """Objective (energy plus the augmented Lagrangian's terms) and its gradient over ``x``."""
+        if self.stop is not None and self.stop():
             raise _Stopped
         t = time.perf_counter()
-        f, grads = vg(_leaf_arrays(fr, xk), lam, mu)
-        out = float(f), fr.gather(grads)
-        if not first_call:  # tracing and compilation happen here (unless cached)
-            first_call.append(time.perf_counter() - t)
+        f, grads = self.vg(_leaf_arrays(self.fr, xk), self.lam, self.mu)
+        out = float(f), self.fr.gather(grads)
+        if not self.first_call:  # tracing and compilation happen here (unless cached)
+            self.first_call.append(time.perf_counter() - t)
         return out
 
-    n_proj = 0
-    first_jac: list[float] = []
+    def residual(self, xx: NDArray[np.float64]) -> NDArray[np.float64]:
+        """Stacked constraint residuals at ``xx``, shape ``(m,)``."""
+        return np.asarray(self.res_fn(_leaf_arrays(self.fr, xx)), dtype=np.float64)
 
-    def projector(xk: NDArray[np.float64]) -> tuple[NDArray[np.float64], float, int]:
-        jac = compiled_jacobian(constraints, start)
-
-        def residual(xx: NDArray[np.float64]) -> NDArray[np.float64]:
-            return np.asarray(res_fn(_leaf_arrays(fr, xx)), dtype=np.float64)
+    def project(self, xk: NDArray[np.float64], ctol: float) -> tuple[NDArray[np.float64], float]:
+        """Gauss-Newton projection onto ``c(x) = 0`` (:func:`.constraints.project`)."""
+        fr, m, first_jac = self.fr, self.m, self.first_jac
+        jac = compiled_jacobian(self.constraints, self.start)
 
         def jacobian(xx: NDArray[np.float64]) -> NDArray[np.float64]:
             t = time.perf_counter()
@@ -217,95 +260,132 @@ def minimize(
             )
 
         def feasible(xx: NDArray[np.float64]) -> bool:
-            w_ok = bool(np.all(xx[fr.block(1)] >= weight_floor))
-            gaps = fr.knot_pairs(xx, knot_gap=knot_gap)
+            w_ok = bool(np.all(xx[fr.block(1)] >= self.weight_floor))
+            gaps = fr.knot_pairs(xx, knot_gap=self.knot_gap)
             return w_ok and all(bool(np.all(g >= fl * (1 - 1e-9))) for _, _, g, fl in gaps)
 
-        return project(xk, residual=residual, jacobian=jacobian, feasible=feasible, ctol=ctol)
+        x_p, v_p, n_p = project(
+            xk, residual=self.residual, jacobian=jacobian, feasible=feasible, ctol=ctol
+        )
+        self.n_proj += n_p
+        return x_p, v_p
 
-    rep = None
-    z = None
-    opts = {"max_iterations": max_iterations, "gtol": gtol, "ftol": ftol}
-    hist_f: list[float] = []
-    hist_g: list[float] = []
-    n_it, n_outer, viol, prev_viol = 0, 0, 0.0, np.inf
-    out: dict[str, Any] = {}
-    stopped = False
-    for n_outer in range(1, max_outer + 1):  # noqa: B007
-        last[1] = 0
+    def inner(self, method: str, x: NDArray[np.float64], state: dict[str, Any]) -> dict[str, Any]:
+        """One inner solve from ``x``; ``state`` keeps L-BFGS's reparameterization and ``z``."""
+        opts = dict(zip(("max_iterations", "gtol", "ftol"), state["options"], strict=True))
+        self.last[1] = 0
         try:
             if method == "cg":
-                out = conjugate_gradient(
-                    fg, x, fr, weight_floor=weight_floor, knot_gap=knot_gap, on_step=on_step, **opts
+                return conjugate_gradient(
+                    self.fg,
+                    x,
+                    self.fr,
+                    weight_floor=self.weight_floor,
+                    knot_gap=self.knot_gap,
+                    on_step=self.on_step,
+                    **opts,
                 )
-            else:
-                if rep is None:
-                    rep = Reparameterization(fr, x, weight_floor=weight_floor, knot_gap=knot_gap)
-                out = lbfgs(fg, rep, z0=z, on_step=on_step, **opts)
-                z = out["z"]
+            if state.get("rep") is None:
+                state["rep"] = Reparameterization(
+                    self.fr, x, weight_floor=self.weight_floor, knot_gap=self.knot_gap
+                )
+            out = lbfgs(self.fg, state["rep"], z0=state.get("z"), on_step=self.on_step, **opts)
+            state["z"] = out["z"]
+            return out
         except _Stopped:
-            stopped = True
-            out = _stopped_out(last[0], last[1], out)
-        x = out["x"]
-        n_it += out["n_iterations"]
-        n_eval += out["n_evaluations"]
-        hist_f += out["energy_history"] if not hist_f else out["energy_history"][1:]
-        hist_g += out["gradient_norm_history"] if not hist_g else out["gradient_norm_history"][1:]
-        if not m or stopped:
-            break
-        c = np.asarray(res_fn(_leaf_arrays(fr, x)))
-        viol = float(np.max(np.abs(c)))
-        if not np.isfinite(viol):  # NaN would run every outer iteration, never converging
-            out = {**out, "converged": False, "stop_reason": "non-finite constraint residual"}
-            break
-        if viol <= ctol:
-            break
-        if viol <= 1e-4:
-            x_p, v_p, n_p = projector(x)
-            n_proj += n_p
-            if v_p <= ctol:
-                x, viol = x_p, v_p
+            state["stopped"] = True
+            return _stopped_out(self.last[0], self.last[1], state.get("out", {}))
+
+    def outer_loop(
+        self, method: str, *, max_outer: int, ctol: float, options: tuple[int, float, float]
+    ) -> tuple[NDArray[np.float64], dict[str, Any], int]:
+        """Augmented Lagrangian outer iterations (Nocedal & Wright Alg. 17.4, simplified).
+
+        Returns the final ``x``, the last inner result and the outer count.
+        """
+        x, m = self.x0, self.m
+        state: dict[str, Any] = {"options": options, "stopped": False, "out": {}}
+        out: dict[str, Any] = {}
+        n_outer, prev_viol = 0, np.inf
+        for n_outer in range(1, max_outer + 1):  # noqa: B007
+            out = state["out"] = self.inner(method, x, state)
+            x = out["x"]
+            self._accumulate(out)
+            if not m or state["stopped"]:
                 break
-        lam = lam + mu * c
-        if viol > 0.25 * prev_viol:
-            mu = min(mu * 10.0, 1e8 * float(penalty))
-        prev_viol = viol
-    if m and viol > ctol and not stopped:
-        x_p, v_p, n_p = projector(x)
-        n_proj += n_p
-        if v_p < viol:
-            x, viol = x_p, v_p
-    result_geometry = fr.finish(x)
-    e_val, _ = vg(_leaf_arrays(fr, x), np.zeros(m), 0.0)
-    viol = float(np.max(np.abs(np.asarray(res_fn(_leaf_arrays(fr, x)))))) if m else 0.0
-    converged = bool(out["converged"]) and viol <= ctol
-    reason = out["stop_reason"]
-    if reason.startswith("non-finite"):
-        converged = False
-        term = diagnose(energy, constraints, fr.unpack_np(x))
-        reason = f"{reason}: {term}" if term else reason
-    if m and viol > ctol:
-        reason = f"{reason}; constraint violation {viol:.3g} above ctol after {n_outer} outer"
-    report = Report(
-        method=method,
-        energy_history=hist_f,
-        gradient_norm_history=hist_g,
-        gradient_norm=float(out["gnorm"]),
-        time=time.perf_counter() - t0,
-        stop_reason=reason,
-        constraint_violation=viol,
-        n_evaluations=n_eval,
-        n_outer=n_outer if m else 0,
-        first_evaluation_time=t_res + sum(first_call[:1] + first_jac[:1]),
-    )
-    return OptimizeResult(
-        geometry=result_geometry,
-        energy=float(e_val),
-        converged=converged,
-        n_iterations=n_it,
-        report=report,
-        iterates=iterates,
-    )
+            c = self.residual(x)
+            self.viol = viol = float(np.max(np.abs(c)))
+            if not np.isfinite(viol):  # NaN would run every outer iteration, never converging
+                out = {**out, "converged": False, "stop_reason": "non-finite constraint residual"}
+                break
+            if viol <= ctol:
+                break
+            if viol <= 1e-4:
+                x_p, v_p = self.project(x, ctol)
+                if v_p <= ctol:
+                    x, self.viol = x_p, v_p
+                    break
+            self.lam = self.lam + self.mu * c
+            if viol > 0.25 * prev_viol:
+                self.mu = min(self.mu * 10.0, 1e8 * float(self.penalty))
+            prev_viol = viol
+        if m and self.viol > ctol and not state["stopped"]:
+            x_p, v_p = self.project(x, ctol)
+            if v_p < self.viol:
+                x, self.viol = x_p, v_p
+        return x, out, n_outer
+
+    def _accumulate(self, out: dict[str, Any]) -> None:
+        """Counters and histories of one inner solve (the start of later solves dropped)."""
+        self.n_it += out["n_iterations"]
+        self.n_eval += out["n_evaluations"]
+        self.hist_f += out["energy_history"] if not self.hist_f else out["energy_history"][1:]
+        g_hist = out["gradient_norm_history"]
+        self.hist_g += g_hist if not self.hist_g else g_hist[1:]
+
+    def result(
+        self,
+        x: NDArray[np.float64],
+        out: dict[str, Any],
+        *,
+        method: str,
+        n_outer: int,
+        ctol: float,
+        t0: float,
+    ) -> OptimizeResult:
+        """The validated geometry, the energy without penalty terms, and the report."""
+        fr, m = self.fr, self.m
+        result_geometry = fr.finish(x)
+        e_val, _ = self.vg(_leaf_arrays(fr, x), np.zeros(m), 0.0)
+        viol = float(np.max(np.abs(self.residual(x)))) if m else 0.0
+        converged = bool(out["converged"]) and viol <= ctol
+        reason = out["stop_reason"]
+        if reason.startswith("non-finite"):
+            converged = False
+            term = diagnose(self.energy, self.constraints, fr.unpack_np(x))
+            reason = f"{reason}: {term}" if term else reason
+        if m and viol > ctol:
+            reason = f"{reason}; constraint violation {viol:.3g} above ctol after {n_outer} outer"
+        report = Report(
+            method=method,
+            energy_history=self.hist_f,
+            gradient_norm_history=self.hist_g,
+            gradient_norm=float(out["gnorm"]),
+            time=time.perf_counter() - t0,
+            stop_reason=reason,
+            constraint_violation=viol,
+            n_evaluations=self.n_eval,
+            n_outer=n_outer if m else 0,
+            first_evaluation_time=self.t_res + sum(self.first_call[:1] + self.first_jac[:1]),
+        )
+        return OptimizeResult(
+            geometry=result_geometry,
+            energy=float(e_val),
+            converged=converged,
+            n_iterations=self.n_it,
+            report=report,
+            iterates=self.iterates,
+        )
 
 
 class _Stopped(Exception):
@@ -327,7 +407,7 @@ def _stopped_out(x: NDArray[np.float64], n: int, prev: dict[str, Any]) -> dict[s
 
 
 def _leaf_arrays(fr: Freedom, x: NDArray[np.float64]) -> tuple[Any, ...]:
-    cp, w, knots = fr._arrays(x, np)
+    cp, w, knots = fr.leaves(np.asarray(x, dtype=np.float64))
     return (cp, w, *knots)
 
 

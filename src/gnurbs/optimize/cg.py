@@ -1,7 +1,7 @@
 """Polak-Ribiere conjugate gradient with hard-constraint tuning (Xie & Qin 2001, Sec. 5.2-5.3).
 
 The free variables ``x`` (control point coordinates, weights, knots; see
-:class:`~gnurbs.optimize.freedom.Freedom`) must keep two inherent hard
+:class:`~gnurbs.energy.freedom.Freedom`) must keep two inherent hard
 constraints: every weight stays at or above its floor ``epsilon`` and every knot
 vector stays non-decreasing (adjacent knots keep at least a floor gap). The
 paper enforces them by tuning the search direction "parallel to the wall"
@@ -39,7 +39,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from .freedom import Freedom
+from ..energy.freedom import Freedom
 
 __all__ = ["tune_direction", "step_bound", "project", "conjugate_gradient", "nonfinite"]
 
@@ -380,34 +380,19 @@ def conjugate_gradient(
             break
         if k >= max_iterations:
             break
-        d = tune_direction(fr, x, d, **opts)
-        slope = float(g @ d)
-        if slope >= 0 or since_restart >= max(fr.n_free, 1):
-            d, slope, since_restart = s.copy(), float(g @ s), 0
-        s_max = step_bound(fr, x, d, **opts)
+        d, slope, s_max, since_restart = _direction(fr, x, g, d, s, since_restart, opts)
         if s_max <= 0:
-            d = s.copy()
-            slope = float(g @ d)
-            s_max = step_bound(fr, x, d, **opts)
-            if s_max <= 0:
-                reason, converged = "no feasible descent direction", True
-                break
-        if prev_step > 0 and prev_slope < 0:
-            s0 = prev_step * prev_slope / slope
-        else:
-            s0 = 1.0 / max(float(np.max(np.abs(d))), 1e-300)
-        s0 = min(s0, s_max)
-
+            reason, converged = "no feasible descent direction", True
+            break
+        s0 = _first_step(prev_step, prev_slope, slope, d, s_max)
         phi = _line_function(fg, fr, x, d, s_max, opts)
         step, f_new, pay, n_ls = line_minimize(phi, float(f), slope, s0, s_max)
         n_eval += n_ls
         if step <= 0 or pay is None:
-            if since_restart > 0:
-                d, since_restart = s.copy(), 0
-                prev_step = 0.0
+            if since_restart > 0:  # restart on steepest descent before giving up
+                d, since_restart, prev_step = s.copy(), 0, 0.0
                 continue
-            reason = "line search made no progress"
-            converged = gnorm <= math.sqrt(gtol)
+            reason, converged = "line search made no progress", gnorm <= math.sqrt(gtol)
             break
         x_new, g_new = pay
         x_new = project(fr, x_new, **opts)
@@ -421,11 +406,7 @@ def conjugate_gradient(
             hist_g.append(math.nan)
             gnorm = math.nan
             continue  # the check at the loop's top stops the run with the reason
-        s_new = tune_direction(fr, x, -g, **opts)
-        beta = max(0.0, float(s_new @ (s_new - s)) / max(float(s @ s), 1e-300))
-        d = s_new + beta * d
-        s = s_new
-        gnorm = float(np.max(np.abs(s))) if s.size else 0.0
+        d, s, gnorm = _polak_ribiere(fr, x, g, d, s, opts)
         prev_step, prev_slope = step, slope
         hist_f.append(float(f))
         hist_g.append(gnorm)
@@ -434,14 +415,98 @@ def conjugate_gradient(
         if decrease <= ftol * abs(f_old) and gnorm > gtol:
             reason, converged = "energy change below ftol", True
             break
+    return solver_result(x, float(f), gnorm, k, n_eval, reason, converged, hist_f, hist_g)
+
+
+def solver_result(
+    x: NDArray[np.float64],
+    f: float,
+    gnorm: float,
+    n_iterations: int,
+    n_evaluations: int,
+    stop_reason: str,
+    converged: bool,
+    energy_history: list[float],
+    gradient_norm_history: list[float],
+) -> dict[str, Any]:
+    """The inner solvers' result dictionary (see :func:`conjugate_gradient`).
+
+    Parameters
+    ----------
+    x : ndarray, shape (n_free,)
+    f, gnorm : float
+    n_iterations, n_evaluations : int
+    stop_reason : str
+    converged : bool
+    energy_history, gradient_norm_history : list of float
+
+    Returns
+    -------
+    dict
+    """
     return {
         "x": x,
-        "f": float(f),
+        "f": f,
         "gnorm": gnorm,
-        "n_iterations": k,
-        "n_evaluations": n_eval,
-        "stop_reason": reason,
+        "n_iterations": n_iterations,
+        "n_evaluations": n_evaluations,
+        "stop_reason": stop_reason,
         "converged": converged,
-        "energy_history": hist_f,
-        "gradient_norm_history": hist_g,
+        "energy_history": energy_history,
+        "gradient_norm_history": gradient_norm_history,
     }
+
+
+def _direction(
+    fr: Freedom,
+    x: NDArray[np.float64],
+    g: NDArray[np.float64],
+    d: NDArray[np.float64],
+    s: NDArray[np.float64],
+    since_restart: int,
+    opts: dict[str, float],
+) -> tuple[NDArray[np.float64], float, float, int]:
+    """The tuned search direction, its slope ``g . d``, its step bound and the restart count.
+
+    Restarts on the tuned steepest descent ``s`` when ``d`` is not a descent
+    direction, after ``n_free`` steps, or when ``d`` allows no feasible step. A
+    step bound ``<= 0`` even along ``s`` means no feasible descent direction.
+    """
+    d = tune_direction(fr, x, d, **opts)
+    slope = float(g @ d)
+    if slope >= 0 or since_restart >= max(fr.n_free, 1):
+        d, slope, since_restart = s.copy(), float(g @ s), 0
+    s_max = step_bound(fr, x, d, **opts)
+    if s_max <= 0:
+        d = s.copy()
+        slope = float(g @ d)
+        s_max = step_bound(fr, x, d, **opts)
+    return d, slope, s_max, since_restart
+
+
+def _first_step(
+    prev_step: float, prev_slope: float, slope: float, d: NDArray[np.float64], s_max: float
+) -> float:
+    """The line search's first trial: the previous step scaled by the slopes (Nocedal &
+    Wright eq. 3.60), else a unit move of the largest component; at most ``s_max``."""
+    if prev_step > 0 and prev_slope < 0:
+        s0 = prev_step * prev_slope / slope
+    else:
+        s0 = 1.0 / max(float(np.max(np.abs(d))), 1e-300)
+    return min(s0, s_max)
+
+
+def _polak_ribiere(
+    fr: Freedom,
+    x: NDArray[np.float64],
+    g: NDArray[np.float64],
+    d: NDArray[np.float64],
+    s: NDArray[np.float64],
+    opts: dict[str, float],
+) -> tuple[NDArray[np.float64], NDArray[np.float64], float]:
+    """``(d_new, s_new, gnorm)``: PR+ update ``d = s_new + max(0, beta) d`` on tuned directions."""
+    s_new = tune_direction(fr, x, -g, **opts)
+    beta = max(0.0, float(s_new @ (s_new - s)) / max(float(s @ s), 1e-300))
+    d = s_new + beta * d
+    gnorm = float(np.max(np.abs(s_new))) if s_new.size else 0.0
+    return d, s_new, gnorm

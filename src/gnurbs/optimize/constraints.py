@@ -46,7 +46,7 @@ __all__ = [
 
 def residuals(
     constraints: Sequence[Callable[[Any], Any]], geometry: Any, params: Any = None
-) -> Any:
+) -> jax.Array:
     """All residuals stacked, shape ``(m,)`` (``jax.numpy``).
 
     ``params`` (one entry per constraint) replaces the parameters of keyed

@@ -1,7 +1,7 @@
 """L-BFGS on a reparameterization that keeps knots ordered and weights above their floor.
 
 The optimizer works on unconstrained variables ``z`` mapped to the free
-variables ``x`` of :class:`~gnurbs.optimize.freedom.Freedom`:
+variables ``x`` of :class:`~gnurbs.energy.freedom.Freedom`:
 
 * control point coordinates: ``x = z``;
 * weights: ``w = epsilon + exp(z)`` (always above the floor);
@@ -27,8 +27,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._errors import WeightError
-from .cg import nonfinite
-from .freedom import Freedom
+from ..energy.freedom import Freedom
+from .cg import nonfinite, solver_result
 
 __all__ = ["Reparameterization", "lbfgs"]
 
@@ -244,15 +244,5 @@ def lbfgs(
         # the line search ran out of representable progress at a point whose gradient is
         # already small: the same rule as the conjugate gradient's line-search stop
         ok, msg = True, f"{msg} (line search at rounding level, |grad| {gnorm:.3g})"
-    return {
-        "x": rep.x_of_z(res_x),
-        "z": np.asarray(res_x),
-        "f": f,
-        "gnorm": gnorm,
-        "n_iterations": nit,
-        "n_evaluations": n_eval[0],
-        "stop_reason": msg,
-        "converged": ok,
-        "energy_history": hist_f,
-        "gradient_norm_history": hist_g,
-    }
+    out = solver_result(rep.x_of_z(res_x), f, gnorm, nit, n_eval[0], msg, ok, hist_f, hist_g)
+    return {**out, "z": np.asarray(res_x)}

@@ -1,9 +1,17 @@
-"""Result and report of an optimization run (Xie & Qin 2001, Sec. 6.2 "error controller")."""
+"""Result and report of an optimization run (Xie & Qin 2001, Sec. 6.2 "error controller").
+
+One naming scheme for every result type of gnurbs (:class:`OptimizeResult`,
+:class:`gnurbs.fit.SolverReport`, :class:`gnurbs.sculpt.SculptResult`):
+``geometry``, ``n_iterations``, ``converged``, ``stop_reason``.
+"""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, NamedTuple
+from typing import NamedTuple
+
+from ..core.curve import Curve
+from ..core.surface import Surface
 
 __all__ = ["OptimizeResult", "Progress", "Report"]
 
@@ -71,7 +79,7 @@ class Report:
 
 @dataclass(frozen=True)
 class OptimizeResult:
-    """Result of :func:`gnurbs.optimize.optimize`.
+    """Result of :func:`gnurbs.optimize.minimize`.
 
     Attributes
     ----------
@@ -87,14 +95,21 @@ class OptimizeResult:
     report : Report
     iterates : list
         Every accepted iterate as a geometry, when ``record=True`` (else empty).
+    stop_reason : str
+        Why the run stopped (``report.stop_reason``).
     """
 
-    geometry: Any
+    geometry: Curve | Surface
     energy: float
     converged: bool
     n_iterations: int
     report: Report
-    iterates: list[Any] = field(default_factory=list)
+    iterates: list[Curve | Surface] = field(default_factory=list)
+
+    @property
+    def stop_reason(self) -> str:
+        """Why the run stopped (the same as ``report.stop_reason``)."""
+        return self.report.stop_reason
 
 
 class Progress(NamedTuple):
@@ -116,7 +131,7 @@ class Progress(NamedTuple):
         ``|c|_inf`` (0 without constraints).
     """
 
-    geometry: Any
+    geometry: Curve | Surface
     iteration: int
     energy: float
     objective: float

@@ -203,7 +203,7 @@ def table1(
             "r_bezier_root": lin.error_root,
             "gr_bezier_root": gr.error_root,
             "gr_weights": gr.height_weights.tolist(),
-            "gr_iterations": gr.report.iterations,
+            "gr_iterations": gr.report.n_iterations,
             "gr_converged": gr.report.converged,
         }
         if keep:
@@ -270,7 +270,7 @@ def table2(
             "nurbs_root": lin.error_root,
             "gnurbs_root": best.error_root,
             "min_weight": float(best.height_weights.min()),
-            "iterations": best.report.iterations,
+            "iterations": best.report.n_iterations,
             "converged": best.report.converged,
         }
         if keep:

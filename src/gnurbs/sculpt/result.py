@@ -80,6 +80,11 @@ class SculptResult:
         """Whether every step converged."""
         return all(s.result.converged for s in self.steps)
 
+    @property
+    def stop_reason(self) -> str:
+        """Why the last optimizer step stopped (empty without steps)."""
+        return self.steps[-1].result.stop_reason if self.steps else ""
+
     def summary(self) -> str:
         """A few lines for the terminal: description, steps, metrics, verdict."""
         lines = [f"{self.name}: {self.description}"]
