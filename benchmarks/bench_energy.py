@@ -46,7 +46,8 @@ def timeit(fn, repeat: int) -> float:
 
 def run(repeat: int) -> list[tuple[str, int, float, float, float, float]]:
     s = make_surface()
-    dof = energy.Dof(s, knots="all")
+    free = {"control_points": True, "weights": s.weights is not None, "knots": "all"}
+    dof = energy.Freedom(s, free, cyclic=False)
     x0 = dof.pack(s)
     rows = []
     for name, functional in [
