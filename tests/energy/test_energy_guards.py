@@ -72,3 +72,10 @@ def _message(fn):
     except gnurbs.ParameterError as e:
         return str(e)
     raise AssertionError("no error")
+
+
+def test_area_constraint_checks_n_gauss_and_value():
+    with pytest.raises(gnurbs.ParameterError, match="n_gauss must be <= 64"):
+        energy.area_constraint(1.0, n_gauss=65)
+    with pytest.raises(gnurbs.ParameterError, match="value"):
+        energy.area_constraint(float("nan"))

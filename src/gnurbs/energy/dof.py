@@ -44,7 +44,13 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._errors import ParameterError, ShapeError
-from .._guards import finite_scalar, real_array, require_x64
+from .._guards import (
+    MAX_QUADRATURE_POINTS,
+    bounded_int,
+    finite_scalar,
+    real_array,
+    require_x64,
+)
 from ..core.curve import Curve
 from ..core.surface import Surface
 from .freedom import Freedom
@@ -150,15 +156,43 @@ class Reduction:
         return int(self.basis.shape[1])
 
     def pack(self, geometry: Curve | Surface) -> jax.Array:
-        """``z = N^T (x - x0)`` (exact when the geometry meets the constraints)."""
+        """``z = N^T (x - x0)`` (exact when the geometry meets the constraints).
+
+        Parameters
+        ----------
+        geometry : Curve or Surface
+
+        Returns
+        -------
+        jax.Array, shape (n_reduced,)
+        """
         return jnp.asarray(self.basis.T) @ (self.dof.pack(geometry) - self.x0)
 
     def unpack(self, z: Any) -> Curve | Surface:
-        """The geometry for the reduced vector ``z``; it meets the constraints exactly."""
+        """The geometry for the reduced vector ``z``; it meets the constraints exactly.
+
+        Parameters
+        ----------
+        z : array_like, shape (n_reduced,)
+
+        Returns
+        -------
+        Curve or Surface
+        """
         return self.dof.unpack(jnp.asarray(self.x0) + jnp.asarray(self.basis) @ z)
 
     def objective(self, functional: Callable[[Any], Any]) -> Callable[[Any], Any]:
-        """``z -> functional(unpack(z))``."""
+        """``z -> functional(unpack(z))``.
+
+        Parameters
+        ----------
+        functional : callable
+            ``functional(geometry) -> scalar``.
+
+        Returns
+        -------
+        callable
+        """
         return lambda z: functional(self.unpack(z))
 
 
@@ -173,6 +207,22 @@ def cyclic_constraints(
     ``u_i = u_{i+L}``), and with ``wrap_control_points`` the last ``p`` control
     points (and weights) equal the first ``p``. For a surface ``direction``
     picks U (0) or V (1) and rows wrap along that direction.
+
+    Parameters
+    ----------
+    dof : Freedom
+        Free variables with the knots of ``direction`` free (``"all"``) and
+        ``cyclic=False`` (the ties are then these rows).
+    direction : int
+        ``0`` (U) or ``1`` (V).
+    wrap_control_points : bool
+        Also tie the wrapped control rows and weights.
+
+    Returns
+    -------
+    a : ndarray, shape (n_rows, n_full)
+    b : ndarray, shape (n_rows,)
+        Zeros: the relations are ``a @ y = 0``.
     """
     ref = dof.geometry
     p = dof.degrees[direction]
@@ -243,8 +293,14 @@ class Constraint:
     def check(self, geometry: Any, *, name: str = "constraint") -> None:
         """Raise a :class:`~gnurbs.GnurbsError` when the constraint cannot apply to ``geometry``.
 
-        :func:`gnurbs.optimize.optimize` calls it before tracing anything (a
+        :func:`gnurbs.optimize.minimize` calls it before tracing anything (a
         point constraint outside the domain, or of the wrong dimension).
+
+        Parameters
+        ----------
+        geometry : Curve or Surface
+        name : str
+            How messages name the constraint (``constraints[0]``).
         """
         if self._check is not None:
             self._check(geometry, name)
@@ -254,14 +310,40 @@ class Constraint:
         return self.evaluate(geometry, self.params)
 
     def evaluate(self, geometry: Curve | Surface, params: Any) -> jax.Array:
-        """Residual with the given ``params`` (ignored by an unkeyed constraint)."""
+        """Residual with the given ``params`` (ignored by an unkeyed constraint).
+
+        Parameters
+        ----------
+        geometry : Curve or Surface
+        params : pytree of arrays
+            Replaces :attr:`params` (traced: a new target does not recompile).
+
+        Returns
+        -------
+        jax.Array, shape (m,)
+        """
         require_x64()
         if self.key is None:
             return jnp.atleast_1d(self.fn(geometry))
         return jnp.atleast_1d(self.fn(geometry, params))
 
-    def jacobian(self, geometry: Any, dof: Freedom | Reduction) -> tuple[Any, Any]:
-        """``(residual, J)`` with ``J`` of shape ``(m, n_free)`` (or ``(m, n_reduced)``) by JAX."""
+    def jacobian(
+        self, geometry: Curve | Surface, dof: Freedom | Reduction
+    ) -> tuple[jax.Array, jax.Array]:
+        """``(residual, J)`` with ``J`` of shape ``(m, n_free)`` (or ``(m, n_reduced)``) by JAX.
+
+        Parameters
+        ----------
+        geometry : Curve or Surface
+            Where to linearize.
+        dof : Freedom or Reduction
+            The variables ``J`` differentiates by.
+
+        Returns
+        -------
+        residual : jax.Array, shape (m,)
+        J : jax.Array, shape (m, n)
+        """
         x = dof.pack(geometry)
 
         def g(xx: Any) -> Any:
@@ -309,6 +391,17 @@ def point_constraint(target: Any, u: float, v: float | None = None) -> Constrain
     dimension. ``target``, ``u`` and ``v`` are the constraint's parameters:
     constraints that differ only in them share compiled code.
 
+    Parameters
+    ----------
+    target : array_like, shape (dim,)
+    u : float
+    v : float, optional
+        Required for a surface, None for a curve.
+
+    Returns
+    -------
+    Constraint
+
     Examples
     --------
     >>> point_constraint([0.0, 1.0], float("nan"))
@@ -334,7 +427,18 @@ def _point(geometry: Any, params: Any) -> Any:
 
 
 def normal_constraint(target: Any, u: float, v: float) -> Constraint:
-    """Unit normal of a surface at ``(u, v)`` minus the unit ``target``; shape ``(3,)``."""
+    """Unit normal of a surface at ``(u, v)`` minus the unit ``target``; shape ``(3,)``.
+
+    Parameters
+    ----------
+    target : array_like, shape (3,)
+        Nonzero; normalized here.
+    u, v : float
+
+    Returns
+    -------
+    Constraint
+    """
     t = real_array(target, "target", ndim=1)
     if t.shape != (3,) or not np.linalg.norm(t) > 0:
         raise ParameterError(f"target must be a nonzero 3-vector: got {t.tolist()}")
@@ -369,6 +473,22 @@ def _area_residual(geometry: Any, params: Any, n_gauss: int) -> Any:
 
 
 def area_constraint(value: float, *, n_gauss: int = 6) -> Constraint:
-    """``area(surface) - value`` (or arc length of a curve); shape ``(1,)``."""
-    fn = functools.partial(_area_residual, n_gauss=int(n_gauss))
-    return Constraint(fn, name="area", key=("area", int(n_gauss)), params=np.float64(value))
+    """``area(surface) - value`` (or arc length of a curve); shape ``(1,)``.
+
+    Parameters
+    ----------
+    value : float
+    n_gauss : int
+        Gauss points per span (and direction), ``1 .. MAX_QUADRATURE_POINTS``.
+
+    Returns
+    -------
+    Constraint
+    """
+    n = bounded_int(
+        n_gauss, "n_gauss", low=1, high=MAX_QUADRATURE_POINTS, limit_name="MAX_QUADRATURE_POINTS"
+    )
+    fn = functools.partial(_area_residual, n_gauss=n)
+    return Constraint(
+        fn, name="area", key=("area", n), params=np.float64(finite_scalar(value, "value"))
+    )

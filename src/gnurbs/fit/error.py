@@ -45,6 +45,13 @@ def span_gauss_points(
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Gauss-Legendre nodes and weights on every non-empty knot span.
 
+    Parameters
+    ----------
+    knots : ndarray
+    degree : int
+    n_gauss : int
+        Nodes per span.
+
     Returns
     -------
     t : ndarray, shape (n_spans * n_gauss,)

@@ -148,6 +148,11 @@ def fit_gr(
         same in-plane curve) with the heights ``Z`` as third coordinate; a NURBS.
         ``height_weights`` are the multiplier coefficients ``w^z`` (mean 1).
 
+    Notes
+    -----
+    Over 80 lines only by this docstring (12 documented options); the solve is
+    :func:`gnurbs.fit.grsolve.solve_gr`.
+
     Examples
     --------
     With ``q = 0`` the fit is the R-Bezier (linear) fit:

@@ -286,6 +286,11 @@ def fit_gr_surface(
         ``height_weights``: ``w^z``, shape ``(n_fu, n_fv)``, mean 1.
         ``extra["lambda"]``: the operator of :func:`surface_elevation_operator`.
 
+    Notes
+    -----
+    Over 80 lines only by this docstring (13 documented options); the solve is
+    :func:`gnurbs.fit.grsolve.solve_gr`.
+
     Examples
     --------
     With ``q = (0, 0)`` it is the linear fit on the base's basis:

@@ -76,7 +76,20 @@ def check_samples(
     sample_weights: ArrayLike | None,
     domain: tuple[float, float],
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
-    """Validate samples; return ``(u, values, sqrt(sample_weights))`` as float arrays."""
+    """Validate samples; return ``(u, values, sqrt(sample_weights))`` as float arrays.
+
+    Parameters
+    ----------
+    u, values : array_like, shape (m,)
+    sample_weights : array_like, shape (m,), optional
+        Finite and non-negative.
+    domain : tuple of float
+        ``u`` must lie in it.
+
+    Returns
+    -------
+    tuple of ndarray, shape (m,)
+    """
     x = np.asarray(u, dtype=np.float64).reshape(-1)
     z = np.asarray(values, dtype=np.float64).reshape(-1)
     if x.shape != z.shape:
@@ -102,7 +115,18 @@ def end_values(
     domain: tuple[float, float],
     exact: Callable[..., Any] | None,
 ) -> tuple[float, float]:
-    """Heights at both ends: from ``exact`` when given, else from samples at the ends."""
+    """Heights at both ends: from ``exact`` when given, else from samples at the ends.
+
+    Parameters
+    ----------
+    u, values : ndarray, shape (m,)
+    domain : tuple of float
+    exact : callable, optional
+
+    Returns
+    -------
+    tuple of float
+    """
     a, b = domain
     if exact is not None:
         zz = np.asarray(exact(np.array([a, b])), dtype=np.float64).reshape(-1)
@@ -250,7 +274,23 @@ def make_result(
     n_gauss: int,
     extra: dict | None = None,
 ) -> FitResult:
-    """Assemble a :class:`FitResult`, computing eq. 52 (or its sample analogue)."""
+    """Assemble a :class:`FitResult`, computing eq. 52 (or its sample analogue).
+
+    Parameters
+    ----------
+    geometry : Curve or Surface
+    height_weights : ndarray
+    residual, values : ndarray, shape (m,)
+    exact : callable, optional
+    report : SolverReport
+    n_gauss : int
+        Gauss points of eq. 52.
+    extra : dict, optional
+
+    Returns
+    -------
+    FitResult
+    """
     if exact is not None:
         e, e_root = error_pair(geometry, exact, n_gauss=n_gauss)
         kind = "eq52"

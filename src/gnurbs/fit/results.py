@@ -125,7 +125,14 @@ class FitResult:
 
 
 def check_positive(weights: NDArray[np.float64], *, name: str = "height_weights") -> None:
-    """Raise :class:`~gnurbs.WeightError` unless every weight is finite and positive."""
+    """Raise :class:`~gnurbs.WeightError` unless every weight is finite and positive.
+
+    Parameters
+    ----------
+    weights : ndarray
+    name : str
+        How the message names the array.
+    """
     w = np.asarray(weights, dtype=np.float64)
     bad = ~(np.isfinite(w) & (w > 0))
     if np.any(bad):

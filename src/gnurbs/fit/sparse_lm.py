@@ -71,6 +71,11 @@ def bounded_sparse_lm(
         ``x``, ``cost``, ``fun``, ``nfev``, ``njev``, ``status`` (0: evaluation
         limit, 1: gtol, 2: ftol, 3: xtol, as in ``least_squares``),
         ``message``, ``active_mask`` (-1 at lower, +1 at upper), ``optimality``.
+
+    Notes
+    -----
+    About 60 lines of code: one damped loop; the step on the unheld unknowns
+    is :func:`_step`.
     """
     x = np.clip(np.asarray(x0, dtype=np.float64), lower, upper)
     r = fun(x)

@@ -133,6 +133,12 @@ def minimize(
     Returns
     -------
     OptimizeResult
+
+    Notes
+    -----
+    Over 80 lines only by this docstring (17 documented options): the body
+    validates, then runs the named steps of ``_Run`` (``inner``,
+    ``outer_loop``, ``project``, ``result``).
     """
     require_x64()
     validate_options(

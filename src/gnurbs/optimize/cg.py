@@ -155,6 +155,17 @@ def step_bound(
     pairs with ``d_i > d_{i+1}`` (``d = 0`` for a fixed knot) and
     ``min_i (w_i - epsilon) / (-d_i)`` over weights with ``d_i < 0``;
     ``inf`` when nothing bounds the step.
+
+    Parameters
+    ----------
+    fr : Freedom
+    x, d : ndarray, shape (n_free,)
+        Feasible point and direction.
+    weight_floor, knot_gap : float
+
+    Returns
+    -------
+    float
     """
     bound = math.inf
     bw = fr.block(1)
@@ -176,7 +187,18 @@ def step_bound(
 def project(
     fr: Freedom, x: NDArray[np.float64], *, weight_floor: float, knot_gap: float
 ) -> NDArray[np.float64]:
-    """Clamp ``x`` onto the feasible set (removes rounding at the step bound)."""
+    """Clamp ``x`` onto the feasible set (removes rounding at the step bound).
+
+    Parameters
+    ----------
+    fr : Freedom
+    x : ndarray, shape (n_free,)
+    weight_floor, knot_gap : float
+
+    Returns
+    -------
+    ndarray, shape (n_free,)
+    """
     x = np.array(x, dtype=np.float64)
     bw = fr.block(1)
     x[bw] = np.maximum(x[bw], weight_floor)
@@ -206,6 +228,15 @@ def nonfinite(f: float, g: NDArray[np.float64]) -> str:
 
     The optimizers stop on this reason (``converged=False``), since a NaN
     compares false with every tolerance and an infinite energy has no minimizer.
+
+    Parameters
+    ----------
+    f : float
+    g : ndarray, shape (n_free,)
+
+    Returns
+    -------
+    str
     """
     if not math.isfinite(f):
         return f"non-finite energy ({f})"
@@ -245,6 +276,18 @@ def line_minimize(
     is relaxed by ``1e-12 |f0|`` so rounding near a minimum does not stall it
     (Hager & Zhang's approximate Wolfe test). Returns ``(s, f, payload,
     n_evals)``; ``s = 0`` when no decrease was found.
+
+    Parameters
+    ----------
+    phi : callable
+        ``phi(s) -> (value, derivative, payload)``.
+    f0, d0 : float
+        ``phi(0)`` and its derivative (negative).
+    s0, s_max : float
+        First trial step and the largest feasible one.
+    c1, c2 : float
+        Wolfe constants.
+    max_evals : int
     """
     slack = 1e-12 * abs(f0)
     best = (0.0, f0, None)
@@ -358,6 +401,12 @@ def conjugate_gradient(
     dict
         ``x, f, gnorm, n_iterations, n_evaluations, stop_reason, converged,
         energy_history, gradient_norm_history``.
+
+    Notes
+    -----
+    About 70 lines of code: one loop whose stop rules read in order; the
+    direction (:func:`_direction`), first trial step, line search and
+    Polak-Ribiere update are named steps.
     """
     opts = {"weight_floor": weight_floor, "knot_gap": knot_gap}
     x = project(fr, x0, **opts)

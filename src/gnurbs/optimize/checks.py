@@ -43,6 +43,13 @@ def validate_options(
 ) -> None:
     """Raise :class:`~gnurbs.ParameterError` naming the first bad option.
 
+    Parameters
+    ----------
+    energy, method, max_iterations, gtol, ftol, weight_floor, knot_gap : Any
+        The options of :func:`gnurbs.optimize.minimize`, as given.
+    ctol, max_outer, penalty, callback : Any
+        The same.
+
     Examples
     --------
     >>> validate_options(energy=abs, method="cg", max_iterations=-1, gtol=1e-10, ftol=0.0,
@@ -51,6 +58,7 @@ def validate_options(
     Traceback (most recent call last):
     ...
     gnurbs._errors.ParameterError: max_iterations must be >= 0: got -1
+
     """
     if not callable(energy):
         raise ParameterError(
@@ -72,7 +80,17 @@ def validate_options(
 
 
 def validate_constraints(constraints: Any, geometry: Any) -> tuple[Callable[[Any], Any], ...]:
-    """The constraints as a tuple, each callable; each constraint's own ``check`` runs first."""
+    """The constraints as a tuple, each callable; each constraint's own ``check`` runs first.
+
+    Parameters
+    ----------
+    constraints : sequence of callable
+    geometry : Curve or Surface
+
+    Returns
+    -------
+    tuple of callable
+    """
     if callable(constraints) or isinstance(constraints, str | bytes):
         raise ParameterError(
             "constraints must be a sequence of constraints (wrap one in a list): got "
@@ -107,6 +125,13 @@ def diagnose(energy: Any, constraints: Sequence[Any], geometry: Any) -> str:
 
     Evaluates each term once, eagerly (only after the optimizer stopped).
     Returns ``""`` when every value is finite (then a gradient was not).
+
+    Parameters
+    ----------
+    energy : callable
+    constraints : sequence of callable
+    geometry : Curve or Surface
+        Where the run stopped.
     """
     try:
         bad = _describe(energy(geometry))

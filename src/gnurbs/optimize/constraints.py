@@ -51,6 +51,16 @@ def residuals(
 
     ``params`` (one entry per constraint) replaces the parameters of keyed
     constraints (:class:`gnurbs.energy.Constraint` with a ``key``).
+
+    Parameters
+    ----------
+    constraints : sequence of callable
+    geometry : Curve or Surface
+    params : tuple, optional
+
+    Returns
+    -------
+    jax.Array, shape (m,)
     """
     if not constraints:
         return jnp.zeros(0)
@@ -77,7 +87,17 @@ def _constraint_key(constraints: Sequence[Any]) -> tuple[Any, ...]:
 
 
 def n_residuals(constraints: Sequence[Callable[[Any], Any]], geometry: Any) -> int:
-    """Number of scalar residuals (by shape evaluation, no computation)."""
+    """Number of scalar residuals (by shape evaluation, no computation).
+
+    Parameters
+    ----------
+    constraints : sequence of callable
+    geometry : Curve or Surface
+
+    Returns
+    -------
+    int
+    """
     if not constraints:
         return 0
     return int(jax.eval_shape(lambda g: residuals(constraints, g), geometry).shape[0])
@@ -120,6 +140,17 @@ def compiled_objective(
     structure (:mod:`gnurbs.energy.staging`); keyed constraints (point, normal,
     area) by their keys, with their targets as arguments; other energies and
     constraints by identity (a small LRU cache of 32 entries keeps them alive).
+
+    Parameters
+    ----------
+    energy : callable
+    constraints : sequence of callable
+    geometry : Curve or Surface
+        The structure (degrees, shapes) the compiled functions serve.
+
+    Returns
+    -------
+    value_and_grad, residuals : callable
     """
     from ..energy.compose import Functional
 
@@ -208,6 +239,16 @@ def compiled_jacobian(
 
     Each entry has shape ``(m, *leaf.shape)`` (``None`` for absent weights).
     Keyed constraints share it across parameters (targets are arguments).
+
+    Parameters
+    ----------
+    constraints : sequence of callable
+    geometry : Curve or Surface
+        The structure (degrees, shapes) the compiled function serves.
+
+    Returns
+    -------
+    callable
     """
     params = _params(constraints)
     key = (_constraint_key(constraints), _structure(geometry))
@@ -287,7 +328,17 @@ def project(
 
 
 def violation(constraints: Sequence[Callable[[Any], Any]], geometry: Any) -> float:
-    """``|c(geometry)|_inf`` (0 without constraints)."""
+    """``|c(geometry)|_inf`` (0 without constraints).
+
+    Parameters
+    ----------
+    constraints : sequence of callable
+    geometry : Curve or Surface
+
+    Returns
+    -------
+    float
+    """
     if not constraints:
         return 0.0
     return float(np.max(np.abs(np.asarray(residuals(constraints, geometry)))))

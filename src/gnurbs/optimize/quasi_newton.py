@@ -89,7 +89,16 @@ class Reparameterization:
         self.z0 = np.concatenate([x0[fr.block(0)], np.log(w - weight_floor), *z_knots, np.zeros(0)])
 
     def x_of_z(self, z: NDArray[np.float64]) -> NDArray[np.float64]:
-        """Free variables ``x`` from ``z``, shape ``(n_free,)``."""
+        """Free variables ``x`` from ``z``, shape ``(n_free,)``.
+
+        Parameters
+        ----------
+        z : ndarray, shape (n_free,)
+
+        Returns
+        -------
+        ndarray, shape (n_free,)
+        """
         return self._forward(z)[0]
 
     def _forward(self, z: NDArray[np.float64]) -> tuple[NDArray[np.float64], list[Any]]:
@@ -114,6 +123,15 @@ class Reparameterization:
 
         For a run, ``t_i = a + sum_{m < i} (floor_m + S sigma_m)`` (``i = 1..k``) and
         ``d t_i / d l_j = S sigma_j ([j < i] - sum_{m < i} sigma_m)``.
+
+        Parameters
+        ----------
+        z : ndarray, shape (n_free,)
+        g_x : ndarray, shape (n_free,)
+
+        Returns
+        -------
+        ndarray, shape (n_free,)
         """
         fr = self.fr
         _, sig = self._forward(z)
@@ -185,6 +203,11 @@ def lbfgs(
     -------
     dict
         As :func:`~gnurbs.optimize.cg.conjugate_gradient`, plus ``z``.
+
+    Notes
+    -----
+    About 70 lines of code: scipy's driver with the non-finite guard and the
+    history callback as closures over one run's counters.
     """
     from scipy.optimize import minimize
 
