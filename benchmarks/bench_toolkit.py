@@ -171,6 +171,7 @@ def surface_fit(repeat: int) -> None:
                 arr.SetValue(i + 1, j + 1, gp_Pnt(*map(float, g[i, j])))
         return GeomAPI_PointsToBSplineSurface(arr, 3, 3, GeomAbs_C2, tol).Surface()
 
+    fit_surface(g[::2, ::2], (3, 3), tolerance=1e-2)  # compile outside the timing
     print("\n3. surface tolerance fit of a 40 x 30 grid, degrees 3")
     head = f"{'tol':>8}{'gnurbs s':>10}{'cpu':>8}{'OCC s':>9}{'cpu':>8}{'wall r':>8}{'cpu r':>7}"
     print(head + f"{'net ours':>10}{'net OCC':>10}{'max dist ours':>15}{'max dist OCC':>14}")

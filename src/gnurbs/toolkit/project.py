@@ -188,6 +188,8 @@ def _descend(step_fn: Any, q: Any, x: Any, box: Any, max_iter: int) -> tuple[Any
     scale = np.ones(x.shape[0])
     act = np.arange(x.shape[0])
     tiny = 4 * np.finfo(np.float64).eps * np.maximum(np.abs(hi - lo), 1.0)
+    # a refused step this small is rounding at the minimum (Newton is quadratic): stop there
+    small = 1e-9 * np.max(hi - lo, axis=1)
     for _ in range(max_iter):
         trial = np.clip(x[act] + scale[act, None] * step[act], lo[act], hi[act])
         moved = np.any(np.abs(trial - x[act]) > tiny[act], axis=1) & (f[act] > 0)
@@ -200,7 +202,8 @@ def _descend(step_fn: Any, q: Any, x: Any, box: Any, max_iter: int) -> tuple[Any
         x[good], f[good], step[good], pt[good] = trial[ok], f1[ok], s1[ok], p1[ok]
         scale[good] = 1.0
         scale[act[~ok]] *= 0.25
-        act = act[ok | (scale[act] > 1e-6)]
+        short = np.max(np.abs(trial - x[act]), axis=1) <= small[act]
+        act = act[ok | ((scale[act] > 1e-6) & ~short)]
     return x, f, pt
 
 
