@@ -12,24 +12,89 @@ CI starts from an empty one). Compilation is most of the suite's CPU time
 (measured per test: XLA's backend compile dominates the energy, optimizer
 and sculpting tests); the tests' own one-off jits use
 :func:`compile_options.quick_jit`.
+
+Numba kernels (``cache=True``) are compiled once per run, not once per xdist
+worker: :func:`_compile_numba_once` makes a worker that needs a kernel another
+worker is compiling wait for it and load numba's cache file (measured on main
+at 9ebac7b: both workers compiled the same ``to_nurbs`` / removal / Bezier
+kernels side by side in their first minute, 84 and 105 s wall).
 """
 
 from __future__ import annotations
 
+import fcntl
+import hashlib
 import os
+import threading
+import time
 from pathlib import Path
 
 import jax
 from hypothesis import settings
+
+_ROOT = Path(__file__).resolve().parent.parent
 
 # Share compiled JAX code between tests and xdist workers of one run (and between runs of a
 # checkout): identical energies traced by different tests compile once.
 if not jax.config.jax_compilation_cache_dir:
     jax.config.update(
         "jax_compilation_cache_dir",
-        str(Path(__file__).resolve().parent.parent / ".pytest_cache" / "jax"),
+        str(_ROOT / ".pytest_cache" / "jax"),
     )
     jax.config.update("jax_persistent_cache_min_compile_time_secs", 0.0)
+
+
+def _compile_numba_once(lock_dir: Path, *, wait_s: float = 300.0) -> None:
+    """Serialize each numba kernel's compilation across processes with a lock file.
+
+    Numba's ``Dispatcher.compile`` first tries the on-disk cache, then compiles
+    and saves it; holding a per-kernel-and-signature ``flock`` around it means the
+    second worker finds the first one's cache file. Only dispatchers with a disk
+    cache (``cache=True``) take the lock; a lock not granted within ``wait_s``
+    seconds is skipped (the kernel then compiles as before). The compiled code is
+    the same either way.
+    """
+    try:
+        from numba.core.caching import FunctionCache
+        from numba.core.dispatcher import Dispatcher
+    except ImportError:  # numba is optional
+        return
+    if getattr(Dispatcher.compile, "_gnurbs_once", False):
+        return
+    original = Dispatcher.compile
+    held = threading.local()
+
+    def compile_once(self, sig):
+        if not isinstance(self._cache, FunctionCache):
+            return original(self, sig)
+        key = f"{self.py_func.__module__}.{self.py_func.__qualname__}:{sig}"
+        mine = held.__dict__.setdefault("keys", set())
+        if key in mine:  # recursion within this process
+            return original(self, sig)
+        lock_dir.mkdir(parents=True, exist_ok=True)
+        path = lock_dir / (hashlib.sha1(key.encode()).hexdigest() + ".lock")
+        with open(path, "w") as f:
+            deadline = time.monotonic() + wait_s
+            locked = False
+            while not locked and time.monotonic() < deadline:
+                try:
+                    fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                    locked = True
+                except BlockingIOError:
+                    time.sleep(0.05)
+            mine.add(key)
+            try:
+                return original(self, sig)
+            finally:
+                mine.discard(key)
+                if locked:
+                    fcntl.flock(f, fcntl.LOCK_UN)
+
+    compile_once._gnurbs_once = True  # type: ignore[attr-defined]
+    Dispatcher.compile = compile_once
+
+
+_compile_numba_once(_ROOT / ".pytest_cache" / "numba-locks")
 
 settings.register_profile("ci", derandomize=True, deadline=None, print_blob=True)
 
