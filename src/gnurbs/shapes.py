@@ -514,11 +514,17 @@ def revolve(
     x = rel - (rel @ d)[:, None] * d  # radial vector of each control point, length r_j
     y = np.cross(d, x)  # x rotated by +90 degrees about the axis
     # P_jk = O_j + a_k x_j + b_k y_j, written as P_j + (a_k - 1) x_j + b_k y_j so S(u, 0) = C(u)
-    cp = (
-        p[:, None, :]
-        + (unit[None, :, 0, None] - 1.0) * x[:, None, :]
-        + unit[None, :, 1, None] * y[:, None, :]
-    )
+    with np.errstate(over="ignore", invalid="ignore"):
+        cp = (
+            p[:, None, :]
+            + (unit[None, :, 0, None] - 1.0) * x[:, None, :]
+            + unit[None, :, 1, None] * y[:, None, :]
+        )
+    if not np.isfinite(cp).all():
+        raise ControlPointError(
+            "revolve: the revolved control points overflow float64 (the profile is too far from "
+            f"the axis: largest distance {float(np.abs(x).max())}); scale the profile down"
+        )
     w_prof = np.ones(profile.n_ctrl) if profile.weights is None else np.asarray(profile.weights)
     weights = w_prof[:, None] * w_arc[None, :]
     return Surface((profile.degree, 2), (profile.knots, knots_v), cp, weights)

@@ -110,3 +110,65 @@ def _read(path: str) -> bytes | None:
             return f.read()
     except OSError:
         return None
+
+
+# ------------------------------------------- the newer subcommands: demo, reproduce, sculpt, lab
+# (option name, values that pass, values that must be refused before any work)
+NEWER = {
+    "demo": [
+        ("--major-radius", ["2", "3.5"], ["nan", "inf", "-1", "0", "1e308", "x"]),
+        ("--minor-radius", ["0.5", "1"], ["nan", "-0.5", "5", "1e-320", ""]),
+        ("--resolution", ["2", "9"], ["0", "-3", "1", "100000000", "1.5", "x"]),
+    ],
+    "reproduce": [
+        ("--samples", ["20"], ["2", "-1", "1000000000", "x"]),
+        ("--spans", ["4"], ["0", "-2", "100000000", "1.5"]),
+        ("--levels", ["2"], ["0", "-1", "100000000"]),
+        ("--degrees", ["2", "3"], ["1", "0", "100000", "x"]),
+        ("--radius", ["1"], ["nan", "-1", "0", "inf"]),
+        ("--alpha", ["20"], ["nan", "-1", "inf", "1e300"]),
+        ("--starts", ["0"], ["-1", "100000000"]),
+        ("--min-weight", ["1e-6"], ["0", "1", "2", "nan"]),
+        ("--phi", ["angle"], ["sideways"]),
+    ],
+    "sculpt": [
+        ("--max-iterations", ["3"], ["0", "-5", "x", "1.5"]),
+        ("--method", ["cg"], ["newton"]),
+        ("", ["circle"], ["no-such-example", "--bogus"]),
+    ],
+    "lab": [
+        ("--port", [], ["-1", "65536", "99999", "x"]),  # always refused: never starts a server
+        ("--host", ["127.0.0.1"], ["256.1.1.1"]),
+    ],
+}
+N_NEWER = 400
+
+
+def test_newer_subcommands_refuse_bad_options_cleanly(tmp_path):
+    """Every run has at least one refused option (so nothing expensive runs) except ``demo``
+    with a small grid and ``reproduce fig4``; each exits 0, 1 (one line) or 2 (usage)."""
+    rng = random.Random(13)
+    (tmp_path / "file.txt").write_text("x")
+    for k in range(N_NEWER):
+        cmd = rng.choice(sorted(NEWER))
+        options = NEWER[cmd]
+        bad = rng.randrange(len(options))
+        valid_run = cmd == "demo" and rng.random() < 0.05
+        argv = [cmd]
+        for i, (name, good, refused) in enumerate(options):
+            pool = refused if (i == bad and not valid_run) or not good else good
+            if i != bad and rng.random() < 0.5 and not (cmd == "lab" and name == "--port"):
+                continue
+            value = rng.choice(pool)
+            argv += [value] if not name else [name, value]
+        if cmd == "demo":
+            argv += [
+                "--out",
+                str(tmp_path / ("file.txt" if rng.random() < 0.1 else f"d{k}")),
+                "--no-png",
+            ]
+        elif cmd == "sculpt":
+            argv += ["--out", str(tmp_path / "s"), "--no-figures", "--quiet"]
+        elif cmd == "reproduce":
+            argv += ["fig4"]
+        run_case("cli-newer", " ".join(argv)[:200], lambda a=argv: _cli(a), check=_check)

@@ -33,6 +33,10 @@ def add_parser(sub: Any) -> None:
     p.set_defaults(run=run)
 
 
+MAX_RESOLUTION = 4096
+"""Largest ``--resolution`` of ``gnurbs demo`` (a grid of ``N x N`` points)."""
+
+
 def run(args: argparse.Namespace) -> int:
     """Run ``gnurbs demo``; returns the exit status."""
     from .. import io, shapes
@@ -40,8 +44,11 @@ def run(args: argparse.Namespace) -> int:
     big, small, n = float(args.major_radius), float(args.minor_radius), int(args.resolution)
     if not 0.0 < small < big:
         raise ParameterError(f"need 0 < minor radius < major radius: got r={small!r}, R={big!r}")
-    if n < 2:
-        raise ParameterError(f"--resolution must be at least 2: got {n}")
+    if not 2 <= n <= MAX_RESOLUTION:
+        raise ParameterError(
+            f"--resolution must be in [2, {MAX_RESOLUTION}] (MAX_RESOLUTION, docs/limits.md): "
+            f"got {n}"
+        )
     center = np.zeros(3)
     torus = shapes.torus(center, big, small)
     circle = shapes.circle(center, small)

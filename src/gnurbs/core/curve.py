@@ -325,18 +325,21 @@ class Curve:
         )
         return d, np, e_h
 
-    def _speed_check(self, u: ArrayLike, speed: Any, xp: Any) -> None:
-        if xp is np and np.any(speed == 0):
-            i = int(np.flatnonzero(np.reshape(speed == 0, -1))[0])
+    def _defined(self, u: ArrayLike, zero: Any, xp: Any, what: str, why: str) -> None:
+        """Host: ``ParameterError`` where ``zero`` (e.g. the speed) leaves ``what`` undefined."""
+        if xp is np and np.any(zero):
+            i = int(np.flatnonzero(np.reshape(zero, -1))[0])
             raise ParameterError(
-                f"curvature is undefined where the curve's speed vanishes: at u[{i}]="
+                f"{what} is undefined where the curve's {why} vanishes: at u[{i}]="
                 f"{float(np.reshape(np.asarray(u, dtype=np.float64), -1)[i])}"
             )
 
     def tangent(self, u: ArrayLike) -> Any:
         """Unit tangent, shape ``(m, dim)``."""
         d, xp, _ = self._geometry_derivatives(u, 1)
-        return unit(d[1], xp)[0]
+        t, speed = unit(d[1], xp)
+        self._defined(u, speed == 0, xp, "the tangent", "speed")
+        return t
 
     def curvature(self, u: ArrayLike) -> Any:
         """Curvature ``|C' x C''| / |C'|^3`` in any dimension, shape ``(m,)``.
@@ -354,19 +357,27 @@ class Curve:
         """
         d, xp, e_h = self._geometry_derivatives(u, 2)
         t, speed = unit(d[1], xp)
-        self._speed_check(u, speed, xp)
+        self._defined(u, speed == 0, xp, "curvature", "speed")
         s = xp.where(speed > 0, speed, 1.0)[..., None]
-        a2 = d[2] / s
-        perp = unit(a2 - xp.sum(a2 * t, axis=-1, keepdims=True) * t, xp)[1]
-        kappa = perp / s[..., 0]
+        with np.errstate(over="ignore", invalid="ignore"):  # unscale() reports an overflow
+            a2 = d[2] / s
+            perp = unit(a2 - xp.sum(a2 * t, axis=-1, keepdims=True) * t, xp)[1]
+            kappa = perp / s[..., 0]
         return unscale(kappa, -e_h, "curvature") if xp is np else kappa
 
     def normal(self, u: ArrayLike) -> Any:
         """Unit principal normal (Frenet frame), shape ``(m, dim)``, ``dim >= 2``."""
+        return self._frame(u)[1]
+
+    def _frame(self, u: ArrayLike) -> tuple[Any, Any, Any]:
+        """Host-checked ``(T, N, xp)``: errors where the speed or the curvature vanishes."""
         d, xp, _ = self._geometry_derivatives(u, 2)
-        t = unit(d[1], xp)[0]
-        a2 = unit(d[2], xp)[0]
-        return unit(a2 - xp.sum(a2 * t, axis=-1, keepdims=True) * t, xp)[0]
+        t, speed = unit(d[1], xp)
+        self._defined(u, speed == 0, xp, "the Frenet frame", "speed")
+        a2 = xp.where(speed[..., None] > 0, d[2], 0.0)
+        n, bend = unit(a2 - xp.sum(a2 * t, axis=-1, keepdims=True) * t, xp)
+        self._defined(u, bend == 0, xp, "the principal normal", "curvature")
+        return t, n, xp
 
     def binormal(self, u: ArrayLike) -> Any:
         """Unit binormal ``T x N`` of a 3-D curve, shape ``(m, 3)``."""
@@ -374,8 +385,8 @@ class Curve:
 
         if self.dim != 3:
             raise OperationError(f"binormal needs a 3-D curve: dim={self.dim}")
-        d, xp, _ = self._geometry_derivatives(u, 2)
-        return unit(xp.cross(unit(d[1], xp)[0], unit(d[2], xp)[0]), xp)[0]
+        t, n, xp = self._frame(u)
+        return xp.cross(t, n)
 
     def torsion(self, u: ArrayLike) -> Any:
         """Torsion ``(C' x C'') . C''' / |C' x C''|^2`` of a 3-D curve, shape ``(m,)``.
@@ -390,9 +401,13 @@ class Curve:
             raise OperationError(f"torsion needs a 3-D curve: dim={self.dim}")
         d, xp, e_h = self._geometry_derivatives(u, 3)
         t, speed = unit(d[1], xp)
+        self._defined(u, speed == 0, xp, "torsion", "speed")
         s = xp.where(speed > 0, speed, 1.0)[..., None]
-        cr = xp.cross(t, d[2] / s)
-        tau = xp.sum(cr * (d[3] / s), axis=-1) / xp.sum(cr * cr, axis=-1) / s[..., 0]
+        with np.errstate(over="ignore", invalid="ignore"):  # unscale() reports an overflow
+            cr = xp.cross(t, d[2] / s)
+            zero = np.all(cr == 0, axis=-1) if xp is np else False
+            self._defined(u, zero, xp, "torsion", "curvature")
+            tau = xp.sum(cr * (d[3] / s), axis=-1) / xp.sum(cr * cr, axis=-1) / s[..., 0]
         return unscale(tau, -e_h, "torsion") if xp is np else tau
 
     def arc_length(

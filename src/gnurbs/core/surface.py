@@ -254,7 +254,9 @@ class Surface:
         return self.derivatives_grid(u, v, 0)[0, 0]
 
     # -- differential geometry --
-    def _fundamental(self, u: ArrayLike, v: ArrayLike, *, invariant: bool) -> tuple[Any, ...]:
+    def _fundamental(
+        self, u: ArrayLike, v: ArrayLike, *, invariant: bool, normal: bool = True
+    ) -> tuple[Any, ...]:
         """Normal, ``E, F, G, L, M, N`` and ``e_h``.
 
         ``invariant=True``: the forms after a reparameterization at each point
@@ -284,23 +286,32 @@ class Surface:
         xp = jnp if is_traced(d) else np
         su, sv = d[1, 0], d[0, 1]
         suu, suv, svv = d[2, 0], d[1, 1], d[0, 2]
-        if invariant:
-            su, a = unit(su, xp)
-            sv, b = unit(sv, xp)
-            a = xp.where(a > 0, a, 1.0)[..., None]
-            b = xp.where(b > 0, b, 1.0)[..., None]
-            suu, suv, svv = suu / a / a, suv / a / b, svv / b / b
-        nrm = unit(xp.cross(su, sv), xp)[0]
-        e = xp.sum(su * su, -1)
-        f = xp.sum(su * sv, -1)
-        g = xp.sum(sv * sv, -1)
-        ll = xp.sum(suu * nrm, -1)
-        mm = xp.sum(suv * nrm, -1)
-        nn = xp.sum(svv * nrm, -1)
+        with np.errstate(over="ignore", invalid="ignore"):  # overflows: unscale() reports them
+            if invariant:
+                su, a = unit(su, xp)
+                sv, b = unit(sv, xp)
+                a = xp.where(a > 0, a, 1.0)[..., None]
+                b = xp.where(b > 0, b, 1.0)[..., None]
+                suu, suv, svv = suu / a / a, suv / a / b, svv / b / b
+            nrm, area = unit(xp.cross(su, sv), xp)
+            if normal and xp is np and not np.all(area > 0):  # zero, or NaN from S_u = 0
+                i = int(np.flatnonzero(~(area > 0))[0])
+                ui, vi = np.broadcast_arrays(np.atleast_1d(u), np.atleast_1d(v))
+                raise ParameterError(
+                    f"the normal is undefined where S_u x S_v vanishes (a degenerate point, e.g. a "
+                    f"pole): at u[{i}]={float(ui[i])}, v[{i}]={float(vi[i])}"
+                )
+            e = xp.sum(su * su, -1)
+            f = xp.sum(su * sv, -1)
+            g = xp.sum(sv * sv, -1)
+            ll = xp.sum(suu * nrm, -1)
+            mm = xp.sum(suv * nrm, -1)
+            nn = xp.sum(svv * nrm, -1)
         return xp, nrm, e, f, g, ll, mm, nn, e_h
 
     def _forms(self, u: ArrayLike, v: ArrayLike, which: slice) -> Any:
-        xp, *rest, _ = self._fundamental(u, v, invariant=False)
+        first = which.start == 1
+        xp, *rest, _ = self._fundamental(u, v, invariant=False, normal=not first)
         out = xp.stack(rest[which])
         if xp is np and not np.isfinite(out).all():
             from .._errors import OperationError
@@ -326,23 +337,26 @@ class Surface:
     def gaussian_curvature(self, u: ArrayLike, v: ArrayLike) -> Any:
         """``K = (LN - M^2) / (EG - F^2)``; shape ``(m,)``."""
         xp, _, e, f, g, ll, mm, nn, e_h = self._fundamental(u, v, invariant=True)
-        k = (ll * nn - mm * mm) / (e * g - f * f)
+        with np.errstate(over="ignore", invalid="ignore"):  # unscale() reports an overflow
+            k = (ll * nn - mm * mm) / (e * g - f * f)
         return unscale(k, -2 * e_h, "Gaussian curvature") if xp is np else k
 
     def mean_curvature(self, u: ArrayLike, v: ArrayLike) -> Any:
         """``H = (EN - 2FM + GL) / (2 (EG - F^2))`` (sign follows the normal); shape ``(m,)``."""
         xp, _, e, f, g, ll, mm, nn, e_h = self._fundamental(u, v, invariant=True)
-        hm = (e * nn - 2 * f * mm + g * ll) / (2 * (e * g - f * f))
+        with np.errstate(over="ignore", invalid="ignore"):
+            hm = (e * nn - 2 * f * mm + g * ll) / (2 * (e * g - f * f))
         return unscale(hm, -e_h, "mean curvature") if xp is np else hm
 
     def principal_curvatures(self, u: ArrayLike, v: ArrayLike) -> Any:
         """``(k1, k2)`` with ``k1 >= k2``, stacked as ``(2, m)``."""
         xp, _, e, f, g, ll, mm, nn, e_h = self._fundamental(u, v, invariant=True)
-        den = e * g - f * f
-        k = (ll * nn - mm * mm) / den
-        hm = (e * nn - 2 * f * mm + g * ll) / (2 * den)
-        disc = xp.sqrt(xp.maximum(hm * hm - k, 0.0))
-        out = xp.stack([hm + disc, hm - disc])
+        with np.errstate(over="ignore", invalid="ignore"):
+            den = e * g - f * f
+            k = (ll * nn - mm * mm) / den
+            hm = (e * nn - 2 * f * mm + g * ll) / (2 * den)
+            disc = xp.sqrt(xp.maximum(hm * hm - k, 0.0))
+            out = xp.stack([hm + disc, hm - disc])
         return unscale(out, -e_h, "principal curvature") if xp is np else out
 
     # -- iso-parametric curves --

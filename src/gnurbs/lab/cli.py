@@ -108,6 +108,10 @@ def _require_server() -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Serve the lab until SIGINT/SIGTERM; returns the exit status."""
+    if not 0 <= args.port <= 65535:
+        from .._errors import ParameterError
+
+        raise ParameterError(f"--port must be in [0, 65535] (0: a free port): got {args.port}")
     _require_server()
     import uvicorn
 

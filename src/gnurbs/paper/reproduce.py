@@ -67,7 +67,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from .._guards import atomic_write
+from .._guards import MAX_ELEVATION, atomic_write, bounded_int
 from ..domains import quarter_circle
 
 __all__ = [
@@ -593,15 +593,8 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
 
 def run(args: argparse.Namespace) -> int:
     """Run the experiments named in ``args``; print text or JSON; return 0."""
-    from .._errors import ParameterError
-
     names = list(args.experiments) or list(EXPERIMENTS)
-    if args.samples < 3 or args.spans < 1 or not args.degrees or min(args.degrees) < 2:
-        raise ParameterError("need --samples >= 3, --spans >= 1, --degrees >= 2")
-    if not 0 < args.min_weight < 1:
-        raise ParameterError(f"--min-weight must be in (0, 1): got {args.min_weight}")
-    if not (math.isfinite(args.radius) and args.radius > 0):
-        raise ParameterError(f"--radius must be positive: got {args.radius}")
+    _check_options(args)
     phis = ["angle", "parameter"] if args.phi == "both" else [args.phi]
     main_phi = phis[0]
     kw = {"radius": float(args.radius), "samples": int(args.samples)}
@@ -676,6 +669,38 @@ def run(args: argparse.Namespace) -> int:
     for f in figures:
         print(f"wrote {f}")
     return 0
+
+
+MAX_SAMPLES = 10**5
+"""Largest ``--samples`` of ``gnurbs reproduce`` (docs/limits.md)."""
+
+MAX_SPANS = 1024
+"""Largest ``--spans`` and ``--levels`` entry of ``gnurbs reproduce`` (docs/limits.md)."""
+
+MAX_STARTS = 100
+"""Largest ``--starts`` of ``gnurbs reproduce`` (docs/limits.md)."""
+
+
+def _check_options(args: argparse.Namespace) -> None:
+    """Every work-setting option of ``reproduce`` in its documented range (``ParameterError``)."""
+    from .._errors import ParameterError
+
+    bounded_int(args.samples, "--samples", low=3, high=MAX_SAMPLES, limit_name="MAX_SAMPLES")
+    bounded_int(args.spans, "--spans", low=1, high=MAX_SPANS, limit_name="MAX_SPANS")
+    bounded_int(args.starts, "--starts", low=0, high=MAX_STARTS, limit_name="MAX_STARTS")
+    for n in args.levels:
+        bounded_int(n, "--levels", low=1, high=MAX_SPANS, limit_name="MAX_SPANS")
+    if not args.degrees:
+        raise ParameterError("--degrees needs at least one degree")
+    for d in args.degrees:
+        bounded_int(d, "--degrees", low=2, high=MAX_ELEVATION + 2, limit_name="MAX_ELEVATION + 2")
+    for a in args.alpha:
+        if not (math.isfinite(a) and 0 <= a <= 1e6):
+            raise ParameterError(f"--alpha must be in [0, 1e6] (eq. 54): got {a}")
+    if not 0 < args.min_weight < 1:
+        raise ParameterError(f"--min-weight must be in (0, 1): got {args.min_weight}")
+    if not (math.isfinite(args.radius) and args.radius > 0):
+        raise ParameterError(f"--radius must be positive: got {args.radius}")
 
 
 def _store(results: dict[str, Any], key: str, value: Any) -> None:

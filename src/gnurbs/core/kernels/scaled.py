@@ -229,8 +229,10 @@ def unit(v: Any, xp: Any) -> tuple[Any, Any]:
 def unscale(value: Any, exponent: int, what: str) -> Any:
     """``value * 2**exponent`` on the host; :class:`~gnurbs.OperationError` if it overflows.
 
-    ``what`` names the quantity in the message (e.g. ``"Gaussian curvature"``).
-    An underflow gives 0 (or a subnormal), the correctly rounded value.
+    ``what`` names the quantity in the message (e.g. ``"Gaussian curvature"``);
+    ``value`` may hold infinities from an overflow of its own computation (the
+    callers compute it with float64 overflow ignored). An underflow gives 0 (or
+    a subnormal), the correctly rounded value.
 
     Examples
     --------
@@ -239,7 +241,7 @@ def unscale(value: Any, exponent: int, what: str) -> Any:
     """
     with np.errstate(over="ignore"):
         out = np.ldexp(value, exponent) if exponent else np.asarray(value)
-    bad = ~np.isfinite(out) & np.isfinite(value)
+    bad = ~np.isfinite(out)
     if bad.any():
         raise OperationError(
             f"the {what} is outside the float64 range (|value| > 1.8e308) at point "
