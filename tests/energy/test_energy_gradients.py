@@ -75,7 +75,7 @@ def _dot(g, d):
 
 
 def _check_all(functionals, geometry, seed):
-    """Three-way check of every functional at once (one vector-valued function, one compile).
+    """Three-way check of every functional at once (one vector-valued function, two compiles).
 
     Row ``i`` of ``jacfwd`` / ``jacrev`` of ``F = (f_1, ..., f_m)`` is the gradient of
     ``f_i``; central differences of ``F`` along random directions, one per group.
@@ -86,8 +86,17 @@ def _check_all(functionals, geometry, seed):
     def vec(g):
         return jnp.stack([fn(g) for fn in fns])
 
-    f = quick_jit(vec)
-    fwd = quick_jit(jax.jacfwd(vec))(geometry)
+    def vec_and_value(g):
+        y = vec(g)
+        return y, y
+
+    # jacfwd's graph holds F itself: its aux output gives F's values without a compile of its own
+    fwd_and_value = quick_jit(jax.jacfwd(vec_and_value, has_aux=True))
+
+    def f(g):
+        return fwd_and_value(g)[1]
+
+    fwd = fwd_and_value(geometry)[0]
     rev = quick_jit(jax.jacrev(vec))(geometry)
     for a, b in zip(jax.tree_util.tree_leaves(fwd), jax.tree_util.tree_leaves(rev), strict=True):
         a, b = np.asarray(a), np.asarray(b)
