@@ -60,6 +60,10 @@ def test_gnurbs_fit_uses_fewer_control_points(name: str, degree: int, tol: float
         assert d.max() <= tol * (1 + 1e-9)
         # the reported error is the true point-to-curve distance, not a residual bound
         assert res.max_error == pytest.approx(d.max(), rel=1e-7)
+    # between the samples the rational fit stays on the conic too (no poles, no loops)
+    x = g.evaluate(np.linspace(*g.domain, 4001))
+    axes = (1.0, 1.0) if name == "arc" else (2.0, 1.0)
+    assert np.abs(np.hypot(x[:, 0] / axes[0], x[:, 1] / axes[1]) - 1).max() <= 2 * tol
 
 
 def test_gnurbs_fit_of_a_conic_is_on_the_conic() -> None:
