@@ -8,7 +8,9 @@ patches), each case in a fresh Python process:
   XLA compile, first run) with an empty persistent JAX compilation cache;
 * ``cached``: the same first call in a second fresh process that finds the
   persistent cache filled by the first;
-* ``ms/eval``: one value-and-gradient evaluation afterwards (best of 10).
+* ``ms/eval``: one value-and-gradient evaluation afterwards (best of 10);
+  ``opt``: the same with ``optimized=True`` (the executables an optimization
+  run switches to after 64 evaluations; absent before this work).
 
 Each time is given as wall and process CPU seconds (``time.process_time``):
 on a shared, loaded machine the CPU time is the figure to compare. The
@@ -86,13 +88,23 @@ def _case_energy(geometry_name: str, energy_name: str) -> dict[str, float]:
     v, grad = f.value_and_grad(g)
     jax.block_until_ready(grad)
     first = (time.perf_counter() - t, time.process_time() - c)
-    best = float("inf")
-    for _ in range(10):
-        t = time.perf_counter()
-        v, grad = f.value_and_grad(g)
-        jax.block_until_ready(grad)
-        best = min(best, time.perf_counter() - t)
-    return {"wall": first[0], "cpu": first[1], "eval_ms": best * 1e3, "value": float(v)}
+    out = {"wall": first[0], "cpu": first[1], "value": float(v)}
+    variants = [("eval", {})]
+    try:  # the optimized executables (after this work), compiled apart, outside the timing
+        f.value_and_grad(g, optimized=True)
+        variants.append(("eval_opt", {"optimized": True}))
+    except TypeError:
+        pass
+    for label, kw in variants:
+        best, best_cpu = float("inf"), float("inf")
+        for _ in range(10):
+            t, c = time.perf_counter(), time.process_time()
+            v, grad = f.value_and_grad(g, **kw)
+            jax.block_until_ready(grad)
+            best = min(best, time.perf_counter() - t)
+            best_cpu = min(best_cpu, time.process_time() - c)
+        out[f"{label}_ms"], out[f"{label}_cpu_ms"] = best * 1e3, best_cpu * 1e3
+    return out
 
 
 def _target(g):
@@ -104,6 +116,8 @@ def _target(g):
 
 
 def _case_move(geometry_name: str) -> dict[str, float]:
+    import numpy as np
+
     from gnurbs import sculpt
 
     g = _geometry(geometry_name)
@@ -111,13 +125,23 @@ def _case_move(geometry_name: str) -> dict[str, float]:
     r = sculpt.move_point(g, 0.3, 0.4, _target(g), max_iterations=200)
     wall, cpu = time.perf_counter() - t, time.process_time() - c
     rep = r.steps[0].result.report
-    return {
+    out = {
         "wall": wall,
         "cpu": cpu,
         "compile": rep.first_evaluation_time,
         "iter_ms": rep.time_per_iteration * 1e3,
         "iterations": r.n_iterations,
     }
+    # warm: a new target in the same process (restart without compiling), per iteration
+    t, c = time.perf_counter(), time.process_time()
+    r = sculpt.move_point(
+        g, 0.3, 0.4, _target(g) + np.array([0.01, -0.01, 0.0]), max_iterations=200
+    )
+    wall, cpu = time.perf_counter() - t, time.process_time() - c
+    n = max(r.n_iterations, 1)
+    out |= {"warm_iter_ms": wall / n * 1e3, "warm_iter_cpu_ms": cpu / n * 1e3}
+    out["warm_evals_per_iter"] = r.steps[0].result.report.n_evaluations / n
+    return out
 
 
 def _case_live(geometry_name: str) -> dict[str, float]:
@@ -208,7 +232,9 @@ def main() -> None:
     energies = QUICK if args.quick else ENERGIES
     print(f"load average at start: {open('/proc/loadavg').read().split()[:3]}; 1 XLA thread")
     print("times: wall s / process CPU s of the first value_and_grad (fresh process)")
-    print(f"{'geometry':8s} {'energy':28s} {'cold':>15s} {'cached':>15s} {'ms/eval':>8s}")
+    print(
+        f"{'geometry':8s} {'energy':28s} {'cold':>15s} {'cached':>15s} {'ms/eval':>8s} {'opt':>8s}"
+    )
     rows: list[dict[str, object]] = []
     for geo in geometries:
         for name in energies:
@@ -216,7 +242,8 @@ def main() -> None:
                 cold = _run(["energy", geo, name], cache)
                 warm = _run(["energy", geo, name], cache)
             ms = cold.get("eval_ms", float("nan"))
-            print(f"{geo:8s} {name:28s} {_fmt(cold):>15s} {_fmt(warm):>15s} {ms:8.2f}")
+            opt = cold.get("eval_opt_ms", float("nan"))
+            print(f"{geo:8s} {name:28s} {_fmt(cold):>15s} {_fmt(warm):>15s} {ms:8.2f} {opt:8.2f}")
             rows.append({"geometry": geo, "energy": name, "cold": cold, "cached": warm})
         with tempfile.TemporaryDirectory() as cache:
             cold = _run(["move", geo], cache)
@@ -228,7 +255,9 @@ def main() -> None:
             print(
                 f"{geo:8s} move_point ({label:6s}) total {r['wall']:6.2f} s wall / "
                 f"{r['cpu']:5.2f} s CPU, compile {r['compile']:5.2f} s, "
-                f"{r['iter_ms']:6.2f} ms/iteration, {r['iterations']} iterations"
+                f"{r['iter_ms']:6.2f} ms/iteration, {r['iterations']} iterations; new target: "
+                f"{r.get('warm_iter_ms', 0):6.2f} ms wall / {r.get('warm_iter_cpu_ms', 0):6.2f} "
+                f"ms CPU per iteration"
             )
         rows.append({"geometry": geo, "energy": "move_point", "cold": cold, "cached": warm})
         if has_live:

@@ -41,7 +41,6 @@ from collections.abc import Callable
 from typing import Any
 
 import jax
-import jax.numpy as jnp
 import numpy as np
 
 from .._config import require_x64
@@ -140,7 +139,7 @@ class Functional:
 
     def _program(self, geometry: Any) -> tuple[Any, Any, tuple[Term, ...], Any]:
         terms = tuple(t for _, t in self._terms)
-        coefs = jnp.asarray([c for c, _ in self._terms], dtype=jnp.float64)
+        coefs = np.asarray([c for c, _ in self._terms], dtype=np.float64)
         leaves = jax.tree_util.tree_leaves(geometry)
         return program(terms, geometry), leaves, terms, coefs
 
@@ -153,18 +152,21 @@ class Functional:
         prog, leaves, terms, coefs = self._program(geometry)
         return _to_float(prog.value(leaves, coefs, terms))
 
-    def value_and_grad(self, geometry: Any) -> tuple[Any, Any]:
+    def value_and_grad(self, geometry: Any, *, optimized: bool = False) -> tuple[Any, Any]:
         """``(value, gradient)``; the gradient is geometry-shaped (knots included).
 
         Compiled on first use for each structure of functional and geometry
-        (staged, cached by structure: see the class notes).
+        (staged, cached by structure: see the class notes), at XLA's fast-compile
+        level; ``optimized=True`` uses the optimized executables (slower to
+        compile, about 3x faster to run: for loops of many evaluations; the two
+        agree to rounding, see :class:`gnurbs.energy.compiled.Stage`).
         """
         require_x64()
         self._check(geometry)
         if _traced_geometry(geometry):
             return jax.value_and_grad(self._fn)(geometry)
         prog, leaves, terms, coefs = self._program(geometry)
-        value, grads = prog.value_and_grad(leaves, coefs, terms)
+        value, grads = prog.value_and_grad(leaves, coefs, terms, 2 if optimized else 0)
         return value, jax.tree_util.tree_unflatten(prog.treedef, grads)
 
     def __repr__(self) -> str:

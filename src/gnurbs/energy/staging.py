@@ -37,6 +37,8 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
+from .compiled import Stage, compile_options, quiet
+
 __all__ = ["integral", "n_traces", "compiler_options", "Integral", "Program", "program"]
 
 
@@ -64,20 +66,19 @@ def n_traces() -> int:
 
 
 def _count() -> None:
+    if quiet():  # a background re-optimization, not a new structure
+        return
     with _LOCK:
         _TRACES[0] += 1
 
 
 def compiler_options() -> dict[str, Any]:
-    """XLA options of the staged programs.
+    """XLA options of the optimized staged programs (:func:`.compiled.compile_options`).
 
-    On CPU the classic loop emitters compile elementwise kernels in about 60 %
-    of the time of the fusion emitters (measured on the curvature variation),
-    with the same arithmetic.
+    Stages compile at level 0 first and are re-optimized with these options
+    once they are called repeatedly (:class:`.compiled.Stage`).
     """
-    if jax.default_backend() == "cpu":
-        return {"xla_cpu_use_fusion_emitters": False}
-    return {}
+    return compile_options(2)
 
 
 def integral(
@@ -160,11 +161,11 @@ class Program:
                 samplers.append(part.sample)
             self.integrals.append((i, part, keys.index(part.key)))
         self.n_terms = len(terms)
-        opts = compiler_options()
         self._samplers = samplers
 
         spec = _leaf_spec(template)
         stages = [_sampling(k, s, spec) for k, s in zip(keys, samplers, strict=True)]
+        skey = (tuple(t.key for t in terms), str(spec[0]))  # what the stages below compute
 
         def samples(leaves: Any) -> Any:
             g = jax.tree_util.tree_unflatten(self.treedef, leaves)
@@ -192,38 +193,44 @@ class Program:
             return total
 
         self._stages = stages
-        self._integrands = jax.jit(jax.value_and_grad(integrands), compiler_options=opts)
-        self._direct = jax.jit(jax.value_and_grad(direct), compiler_options=opts)
-        self._value = jax.jit(whole, compiler_options=opts)
+        self._integrands = Stage(jax.value_and_grad(integrands), name="integrands", key=skey)
+        self._direct = Stage(jax.value_and_grad(direct), name="direct", key=skey)
+        self._value = Stage(whole, name="value", key=skey)
 
     def _params(self, terms: tuple[Term, ...]) -> tuple[Any, ...]:
         return tuple(terms[i].params for i, _ in self.direct)
 
-    def value(self, leaves: Any, coefs: Any, terms: tuple[Term, ...]) -> Any:
-        """The value (one compiled program, no gradient)."""
-        return self._value(leaves, coefs, self._params(terms))
+    def value(self, leaves: Any, coefs: Any, terms: tuple[Term, ...], level: int = 0) -> Any:
+        """The value (one compiled program, no gradient; ``level``: :class:`.compiled.Stage`)."""
+        return self._value.run(level, leaves, coefs, self._params(terms))
 
-    def value_and_grad(self, leaves: Any, coefs: Any, terms: tuple[Term, ...]) -> tuple[Any, Any]:
-        """``(value, gradient leaves)``; the gradient has the structure of ``leaves``."""
+    def value_and_grad(
+        self, leaves: Any, coefs: Any, terms: tuple[Term, ...], level: int = 0
+    ) -> tuple[Any, Any]:
+        """``(value, gradient leaves)``; the gradient has the structure of ``leaves``.
+
+        ``level`` is the XLA optimization level of the executables
+        (:class:`.compiled.Stage`: 0 compiles fast, 2 runs fast).
+        """
         value: Any = 0.0
         grads: list[Any] | None = None
         if self.integrals:
-            datas = tuple(st.samples(leaves) for st in self._stages)
-            value, cot = self._integrands(datas, coefs)
+            datas = tuple(st.samples.run(level, leaves) for st in self._stages)
+            value, cot = self._integrands.run(level, datas, coefs)
             for st, c in zip(self._stages, cot, strict=True):
-                g = st.adjoint(leaves, c)
+                g = st.adjoint.run(level, leaves, c)
                 grads = list(g) if grads is None else [a + b for a, b in zip(grads, g, strict=True)]
         if self.direct:
-            vd, gd = self._direct(leaves, coefs, self._params(terms))
-            value = value + vd
+            vd, gd = self._direct.run(level, leaves, coefs, self._params(terms))
+            value = vd if not self.integrals else value + vd
             grads = list(gd) if grads is None else [a + b for a, b in zip(grads, gd, strict=True)]
         assert grads is not None
         return value, grads
 
 
 class _Sampling(NamedTuple):
-    samples: Callable[[Any], Any]
-    adjoint: Callable[[Any, Any], Any]
+    samples: Stage
+    adjoint: Stage
 
 
 _SAMPLINGS: OrderedDict[Hashable, _Sampling] = OrderedDict()
@@ -247,9 +254,9 @@ def _sampling(key: Hashable, sample: Callable[[Any], Any], spec: Any) -> _Sampli
         _count()
         return jax.vjp(samples, leaves)[1](cot)[0]
 
-    opts = compiler_options()
+    skey = (key, str(treedef))
     out = _Sampling(
-        jax.jit(samples, compiler_options=opts), jax.jit(adjoint, compiler_options=opts)
+        Stage(samples, name="samples", key=skey), Stage(adjoint, name="adjoint", key=skey)
     )
     with _LOCK:
         _SAMPLINGS[full] = out

@@ -41,6 +41,7 @@ from numpy.typing import NDArray
 
 from .._config import require_x64
 from .._errors import WeightError
+from ..energy.compiled import OPTIMIZE_AFTER
 from ..energy.freedom import Freedom
 from .cg import conjugate_gradient
 from .checks import diagnose, validate_constraints, validate_options
@@ -213,6 +214,7 @@ class _Run:
         self.n_eval = self.n_it = self.n_proj = 0
         self.last: list[Any] = [self.x0, 0]  # last accepted iterate, accepted steps so far
         self.first_call: list[float] = []
+        self.n_calls = 0  # evaluations so far: the first OPTIMIZE_AFTER use fast-compiled code
         self.first_jac: list[float] = []
         self.hist_f: list[float] = []
         self.hist_g: list[float] = []
@@ -241,7 +243,9 @@ class _Run:
         if self.stop is not None and self.stop():
             raise _Stopped
         t = time.perf_counter()
-        f, grads = self.vg(_leaf_arrays(self.fr, xk), self.lam, self.mu)
+        level = 2 if self.n_calls >= OPTIMIZE_AFTER else 0  # by count: never by history
+        self.n_calls += 1
+        f, grads = self.vg(_leaf_arrays(self.fr, xk), self.lam, self.mu, level)
         out = float(f), self.fr.gather(grads)
         if not self.first_call:  # tracing and compilation happen here (unless cached)
             self.first_call.append(time.perf_counter() - t)
@@ -362,7 +366,8 @@ class _Run:
         """The validated geometry, the energy without penalty terms, and the report."""
         fr, m = self.fr, self.m
         result_geometry = fr.finish(x)
-        e_val, _ = self.vg(_leaf_arrays(fr, x), np.zeros(m), 0.0)
+        level = 2 if self.n_calls > OPTIMIZE_AFTER else 0
+        e_val, _ = self.vg(_leaf_arrays(fr, x), np.zeros(m), 0.0, level)
         viol = float(np.max(np.abs(self.residual(x)))) if m else 0.0
         converged = bool(out["converged"]) and viol <= ctol
         reason = out["stop_reason"]

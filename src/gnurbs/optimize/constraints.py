@@ -34,6 +34,8 @@ import jax.numpy as jnp
 import numpy as np
 from numpy.typing import NDArray
 
+from ..energy.compiled import Stage
+
 __all__ = [
     "residuals",
     "n_residuals",
@@ -130,7 +132,8 @@ def compiled_objective(
 ) -> tuple[Callable[..., Any], Callable[..., Any]]:
     """Compiled ``(value_and_grad, residuals)`` of the augmented Lagrangian.
 
-    ``value_and_grad(leaves, lam, mu)`` returns ``L_A`` and its gradient with
+    ``value_and_grad(leaves, lam, mu, level=0)`` (``level``: the XLA
+    optimization level, :class:`gnurbs.energy.compiled.Stage`) returns ``L_A`` and its gradient with
     respect to every leaf ``(control_points, weights, knots...)`` of a geometry
     shaped like ``geometry``; ``residuals(leaves)`` the stacked ``c``. The
     compiled functions depend only on the structure of ``energy``,
@@ -158,18 +161,7 @@ def compiled_objective(
     cons_fns = _constraint_fns(constraints, geometry)
     res = functools.partial(_call_residuals, cons_fns[1], params)
     if isinstance(energy, Functional):
-
-        def vg(leaves: tuple[Any, ...], lam: Any, mu: Any) -> tuple[Any, Any]:
-            g = _rebuild(geometry, leaves)
-            f, grad = energy.value_and_grad(g)
-            grads = _leaves(grad)
-            if constraints:
-                fc, gc = cons_fns[0](leaves, params, lam, mu)
-                f = f + fc
-                grads = tuple(None if a is None else a + b for a, b in zip(grads, gc, strict=True))
-            return f, grads
-
-        return vg, res
+        return _fused(energy, constraints, params, geometry), res
     key = (id(energy), _constraint_key(constraints), _structure(geometry))
     hit = _CACHE.get(key)
     if hit is None:
@@ -182,13 +174,55 @@ def compiled_objective(
             c = residuals(constraints, g, params)
             return e + jnp.dot(lam, c) + 0.5 * mu * jnp.dot(c, c)
 
-        hit = (jax.jit(jax.value_and_grad(objective)), energy, tuple(constraints))
+        hit = (Stage(jax.value_and_grad(objective), name="objective"), energy, tuple(constraints))
         _CACHE[key] = hit
         while len(_CACHE) > _CACHE_SIZE:
             _CACHE.popitem(last=False)
     _CACHE.move_to_end(key)
     full = hit[0]
-    return (lambda leaves, lam, mu: full(leaves, params, lam, mu)), res
+
+    def vg_opaque(leaves: tuple[Any, ...], lam: Any, mu: Any, level: int = 0) -> Any:
+        return full.run(level, leaves, params, lam, _scalar(mu))
+
+    return vg_opaque, res
+
+
+def _scalar(x: Any) -> Any:
+    return np.asarray(x, dtype=np.float64)
+
+
+def _fused(
+    energy: Any, constraints: Sequence[Callable[[Any], Any]], params: Any, geometry: Any
+) -> Callable[..., Any]:
+    """``value_and_grad(leaves, lam, mu)`` of a Functional plus the penalty, one staged program.
+
+    The penalty ``lam . c + (mu / 2) |c|^2`` is one more term of the
+    functional (keyed by the constraints' keys, with ``(params, lam, mu)`` as
+    its parameters), so least motion, the constraints and every non-integral
+    energy term compile into a single program (:mod:`gnurbs.energy.staging`).
+    """
+    from ..energy.staging import Term, program
+
+    cons = tuple(constraints)
+
+    def penalty(g: Any, p: Any) -> Any:
+        prm, lam, mu = p
+        c = residuals(cons, g, prm)
+        return jnp.dot(lam, c) + 0.5 * mu * jnp.dot(c, c)
+
+    base = tuple(t for _, t in energy._terms)
+    pkey = ("penalty", _constraint_key(cons))
+    terms = base + ((Term(pkey, penalty, None),) if cons else ())
+    coefs = np.asarray([c for c, _ in energy._terms] + ([1.0] if cons else []), dtype=np.float64)
+    prog = program(terms, geometry)
+
+    def vg(leaves: tuple[Any, ...], lam: Any, mu: Any, level: int = 0) -> tuple[Any, Any]:
+        g = _rebuild(geometry, leaves)
+        now = base + ((Term(pkey, penalty, (params, lam, _scalar(mu))),) if cons else ())
+        value, grads = prog.value_and_grad(jax.tree_util.tree_leaves(g), coefs, now, level)
+        return value, _leaves(jax.tree_util.tree_unflatten(prog.treedef, grads))
+
+    return vg
 
 
 def _structure(geometry: Any) -> tuple[Any, ...]:
@@ -197,6 +231,13 @@ def _structure(geometry: Any) -> tuple[Any, ...]:
     shapes = tuple(None if a is None else np.shape(a) for a in _leaves(geometry))
     degrees = (geometry.degree,) if isinstance(geometry, Curve) else tuple(geometry.degrees)
     return (type(geometry).__name__, degrees, shapes, jax.tree_util.tree_structure(geometry))
+
+
+def _stage_key(constraints: Sequence[Any], geometry: Any) -> Any:
+    # persistent only when every constraint is keyed (structural), never by identity
+    if not all(_keyed(c) for c in constraints):
+        return None
+    return (_constraint_key(constraints), str(jax.tree_util.tree_structure(geometry)))
 
 
 def _call_residuals(fn: Callable[..., Any], params: Any, leaves: Any) -> Any:
@@ -221,7 +262,11 @@ def _constraint_fns(
         def res(leaves: tuple[Any, ...], params: Any) -> Any:
             return residuals(constraints, _rebuild(geometry, leaves), params)
 
-        hit = (jax.jit(jax.value_and_grad(penalty)), jax.jit(res), tuple(constraints))
+        hit = (
+            Stage(jax.value_and_grad(penalty), name="penalty"),
+            Stage(res, name="residuals", key=_stage_key(constraints, geometry)),
+            tuple(constraints),
+        )
         _CONS_CACHE[key] = hit
         while len(_CONS_CACHE) > _CACHE_SIZE:
             _CONS_CACHE.popitem(last=False)
@@ -260,7 +305,10 @@ def compiled_jacobian(
                 leaves
             )
 
-        hit = (jax.jit(jac), tuple(constraints))
+        hit = (
+            Stage(jac, name="jacobian", key=_stage_key(constraints, geometry)),
+            tuple(constraints),
+        )
         _JAC_CACHE[key] = hit
         while len(_JAC_CACHE) > _CACHE_SIZE:
             _JAC_CACHE.popitem(last=False)

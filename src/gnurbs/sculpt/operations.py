@@ -533,34 +533,13 @@ def move_point(
         start = Freedom(geometry, free).geometry
     lm = en.least_motion(start, control_points=stiffness, weights=weight_stiffness, knots=0.0)
     tgt = np.asarray(target, dtype=np.float64)
-    cons: list[Any] = [en.point_constraint(tgt, u, v)]
-    if normal is not None:
-        _need_surface(geometry, "a normal constraint")
-        assert v is not None
-        cons.append(en.normal_constraint(normal, u, v))
-    if curvature is not None:
-        cons.append(curvature_constraint(curvature[1], u, v, kind=curvature[0]))
-    area0 = None
-    if keep_area:
-        area0 = float(en.area_constraint(0.0, n_gauss=10)(start)[0])
-        cons.append(en.area_constraint(area0, n_gauss=10))
+    cons, area0 = _move_constraints(start, u, v, tgt, normal, curvature, keep_area)
     opts = _opts(method, max_iterations, callback, cons, monitor=monitor, stop=stop)
     res = _optimize(lm, start, free, opts)
     g = res.geometry
-    pt = g.evaluate([u]) if is_curve else g.evaluate([u], [v])
-    m = {"landing_error": float(np.max(np.abs(np.asarray(pt)[0] - tgt)))}
-    if normal is not None:
-        nt = np.asarray(normal, dtype=np.float64)
-        nn = np.asarray(g.normal([u], [v]))[0]
-        m["normal_error"] = float(np.max(np.abs(nn - nt / np.linalg.norm(nt))))
-    if curvature is not None:
-        assert v is not None
-        k1, h1 = (float(x) for x in _hk(g, u, v))
-        m["curvature_result"] = k1 if curvature[0] == "gaussian" else h1
-        m["curvature_target"] = float(curvature[1])
-    if area0 is not None:
-        m["area_start"] = area0
-        m["area_result"] = float(en.area_constraint(0.0, n_gauss=10)(g)[0])
+    m = _move_metrics(
+        g, u, None if is_curve else v, tgt, normal=normal, curvature=curvature, area0=area0
+    )
     m["constraint_violation"] = res.report.constraint_violation
     m |= _weight_metrics(g) | net_motion(start, g)
     what = ["point"] + (["normal"] if normal is not None else [])
@@ -579,6 +558,58 @@ def move_point(
         fixed=fx,
         color="weights",
     )
+
+
+def _move_constraints(
+    start: Any,
+    u: float,
+    v: float | None,
+    tgt: Any,
+    normal: Any,
+    curvature: tuple[str, float] | None,
+    keep_area: bool,
+) -> tuple[list[Any], float | None]:
+    """:func:`move_point`'s constraints and the start's area (``None`` unless ``keep_area``)."""
+    cons: list[Any] = [en.point_constraint(tgt, u, v)]
+    if normal is not None:
+        _need_surface(start, "a normal constraint")
+        assert v is not None
+        cons.append(en.normal_constraint(normal, u, v))
+    if curvature is not None:
+        cons.append(curvature_constraint(curvature[1], u, v, kind=curvature[0]))
+    area0 = None
+    if keep_area:
+        area0 = float(en.area_constraint(0.0, n_gauss=10)(start)[0])
+        cons.append(en.area_constraint(area0, n_gauss=10))
+    return cons, area0
+
+
+def _move_metrics(
+    g: Any,
+    u: float,
+    v: float | None,
+    tgt: Any,
+    *,
+    normal: Any,
+    curvature: tuple[str, float] | None,
+    area0: float | None,
+) -> dict[str, float]:
+    """:func:`move_point`'s landing, normal, curvature and area metrics (host evaluation)."""
+    pt = g.evaluate([u]) if v is None else g.evaluate([u], [v])
+    m = {"landing_error": float(np.max(np.abs(np.asarray(pt)[0] - tgt)))}
+    if normal is not None:
+        nt = np.asarray(normal, dtype=np.float64)
+        nn = np.asarray(g.normal([u], [v]))[0]
+        m["normal_error"] = float(np.max(np.abs(nn - nt / np.linalg.norm(nt))))
+    if curvature is not None:
+        assert v is not None
+        k1, h1 = (float(x) for x in _hk(g, u, v))
+        m["curvature_result"] = k1 if curvature[0] == "gaussian" else h1
+        m["curvature_target"] = float(curvature[1])
+    if area0 is not None:
+        m["area_start"] = area0
+        m["area_result"] = float(en.area_constraint(0.0, n_gauss=10)(g)[0])
+    return m
 
 
 def change_area(

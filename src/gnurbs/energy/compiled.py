@@ -1,0 +1,419 @@
+"""Compiled stages: a fast first compile, an optimized one in the background, a persistent store.
+
+XLA's CPU backend spends most of an energy's first evaluation in LLVM: the
+value and gradient of the surface curvature variation on the 6 x 6 torus
+take about 4.3 s CPU to compile at LLVM's default optimization level and
+1.4 s at level 0, where the compiled code runs about 3x slower (measured on
+this project's 2-core machine, one XLA thread). A :class:`Stage` therefore
+
+1. traces and lowers its function once per argument structure and compiles
+   it at XLA backend optimization level 0 (:meth:`Stage.__call__`): the
+   first result comes quickly;
+2. compiles the optimized executable (XLA's default level) only for callers
+   that ask for it (:meth:`Stage.run` with level 2; an optimization run does
+   after :data:`OPTIMIZE_AFTER` evaluations), and prepares it in a background
+   thread once a stage has been called :data:`UPGRADE_AFTER` times. The level
+   is the caller's choice, never the history's, so a call's floating-point
+   result never depends on what ran before (the levels agree to rounding);
+3. when JAX's persistent compilation cache is on
+   (``jax_compilation_cache_dir``, see :func:`gnurbs._config.enable_compilation_cache`),
+   stores each executable under a *structural* key and loads it in a later
+   process without tracing or lowering anything.
+
+The structural key (:func:`stable_key`) is built from the stage's name, the
+structure of the functional (built-in functions by qualified name, options
+by value), the argument shapes and dtypes, the compile options, the JAX,
+jaxlib and platform versions, ``XLA_FLAGS`` and a hash of gnurbs' own source
+files, so an edited gnurbs never loads a stale program. Stages whose
+structure involves a user function (known only by identity) are not stored.
+"""
+
+from __future__ import annotations
+
+import atexit
+import hashlib
+import os
+import platform
+import queue
+import struct
+import threading
+from collections.abc import Callable, Hashable
+from pathlib import Path
+from typing import Any
+
+import jax
+import numpy as np
+
+__all__ = [
+    "Stage",
+    "stable_key",
+    "UPGRADE_AFTER",
+    "OPTIMIZE_AFTER",
+    "compile_options",
+    "wait_upgrades",
+]
+
+UPGRADE_AFTER = int(os.environ.get("GNURBS_JIT_UPGRADE_AFTER", "16"))
+"""Level-0 calls of one stage after which its optimized executable is compiled in the background
+(0: never)."""
+
+OPTIMIZE_AFTER = 64
+"""Evaluations after which an optimization run switches to the optimized executables."""
+
+_MAGIC = b"GNURBSX2"
+
+
+def compile_options(level: int) -> dict[str, Any]:
+    """XLA options: ``level`` 0 (fast compile) or 2 (XLA's default, fast code).
+
+    On CPU the classic loop emitters are used at both levels (they compile
+    elementwise kernels in about 60 % of the time of the fusion emitters,
+    with the same arithmetic).
+    """
+    if jax.default_backend() != "cpu":
+        return {}
+    opts: dict[str, Any] = {"xla_cpu_use_fusion_emitters": False}
+    if level == 0:
+        opts["xla_backend_optimization_level"] = 0
+    return opts
+
+
+class Unstable(Exception):
+    """A key part that is not the same across processes (a user function, an object)."""
+
+
+def stable_key(key: Any) -> str:
+    """A process-independent text for a structural key; raises :class:`Unstable`.
+
+    Strings, numbers, bytes, ``None``, tuples of them and gnurbs' module-level
+    functions (by qualified name) are stable.
+
+    >>> from gnurbs.energy import surfaces
+    >>> stable_key(("primitive", surfaces.area_impl, (("n_gauss", 4),)))
+    "('primitive', 'gnurbs.energy.surfaces:area_impl', (('n_gauss', 4),))"
+    """
+    if key is None or isinstance(key, bool | int | float | str | bytes):
+        return repr(key)
+    if isinstance(key, tuple | list):
+        inner = ", ".join(stable_key(k) for k in key)
+        return f"({inner},)" if len(key) == 1 else f"({inner})"
+    if isinstance(key, np.ndarray):
+        return repr(("array", key.shape, key.dtype.str, key.tobytes()))
+    mod, qual = getattr(key, "__module__", None), getattr(key, "__qualname__", "")
+    if callable(key) and isinstance(mod, str) and mod.startswith("gnurbs."):
+        if "<" not in qual:  # not a lambda or a local function
+            return repr(f"{mod}:{qual}")
+    raise Unstable(repr(key)[:80])
+
+
+def _dtype(x: Any) -> Any:
+    dt = getattr(x, "dtype", None)
+    return np.dtype(dt) if dt is not None else np.result_type(x)
+
+
+def _leaf(x: Any) -> tuple[Any, ...]:
+    weak = bool(getattr(x, "weak_type", False)) or isinstance(x, int | float | complex)
+    return (np.shape(x), _dtype(x).str, weak)
+
+
+def _spec(args: tuple[Any, ...]) -> Hashable:
+    leaves, tree = jax.tree_util.tree_flatten(args)
+    return tree, tuple(_leaf(x) for x in leaves)
+
+
+_SOURCE: list[str] = []
+
+
+def _source_hash() -> str:
+    if not _SOURCE:
+        h = hashlib.sha256()
+        root = Path(__file__).resolve().parent.parent
+        for p in sorted(root.rglob("*.py")):
+            h.update(str(p.relative_to(root)).encode())
+            h.update(p.read_bytes())
+        _SOURCE.append(h.hexdigest())
+    return _SOURCE[0]
+
+
+def _store_dir() -> Path | None:
+    base = getattr(jax.config, "jax_compilation_cache_dir", None)
+    return Path(base) / "gnurbs-stages" if base else None
+
+
+_ENV: list[tuple[Any, ...]] = []
+
+
+def _env() -> tuple[Any, ...]:
+    if not _ENV:
+        from importlib.metadata import version
+
+        _ENV.append(
+            (
+                jax.__version__,
+                version("jaxlib"),
+                jax.default_backend(),
+                platform.machine(),
+                str(jax.devices()[0].device_kind),
+                os.environ.get("XLA_FLAGS", ""),
+                _source_hash(),
+            )
+        )
+    return _ENV[0] + (bool(jax.config.read("jax_enable_x64")),)
+
+
+def _digest(name: str, key: str, spec: Any, level: int) -> str:
+    text = repr((_MAGIC, name, key, str(spec[0]), spec[1], compile_options(level), _env()))
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def _save(path: Path, compiled: Any) -> None:
+    from jax.experimental import serialize_executable
+
+    from .._guards import atomic_write
+
+    try:
+        payload, in_tree, out_tree = serialize_executable.serialize(compiled)
+        trees = (in_tree.serialize_using_proto(), out_tree.serialize_using_proto())
+        header = struct.pack("<8sQQQ", _MAGIC, len(payload), len(trees[0]), len(trees[1]))
+        path.parent.mkdir(parents=True, exist_ok=True)
+        atomic_write(path, header + bytes(payload) + trees[0] + trees[1])
+    except Exception:  # noqa: BLE001  a store that cannot be written is only slower
+        return
+
+
+def _load(path: Path) -> Any:
+    from jax.experimental import serialize_executable
+
+    try:
+        data = path.read_bytes()
+    except OSError:
+        return None
+    try:
+        magic, n_p, n_i, n_o = struct.unpack_from("<8sQQQ", data)
+        if magic != _MAGIC or len(data) != 32 + n_p + n_i + n_o:
+            return None
+        reg = jax.tree_util.default_registry
+        load = jax.tree_util.PyTreeDef.deserialize_using_proto
+        payload = data[32 : 32 + n_p]
+        in_tree = load(reg, data[32 + n_p : 32 + n_p + n_i])
+        out_tree = load(reg, data[32 + n_p + n_i :])
+        return serialize_executable.deserialize_and_load(payload, in_tree, out_tree)
+    except Exception:  # noqa: BLE001  a damaged or foreign entry is recompiled
+        return None
+
+
+def _named(fn: Callable[..., Any], name: str, stored: bool) -> Callable[..., Any]:
+    """``fn`` under a name that carries gnurbs' source hash when the store is used.
+
+    The name is part of the lowered module and so of JAX's own cache key: a
+    program of an edited gnurbs is never taken from JAX's cache (an executable
+    loaded from there cannot be serialized again, so it could not be stored).
+    """
+
+    def stage(*args: Any) -> Any:
+        return fn(*args)
+
+    stage.__name__ = stage.__qualname__ = (
+        f"gnurbs_{name}_{_source_hash()[:12]}" if stored else f"gnurbs_{name}"
+    )
+    return stage
+
+
+_HITS = threading.local()
+
+
+def _on_event(event: str, **_: Any) -> None:
+    if event == "/jax/compilation_cache/cache_hits":
+        _HITS.n = getattr(_HITS, "n", 0) + 1
+
+
+jax.monitoring.register_event_listener(_on_event)
+
+
+def _compile_storable(lowered: Any, level: int) -> tuple[Any, bool]:
+    """Compile; also says whether the executable was compiled here (not from JAX's cache)."""
+    _HITS.n = 0
+    exe = lowered.compile(compile_options(level))
+    return exe, not getattr(_HITS, "n", 0)
+
+
+class _Entry:
+    """The executables of one argument structure, per optimization level."""
+
+    __slots__ = ("exes", "lowered", "calls", "abstract", "queued", "lock")
+
+    def __init__(self, abstract: Any) -> None:
+        self.exes: dict[int, Any] = {}
+        self.lowered: Any = None
+        self.abstract = abstract
+        self.calls = 0
+        self.queued = False
+        self.lock = threading.Lock()
+
+
+class Stage:
+    """``fn`` jit-compiled per argument structure and optimization level, stored persistently.
+
+    ``stage(*args)`` runs the level-0 executable (fast to compile);
+    ``stage.run(2, *args)`` the optimized one (XLA's default level),
+    compiling it if the background worker has not done so yet. The level is
+    always the caller's choice, never the history's: the same call gives the
+    same floating-point result whatever ran before (the two levels agree to
+    rounding, not bit for bit). After :data:`UPGRADE_AFTER` level-0 calls the
+    optimized executable is compiled in a background thread, ready for
+    callers that switch to level 2 (:func:`gnurbs.optimize.minimize` does
+    after :data:`OPTIMIZE_AFTER` evaluations of a run).
+
+    Parameters
+    ----------
+    fn : callable
+        A function of arrays (pytrees of arrays) to compile.
+    name : str
+        Names the stage in the persistent store.
+    key : hashable, optional
+        Structural key of what ``fn`` computes (with ``name``, it must
+        identify ``fn``); stored persistently only if :func:`stable_key`
+        accepts it.
+
+    Examples
+    --------
+    >>> import jax.numpy as jnp
+    >>> s = Stage(lambda x: jnp.sin(x) ** 2, name="doctest")
+    >>> float(s(jnp.asarray(0.5))) == float(jnp.sin(0.5) ** 2)
+    True
+    >>> abs(float(s.run(2, jnp.asarray(0.5))) - float(jnp.sin(0.5) ** 2)) < 1e-15
+    True
+    """
+
+    def __init__(self, fn: Callable[..., Any], *, name: str, key: Hashable = None) -> None:
+        self.name = name
+        try:
+            self._key: str | None = stable_key(key) if key is not None else None
+        except Unstable:
+            self._key = None
+        self._jit = jax.jit(_named(fn, name, self._key is not None and _store_dir() is not None))
+        self._entries: dict[Hashable, _Entry] = {}
+        self._lock = threading.Lock()
+
+    def __call__(self, *args: Any) -> Any:
+        return self.run(0, *args)
+
+    def run(self, level: int, *args: Any) -> Any:
+        """``fn(*args)`` by the executable of optimization ``level`` (0 or 2)."""
+        spec = _spec(args)
+        entry = self._entries.get(spec)
+        if entry is None:
+            with self._lock:
+                entry = self._entries.setdefault(spec, _Entry(_abstract(args)))
+        exe = entry.exes.get(level)
+        if exe is None:
+            exe = self._ensure(spec, entry, level, args)
+        if level == 0:
+            entry.calls += 1
+            if entry.calls == UPGRADE_AFTER and 2 not in entry.exes:
+                _submit(self, spec, entry)
+        return exe(*args)
+
+    def levels(self, *args: Any) -> tuple[int, ...]:
+        """Optimization levels compiled (or loaded) so far for arguments like ``args``."""
+        entry = self._entries.get(_spec(args))
+        return () if entry is None else tuple(sorted(entry.exes))
+
+    def _path(self, spec: Hashable, level: int) -> Path | None:
+        base = _store_dir()
+        if base is None or self._key is None:
+            return None
+        return base / f"{_digest(self.name, self._key, spec, level)}.bin"
+
+    def _ensure(self, spec: Hashable, entry: _Entry, level: int, args: Any = None) -> Any:
+        """The executable of ``level``: loaded from the store, or traced and compiled."""
+        with entry.lock:
+            exe = entry.exes.get(level)
+            if exe is not None:
+                return exe
+            path = self._path(spec, level)
+            exe = None if path is None else _load(path)
+            if exe is None:
+                lowered = entry.lowered
+                if lowered is None:
+                    _QUIET.on = args is None  # a background re-trace is not a new structure
+                    try:
+                        lowered = self._jit.lower(*(entry.abstract if args is None else args))
+                    finally:
+                        _QUIET.on = False
+                    entry.lowered = lowered
+                exe, fresh = _compile_storable(lowered, level)
+                if path is not None and fresh:
+                    _save(path, exe)
+            entry.exes[level] = exe
+            if len(entry.exes) == 2:
+                entry.lowered = None
+            return exe
+
+
+def _abstract(args: Any) -> Any:
+    return jax.tree_util.tree_map(
+        lambda x: jax.ShapeDtypeStruct(np.shape(x), _dtype(x), weak_type=_leaf(x)[2]), args
+    )
+
+
+_QUIET = threading.local()
+
+
+def quiet() -> bool:
+    """True while a background upgrade re-traces a stage (not counted by trace counters)."""
+    return bool(getattr(_QUIET, "on", False))
+
+
+_QUEUE: queue.Queue[Any] = queue.Queue()
+_WORKER: list[threading.Thread] = []
+_BUSY = threading.Event()
+_STOP = threading.Event()
+
+
+def _submit(stage: Stage, spec: Hashable, entry: _Entry) -> None:
+    if entry.queued or _STOP.is_set():
+        return
+    entry.queued = True
+    _QUEUE.put((stage, spec, entry))
+    if not _WORKER:
+        t = threading.Thread(target=_work, name="gnurbs-jit-upgrade", daemon=True)
+        _WORKER.append(t)
+        t.start()
+
+
+def _work() -> None:
+    while not _STOP.is_set():
+        item = _QUEUE.get()
+        if item is None:
+            return
+        _BUSY.set()
+        try:
+            stage, spec, entry = item
+            stage._ensure(spec, entry, 2)
+        except Exception:  # noqa: BLE001  the level-0 program stays in use
+            pass
+        finally:
+            _BUSY.clear()
+            _QUEUE.task_done()
+
+
+def wait_upgrades() -> None:
+    """Block until the queued background re-optimizations are done."""
+    if _WORKER:
+        _QUEUE.join()
+
+
+@atexit.register
+def _shutdown() -> None:
+    # never leave a compile running in a thread while the interpreter tears XLA down
+    _STOP.set()
+    if _WORKER:
+        while True:
+            try:
+                _QUEUE.get_nowait()
+                _QUEUE.task_done()
+            except queue.Empty:
+                break
+        _QUEUE.put(None)
+        _WORKER[0].join()

@@ -1,0 +1,131 @@
+"""Compiled stages: both optimization levels agree, the persistent store skips tracing, the
+fused move-point objective, and results that never depend on what ran before."""
+
+from __future__ import annotations
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+
+import gnurbs
+from gnurbs import energy
+from gnurbs.energy import compiled, staging
+from gnurbs.optimize import constraints as oc
+from gnurbs.optimize import minimize
+
+
+def _surface(seed: int = 5) -> gnurbs.Surface:
+    rng = np.random.default_rng(seed)
+    gu, gv = np.meshgrid(np.linspace(0, 1, 5), np.linspace(0, 1, 5), indexing="ij")
+    cp = np.stack([gu, gv, 0.3 * np.sin(2 * gu) * gv + 0.02 * rng.normal(size=gu.shape)], -1)
+    k = [0, 0, 0, 0, 0.4, 1, 1, 1, 1]
+    return gnurbs.Surface((3, 3), (k, k), cp, rng.uniform(0.8, 1.2, gu.shape))
+
+
+def _flat(tree):
+    return np.concatenate([np.ravel(np.asarray(x)) for x in jax.tree_util.tree_leaves(tree)])
+
+
+@pytest.fixture(scope="module")
+def cv_both():
+    s = _surface()
+    f = energy.curvature_variation
+    return s, f.value_and_grad(s), f.value_and_grad(s, optimized=True)
+
+
+def test_levels_agree_to_rounding_and_with_central_differences(cv_both):
+    s, (v0, g0), (v2, g2) = cv_both
+    assert abs(float(v0) - float(v2)) <= 1e-12 * abs(float(v2))
+    a, b = _flat(g0), _flat(g2)
+    assert np.max(np.abs(a - b)) <= 1e-10 * np.max(np.abs(b))
+    # the level-0 gradient against central differences in one control point's z
+    cp = np.asarray(s.control_points)
+    h = 1e-5
+    vals = []
+    for sign in (1, -1):
+        c = cp.copy()
+        c[2, 2, 2] += sign * h
+        vals.append(energy.curvature_variation(gnurbs.Surface(s.degrees, s.knots, c, s.weights)))
+    fd = (vals[0] - vals[1]) / (2 * h)
+    assert abs(fd - float(np.asarray(g0.control_points)[2, 2, 2])) <= 1e-6 * max(1.0, abs(fd))
+
+
+def test_stable_keys_refuse_identity_keyed_parts():
+    from gnurbs.energy import surfaces
+
+    assert "surfaces:area_impl" in compiled.stable_key(("p", surfaces.area_impl, (("a", 1),)))
+    with pytest.raises(compiled.Unstable):
+        compiled.stable_key(("fn", lambda g: g))
+    with pytest.raises(compiled.Unstable):
+        compiled.stable_key(("obj", object()))
+
+
+def test_store_loads_without_tracing_and_gives_the_same_bits(tmp_path):
+    traced = []
+
+    def fn(x, y):
+        traced.append(1)
+        return jnp.sin(x) @ y + jnp.sum(jnp.exp(-x))
+
+    args = (jnp.arange(6.0).reshape(2, 3) / 7, jnp.linspace(0.0, 1.0, 3))
+    old = jax.config.jax_compilation_cache_dir
+    jax.config.update("jax_compilation_cache_dir", str(tmp_path))
+    try:
+        key = ("test-store", str(tmp_path))
+        first = compiled.Stage(fn, name="store_test", key=key)(*args)
+        assert len(traced) == 1 and list((tmp_path / "gnurbs-stages").glob("*.bin"))
+        again = compiled.Stage(fn, name="store_test", key=key)(*args)  # as in a new process
+        assert len(traced) == 1  # loaded: nothing traced
+        np.testing.assert_array_equal(np.asarray(first), np.asarray(again))
+        unkeyed = compiled.Stage(fn, name="store_test")  # no structural key: never stored
+        np.testing.assert_array_equal(np.asarray(unkeyed(*args)), np.asarray(first))
+        assert len(traced) == 2
+    finally:
+        jax.config.update("jax_compilation_cache_dir", old)
+
+
+def test_move_point_objective_is_one_program_and_exact():
+    s = _surface()
+    lm = energy.least_motion(s)
+    con = energy.point_constraint([0.5, 0.5, 0.3], 0.45, 0.55)
+    vg, _ = oc.compiled_objective(lm, [con], s)
+    prog = staging.program(
+        tuple(t for _, t in lm._terms)
+        + (staging.Term(("penalty", (("key", con.key),)), None, None),),
+        s,
+    )
+    assert not prog.integrals and len(prog.direct) == 2  # least motion + penalty: one stage
+    moved = gnurbs.Surface(s.degrees, s.knots, np.asarray(s.control_points) + 0.01, s.weights)
+    leaves = oc._leaves(moved)
+    lam, mu = np.array([0.3, -0.2, 0.1]), 7.0
+    f, grads = vg(leaves, lam, mu)
+
+    def reference(x):  # the augmented Lagrangian written out, one traced program
+        c = oc.residuals([con], x)
+        return lm(x) + jnp.dot(lam, c) + 0.5 * mu * jnp.dot(c, c)
+
+    f_ref, g_ref = jax.value_and_grad(reference)(moved)
+    assert abs(float(f) - float(f_ref)) <= 1e-13 * abs(float(f_ref))
+    np.testing.assert_allclose(
+        np.asarray(grads[0]), np.asarray(g_ref.control_points), rtol=0, atol=1e-12
+    )
+    np.testing.assert_allclose(np.asarray(grads[1]), np.asarray(g_ref.weights), rtol=0, atol=1e-12)
+
+
+def test_optimization_result_does_not_depend_on_history():
+    # the run switches to the optimized executables at a fixed evaluation count, so a second
+    # identical run (which finds them compiled) repeats the first bit for bit
+    s = _surface(7)
+    free = {"control_points": True, "weights": True}
+    runs = []
+    for _ in range(2):
+        r = minimize(energy.thin_plate_energy, s, free=free, max_iterations=60)
+        assert r.report.n_evaluations > compiled.OPTIMIZE_AFTER
+        runs.append(r)
+        compiled.wait_upgrades()
+    a, b = runs
+    np.testing.assert_array_equal(
+        np.asarray(a.geometry.control_points), np.asarray(b.geometry.control_points)
+    )
+    assert a.energy == b.energy
