@@ -129,3 +129,15 @@ def test_optimization_result_does_not_depend_on_history():
         np.asarray(a.geometry.control_points), np.asarray(b.geometry.control_points)
     )
     assert a.energy == b.energy
+
+
+def test_a_sum_on_one_rule_samples_once_at_the_highest_order(cv_both):
+    s, (v_cv, g_cv), _ = cv_both
+    f = 1.0 * energy.curvature_variation + 0.1 * energy.thin_plate_energy
+    prog = staging.program(tuple(t for _, t in f._terms), s)
+    assert len(prog._stages) == 1  # third-order samples serve the thin plate too
+    v, g = f.value_and_grad(s)
+    v_tp, g_tp = energy.thin_plate_energy.value_and_grad(s)  # its own second-order sampling
+    assert abs(float(v) - (float(v_cv) + 0.1 * float(v_tp))) <= 1e-12 * abs(float(v))
+    ref = _flat(g_cv) + 0.1 * _flat(g_tp)
+    assert np.max(np.abs(_flat(g) - ref)) <= 1e-10 * np.max(np.abs(ref))

@@ -24,7 +24,8 @@ The structural key (:func:`stable_key`) is built from the stage's name, the
 structure of the functional (built-in functions by qualified name, options
 by value), the argument shapes and dtypes, the compile options, the JAX,
 jaxlib and platform versions, ``XLA_FLAGS`` and a hash of gnurbs' own source
-files, so an edited gnurbs never loads a stale program. Stages whose
+files (names, sizes, modification times), so an edited gnurbs never loads a
+stale program. Stages whose
 structure involves a user function (known only by identity) are not stored.
 """
 
@@ -128,9 +129,9 @@ def _source_hash() -> str:
     if not _SOURCE:
         h = hashlib.sha256()
         root = Path(__file__).resolve().parent.parent
-        for p in sorted(root.rglob("*.py")):
-            h.update(str(p.relative_to(root)).encode())
-            h.update(p.read_bytes())
+        for p in sorted(root.rglob("*.py")):  # names, sizes and modification times: cheap
+            st = p.stat()
+            h.update(f"{p.relative_to(root)}:{st.st_size}:{st.st_mtime_ns};".encode())
         _SOURCE.append(h.hexdigest())
     return _SOURCE[0]
 

@@ -43,11 +43,21 @@ __all__ = ["integral", "n_traces", "compiler_options", "Integral", "Program", "p
 
 
 class Integral(NamedTuple):
-    """An integral term: ``integrand(sample(geometry))``, ``key`` naming the sampling."""
+    """An integral term: ``integrand(sample(geometry))``, ``key`` naming the sampling.
+
+    ``widen(n)``, when given, returns ``(key, sample)`` of the same sampling
+    with derivatives up to order ``n`` (above the term's own ``order``); the
+    integrand reads the lower orders of that data unchanged, so terms of one
+    functional in the same ``family`` (same rule, different derivative
+    orders) share one sampling.
+    """
 
     key: Hashable
     sample: Callable[[Any], Any]
     integrand: Callable[[Any], Any]
+    order: int = 0
+    family: Hashable = None
+    widen: Callable[[int], tuple[Hashable, Callable[[Any], Any]]] | None = None
 
 
 class _Recorded:
@@ -86,16 +96,21 @@ def integral(
     key: Hashable,
     sample: Callable[[Any], Any],
     integrand: Callable[[Any], Any],
+    *,
+    order: int = 0,
+    family: Hashable = None,
+    widen: Callable[[int], tuple[Hashable, Callable[[Any], Any]]] | None = None,
 ) -> Any:
     """``integrand(sample(geometry))``, or record the term while a functional is staged.
 
     ``sample(geometry)`` returns a pytree of arrays (derivatives and
     quadrature weights at the nodes), ``integrand(data)`` a scalar; ``key``
-    identifies ``sample`` (the same key must mean the same sampling).
+    identifies ``sample`` (the same key must mean the same sampling);
+    ``order``, ``family`` and ``widen`` as in :class:`Integral`.
     """
     parts = getattr(_LOCAL, "parts", None)
     if parts is not None:
-        parts.append(Integral(key, sample, integrand))
+        parts.append(Integral(key, sample, integrand, order, family, widen))
         return RECORDED
     return integrand(sample(geometry))
 
@@ -151,11 +166,14 @@ class Program:
         self.direct: list[tuple[int, Term]] = []
         keys: list[Hashable] = []
         samplers: list[Callable[[Any], Any]] = []
+        parts: list[tuple[int, Integral]] = []
         for i, t in enumerate(terms):
             part = record(lambda g, t=t: t.fn(g, t.params), template)
             if part is None:
                 self.direct.append((i, t))
-                continue
+            else:
+                parts.append((i, part))
+        for i, part in _widened(parts):
             if part.key not in keys:
                 keys.append(part.key)
                 samplers.append(part.sample)
@@ -226,6 +244,21 @@ class Program:
             grads = list(gd) if grads is None else [a + b for a, b in zip(grads, gd, strict=True)]
         assert grads is not None
         return value, grads
+
+
+def _widened(parts: list[tuple[int, Integral]]) -> list[tuple[int, Integral]]:
+    """Each widenable integral sampled at the highest order its family needs."""
+    top: dict[Hashable, int] = {}
+    for _, p in parts:
+        if p.widen is not None:
+            top[p.family] = max(top.get(p.family, p.order), p.order)
+    out = []
+    for i, p in parts:
+        if p.widen is not None and top[p.family] > p.order:
+            key, sample = p.widen(top[p.family])
+            p = p._replace(key=key, sample=sample)
+        out.append((i, p))
+    return out
 
 
 class _Sampling(NamedTuple):

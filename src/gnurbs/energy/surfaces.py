@@ -150,10 +150,14 @@ def _integrate(
     _check(measure)
     n = max(n_derivs, 1 if measure == "area" else 0)
     r = as_rule(rule, n_gauss)
+    rk = rule_key(r)
 
-    def sample(g: Any) -> Any:
-        s = surface_data(g, r, r, n)
-        return s.ders, s.weights
+    def sampling(m: int) -> tuple[Any, Callable[[Any], Any]]:
+        def sample(g: Any) -> Any:
+            s = surface_data(g, r, r, m)
+            return s.ders, s.weights
+
+        return ("surface", m, rk), sample
 
     def total(data: Any) -> Any:
         d, w = data
@@ -162,7 +166,9 @@ def _integrate(
             f = f * safe_sqrt(_jac_c(d))
         return jnp.sum(w * f)
 
-    return integral(surface, ("surface", n, rule_key(r)), sample, total)
+    key, sample = sampling(n)
+    # a sum of energies on one rule samples once, at the highest order (integrands read d[a][b])
+    return integral(surface, key, sample, total, order=n, family=("surface", rk), widen=sampling)
 
 
 def integrate_surface(
