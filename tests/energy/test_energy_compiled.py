@@ -69,7 +69,7 @@ def test_store_loads_without_tracing_and_gives_the_same_bits(tmp_path):
         return jnp.sin(x) @ y + jnp.sum(jnp.exp(-x))
 
     args = (jnp.arange(6.0).reshape(2, 3) / 7, jnp.linspace(0.0, 1.0, 3))
-    old = jax.config.jax_compilation_cache_dir
+    old = getattr(jax.config, "jax_compilation_cache_dir", None)
     jax.config.update("jax_compilation_cache_dir", str(tmp_path))
     try:
         key = ("test-store", str(tmp_path))
@@ -92,7 +92,7 @@ def test_move_point_objective_is_one_program_and_exact():
     vg, _ = oc.compiled_objective(lm, [con], s)
     prog = staging.program(
         tuple(t for _, t in lm._terms)
-        + (staging.Term(("penalty", (("key", con.key),)), None, None),),
+        + (staging.Term(("penalty", (("key", con.key),)), lambda g, p: 0.0, None),),
         s,
     )
     assert not prog.integrals and len(prog.direct) == 2  # least motion + penalty: one stage
