@@ -256,6 +256,34 @@ def test_exact_derivative_orders_are_bounded_before_any_work():
         gnurbs.sphere([0, 0, 0], 1.0).derivative(10**9, 0)
 
 
+@pytest.mark.parametrize(
+    "call, error, pattern",
+    [
+        (lambda: gnurbs.io.load(None), gnurbs.FormatError, "path must be a str or os.PathLike"),
+        (lambda: gnurbs.io.read(3), gnurbs.FormatError, "got int 3"),
+        (lambda: gnurbs.io.json.load(None), gnurbs.SchemaError, "path must be"),
+        (lambda: gnurbs.io.save(PARABOLA, None), gnurbs.FormatError, "got NoneType"),
+        (lambda: gnurbs.io.json.save(PARABOLA, 1.5), ParameterError, "got float 1.5"),
+        (lambda: gnurbs.io.loads("{}", max_bytes=None), gnurbs.SchemaError, "max_bytes must"),
+        (lambda: gnurbs.io.loads("{}", max_numbers=-1), gnurbs.SchemaError, "max_numbers must"),
+        (
+            lambda: gnurbs.io.save(gnurbs.sphere([0, 0, 0], 1.0), "s.stl", sag="x"),
+            gnurbs.FormatError,
+            "sag must be a real number",
+        ),
+        (
+            lambda: gnurbs.io.save(gnurbs.sphere([0, 0, 0], 1.0), "s.stl", max_edge=-1.0),
+            gnurbs.FormatError,
+            "max_edge must be > 0.0",
+        ),
+    ],
+)
+def test_io_entry_points_name_wrong_arguments(call, error, pattern):
+    """Were TypeError / ValueError / bare numpy errors (issue 13 item 7, io)."""
+    with pytest.raises(error, match=pattern):
+        call()
+
+
 # ---------------------------------------------------------------- item 9: commands that lose work
 def test_convert_refuses_to_overwrite_its_input(tmp_path, capsys):
     g = Curve(1, [0, 0, 1, 1], [[0.0, 1.0], [2.0, 3.0]], [[1.0, 2.0], [3.0, 0.5]])

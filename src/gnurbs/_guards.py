@@ -49,6 +49,7 @@ __all__ = [
     "MAX_QUADRATURE_POINTS",
     "MAX_ITERATIONS",
     "MAX_RESULT_DEGREE",
+    "as_path",
 ]
 
 MAX_DERIVATIVE_ORDER = 64
@@ -262,7 +263,7 @@ def atomic_write(
     >>> atomic_write(d / "b.bin", lambda tmp: tmp.write_bytes(b"ab")).read_bytes()
     b'ab'
     """
-    p = Path(path)
+    p = as_path(path)
     target = Path(os.path.realpath(p)) if p.is_symlink() else p
     tmp, fd = _temporary_beside(target)
     try:
@@ -304,6 +305,19 @@ def _temporary_beside(target: Path) -> tuple[Path, int]:
         except FileExistsError:
             continue
     raise FileExistsError(f"{target}: no free temporary name beside it")
+
+
+def as_path(path: Any, error: type[GnurbsError] = ParameterError) -> Path:
+    """``path`` (a ``str`` or :class:`os.PathLike`) as a :class:`~pathlib.Path`, else ``error``.
+
+    Examples
+    --------
+    >>> as_path("a.json").suffix
+    '.json'
+    """
+    if isinstance(path, bool) or not isinstance(path, str | os.PathLike):
+        raise error(f"path must be a str or os.PathLike: got {type(path).__name__} {path!r:.60}")
+    return Path(path)
 
 
 def real_vector(value: Any, name: str, dim: int, *, broadcast: bool = False) -> NDArray[np.float64]:

@@ -38,6 +38,7 @@ from pathlib import Path
 from typing import Any
 
 from .._errors import FormatError
+from .._guards import finite_scalar
 from . import json as json
 from ._formats import FORMATS, Format, ReadResult, TrimmedFaceWarning, format_for
 from .json import MAX_BYTES, MAX_NUMBERS, SCHEMA_VERSION, dumps, from_document, loads, to_document
@@ -109,6 +110,9 @@ def save(
     (4, 2, False, 'curve, exact NURBS equivalent of a GNURBS')
     """
     fmt = format_for(path)
+    for name, value in (("sag", sag), ("max_edge", max_edge)):
+        if value is not None:
+            finite_scalar(value, name, error=FormatError, low=0.0, low_open=True)
     if not fmt.mesh and (sag is not None or max_edge is not None):
         raise FormatError(f"{path}: sag and max_edge apply to mesh formats only, not {fmt.name}")
     if fmt.name == "json":  # atomic too

@@ -12,13 +12,12 @@ from __future__ import annotations
 import os
 import re
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from .._errors import FormatError, GnurbsError
-from .._guards import atomic_write
+from .._guards import as_path, atomic_write
 from ..core.curve import Curve
 from ..core.surface import Surface
 
@@ -79,7 +78,7 @@ def format_for(path: str | os.PathLike[str]) -> Format:
     >>> format_for("part.STP").name
     'step'
     """
-    ext = Path(path).suffix.lower()
+    ext = as_path(path, FormatError).suffix.lower()
     for f in FORMATS:
         if ext in f.extensions:
             return f

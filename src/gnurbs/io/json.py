@@ -41,7 +41,7 @@ from .._errors import (
     ShapeError,
     WeightError,
 )
-from .._guards import atomic_write
+from .._guards import as_path, atomic_write, bounded_int
 from ..core.curve import Curve
 from ..core.surface import Surface
 from ._numeric import Numeric, restore, split_numeric
@@ -616,8 +616,14 @@ def loads(
     ...
     gnurbs._errors.SchemaError: knots: must be non-decreasing: knots[3]=0.5 < knots[2]=1.0
     """
+    _check_limits(max_bytes, max_numbers)
     data = _as_bytes(text, max_bytes)
     return from_document(_parse(data, max_numbers))
+
+
+def _check_limits(max_bytes: Any, max_numbers: Any) -> None:
+    bounded_int(max_bytes, "max_bytes", low=0, error=SchemaError)
+    bounded_int(max_numbers, "max_numbers", low=0, error=SchemaError)
 
 
 def load(
@@ -631,7 +637,8 @@ def load(
     The size is checked before the file is read. The :class:`~gnurbs.SchemaError`
     message is prefixed by the file name.
     """
-    p = Path(path)
+    p = as_path(path, SchemaError)
+    _check_limits(max_bytes, max_numbers)
     try:
         size = p.stat().st_size
         if size > max_bytes:
