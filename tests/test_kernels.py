@@ -268,7 +268,11 @@ def test_public_methods_use_equal_paths() -> None:
     assert _rel(grid, paired) <= TOL
 
 
-def test_fallback_without_numba(monkeypatch: pytest.MonkeyPatch) -> None:
+def test_kernels_match_the_numpy_reference() -> None:
+    """The compiled kernels against the generic NumPy evaluation (core/evaluation.py)."""
+    from gnurbs.core.evaluation import curve_hders, grid_hders, surface_hders
+    from gnurbs.core.homogeneous import rational_derivatives, rational_surface_derivatives
+
     rng = np.random.default_rng(4)
     knots = _knots(2, 9, rng)
     h = _coefs((9, 3), 1, rng)
@@ -280,8 +284,34 @@ def test_fallback_without_numba(monkeypatch: pytest.MonkeyPatch) -> None:
     v = np.resize(v, u.size)
     fast_s = _kernels.surface_derivatives(knots, kv, 2, 1, hs, u, v, 1, 2, 1)
     fast_g = _kernels.grid_derivatives(knots, kv, 2, 1, hs, u[:5], v[:4], 1, 2, 1)
-    monkeypatch.setattr(_kernels, "numba_module", None)
-    assert _rel(_kernels.curve_derivatives(knots, 2, h, u, 2, 2, 1), fast) <= TOL
-    assert _rel(_kernels.surface_derivatives(knots, kv, 2, 1, hs, u, v, 1, 2, 1), fast_s) <= TOL
-    slow_g = _kernels.grid_derivatives(knots, kv, 2, 1, hs, u[:5], v[:4], 1, 2, 1)
-    assert _rel(slow_g, fast_g) <= TOL
+    ref = rational_derivatives(curve_hders(knots, 2, h, u, 2, np), 2, 1, np)
+    assert _rel(ref, fast) <= TOL
+    ref_s = surface_hders(knots, kv, 2, 1, hs, u, v, 1, np)
+    assert _rel(rational_surface_derivatives(ref_s, 2, 1, np), fast_s) <= TOL
+    ref_g = grid_hders(knots, kv, 2, 1, hs, u[:5], v[:4], 1, np)
+    assert _rel(rational_surface_derivatives(ref_g, 2, 1, np), fast_g) <= TOL
+
+
+def test_numba_is_required_everywhere() -> None:
+    """numba is a dependency in pyproject.toml and no module guards its import."""
+    import ast
+    import tomllib
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    deps = tomllib.loads((root / "pyproject.toml").read_text())["project"]["dependencies"]
+    assert any(d.startswith("numba") for d in deps)
+    guarded = []
+    for path in (root / "src" / "gnurbs").rglob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Try):
+                names = [
+                    a.name
+                    for n in node.body
+                    if isinstance(n, ast.Import | ast.ImportFrom)
+                    for a in n.names
+                ] + [n.module for n in node.body if isinstance(n, ast.ImportFrom)]
+                if "numba" in names:
+                    guarded.append(str(path.relative_to(root)))
+    assert guarded == []
+    assert _kernels.HAVE_NUMBA

@@ -30,16 +30,11 @@ from .._errors import DegreeError
 
 __all__ = ["elevate_degree", "elevate_bezier", "elevation_matrix", "bezier_elevation_coefficients"]
 
-try:
-    import numba as _numba
-except ImportError:  # pragma: no cover - exercised only without numba
-    _numba = None
+import numba as _numba  # a required dependency (pyproject.toml): no fallback
 
 
 def _jit(fn: Any) -> Any:
-    """``numba.njit(cache=True)``, or ``fn`` unchanged without numba."""
-    if _numba is None:  # pragma: no cover
-        return fn
+    """``numba.njit(cache=True)``."""
     return _numba.njit(cache=True, nogil=True)(fn)
 
 

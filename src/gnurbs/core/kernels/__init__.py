@@ -27,8 +27,9 @@ memory passes of a separate NumPy division:
 * :func:`curve_derivatives`, :func:`surface_derivatives`,
   :func:`grid_derivatives` return Cartesian derivatives directly.
 
-When numba cannot be imported every function delegates to the generic NumPy
-code, with identical results up to rounding. The numba kernels compile once
+numba is a required dependency: the generic NumPy code of
+:mod:`gnurbs.core.evaluation` is the reference the kernels are tested against
+(and serves non-1-D grid parameters), not a fallback. The numba kernels compile once
 per process (``cache=True`` keeps the machine code in ``__pycache__``); the
 wrappers pass one array type only (C-contiguous, writable float64; int
 scalars), so each kernel has a single signature.
@@ -44,7 +45,7 @@ from typing import Any
 
 import numpy as np
 
-from .common import HAVE_NUMBA, as_f64, as_lanes, binomial_table, numba_module
+from .common import HAVE_NUMBA, as_f64, as_lanes, binomial_table
 from .common import find_in_table as find_in_table  # re-exported for the tests
 from .common import span_table as span_table
 from .curve import curve_ders_taylor, curve_general, curve_points
@@ -113,12 +114,6 @@ def curve_derivatives(
 def _curve_derivatives(
     knots: Any, degree: int, h: Any, u: Any, n_derivs: int, dim: int, n_weight_columns: int
 ) -> Any:
-    if numba_module is None:
-        from ..evaluation import curve_hders as _curve_hders
-        from ..homogeneous import rational_derivatives
-
-        hd = _curve_hders(knots, degree, h, u, n_derivs, np)
-        return rational_derivatives(hd, dim, n_weight_columns, np)
     x = as_f64(u)
     shape = x.shape
     x = x.reshape(-1)
@@ -196,12 +191,6 @@ def _surface_derivatives(
     ku: Any, kv: Any, p: int, q: int, h: Any, u: Any, v: Any, n: int, dim: int, nwc: int
 ) -> Any:
     n_weight_columns = nwc
-    if numba_module is None:
-        from ..evaluation import surface_hders as _surface_hders
-        from ..homogeneous import rational_surface_derivatives
-
-        hd = _surface_hders(ku, kv, p, q, h, u, v, n, np)
-        return rational_surface_derivatives(hd, dim, n_weight_columns, np)
     x = as_f64(u).reshape(-1)
     y = as_f64(v).reshape(-1)
     n = int(n)
@@ -261,7 +250,7 @@ def _grid_derivatives(
     ku: Any, kv: Any, p: int, q: int, h: Any, u: Any, v: Any, n: int, dim: int, nwc: int
 ) -> Any:
     n_weight_columns = nwc
-    if numba_module is None or np.ndim(u) != 1 or np.ndim(v) != 1:
+    if np.ndim(u) != 1 or np.ndim(v) != 1:
         from ..evaluation import grid_hders as _grid_hders
         from ..homogeneous import rational_surface_derivatives
 

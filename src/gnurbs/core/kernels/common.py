@@ -12,20 +12,15 @@ from __future__ import annotations
 from math import comb
 from typing import Any
 
+import numba as numba_module  # a required dependency (pyproject.toml): no fallback
 import numpy as np
 
-try:
-    import numba as numba_module
-except ImportError:  # pragma: no cover - exercised only without numba
-    numba_module = None
-
-HAVE_NUMBA = numba_module is not None
+#: Always True: numba is required (kept for code that tested it).
+HAVE_NUMBA = True
 
 
 def jit_kernel(fn: Any) -> Any:
-    """``numba.njit`` with the project options, or ``fn`` unchanged without numba."""
-    if numba_module is None:  # pragma: no cover
-        return fn
+    """``numba.njit`` with the project options."""
     return numba_module.njit(cache=True, fastmath=False, error_model="numpy", nogil=True)(fn)
 
 
