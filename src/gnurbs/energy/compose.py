@@ -143,7 +143,7 @@ class Functional:
         leaves = jax.tree_util.tree_leaves(geometry)
         return program(terms, geometry), leaves, terms, coefs
 
-    def __call__(self, geometry: Any) -> Any:
+    def __call__(self, geometry: Any) -> float | jax.Array:
         """Value at ``geometry`` (a float on the host, traced inside JAX transformations)."""
         require_x64()  # every energy traces: never silently float32
         self._check(geometry)
@@ -257,7 +257,7 @@ class Primitive(Functional):
         self._impl = impl
         functools.update_wrapper(self, impl)
 
-    def __call__(self, geometry: Any, /, **options: Any) -> Any:
+    def __call__(self, geometry: Any, /, **options: Any) -> float | jax.Array:
         require_x64()
         self._check(geometry)
         if _traced_geometry(geometry):

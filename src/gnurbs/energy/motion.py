@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from typing import Any
 
+import jax
 import jax.numpy as jnp
 import numpy as np
 
@@ -118,7 +119,7 @@ def _knot_list(geometry: Any) -> list[Any]:
     return [geometry.knots] if _is_curve(geometry) else list(geometry.knots)
 
 
-def unit_normal(geometry: Any, d: Any) -> Any:
+def unit_normal(geometry: Any, d: Any) -> jax.Array:
     """Unit normal from derivatives: surface ``S_u x S_v``; 2-D curve rotated tangent;
     other curves the Frenet principal normal."""
     if not _is_curve(geometry):
