@@ -8,10 +8,7 @@ One naming scheme for every result type of gnurbs (:class:`OptimizeResult`,
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import NamedTuple
-
-from ..core.curve import Curve
-from ..core.surface import Surface
+from typing import Any, NamedTuple
 
 __all__ = ["OptimizeResult", "Progress", "Report"]
 
@@ -99,12 +96,12 @@ class OptimizeResult:
         Why the run stopped (``report.stop_reason``).
     """
 
-    geometry: Curve | Surface
+    geometry: Any  # Curve or Surface (Any: callers know which they passed)
     energy: float
     converged: bool
     n_iterations: int
     report: Report
-    iterates: list[Curve | Surface] = field(default_factory=list)
+    iterates: list[Any] = field(default_factory=list)
 
     @property
     def stop_reason(self) -> str:
@@ -131,7 +128,7 @@ class Progress(NamedTuple):
         ``|c|_inf`` (0 without constraints).
     """
 
-    geometry: Curve | Surface
+    geometry: Any  # Curve or Surface
     iteration: int
     energy: float
     objective: float
