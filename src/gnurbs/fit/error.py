@@ -118,6 +118,12 @@ def error_pair(
         ``z(xi)`` for a curve, ``z(u, v)`` for a surface (vectorized).
     n_gauss : int
         Gauss-Legendre points per knot span (per direction).
+
+    Returns
+    -------
+    tuple of float
+        The relative L2 error of eq. 52 and the variant with
+        ``sqrt(int z^2 dGamma)`` as denominator.
     """
     if isinstance(fitted, Surface):
         num, den, den2 = _surface_terms(fitted, exact, n_gauss)

@@ -91,6 +91,28 @@ def prepare_samples(
     fixed: dict[tuple[int, int], float] | None,
     fix_corners: bool,
 ) -> tuple[NDArray, NDArray, NDArray, NDArray, dict[int, float]]:
+    """Checked samples of a surface fit and its prescribed control heights.
+
+    Parameters
+    ----------
+    base : Surface
+        The basis whose ``n_u x n_v`` grid the fixed indices address.
+    u, v, values : array_like, shape (m,)
+        Paired samples in the domain and their heights.
+    sample_weights : array_like, shape (m,), optional
+        Finite and non-negative.
+    exact : callable, optional
+        ``z(u, v)``, for the corner values.
+    fixed : dict of (int, int) to float, optional
+        Prescribed control heights.
+    fix_corners : bool
+        Also prescribe the four corner heights.
+
+    Returns
+    -------
+    tuple
+        ``(u, v, values, sqrt(sample_weights), fixed by flat index)``.
+    """
     x = np.asarray(u, dtype=np.float64).reshape(-1)
     y = np.asarray(v, dtype=np.float64).reshape(-1)
     z = np.asarray(values, dtype=np.float64).reshape(-1)
