@@ -284,6 +284,33 @@ def test_io_entry_points_name_wrong_arguments(call, error, pattern):
         call()
 
 
+@pytest.mark.parametrize(
+    "call, error, pattern",
+    [
+        (lambda: gnurbs.toolkit.project_curve(PARABOLA, "x"), ParameterError, "points must be"),
+        (lambda: gnurbs.toolkit.project_curve(PARABOLA, np.zeros((0, 2))), ShapeError, "m >= 1"),
+        (lambda: gnurbs.toolkit.curve_parameters([[0.0, 1j]]), ParameterError, "points must be"),
+        (
+            lambda: gnurbs.toolkit.interpolate([[0, 0], [1, "a"], [2, 0]], 2),
+            ParameterError,
+            "points",
+        ),
+        (lambda: gnurbs.toolkit.parameter_at_length(PARABOLA, 1j), ParameterError, "s must be"),
+        (lambda: gnurbs.toolkit.equally_spaced(PARABOLA, 10**9), ParameterError, "MAX_GRID_POINTS"),
+    ],
+)
+def test_toolkit_entry_points_name_wrong_arguments(call, error, pattern):
+    """Were ValueError/TypeError from numpy, IndexError, MemoryError (issue 13 item 7, toolkit)."""
+    with pytest.raises(error, match=pattern):
+        call()
+
+
+def test_fit_curve_with_the_smallest_tolerance_interpolates():
+    pts = np.random.default_rng(9).standard_normal((10, 2))
+    res = gnurbs.toolkit.fit_curve(pts, tolerance=5e-324)  # was OverflowError (err / tol = inf)
+    assert res.max_error <= 1e-12  # the interpolant: through every point
+
+
 # ---------------------------------------------------------------- item 9: commands that lose work
 def test_convert_refuses_to_overwrite_its_input(tmp_path, capsys):
     g = Curve(1, [0, 0, 1, 1], [[0.0, 1.0], [2.0, 3.0]], [[1.0, 2.0], [3.0, 0.5]])

@@ -450,7 +450,7 @@ def _by_count(
             best = (curve, t, err)
             break
         bad, e_bad = n, err
-        grow = (err / tol) ** (1.0 / (p + 1))
+        grow = min((err / tol) ** (1.0 / (p + 1)), float(m))  # a tiny tol: err / tol -> inf
         n = min(max(n + 1, int(np.ceil(1.1 * n * grow))), m)
     good, e_good, stalls = n, best[2], 0
     while good - bad > 1:

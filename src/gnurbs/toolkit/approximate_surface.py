@@ -17,6 +17,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._errors import DegreeError, ParameterError, ShapeError
+from .._guards import real_array
 from ..core.basis import design_matrix
 from ..core.knots import validate_degree, validate_knots
 from ..core.surface import Surface
@@ -32,7 +33,7 @@ __all__ = ["least_squares_surface", "fit_surface", "approximate_surface"]
 
 
 def _grid(points: ArrayLike) -> NDArray[np.float64]:
-    q = np.asarray(points, dtype=np.float64)
+    q = real_array(points, "points", finite=False)
     if q.ndim != 3 or q.shape[0] < 2 or q.shape[1] < 2:
         raise ShapeError(f"points must have shape (n_u, n_v, dim), n_u, n_v >= 2: got {q.shape}")
     if not np.all(np.isfinite(q)):

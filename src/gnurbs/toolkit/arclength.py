@@ -16,6 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._errors import ParameterError
+from .._guards import MAX_GRID_POINTS, bounded_int, real_array
 from ..core.curve import Curve
 
 __all__ = ["parameter_at_length", "equally_spaced", "arc_length_parameterization", "length_table"]
@@ -85,7 +86,7 @@ def parameter_at_length(
     >>> (np.round(c.evaluate(u), 12) + 0.0).tolist()
     [0.0, 1.0]
     """
-    sv = np.asarray(s, dtype=np.float64)
+    sv = real_array(s, "s", finite=False)
     flat = sv.reshape(-1)
     tu, tl = length_table(curve, n_sub=n_sub, n_gauss=n_gauss)
     total = float(tl[-1])
@@ -131,8 +132,7 @@ def equally_spaced(curve: Curve, n: int) -> tuple[NDArray[np.float64], NDArray[n
     >>> (np.round(x, 12) + 0.0).tolist()
     [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [1.0, 2.0], [1.0, 3.0]]
     """
-    if isinstance(n, bool) or not isinstance(n, int | np.integer) or n < 2:
-        raise ParameterError(f"n must be an integer >= 2: got {n!r}")
+    n = bounded_int(n, "n", low=2, high=MAX_GRID_POINTS, limit_name="MAX_GRID_POINTS")
     total = length_table(curve)[1][-1]
     u = parameter_at_length(curve, np.linspace(0.0, total, int(n)))
     return u, curve.evaluate(u)

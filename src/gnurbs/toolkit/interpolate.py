@@ -20,6 +20,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._errors import DegreeError, KnotVectorError, ParameterError, ShapeError
+from .._guards import real_array
 from ..core.basis import design_matrix
 from ..core.curve import Curve
 from ..core.knots import validate_degree, validate_knots
@@ -229,7 +230,7 @@ def interpolate_surface(
     >>> bool(np.allclose(s.evaluate_grid(tu, tv), g, atol=1e-13))
     True
     """
-    q = np.asarray(points, dtype=np.float64)
+    q = real_array(points, "points", finite=False)
     if q.ndim != 3:
         raise ShapeError(f"points must have shape (n_u, n_v, dim): got {q.shape}")
     n_u, n_v, dim = q.shape

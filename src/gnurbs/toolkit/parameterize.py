@@ -21,6 +21,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._errors import KnotVectorError, ParameterError, ShapeError
+from .._guards import real_array
 from ..core.knots import averaging_knots, clamped, validate_degree
 
 __all__ = [
@@ -39,7 +40,7 @@ _EXPONENT = {"uniform": 0.0, "chord": 1.0, "centripetal": 0.5}
 
 def as_points(points: ArrayLike, *, name: str = "points", min_rows: int = 2) -> NDArray[np.float64]:
     """Points as a finite float array of shape ``(m, dim)`` (1-D input is ``(m, 1)``)."""
-    q = np.asarray(points, dtype=np.float64)
+    q = real_array(points, "points", finite=False)
     if q.ndim == 1:
         q = q[:, None]
     if q.ndim != 2 or q.shape[0] < min_rows:
@@ -137,7 +138,7 @@ def grid_parameters(
     >>> [t.tolist() for t in grid_parameters(g)]
     [[0.0, 0.3333333333333333, 1.0], [0.0, 1.0]]
     """
-    q = np.asarray(points, dtype=np.float64)
+    q = real_array(points, "points", finite=False)
     if q.ndim != 3 or q.shape[0] < 2 or q.shape[1] < 2:
         raise ShapeError(f"points must have shape (n_u, n_v, dim), n_u, n_v >= 2: got {q.shape}")
     if not np.all(np.isfinite(q)):

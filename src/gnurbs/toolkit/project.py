@@ -41,6 +41,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._errors import ParameterError, ShapeError
+from .._guards import real_array
 from ..algorithms import bezier
 from ..core.curve import Curve
 from ..core.surface import Surface
@@ -64,11 +65,13 @@ def _cartesian(h: NDArray[np.float64], dim: int) -> NDArray[np.float64]:
 
 
 def _queries(points: ArrayLike, dim: int) -> NDArray[np.float64]:
-    q = np.asarray(points, dtype=np.float64)
+    q = real_array(points, "points", finite=False)
     if q.ndim == 1 and q.size == dim:
         q = q[None]
-    if q.ndim != 2 or q.shape[1] != dim:
-        raise ShapeError(f"points must have shape (m, {dim}) for this geometry: got {q.shape}")
+    if q.ndim != 2 or q.shape[1] != dim or q.shape[0] == 0:
+        raise ShapeError(
+            f"points must have shape (m, {dim}), m >= 1, for this geometry: got {q.shape}"
+        )
     if not np.all(np.isfinite(q)):
         raise ShapeError("points must be finite (no NaN or infinity)")
     return q
