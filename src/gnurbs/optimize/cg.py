@@ -288,6 +288,11 @@ def line_minimize(
     c1, c2 : float
         Wolfe constants.
     max_evals : int
+
+    Notes
+    -----
+    About 65 lines of code: the bracketing and zoom phases of one strong
+    Wolfe search, kept together so the bracket invariants read in one place.
     """
     slack = 1e-12 * abs(f0)
     best = (0.0, f0, None)
