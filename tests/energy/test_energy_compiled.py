@@ -141,3 +141,28 @@ def test_a_sum_on_one_rule_samples_once_at_the_highest_order(cv_both):
     assert abs(float(v) - (float(v_cv) + 0.1 * float(v_tp))) <= 1e-12 * abs(float(v))
     ref = _flat(g_cv) + 0.1 * _flat(g_tp)
     assert np.max(np.abs(_flat(g) - ref)) <= 1e-10 * np.max(np.abs(ref))
+
+
+def test_point_curvature_energy_is_structural_in_the_point():
+    from gnurbs.sculpt import operations
+
+    s = _surface()
+    f1 = operations.point_curvature_energy(0.3, 0.4, kind="both")
+    v1, g1 = f1.value_and_grad(s)
+    n = staging.n_traces()
+    f2 = operations.point_curvature_energy(0.6, 0.2, kind="both")  # another point: no trace
+    v2, g2 = f2.value_and_grad(s)
+    assert staging.n_traces() == n
+    for (u, v), val, grad in (((0.3, 0.4), v1, g1), ((0.6, 0.2), v2, g2)):
+        k = float(energy.gaussian_curvature(s, np.array([u]), np.array([v]))[0])
+        h = float(energy.mean_curvature(s, np.array([u]), np.array([v]))[0])
+        assert abs(float(val) - (k * k + h * h)) <= 1e-12 * (k * k + h * h)
+        ref = jax.grad(
+            lambda x, u=u, v=v: (
+                energy.gaussian_curvature(x, jnp.array([u]), jnp.array([v]))[0] ** 2
+                + energy.mean_curvature(x, jnp.array([u]), jnp.array([v]))[0] ** 2
+            )
+        )(s)
+        np.testing.assert_allclose(
+            _flat(grad), _flat(ref), rtol=0, atol=1e-10 * np.abs(_flat(ref)).max()
+        )

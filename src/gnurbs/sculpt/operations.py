@@ -39,6 +39,7 @@ from .. import energy as en
 from .._errors import OperationError, ParameterError, ShapeError
 from ..core.curve import Curve
 from ..core.surface import Surface
+from ..energy.staging import Term
 from ..optimize import OptimizeResult, minimize
 from .result import SculptResult, Step
 
@@ -94,12 +95,25 @@ def point_curvature_energy(u: float, v: float, *, kind: str = "gaussian") -> en.
     has no lower bound).
     """
     _check_kind(kind, _KINDS)
+    at = (np.float64(u), np.float64(v))
+    # structural key, (u, v) as arguments: another point reuses the compiled code (and the store)
+    term = Term(("point_curvature", kind, _point_curvature), _point_curvature_term(kind), at)
+    return en.Functional(
+        lambda s: _point_curvature(s, at, kind),
+        name=f"point_curvature[{kind}]",
+        terms=((1.0, term),),
+    )
 
-    def fn(surface: Any) -> Any:
-        k, h = _hk(surface, u, v)
-        return (0.0 if kind == "mean" else k * k) + (0.0 if kind == "gaussian" else h * h)
 
-    return en.Functional(fn, name=f"point_curvature[{kind}]")
+def _point_curvature(surface: Any, at: Any, kind: str) -> Any:
+    uu, vv = jnp.reshape(at[0], (1,)), jnp.reshape(at[1], (1,))
+    k = en.gaussian_curvature(surface, uu, vv)[0]
+    h = en.mean_curvature(surface, uu, vv)[0]
+    return (0.0 if kind == "mean" else k * k) + (0.0 if kind == "gaussian" else h * h)
+
+
+def _point_curvature_term(kind: str) -> Callable[[Any, Any], Any]:
+    return lambda g, p: _point_curvature(g, p, kind)
 
 
 def curvature_constraint(
