@@ -122,7 +122,7 @@ def test_exact_operations_keep_gnurbs_geometry(p, dim, seed):
     assert np.abs(right.evaluate(u[~m]) - ref[~m]).max(initial=0) <= tol
     segs = c.to_bezier()
     assert all(s.is_gnurbs for s in segs)
-    removed, n = c.insert_knot(x, 1).remove_knot(x, 1, tol=1e-9)
+    removed, n = c.insert_knot(x, 1).remove_knot(x, 1, tol=1e-9, return_count=True)
     assert n == 1
     np.testing.assert_allclose(removed.weights, c.weights, rtol=0, atol=1e-9)
 
@@ -235,8 +235,8 @@ def test_generalized_elevation_of_surfaces_in_either_direction():
     ref = s.evaluate_grid(u, v)
     fu = _bezier_function([1, 3, 0.5])
     fv = Curve(1, [0, 0, 0.5, 1, 1], [[1.0], [2.0], [0.7]])
-    a = s.elevate_degree(u=2, multiplier_u=fu)
-    b = s.elevate_degree(v=1, multiplier_v=fv)
+    a = s.elevate_degree(2, multiplier_u=fu)
+    b = s.elevate_degree(times_v=1, multiplier_v=fv)
     assert a.degrees == (4, 2) and b.degrees == (2, 3)
     assert np.abs(a.evaluate_grid(u, v) - ref).max() <= 1e-13
     assert np.abs(b.evaluate_grid(u, v) - ref).max() <= 1e-13

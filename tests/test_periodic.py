@@ -110,8 +110,8 @@ def test_open_curves_keep_their_domain_check():
 def test_split_facts_of_splipy():
     # splipy test_periodic_split: 7 control points; 10 after a split at a knot, 11 between
     c = issue_curve()
-    (at_knot,) = c.split(1.0)
-    (between,) = c.split(6.5)
+    at_knot = c.split(1.0)
+    between = c.split(6.5)
     s2, s3 = splipy_curve().split(1.0), splipy_curve().split(6.5)
     assert (at_knot.n_ctrl, between.n_ctrl) == (len(s2), len(s3)) == (10, 11)
     assert not at_knot.is_periodic and not between.is_periodic
@@ -166,7 +166,7 @@ def test_splipy_periodic_raise_order_knots():
 def test_removal_reversal_reparameterization_and_to_nurbs_keep_periodicity():
     c = issue_curve()
     u = np.linspace(-10, 20, 61)
-    r, n = c.insert_knot(4.5, 2).remove_knot(4.5 - 7, 2)
+    r, n = c.insert_knot(4.5, 2).remove_knot(4.5 - 7, 2, return_count=True)
     assert n == 2 and r.is_periodic and r.allclose(c, atol=1e-12)
     rev = c.reverse()
     assert rev.is_periodic and np.allclose(rev.evaluate(7 - u), c.evaluate(u), atol=1e-13)
@@ -242,12 +242,12 @@ def test_surface_operations_keep_periodicity():
         s.refine(u=[0.5, 8.5 - 14]),
         s.elevate_degree(1, 1),
         s.reverse(u=True).reverse(u=True),
-        s.insert_knot(u=1.5).remove_knot(u=1.5)[0],
+        s.insert_knot(u=1.5).remove_knot(u=1.5),
     ):
         assert t.is_periodic == (True, False)
         assert t.seam_continuity[0] == 2
         assert np.allclose(t.evaluate_grid(u, v), ref, atol=1e-12)
-    (opened,) = s.split(u=2.0)
+    opened = s.split(u=2.0)
     assert opened.is_periodic == (False, False) and opened.domain[0] == (2.0, 9.0)
     assert np.allclose(
         opened.evaluate_grid(u[u > 2] % 7 + 7 * (u[u > 2] % 7 < 2), v),
@@ -302,7 +302,7 @@ def test_every_operation_returns_equal_periodic_curves(curve, where, k):
         c.insert_knot(x),
         c.refine([x, x + 0.37 * period]),
         c.elevate_degree(1),
-        c.insert_knot(x).remove_knot(x)[0],
+        c.insert_knot(x).remove_knot(x),
         c.reverse().reverse(),
     ]
     if c.is_gnurbs:
@@ -426,7 +426,7 @@ def test_surfaces_evaluate_periodically_and_operations_keep_it(surface, k, where
         s.insert_knot(u=x),
         s.refine(u=[x, x + 0.31]),
         s.elevate_degree(1, 0),
-        s.insert_knot(u=x).remove_knot(u=x)[0],
+        s.insert_knot(u=x).remove_knot(u=x),
         s.reverse(u=True).reverse(u=True),
     ]
     if s.is_gnurbs:
@@ -463,3 +463,22 @@ def test_surface_generalized_elevation_by_a_periodic_multiplier_stays_periodic()
     u, v = np.linspace(-3, 10, 7), np.linspace(0, 1, 5)
     assert e.degrees == (4, 2) and e.is_periodic == (True, False) and e.seam_continuity[0] == 0
     assert np.allclose(e.evaluate_grid(u, v), s.evaluate_grid(u, v), rtol=0, atol=1e-12)
+
+
+def test_split_of_a_periodic_direction_at_one_parameter_is_one_geometry():
+    # issue 16: "split with one parameter ... returns one open, clamped geometry"
+    c = issue_curve()
+    opened = c.split(1.0)
+    assert isinstance(opened, gnurbs.Curve) and not opened.is_periodic
+    assert opened.domain == (1.0, 8.0)
+    t = np.array([1.0, 3.3, 7.125, 8.0])
+    assert np.allclose(opened.evaluate(t), c.evaluate(t), rtol=0, atol=1e-13)
+    (piece,) = c.split([1.0])  # an array of k parameters: a tuple of k pieces
+    assert piece.allclose(opened, atol=1e-15)
+    s = gnurbs.torus([0, 0, 0], 2.0, 0.5)
+    s = gnurbs.make_periodic(s, direction=0)
+    assert s.is_periodic[0]
+    opened_s = s.split(u=0.25)
+    assert isinstance(opened_s, gnurbs.Surface) and opened_s.is_periodic == (False, False)
+    u, v = np.array([0.25, 0.7, 1.1]), np.array([0.1, 0.5, 0.9])
+    assert np.allclose(opened_s.evaluate(u, v), s.evaluate(u, v), rtol=0, atol=1e-13)

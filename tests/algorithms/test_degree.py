@@ -268,7 +268,7 @@ def test_elevation_keeps_surface(p, q, t_u, t_v, kind, seed):
     cp = rng.normal(size=(nu, nv, 3))
     w = {0: None, 1: rng.uniform(0.5, 2, (nu, nv)), 3: rng.uniform(0.5, 2, (nu, nv, 3))}[kind]
     s = Surface((p, q), (ku, kv), cp, w)
-    s2 = s.elevate_degree(u=t_u, v=t_v)
+    s2 = s.elevate_degree(times_u=t_u, times_v=t_v)
     assert s2.degrees == (p + t_u, q + t_v)
     uu = np.linspace(0, 1, 13)
     vv = np.linspace(0, 1, 11)

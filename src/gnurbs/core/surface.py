@@ -3,43 +3,43 @@
 ``weights`` is ``None``, of shape ``(n_u, n_v)`` (NURBS) or ``(n_u, n_v, dim)``
 (GNURBS). Evaluation runs through homogeneous coordinates; every exact
 algorithm is the curve algorithm applied along axis 0 (u) or 1 (v) of the
-homogeneous control grid. A ``Surface`` is a JAX pytree like ``Curve``.
+homogeneous control grid, through the shared base
+:class:`gnurbs.core.geometry.Geometry`. A ``Surface`` is a JAX pytree like
+``Curve``. The argument conventions are the curve's: parameters ``u`` / ``v``
+positional or keyword, counts ``times`` (``times_u`` / ``times_v`` where the
+two directions differ), options keyword-only.
 """
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Literal, overload
 
-import jax
 import jax.numpy as jnp
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .. import _config
 from .._errors import ControlPointError, ParameterError, ShapeError
-from .._guards import MAX_DERIVATIVE_ORDER, bounded_int, real_array
-from .._guards import finite_points as _moved
-from .._guards import real_vector as _vector
-from ..algorithms import periodic as _periodic
+from .._guards import MAX_GRID_POINTS, bounded_int
 from . import kernels as _kernels
-from .basis import check_parameters
-from .curve import Curve, check_multiplier, toolkit_method
+from .curve import Curve, toolkit_method
 from .evaluation import grid_hders as _grid_hders
 from .evaluation import surface_hders as _surface_hders
-from .geometry import aux_seams as _aux_seams
-from .geometry import homogeneous_of as _homogeneous_of
-from .geometry import keep_seams as _keep_seams
-from .geometry import owned as _owned
-from .geometry import seams_of as _seams_of
-from .homogeneous import from_homogeneous, rational_surface_derivatives, to_homogeneous
+from .geometry import (
+    Array,
+    Geometry,
+    check_derivative_order,
+    deprecated_keyword,
+    register_pytree,
+)
+from .homogeneous import rational_surface_derivatives, to_homogeneous
 from .kernels.scaled import unit, unscale
 from .knots import validate_degree, validate_knots, wrap_parameters
-from .validation import as_control_points, as_weights, frozen, is_traced
+from .validation import as_control_points, as_weights, is_traced
 
 __all__ = ["Surface"]
 
 
-class Surface:
+class Surface(Geometry):
     """A tensor-product B-spline, NURBS or GNURBS surface.
 
     Parameters
@@ -56,16 +56,17 @@ class Surface:
     >>> import numpy as np
     >>> s = Surface((1, 1), ([0, 0, 1, 1], [0, 0, 1, 1]),
     ...             [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 1]]])
+    >>> s.evaluate(0.5, 0.5).tolist()
+    [0.5, 0.5, 0.25]
     >>> s.evaluate([0.5], [0.5]).tolist()
     [[0.5, 0.5, 0.25]]
     """
 
-    __slots__ = ("degrees", "knots", "control_points", "weights", "_h", "_seam")
+    __slots__ = ("degrees",)
+    _grid_ndim = 2
 
     degrees: tuple[int, int]
     knots: tuple[Any, Any]
-    control_points: Any
-    weights: Any
 
     def __init__(
         self,
@@ -90,41 +91,42 @@ class Surface:
         ku = validate_knots(knots[0], p, n_u, name="knots[0]")
         kv = validate_knots(knots[1], q, n_v, name="knots[1]")
         w = as_weights(weights, cp)
-        _set(self, (p, q), (ku, kv), cp, w)
+        object.__setattr__(self, "degrees", (p, q))
+        self._store((ku, kv), cp, w)
 
     @classmethod
     def _make(
-        cls, degrees: tuple[int, int], knots: Any, cp: Any, w: Any, *, seams: Any = None
+        cls, static: tuple[int, int], knots: Any, cp: Any, w: Any, *, seams: Any = None
     ) -> Surface:
         obj = object.__new__(cls)
-        _set(obj, degrees, tuple(knots), cp, w)
+        object.__setattr__(obj, "degrees", (int(static[0]), int(static[1])))
+        obj._store(tuple(knots), cp, w)
         if seams is not None:  # known periodicity (e.g. tied variables of traced geometry)
             object.__setattr__(obj, "_seam", tuple(seams))
         return obj
 
     @classmethod
+    def _new(
+        cls, degs: tuple[int, ...], kns: tuple[Any, ...], cp: Any, w: Any, *, seams: Any = None
+    ) -> Surface:
+        return cls._make((degs[0], degs[1]), kns, cp, w, seams=seams)
+
+    @classmethod
     def _from_homogeneous(
         cls, degrees: tuple[int, int], knots: Any, h: Any, dim: int, k: int
     ) -> Surface:
-        xp = jnp if is_traced(h, *knots) else np
-        cp, w = from_homogeneous(h, dim, k, xp)
-        if xp is np:
-            knots = tuple(_owned(kk) for kk in knots)
-            cp = _owned(cp) if k else frozen(np.array(cp, dtype=np.float64))
-            w = None if w is None else _owned(w)
-        return cls._make(degrees, knots, cp, w)
+        return cls._from_parts(tuple(degrees), tuple(knots), h, dim, k)
 
-    def __setattr__(self, name: str, value: Any) -> None:
-        raise AttributeError(
-            f"Surface is immutable: cannot set {name!r}; operations return new surfaces"
-        )
+    @property
+    def _degs(self) -> tuple[int, ...]:
+        return self.degrees
 
-    def __repr__(self) -> str:
-        kind = {0: "B-spline", 1: "NURBS"}.get(self.n_weight_columns, "GNURBS")
-        return (
-            f"Surface({kind}, degrees={self.degrees}, n_ctrl={self.n_ctrl}, dim={self.dim}, "
-            f"domain={self.domain})"
-        )
+    @property
+    def _kns(self) -> tuple[Any, ...]:
+        return self.knots
+
+    def _static_repr(self) -> str:
+        return f"degrees={self.degrees}"
 
     # -- properties --
     @property
@@ -133,33 +135,10 @@ class Surface:
         return int(self.control_points.shape[0]), int(self.control_points.shape[1])
 
     @property
-    def dim(self) -> int:
-        """Dimension of the space the surface lives in."""
-        return int(self.control_points.shape[-1])
-
-    @property
-    def n_weight_columns(self) -> int:
-        """0 (B-spline), 1 (NURBS) or ``dim`` (GNURBS)."""
-        if self.weights is None:
-            return 0
-        return 1 if self.weights.ndim == 2 else self.dim
-
-    @property
-    def is_rational(self) -> bool:
-        """True for NURBS and GNURBS surfaces."""
-        return self.weights is not None
-
-    @property
-    def is_gnurbs(self) -> bool:
-        """True when the weights carry one column per coordinate."""
-        return self.weights is not None and self.weights.ndim == 3
-
-    @property
     def domain(self) -> tuple[tuple[float, float], tuple[float, float]]:
         """``((u0, u1), (v0, v1))``."""
-        (p, q), (ku, kv) = self.degrees, self.knots
-        n_u, n_v = self.n_ctrl
-        return (float(ku[p]), float(ku[n_u])), (float(kv[q]), float(kv[n_v]))
+        du, dv = self._domains()
+        return du, dv
 
     @property
     def is_periodic(self) -> tuple[bool, bool]:
@@ -178,79 +157,161 @@ class Surface:
         return (None if su is None else su.continuity, None if sv is None else sv.continuity)
 
     def _seams(self) -> tuple[Any, Any]:
-        su, sv = _seams_of(self, self.degrees, self.knots)
+        su, sv = self._host_seams()
         return su, sv
 
-    @property
-    def homogeneous(self) -> Any:
-        """Homogeneous control grid ``[w * P, w]``, shape ``(n_u, n_v, dim + k)`` (read-only)."""
-        return _homogeneous_of(self)
-
     # -- evaluation --
-    def _setup(self, u: Any, v: Any) -> tuple[Any, Any, Any, Any, Any]:
-        if is_traced(u, v, *self.knots, self.control_points, self.weights):
-            _config.require_x64()
-            w = None if self.weights is None else jnp.asarray(self.weights)
-            h = to_homogeneous(jnp.asarray(self.control_points), w, jnp)
-            ku, kv = (jnp.asarray(k) for k in self.knots)
-            x, y = jnp.asarray(u, jnp.float64), jnp.asarray(v, jnp.float64)
-            (p, q), (n_u, n_v), (su, sv) = self.degrees, self.n_ctrl, self._seams()
-            if su is not None:
-                x = wrap_parameters(x, (ku[p], ku[n_u]), xp=jnp)
-            if sv is not None:
-                y = wrap_parameters(y, (kv[q], kv[n_v]), xp=jnp)
-            return x, y, ku, kv, (h, jnp)
-        du, dv = self.domain
-        su, sv = self._seams()
-        x = check_parameters(u if su is None else wrap_parameters(u, du, name="u"), du, name="u")
-        y = check_parameters(v if sv is None else wrap_parameters(v, dv, name="v"), dv, name="v")
-        return x, y, self.knots[0], self.knots[1], (self.homogeneous, np)
+    def _paired(self, u: ArrayLike, v: ArrayLike) -> tuple[Any, Any, bool, Any]:
+        """Paired parameters: equal lengths, or one of them a scalar (ShapeError else)."""
+        nu, nv = np.ndim(u), np.ndim(v)
+        if nu > 1 or nv > 1:
+            raise ShapeError(
+                f"u and v must be scalars or 1-D arrays: got shapes {np.shape(u)} and {np.shape(v)}"
+            )
+        if nu == 1 and nv == 1 and np.shape(u) != np.shape(v):
+            raise ShapeError(
+                f"u and v must have the same length (paired parameters (u[i], v[i])): got "
+                f"len(u)={np.shape(u)[0]} and len(v)={np.shape(v)[0]}; use evaluate_grid for "
+                "the grid u x v"
+            )
+        (x, y), xp = self._parameters((u, v), ("u", "v"))
+        scalar = x.ndim == 0 and y.ndim == 0
+        x, y = xp.broadcast_arrays(xp.atleast_1d(x), xp.atleast_1d(y))
+        return x, y, scalar, xp
 
-    def derivatives(self, u: ArrayLike, v: ArrayLike, n_derivs: int) -> Any:
+    def derivatives(self, u: ArrayLike, v: ArrayLike, n_derivs: int) -> Array:
         """Partial derivatives at paired parameters (Piegl & Tiller A3.6, A4.4).
+
+        Parameters
+        ----------
+        u, v : float or array_like, shape (m,)
+            Paired parameters ``(u[i], v[i])``: equal lengths, or one a scalar
+            (broadcast); any real value in a periodic direction. Outside the
+            domain: :class:`~gnurbs.ParameterError` on the host, NaN traced.
+        n_derivs : int
+            At most ``MAX_DERIVATIVE_ORDER`` (64, docs/limits.md).
 
         Returns
         -------
         ndarray, shape (n_derivs + 1, n_derivs + 1, m, dim)
-            ``[a, b]`` is ``d^(a+b) S / du^a dv^b`` at ``(u[i], v[i])``.
+            ``[a, b]`` is ``d^(a+b) S / du^a dv^b`` at ``(u[i], v[i])``; shape
+            ``(n_derivs + 1, n_derivs + 1, dim)`` when both are scalars.
+
+        Examples
+        --------
+        >>> import gnurbs
+        >>> s = gnurbs.Surface((1, 1), ([0, 0, 1, 1], [0, 0, 1, 1]),
+        ...                    [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 1]]])
+        >>> s.derivatives(0.5, 0.5, 1)[1, 0].tolist()
+        [1.0, 0.0, 0.5]
         """
-        n = _check_n(n_derivs)
-        x, y, ku, kv, (h, xp) = self._setup(u, v)
-        x, y = xp.broadcast_arrays(xp.atleast_1d(x), xp.atleast_1d(y))
-        if x.ndim != 1:
-            raise ShapeError(f"u and v must be 1-D: got shape {x.shape}")
+        n = check_derivative_order(n_derivs)
+        x, y, scalar, xp = self._paired(u, v)
         p, q = self.degrees
         if xp is np:
-            return _kernels.surface_derivatives(
-                ku, kv, p, q, h, x, y, n, self.dim, self.n_weight_columns
+            out = _kernels.surface_derivatives(
+                self.knots[0],
+                self.knots[1],
+                p,
+                q,
+                self.homogeneous,
+                x,
+                y,
+                n,
+                self.dim,
+                self.n_weight_columns,
             )
-        hd = _surface_hders(ku, kv, p, q, h, x, y, n, xp)
-        out = rational_surface_derivatives(hd, self.dim, self.n_weight_columns, xp)
-        # traced outside the domain: NaN (the host path raises), see Curve.evaluate
-        nu, nv = self.n_ctrl
-        outside = (x < ku[p]) | (x > ku[nu]) | (y < kv[q]) | (y > kv[nv])
-        outside = outside | ~jnp.isfinite(x) | ~jnp.isfinite(y)
-        return jnp.where(outside[None, None, :, None], jnp.nan, out)
+        else:
+            ku, kv = (jnp.asarray(k) for k in self.knots)
+            w = None if self.weights is None else jnp.asarray(self.weights)
+            h = to_homogeneous(jnp.asarray(self.control_points), w, jnp)
+            hd = _surface_hders(ku, kv, p, q, h, x, y, n, xp)
+            out = rational_surface_derivatives(hd, self.dim, self.n_weight_columns, xp)
+            # traced outside the domain: NaN (the host path raises), see Curve.evaluate
+            out = jnp.where(self._traced_outside((x, y))[None, None, :, None], jnp.nan, out)
+        return out[:, :, 0] if scalar else out
 
-    def evaluate(self, u: ArrayLike, v: ArrayLike) -> Any:
-        """Points at paired parameters ``(u[i], v[i])``; shape ``(m, dim)``."""
+    def evaluate(self, u: ArrayLike, v: ArrayLike) -> Array:
+        """Points at paired parameters ``(u[i], v[i])``.
+
+        Parameters
+        ----------
+        u, v : float or array_like, shape (m,)
+            As in :meth:`derivatives`.
+
+        Returns
+        -------
+        ndarray, shape (m, dim), or (dim,) when both are scalars (as ``Curve.evaluate``)
+
+        Examples
+        --------
+        >>> import gnurbs
+        >>> [round(x, 12) for x in gnurbs.sphere([0, 0, 0], 2.0).evaluate(0.0, 0.3).tolist()]
+        [0.0, 0.0, 2.0]
+        """
         return self.derivatives(u, v, 0)[0, 0]
 
-    def derivatives_grid(self, u: ArrayLike, v: ArrayLike, n_derivs: int) -> Any:
-        """Partial derivatives on the grid ``u x v``: shape ``(n+1, n+1, m_u, m_v, dim)``."""
-        n = _check_n(n_derivs)
-        x, y, ku, kv, (h, xp) = self._setup(u, v)
+    def derivatives_grid(self, u: ArrayLike, v: ArrayLike, n_derivs: int) -> Array:
+        """Partial derivatives on the grid ``u x v`` (Piegl & Tiller A3.6, A4.4).
+
+        Parameters
+        ----------
+        u : array_like, shape (m_u,)
+        v : array_like, shape (m_v,)
+            At most ``MAX_GRID_POINTS`` (10^8, docs/limits.md) nodes ``m_u * m_v``.
+        n_derivs : int
+
+        Returns
+        -------
+        ndarray, shape (n_derivs + 1, n_derivs + 1, m_u, m_v, dim)
+            A scalar ``u`` or ``v`` counts as length 1.
+
+        Examples
+        --------
+        >>> import gnurbs
+        >>> gnurbs.sphere([0, 0, 0], 1.0).derivatives_grid([0.1, 0.2], [0.3], 1).shape
+        (2, 2, 2, 1, 3)
+        """
+        n = check_derivative_order(n_derivs)
+        m_u, m_v = max(int(np.size(u)), 1), max(int(np.size(v)), 1)
+        if m_u * m_v > MAX_GRID_POINTS:
+            raise ParameterError(
+                f"u x v: a grid of {m_u} x {m_v} = {m_u * m_v} nodes exceeds "
+                f"MAX_GRID_POINTS={MAX_GRID_POINTS} (docs/limits.md)"
+            )
+        (x, y), xp = self._parameters((u, v), ("u", "v"))
         x, y = xp.atleast_1d(x), xp.atleast_1d(y)
-        p, q = self.degrees
+        if x.ndim != 1 or y.ndim != 1:
+            raise ShapeError(f"u and v must be 1-D: got shapes {x.shape} and {y.shape}")
+        (p, q), (ku, kv) = self.degrees, self.knots
         if xp is np:
             return _kernels.grid_derivatives(
-                ku, kv, p, q, h, x, y, n, self.dim, self.n_weight_columns
+                ku, kv, p, q, self.homogeneous, x, y, n, self.dim, self.n_weight_columns
             )
-        hd = _grid_hders(ku, kv, p, q, h, x, y, n, xp)
+        w = None if self.weights is None else jnp.asarray(self.weights)
+        h = to_homogeneous(jnp.asarray(self.control_points), w, jnp)
+        hd = _grid_hders(jnp.asarray(ku), jnp.asarray(kv), p, q, h, x, y, n, xp)
         return rational_surface_derivatives(hd, self.dim, self.n_weight_columns, xp)
 
-    def evaluate_grid(self, u: ArrayLike, v: ArrayLike) -> Any:
-        """Points on the grid ``u x v``; shape ``(m_u, m_v, dim)``."""
+    def evaluate_grid(self, u: ArrayLike, v: ArrayLike) -> Array:
+        """Points on the grid ``u x v``.
+
+        Parameters
+        ----------
+        u : array_like, shape (m_u,)
+        v : array_like, shape (m_v,)
+            At most ``MAX_GRID_POINTS`` (10^8) nodes ``m_u * m_v`` (docs/limits.md).
+
+        Returns
+        -------
+        ndarray, shape (m_u, m_v, dim)
+
+        Examples
+        --------
+        >>> import gnurbs
+        >>> gnurbs.sphere([0, 0, 0], 1.0).evaluate_grid([0.1, 0.2], [0.3, 0.4, 0.5]).shape
+        (2, 3, 3)
+        """
         return self.derivatives_grid(u, v, 0)[0, 0]
 
     # -- differential geometry --
@@ -272,15 +333,12 @@ class Surface:
             raise OperationError(f"surface differential geometry needs dim == 3: dim={self.dim}")
         e_h = 0
         if invariant and not is_traced(u, v, *self.knots, self.control_points, self.weights):
-            x, y, ku, kv, (h, _) = self._setup(u, v)
-            x, y = np.atleast_1d(x), np.atleast_1d(y)
-            if x.ndim != 1 or y.ndim != 1 or (x.size != y.size and 1 not in (x.size, y.size)):
-                raise ShapeError(
-                    f"u and v must be 1-D of one length: got shapes {x.shape} and {y.shape}"
-                )
-            x, y = np.broadcast_arrays(x, y)
-            (p, q), dim, nwc = self.degrees, self.dim, self.n_weight_columns
-            d, e_h = _kernels.surface_derivatives_normalized(ku, kv, p, q, h, x, y, 2, dim, nwc)
+            x, y, scalar, _ = self._paired(u, v)
+            (p, q), (ku, kv), dim, nwc = self.degrees, self.knots, self.dim, self.n_weight_columns
+            d, e_h = _kernels.surface_derivatives_normalized(
+                ku, kv, p, q, self.homogeneous, x, y, 2, dim, nwc
+            )
+            d = d[:, :, 0] if scalar else d
         else:
             d = self.derivatives(u, v, 2)
         xp = jnp if is_traced(d) else np
@@ -322,34 +380,133 @@ class Surface:
             )
         return out
 
-    def normal(self, u: ArrayLike, v: ArrayLike) -> Any:
-        """Unit normal ``S_u x S_v / |S_u x S_v|``; shape ``(m, 3)``."""
+    def normal(self, u: ArrayLike, v: ArrayLike) -> Array:
+        """Unit normal ``S_u x S_v / |S_u x S_v|`` of a 3-D surface.
+
+        Parameters
+        ----------
+        u, v : float or array_like, shape (m,)
+            Paired parameters, as in :meth:`evaluate`.
+
+        Returns
+        -------
+        ndarray, shape (m, 3), or (3,) when both are scalars
+
+        Examples
+        --------
+        >>> import gnurbs
+        >>> s = gnurbs.Surface((1, 1), ([0, 0, 1, 1], [0, 0, 1, 1]),
+        ...                    [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 0]]])
+        >>> s.normal(0.5, 0.5).tolist()
+        [0.0, 0.0, 1.0]
+        """
         return self._fundamental(u, v, invariant=True)[1]
 
-    def first_fundamental_form(self, u: ArrayLike, v: ArrayLike) -> Any:
-        """``(E, F, G)``, each of shape ``(m,)``: stacked as ``(3, m)``."""
+    def first_fundamental_form(self, u: ArrayLike, v: ArrayLike) -> Array:
+        """The coefficients ``(E, F, G)`` of the first fundamental form.
+
+        Parameters
+        ----------
+        u, v : float or array_like, shape (m,)
+
+        Returns
+        -------
+        ndarray, shape (3, m), or (3,) when both are scalars
+
+        Examples
+        --------
+        >>> import gnurbs
+        >>> s = gnurbs.Surface((1, 1), ([0, 0, 1, 1], [0, 0, 1, 1]),
+        ...                    [[[0, 0, 0], [0, 2, 0]], [[1, 0, 0], [1, 2, 0]]])
+        >>> s.first_fundamental_form(0.5, 0.5).tolist()
+        [1.0, 0.0, 4.0]
+        """
         return self._forms(u, v, slice(1, 4))
 
-    def second_fundamental_form(self, u: ArrayLike, v: ArrayLike) -> Any:
-        """``(L, M, N)`` with respect to the unit normal: stacked as ``(3, m)``."""
+    def second_fundamental_form(self, u: ArrayLike, v: ArrayLike) -> Array:
+        """The coefficients ``(L, M, N)`` with respect to the unit normal.
+
+        Parameters
+        ----------
+        u, v : float or array_like, shape (m,)
+
+        Returns
+        -------
+        ndarray, shape (3, m), or (3,) when both are scalars
+
+        Examples
+        --------
+        >>> import gnurbs
+        >>> s = gnurbs.Surface((1, 1), ([0, 0, 1, 1], [0, 0, 1, 1]),
+        ...                    [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 0]]])
+        >>> s.second_fundamental_form(0.5, 0.5).tolist()
+        [0.0, 0.0, 0.0]
+        """
         return self._forms(u, v, slice(4, 7))
 
-    def gaussian_curvature(self, u: ArrayLike, v: ArrayLike) -> Any:
-        """``K = (LN - M^2) / (EG - F^2)``; shape ``(m,)``."""
+    def gaussian_curvature(self, u: ArrayLike, v: ArrayLike) -> Array:
+        """Gaussian curvature ``K = (LN - M^2) / (EG - F^2)``.
+
+        Parameters
+        ----------
+        u, v : float or array_like, shape (m,)
+
+        Returns
+        -------
+        ndarray, shape (m,), or () when both are scalars
+
+        Examples
+        --------
+        >>> import gnurbs
+        >>> round(float(gnurbs.sphere([0, 0, 0], 2.0).gaussian_curvature(0.3, 0.2)), 12)
+        0.25
+        """
         xp, _, e, f, g, ll, mm, nn, e_h = self._fundamental(u, v, invariant=True)
         with np.errstate(over="ignore", invalid="ignore"):  # unscale() reports an overflow
             k = (ll * nn - mm * mm) / (e * g - f * f)
         return unscale(k, -2 * e_h, "Gaussian curvature") if xp is np else k
 
-    def mean_curvature(self, u: ArrayLike, v: ArrayLike) -> Any:
-        """``H = (EN - 2FM + GL) / (2 (EG - F^2))`` (sign follows the normal); shape ``(m,)``."""
+    def mean_curvature(self, u: ArrayLike, v: ArrayLike) -> Array:
+        """Mean curvature ``H = (EN - 2FM + GL) / (2 (EG - F^2))`` (sign follows the normal).
+
+        Parameters
+        ----------
+        u, v : float or array_like, shape (m,)
+
+        Returns
+        -------
+        ndarray, shape (m,), or () when both are scalars
+
+        Examples
+        --------
+        >>> import gnurbs
+        >>> round(abs(float(gnurbs.sphere([0, 0, 0], 2.0).mean_curvature(0.3, 0.2))), 12)
+        0.5
+        """
         xp, _, e, f, g, ll, mm, nn, e_h = self._fundamental(u, v, invariant=True)
         with np.errstate(over="ignore", invalid="ignore"):
             hm = (e * nn - 2 * f * mm + g * ll) / (2 * (e * g - f * f))
         return unscale(hm, -e_h, "mean curvature") if xp is np else hm
 
-    def principal_curvatures(self, u: ArrayLike, v: ArrayLike) -> Any:
-        """``(k1, k2)`` with ``k1 >= k2``, stacked as ``(2, m)``."""
+    def principal_curvatures(self, u: ArrayLike, v: ArrayLike) -> Array:
+        """Principal curvatures ``(k1, k2)`` with ``k1 >= k2``.
+
+        Parameters
+        ----------
+        u, v : float or array_like, shape (m,)
+
+        Returns
+        -------
+        ndarray, shape (2, m), or (2,) when both are scalars
+
+        Examples
+        --------
+        >>> import gnurbs
+        >>> import numpy as np
+        >>> k = gnurbs.sphere([0, 0, 0], 2.0).principal_curvatures(0.3, 0.2)
+        >>> np.round(np.abs(k), 12).tolist()
+        [0.5, 0.5]
+        """
         xp, _, e, f, g, ll, mm, nn, e_h = self._fundamental(u, v, invariant=True)
         with np.errstate(over="ignore", invalid="ignore"):
             den = e * g - f * f
@@ -359,15 +516,22 @@ class Surface:
             out = xp.stack([hm + disc, hm - disc])
         return unscale(out, -e_h, "principal curvature") if xp is np else out
 
-    # -- iso-parametric curves --
-
     # -- toolkit methods (implemented in gnurbs.toolkit, see TOOLKIT_METHODS) --
-    def project(self, points: ArrayLike) -> tuple[Any, Any, Any, Any]:
+    def project(self, points: ArrayLike) -> tuple[Array, Array, Array, Array]:
         """Closest points on the surface (global; :func:`gnurbs.toolkit.project_surface`).
 
-        Returns ``(u, v, closest, distance)`` of shapes ``(m,)``, ``(m,)``,
-        ``(m, dim)``, ``(m,)``.
+        Parameters
+        ----------
+        points : array_like, shape (m, dim)
 
+        Returns
+        -------
+        u, v : ndarray, shape (m,)
+        closest : ndarray, shape (m, dim)
+        distance : ndarray, shape (m,)
+
+        Examples
+        --------
         >>> import gnurbs
         >>> s = gnurbs.sphere([0, 0, 0], 1.0)
         >>> round(float(s.project([[0.0, 0.0, 3.0]])[3][0]), 12)
@@ -375,275 +539,323 @@ class Surface:
         """
         return toolkit_method("Surface.project")(self, points)
 
-    def derivative(self, u: int = 1, v: int = 0) -> Surface:
-        """The partial ``d^(u+v) S / du^u dv^v`` as an exact surface.
+    def derivative(
+        self, order_u: int = 1, order_v: int = 0, *, u: int | None = None, v: int | None = None
+    ) -> Surface:
+        """The partial ``d^(order_u + order_v) S / du^order_u dv^order_v`` as an exact surface.
 
         :func:`gnurbs.toolkit.derivative_surface`.
 
+        Parameters
+        ----------
+        order_u, order_v : int
+            Derivative orders in u and v (as ``Curve.derivative(order)``).
+        u, v : int, optional
+            Deprecated names of ``order_u`` / ``order_v`` (a DeprecationWarning;
+            removed in the next release): ``u`` / ``v`` are parameters elsewhere.
+
+        Returns
+        -------
+        Surface
+
+        Examples
+        --------
         >>> import gnurbs
         >>> s = gnurbs.sphere([0, 0, 0], 1.0)
         >>> d = s.derivative(0, 1).evaluate([0.3], [0.6]) - s.derivatives([0.3], [0.6], 1)[0, 1]
         >>> bool(abs(d).max() < 1e-12)
         True
         """
-        return toolkit_method("Surface.derivative")(self, u, v)
+        order_u = deprecated_keyword("u", "order_u", u, order_u, 1)
+        order_v = deprecated_keyword("v", "order_v", v, order_v, 0)
+        return toolkit_method("Surface.derivative")(self, order_u, order_v)
 
-    def isocurve(self, *, u: float | None = None, v: float | None = None) -> Curve:
-        """The exact curve ``S(u, .)`` (pass ``u``) or ``S(., v)`` (pass ``v``)."""
+    def isocurve(self, u: float | None = None, v: float | None = None) -> Curve:
+        """The exact curve ``S(u, .)`` (pass ``u``) or ``S(., v)`` (pass ``v``).
+
+        Parameters
+        ----------
+        u, v : float, optional
+            Exactly one, in its domain (any real value in a periodic direction).
+
+        Returns
+        -------
+        Curve
+            In v (given ``u``) or in u (given ``v``), of the same kind.
+
+        Examples
+        --------
+        >>> import gnurbs
+        >>> s = gnurbs.sphere([0, 0, 0], 1.0)
+        >>> c = s.isocurve(u=0.3)
+        >>> bool(abs(c.evaluate(0.6) - s.evaluate(0.3, 0.6)).max() < 1e-14)
+        True
+        """
         if (u is None) == (v is None):
             raise ParameterError("isocurve needs exactly one of u= or v=")
         from .basis import basis_functions
 
-        (p, q), (ku, kv) = self.degrees, self.knots
-        h = np.asarray(self.homogeneous)
-        su, sv = self._seams()
-        if u is not None:
-            if su is not None:
-                u = float(wrap_parameters([u], self.domain[0], name="u")[0])
-            vals, span = basis_functions(ku, p, [u])
-            hh = np.tensordot(vals[0], h[span[0] - p : span[0] + 1], axes=(0, 0))
-            return Curve._from_homogeneous(q, kv, hh, self.dim, self.n_weight_columns)
-        assert v is not None
-        if sv is not None:
-            v = float(wrap_parameters([v], self.domain[1], name="v")[0])
-        vals, span = basis_functions(kv, q, [float(v)])
-        hh = np.tensordot(vals[0], h[:, span[0] - q : span[0] + 1], axes=(0, 1))
-        return Curve._from_homogeneous(p, ku, hh, self.dim, self.n_weight_columns)
-
-    # -- exact algorithms along an axis --
-    def _along(self, axis: int, fn: Any) -> Surface:
-        """Apply ``fn(degree, knots, h, axis) -> (degree, knots, h)`` in direction ``axis``."""
-        degs, kn = list(self.degrees), list(self.knots)
-        d, kn[axis], h = fn(degs[axis], np.asarray(kn[axis]), np.asarray(self.homogeneous), axis)
-        degs[axis] = d
-        return Surface._from_homogeneous(
-            (degs[0], degs[1]), tuple(kn), h, self.dim, self.n_weight_columns
+        axis, t, name = (0, u, "u") if u is not None else (1, v, "v")
+        t = self._knot_parameter(axis, t, name)
+        if self._seams()[axis] is not None:
+            t = float(wrap_parameters([t], self.domain[axis], name=name)[0])
+        vals, span = basis_functions(self.knots[axis], self.degrees[axis], [t])
+        p = self.degrees[axis]
+        rows = np.take(np.asarray(self.homogeneous), range(span[0] - p, span[0] + 1), axis=axis)
+        hh = np.tensordot(vals[0], rows, axes=(0, axis))
+        other = 1 - axis
+        return Curve._from_homogeneous(
+            self.degrees[other], self.knots[other], hh, self.dim, self.n_weight_columns
         )
+
+    # -- exact algorithms along an axis (dispatch in Geometry) --
+    def _directions(self, u: Any, v: Any) -> list[tuple[int, Any, str]]:
+        return [(ax, t, n) for ax, t, n in ((0, u, "u"), (1, v, "v")) if t is not None]
+
+    def _one_direction(self, u: Any, v: Any, op: str) -> tuple[int, Any, str]:
+        given = self._directions(u, v)
+        if len(given) != 1:
+            raise ParameterError(f"{op} needs exactly one of u= or v=")
+        return given[0]
 
     def insert_knot(
         self, u: float | None = None, v: float | None = None, times: int = 1
     ) -> Surface:
-        """Insert the knot ``u`` and/or ``v`` ``times`` times (A5.3); geometry unchanged."""
-        from ..algorithms import insertion
+        """Insert the knot ``u`` and/or ``v`` ``times`` times (Piegl & Tiller A5.3).
 
+        Parameters
+        ----------
+        u, v : float, optional
+            Knots to insert in u and/or v (at least one), in the domain; any
+            real value in a periodic direction (its cyclic copies too).
+        times : int
+            ``1 .. degree + 1`` of each direction given.
+
+        Returns
+        -------
+        Surface
+            The same geometry.
+
+        Examples
+        --------
+        >>> import gnurbs
+        >>> gnurbs.sphere([0, 0, 0], 1.0).insert_knot(u=0.3, v=0.6).n_ctrl
+        (6, 10)
+        """
+        given = self._directions(u, v)
+        if not given:
+            raise ParameterError("insert_knot needs u= and/or v=")
         s = self
-        for axis, t in ((0, u), (1, v)):
-            if t is not None:
-                seam = s._seams()[axis]
-                if seam is not None:  # the cyclic copies too
-                    s = s._along(
-                        axis,
-                        lambda p, k, h, ax, t=t, sm=seam: (
-                            p,
-                            *_periodic.insert_knot(p, k, h, t, times, sm, axis=ax),
-                        ),
-                    )
-                    continue
-                s = s._along(
-                    axis,
-                    lambda p, k, h, ax, t=t: (
-                        p,
-                        *insertion.insert_knot(p, k, h, t, times, axis=ax),
-                    ),
-                )
+        for axis, t, name in given:
+            x = s._knot_parameter(axis, t, name)
+            n = bounded_int(times, "times", low=1, high=s.degrees[axis] + 1)
+            s = s._insert_along(axis, x, n)
         return s
 
     def refine(self, u: ArrayLike | None = None, v: ArrayLike | None = None) -> Surface:
-        """Insert many knots in u and/or v (Piegl & Tiller A5.5)."""
-        from ..algorithms import insertion
+        """Insert many knots in u and/or v (Piegl & Tiller A5.5).
 
+        Parameters
+        ----------
+        u, v : array_like, shape (r_u,) / (r_v,), optional
+            Non-decreasing knots in each direction's domain; at most
+            ``MAX_GRID_POINTS`` (10^8, docs/limits.md) each.
+
+        Returns
+        -------
+        Surface
+            The same geometry.
+
+        Examples
+        --------
+        >>> import gnurbs
+        >>> gnurbs.sphere([0, 0, 0], 1.0).refine(u=[0.3], v=[0.2, 0.6]).n_ctrl
+        (6, 11)
+        """
         s = self
-        for axis, t in ((0, u), (1, v)):
-            if t is not None and np.size(t):
-                seam = s._seams()[axis]
-                if seam is not None:
-                    s = s._along(
-                        axis,
-                        lambda p, k, h, ax, t=t, sm=seam: (
-                            p,
-                            *_periodic.refine(p, k, h, t, sm, axis=ax),
-                        ),
-                    )
-                    continue
-                s = s._along(
-                    axis, lambda p, k, h, ax, t=t: (p, *insertion.refine(p, k, h, t, axis=ax))
-                )
+        for axis, t, name in self._directions(u, v):
+            s = s._refine_along(axis, t, name)
         return s
 
+    @overload
     def remove_knot(
-        self, u: float | None = None, v: float | None = None, times: int = 1, tol: float = 1e-9
-    ) -> tuple[Surface, int]:
+        self,
+        u: float | None = None,
+        v: float | None = None,
+        times: int = 1,
+        tol: float = 1e-9,
+        *,
+        return_count: Literal[False] = False,
+    ) -> Surface: ...
+
+    @overload
+    def remove_knot(
+        self,
+        u: float | None = None,
+        v: float | None = None,
+        times: int = 1,
+        tol: float = 1e-9,
+        *,
+        return_count: Literal[True],
+    ) -> tuple[Surface, int]: ...
+
+    def remove_knot(
+        self,
+        u: float | None = None,
+        v: float | None = None,
+        times: int = 1,
+        tol: float = 1e-9,
+        *,
+        return_count: bool = False,
+    ) -> Surface | tuple[Surface, int]:
         """Remove a u or v knot up to ``times`` times within ``tol`` (A5.8 along rows).
 
-        Returns the surface and how many times the knot was removed.
+        Parameters
+        ----------
+        u, v : float, optional
+            Exactly one: the knot to remove, in that direction.
+        times : int
+            ``>= 1``; above ``degree + 1`` it means ``degree + 1``.
+        tol : float
+            ``>= 0``, in the surface's units.
+        return_count : bool
+            Keyword-only. True: also return how many times the knot was removed
+            (what ``remove_knot`` returned before 0.3, see CHANGELOG.md).
+
+        Returns
+        -------
+        Surface
+            Or ``(surface, n_removed)`` with ``return_count=True``.
+
+        Examples
+        --------
+        >>> import gnurbs
+        >>> s = gnurbs.sphere([0, 0, 0], 1.0)
+        >>> s.insert_knot(v=0.3).remove_knot(v=0.3).allclose(s)
+        True
         """
-        from ..algorithms import removal
-
-        if (u is None) == (v is None):
-            raise ParameterError("remove_knot needs exactly one of u= or v=")
-        if u is not None:
-            axis, t = 0, float(u)
-        else:
-            assert v is not None
-            axis, t = 1, float(v)
-        got: list[int] = []
-        seam = self._seams()[axis]
-
-        def fn(p: int, k: Any, h: Any, ax: int) -> Any:
-            opts = {"tol": tol, "dim": self.dim, "n_weight_columns": self.n_weight_columns}
-            if seam is not None:  # the copies too; the seam keeps one copy
-                k2, h2, n = _periodic.remove_knot(p, k, h, t, times, seam, axis=ax, **opts)
-            else:
-                k2, h2, n = removal.remove_knot(p, k, h, t, times, axis=ax, **opts)
-            got.append(n)
-            return p, k2, h2
-
-        s = self._along(axis, fn)
-        return s, got[0]
+        axis, t, name = self._one_direction(u, v, "remove_knot")
+        out, n = self._remove_along(axis, self._knot_parameter(axis, t, name), times, tol)
+        return (out, n) if return_count else out
 
     def elevate_degree(
         self,
-        u: int = 0,
-        v: int = 0,
+        times_u: int = 0,
+        times_v: int = 0,
         *,
         multiplier_u: Curve | None = None,
         multiplier_v: Curve | None = None,
+        u: int | None = None,
+        v: int | None = None,
     ) -> Surface:
-        """Raise the degrees by ``u`` and ``v`` without changing the geometry.
+        """Raise the degrees by ``times_u`` and ``times_v`` without changing the geometry (A5.9).
 
-        ``multiplier_u`` / ``multiplier_v`` (scalar curves of degree ``u`` / ``v``
-        on that direction's domain) select the generalized order elevation of
-        Taheri et al. Sec. 3 in that direction, as in :meth:`Curve.elevate_degree`:
-        every homogeneous coefficient is multiplied by ``f(u)`` (or ``f(v)``). A
-        periodic direction stays periodic with a periodic multiplier.
+        Parameters
+        ----------
+        times_u, times_v : int
+            Degree increases in u and v, each ``0 .. MAX_ELEVATION`` (64,
+            docs/limits.md).
+        multiplier_u, multiplier_v : Curve, optional
+            Scalar curves of degree ``times_u`` / ``times_v`` on that direction's
+            domain: the generalized order elevation of Taheri et al. Sec. 3 in
+            that direction, as in :meth:`Curve.elevate_degree` (every homogeneous
+            coefficient is multiplied by ``f(u)`` or ``f(v)``). A periodic
+            direction stays periodic with a periodic multiplier.
+        u, v : int, optional
+            Deprecated names of ``times_u`` / ``times_v`` (a DeprecationWarning;
+            removed in the next release): ``u`` / ``v`` are parameters in
+            ``insert_knot(u=...)``.
+
+        Returns
+        -------
+        Surface
+            Of degrees ``(p + times_u, q + times_v)``.
+
+        Examples
+        --------
+        >>> import gnurbs
+        >>> gnurbs.sphere([0, 0, 0], 1.0).elevate_degree(1, 2).degrees
+        (3, 4)
         """
-        from ..algorithms import degree as _degree
-        from ..algorithms.generalized import elevate_with_multiplier
-
+        times_u = deprecated_keyword("u", "times_u", u, times_u, 0)
+        times_v = deprecated_keyword("v", "times_v", v, times_v, 0)
         s = self
-        for axis, t, mult in ((0, u, multiplier_u), (1, v, multiplier_v)):
-            if mult is not None:
-                fk, fc = check_multiplier(mult, t, s.domain[axis])
-                h = np.asarray(s.homogeneous)
-                k = s.n_weight_columns
-                if k == 0:
-                    h = np.concatenate([h, np.ones(h.shape[:-1] + (1,))], axis=-1)
-                    k = 1
-                seam, seam_f = s._seams()[axis], mult._host_seam()
-                if seam is not None and seam_f is not None:  # periodic times periodic
-                    d, kn, h2 = _periodic.elevate_with_multiplier(
-                        s.degrees[axis],
-                        np.asarray(s.knots[axis]),
-                        h,
-                        int(t),
-                        fk,
-                        fc,
-                        seam,
-                        seam_f,
-                        axis=axis,
-                    )
-                else:
-                    d, kn, h2 = elevate_with_multiplier(
-                        s.degrees[axis], np.asarray(s.knots[axis]), h, int(t), fk, fc, axis=axis
-                    )
-                degs, kns = list(s.degrees), list(s.knots)
-                degs[axis], kns[axis] = d, kn
-                s = Surface._from_homogeneous((degs[0], degs[1]), tuple(kns), h2, s.dim, k)
-            elif t and s._seams()[axis] is not None:
-                seam = s._seams()[axis]
-                s = s._along(
-                    axis,
-                    lambda p, k, h, ax, t=t, sm=seam: _periodic.elevate_degree(
-                        p, k, h, t, sm, axis=ax
-                    ),
-                )
-            elif t:
-                s = s._along(
-                    axis, lambda p, k, h, ax, t=t: _degree.elevate_degree(p, k, h, t, axis=ax)
-                )
+        for axis, t, mult, name in (
+            (0, times_u, multiplier_u, "times_u"),
+            (1, times_v, multiplier_v, "times_v"),
+        ):
+            s = s._elevate_along(axis, t, mult, name)
         return s
 
-    def to_nurbs(self) -> Surface:
-        """The exact equivalent classic NURBS of a GNURBS surface, degrees ``(k p, k q)``.
-
-        The tensor-product extension of the Theorem of Taheri et al. Sec. 2.1:
-        with ``k`` distinct weight columns the common denominator is the product
-        of ``k`` tensor-product splines. B-splines and NURBS are returned unchanged.
-        """
-        if not self.is_gnurbs:
-            return self
-        from ..algorithms.convert import gnurbs_to_nurbs
-
-        seams = self._seams()
-        if seams != (None, None):  # built on the extended spline, the periodic windows cut out
-            degs, kn, h = _periodic.gnurbs_to_nurbs(
-                self.degrees,
-                tuple(np.asarray(k) for k in self.knots),
-                np.asarray(self.homogeneous),
-                seams,
-                dim=self.dim,
-            )
-            return Surface._from_homogeneous((degs[0], degs[1]), kn, h, self.dim, 1)
-        degs, kn, cp, w = gnurbs_to_nurbs(
-            self.degrees,
-            tuple(np.asarray(k) for k in self.knots),
-            np.asarray(self.control_points),
-            np.asarray(self.weights),
-        )
-        return Surface._make(
-            (degs[0], degs[1]),
-            tuple(frozen(np.array(k)) for k in kn),
-            frozen(np.array(cp)),
-            frozen(np.array(w)),
-        )
-
     def split(
-        self, *, u: float | ArrayLike | None = None, v: float | ArrayLike | None = None
-    ) -> tuple[Surface, ...]:
+        self, u: float | ArrayLike | None = None, v: float | ArrayLike | None = None
+    ) -> Surface | tuple[Surface, ...]:
         """Split at parameters ``u`` or ``v`` into open pieces (exact), as :meth:`Curve.split`.
 
         In an open direction ``k`` interior parameters give ``k + 1`` pieces; a
-        periodic direction is opened: one parameter gives one surface open and
-        clamped over the full period from there, ``k`` parameters ``k`` pieces.
-        """
-        from ..algorithms import split
+        periodic direction is opened: one parameter (a scalar) gives ONE
+        surface, open and clamped over the full period from there; an array of
+        ``k`` parameters ``k`` pieces.
 
-        if (u is None) == (v is None):
-            raise ParameterError("split needs exactly one of u= or v=")
-        axis, t = (0, u) if u is not None else (1, v)
-        assert t is not None
-        degs, p = self.degrees, self.degrees[axis]
-        k, h = np.asarray(self.knots[axis]), np.asarray(self.homogeneous)
-        seam = self._seams()[axis]
-        if seam is not None:
-            pieces = _periodic.split_periodic(p, k, h, t, seam, axis=axis)
-        else:
-            pieces = []
-            for x in np.unique(np.atleast_1d(np.asarray(t, dtype=np.float64))).tolist():
-                left, (k, h) = split.split(p, k, h, x, axis=axis)
-                pieces.append(left)
-            pieces.append((k, h))
-        out = []
-        for kk, hh in pieces:
-            kn = list(self.knots)
-            kn[axis] = kk
-            out.append(
-                Surface._from_homogeneous(degs, tuple(kn), hh, self.dim, self.n_weight_columns)
-            )
-        return tuple(out)
+        Parameters
+        ----------
+        u, v : float or array_like, shape (k,), optional
+            Exactly one (positional or keyword, as in :meth:`insert_knot`).
+
+        Returns
+        -------
+        Surface or tuple of Surface
+
+        Examples
+        --------
+        >>> import gnurbs
+        >>> low, high = gnurbs.sphere([0, 0, 0], 1.0).split(v=0.5)
+        >>> low.domain[1], high.domain[1]
+        ((0.0, 0.5), (0.5, 1.0))
+        """
+        axis, t, name = self._one_direction(u, v, "split")
+        return self._split_along(axis, t, name)
 
     def reverse(self, *, u: bool = False, v: bool = False) -> Surface:
-        """Reverse the u and/or v direction."""
-        from ..algorithms import split
+        """Reverse the u and/or v direction.
 
+        Parameters
+        ----------
+        u, v : bool
+            Keyword-only: which directions to reverse.
+
+        Returns
+        -------
+        Surface
+            The same surface, its parameterization mirrored in those directions.
+
+        Examples
+        --------
+        >>> import gnurbs
+        >>> s = gnurbs.sphere([0, 0, 0], 1.0)
+        >>> bool(abs(s.reverse(u=True).evaluate(0.2, 0.3) - s.evaluate(0.8, 0.3)).max() < 1e-14)
+        True
+        """
         s = self
         for axis, t in ((0, u), (1, v)):
             if t:
-                s = s._along(axis, lambda p, k, h, ax: (p, *split.reverse(p, k, h, axis=ax)))
+                s = s._reverse_along(axis)
         return s
 
     def to_bezier(self) -> list[list[Surface]]:
-        """Bezier patches ``[i][j]`` for u-span ``i`` and v-span ``j``."""
+        """Bezier patches ``[i][j]`` for u-span ``i`` and v-span ``j`` (Piegl & Tiller A5.6).
+
+        Returns
+        -------
+        list of list of Surface
+
+        Examples
+        --------
+        >>> import gnurbs
+        >>> patches = gnurbs.sphere([0, 0, 0], 1.0).to_bezier()
+        >>> len(patches), len(patches[0])
+        (2, 4)
+        """
         from ..algorithms import bezier
 
         (p, q), (ku, kv) = self.degrees, self.knots
@@ -662,76 +874,5 @@ class Surface:
             )
         return out
 
-    def translate(self, offset: ArrayLike) -> Surface:
-        """Translate by ``offset`` (exact for NURBS and GNURBS)."""
-        o = _vector(offset, "offset", self.dim)
-        with np.errstate(all="ignore"):  # overflow is reported below
-            raw = np.asarray(self.control_points) + o
-        cp = _moved(raw, "translate")
-        return Surface._make(self.degrees, self.knots, cp, self.weights)
 
-    def scale(self, factors: ArrayLike) -> Surface:
-        """Axis-aligned scaling about the origin (exact for NURBS and GNURBS)."""
-        f = _vector(factors, "factors", self.dim, broadcast=True)
-        with np.errstate(all="ignore"):  # overflow is reported below
-            raw = np.asarray(self.control_points) * f
-        cp = _moved(raw, "scale")
-        return Surface._make(self.degrees, self.knots, cp, self.weights)
-
-    def transform(self, matrix: ArrayLike, offset: ArrayLike | None = None) -> Surface:
-        """Affine map ``x -> matrix @ x + offset`` (GNURBS: see :meth:`Curve.transform`)."""
-        from .._errors import OperationError
-
-        m = real_array(matrix, "matrix", error=ShapeError)
-        if m.shape != (self.dim, self.dim):
-            raise ShapeError(f"matrix must have shape {(self.dim, self.dim)}: got {m.shape}")
-        o = np.zeros(self.dim) if offset is None else _vector(offset, "offset", self.dim)
-        if self.is_gnurbs and not np.all(m == np.diag(np.diag(m))):
-            to_nurbs = getattr(self, "to_nurbs", None)
-            if to_nurbs is None:
-                raise OperationError(
-                    "a GNURBS is not affinely invariant: a non-diagonal matrix cannot act on its "
-                    "control points; convert it with to_nurbs() first"
-                )
-            return to_nurbs().transform(m, o)
-        with np.errstate(all="ignore"):  # overflow is reported below
-            raw = np.asarray(self.control_points) @ m.T + o
-        cp = _moved(raw, "transform")
-        return Surface._make(self.degrees, self.knots, cp, self.weights)
-
-
-def _check_n(n_derivs: Any) -> int:
-    if isinstance(n_derivs, bool) or not isinstance(n_derivs, int | np.integer) or n_derivs < 0:
-        raise ParameterError(f"n_derivs must be a non-negative integer: got {n_derivs!r}")
-    return bounded_int(
-        n_derivs, "n_derivs", high=MAX_DERIVATIVE_ORDER, limit_name="MAX_DERIVATIVE_ORDER"
-    )
-
-
-def _set(obj: Surface, degrees: Any, knots: Any, cp: Any, w: Any) -> None:
-    object.__setattr__(obj, "_h", None)
-    object.__setattr__(obj, "_seam", None)
-    object.__setattr__(obj, "degrees", (int(degrees[0]), int(degrees[1])))
-    object.__setattr__(obj, "knots", tuple(knots))
-    object.__setattr__(obj, "control_points", cp)
-    object.__setattr__(obj, "weights", w)
-
-
-def _flatten(s: Surface) -> tuple[Any, Any]:
-    keys = jax.tree_util.GetAttrKey
-    children = (
-        (keys("knots"), s.knots),
-        (keys("control_points"), s.control_points),
-        (keys("weights"), s.weights),
-    )
-    return children, (s.degrees, _aux_seams(s, s.degrees, s.knots))
-
-
-def _unflatten(aux: Any, children: Any) -> Surface:
-    knots, cp, w = children
-    s = Surface._make(aux[0], knots, cp, w)
-    _keep_seams(s, aux[1], children)
-    return s
-
-
-jax.tree_util.register_pytree_with_keys(Surface, _flatten, _unflatten)
+register_pytree(Surface, "degrees")

@@ -135,7 +135,7 @@ def equally_spaced(curve: Curve, n: int) -> tuple[NDArray[np.float64], NDArray[n
     n = bounded_int(n, "n", low=2, high=MAX_GRID_POINTS, limit_name="MAX_GRID_POINTS")
     total = length_table(curve)[1][-1]
     u = parameter_at_length(curve, np.linspace(0.0, total, int(n)))
-    return u, curve.evaluate(u)
+    return u, np.asarray(curve.evaluate(u))
 
 
 def arc_length_parameterization(

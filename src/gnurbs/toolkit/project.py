@@ -111,7 +111,7 @@ def _curve_elements(curve: Curve, n_samples: int) -> _Elements:
     s = np.linspace(0.0, 1.0, n_samples)
     t = a[:, None] + (b - a)[:, None] * s[None, :]
     t[:, -1] = b
-    x = curve.evaluate(t.reshape(-1)).reshape(t.shape + (dim,))
+    x = np.asarray(curve.evaluate(t.reshape(-1))).reshape(t.shape + (dim,))
     hull = np.stack([h for _, h in segs])
     return _Elements(cart.min(axis=1), cart.max(axis=1), np.c_[a, b], x, t[..., None], hull, dim)
 
