@@ -208,3 +208,12 @@ def test_basis_on_periodic_vector_matches_naive():
     got = c.evaluate(u)
     want = np.array([[cox_de_boor(list(kv), 3, j, float(x)) for j in range(8)] for x in u])
     np.testing.assert_allclose(got, want, rtol=0, atol=1e-14)
+
+
+def test_knot_gap_floor_is_a_fraction_of_the_domain_or_the_starting_gap():
+    from gnurbs.knots import knot_gap_floor
+
+    # unclamped cubic: domain (knots[3], knots[-4]) = (3, 6), length 3; 0.1 * 3 = 0.3
+    k = [0, 1, 2, 3, 3.2, 4, 6, 7, 8, 9]
+    gaps = [1, 1, 1, 0.2, 0.8, 2, 1, 1, 1]
+    assert knot_gap_floor(k, 3, 0.1).tolist() == pytest.approx([min(0.3, g) for g in gaps], abs=1e-15)

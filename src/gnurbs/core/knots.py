@@ -40,6 +40,7 @@ __all__ = [
     "averaging_knots",
     "greville",
     "reparameterize",
+    "knot_gap_floor",
 ]
 
 
@@ -646,3 +647,37 @@ def reparameterize(
         out[: degree + 1] = a2
         out[-degree - 1 :] = b2
     return _frozen(np.maximum.accumulate(out))
+
+
+def knot_gap_floor(knots: ArrayLike, degree: int, knot_gap: float) -> NDArray[np.float64]:
+    """The smallest gap each pair of adjacent knots may keep while knots move: the one rule.
+
+    Free knots must stay ordered with a positive gap (Xie & Qin Sec. 5.3): pair
+    ``i`` (``knots[i]``, ``knots[i + 1]``) keeps at least
+    ``min(knot_gap * (b - a), knots[i + 1] - knots[i])``, with ``(a, b)`` the
+    domain of the *starting* knots: a fraction of the domain, or the starting
+    gap where that is smaller (a repeated knot may stay repeated). The
+    optimizer's feasibility (:mod:`gnurbs.optimize`), its conjugate gradient's
+    active set and its L-BFGS reparameterization all call this function.
+
+    Parameters
+    ----------
+    knots : array_like, shape (n_ctrl + degree + 1,)
+        The starting knot vector.
+    degree : int
+    knot_gap : float
+        Fraction of the domain length, in ``(0, 1)``.
+
+    Returns
+    -------
+    ndarray, shape (n_ctrl + degree,)
+        The floor of each adjacent pair.
+
+    Examples
+    --------
+    >>> knot_gap_floor([0, 0, 0.5, 0.5, 1, 1], 1, 0.01).tolist()
+    [0.0, 0.01, 0.0, 0.01, 0.0]
+    """
+    k = np.asarray(knots, dtype=np.float64)
+    length = k[k.size - degree - 1] - k[degree]
+    return np.minimum(knot_gap * length, np.diff(k))

@@ -68,7 +68,7 @@ from numpy.typing import NDArray
 from .._errors import ParameterError, ShapeError
 from ..algorithms.periodic import knot_seam
 from ..core.curve import Curve
-from ..core.knots import cyclic_structure
+from ..core.knots import cyclic_structure, knot_gap_floor
 from ..core.surface import Surface
 from ..core.validation import frozen, is_traced
 
@@ -509,10 +509,7 @@ class Freedom:
             k = k0.copy()
             k[idx] = x[self.block(2 + d)]
             involved = (pos[:-1] >= 0) | (pos[1:] >= 0)
-            p = self.degrees[d]
-            length = k0[len(k0) - p - 1] - k0[p]
-            g0 = np.diff(k0)
-            floor = np.minimum(knot_gap * length, g0)
+            floor = knot_gap_floor(k0, self.degrees[d], knot_gap)
             out.append(
                 (pos[:-1][involved], pos[1:][involved], np.diff(k)[involved], floor[involved])
             )

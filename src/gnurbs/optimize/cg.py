@@ -39,6 +39,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from ..core.knots import knot_gap_floor
 from ..energy.freedom import Freedom
 
 __all__ = ["tune_direction", "step_bound", "project", "conjugate_gradient", "nonfinite"]
@@ -118,7 +119,7 @@ def tune_direction(
         t[idx] = x[fr.block(2 + direction)]
         p = fr.degrees[direction]
         length = k0[len(k0) - p - 1] - k0[p]
-        floor = np.minimum(knot_gap * length, np.diff(k0))
+        floor = knot_gap_floor(k0, p, knot_gap)
         active = np.diff(t) - floor <= active_tol * max(1.0, length)
         v = _knot_velocity(fr, d, direction)
         fixed = np.ones(len(t), dtype=bool)
@@ -206,9 +207,7 @@ def project(
         if len(idx) == 0:
             continue
         k0 = fr.knots0[direction]
-        p = fr.degrees[direction]
-        length = k0[len(k0) - p - 1] - k0[p]
-        floor = np.minimum(knot_gap * length, np.diff(k0))
+        floor = knot_gap_floor(k0, fr.degrees[direction], knot_gap)
         t = k0.copy()
         t[idx] = x[fr.block(2 + direction)]
         free = np.zeros(len(t), dtype=bool)

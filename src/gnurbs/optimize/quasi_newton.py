@@ -27,6 +27,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._errors import WeightError
+from ..core.knots import knot_gap_floor
 from ..energy.freedom import Freedom
 from .cg import nonfinite, solver_result
 
@@ -60,9 +61,7 @@ class Reparameterization:
         z_knots = []
         for direction, idx in enumerate(fr.knot_index):
             k0 = fr.knots0[direction]
-            p = fr.degrees[direction]
-            length = k0[len(k0) - p - 1] - k0[p]
-            floor_all = np.minimum(knot_gap * length, np.diff(k0))
+            floor_all = knot_gap_floor(k0, fr.degrees[direction], knot_gap)
             t = k0.copy()
             t[idx] = x0[fr.block(2 + direction)]
             runs = []
