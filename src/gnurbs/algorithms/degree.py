@@ -139,29 +139,10 @@ def elevate_bezier(
 # ---------------------------------------------------------------------------
 # A5.9 (compiled)
 # ---------------------------------------------------------------------------
-def _elevate_clamped_py(
-    p: int, knots: NDArray[np.float64], pw: NDArray[np.float64], t: int
-) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Piegl & Tiller A5.9 on a clamped knot vector, coefficients ``pw`` (n_ctrl, n_cols).
-
-    Also handles interior knots of multiplicity ``p + 1`` (discontinuities),
-    which the book's version does not: the first point of the next Bezier
-    segment is kept (``lbz = 0``) when the previous knot was not shared.
-    """
-    n = pw.shape[0] - 1
-    ncol = pw.shape[1]
-    m = n + p + 1
+def _elevation_alphas_py(p: int, t: int) -> NDArray[np.float64]:
+    """The coefficients ``bezalfs[i, j]`` of eq. 5.36 (degree ``p`` to ``p + t``), by the
+    binomials up to ``p + t`` (first part of A5.9)."""
     ph = p + t
-    ph2 = ph // 2
-    # distinct interior knots
-    s_int = 0
-    for i in range(p + 1, m - p):
-        if knots[i] != knots[i - 1]:
-            s_int += 1
-    nh = n + t * (s_int + 1)
-    uh = np.empty(nh + ph + 2)
-    qw = np.empty((nh + 1, ncol))
-    # binomials up to ph
     bin_ = np.zeros((ph + 1, ph + 1))
     for i in range(ph + 1):
         bin_[i, 0] = 1.0
@@ -170,14 +151,131 @@ def _elevate_clamped_py(
     bezalfs = np.zeros((ph + 1, p + 1))
     bezalfs[0, 0] = 1.0
     bezalfs[ph, p] = 1.0
-    for i in range(1, ph2 + 1):
+    for i in range(1, ph // 2 + 1):
         inv = 1.0 / bin_[ph, i]
         for j in range(max(0, i - t), min(p, i) + 1):
             bezalfs[i, j] = inv * bin_[p, j] * bin_[t, i - j]
-    for i in range(ph2 + 1, ph):
+    for i in range(ph // 2 + 1, ph):
         for j in range(max(0, i - t), min(p, i) + 1):
             bezalfs[i, j] = bezalfs[ph - i, p - j]
-    bpts = np.empty((p + 1, ncol))
+    return bezalfs
+
+
+def _to_bezier_py(
+    knots: NDArray[np.float64],
+    bpts: NDArray[np.float64],
+    nextb: NDArray[np.float64],
+    alfs: NDArray[np.float64],
+    p: int,
+    mul: int,
+    a: int,
+    ua: float,
+    ub: float,
+) -> None:
+    """Insert ``ub`` ``r = p - mul`` times into the segment ``bpts`` (A5.9's inner A5.1),
+    the leftover points of the next segment into ``nextb``."""
+    r = p - mul
+    numer = ub - ua
+    for k in range(p, mul, -1):
+        alfs[k - mul - 1] = numer / (knots[a + k] - ua)
+    for j in range(1, r + 1):
+        save = r - j
+        s = mul + j
+        for k in range(p, s - 1, -1):
+            al = alfs[k - s]
+            for c in range(bpts.shape[1]):
+                bpts[k, c] = al * bpts[k, c] + (1.0 - al) * bpts[k - 1, c]
+        for c in range(bpts.shape[1]):
+            nextb[save, c] = bpts[p, c]
+
+
+def _elevate_segment_py(
+    bezalfs: NDArray[np.float64],
+    bpts: NDArray[np.float64],
+    ebpts: NDArray[np.float64],
+    lbz: int,
+    t: int,
+) -> None:
+    """Degree-elevate the Bezier segment ``bpts`` into ``ebpts[lbz:]`` (eq. 5.36)."""
+    p = bpts.shape[0] - 1
+    for i in range(lbz, ebpts.shape[0]):
+        for c in range(bpts.shape[1]):
+            ebpts[i, c] = 0.0
+        for j in range(max(0, i - t), min(p, i) + 1):
+            be = bezalfs[i, j]
+            for c in range(bpts.shape[1]):
+                ebpts[i, c] += be * bpts[j, c]
+
+
+def _remove_previous_py(
+    qw: NDArray[np.float64],
+    uh: NDArray[np.float64],
+    ebpts: NDArray[np.float64],
+    ua: float,
+    ub: float,
+    oldr: int,
+    kind: int,
+    cind: int,
+    lbz: int,
+) -> None:
+    """Remove the knot ``ua`` ``oldr - 1`` times between the last segment (in ``qw``) and the
+    elevated one (``ebpts``), as A5.9 does (the inner A5.8)."""
+    ph = ebpts.shape[0] - 1
+    first = kind - 2
+    last = kind
+    den = ub - ua
+    bet = (ub - uh[kind - 1]) / den
+    for tr in range(1, oldr):
+        i = first
+        j = last
+        kj = j - kind + 1
+        while j - i > tr:
+            if i < cind:
+                alf = (ub - uh[i]) / (ua - uh[i])
+                for c in range(qw.shape[1]):
+                    qw[i, c] = alf * qw[i, c] + (1.0 - alf) * qw[i - 1, c]
+            if j >= lbz:
+                gam = (ub - uh[j - tr]) / den if j - tr <= kind - ph + oldr else bet
+                for c in range(qw.shape[1]):
+                    ebpts[kj, c] = gam * ebpts[kj, c] + (1.0 - gam) * ebpts[kj + 1, c]
+            i += 1
+            j -= 1
+            kj -= 1
+        first -= 1
+        last += 1
+
+
+_elevation_alphas = _jit(_elevation_alphas_py)
+_to_bezier = _jit(_to_bezier_py)
+_elevate_segment = _jit(_elevate_segment_py)
+_remove_previous = _jit(_remove_previous_py)
+
+
+def _elevate_clamped_py(
+    p: int, knots: NDArray[np.float64], pw: NDArray[np.float64], t: int
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Piegl & Tiller A5.9 on a clamped knot vector, coefficients ``pw`` (n_ctrl, n_cols).
+
+    Segment by segment: extract the Bezier segment (:func:`_to_bezier_py`),
+    elevate it (eq. 5.36, :func:`_elevate_segment_py`), remove the shared knot
+    with the previous one (:func:`_remove_previous_py`), store. Also handles
+    interior knots of multiplicity ``p + 1`` (discontinuities), which the
+    book's version does not: the first point of the next Bezier segment is
+    kept (``lbz = 0``) when the previous knot was not shared.
+    """
+    n = pw.shape[0] - 1
+    ncol = pw.shape[1]
+    m = n + p + 1
+    ph = p + t
+    s_int = 0  # distinct interior knots
+    for i in range(p + 1, m - p):
+        if knots[i] != knots[i - 1]:
+            s_int += 1
+    nh = n + t * (s_int + 1)
+    uh = np.empty(nh + ph + 2)
+    qw = np.empty((nh + 1, ncol))
+    bezalfs = _elevation_alphas(p, t)
+    bpts = pw[: p + 1].copy()
     ebpts = np.empty((ph + 1, ncol))
     nextb = np.empty((max(p, 1), ncol))
     alfs = np.empty(max(p, 1))
@@ -187,13 +285,8 @@ def _elevate_clamped_py(
     b = p + 1
     cind = 1
     ua = knots[0]
-    for c in range(ncol):
-        qw[0, c] = pw[0, c]
-    for i in range(ph + 1):
-        uh[i] = ua
-    for i in range(p + 1):
-        for c in range(ncol):
-            bpts[i, c] = pw[i, c]
+    qw[0] = pw[0]
+    uh[: ph + 1] = ua
     while b < m:
         i = b
         while b < m and knots[b] == knots[b + 1]:
@@ -202,83 +295,31 @@ def _elevate_clamped_py(
         ub = knots[b]
         oldr = r
         r = p - mul
-        if oldr > 0:
-            lbz = (oldr + 2) // 2
-        elif oldr == 0:
-            lbz = 1
-        else:
-            lbz = 0  # previous knot had multiplicity p + 1: nothing shared
+        # lbz: first point kept; 0 when the previous knot had multiplicity p + 1
+        lbz = (oldr + 2) // 2 if oldr > 0 else (1 if oldr == 0 else 0)
+        rbz = ph - (r + 1) // 2 if r > 0 else ph
         if r > 0:
-            rbz = ph - (r + 1) // 2
-        else:
-            rbz = ph
-        if r > 0:  # insert ub r times to get the Bezier segment
-            numer = ub - ua
-            for k in range(p, mul, -1):
-                alfs[k - mul - 1] = numer / (knots[a + k] - ua)
-            for j in range(1, r + 1):
-                save = r - j
-                s = mul + j
-                for k in range(p, s - 1, -1):
-                    al = alfs[k - s]
-                    for c in range(ncol):
-                        bpts[k, c] = al * bpts[k, c] + (1.0 - al) * bpts[k - 1, c]
-                for c in range(ncol):
-                    nextb[save, c] = bpts[p, c]
-        for i in range(lbz, ph + 1):  # elevate the Bezier segment (eq. 5.36)
-            for c in range(ncol):
-                ebpts[i, c] = 0.0
-            for j in range(max(0, i - t), min(p, i) + 1):
-                be = bezalfs[i, j]
-                for c in range(ncol):
-                    ebpts[i, c] += be * bpts[j, c]
-        if oldr > 1:  # remove knot ua oldr - 1 times
-            first = kind - 2
-            last = kind
-            den = ub - ua
-            bet = (ub - uh[kind - 1]) / den
-            for tr in range(1, oldr):
-                i = first
-                j = last
-                kj = j - kind + 1
-                while j - i > tr:
-                    if i < cind:
-                        alf = (ub - uh[i]) / (ua - uh[i])
-                        for c in range(ncol):
-                            qw[i, c] = alf * qw[i, c] + (1.0 - alf) * qw[i - 1, c]
-                    if j >= lbz:
-                        if j - tr <= kind - ph + oldr:
-                            gam = (ub - uh[j - tr]) / den
-                        else:
-                            gam = bet
-                        for c in range(ncol):
-                            ebpts[kj, c] = gam * ebpts[kj, c] + (1.0 - gam) * ebpts[kj + 1, c]
-                    i += 1
-                    j -= 1
-                    kj -= 1
-                first -= 1
-                last += 1
+            _to_bezier(knots, bpts, nextb, alfs, p, mul, a, ua, ub)
+        _elevate_segment(bezalfs, bpts, ebpts, lbz, t)
+        if oldr > 1:
+            _remove_previous(qw, uh, ebpts, ua, ub, oldr, kind, cind, lbz)
         if a != p:  # load the knot ua
             for _ in range(ph - oldr):
                 uh[kind] = ua
                 kind += 1
         for j in range(lbz, rbz + 1):
-            for c in range(ncol):
-                qw[cind, c] = ebpts[j, c]
+            qw[cind] = ebpts[j]
             cind += 1
         if b < m:  # set up the next segment
             for j in range(r):
-                for c in range(ncol):
-                    bpts[j, c] = nextb[j, c]
+                bpts[j] = nextb[j]
             for j in range(max(r, 0), p + 1):
-                for c in range(ncol):
-                    bpts[j, c] = pw[b - p + j, c]
+                bpts[j] = pw[b - p + j]
             a = b
             b += 1
             ua = ub
         else:
-            for i in range(ph + 1):
-                uh[kind + i] = ub
+            uh[kind : kind + ph + 1] = ub
     return uh, qw
 
 

@@ -226,6 +226,79 @@ def _bezier_products(
     return hb
 
 
+def _clamped_factors(
+    degrees_f: tuple[int, ...],
+    kf: list[NDArray[np.float64]],
+    f: NDArray[np.float64],
+    degrees_g: tuple[int, ...],
+    kg: list[NDArray[np.float64]],
+    g: NDArray[np.float64],
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Check that the factors share their domains; clamp unclamped directions (A5.1), in place
+    on the knot lists. Returns the (possibly) new coefficients ``f``, ``g``."""
+    for ax in range(len(degrees_f)):
+        p, q = degrees_f[ax], degrees_g[ax]
+        dom_f = (kf[ax][p], kf[ax][kf[ax].size - p - 1])
+        dom_g = (kg[ax][q], kg[ax][kg[ax].size - q - 1])
+        if dom_f != dom_g:
+            raise OperationError(
+                f"factors must share their domain to be multiplied (direction {ax}): "
+                f"{tuple(map(float, dom_f))} != {tuple(map(float, dom_g))}"
+            )
+        if not _is_clamped(kf[ax], p):
+            kf[ax], f = clamp(p, kf[ax], f, axis=ax)
+        if not _is_clamped(kg[ax], q):
+            kg[ax], g = clamp(q, kg[ax], g, axis=ax)
+    return f, g
+
+
+def _bezier_pieces(
+    degrees: tuple[int, ...],
+    knots: list[NDArray[np.float64]],
+    c: NDArray[np.float64],
+    inners: list[NDArray[np.float64]],
+) -> NDArray[np.float64]:
+    """Step 1: Bezier extraction on the union breakpoints ``inners``, direction by direction.
+
+    Afterwards axes ``2 ax, 2 ax + 1`` are (pieces, local) of direction ``ax``.
+    """
+    for ax in range(len(degrees)):
+        dst = (2 * ax, 2 * ax + 1)
+        c = np.moveaxis(_bezier_blocks(degrees[ax], knots[ax], c, inners[ax], 2 * ax), (0, 1), dst)
+    return c
+
+
+def _reassemble(
+    p: int,
+    kf: NDArray[np.float64],
+    q: int,
+    kg: NDArray[np.float64],
+    h: NDArray[np.float64],
+    ax: int,
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Step 3 in direction ``ax``: join the product's Bezier pieces (axes ``ax, ax + 1``) and
+    remove knots exactly down to the product's multiplicities (Lemma 2)."""
+    r = p + q
+    a, b = float(kf[p]), float(kf[kf.size - p - 1])
+    _, _, inner, m_target = _multiplicities(p, kf, q, kg)
+    pieces = np.moveaxis(h, (ax, ax + 1), (0, 1))  # (n_pieces, r + 1, rest...)
+    n_pieces = len(pieces)
+    # C0 (or smoother) joins share the first coefficient of the next piece
+    disc = m_target >= r + 1
+    keep = np.ones((n_pieces, r + 1), dtype=bool)
+    keep[1:, 0] = disc
+    kh = np.concatenate(
+        [np.full(r + 1, a), np.repeat(inner, np.where(disc, r + 1, r)), np.full(r + 1, b)]
+    )
+    sel = m_target < r
+    cols = pieces.reshape((n_pieces * (r + 1),) + pieces.shape[2:])[keep.reshape(-1)]
+    shape_rest = cols.shape[1:]
+    kh, cols2 = remove_exact_sorted(
+        r, kh, cols.reshape(cols.shape[0], -1), inner[sel], r - m_target[sel]
+    )
+    return kh, np.moveaxis(cols2.reshape((cols2.shape[0],) + shape_rest), 0, ax)
+
+
 def multiply_tensor(
     degrees_f: tuple[int, ...],
     knots_f: tuple[NDArray, ...],
@@ -235,6 +308,11 @@ def multiply_tensor(
     g: NDArray,
 ) -> tuple[tuple[NDArray[np.float64], ...], NDArray[np.float64]]:
     """Product of (tensor-product) splines, direction by direction (Lemma 2).
+
+    Three steps: Bezier extraction of both factors on the union of their
+    breakpoints (Piegl & Tiller A5.6), products of Bezier pieces (eq. 10-11,
+    separable in each direction), and exact knot removal down to the
+    product's multiplicities (A5.8).
 
     Parameters
     ----------
@@ -252,62 +330,28 @@ def multiply_tensor(
     h : ndarray, shape (k_1, ..., k_d, ...)
     """
     nd = len(degrees_f)
-    f = np.asarray(f, dtype=np.float64)
-    g = np.asarray(g, dtype=np.float64)
     kf = [np.asarray(k, dtype=np.float64) for k in knots_f]
     kg = [np.asarray(k, dtype=np.float64) for k in knots_g]
-    for ax in range(nd):
-        p, q = degrees_f[ax], degrees_g[ax]
-        dom_f = (kf[ax][p], kf[ax][kf[ax].size - p - 1])
-        dom_g = (kg[ax][q], kg[ax][kg[ax].size - q - 1])
-        if dom_f != dom_g:
-            raise OperationError(
-                f"factors must share their domain to be multiplied (direction {ax}): "
-                f"{tuple(map(float, dom_f))} != {tuple(map(float, dom_g))}"
-            )
-        if not _is_clamped(kf[ax], p):
-            kf[ax], f = clamp(p, kf[ax], f, axis=ax)
-        if not _is_clamped(kg[ax], q):
-            kg[ax], g = clamp(q, kg[ax], g, axis=ax)
-    # step 1: Bezier extraction on the union of breakpoints, direction by direction
+    f, g = _clamped_factors(
+        degrees_f,
+        kf,
+        np.asarray(f, dtype=np.float64),
+        degrees_g,
+        kg,
+        np.asarray(g, dtype=np.float64),
+    )
     inners = []
     for ax in range(nd):
         p = degrees_f[ax]
         a, b = kf[ax][p], kf[ax][kf[ax].size - p - 1]
         brk = np.union1d(kf[ax], kg[ax])
         inners.append(brk[(brk > a) & (brk < b)])
-    fb, gb = f, g
-    for ax in range(nd):
-        # after this, axis 2*ax, 2*ax+1 are (pieces, local); later axes shifted by one
-        dst = (2 * ax, 2 * ax + 1)
-        fb = np.moveaxis(_bezier_blocks(degrees_f[ax], kf[ax], fb, inners[ax], 2 * ax), (0, 1), dst)
-        gb = np.moveaxis(_bezier_blocks(degrees_g[ax], kg[ax], gb, inners[ax], 2 * ax), (0, 1), dst)
-    # step 2: products of Bezier pieces (eq. 10-11), separable in each direction
-    hb = _bezier_products(fb, gb, degrees_f, degrees_g)
-    # step 3: reassemble each direction and remove knots down to the product's multiplicities
+    fb = _bezier_pieces(degrees_f, kf, f, inners)
+    gb = _bezier_pieces(degrees_g, kg, g, inners)
+    h = _bezier_products(fb, gb, degrees_f, degrees_g)
     knots_h = []
-    h = hb
     for ax in range(nd):
-        p, q = degrees_f[ax], degrees_g[ax]
-        r = p + q
-        a, b = float(kf[ax][p]), float(kf[ax][kf[ax].size - p - 1])
-        _, _, inner, m_target = _multiplicities(p, kf[ax], q, kg[ax])
-        pieces = np.moveaxis(h, (ax, ax + 1), (0, 1))  # (n_pieces, r + 1, rest...)
-        n_pieces = len(pieces)
-        # C0 (or smoother) joins share the first coefficient of the next piece
-        disc = m_target >= r + 1
-        keep = np.ones((n_pieces, r + 1), dtype=bool)
-        keep[1:, 0] = disc
-        kh = np.concatenate(
-            [np.full(r + 1, a), np.repeat(inner, np.where(disc, r + 1, r)), np.full(r + 1, b)]
-        )
-        sel = m_target < r
-        cols = pieces.reshape((n_pieces * (r + 1),) + pieces.shape[2:])[keep.reshape(-1)]
-        shape_rest = cols.shape[1:]
-        kh, cols2 = remove_exact_sorted(
-            r, kh, cols.reshape(cols.shape[0], -1), inner[sel], r - m_target[sel]
-        )
-        h = np.moveaxis(cols2.reshape((cols2.shape[0],) + shape_rest), 0, ax)
+        kh, h = _reassemble(degrees_f[ax], kf[ax], degrees_g[ax], kg[ax], h, ax)
         knots_h.append(kh)
     return tuple(knots_h), h
 

@@ -19,6 +19,15 @@ first-order version is ``TOL = tol w_min / (1 + |P|_max)``). For a GNURBS the
 bound is taken per coordinate (each coordinate has its own weight column)
 and the coordinate bounds are combined in the Euclidean norm. Successive
 removals add their bounds, so the total change stays below ``tol``.
+
+Each removal step runs the removal equations (P&T eq. 5.28) from both ends of
+the affected coefficients and compares the two estimates that meet in the
+middle. The comparison of a surface is made for every row of the other
+direction and the worst row decides. The steps' bounds add up and removal
+stops before their sum exceeds ``tol``, a slightly stricter rule than the
+book's per-step test. Knots of multiplicity ``degree`` and ``degree + 1`` are
+handled as in A5.8 (for ``degree + 1`` the test is that the two coefficients
+on each side of the discontinuity coincide).
 """
 
 from __future__ import annotations
@@ -108,6 +117,98 @@ def _error_bound(
 
 
 @numba.njit(cache=True)
+def _solve_from_both_ends(
+    uk: Any, pw: Any, temp: Any, u: float, first: int, last: int, t: int, order: int
+) -> Any:  # pragma: no cover - compiled
+    """One A5.8 step: the removal equations (P&T eq. 5.28) from both ends into ``temp``.
+
+    Returns ``(i, j, ii, jj)``: where the two sweeps stopped, in ``pw`` and ``temp``.
+    """
+    off = first - 1
+    for c in range(pw.shape[1]):
+        temp[0, c] = pw[off, c]
+        temp[last + 1 - off, c] = pw[last + 1, c]
+    i = first
+    j = last
+    ii = 1
+    jj = last - off
+    while j - i > t:
+        alfi = (u - uk[i]) / (uk[i + order + t] - uk[i])
+        alfj = (u - uk[j - t]) / (uk[j + order] - uk[j - t])
+        for c in range(pw.shape[1]):
+            temp[ii, c] = (pw[i, c] - (1.0 - alfi) * temp[ii - 1, c]) / alfi
+            temp[jj, c] = (pw[j, c] - alfj * temp[jj + 1, c]) / (1.0 - alfj)
+        i += 1
+        ii += 1
+        j -= 1
+        jj -= 1
+    return i, j, ii, jj
+
+
+@numba.njit(cache=True)
+def _step_error(
+    uk: Any,
+    pw: Any,
+    temp: Any,
+    diff: Any,
+    u: float,
+    ends: Any,
+    t: int,
+    order: int,
+    n_coefs: int,
+    dim: int,
+    k: int,
+    n_cols: int,
+) -> float:  # pragma: no cover - compiled
+    """The Cartesian error bound of the step whose sweeps ended at ``ends = (i, j, ii, jj)``:
+    the mismatch of the two estimates that meet in the middle (A5.8), through
+    :func:`_error_bound`."""
+    i, j, ii, jj = ends
+    if j - i < t:
+        for c in range(pw.shape[1]):
+            diff[c] = temp[ii - 1, c] - temp[jj + 1, c]
+    else:
+        alfi = (u - uk[i]) / (uk[i + order + t] - uk[i])
+        for c in range(pw.shape[1]):
+            diff[c] = pw[i, c] - (alfi * temp[ii + t + 1, c] + (1.0 - alfi) * temp[ii - 1, c])
+    return _error_bound(diff, pw, n_coefs, dim, k, n_cols)
+
+
+@numba.njit(cache=True)
+def _store_step(pw: Any, temp: Any, first: int, last: int, t: int) -> None:  # pragma: no cover
+    """Accept the step: copy the new coefficients from ``temp`` into ``pw`` (A5.8)."""
+    off = first - 1
+    i = first
+    j = last
+    while j - i > t:
+        for c in range(pw.shape[1]):
+            pw[i, c] = temp[i - off, c]
+            pw[j, c] = temp[j - off, c]
+        i += 1
+        j -= 1
+
+
+@numba.njit(cache=True)
+def _shift_out(
+    uk: Any, pw: Any, r: int, s: int, p: int, n_knots: int, n_coefs: int, t: int
+) -> None:
+    """Close the gaps after ``t`` removals of ``uk[r]``: shift knots and coefficients (A5.8)."""
+    for kk in range(r + 1, n_knots):
+        uk[kk - t] = uk[kk]
+    j = (2 * r - s - p) // 2  # fout
+    i = j
+    for kk in range(1, t):
+        if kk % 2 == 1:
+            i += 1
+        else:
+            j -= 1
+    for kk in range(i + 1, n_coefs):
+        for c in range(pw.shape[1]):
+            pw[j, c] = pw[kk, c]
+        j += 1
+
+
+@numba.njit(cache=True)
 def remove_curve_knot(
     p: int,
     uk: Any,
@@ -129,84 +230,37 @@ def remove_curve_knot(
     the rows of the other parametric direction side by side, each with ``n_cols =
     dim + k`` homogeneous columns. ``r`` is the index of the last copy of ``u =
     uk[r]``, ``s`` its multiplicity, ``num <= s`` the number of removals tried. Each
-    step solves the removal equations (P&T eq. 5.28) from both ends; unless
-    ``budget`` is infinite (exact removal, no test), removal stops at the first step
-    whose error bound (:func:`_error_bound`) would exceed what is left of ``budget``.
-    The arrays are shifted in place. Returns ``(n_removed, error_used)``: the first
-    ``n_knots - n_removed`` knots and ``n_coefs - n_removed`` rows are the result.
+    step solves the removal equations (P&T eq. 5.28) from both ends
+    (:func:`_solve_from_both_ends`); unless ``budget`` is infinite (exact removal, no
+    test), removal stops at the first step whose error bound (:func:`_step_error`)
+    would exceed what is left of ``budget``. Accepted steps are stored
+    (:func:`_store_step`) and the arrays shifted in place (:func:`_shift_out`).
+    Returns ``(n_removed, error_used)``: the first ``n_knots - n_removed`` knots and
+    ``n_coefs - n_removed`` rows are the result.
     """
     u = uk[r]
-    width = pw.shape[1]
-    n = n_coefs - 1
-    m = n_knots - 1
     order = p + 1
-    fout = (2 * r - s - p) // 2
     last = r - s
     first = r - p
-    temp = np.empty((2 * p + 3 + 2 * num, width))
-    diff = np.empty(width)
+    temp = np.empty((2 * p + 3 + 2 * num, pw.shape[1]))
+    diff = np.empty(pw.shape[1])
     exact = np.isinf(budget)
     used = 0.0
     t = 0
     while t < num:
-        off = first - 1
-        for c in range(width):
-            temp[0, c] = pw[off, c]
-            temp[last + 1 - off, c] = pw[last + 1, c]
-        i = first
-        j = last
-        ii = 1
-        jj = last - off
-        while j - i > t:
-            alfi = (u - uk[i]) / (uk[i + order + t] - uk[i])
-            alfj = (u - uk[j - t]) / (uk[j + order] - uk[j - t])
-            for c in range(width):
-                temp[ii, c] = (pw[i, c] - (1.0 - alfi) * temp[ii - 1, c]) / alfi
-                temp[jj, c] = (pw[j, c] - alfj * temp[jj + 1, c]) / (1.0 - alfj)
-            i += 1
-            ii += 1
-            j -= 1
-            jj -= 1
+        ends = _solve_from_both_ends(uk, pw, temp, u, first, last, t, order)
         if not exact:
-            if j - i < t:
-                for c in range(width):
-                    diff[c] = temp[ii - 1, c] - temp[jj + 1, c]
-            else:
-                alfi = (u - uk[i]) / (uk[i + order + t] - uk[i])
-                for c in range(width):
-                    diff[c] = pw[i, c] - (
-                        alfi * temp[ii + t + 1, c] + (1.0 - alfi) * temp[ii - 1, c]
-                    )
-            err = _error_bound(diff, pw, n_coefs, dim, k, n_cols)
+            err = _step_error(uk, pw, temp, diff, u, ends, t, order, n_coefs, dim, k, n_cols)
             if not used + err <= budget:
                 break
             used += err
-        i = first
-        j = last
-        while j - i > t:
-            for c in range(width):
-                pw[i, c] = temp[i - off, c]
-                pw[j, c] = temp[j - off, c]
-            i += 1
-            j -= 1
+        _store_step(pw, temp, first, last, t)
         first -= 1
         last += 1
         t += 1
     if t == 0:
         return 0, 0.0
-    for kk in range(r + 1, m + 1):
-        uk[kk - t] = uk[kk]
-    j = fout
-    i = j
-    for kk in range(1, t):
-        if kk % 2 == 1:
-            i += 1
-        else:
-            j -= 1
-    for kk in range(i + 1, n + 1):
-        for c in range(width):
-            pw[j, c] = pw[kk, c]
-        j += 1
+    _shift_out(uk, pw, r, s, p, n_knots, n_coefs, t)
     return t, used
 
 
@@ -313,16 +367,7 @@ def remove_knot(
 
     Notes
     -----
-    Each step runs the removal equations (P&T eq. 5.28) from both ends of the
-    affected coefficients and compares the two estimates that meet in the
-    middle. The comparison of a surface is made for every row of the other
-    direction and the worst row decides. The change of the geometry is at
-    most ``(1 + |P|_max) d / (w_min - d)`` per step (see the module notes);
-    the steps' bounds add up and removal stops before their sum exceeds
-    ``tol``, a slightly stricter rule than the book's per-step test.
-    Knots of multiplicity ``degree`` and ``degree + 1`` are handled as in
-    A5.8 (for ``degree + 1`` the test is that the two coefficients on each
-    side of the discontinuity coincide).
+    The steps and their tolerance test are described in the module notes.
 
     Examples
     --------
