@@ -33,9 +33,13 @@ __all__ = ["elevate_degree", "elevate_bezier", "elevation_matrix", "bezier_eleva
 import numba as _numba  # a required dependency (pyproject.toml): no fallback
 
 
-def _jit(fn: Any) -> Any:
-    """``numba.njit(cache=True)``."""
-    return _numba.njit(cache=True, nogil=True)(fn)
+def _jit(fn: Any, *, inline: bool = False) -> Any:
+    """``numba.njit(cache=True)``.
+
+    ``inline``: a step of a larger kernel, inlined into its caller (numba
+    ``inline="always"``), so splitting a kernel into named steps costs no calls.
+    """
+    return _numba.njit(cache=True, nogil=True, inline="always" if inline else "never")(fn)
 
 
 def _check_times(times: Any) -> int:
@@ -245,10 +249,10 @@ def _remove_previous_py(
         last += 1
 
 
-_elevation_alphas = _jit(_elevation_alphas_py)
-_to_bezier = _jit(_to_bezier_py)
-_elevate_segment = _jit(_elevate_segment_py)
-_remove_previous = _jit(_remove_previous_py)
+_elevation_alphas = _jit(_elevation_alphas_py, inline=True)
+_to_bezier = _jit(_to_bezier_py, inline=True)
+_elevate_segment = _jit(_elevate_segment_py, inline=True)
+_remove_previous = _jit(_remove_previous_py, inline=True)
 
 
 def _elevate_clamped_py(
@@ -308,13 +312,16 @@ def _elevate_clamped_py(
                 uh[kind] = ua
                 kind += 1
         for j in range(lbz, rbz + 1):
-            qw[cind] = ebpts[j]
+            for c in range(ncol):
+                qw[cind, c] = ebpts[j, c]
             cind += 1
         if b < m:  # set up the next segment
             for j in range(r):
-                bpts[j] = nextb[j]
+                for c in range(ncol):
+                    bpts[j, c] = nextb[j, c]
             for j in range(max(r, 0), p + 1):
-                bpts[j] = pw[b - p + j]
+                for c in range(ncol):
+                    bpts[j, c] = pw[b - p + j, c]
             a = b
             b += 1
             ua = ub

@@ -116,7 +116,7 @@ def _error_bound(
     return np.sqrt(total)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _solve_from_both_ends(
     uk: Any, pw: Any, temp: Any, u: float, first: int, last: int, t: int, order: int
 ) -> Any:  # pragma: no cover - compiled
@@ -145,7 +145,7 @@ def _solve_from_both_ends(
     return i, j, ii, jj
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _step_error(
     uk: Any,
     pw: Any,
@@ -174,7 +174,7 @@ def _step_error(
     return _error_bound(diff, pw, n_coefs, dim, k, n_cols)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _store_step(pw: Any, temp: Any, first: int, last: int, t: int) -> None:  # pragma: no cover
     """Accept the step: copy the new coefficients from ``temp`` into ``pw`` (A5.8)."""
     off = first - 1
@@ -188,7 +188,7 @@ def _store_step(pw: Any, temp: Any, first: int, last: int, t: int) -> None:  # p
         j -= 1
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _shift_out(
     uk: Any, pw: Any, r: int, s: int, p: int, n_knots: int, n_coefs: int, t: int
 ) -> None:
