@@ -117,21 +117,13 @@ class Curve(Geometry):
         object.__setattr__(self, "degree", p)
         self._store(k, cp, w)
 
-    # -- construction without validation (internal, and pytree unflattening) --
     @classmethod
-    def _make(cls, static: int, knots: Any, cp: Any, w: Any, *, seams: Any = None) -> Curve:
-        obj = object.__new__(cls)
-        object.__setattr__(obj, "degree", static)
-        obj._store(knots, cp, w)
-        if seams is not None:  # known periodicity (e.g. tied variables of traced geometry)
-            object.__setattr__(obj, "_seam", tuple(seams))
-        return obj
+    def _normalize(cls, static: Any, knots: Any) -> tuple[Any, Any]:
+        return static, knots
 
     @classmethod
-    def _new(
-        cls, degs: tuple[int, ...], kns: tuple[Any, ...], cp: Any, w: Any, *, seams: Any = None
-    ) -> Curve:
-        return cls._make(degs[0], kns[0], cp, w, seams=seams)
+    def _pack(cls, degs: tuple[int, ...], kns: tuple[Any, ...]) -> tuple[Any, Any]:
+        return degs[0], kns[0]
 
     @classmethod
     def _from_homogeneous(cls, degree: int, knots: Any, h: Any, dim: int, k: int) -> Curve:
@@ -900,4 +892,4 @@ class Curve(Geometry):
         return Curve._make(self.degree, k, self.control_points, self.weights)
 
 
-register_pytree(Curve, "degree")
+register_pytree(Curve)

@@ -92,6 +92,7 @@ class Geometry:
     __slots__ = ("knots", "control_points", "weights", "_h", "_seam")
 
     _grid_ndim: ClassVar[int] = 1
+    _static_name: ClassVar[str] = "degree"
 
     knots: Any
     control_points: Any
@@ -107,14 +108,32 @@ class Geometry:
         raise NotImplementedError
 
     @classmethod
-    def _new(
-        cls, degs: tuple[int, ...], kns: tuple[Any, ...], cp: Any, w: Any, *, seams: Any = None
-    ) -> Self:
+    def _normalize(cls, static: Any, knots: Any) -> tuple[Any, Any]:
+        """``(degree, knots)`` of a curve / ``(degrees, (U, V))`` of a surface as stored."""
         raise NotImplementedError
 
     @classmethod
-    def _make(cls, static: Any, knots: Any, cp: Any, w: Any, *, seams: Any = None) -> Self:
+    def _pack(cls, degs: tuple[int, ...], kns: tuple[Any, ...]) -> tuple[Any, Any]:
+        """The stored ``(static, knots)`` of per-direction tuples."""
         raise NotImplementedError
+
+    # -- construction without validation (internal, and pytree unflattening) --
+    @classmethod
+    def _make(cls, static: Any, knots: Any, cp: Any, w: Any, *, seams: Any = None) -> Self:
+        obj = object.__new__(cls)
+        static, knots = cls._normalize(static, knots)
+        object.__setattr__(obj, cls._static_name, static)
+        obj._store(knots, cp, w)
+        if seams is not None:  # known periodicity (e.g. tied variables of traced geometry)
+            object.__setattr__(obj, "_seam", tuple(seams))
+        return obj
+
+    @classmethod
+    def _new(
+        cls, degs: tuple[int, ...], kns: tuple[Any, ...], cp: Any, w: Any, *, seams: Any = None
+    ) -> Self:
+        static, knots = cls._pack(degs, kns)
+        return cls._make(static, knots, cp, w, seams=seams)
 
     def _static_repr(self) -> str:
         raise NotImplementedError
@@ -564,8 +583,8 @@ class Geometry:
 
 
 # -- JAX pytree plumbing (shared by Curve and Surface) --
-def register_pytree(cls: type[Geometry], static: str) -> None:
-    """Register ``cls`` as a JAX pytree: ``static`` (``degree`` / ``degrees``) and the
+def register_pytree(cls: type[Geometry]) -> None:
+    """Register ``cls`` as a JAX pytree: its ``degree`` / ``degrees`` and the
     periodic seams in the aux data; ``knots``, ``control_points``, ``weights`` leaves.
 
     Traced leaves carry the periodicity of the geometry they were flattened from.
@@ -578,7 +597,7 @@ def register_pytree(cls: type[Geometry], static: str) -> None:
             (keys("control_points"), g.control_points),
             (keys("weights"), g.weights),
         )
-        return children, (getattr(g, static), aux_seams(g, g._degs, g._kns))
+        return children, (getattr(g, cls._static_name), aux_seams(g, g._degs, g._kns))
 
     def unflatten(aux: Any, children: Any) -> Geometry:
         knots, cp, w = children

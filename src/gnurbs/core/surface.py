@@ -64,6 +64,7 @@ class Surface(Geometry):
 
     __slots__ = ("degrees",)
     _grid_ndim = 2
+    _static_name = "degrees"
 
     degrees: tuple[int, int]
     knots: tuple[Any, Any]
@@ -95,21 +96,12 @@ class Surface(Geometry):
         self._store((ku, kv), cp, w)
 
     @classmethod
-    def _make(
-        cls, static: tuple[int, int], knots: Any, cp: Any, w: Any, *, seams: Any = None
-    ) -> Surface:
-        obj = object.__new__(cls)
-        object.__setattr__(obj, "degrees", (int(static[0]), int(static[1])))
-        obj._store(tuple(knots), cp, w)
-        if seams is not None:  # known periodicity (e.g. tied variables of traced geometry)
-            object.__setattr__(obj, "_seam", tuple(seams))
-        return obj
+    def _normalize(cls, static: Any, knots: Any) -> tuple[Any, Any]:
+        return (int(static[0]), int(static[1])), tuple(knots)
 
     @classmethod
-    def _new(
-        cls, degs: tuple[int, ...], kns: tuple[Any, ...], cp: Any, w: Any, *, seams: Any = None
-    ) -> Surface:
-        return cls._make((degs[0], degs[1]), kns, cp, w, seams=seams)
+    def _pack(cls, degs: tuple[int, ...], kns: tuple[Any, ...]) -> tuple[Any, Any]:
+        return (degs[0], degs[1]), tuple(kns)
 
     @classmethod
     def _from_homogeneous(
@@ -875,4 +867,4 @@ class Surface(Geometry):
         return out
 
 
-register_pytree(Surface, "degrees")
+register_pytree(Surface)
