@@ -216,4 +216,6 @@ def test_knot_gap_floor_is_a_fraction_of_the_domain_or_the_starting_gap():
     # unclamped cubic: domain (knots[3], knots[-4]) = (3, 6), length 3; 0.1 * 3 = 0.3
     k = [0, 1, 2, 3, 3.2, 4, 6, 7, 8, 9]
     gaps = [1, 1, 1, 0.2, 0.8, 2, 1, 1, 1]
-    assert knot_gap_floor(k, 3, 0.1).tolist() == pytest.approx([min(0.3, g) for g in gaps], abs=1e-15)
+    assert knot_gap_floor(k, 3, 0.1).tolist() == pytest.approx(
+        [min(0.3, g) for g in gaps], abs=1e-15
+    )
