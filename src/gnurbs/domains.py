@@ -122,6 +122,11 @@ def lift_surface(
         B-spline or NURBS base surface, control grid ``(n_u, n_v)``.
     heights : array_like, shape (n_u, n_v)
     height_weights : array_like, shape (n_u, n_v), optional
+
+    Returns
+    -------
+    Surface
+        The lifted surface (one more coordinate).
     """
     if base.is_gnurbs:
         raise OperationError("lift_surface needs a B-spline or NURBS base surface, not a GNURBS")

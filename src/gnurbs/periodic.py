@@ -154,6 +154,11 @@ def periodic_surface(
     continuity : (int or None, int or None)
         Seam continuity of the periodic directions (default ``degree - 1``).
 
+    Returns
+    -------
+    Surface
+        Periodic in the directions asked for (``is_periodic``).
+
     >>> import numpy as np
     >>> s = periodic_surface((3, 3), np.random.default_rng(0).normal(size=(6, 6, 3)),
     ...                      periodic=(True, True))

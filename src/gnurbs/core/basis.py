@@ -41,6 +41,19 @@ def check_parameters(
 ) -> NDArray[np.float64]:
     """Return ``u`` as a float64 array after checking it is finite and inside ``dom``.
 
+    Parameters
+    ----------
+    u : array_like, shape (m,)
+    dom : (float, float)
+        The closed domain.
+    name : str
+        The argument's name in messages (keyword-only).
+
+    Returns
+    -------
+    ndarray, shape (m,)
+        ``u`` as float64.
+
     Raises
     ------
     ParameterError
@@ -69,6 +82,20 @@ def basis_kernel(knots: Any, degree: int, u: Any, span: Any, xp: Any) -> Any:
 
     Returns an array of shape ``u.shape + (degree + 1,)`` holding
     ``N[span - p + j, p](u)`` for ``j = 0..p``.
+
+    Parameters
+    ----------
+    knots : array_like, shape (n_ctrl + degree + 1,)
+    degree : int
+    u : array, shape (m,)
+    span : array of int, shape (m,)
+    xp : module
+        ``numpy`` or ``jax.numpy``.
+
+    Returns
+    -------
+    array, shape (m, degree + 1)
+        ``N[span - p + j, p](u)`` for ``j = 0..p``.
     """
     p = degree
     left: list[Any] = [None] + [u - knots[span + 1 - j] for j in range(1, p + 1)]
@@ -94,6 +121,21 @@ def basis_derivatives_kernel(
     Returns shape ``(n_derivs + 1,) + u.shape + (degree + 1,)``; entry
     ``[k, ..., j]`` is the ``k``-th derivative of ``N[span - p + j, p]``.
     Derivatives above the degree are zero.
+
+    Parameters
+    ----------
+    knots : array_like, shape (n_ctrl + degree + 1,)
+    degree : int
+    u : array, shape (m,)
+    span : array of int, shape (m,)
+    n_derivs : int
+    xp : module
+        ``numpy`` or ``jax.numpy``.
+
+    Returns
+    -------
+    array, shape (n_derivs + 1, m, degree + 1)
+        ``[k]`` the ``k``-th derivatives (Piegl & Tiller A2.3).
     """
     p = degree
     zero = xp.zeros_like(u)
@@ -185,6 +227,13 @@ def basis_derivatives(
         ``ders[k, i, j]`` is the ``k``-th derivative of ``N[span[i] - degree + j]`` at ``u[i]``.
     span : ndarray of int, shape (m,)
 
+    Parameters
+    ----------
+    knots : array_like, shape (n_ctrl + degree + 1,)
+    degree : int
+    u : array_like, shape (m,)
+    n_derivs : int
+
     >>> d, _ = basis_derivatives([0, 0, 1, 1], 1, [0.25], 1)
     >>> d[:, 0].tolist()
     [[0.75, 0.25], [-1.0, 1.0]]
@@ -238,6 +287,12 @@ def bernstein(degree: int, t: ArrayLike) -> NDArray[np.float64]:
     -------
     ndarray, shape (m, degree + 1)
         ``B[i, j] = binom(p, j) t_i^j (1 - t_i)^(p - j)``.
+
+    Parameters
+    ----------
+    degree : int
+    t : array_like, shape (m,)
+        Parameters in ``[0, 1]``.
 
     >>> bernstein(2, [0.5]).tolist()
     [[0.25, 0.5, 0.25]]

@@ -24,7 +24,20 @@ __all__ = ["n_weight_columns", "to_homogeneous", "from_homogeneous", "rational_d
 
 
 def n_weight_columns(weights: Any, dim: int, param_ndim: int) -> int:
-    """Number of weight columns ``k`` (0, 1 or ``dim``) for weights of a geometry."""
+    """Number of weight columns ``k`` (0, 1 or ``dim``) for weights of a geometry.
+
+    Parameters
+    ----------
+    weights : array or None
+    dim : int
+    param_ndim : int
+        1 (curve) or 2 (surface).
+
+    Returns
+    -------
+    int
+        0 (B-spline), 1 (NURBS) or ``dim`` (GNURBS).
+    """
     if weights is None:
         return 0
     return 1 if weights.ndim == param_ndim else dim
@@ -35,6 +48,19 @@ def to_homogeneous(control_points: Any, weights: Any, xp: Any = np) -> Any:
 
     ``weights`` is None, of shape ``control_points.shape[:-1]`` (NURBS) or of
     the same shape as ``control_points`` (GNURBS).
+
+    Parameters
+    ----------
+    control_points : array, shape grid + (dim,)
+    weights : array or None
+        Shape ``grid`` (NURBS) or ``grid + (dim,)`` (GNURBS).
+    xp : module
+        ``numpy`` or ``jax.numpy``.
+
+    Returns
+    -------
+    array, shape grid + (dim + k,)
+        ``[w P, w]``; the control points themselves for a B-spline.
     """
     if weights is None:
         return control_points
@@ -47,6 +73,20 @@ def from_homogeneous(h: Any, dim: int, k: int, xp: Any = np) -> tuple[Any, Any]:
 
     ``weights`` comes back with shape ``h.shape[:-1]`` for ``k = 1`` and
     ``h.shape[:-1] + (dim,)`` for ``k = dim``.
+
+    Parameters
+    ----------
+    h : array, shape grid + (dim + k,)
+    dim : int
+    k : int
+        Weight columns: 0, 1 or ``dim``.
+    xp : module
+        ``numpy`` or ``jax.numpy``.
+
+    Returns
+    -------
+    control_points : array, shape grid + (dim,)
+    weights : array or None
     """
     if k == 0:
         return h, None
@@ -66,6 +106,11 @@ def rational_derivatives(ders: Any, dim: int, k: int, xp: Any = np) -> Any:
     ----------
     ders : array, shape (n_derivs + 1, ..., dim + k)
         Derivatives of the homogeneous curve.
+
+    Returns
+    -------
+    array, shape (n_derivs + 1, m, dim)
+        Cartesian derivatives (Piegl & Tiller A4.2).
     """
     if k == 0:
         return ders
@@ -89,6 +134,11 @@ def rational_surface_derivatives(ders: Any, dim: int, k: int, xp: Any = np) -> A
     ----------
     ders : array, shape (d + 1, d + 1, ..., dim + k)
         ``ders[a, b]`` is the homogeneous derivative ``d^(a+b)/du^a dv^b``.
+
+    Returns
+    -------
+    array, shape (n + 1, n + 1, m, dim)
+        Cartesian derivatives (Piegl & Tiller A4.4).
     """
     if k == 0:
         return ders

@@ -52,6 +52,17 @@ def _frozen(a: NDArray[np.float64]) -> NDArray[np.float64]:
 def validate_degree(degree: Any, *, name: str = "degree") -> int:
     """Return ``degree`` as an int, or raise :class:`DegreeError`.
 
+    Parameters
+    ----------
+    degree : int
+        ``>= 0`` (NumPy integers accepted, bools refused).
+    name : str
+        The argument's name in messages.
+
+    Returns
+    -------
+    int
+
     >>> validate_degree(3)
     3
     """
@@ -77,6 +88,11 @@ def validate_knots(
         Number of coefficients; when given the length is checked.
     name : str
         Argument name used in error messages.
+
+    Returns
+    -------
+    ndarray, shape (n_ctrl + degree + 1,)
+        Read-only float64 copy.
 
     Raises
     ------
@@ -143,6 +159,16 @@ def validate_knots(
 def domain(knots: ArrayLike, degree: int) -> tuple[float, float]:
     """Parameter domain ``(knots[p], knots[n_ctrl])`` of a knot vector.
 
+    Parameters
+    ----------
+    knots : array_like, shape (n_ctrl + degree + 1,)
+    degree : int
+
+    Returns
+    -------
+    (float, float)
+        ``(knots[degree], knots[n_ctrl])``.
+
     >>> domain([0, 0, 0, 2, 3, 3, 3], 2)
     (0.0, 3.0)
     """
@@ -178,6 +204,15 @@ def find_span(knots: Any, degree: int, u: Any, *, xp: Any = np) -> Any:
 def unique_knots(knots: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
     """Distinct knot values and their multiplicities.
 
+    Parameters
+    ----------
+    knots : array_like, shape (m,)
+
+    Returns
+    -------
+    values : ndarray, shape (k,)
+    counts : ndarray of int, shape (k,)
+
     >>> v, m = unique_knots([0, 0, 0, .5, 1, 1, 1])
     >>> v.tolist(), m.tolist()
     ([0.0, 0.5, 1.0], [3, 1, 3])
@@ -189,6 +224,15 @@ def unique_knots(knots: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.int6
 def multiplicity(knots: ArrayLike, u: float) -> int:
     """Number of knots exactly equal to ``u``.
 
+    Parameters
+    ----------
+    knots : array_like, shape (m,)
+    u : float
+
+    Returns
+    -------
+    int
+
     >>> multiplicity([0, 0, 0, .5, .5, 1, 1, 1], .5)
     2
     """
@@ -197,6 +241,15 @@ def multiplicity(knots: ArrayLike, u: float) -> int:
 
 def breakpoints(knots: ArrayLike, degree: int) -> NDArray[np.float64]:
     """Distinct knot values inside the domain, ends included.
+
+    Parameters
+    ----------
+    knots : array_like, shape (n_ctrl + degree + 1,)
+    degree : int
+
+    Returns
+    -------
+    ndarray, shape (k,)
 
     >>> breakpoints([0, 0, 0, .5, .5, 1, 1, 1], 2).tolist()
     [0.0, 0.5, 1.0]
@@ -210,6 +263,15 @@ def breakpoints(knots: ArrayLike, degree: int) -> NDArray[np.float64]:
 def is_clamped(knots: ArrayLike, degree: int) -> bool:
     """True when both end knots have multiplicity ``degree + 1``.
 
+    Parameters
+    ----------
+    knots : array_like, shape (n_ctrl + degree + 1,)
+    degree : int
+
+    Returns
+    -------
+    bool
+
     >>> is_clamped([0, 0, 1, 1], 1), is_clamped([0, 1, 2, 3], 1)
     (True, False)
     """
@@ -222,6 +284,17 @@ def clamped(
     interior: ArrayLike, degree: int, domain: tuple[float, float] = (0.0, 1.0)
 ) -> NDArray[np.float64]:
     """Clamped knot vector with the given interior knots.
+
+    Parameters
+    ----------
+    interior : array_like, shape (r,)
+        Non-decreasing interior knots (repeats allowed).
+    degree : int
+    domain : (float, float)
+
+    Returns
+    -------
+    ndarray, shape (r + 2 degree + 2,)
 
     >>> clamped([0.5], 2).tolist()
     [0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0]
@@ -429,6 +502,18 @@ def cyclic_structure(
     the geometry is periodic also needs its last ``n_ctrl - L`` control rows to
     repeat the first (:attr:`gnurbs.Curve.is_periodic`).
 
+    Parameters
+    ----------
+    knots : array_like, shape (n_ctrl + degree + 1,)
+    degree : int
+    rtol : float
+        Relative tolerance of the period test (keyword-only).
+
+    Returns
+    -------
+    (int, float) or None
+        ``(L, T)``: knots per period and the period.
+
     >>> cyclic_structure([-3, -2, -1, 0, 1, 2, 2.5, 4, 5, 6, 7, 8, 9, 9.5], 3)
     (7, 7.0)
     >>> cyclic_structure([0, 0, 0, 1, 1, 1], 2) is None
@@ -463,6 +548,17 @@ def is_periodic(knots: ArrayLike, degree: int, *, rtol: float = 1e-12) -> bool:
 
     The knots are a window of a periodic sequence ``knots[i + L] - knots[i] = T``
     (:func:`cyclic_structure`), with any seam multiplicity ``1 .. degree``.
+
+    Parameters
+    ----------
+    knots : array_like, shape (n_ctrl + degree + 1,)
+    degree : int
+    rtol : float
+        Relative tolerance (keyword-only).
+
+    Returns
+    -------
+    bool
 
     >>> is_periodic(periodic_knots(5, 3), 3), is_periodic(periodic_knots(5, 3, continuity=0), 3)
     (True, True)
@@ -515,6 +611,16 @@ def wrap_parameters(u: ArrayLike, domain: tuple[Any, Any], *, name: str = "u", x
 def uniform_parameters(m: int, domain: tuple[float, float] = (0.0, 1.0)) -> NDArray[np.float64]:
     """``m`` equally spaced parameters over ``domain``, ends included.
 
+    Parameters
+    ----------
+    m : int
+        Number of parameters, ``>= 1``.
+    domain : (float, float)
+
+    Returns
+    -------
+    ndarray, shape (m,)
+
     >>> uniform_parameters(3).tolist()
     [0.0, 0.5, 1.0]
     """
@@ -548,6 +654,10 @@ def chord_length_parameters(points: ArrayLike) -> NDArray[np.float64]:
     ----------
     points : array_like, shape (m, dim)
 
+    Returns
+    -------
+    ndarray, shape (m,)
+
     >>> chord_length_parameters([[0, 0], [1, 0], [3, 0]]).tolist()
     [0.0, 0.3333333333333333, 1.0]
     """
@@ -557,6 +667,14 @@ def chord_length_parameters(points: ArrayLike) -> NDArray[np.float64]:
 
 def centripetal_parameters(points: ArrayLike) -> NDArray[np.float64]:
     """Centripetal parameters in [0, 1] (Piegl & Tiller eq. 9.6, exponent 1/2).
+
+    Parameters
+    ----------
+    points : array_like, shape (m, dim)
+
+    Returns
+    -------
+    ndarray, shape (m,)
 
     >>> centripetal_parameters([[0, 0], [1, 0], [5, 0]]).tolist()
     [0.0, 0.3333333333333333, 1.0]
@@ -605,6 +723,11 @@ def greville(knots: ArrayLike, degree: int) -> NDArray[np.float64]:
     -------
     ndarray, shape (n_ctrl,)
 
+    Parameters
+    ----------
+    knots : array_like, shape (n_ctrl + degree + 1,)
+    degree : int
+
     >>> greville([0, 0, 0, .5, 1, 1, 1], 2).tolist()
     [0.0, 0.25, 0.75, 1.0]
     """
@@ -625,6 +748,17 @@ def reparameterize(
 
     The spline with the new knots and the same coefficients traces the same
     geometry with ``u_new = a' + (u - a) * (b' - a') / (b - a)``.
+
+    Parameters
+    ----------
+    knots : array_like, shape (n_ctrl + degree + 1,)
+    degree : int
+    new_domain : (float, float)
+        ``a < b``.
+
+    Returns
+    -------
+    ndarray, shape (n_ctrl + degree + 1,)
 
     >>> reparameterize([0, 0, 1, 2, 2], 1, (0, 1)).tolist()
     [0.0, 0.0, 0.5, 1.0, 1.0]
