@@ -1,6 +1,6 @@
 """GNURBS Lab responsiveness in Chromium: drag-step latency and time to interactive.
 
-Run: ``.venv/bin/python benchmarks/bench_lab.py [--steps 300] [--json]``
+Run: ``.venv/bin/python benchmarks/bench_lab.py [--steps 300] [--json] [--sculpt]``
 
 Needs ``.[test]`` (starlette, uvicorn, playwright) and Debian's ``/usr/bin/chromium``.
 
@@ -15,6 +15,14 @@ Needs ``.[test]`` (starlette, uvicorn, playwright) and Debian's ``/usr/bin/chrom
    95th percentile under 30 ms.
 3. The same step on the server alone, in this process (``Document.apply`` + ``scene`` +
    the reply's JSON encoding), wall and CPU time, the reference for the page's figure.
+4. ``--sculpt`` (issue 11): live sculpting of the 6 x 6 periodic torus (Fig. 9) and the
+   10 x 13 bottle (Fig. 10) in the page. After the background compilation is reported done
+   (its wall time is recorded), a surface point is dragged by pointer events dispatched in
+   the page: *first-iterate latency* is the time from a pointermove to the page receiving
+   the first streamed frame of the job that target started (POST, ``gnurbs.sculpt.live``
+   restart from the current iterate, first accepted step, scene, WebSocket); the
+   *streaming rate* counts, for the last target (a long move), the iterates per second the
+   frames report and the frames per second the page receives. Goals: < 100 ms, >= 20 Hz.
 """
 
 from __future__ import annotations
@@ -63,6 +71,112 @@ def gnurbs20() -> gnurbs.Curve:
     cp = np.stack([x, np.sin(x) + 0.2 * rng.standard_normal(20)], axis=1)
     w = rng.uniform(0.5, 2.0, (20, 2))
     return gnurbs.Curve(2, gnurbs.knots.clamped_uniform(20, 2), cp, w)
+
+
+SCULPT_JS = """async ([x, y, n, pauseMs]) => {
+  const lab = window.gnurbsLab;
+  const el = document.querySelector('#view3d canvas');
+  const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+  const until = async (f, ms) => {
+    const t = performance.now();
+    for (;;) {
+      const v = f();
+      if (v) return v;
+      if (performance.now() - t > ms) return null;
+      await sleep(2);
+    }
+  };
+  el.dispatchEvent(new PointerEvent('pointerdown', {bubbles: true, clientX: x, clientY: y}));
+  const lat = [];
+  for (let i = 1; i <= n; i++) {
+    const t0 = performance.now();
+    window.dispatchEvent(new PointerEvent('pointermove',
+      {clientX: x + 12 * Math.sin(i / 3), clientY: y - 10 * Math.cos(i / 4)}));
+    const f = await until(() => {
+      const l = lab.lastSculpt();
+      return l && l.sent >= t0 && lab.frames().find((f) => f.job === l.job && f.at >= t0);
+    }, 10000);
+    lat.push(f ? f.at - t0 : null);
+    await sleep(pauseMs);
+  }
+  window.dispatchEvent(new PointerEvent('pointermove', {clientX: x + 60, clientY: y - 45}));
+  window.dispatchEvent(new PointerEvent('pointerup', {clientX: x + 60, clientY: y - 45}));
+  await lab.sculptIdle();
+  const job = lab.lastSculpt().job;
+  const fr = lab.frames().filter((f) => f.job === job);
+  return {lat, frames: fr.map((f) => [f.iteration, f.at])};
+}"""
+
+
+def _visible(page) -> tuple[float, float]:
+    """A screen point whose pick round-trips (the front-most surface point there)."""
+    s = page.evaluate("window.gnurbsLab.scene()")
+    for fu in (0.5, 0.4, 0.6, 0.3, 0.7):
+        for fv in (0.5, 0.3, 0.7, 0.2, 0.8):
+            u = s["u"][0] + fu * (s["u"][-1] - s["u"][0])
+            v = s["v"][0] + fv * (s["v"][-1] - s["v"][0])
+            p = page.evaluate("([u, v]) => window.gnurbsLab.surfacePointScreen(u, v)", [u, v])
+            q = page.evaluate("([x, y]) => window.gnurbsLab.surfacePick(x, y)", [p["x"], p["y"]])
+            if q is not None and abs(q[0] - u) < 1e-3 and abs(q[1] - v) < 1e-3:
+                return p["x"], p["y"]
+    raise AssertionError("no visible surface point")
+
+
+def sculpt_case(browser, tmp: Path, name: str, targets: int) -> dict[str, float]:
+    from gnurbs.lab.examples import example
+
+    file = tmp / f"{name}.json"
+    gnurbs.io.save(example(name), file)
+    t0 = time.perf_counter()
+    lab = start_lab(tmp, str(file))
+    page = browser.new_page(viewport={"width": 1300, "height": 1000})
+    page.goto(lab.url)
+    page.evaluate("window.gnurbsLab.ready")
+    page.wait_for_function(
+        "document.querySelector('#warmup').dataset.state === 'ready'", timeout=1_200_000
+    )
+    warm = time.perf_counter() - t0
+    x, y = _visible(page)
+    page.evaluate(SCULPT_JS, [x, y, 3, 300])  # the first jobs of a drag (compiled already)
+    res = page.evaluate(SCULPT_JS, [x, y, targets, 250])
+    cpu = _cpu_seconds(lab.proc.pid)
+    page.close()
+    lab.stop()
+    lat = [t for t in res["lat"] if t is not None]
+    fr = res["frames"]
+    span = (fr[-1][1] - fr[0][1]) / 1e3 if len(fr) > 1 else float("nan")
+    return {
+        "warmup_wall_s": warm,
+        "server_cpu_s": cpu,
+        "targets": targets,
+        "missed": len(res["lat"]) - len(lat),
+        "first_iterate_median_ms": statistics.median(lat) if lat else float("nan"),
+        "first_iterate_p95_ms": pct(lat, 95) if lat else float("nan"),
+        "iterates_per_s": (fr[-1][0] - fr[0][0]) / span if len(fr) > 1 else float("nan"),
+        "frames_per_s": (len(fr) - 1) / span if len(fr) > 1 else float("nan"),
+        "last_job_iterations": fr[-1][0] if fr else 0,
+    }
+
+
+def sculpt_main(targets: int, as_json: bool) -> int:
+    tmp = Path(tempfile.mkdtemp(prefix="bench-lab-sculpt-"))
+    out = {}
+    with chromium() as browser:
+        for name in ("fig9_torus", "fig10_bottle"):
+            out[name] = sculpt_case(browser, tmp, name, targets)
+    if as_json:
+        print(json.dumps(out, indent=2))
+        return 0
+    print("GNURBS Lab live sculpting (Chromium headless, SwiftShader WebGL)")
+    for name, r in out.items():
+        print(
+            f"  {name}: compiled in the background in {r['warmup_wall_s']:.1f} s wall; "
+            f"first iterate after a pointermove median {r['first_iterate_median_ms']:.0f} ms, "
+            f"p95 {r['first_iterate_p95_ms']:.0f} ms ({r['missed']} of {r['targets']} missed); "
+            f"stream {r['iterates_per_s']:.0f} iterates/s, {r['frames_per_s']:.0f} frames/s "
+            f"(goals < 100 ms, >= 20 Hz)"
+        )
+    return 0
 
 
 def pct(xs: list[float], q: float) -> float:
@@ -122,7 +236,11 @@ def main() -> int:
     ap.add_argument("--steps", type=int, default=300)
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--webgl", action="store_true", help="launch with SwiftShader WebGL")
+    ap.add_argument("--sculpt", action="store_true", help="only the live-sculpting figures")
+    ap.add_argument("--targets", type=int, default=20, help="drag targets per sculpt case")
     args = ap.parse_args()
+    if args.sculpt:
+        return sculpt_main(args.targets, args.json)
     tmp = Path(tempfile.mkdtemp(prefix="bench-lab-"))
     file = tmp / "gnurbs20.json"
     gnurbs.io.save(gnurbs20(), file)

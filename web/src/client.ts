@@ -8,6 +8,8 @@ export class Client {
   private waiting = new Map<number, (r: Reply) => void>();
   private opened: Promise<void> | null = null;
   onChanged: (version: number) => void = () => {};
+  /** Messages the server pushes besides replies and changes: sculpting frames, warm-up. */
+  onPush: (message: { type: string; [key: string]: unknown }) => void = () => {};
 
   constructor(private readonly token: string) {}
 
@@ -25,6 +27,7 @@ export class Client {
     ws.onmessage = (ev) => {
       const msg = JSON.parse(String(ev.data));
       if (msg.type === "changed") this.onChanged(msg.version);
+      else if (msg.type === "frame" || msg.type === "warmup") this.onPush(msg);
       else if (msg.type === "reply" && typeof msg.id === "number") {
         const done = this.waiting.get(msg.id);
         this.waiting.delete(msg.id);

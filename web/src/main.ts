@@ -9,7 +9,8 @@ import {
   type Constraint, type Viewport,
 } from "./viewport";
 import { View3D } from "./view3d";
-import { Sculptor } from "./sculpt";
+import { SculptTools } from "./surface";
+import { parseSamples, renderSamples } from "./samples";
 
 const $ = <T extends HTMLElement = HTMLElement>(id: string): T => document.getElementById(id) as T;
 const token = (document.querySelector('meta[name="gnurbs-token"]') as HTMLMetaElement | null)?.content
@@ -29,8 +30,8 @@ const state = {
   pending: [] as Vec[],
   deboorT: 0.5,
   view3d: null as View3D | null,
-  colour: "gaussian" as "gaussian" | "mean",
   tableKey: "",
+  netKey: "",
 };
 
 const main = $("main-view") as unknown as SVGSVGElement;
@@ -45,7 +46,7 @@ function status(text: string, error = false): void {
 }
 
 function view(): object {
-  return state.overlays.deboor ? { deboor: state.deboorT } : {};
+  return { ...(state.overlays.deboor ? { deboor: state.deboorT } : {}), colour: tools.colour };
 }
 
 function curve(): CurveScene | null {
@@ -128,7 +129,10 @@ function refitViews(s: CurveScene): void {
 function drawCurve(s: CurveScene): void {
   const v = state.viewport!;
   setAttr(main, "viewBox", `0 0 ${v.width} ${v.height}`);
-  setHTML(main, renderMain(s, v, { overlays: state.overlays, selected: state.selected, pending: state.pending }));
+  setHTML(
+    main,
+    renderMain(s, v, { overlays: state.overlays, selected: state.selected, pending: state.pending }) + renderSamples(s, v),
+  );
   drawPanels(s);
 }
 
@@ -169,9 +173,11 @@ async function ensure3d(): Promise<View3D> {
     state.view3d = new View3D($("view3d"));
     state.view3d.onSelect = (i) => { state.selected = i; };
     state.view3d.onDrag = (i, p, drag) => drags.push({ op: "move_point", args: { index: i, point: p, drag } });
-    state.view3d.onSurfacePick = (u, v) => { $("pick-info").textContent = `picked (u, v) = (${fmt(u)}, ${fmt(v)})`; };
-    state.view3d.onSurfaceDrag = (u, v, target, drag, last) =>
-      sculptor.push({ op: "move_point", u, v, target, drag, free: surfaceFree(), max_iterations: 500 }, last);
+    state.view3d.onSurfacePick = (u, v) => void tools.pick(u, v);
+    state.view3d.onSurfaceDrag = (u, v, target, drag) => tools.drag(u, v, target, drag);
+    state.view3d.onSurfaceCtrl = (flat, add) => tools.ctrlClicked(flat, add);
+    state.view3d.onBox = (x0, y0, x1, y1, add) => tools.box(x0, y0, x1, y1, add);
+    state.view3d.selectMode = ($("select-mode") as HTMLInputElement).checked;
   }
   return state.view3d;
 }
@@ -189,16 +195,19 @@ function setScene(s: Scene, version: number, refit: boolean, reply?: Reply): voi
   $("view2d-wrap").hidden = three;
   $("view3d").hidden = !three;
   $("surface-tools").hidden = s.type !== "surface";
+  $("curve-sculpt-tools").hidden = s.type !== "curve";
+  const netKey = s.type === "surface" ? `${s.control_points.length}x${s.control_points[0].length}` : `${s.n_ctrl}`;
+  if (netKey !== state.netKey) {
+    state.netKey = netKey;
+    tools.resetSelection();
+  }
   if (s.type === "surface") {
-    void ensure3d().then((v) => { v.resize(); v.showSurface(s, refit || first, state.colour); });
+    void ensure3d().then((v) => { v.resize(); tools.show(s, refit || first); });
     $("info").textContent = `${s.kind} surface, degrees ${s.degrees.join(" x ")}, ` +
       `${s.control_points.length} x ${s.control_points[0].length} control points`;
-    const [lo, hi] = state.colour === "mean" ? s.mean_range : s.gaussian_range;
-    $("legend-lo").textContent = fmt(lo);
-    $("legend-hi").textContent = fmt(hi);
-    $("legend-name").textContent = state.colour === "mean" ? "H" : "K";
     return;
   }
+  drawSampleInfo(s);
   if (state.selected !== null && state.selected >= s.n_ctrl) state.selected = null;
   if (first || $("view2d-wrap").hidden !== wasHidden) measure();
   if (three) void ensure3d().then((v) => { v.resize(); v.showCurve(s, state.overlays, state.selected, refit || first); });
@@ -311,6 +320,25 @@ main.addEventListener("pointerdown", (ev) => {
     if (state.pending.length >= 2) void request("new_curve", { points: state.pending, degree });
     else drawCurve(s);
     return;
+  }
+  if (($("curve-sculpt") as HTMLInputElement).checked && !target.classList.contains("ctrl")) {
+    const k = nearestSample(s, v, sx, sy);
+    if (k !== null) {
+      const u = s.u[k];
+      const drag = `c${++dragSeq}`;
+      void tools.pick(u, null);
+      const move = (e: PointerEvent): void => {
+        const [mx, my] = local(e, main);
+        tools.drag(u, null, toWorld(v, mx, my), drag);
+      };
+      const up = (): void => {
+        window.removeEventListener("pointermove", move);
+        window.removeEventListener("pointerup", up);
+      };
+      window.addEventListener("pointermove", move);
+      window.addEventListener("pointerup", up);
+      return;
+    }
   }
   if (target.classList.contains("ctrl")) {
     const i = Number((target as SVGElement).dataset.i);
@@ -528,36 +556,58 @@ on("export-json", async () => {
   download("gnurbs-lab.json", new Blob([await r.text()], { type: "application/json" }));
 });
 
-// --------------------------------------------------------------------------- surface mode
+// --------------------------------------------------------------------------- sculpting
 
-const sculptor = new Sculptor(client);
-sculptor.onState = (j) => {
-  ($("stop-job") as HTMLButtonElement).disabled = j.done;
-  const e = j.energy === undefined || j.energy === null ? "" : `, energy ${fmt(j.energy)}`;
-  const c = j.violation === undefined || j.violation === null ? "" : `, violation ${j.violation.toExponential(2)}`;
-  $("job-status").textContent = `job ${j.id}: ${j.iterations ?? 0} iterations${e}${c}` +
-    (j.done ? (j.stopped ? " (stopped)" : " (done)") : " ...");
+const tools = new SculptTools(
+  client,
+  () => state.view3d,
+  () => state.scene,
+  () => void request("scene"),
+  status,
+  (op, args) => void request(op, args),
+);
+tools.onFrameScene = (s) => {
+  state.scene = s;
+  if (s.type === "curve" && s.dim === 2 && state.viewport) drawCurve(s);
 };
-sculptor.onError = (m) => status(m, true);
 
-function surfaceFree(): string[] {
-  const f = ($("surface-free") as HTMLSelectElement).value;
-  return ["control_points", ...(f.includes("w") ? ["weights"] : []), ...(f.includes("k") ? ["knots"] : [])];
+/** The sample nearest to the CSS point (sx, sy) of the 2-D view, within 10 px (or null). */
+function nearestSample(s: CurveScene, v: Viewport, sx: number, sy: number): number | null {
+  let best: number | null = null;
+  let dist = 100;
+  s.points.forEach((p, k) => {
+    const [x, y] = toScreen(v, p);
+    const d = (x - sx) ** 2 + (y - sy) ** 2;
+    if (d < dist) {
+      dist = d;
+      best = k;
+    }
+  });
+  return best;
 }
 
-$("surface-colour").addEventListener("change", () => {
-  state.colour = ($("surface-colour") as HTMLSelectElement).value as "gaussian" | "mean";
-  if (state.scene) setScene(state.scene, state.version, false);
-});
-on("fair-surface", () =>
-  sculptor.push({
-    op: "minimize",
-    terms: [{ energy: "curvature_variation", coefficient: 1.0 }],
-    free: surfaceFree(),
-    max_iterations: 200,
-  }),
+function drawSampleInfo(s: CurveScene): void {
+  const r = s.samples;
+  $("samples-info").textContent = r
+    ? `${r.points.length} samples: distance to the curve max ${r.max.toExponential(3)}, rms ${r.rms.toExponential(3)}`
+    : "";
+}
+
+on("fair-curve", () =>
+  tools.send({ op: "minimize", terms: [{ energy: "curvature_variation", coefficient: 1.0 }], free: tools.free(), max_iterations: 200 }),
 );
-on("stop-job", () => void sculptor.stop());
+on("fit-samples", () => {
+  const samples = parseSamples(($("samples-text") as HTMLTextAreaElement).value);
+  if (typeof samples === "string") {
+    status(samples, true);
+    return;
+  }
+  tools.send({ op: "fit", samples, degree: num("fit-degree"), n_ctrl: num("fit-n") });
+});
+$("samples-file").addEventListener("change", async () => {
+  const file = ($("samples-file") as HTMLInputElement).files?.[0];
+  if (file) ($("samples-text") as HTMLTextAreaElement).value = await file.text();
+});
 
 function surfacePointScreen(u: number, v: number): { x: number; y: number } {
   if (!state.scene || state.scene.type !== "surface" || !state.view3d) throw new Error("no surface is open");
@@ -567,8 +617,13 @@ function surfacePointScreen(u: number, v: number): { x: number; y: number } {
 // --------------------------------------------------------------------------- boot
 
 client.onChanged = (version) => {
-  // someone else (a script, another tab) changed the document: show it; own edits come with their reply
-  if (version !== state.version && !drags.inFlight && inFlight === 0) void request("scene");
+  // someone else (a script, another tab) changed the document: show it; own edits come with
+  // their reply, sculpting jobs with their frames (the document is fetched when they end)
+  if (version !== state.version && !drags.inFlight && inFlight === 0 && !tools.sculptor.busy) void request("scene");
+};
+client.onPush = (msg) => {
+  if (msg.type === "frame") tools.frame(msg, state.version);
+  else if (msg.type === "warmup") tools.warmup(msg as never);
 };
 window.addEventListener("resize", () => {
   measure();
@@ -592,6 +647,14 @@ async function boot(): Promise<void> {
     sel.appendChild(o);
   }
   $("file").textContent = info.file ?? "(no file: export the JSON to keep it)";
+  const ex = $("sculpt-example") as HTMLSelectElement;
+  for (const [name, title] of Object.entries((info.sculpt_examples ?? {}) as Record<string, string>)) {
+    const o = document.createElement("option");
+    o.value = name;
+    o.textContent = `${name}: ${title}`;
+    ex.appendChild(o);
+  }
+  if (info.warmup) tools.warmup(info.warmup);
   const reply = await request("scene", {}, true);
   if (!reply.ok) throw new Error(reply.error);
   const s = state.scene;
@@ -617,7 +680,10 @@ declare global {
       surfacePointScreen: (u: number, v: number) => { x: number; y: number };
       surfacePick: (x: number, y: number) => [number, number] | null;
       sculptIdle: () => Promise<void>;
-      lastSculpt: () => { request: object; job: string } | null;
+      lastSculpt: () => { request: object; job: string; sent: number } | null;
+      frames: () => { job: string; iteration: number; at: number }[];
+      seamGap: (axis: 0 | 1) => { position: number; normal: number };
+      netPointScreen: (i: number, j: number) => { x: number; y: number };
       idle: () => Promise<void>;
       version: () => number;
       scene: () => Scene | null;
@@ -631,8 +697,18 @@ window.gnurbsLab = {
   controlPointScreen,
   surfacePointScreen,
   surfacePick: (x: number, y: number) => state.view3d?.surfacePick(x, y) ?? null,
-  sculptIdle: () => sculptor.idle(),
-  lastSculpt: () => sculptor.last,
+  sculptIdle: () => tools.sculptor.idle(),
+  lastSculpt: () => tools.sculptor.last,
+  frames: () => tools.frames.slice(),
+  netPointScreen: (i: number, j: number) => {
+    const s = state.scene;
+    if (!s || s.type !== "surface" || !state.view3d) throw new Error("no surface is open");
+    return state.view3d.screenOf(s.control_points[i][j]);
+  },
+  seamGap: (axis: 0 | 1) => {
+    if (!state.view3d) throw new Error("no 3-D view");
+    return state.view3d.seamGap(axis);
+  },
   idle,
   version: () => state.version,
   scene: () => state.scene,

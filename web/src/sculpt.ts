@@ -1,6 +1,7 @@
-// Sculpting from the page: POST /api/sculpt jobs, polled until done; while a surface point is
-// dragged only the newest target waits (a running job is stopped when a newer target comes,
-// its last iterate becomes the document), and the last target of a drag always runs to the end.
+// Sculpting from the page: POST /api/sculpt jobs, followed until done. While a point is
+// dragged every pointer move posts its target (one POST in flight, the newest target waits):
+// the server's live session restarts from its current iterate and streams frames over the
+// WebSocket; other operations stop the running job first (on the server).
 import type { Client } from "./client";
 
 export interface JobState {
@@ -11,6 +12,8 @@ export interface JobState {
   iterations?: number;
   energy?: number | null;
   violation?: number | null;
+  gradient_norm?: number | null;
+  paused?: boolean;
 }
 
 export interface SculptRequest {
@@ -21,47 +24,55 @@ export interface SculptRequest {
 export class Sculptor {
   private running: string | null = null;
   private pending: SculptRequest | null = null;
-  private pendingFinal = false;
-  private loop: Promise<void> | null = null;
+  private posting: Promise<void> | null = null;
+  private polling: Promise<void> | null = null;
   /** The last request sent and its job id (browser tests read them). */
-  last: { request: SculptRequest; job: string } | null = null;
+  last: { request: SculptRequest; job: string; sent: number } | null = null;
   onState: (s: JobState) => void = () => {};
   onError: (message: string) => void = () => {};
+  /** Called once nothing runs or waits any more (the page then shows the document). */
+  onIdle: () => void = () => {};
 
-  constructor(private readonly client: Client, private readonly pollMs = 40) {}
+  constructor(private readonly client: Client, private readonly pollMs = 60) {}
 
   get busy(): boolean {
-    return this.loop !== null;
+    return this.posting !== null || this.polling !== null || this.pending !== null;
   }
 
   get job(): string | null {
     return this.running;
   }
 
-  /** Queue ``request``: it replaces a waiting one; a running non-final job is stopped. */
-  push(request: SculptRequest, final = true): void {
+  /** Send ``request``: it replaces one still waiting for the POST in flight. */
+  push(request: SculptRequest): void {
     this.pending = request;
-    this.pendingFinal = final;
-    if (this.running && !this.runningFinal) void this.stop();
-    if (!this.loop) this.loop = this.drain().finally(() => { this.loop = null; });
+    if (!this.posting) this.posting = this.post().finally(() => { this.posting = null; this.settle(); });
   }
-
-  private runningFinal = false;
 
   async stop(): Promise<void> {
     if (this.running) await this.client.http("POST", `/api/jobs/${this.running}/stop`);
   }
 
-  /** Resolves when nothing runs or waits. */
-  async idle(): Promise<void> {
-    while (this.loop) await this.loop;
+  async hold(resume: boolean): Promise<void> {
+    if (!this.running) return;
+    const r = await this.client.http("POST", `/api/jobs/${this.running}/${resume ? "resume" : "pause"}`);
+    if (r.ok) this.onState((await r.json()) as JobState);
   }
 
-  private async drain(): Promise<void> {
+  /** Resolves when nothing runs or waits. */
+  async idle(): Promise<void> {
+    while (this.posting || this.polling) await (this.posting ?? this.polling);
+  }
+
+  private settle(): void {
+    if (!this.busy) this.onIdle();
+  }
+
+  private async post(): Promise<void> {
     while (this.pending) {
       const request = this.pending;
-      this.runningFinal = this.pendingFinal;
       this.pending = null;
+      const sent = performance.now();
       const r = await this.client.http("POST", "/api/sculpt", JSON.stringify(request));
       const body = await r.json();
       if (!r.ok) {
@@ -69,17 +80,27 @@ export class Sculptor {
         continue;
       }
       this.running = body.job as string;
-      this.last = { request, job: this.running };
-      for (;;) {
-        const s = (await (await this.client.http("GET", `/api/jobs/${this.running}`)).json()) as JobState;
-        this.onState(s);
-        if (s.done) {
-          if (s.error) this.onError(s.error);
-          break;
+      this.last = { request, job: this.running, sent };
+      if (!this.polling) this.polling = this.poll().finally(() => { this.polling = null; this.settle(); });
+    }
+  }
+
+  private async poll(): Promise<void> {
+    for (;;) {
+      const id = this.running;
+      if (id === null) return;
+      const s = (await (await this.client.http("GET", `/api/jobs/${id}`)).json()) as JobState;
+      if (id === this.running) this.onState(s);
+      if (s.done) {
+        if (s.error) this.onError(s.error);
+        if (id === this.running && !this.posting && !this.pending) {
+          this.running = null;
+          return;
         }
-        await new Promise((res) => setTimeout(res, this.pollMs));
+        if (id === this.running) await (this.posting ?? Promise.resolve());
+        continue;
       }
-      this.running = null;
+      await new Promise((res) => setTimeout(res, this.pollMs));
     }
   }
 }

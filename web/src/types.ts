@@ -30,6 +30,8 @@ export interface CurveScene extends CurvePart {
   deboor: { t: number; levels: Vec[][]; point: Vec } | null;
   /** Where a periodic curve closes (u = domain start) and its continuity C^r there. */
   seam: { u: number; point: Vec; continuity: number } | null;
+  /** Sample points of a reverse-engineering fit and their distances to the curve. */
+  samples?: { points: Vec[]; distances: number[]; max: number; rms: number } | null;
 }
 
 export interface SurfaceScene {
@@ -48,6 +50,9 @@ export interface SurfaceScene {
   mean: (number | null)[][];
   gaussian_range: [number, number];
   mean_range: [number, number];
+  normals?: Vec[][];
+  colour?: { name: string; label: string; values: (number | null)[][]; range: [number, number] };
+  knot_lines?: Vec[][];
 }
 
 export type Scene = CurveScene | SurfaceScene;

@@ -5,6 +5,15 @@ import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import type { CurveScene, Overlays, SurfaceScene, Vec } from "./types";
 
+export interface SurfaceOptions {
+  net: boolean;
+  knots: boolean;
+  selected: Set<string>;
+  fixed: Set<string>;
+}
+
+export const defaultSurfaceOptions: SurfaceOptions = { net: true, knots: false, selected: new Set(), fixed: new Set() };
+
 export class View3D {
   readonly renderer: THREE.WebGLRenderer;
   readonly camera: THREE.PerspectiveCamera;
@@ -75,6 +84,17 @@ export class View3D {
     this.host.addEventListener("pointerdown", (ev) => {
       ray.setFromCamera(ndc(ev), this.camera);
       const hit = ray.intersectObjects(this.ctrl, false)[0];
+      if (this.surfaceMesh && this.selectMode) {
+        ev.stopPropagation();
+        ev.preventDefault();
+        if (hit) this.onSurfaceCtrl(this.ctrl.indexOf(hit.object as THREE.Mesh), ev.shiftKey);
+        else this.boxSelect(ev);
+        return;
+      }
+      if (this.surfaceMesh) {  // outside select mode the net's points do not catch the pointer
+        if (!ev.shiftKey) this.surfacePointerDown(ev, ray, ndc);
+        return;
+      }
       if (!hit) {
         if (this.surfaceMesh && !ev.shiftKey) this.surfacePointerDown(ev, ray, ndc);
         return;
@@ -101,6 +121,36 @@ export class View3D {
       window.addEventListener("pointermove", move);
       window.addEventListener("pointerup", up);
     }, { capture: true });
+  }
+
+  /** Selecting control points: click one (shift: add), or drag a box on the background. */
+  selectMode = false;
+  /** Called with the flat index of a clicked control point of a surface (row-major). */
+  onSurfaceCtrl: (flat: number, add: boolean) => void = () => {};
+  /** Called with a CSS-pixel box (client coordinates) dragged in select mode. */
+  onBox: (x0: number, y0: number, x1: number, y1: number, add: boolean) => void = () => {};
+
+  private boxSelect(ev: PointerEvent): void {
+    const box = document.createElement("div");
+    box.className = "select-box";
+    document.body.appendChild(box);
+    const x0 = ev.clientX;
+    const y0 = ev.clientY;
+    const place = (e: PointerEvent): void => {
+      box.style.left = `${Math.min(x0, e.clientX) + window.scrollX}px`;
+      box.style.top = `${Math.min(y0, e.clientY) + window.scrollY}px`;
+      box.style.width = `${Math.abs(e.clientX - x0)}px`;
+      box.style.height = `${Math.abs(e.clientY - y0)}px`;
+    };
+    place(ev);
+    const up = (e: PointerEvent): void => {
+      window.removeEventListener("pointermove", place);
+      window.removeEventListener("pointerup", up);
+      box.remove();
+      this.onBox(Math.min(x0, e.clientX), Math.min(y0, e.clientY), Math.max(x0, e.clientX), Math.max(y0, e.clientY), ev.shiftKey);
+    };
+    window.addEventListener("pointermove", place);
+    window.addEventListener("pointerup", up);
   }
 
   /** A drag on the surface: the hit's (u, v) (interpolated from the mesh's parameters). */
@@ -194,20 +244,23 @@ export class View3D {
     this.render();
   }
 
-  showSurface(s: SurfaceScene, refit: boolean, colour: "gaussian" | "mean" = "gaussian"): void {
+  showSurface(s: SurfaceScene, refit: boolean, opts: SurfaceOptions = defaultSurfaceOptions): void {
     this.clear();
     this.ctrl = [];
     const rows = s.grid;
     const pos: number[] = [];
+    const nor: number[] = [];
     const uv: number[] = [];
     const col: number[] = [];
     const idx: number[] = [];
     const n = rows[0].length;
-    const values = colour === "mean" ? s.mean : s.gaussian;
-    const [lo, hi] = colour === "mean" ? s.mean_range : s.gaussian_range;
+    const values = s.colour ? s.colour.values : s.gaussian;
+    const [lo, hi] = s.colour ? s.colour.range : s.gaussian_range;
     rows.forEach((row, i) =>
       row.forEach((p, j) => {
         pos.push(p[0], p[1], p[2]);
+        const q = s.normals ? s.normals[i][j] : [0, 0, 0];
+        nor.push(q[0], q[1], q[2]);
         uv.push(s.u[i], s.v[j]);
         col.push(...colourOf(values[i][j], lo, hi));
       }),
@@ -222,7 +275,10 @@ export class View3D {
     g.setAttribute("uv", new THREE.Float32BufferAttribute(uv, 2));
     g.setAttribute("color", new THREE.Float32BufferAttribute(col, 3));
     g.setIndex(idx);
-    g.computeVertexNormals();
+    // the server's exact unit normals: a closed (periodic) direction's seam rows are equal,
+    // so the shading has no seam (computeVertexNormals would see two open edges there)
+    if (s.normals) g.setAttribute("normal", new THREE.Float32BufferAttribute(nor, 3));
+    else g.computeVertexNormals();
     const mesh = new THREE.Mesh(
       g,
       new THREE.MeshStandardMaterial({ vertexColors: true, side: THREE.DoubleSide, roughness: 0.8 }),
@@ -230,10 +286,52 @@ export class View3D {
     this.group.add(mesh);
     this.surfaceMesh = mesh;
     this.surfaceScene = s;
-    for (const row of s.control_points) this.line(row, 0x7f7f7f);
-    for (let j = 0; j < s.control_points[0].length; j++) this.line(s.control_points.map((r) => r[j]), 0x7f7f7f);
+    if (opts.knots) for (const line of s.knot_lines ?? []) this.line(line, 0x222222);
+    if (opts.net) {
+      for (const row of s.control_points) this.line(row, 0x7f7f7f);
+      for (let j = 0; j < s.control_points[0].length; j++) this.line(s.control_points.map((r) => r[j]), 0x7f7f7f);
+      const flat = s.control_points.flat();
+      const box = new THREE.Box3().setFromPoints(flat.map((p) => new THREE.Vector3(p[0], p[1], p[2])));
+      const size = Math.max(1e-3, 0.008 * box.getSize(new THREE.Vector3()).length());
+      const nv = s.control_points[0].length;
+      flat.forEach((p, k) => {
+        const key = `${Math.floor(k / nv)},${k % nv}`;
+        const colour = opts.fixed.has(key) ? 0xd62728 : opts.selected.has(key) ? 0xffb000 : 0x333333;
+        const mesh = new THREE.Mesh(
+          new THREE.SphereGeometry(opts.selected.has(key) ? size * 1.5 : size, 10, 6),
+          new THREE.MeshBasicMaterial({ color: colour }),
+        );
+        mesh.position.set(p[0], p[1], p[2]);
+        this.group.add(mesh);
+        this.ctrl.push(mesh);
+      });
+    }
     this.fit(s.control_points.flat(), refit);
     this.render();
+  }
+
+  /** Largest difference of position and of normal between the drawn mesh's first and last
+   * rows (``axis`` 0) or columns (1): 0 on a periodic direction's seam (browser tests). */
+  seamGap(axis: 0 | 1): { position: number; normal: number } {
+    const s = this.surfaceScene;
+    if (!s || !this.surfaceMesh) throw new Error("no surface is shown");
+    const g = this.surfaceMesh.geometry;
+    const P = g.getAttribute("position");
+    const N = g.getAttribute("normal");
+    const nu = s.grid.length;
+    const nv = s.grid[0].length;
+    let dp = 0;
+    let dn = 0;
+    const m = axis === 0 ? nv : nu;
+    for (let t = 0; t < m; t++) {
+      const a = axis === 0 ? t : t * nv;
+      const b = axis === 0 ? (nu - 1) * nv + t : t * nv + nv - 1;
+      for (let k = 0; k < 3; k++) {
+        dp = Math.max(dp, Math.abs(P.getComponent(a, k) - P.getComponent(b, k)));
+        dn = Math.max(dn, Math.abs(N.getComponent(a, k) - N.getComponent(b, k)));
+      }
+    }
+    return { position: dp, normal: dn };
   }
 
   /** The (u, v) of the surface under the CSS-pixel point (x, y), or null. */

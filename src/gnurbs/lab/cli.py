@@ -139,7 +139,7 @@ def run(args: argparse.Namespace) -> int:
     token = secrets.token_urlsafe(24)
     from .server import allowed_hosts
 
-    app = create_app(doc, token=token, hosts=allowed_hosts(args.host, port))
+    app = create_app(doc, token=token, hosts=allowed_hosts(args.host, port), warmup=True)
     config = uvicorn.Config(
         app,
         log_config=None,

@@ -18,11 +18,20 @@ Surfaces (surface mode, issue 11):
 * ``weighted_surface``: the weighted dome of the area examples, Fig. 11
   (:func:`gnurbs.paper.examples.weighted_surface`);
 * ``torus`` and ``sphere``: the exact rational torus (radii 2 and 0.7) and unit sphere of
-  :mod:`gnurbs.shapes`.
+  :mod:`gnurbs.shapes`;
+* ``fig9_torus``: the periodic bicubic 6 x 6 torus fit of Xie & Qin Fig. 9
+  (:func:`gnurbs.paper.torus.torus_surface`);
+* ``fig10_bottle``: the 10 x 13 bottle of Fig. 10 (:func:`gnurbs.paper.bottle.bottle_surface`);
+* ``gnurbs_patch``: a GNURBS surface (Taheri et al.: a weight per control point *and*
+  coordinate) on the Fig. 8 net: ``w^z = 2.5`` on the four middle points, ``w^x = 0.5`` on
+  one point, 1 elsewhere.
+
+The ``gnurbs sculpt`` examples (:mod:`gnurbs.paper.catalog`) run from the page as sculpting
+jobs (``POST /api/sculpt {"op": "example", "name": ...}``); :func:`sculpt_examples` lists them.
 
 >>> sorted(EXAMPLES)
-['fig1_arch', 'fig4_gnurbs', 'fig5_lift', 'fig8_patch', 'quarter_circle', 'sphere', 'torus', \
-'weighted_surface']
+['fig10_bottle', 'fig1_arch', 'fig4_gnurbs', 'fig5_lift', 'fig8_patch', 'fig9_torus', \
+'gnurbs_patch', 'quarter_circle', 'sphere', 'torus', 'weighted_surface']
 >>> example("fig4_gnurbs").to_nurbs().degree
 4
 """
@@ -38,7 +47,7 @@ from ..core.curve import Curve
 from ..core.surface import Surface
 from ..domains import lift, quarter_circle
 
-__all__ = ["EXAMPLES", "example", "DEFAULT_EXAMPLE"]
+__all__ = ["EXAMPLES", "example", "DEFAULT_EXAMPLE", "sculpt_examples"]
 
 
 def _fig1_arch() -> Curve:
@@ -86,6 +95,28 @@ def _sphere() -> Surface:
     return sphere((0.0, 0.0, 0.0), 1.0)
 
 
+def _fig9_torus() -> Surface:
+    from ..paper.torus import torus_surface
+
+    return torus_surface()
+
+
+def _fig10_bottle() -> Surface:
+    from ..paper.bottle import bottle_surface
+
+    return bottle_surface()
+
+
+def _gnurbs_patch() -> Surface:
+    from ..paper.examples import bump_surface
+
+    s = bump_surface()
+    w = np.ones((*s.n_ctrl, 3))
+    w[2:4, 2:4, 2] = 2.5
+    w[1, 4, 0] = 0.5
+    return Surface(s.degrees, s.knots, s.control_points, w)
+
+
 EXAMPLES: dict[str, tuple[str, Callable[[], Curve | Surface]]] = {
     "fig1_arch": ("Fig. 1(b) arch: GNURBS leaving its hull", _fig1_arch),
     "fig4_gnurbs": ("Fig. 4 quadratic 2-D GNURBS", _fig4_gnurbs),
@@ -95,6 +126,9 @@ EXAMPLES: dict[str, tuple[str, Callable[[], Curve | Surface]]] = {
     "weighted_surface": ("Xie-Qin Fig. 11 weighted dome (surface)", _weighted_surface),
     "torus": ("exact rational torus (surface)", _torus),
     "sphere": ("exact rational sphere (surface)", _sphere),
+    "fig9_torus": ("Xie-Qin Fig. 9 periodic torus fit, 6 x 6 (surface)", _fig9_torus),
+    "fig10_bottle": ("Xie-Qin Fig. 10 bottle, 10 x 13 (surface)", _fig10_bottle),
+    "gnurbs_patch": ("GNURBS surface: per-coordinate weights (surface)", _gnurbs_patch),
 }
 DEFAULT_EXAMPLE = "fig4_gnurbs"
 
@@ -104,3 +138,11 @@ def example(name: str) -> Curve | Surface:
     if name not in EXAMPLES:
         raise ParameterError(f"example must be one of {sorted(EXAMPLES)}: got {name!r}")
     return EXAMPLES[name][1]()
+
+
+def sculpt_examples() -> dict[str, str]:
+    """``{name: the first line of its docstring}`` of every ``gnurbs sculpt`` example
+    (:func:`gnurbs.paper.catalog.examples`), in the catalog's order."""
+    from ..paper.catalog import examples
+
+    return {n: (f.__doc__ or n).strip().splitlines()[0] for n, f in examples().items()}

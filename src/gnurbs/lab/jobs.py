@@ -81,10 +81,12 @@ class Jobs:
         fn: Callable[[Callable[..., None], threading.Event], Any],
         *,
         on_done: Callable[[Any], None] | None = None,
+        job_id: str | None = None,
     ) -> Job:
-        """Run ``fn(progress, stop)`` in a daemon thread; returns its :class:`Job`."""
+        """Run ``fn(progress, stop)`` in a daemon thread; returns its :class:`Job` (its id
+        ``job_id`` when given, from :meth:`new_id`)."""
         with self._lock:
-            job = Job(id=str(next(self._ids)), kind=kind)
+            job = Job(id=job_id or str(next(self._ids)), kind=kind)
             self._jobs[job.id] = job
 
         def run() -> None:
@@ -99,6 +101,11 @@ class Jobs:
 
         threading.Thread(target=run, name=f"gnurbs-lab-job-{job.id}", daemon=True).start()
         return job
+
+    def new_id(self) -> str:
+        """A fresh job id (for a function that must know its job's id before it starts)."""
+        with self._lock:
+            return str(next(self._ids))
 
     def get(self, job_id: str) -> Job:
         with self._lock:

@@ -284,6 +284,15 @@ def _set_knots(c: Curve, a: dict[str, Any]) -> Edit:
     return Edit(_rebuild(c, knots=a["knots"]))
 
 
+def _set_surface_knots(s: Surface, a: dict[str, Any]) -> Edit:
+    """The knot vector of one direction replaced (the net kept): the surface's own checks."""
+    d = a["direction"]
+    knots = [np.asarray(k, dtype=np.float64) for k in s.knots]
+    knots[d] = np.asarray(a["knots"], dtype=np.float64)
+    out = Surface(s.degrees, tuple(knots), s.control_points, s.weights)
+    return Edit(out, note=f"{'uv'[d]} knots set")
+
+
 def _set_degree(c: Curve, a: dict[str, Any]) -> Edit:
     kn = _knots.clamped_uniform(c.n_ctrl, a["degree"])
     return Edit(_rebuild(c, knots=kn, degree=a["degree"]), note="knots reset to clamped uniform")
@@ -352,6 +361,12 @@ for _op in (
     ),
     Operation("set_knots", {"knots": Spec("floats")}, _set_knots),
     Operation("set_degree", {"degree": Spec("int", low=1, high=MAX_DEGREE)}, _set_degree),
+    Operation(
+        "set_surface_knots",
+        {"direction": Spec("int", low=0, high=1), "knots": Spec("floats")},
+        _set_surface_knots,
+        ("surface",),
+    ),
     Operation(
         "load_example",
         {"name": Spec("str", choices=tuple(EXAMPLES))},

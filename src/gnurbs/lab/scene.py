@@ -22,6 +22,7 @@ triangle). The page computes none of it.
 
 from __future__ import annotations
 
+import functools
 import math
 from typing import Any
 
@@ -34,19 +35,35 @@ from ..core.surface import Surface
 from ..properties import span_bounding_boxes, weight_support
 from .protocol import ProtocolError
 
-__all__ = ["scene", "curve_scene", "surface_scene", "parse_view", "N_SAMPLES", "N_BASIS"]
+__all__ = [
+    "scene",
+    "curve_scene",
+    "surface_scene",
+    "parse_view",
+    "pick",
+    "curvature_variation_density",
+    "COLOURS",
+    "N_SAMPLES",
+    "N_BASIS",
+]
 
 N_SAMPLES = 256
 N_BASIS = 128
+N_GRID = 41
+COLOURS = ("gaussian", "mean", "cv", "weight", "weight_x", "weight_y", "weight_z")
 
 
 def parse_view(view: Any) -> dict[str, Any]:
-    """Display options of a scene request: ``deboor`` (a parameter or null), ``samples``."""
+    """Display options of a scene request: ``deboor`` (a parameter or null), ``samples``,
+    ``colour`` (one of :data:`COLOURS`: what colours a surface)."""
     if not isinstance(view, dict):
         raise ProtocolError(f"view must be a JSON object: got {view!r:.60}")
-    unknown = sorted(set(view) - {"deboor", "samples"})
+    unknown = sorted(set(view) - {"deboor", "samples", "colour"})
     if unknown:
-        raise ProtocolError(f"unknown view option(s) {unknown}: expected deboor, samples")
+        raise ProtocolError(f"unknown view option(s) {unknown}: expected deboor, samples, colour")
+    colour = view.get("colour", "gaussian")
+    if colour not in COLOURS:
+        raise ProtocolError(f"view.colour must be one of {list(COLOURS)}: got {colour!r:.60}")
     t = view.get("deboor")
     if t is not None and (
         not isinstance(t, int | float) or isinstance(t, bool) or not math.isfinite(t)
@@ -55,7 +72,7 @@ def parse_view(view: Any) -> dict[str, Any]:
     n = view.get("samples", N_SAMPLES)
     if not isinstance(n, int) or isinstance(n, bool) or not 16 <= n <= 4000:
         raise ProtocolError(f"view.samples must be an integer in [16, 4000]: got {n!r:.60}")
-    return {"deboor": None if t is None else float(t), "samples": n}
+    return {"deboor": None if t is None else float(t), "samples": n, "colour": colour}
 
 
 def _list(a: Any) -> Any:
@@ -182,30 +199,177 @@ def _finite(a: np.ndarray) -> list[Any]:
     return [[float(x) if math.isfinite(x) else None for x in row] for row in a]
 
 
+def _rng(x: np.ndarray) -> list[float]:
+    """2nd-98th percentiles of the finite values (a sphere's poles give huge curvatures)."""
+    f = x[np.isfinite(x)]
+    return [float(t) for t in np.percentile(f, [2, 98])] if f.size else [0.0, 0.0]
+
+
+def _inside(s: Surface, uu: np.ndarray, vv: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The parameters moved 1e-6 of the domain inside its open edges (a degenerate edge, the
+    sphere's poles, has no normal on it); periodic directions are left as they are."""
+    (a, b), (c, d) = s.domain
+    pu, pv = s.is_periodic
+    if not pu:
+        uu = np.clip(uu, a + 1e-6 * (b - a), b - 1e-6 * (b - a))
+    if not pv:
+        vv = np.clip(vv, c + 1e-6 * (d - c), d - 1e-6 * (d - c))
+    return uu, vv
+
+
+def _differential(
+    s: Surface, uu: np.ndarray, vv: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Points, unit normals (0 where degenerate), ``K`` and ``H`` (nan where degenerate) at
+    paired parameters, from one evaluation of the partials up to order 2 (host kernels):
+    ``K = (L'N' - M'^2) / W^4``, ``H = (E N' - 2 F M' + G L') / (2 W^3)`` with ``L', M', N'``
+    about the unnormalized normal ``n = S_u x S_v``, ``W = |n|`` (do Carmo 3.3). Where the
+    normal is degenerate (a sphere's poles) it is taken 1e-6 inside the open edge
+    (:func:`_inside`). Shapes ``(m, 3)``, ``(m, 3)``, ``(m, 1)``, ``(m, 1)``."""
+    d = np.asarray(s.derivatives(uu, vv, 2), dtype=np.float64)
+    points = d[0, 0]
+    su, sv = d[1, 0], d[0, 1]
+    n = np.cross(su, sv)
+    scale = np.sum(su * su, axis=-1) + np.sum(sv * sv, axis=-1)
+    bad = np.sum(n * n, axis=-1) <= 1e-24 * scale * scale
+    if bad.any():
+        iu, iv = _inside(s, uu[bad], vv[bad])
+        e = np.asarray(s.derivatives(iu, iv, 1), dtype=np.float64)
+        nb = np.cross(e[1, 0], e[0, 1])
+        with np.errstate(all="ignore"):
+            nb = nb / np.linalg.norm(nb, axis=-1, keepdims=True)
+    else:
+        nb = None
+
+    def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        return np.sum(a * b, axis=-1)
+
+    e, f, g = dot(su, su), dot(su, sv), dot(sv, sv)
+    ll, mm, nn, w2 = dot(d[2, 0], n), dot(d[1, 1], n), dot(d[0, 2], n), dot(n, n)
+    with np.errstate(all="ignore"):
+        k = (ll * nn - mm * mm) / (w2 * w2)
+        h = (e * nn - 2 * f * mm + g * ll) / (2 * w2 * np.sqrt(w2))
+        unit = np.nan_to_num(n / np.sqrt(w2)[:, None])
+    if nb is not None:
+        unit[bad] = np.nan_to_num(nb)
+    return points, unit, k[:, None], h[:, None]
+
+
+def curvature_variation_density(s: Surface, uu: np.ndarray, vv: np.ndarray) -> np.ndarray:
+    """The curvature-variation density ``sum_ij (d k_i / d u_j)^2`` at paired parameters
+    (Xie & Qin Sec. 3.3, the integrand of :data:`gnurbs.energy.curvature_variation`, parameter
+    measure): ``2 |grad H|^2 + |grad (H^2 - K)|^2 / (2 (H^2 - K))``, the second term dropped
+    at umbilics (``H^2 - K <= 1e-8 (H^2 + |K|)``)."""
+    d = np.asarray(s.derivatives(uu, vv, 3))
+    return np.asarray(_cv_kernel()(d))
+
+
+@functools.cache
+def _cv_kernel() -> Any:
+    import jax
+
+    from ..energy.surfaces import gaussian_curvature_of, mean_curvature_of
+
+    def hk(x: Any) -> Any:
+        return mean_curvature_of(x), gaussian_curvature_of(x)
+
+    @jax.jit
+    def density(d: Any) -> Any:
+        base = d[:3, :3]
+        (h, k), (hu, ku) = jax.jvp(hk, (base,), (d[1:4, :3],))
+        _, (hv, kv) = jax.jvp(hk, (base,), (d[:3, 1:4],))
+        disc = h * h - k
+        umbilic = disc <= 1e-8 * (h * h + abs(k))
+        du, dv = 2 * h * hu - ku, 2 * h * hv - kv
+        safe = jax.numpy.where(umbilic, 1.0, disc)
+        return 2 * (hu**2 + hv**2) + 0.5 * jax.numpy.where(umbilic, 0.0, (du**2 + dv**2) / safe)
+
+    return density
+
+
+def _weight_grid(s: Surface, uu: np.ndarray, vv: np.ndarray, column: int | None) -> np.ndarray:
+    """The denominator ``W(u, v) = sum N_i M_j w_ij`` (of weight column ``column`` for a
+    GNURBS; their mean when None) on the grid ``uu x vv``; ones for a B-spline."""
+    if s.weights is None:
+        return np.ones((len(uu), len(vv)))
+    w = np.asarray(s.weights, dtype=np.float64)
+    if w.ndim == 3:
+        w = w.mean(axis=-1) if column is None else w[..., column]
+    return np.asarray(Surface(s.degrees, s.knots, w[..., None]).evaluate_grid(uu, vv))[..., 0]
+
+
+def _colour(
+    s: Surface, name: str, uu: np.ndarray, vv: np.ndarray, k: np.ndarray, h: np.ndarray
+) -> dict[str, Any]:
+    gnurbs = s.n_weight_columns > 1
+    if name == "gaussian":
+        values, label = k, "K"
+    elif name == "mean":
+        values, label = h, "H"
+    elif name == "cv":
+        gu, gv = (x.ravel() for x in np.meshgrid(uu, vv, indexing="ij"))
+        with np.errstate(all="ignore"):
+            values = curvature_variation_density(s, *_inside(s, gu, gv)).reshape(len(uu), len(vv))
+        label = "CV density"
+    else:
+        column = None if name == "weight" else "xyz".index(name[-1])
+        if column is not None and not gnurbs:
+            column = None
+        values = _weight_grid(s, uu, vv, column)
+        label = "W" if column is None else f"W^{'xyz'[column]}"
+        if gnurbs and column is None:
+            label = "mean W^c"
+    return {"name": name, "label": label, "values": _finite(values), "range": _rng(values)}
+
+
+def _knot_lines(s: Surface, uu: np.ndarray, vv: np.ndarray) -> list[list[list[float]]]:
+    """The images of the distinct interior knots: curves ``S(u_k, v)`` and ``S(u, v_k)``."""
+    lines = []
+    for axis, knots in enumerate(s.knots):
+        breaks, _ = unique_knots(knots)
+        lo, hi = s.domain[axis]
+        for t in breaks[(breaks > lo) & (breaks < hi)]:
+            grid = s.evaluate_grid([t], vv) if axis == 0 else s.evaluate_grid(uu, [t])
+            lines.append(_draw(np.asarray(grid).reshape(-1, 3)))
+    return lines
+
+
 def surface_scene(s: Surface, *, view: dict[str, Any] | None = None) -> dict[str, Any]:
     """The scene of a surface: a 41 x 41 grid of points at the parameters ``u`` x ``v``
-    (uniform over the domain), its Gaussian and mean curvature (``None`` where not finite),
-    their ranges for the colour legend (2nd to 98th percentile: a degenerate normal, at a
-    sphere's poles, gives huge values there), and the net.
+    (uniform over the domain) with unit normals, its Gaussian and mean curvature (``None``
+    where not finite), their ranges for the colour legend (2nd to 98th percentile: a
+    degenerate normal, at a sphere's poles, gives huge values there), the values of the
+    view's ``colour`` (curvature, curvature-variation density, denominator weight, per
+    coordinate for a GNURBS) with their range, the knot lines and the net.
+
+    On a periodic direction the last row of the grid *is* the first (points, normals and
+    values copied), so the drawn mesh closes without a gap or a shading seam.
 
     >>> from .examples import example
     >>> sc = surface_scene(example("sphere"))
     >>> round(sc["gaussian_range"][0], 9), round(sc["gaussian_range"][1], 9)
     (1.0, 1.0)
     """
-    parse_view(view or {})
+    view = parse_view(view or {})
     (a, b), (c, d) = s.domain
-    uu, vv = np.linspace(a, b, 41), np.linspace(c, d, 41)
-    grid = np.asarray(s.evaluate_grid(uu, vv))
+    uu, vv = np.linspace(a, b, N_GRID), np.linspace(c, d, N_GRID)
     gu, gv = (x.ravel() for x in np.meshgrid(uu, vv, indexing="ij"))
-    with np.errstate(all="ignore"):
-        k = np.asarray(s.gaussian_curvature(gu, gv), dtype=np.float64).reshape(41, 41)
-        h = np.asarray(s.mean_curvature(gu, gv), dtype=np.float64).reshape(41, 41)
-
-    def rng(x: np.ndarray) -> list[float]:  # 2nd-98th percentiles: poles give huge values
-        f = x[np.isfinite(x)]
-        return [float(t) for t in np.percentile(f, [2, 98])] if f.size else [0.0, 0.0]
-
+    grid, normals, k, h = (
+        x.reshape(N_GRID, N_GRID, -1).squeeze(-1)
+        if x.shape[-1] == 1
+        else x.reshape(N_GRID, N_GRID, 3)
+        for x in _differential(s, gu, gv)
+    )
+    colour = _colour(s, view["colour"], uu, vv, k, h)
+    values = np.array(colour["values"], dtype=np.float64)  # None -> nan
+    for axis, periodic in enumerate(s.is_periodic):
+        if periodic:  # one seam: the closing row is the opening row, bit for bit
+            for arr in (grid, normals, k, h, values):
+                if axis == 0:
+                    arr[-1] = arr[0]
+                else:
+                    arr[:, -1] = arr[:, 0]
+    colour["values"] = _finite(values)
     return {
         "type": "surface",
         "kind": _kind(s),
@@ -218,10 +382,50 @@ def surface_scene(s: Surface, *, view: dict[str, Any] | None = None) -> dict[str
         "u": _draw(uu),
         "v": _draw(vv),
         "grid": _draw(grid),
+        "normals": _draw(normals),
         "gaussian": _finite(k),
         "mean": _finite(h),
-        "gaussian_range": rng(k),
-        "mean_range": rng(h),
+        "gaussian_range": _rng(k),
+        "mean_range": _rng(h),
+        "colour": colour,
+        "knot_lines": _knot_lines(s, uu, vv),
+    }
+
+
+def pick(geometry: Curve | Surface, u: float, v: float | None) -> dict[str, Any]:
+    """What the page shows for a picked point: ``(u, v)``, the point, and for a surface the
+    unit normal, ``K`` and ``H``; for a curve the unit tangent and the curvature.
+
+    >>> from .examples import example
+    >>> p = pick(example("sphere"), 0.5, 0.5)
+    >>> round(p["gaussian"], 9), round(abs(p["mean"]), 9)
+    (1.0, 1.0)
+    """
+    if isinstance(geometry, Curve):
+        d = np.asarray(geometry.derivatives(np.array([u]), 2))[:, 0]
+        speed = float(np.linalg.norm(d[1]))
+        cross = np.cross(d[1], d[2]) if geometry.dim == 3 else d[1][0] * d[2][1] - d[1][1] * d[2][0]
+        kappa = float(np.linalg.norm(cross)) / speed**3 if speed > 0 else float("nan")
+        return {
+            "u": u,
+            "point": _list(d[0]),
+            "tangent": _list(d[1] / speed) if speed > 0 else None,
+            "curvature": kappa if math.isfinite(kappa) else None,
+        }
+    assert v is not None
+    uu, vv = np.array([u]), np.array([v])
+    with np.errstate(all="ignore"):
+        k = float(np.asarray(geometry.gaussian_curvature(uu, vv))[0])
+        h = float(np.asarray(geometry.mean_curvature(uu, vv))[0])
+    points, normals, _, _ = _differential(geometry, uu, vv)
+    n = normals[0]
+    return {
+        "u": u,
+        "v": v,
+        "point": _list(points[0]),
+        "normal": [float(x) for x in n] if np.any(n != 0) else None,
+        "gaussian": k if math.isfinite(k) else None,
+        "mean": h if math.isfinite(h) else None,
     }
 
 

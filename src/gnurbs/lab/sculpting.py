@@ -13,6 +13,12 @@ result equals the direct call). Operations:
 * ``set_curvature``: ``u``, ``v``, ``kind`` (``"gaussian"`` | ``"mean"``), ``value``
   -> ``move_point(curvature=(kind, value))``, the point stays;
 * ``change_area``: ``value`` -> :func:`gnurbs.sculpt.change_area`;
+* ``fit``: ``samples`` (a list of 2-D or 3-D points), ``degree``, ``n_ctrl`` -> the
+  least-squares curve of :func:`gnurbs.toolkit.least_squares_curve` (Piegl & Tiller A9.6,
+  chord-length parameters, end points interpolated): reverse engineering from samples;
+* ``example``: ``name``, a ``gnurbs sculpt`` example (:mod:`gnurbs.paper.catalog`), run as
+  ``gnurbs sculpt NAME`` runs it (its own start geometry and iteration count unless
+  ``max_iterations`` is given); its result becomes the document;
 * ``minimize``: ``terms``, a list of ``{"energy": NAME, "coefficient": c}`` with NAME
   among :data:`ENERGIES` (``point_curvature`` also takes ``u``, ``v``, ``kind``). One
   ``curvature_variation`` term of coefficient 1 is
@@ -32,7 +38,7 @@ the floor) becomes the document.
 >>> parse({"op": "spin"}, dim=3, grid=(4, 4))
 Traceback (most recent call last):
 ...
-gnurbs.lab.protocol.ProtocolError: op must be one of ['change_area', 'minimize', \
+gnurbs.lab.protocol.ProtocolError: op must be one of ['change_area', 'example', 'fit', 'minimize', \
 'move_point', 'set_curvature', 'set_normal']: got 'spin'
 """
 
@@ -55,7 +61,8 @@ from .protocol import ProtocolError
 
 __all__ = ["Request", "parse", "ENERGIES", "OPS", "Stopped"]
 
-OPS = ("change_area", "minimize", "move_point", "set_curvature", "set_normal")
+OPS = ("change_area", "example", "fit", "minimize", "move_point", "set_curvature", "set_normal")
+MAX_SAMPLES = 100_000
 ENERGIES = ("curvature_variation", "thin_plate", "membrane", "point_curvature", "least_motion")
 _FREE = ("control_points", "weights", "knots")
 MAX_ITERATIONS = 5000
@@ -167,6 +174,17 @@ class Request:
             )
         if self.op == "change_area":
             return sculpt.change_area(geometry, o.pop("value"), fixed=fx, callback=callback, **o)
+        if self.op == "fit":
+            from ..toolkit import least_squares_curve
+
+            return least_squares_curve(o["samples"], o["degree"], n_ctrl=o["n_ctrl"])
+        if self.op == "example":
+            from ..paper.catalog import get
+
+            run = get(o.pop("name"))
+            if o["max_iterations"] is None:
+                del o["max_iterations"]
+            return run(callback=callback, **o)
         return self._minimize(geometry, callback)
 
     def _minimize(self, geometry: Any, callback: Any) -> Any:
@@ -219,6 +237,10 @@ def parse(a: Any, *, dim: int, grid: tuple[int, ...]) -> Request:
     method = a.get("method", "cg")
     if method not in ("cg", "lbfgs"):
         raise ProtocolError(f"method must be 'cg' or 'lbfgs': got {method!r}")
+    if op == "example":
+        return _example(a, method)
+    if op == "fit":
+        return _fit(a)
     n = a.get("max_iterations", 200)
     if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= MAX_ITERATIONS:
         raise ProtocolError(
@@ -253,12 +275,66 @@ def parse(a: Any, *, dim: int, grid: tuple[int, ...]) -> Request:
     return Request(op, o, _fixed(a, grid), drag)
 
 
+def _fit(a: dict[str, Any]) -> Request:
+    x = a.get("samples")
+    rows: list[Any] = x if isinstance(x, list) else []
+    ok = 2 <= len(rows) <= MAX_SAMPLES
+    ok = ok and all(
+        isinstance(p, list) and len(p) in (2, 3) and len(p) == len(rows[0]) for p in rows
+    )
+    if not ok:
+        raise ProtocolError(
+            f"samples must be a list of 2 to {MAX_SAMPLES} points of 2 or 3 numbers each: "
+            f"got {str(x)[:80]}"
+        )
+    pts = np.array([[_num({"samples": t}, "samples") for t in p] for p in rows], dtype=np.float64)
+    degree, n = a.get("degree", 3), a.get("n_ctrl")
+    for name, val, lo, hi in (("degree", degree, 1, 10), ("n_ctrl", n, degree + 1, len(pts))):
+        if isinstance(val, bool) or not isinstance(val, int) or not lo <= val <= hi:
+            raise ProtocolError(f"{name} must be an integer in [{lo}, {hi}]: got {val!r}")
+    return Request("fit", {"samples": pts, "degree": degree, "n_ctrl": n})
+
+
+def _example(a: dict[str, Any], method: str) -> Request:
+    from ..paper.catalog import examples
+
+    names = sorted(examples())
+    name = a.get("name")
+    if name not in names:
+        raise ProtocolError(f"name must be a gnurbs sculpt example among {names}: got {name!r}")
+    n = a.get("max_iterations")
+    ok = n is None or (not isinstance(n, bool) and isinstance(n, int) and 1 <= n <= MAX_ITERATIONS)
+    if not ok:
+        raise ProtocolError(
+            f"max_iterations must be null or an integer in [1, {MAX_ITERATIONS}]: got {n!r}"
+        )
+    return Request("example", {"name": name, "method": method, "max_iterations": n})
+
+
+def sample_distances(curve: Curve, samples: Any) -> dict[str, Any]:
+    """Distances of ``samples`` (shape ``(m, dim)``) to ``curve`` by global closest points
+    (:func:`gnurbs.toolkit.project_curve`): ``{"points", "distances", "max", "rms"}``."""
+    from ..toolkit import project_curve
+
+    pts = np.asarray(samples, dtype=np.float64)
+    d = np.asarray(project_curve(curve, pts)[2], dtype=np.float64)
+    return {
+        "points": pts.tolist(),
+        "distances": d.tolist(),
+        "max": float(d.max()),
+        "rms": float(np.sqrt(np.mean(d * d))),
+    }
+
+
 def job_function(
-    request: Request, geometry: Curve | Surface
+    request: Request,
+    geometry: Curve | Surface,
+    frame: Callable[[Any, int], None] | None = None,
 ) -> Callable[[Callable[..., None], threading.Event], Any]:
     """``fn(progress, stop)`` for :meth:`gnurbs.lab.jobs.Jobs.start`: runs ``request`` from
     ``geometry``, reports ``iterations`` (and, at the end, ``energy``, ``violation``,
-    ``metrics``) and returns ``(geometry, stopped)``."""
+    ``metrics``) and returns ``(geometry, stopped)``. ``frame(geometry, iteration)`` is
+    called with each iterate (the page's stream)."""
 
     def fn(progress: Callable[..., None], stop: threading.Event) -> Any:
         count = [0]
@@ -267,6 +343,8 @@ def job_function(
         def callback(g: Any) -> None:
             count[0] += 1
             progress(iterations=count[0], seconds=time.perf_counter() - t0)
+            if frame is not None:
+                frame(g, count[0])
             if stop.is_set() and not monitored:
                 raise Stopped(g)
 
@@ -283,6 +361,10 @@ def job_function(
             res = request.run(geometry, callback, monitor=monitor, stop=stop.is_set)
         except Stopped as s:
             return s.geometry, True
+        if request.op == "fit":  # a curve, not an optimizer result
+            d = sample_distances(res, request.options["samples"])
+            progress(iterations=1, metrics={"max_distance": d["max"], "rms_distance": d["rms"]})
+            return res, False
         report = getattr(res, "report", None)
         if report is None:  # a SculptResult: its (last) optimizer step
             report = res.steps[-1].result.report

@@ -14,6 +14,9 @@ Routes (the contract is documented in ``docs/lab.md``)::
     POST /api/sculpt            {"op": "move_point" | "minimize" | ...}: a sculpting job (see
                                 .sculpting); answers {"job": ID}; its result is one undo step
     GET  /api/jobs/ID, POST /api/jobs/ID/stop    background jobs (live sculpting)
+    POST /api/jobs/ID/pause | /resume            hold / go on (live jobs)
+    GET  /api/pick?u=U&v=V      the point, normal, K and H at (u, v) (a curve: u only)
+    GET  /api/live              the background compilation and the live session's state
     WS   /ws                    the page's channel: the same messages as /api/op
 
 :class:`Guard` checks every request and WebSocket before the application sees
@@ -42,13 +45,14 @@ from starlette.websockets import WebSocket, WebSocketDisconnect
 from .. import io as _io
 from .._errors import GnurbsError
 from ..core.curve import Curve
+from . import live as _live
 from . import sculpting
 from .document import Document
 from .examples import EXAMPLES
 from .jobs import Jobs
 from .operations import OPERATIONS, Edit
-from .protocol import MAX_MESSAGE_BYTES, TooLarge, loads, parse_message
-from .scene import parse_view, scene
+from .protocol import MAX_MESSAGE_BYTES, ProtocolError, TooLarge, loads, parse_message
+from .scene import parse_view, pick, scene
 
 __all__ = ["Guard", "create_app", "allowed_hosts", "STATIC_DIR"]
 
@@ -141,32 +145,51 @@ async def _body(request: Request) -> bytes:
 class _Lab:
     """The handlers, bound to one document, its jobs and its WebSockets."""
 
-    def __init__(self, doc: Document, *, token: str, static_dir: Path) -> None:
+    def __init__(self, doc: Document, *, token: str, static_dir: Path, warmup: bool) -> None:
         self.doc, self.token, self.jobs = doc, token, Jobs()
         self._sculpt_job: Any = None
+        self._live_jobs: set[str] = set()
+        self.samples: Any = None  # the last fit's samples (their distances join curve scenes)
         self.sockets: set[WebSocket] = set()
         self.loop: asyncio.AbstractEventLoop | None = None
         names = [p for p in static_dir.iterdir() if p.is_file()] if static_dir.is_dir() else []
         self.static = {p.name: p.read_bytes() for p in names}
+        self.live = _live.Live(doc, self._emit, self._scene)
+        self.warmup = warmup
         doc.subscribe(self._changed)
+        if warmup:
+            self.live.warmup()
 
     # ---------------------------------------------------------------- helpers
 
     def _changed(self, version: int) -> None:
-        if self.loop is not None and self.sockets:
-            self.loop.call_soon_threadsafe(lambda: asyncio.ensure_future(self._broadcast(version)))
+        self._emit({"type": "changed", "version": version})
+        if self.warmup:
+            self.live.warmup()  # a document of a new shape: compile its drag in the background
 
-    async def _broadcast(self, version: int) -> None:
-        text = json.dumps({"type": "changed", "version": version})
+    def _emit(self, message: dict[str, Any]) -> None:
+        """Send ``message`` to every page (from any thread; JSON made here)."""
+        if self.loop is not None and self.sockets:
+            text = _dumps(message)  # orjson: nan -> null, 10x faster for a frame
+            self.loop.call_soon_threadsafe(lambda: asyncio.ensure_future(self._broadcast(text)))
+
+    async def _broadcast(self, text: str) -> None:
         for ws in list(self.sockets):
             try:
                 await ws.send_text(text)
             except Exception:  # a closing socket: drop it
                 self.sockets.discard(ws)
 
+    def _scene(self, geometry: Any, view: dict[str, Any]) -> dict[str, Any]:
+        out = scene(geometry, view=view)
+        pts = self.samples
+        if pts is not None and isinstance(geometry, Curve) and pts.shape[1] == geometry.dim:
+            out["samples"] = sculpting.sample_distances(geometry, pts)
+        return out
+
     def _scene_reply(self, view: dict[str, Any]) -> dict[str, Any]:
         geometry, history = self.doc.snapshot()
-        return {"scene": scene(geometry, view=view), **history}
+        return {"scene": self._scene(geometry, view), **history}
 
     def _op(self, op: str, args: Any, view: Any) -> dict[str, Any]:
         view = parse_view(view)
@@ -179,6 +202,8 @@ class _Lab:
         if op == "save":
             return {"ok": True, "note": f"saved {self.doc.save()}", **self._scene_reply(view)}
         edit = self.doc.apply(op, args)
+        if op in ("load_example", "replace", "new_curve"):
+            self.samples = None
         return {"ok": True, "note": edit.note, **self._scene_reply(view)}
 
     def _small(self) -> bool:
@@ -264,8 +289,26 @@ class _Lab:
                 "operations": sorted(OPERATIONS),
                 "messages": self.doc.messages,
                 "limits": {"max_message_bytes": MAX_MESSAGE_BYTES},
+                "warmup": self.live.status(),
+                "sculpt_examples": _sculpt_examples(),
             }
         )
+
+    async def live_state(self, request: Request) -> Response:
+        return JSONResponse({"warmup": self.live.status(), "state": self.live.state()})
+
+    async def pick(self, request: Request) -> Response:
+        try:
+            q = request.query_params
+            u = _query_number(q, "u")
+            v = None if q.get("v") is None else _query_number(q, "v")
+            geometry = self.doc.geometry
+            if (v is None) != isinstance(geometry, Curve):
+                raise ProtocolError("pick takes u (and v for a surface document)")
+            _in_domain(geometry, u, v)
+            return JSONResponse(await run_in_threadpool(pick, geometry, u, v))
+        except GnurbsError as exc:
+            return _error(exc)
 
     async def sculpt(self, request: Request) -> Response:
         try:
@@ -273,28 +316,53 @@ class _Lab:
             geometry = self.doc.geometry
             grid = (geometry.n_ctrl,) if isinstance(geometry, Curve) else tuple(geometry.n_ctrl)
             req = sculpting.parse(body, dim=geometry.dim, grid=grid)
+            view = parse_view(body.get("view") or {})
         except (GnurbsError, RecursionError) as exc:
             return _error(exc)
-        job = self._start_sculpt(req)
+        job = self._start_sculpt(req, view)
         return JSONResponse({"ok": True, "job": job.id, **job.state()})
 
-    def _start_sculpt(self, req: sculpting.Request) -> Any:
+    def _start_sculpt(self, req: sculpting.Request, view: dict[str, Any]) -> Any:
         previous, self._sculpt_job = self._sculpt_job, None
+        live = _live.handles(req)
+        if previous is not None and not (live and previous.id in self._live_jobs):
+            previous.stop()  # one sculpting job at a time: the new request wins
+        else:
+            previous = None  # a live drag: the session restarts from the current iterate
+        if live:
+            jid = self.jobs.new_id()
+            self._live_jobs.add(jid)
+            inner = self.live.job_function(req, view, jid)
+
+            def live_fn(progress: Any, stop: Any) -> Any:
+                if previous is not None:
+                    previous.wait()
+                return inner(progress, stop)
+
+            job = self.jobs.start(f"sculpt:{req.op}", live_fn, job_id=jid)
+            self._sculpt_job = job
+            return job
+
+        jid = self.jobs.new_id()
+        frame = self.live.sink(jid, req.op)
 
         def fn(progress: Any, stop: Any) -> Any:
-            if previous is not None:  # one sculpting job at a time: the new target wins
-                previous.stop()
+            self.live.stop()
+            if previous is not None:
                 previous.wait()
             if stop.is_set():
                 return None
-            return sculpting.job_function(req, self.doc.geometry)(progress, stop)
+            self.live.view = dict(view)
+            return sculpting.job_function(req, self.doc.geometry, frame)(progress, stop)
 
         def done(result: Any) -> None:
+            if req.op == "fit":
+                self.samples = req.options["samples"]
             if result is not None:
                 note = f"sculpt {req.op}" + (" (stopped)" if result[1] else "")
                 self.doc.commit(Edit(result[0], note=note, merge=req.drag))
 
-        job = self.jobs.start(f"sculpt:{req.op}", fn, on_done=done)
+        job = self.jobs.start(f"sculpt:{req.op}", fn, on_done=done, job_id=jid)
         self._sculpt_job = job
         return job
 
@@ -311,6 +379,23 @@ class _Lab:
             return JSONResponse({"error": str(exc)}, status_code=404)
         job.stop()
         return JSONResponse(job.state())
+
+    def _job_hold(self, resume: bool) -> Any:
+        async def handler(request: Request) -> Response:
+            try:
+                job = self.jobs.get(request.path_params["id"])
+            except GnurbsError as exc:
+                return JSONResponse({"error": str(exc)}, status_code=404)
+            if job.id not in self._live_jobs:
+                return JSONResponse(
+                    {"error": f"job {job.id} ({job.kind}) is not a live job: it cannot pause"},
+                    status_code=400,
+                )
+            if not job.state()["done"]:
+                (self.live.resume if resume else self.live.pause)()
+            return JSONResponse({**job.state(), "paused": self.live.state() == "paused"})
+
+        return handler
 
     # ---------------------------------------------------------------- WebSocket
 
@@ -352,15 +437,43 @@ class _Lab:
             self.sockets.discard(ws)
 
 
+def _query_number(q: Any, key: str) -> float:
+    import math
+
+    try:
+        x = float(q.get(key, ""))
+    except ValueError:
+        x = math.nan
+    if not math.isfinite(x):
+        raise ProtocolError(f"{key} must be a finite number: got {q.get(key)!r}")
+    return x
+
+
+def _in_domain(geometry: Any, u: float, v: float | None) -> None:
+    dom = [geometry.domain] if v is None else list(geometry.domain)
+    for name, t, (a, b) in zip("uv", (u, v), dom, strict=False):
+        if not a <= t <= b:
+            raise ProtocolError(f"{name} must lie in [{a}, {b}]: got {t}")
+
+
+def _sculpt_examples() -> dict[str, str]:
+    """``{name: first docstring line}`` of the ``gnurbs sculpt`` examples."""
+    from .examples import sculpt_examples
+
+    return sculpt_examples()
+
+
 def create_app(
     doc: Document,
     *,
     token: str,
     hosts: set[str],
     static_dir: Path = STATIC_DIR,
+    warmup: bool = False,
 ) -> Any:
-    """The guarded ASGI application serving ``doc``."""
-    lab = _Lab(doc, token=token, static_dir=static_dir)
+    """The guarded ASGI application serving ``doc``; ``warmup`` compiles the document's
+    sculpting in the background (:meth:`gnurbs.lab.live.Live.warmup`)."""
+    lab = _Lab(doc, token=token, static_dir=static_dir, warmup=warmup)
     routes = [
         Route("/", lab.index),
         Route("/static/{name}", lab.static_file),
@@ -377,6 +490,10 @@ def create_app(
         Route("/api/sculpt", lab.sculpt, methods=["POST"]),
         Route("/api/jobs/{id}", lab.job_state),
         Route("/api/jobs/{id}/stop", lab.job_stop, methods=["POST"]),
+        Route("/api/jobs/{id}/pause", lab._job_hold(False), methods=["POST"]),
+        Route("/api/jobs/{id}/resume", lab._job_hold(True), methods=["POST"]),
+        Route("/api/pick", lab.pick),
+        Route("/api/live", lab.live_state),
         WebSocketRoute("/ws", lab.websocket),
     ]
     app = Starlette(routes=routes)

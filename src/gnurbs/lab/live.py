@@ -1,0 +1,446 @@
+"""Live sculpting in the lab: drags and energy runs streamed through :mod:`gnurbs.sculpt.live`.
+
+Xie & Qin (Sec. 7) let the designer drag a surface point and watch the control
+points, weights and knots follow "in real time". :class:`Live` holds one
+:class:`gnurbs.sculpt.live.Session` (a worker thread) for the document:
+
+* a ``move_point`` request (no ``normal``, no ``keep_area``) calls
+  :meth:`Session.move_point`: the running job is cancelled (before its next
+  evaluation) and the new target starts from its last accepted iterate; the
+  compiled code is keyed by structure, so a new target recompiles nothing;
+* a ``minimize`` request (any sum of the lab's energies, except a lone point
+  curvature term) calls :meth:`Session.minimize` with the same functional and
+  free set as :mod:`gnurbs.lab.sculpting` (so its result equals the direct
+  :func:`gnurbs.sculpt.minimize_curvature_variation` / :func:`gnurbs.minimize`
+  call);
+* every accepted iterate is recorded in the lab job's state (iterations,
+  energy, gradient norm, violation) and the newest one is sent to the page as a
+  *frame* (``{"type": "frame", "job", "iteration", "stats", "scene", ...}``) by
+  a frame thread, which drops iterates it cannot draw in time;
+* the result of a job (or the last iterate of a stopped or superseded one)
+  becomes the document; successive jobs of one drag merge into one undo step.
+  A commit happens only while the document is the one the session started
+  from, so an edit made meanwhile (undo, PUT) wins, and the next request starts
+  a new session from it.
+
+:meth:`Live.warmup` compiles the document's drag and its curvature-variation
+energy in the background (the page says so while :meth:`Live.status` is
+``compiling``).
+
+>>> from gnurbs.lab.sculpting import parse
+>>> handles(parse({"op": "move_point", "u": 0.5, "v": 0.5, "target": [0, 0, 1]},
+...               dim=3, grid=(4, 4)))
+True
+>>> handles(parse({"op": "set_normal", "u": 0.5, "v": 0.5, "normal": [0, 0, 1]},
+...               dim=3, grid=(4, 4)))
+False
+"""
+
+from __future__ import annotations
+
+import functools
+import itertools
+import operator
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from ..core.curve import Curve
+from .operations import Edit
+from .scene import scene
+from .sculpting import Request
+
+__all__ = ["Live", "handles", "energy_of", "default_fixed"]
+
+POLL_S = 0.005  # how often a lab job looks at its session job (ends, stop requests)
+
+
+def handles(request: Request) -> bool:
+    """Whether ``request`` runs as a live session job (streamed, restartable)."""
+    o = request.options
+    if request.op == "move_point":
+        return "normal" not in o and not o.get("keep_area")
+    if request.op == "minimize":
+        t = request.terms
+        return not (len(t) == 1 and t[0]["energy"] == "point_curvature")
+    return False
+
+
+def default_fixed(geometry: Any) -> np.ndarray:
+    """The boundary of the control net (a curve's end points): held by default in ``minimize``."""
+    if isinstance(geometry, Curve):
+        m = np.zeros(geometry.n_ctrl, dtype=bool)
+        m[[0, -1]] = True
+        return m
+    from ..sculpt.operations import boundary_mask
+
+    return boundary_mask(geometry)
+
+
+def energy_of(request: Request, geometry: Any) -> Any:
+    """The :class:`gnurbs.energy.Functional` a ``minimize`` request names.
+
+    One ``curvature_variation`` term of coefficient 1 is the functional of
+    :func:`gnurbs.sculpt.minimize_curvature_variation` (parameter measure, 6
+    Gauss points) on surfaces; other sums are ``sum c_i E_i`` as in
+    :mod:`gnurbs.lab.sculpting`.
+    """
+    from .. import energy as en
+    from ..sculpt.operations import point_curvature_energy
+
+    t = request.terms
+    cv = en.curvature_variation
+    if not isinstance(geometry, Curve):
+        cv = cv.using(measure="parameter", n_gauss=6)
+    if len(t) == 1 and t[0]["coefficient"] == 1.0 and t[0]["energy"] == "curvature_variation":
+        return cv
+    prim: dict[str, Callable[[dict[str, Any]], Any]] = {
+        "curvature_variation": lambda _: en.curvature_variation,
+        "thin_plate": lambda _: en.thin_plate_energy,
+        "membrane": lambda _: en.membrane_energy,
+        "least_motion": lambda _: en.least_motion(geometry),
+        "point_curvature": lambda s: point_curvature_energy(s["u"], s["v"], kind=s["kind"]),
+    }
+    parts = [s["coefficient"] * prim[s["energy"]](s) for s in t]
+    return functools.reduce(operator.add, parts[1:], parts[0])
+
+
+@dataclass
+class _Entry:
+    """A lab job's view of one session job."""
+
+    seq: int
+    job_id: str
+    progress: Callable[..., None]
+    drag: str
+    op: str
+    last: Any = None
+    iterations: int = 0
+    committed: bool = False
+    wake: threading.Event = field(default_factory=threading.Event)
+
+
+def _key(request: Request, geometry: Any) -> tuple[Any, ...]:
+    o = request.options
+    fixed = request.fixed
+    if fixed is None and request.op == "minimize":
+        fixed = default_fixed(geometry)
+    fx = None if fixed is None else (fixed.shape, fixed.tobytes())
+    return (fx, bool(o.get("weights")), bool(o.get("knots")), o["method"])
+
+
+class Live:
+    """The live sculpting of one lab document (see the module docstring).
+
+    Parameters
+    ----------
+    doc : gnurbs.lab.document.Document
+    emit : callable
+        ``emit(message)`` sends a JSON-able message to the page (called from
+        worker threads).
+    """
+
+    def __init__(
+        self,
+        doc: Any,
+        emit: Callable[[dict[str, Any]], None],
+        draw: Callable[[Any, dict[str, Any]], Any] = lambda g, view: scene(g, view=view),
+    ) -> None:
+        self.doc, self.emit, self.draw = doc, emit, draw
+        self._lock = threading.RLock()  # session, base, entries, commits
+        self._plock = threading.Lock()  # streamed iterates (taken by the worker's callback)
+        self._session: Any = None
+        self._sid = 0
+        self._key: tuple[Any, ...] | None = None
+        self._base: Any = None  # the document geometry the session's state continues
+        self._entries: dict[int, _Entry] = {}
+        self._current = 0
+        self._seq = itertools.count(1)
+        self._committed_seq = 0
+        self._latest: tuple[_Entry, Any] | None = None
+        self._stats: list[list[float]] = []
+        self._wake = threading.Event()
+        self._frames: threading.Thread | None = None
+        self.view: dict[str, Any] = {}
+        self._warm: dict[str, Any] = {"state": "idle", "seconds": None, "what": "", "error": None}
+        self._warm_shape: Any = None
+
+    # ---------------------------------------------------------------- sessions
+
+    def _session_for(self, request: Request) -> Any:
+        from ..sculpt.live import Session
+
+        geometry = self.doc.geometry
+        key = _key(request, geometry)
+        if self._session is not None and key == self._key and geometry is self._base:
+            return self._session
+        if self._session is not None:  # keep what the old session reached, then replace it
+            old = self._session
+            old.stop(wait=True)
+            entry = self._entries.get(self._current)
+            if entry is not None:
+                self._commit(entry, entry.last, stopped=True)
+            old.close()
+        geometry = self.doc.geometry
+        fixed = request.fixed
+        if fixed is None and request.op == "minimize":
+            fixed = default_fixed(geometry)
+        o = request.options
+        self._sid += 1
+        sid = self._sid
+        self._session = Session(
+            geometry,
+            fixed=fixed,
+            weights=bool(o.get("weights")),
+            knots=bool(o.get("knots")),
+            method=o["method"],
+            callback=lambda it: self._on_iterate(sid, it),
+        )
+        self._key, self._base, self._entries = key, geometry, {}
+        return self._session
+
+    def job_function(
+        self, request: Request, view: dict[str, Any], job_id: str
+    ) -> Callable[[Callable[..., None], threading.Event], Any]:
+        """``fn(progress, stop)`` for :meth:`gnurbs.lab.jobs.Jobs.start` (job ``job_id``):
+        starts the session job, follows it, commits its result and returns ``None``."""
+
+        def fn(progress: Callable[..., None], stop: threading.Event) -> Any:
+            progress(iterations=0, energy=None, violation=None, gradient_norm=None, live=True)
+            with self._lock:
+                self.view = dict(view)
+                session = self._session_for(request)
+                entry = _Entry(next(self._seq), job_id, progress, request.drag, request.op)
+                o = request.options
+                if request.op == "move_point":
+                    target = np.asarray(o["target"], dtype=np.float64)
+                    n = session.move_point(
+                        o["u"], o["v"], target, max_iterations=o["max_iterations"]
+                    )
+                else:
+                    energy = energy_of(request, session.geometry)
+                    n = session.minimize(energy, max_iterations=o["max_iterations"])
+                self._entries[n] = entry
+                self._current = n
+            return self._follow(session, n, entry, stop)
+
+        return fn
+
+    def _follow(self, session: Any, n: int, entry: _Entry, stop: threading.Event) -> Any:
+        while True:
+            with self._lock:
+                if self._session is not session or self._current != n:  # superseded
+                    self._commit(entry, entry.last, stopped=True)
+                    return None
+                if stop.is_set():
+                    session.stop(wait=False)
+                try:
+                    result = session.wait(timeout=0)
+                except TimeoutError:
+                    result = None
+                if result is not None:
+                    self._finish(entry, result, stopped=stop.is_set())
+                    return None
+            entry.wake.wait(POLL_S)
+            entry.wake.clear()
+
+    def _finish(self, entry: _Entry, result: Any, *, stopped: bool) -> None:
+        steps = getattr(result, "steps", None)
+        res = steps[-1].result if steps else result
+        report = getattr(res, "report", None)
+        metrics = {k: float(x) for k, x in getattr(result, "metrics", {}).items()}
+        entry.progress(
+            energy=float(res.energy),
+            violation=float(getattr(report, "constraint_violation", 0.0) or 0.0),
+            converged=bool(getattr(report, "converged", False)),
+            metrics=metrics,
+        )
+        self._commit(entry, result.geometry, stopped=stopped)
+
+    def _commit(self, entry: _Entry, geometry: Any, *, stopped: bool) -> None:
+        """Make ``geometry`` the document (once per entry, in job order, only while the
+        document is still the session's)."""
+        if entry.committed or geometry is None or entry.seq <= self._committed_seq:
+            return
+        entry.committed = True
+        if self.doc.geometry is not self._base:
+            return  # the document changed meanwhile (undo, PUT): that edit wins
+        self._committed_seq = entry.seq
+        note = f"sculpt {entry.op}" + (" (stopped)" if stopped else "")
+        self.doc.commit(Edit(geometry, note=note, merge=entry.drag))
+        self._base = geometry
+
+    def stop(self) -> None:
+        """Stop the running session job (its last iterate becomes the document)."""
+        with self._lock:
+            if self._session is not None:
+                self._session.stop(wait=False)
+
+    def pause(self) -> None:
+        """Hold the running job before its next evaluation."""
+        with self._lock:
+            if self._session is not None:
+                self._session.pause()
+
+    def resume(self) -> None:
+        """Let a paused job go on."""
+        with self._lock:
+            if self._session is not None:
+                self._session.resume()
+
+    def state(self) -> str:
+        """The session's state: ``compiling``, ``running``, ``paused`` or ``idle``."""
+        s = self._session
+        return "idle" if s is None else s.state
+
+    def close(self) -> None:
+        with self._lock:
+            if self._session is not None:
+                self._session.close()
+
+    # ---------------------------------------------------------------- frames
+
+    def _on_iterate(self, sid: int, it: Any) -> None:
+        """The session's callback (its worker thread): record, wake the frame thread."""
+        if sid != self._sid:
+            return
+        entry = self._entries.get(it.job)
+        if entry is None:
+            return
+        entry.last, entry.iterations = it.geometry, it.iteration
+        entry.progress(
+            iterations=it.iteration,
+            energy=it.energy,
+            gradient_norm=it.gradient_norm,
+            violation=it.violation,
+            seconds=it.time,
+        )
+        with self._plock:
+            self._stats.append([it.iteration, it.energy, it.gradient_norm, it.violation])
+            self._latest = (entry, it)
+        self._wake_frames()
+
+    def sink(self, job_id: str, op: str) -> Callable[[Any, int], None]:
+        """``frame(geometry, iteration)`` for a job that is not a session job (the page sees
+        its iterates too)."""
+        from ..sculpt.live import Iterate
+
+        entry = _Entry(0, job_id, lambda **_: None, "", op)
+        t0 = time.perf_counter()
+
+        def frame(geometry: Any, iteration: int) -> None:
+            nan = float("nan")
+            it = Iterate(0, iteration, geometry, nan, nan, nan, time.perf_counter() - t0)
+            with self._plock:
+                self._latest = (entry, it)
+            self._wake_frames()
+
+        return frame
+
+    def _wake_frames(self) -> None:
+        self._wake.set()
+        if self._frames is None:
+            self._frames = threading.Thread(
+                target=self._frame_loop, name="gnurbs-lab-frames", daemon=True
+            )
+            self._frames.start()
+
+    def _frame_loop(self) -> None:
+        while True:
+            self._wake.wait()
+            self._wake.clear()
+            with self._plock:
+                latest, stats = self._latest, self._stats
+                self._latest, self._stats = None, []
+            if latest is None:
+                continue
+            entry, it = latest
+            try:
+                drawn = self.draw(it.geometry, self.view)
+            except Exception:  # noqa: BLE001 - a frame that cannot be drawn is sent without
+                drawn = None
+            self._send(
+                {
+                    "type": "frame",
+                    "job": entry.job_id,
+                    "drag": entry.drag,
+                    "iteration": it.iteration,
+                    "energy": _finite(it.energy),
+                    "gradient_norm": _finite(it.gradient_norm),
+                    "violation": _finite(it.violation),
+                    "time": it.time,
+                    "stats": [[_finite(x) for x in row] for row in stats],
+                    "version": self.doc.version,
+                    "scene": drawn,
+                }
+            )
+
+    def _send(self, message: dict[str, Any]) -> None:
+        try:
+            self.emit(message)
+        except Exception:  # noqa: BLE001 - a page that cannot be reached misses a frame
+            pass
+
+    # ---------------------------------------------------------------- warm-up
+
+    def status(self) -> dict[str, Any]:
+        """The background compilation: ``{"state": "idle"|"compiling"|"ready"|"failed",
+        "seconds", "what", "error"}``."""
+        return dict(self._warm)
+
+    def warmup(self) -> threading.Thread | None:
+        """Compile the open document's drag and curvature-variation energy in a background
+        thread (once per shape of document); returns the thread, or None when already done."""
+        geometry = self.doc.geometry
+        shape = _shape(geometry)
+        if shape == self._warm_shape:
+            return None
+        self._warm_shape = shape
+        what = "drag (move_point) and curvature variation"
+        self._warm = {"state": "compiling", "seconds": None, "what": what, "error": None}
+        self.emit({"type": "warmup", **self._warm})
+
+        def work() -> None:
+            from .. import energy as en
+            from ..sculpt.live import Session
+
+            t0 = time.perf_counter()
+            try:
+                cv = en.curvature_variation
+                if not isinstance(geometry, Curve):
+                    cv = cv.using(measure="parameter", n_gauss=6)
+                Session(geometry, weights=geometry.weights is not None).warmup(energy=cv, wait=True)
+                state, error = "ready", None
+            except Exception as exc:  # reported to the page; sculpting still works (slower)
+                state, error = "failed", f"{type(exc).__name__}: {exc}"
+            if self._warm_shape == shape:
+                self._warm = {
+                    "state": state,
+                    "seconds": round(time.perf_counter() - t0, 2),
+                    "what": what,
+                    "error": error,
+                }
+                self.emit({"type": "warmup", **self._warm})
+
+        thread = threading.Thread(target=work, name="gnurbs-lab-warmup", daemon=True)
+        thread.start()
+        return thread
+
+
+def _shape(g: Any) -> tuple[Any, ...]:
+    w = None if g.weights is None else np.shape(g.weights)
+    return (
+        type(g).__name__,
+        np.shape(g.control_points),
+        w,
+        str(g.degree if isinstance(g, Curve) else g.degrees),
+    )
+
+
+def _finite(x: Any) -> float | None:
+    x = float(x)
+    return x if np.isfinite(x) else None
