@@ -7,6 +7,7 @@ errors. One server and one browser for the module."""
 from __future__ import annotations
 
 import json
+import time
 
 import numpy as np
 import pytest
@@ -39,6 +40,15 @@ def env(tmp_path_factory):
             lab.stop()
 
 
+def _until(page, expr: str, timeout: float = 600.0) -> None:
+    """Poll ``expr`` in the page until it is true (the page's CSP forbids wait_for_function's
+    string predicates, which are evaluated with eval)."""
+    t0 = time.monotonic()
+    while not page.evaluate(f"() => Boolean({expr})"):
+        assert time.monotonic() - t0 < timeout, f"{expr} not true in {timeout} s"
+        page.wait_for_timeout(50)
+
+
 def _doc(lab):
     return gnurbs.io.loads(json.dumps(lab.document()))
 
@@ -46,20 +56,15 @@ def _doc(lab):
 def _load(page, name: str) -> None:
     page.select_option("#example", name)
     page.evaluate("window.gnurbsLab.idle()")
-    page.wait_for_function(
-        "window.gnurbsLab.scene() && window.gnurbsLab.scene().type === 'surface'"
-        if name not in ("fig4_gnurbs",)
-        else "window.gnurbsLab.scene() && window.gnurbsLab.scene().type === 'curve'"
-    )
+    kind = "curve" if name == "fig4_gnurbs" else "surface"
+    _until(page, f"window.gnurbsLab.scene() && window.gnurbsLab.scene().type === '{kind}'")
 
 
 def test_the_page_says_it_compiles_in_the_background(env):
     page = env["page"]
     text = page.locator("#warmup").inner_text()
     assert "compil" in text  # "compiling the drag ... in the background" or "compiled: ..."
-    page.wait_for_function(
-        "document.querySelector('#warmup').dataset.state === 'ready'", timeout=600_000
-    )
+    _until(page, "document.querySelector('#warmup').dataset.state === 'ready'")
 
 
 def test_fix_a_row_run_an_energy_stop_it(env):
@@ -76,10 +81,10 @@ def test_fix_a_row_run_an_energy_stop_it(env):
     page.fill("#energy-iterations", "5000")
     page.fill('input[data-energy="thin_plate"]', "0.1")
     page.click("#run-energy")
-    page.wait_for_function(
+    _until(
+        page,
         "(() => { const l = window.gnurbsLab.lastSculpt(); return l && l.request.op === 'minimize'"
         " && window.gnurbsLab.frames().filter((f) => f.job === l.job).length >= 2; })()",
-        timeout=600_000,
     )
     req = page.evaluate("window.gnurbsLab.lastSculpt()")["request"]
     assert req["fixed"] == [[0, j] for j in range(6)]
@@ -117,8 +122,9 @@ def test_colour_maps_and_legend_render(env, colour, label):
     page = env["page"]
     _load(page, "weighted_surface")
     page.select_option("#surface-colour", colour)
-    page.wait_for_function(
-        f"window.gnurbsLab.scene().colour && window.gnurbsLab.scene().colour.name === '{colour}'"
+    _until(
+        page,
+        f"window.gnurbsLab.scene().colour && window.gnurbsLab.scene().colour.name === '{colour}'",
     )
     assert page.locator("#legend-name").inner_text() == label
     lo, hi = (float(page.locator(f"#legend-{x}").inner_text()) for x in ("lo", "hi"))
@@ -170,7 +176,7 @@ def test_a_curve_dragged_by_a_point_and_fitted_to_samples(env):
     page.fill("#fit-n", "5")
     page.click("#fit-samples")
     page.evaluate("window.gnurbsLab.sculptIdle()")
-    page.wait_for_function("window.gnurbsLab.scene().samples")
+    _until(page, "window.gnurbsLab.scene().samples")
     info = page.locator("#samples-info").inner_text()
     assert info.startswith("25 samples: distance to the curve max")
     assert page.locator("#main-view circle.sample").count() == 25

@@ -413,7 +413,8 @@ class Live:
                 cv = en.curvature_variation
                 if not isinstance(geometry, Curve):
                     cv = cv.using(measure="parameter", n_gauss=6)
-                Session(geometry, weights=geometry.weights is not None).warmup(energy=cv, wait=True)
+                # the page's default drag: control points and weights free, nothing fixed
+                Session(geometry, weights=True).warmup(energy=cv, wait=True)
                 state, error = "ready", None
             except Exception as exc:  # reported to the page; sculpting still works (slower)
                 state, error = "failed", f"{type(exc).__name__}: {exc}"
