@@ -276,3 +276,27 @@ def test_colours_by_independent_formulas_and_the_periodic_seam():
     assert abs(p["gaussian"] - 1.0) < 1e-10 and abs(abs(p["mean"]) - 1.0) < 1e-10
     assert abs(abs(np.dot(p["normal"], p["point"])) - 1.0) < 1e-10
     json.dumps(sc, allow_nan=False)  # what the page receives is strict JSON
+
+
+def test_a_gnurbs_surface_drag_frees_every_weight_component(lab):
+    client, _ = lab
+    s0 = _load(client, "gnurbs_patch")
+    assert np.shape(s0.weights) == (6, 6, 3)
+    p0 = np.asarray(s0.evaluate([1.5], [1.5]))[0]
+    target = (p0 + [0.1, -0.2, 0.4]).tolist()
+    body = {"op": "move_point", "u": 1.5, "v": 1.5, "target": target, "fixed": ROW}
+    body |= {"free": ["control_points", "weights"], "max_iterations": 60}
+    assert _wait(client, _post(client, body))["error"] is None
+    got = _doc(client)
+    fixed = np.zeros((6, 6), dtype=bool)
+    fixed[0] = True
+    direct = gnurbs.sculpt.move_point(
+        s0, 1.5, 1.5, np.asarray(target), fixed=fixed, weights=True, max_iterations=60
+    ).geometry
+    assert np.max(np.abs(_cp(got) - _cp(direct))) < 1e-10
+    w0, w1 = np.asarray(s0.weights), np.asarray(got.weights)
+    assert np.max(np.abs(w1 - np.asarray(direct.weights))) < 1e-10
+    assert np.array_equal(w1[0], w0[0])  # the fixed row keeps its three weight columns
+    change = np.abs(w1 - w0)[1:].reshape(-1, 3).max(axis=0)
+    assert np.all(change > 1e-6)  # each coordinate's weights moved: all design variables
+    assert not np.allclose(w1[..., 0] - w0[..., 0], w1[..., 2] - w0[..., 2])

@@ -87,7 +87,9 @@ def test_drag_a_surface_point_lands_on_the_target(env, name, first):
     assert np.max(np.abs(landed - np.asarray(req["target"]))) < 1e-9
     assert np.max(np.abs(landed - np.asarray(s0.evaluate([req["u"]], [req["v"]]))[0])) > 0.05
     # the page shows the moved surface: the point is under the released pointer
-    page.wait_for_function(f"window.gnurbsLab.version() >= {lab_version(lab)}")
+    version = lab_version(lab)  # (polled: the page's CSP refuses wait_for_function's eval)
+    while page.evaluate("window.gnurbsLab.version()") < version:
+        page.wait_for_timeout(50)
     q = page.evaluate("([u, v]) => window.gnurbsLab.surfacePointScreen(u, v)", [req["u"], req["v"]])
     assert abs(q["x"] - p["x"] - 30) < 4 and abs(q["y"] - p["y"] + 20) < 4
     # the whole drag is one undo step

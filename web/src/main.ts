@@ -196,6 +196,7 @@ function setScene(s: Scene, version: number, refit: boolean, reply?: Reply): voi
   $("view3d").hidden = !three;
   $("surface-tools").hidden = s.type !== "surface";
   $("curve-sculpt-tools").hidden = s.type !== "curve";
+  $("tools").hidden = s.type !== "curve";
   const netKey = s.type === "surface" ? `${s.control_points.length}x${s.control_points[0].length}` : `${s.n_ctrl}`;
   if (netKey !== state.netKey) {
     state.netKey = netKey;

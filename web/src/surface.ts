@@ -122,16 +122,35 @@ export class SculptTools {
       .join("");
   }
 
-  /** A frame of a running job: draw its geometry, extend the plot. */
+  private drawn: { scene: Scene; job: string; stats: (number | null)[][] } | null = null;
+
+  /** A frame of a running job: recorded at once, drawn at the next animation frame (only
+   * the newest one when several came meanwhile), the plot extended by every iterate. */
   frame(msg: Record<string, unknown>, version: number): void {
     const job = String(msg.job);
     this.frames.push({ job, iteration: Number(msg.iteration), at: performance.now() });
     if (this.frames.length > 5000) this.frames.splice(0, 1000);
-    this.addStats(job, (msg.stats as (number | null)[][]) ?? []);
+    const stats = (msg.stats as (number | null)[][]) ?? [];
     const s = msg.scene as Scene | null;
-    if (!s || (msg.version as number) < version) return;
-    if (s.type === "surface") this.show(s, false);
-    this.onFrameScene(s);
+    const pending = this.drawn;
+    const carried = pending && pending.job === job ? pending.stats : [];
+    if (pending && pending.job !== job) this.addStats(pending.job, pending.stats);
+    if (!s || (msg.version as number) < version) {
+      this.addStats(job, [...carried, ...stats]);
+      this.drawn = null;
+      return;
+    }
+    this.drawn = { scene: s, job, stats: [...carried, ...stats] };
+    if (!pending) requestAnimationFrame(() => this.drawFrame());
+  }
+
+  private drawFrame(): void {
+    const d = this.drawn;
+    this.drawn = null;
+    if (!d) return;
+    this.addStats(d.job, d.stats);
+    if (d.scene.type === "surface") this.show(d.scene, false);
+    this.onFrameScene(d.scene);
   }
 
   /** Called with the scene of every drawn frame (main.ts keeps it for its own views). */

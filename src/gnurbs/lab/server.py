@@ -148,6 +148,8 @@ class _Lab:
         self.doc, self.token, self.jobs = doc, token, Jobs()
         self._sculpt_job: Any = None
         self._live_jobs: set[str] = set()
+        self._frame_busy = False
+        self._frame_held: dict[str, Any] | None = None
         self.samples: Any = None  # the last fit's samples (their distances join curve scenes)
         self.sockets: set[WebSocket] = set()
         self.loop: asyncio.AbstractEventLoop | None = None
@@ -167,10 +169,31 @@ class _Lab:
             self.live.warmup()  # a document of a new shape: compile its drag in the background
 
     def _emit(self, message: dict[str, Any]) -> None:
-        """Send ``message`` to every page (from any thread; JSON made here)."""
+        """Send ``message`` to every page (from any thread). A sculpting frame that comes while
+        the previous one is still being sent waits, and a newer one replaces it (its ``stats``
+        carried over): frames never queue up behind a slow page."""
         if self.loop is not None and self.sockets:
-            text = _dumps(message)  # orjson: nan -> null, 10x faster for a frame
-            self.loop.call_soon_threadsafe(lambda: asyncio.ensure_future(self._broadcast(text)))
+            self.loop.call_soon_threadsafe(self._send_now, message)
+
+    def _send_now(self, message: dict[str, Any]) -> None:  # on the event loop
+        if message.get("type") != "frame":
+            asyncio.ensure_future(self._broadcast(_dumps(message)))
+            return
+        held = self._frame_held
+        if held is not None:
+            message = {**message, "stats": held["stats"] + message["stats"]}
+        self._frame_held = message
+        if not self._frame_busy:
+            asyncio.ensure_future(self._send_frames())
+
+    async def _send_frames(self) -> None:
+        self._frame_busy = True
+        try:
+            while self._frame_held is not None:
+                message, self._frame_held = self._frame_held, None
+                await self._broadcast(_dumps(message))  # orjson: nan -> null, 10x json's speed
+        finally:
+            self._frame_busy = False
 
     async def _broadcast(self, text: str) -> None:
         for ws in list(self.sockets):
