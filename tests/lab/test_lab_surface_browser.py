@@ -84,7 +84,10 @@ def test_drag_a_surface_point_lands_on_the_target(env, name, first):
     assert abs(req["u"] - picked[0]) < 1e-3 and abs(req["v"] - picked[1]) < 1e-3
     s1 = _surface(lab)
     landed = np.asarray(s1.evaluate([req["u"]], [req["v"]]))[0]
-    assert np.max(np.abs(landed - np.asarray(req["target"]))) < 1e-9
+    job = page.evaluate("window.gnurbsLab.lastSculpt()")["job"]
+    state = lab.api("GET", f"/api/jobs/{job}")[1].decode()
+    status = page.locator("#status").inner_text()
+    assert np.max(np.abs(landed - np.asarray(req["target"]))) < 1e-9, (state, status)
     assert np.max(np.abs(landed - np.asarray(s0.evaluate([req["u"]], [req["v"]]))[0])) > 0.05
     # the page shows the moved surface: the point is under the released pointer
     version = lab_version(lab)  # (polled: the page's CSP refuses wait_for_function's eval)

@@ -18,10 +18,12 @@ from __future__ import annotations
 import argparse
 import contextlib
 import logging
+import os
 import secrets
 import signal
 import socket
 import sys
+import threading
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -156,4 +158,11 @@ def run(args: argparse.Namespace) -> int:
     server = _server_class()(config)
     server.url, server.open_browser = _url(args.host, port, token), args.open
     server.run(sockets=[sock])
+    app.app.state.lab.live.close()  # app is the Guard around the Starlette application
+    if any(t.daemon and t.is_alive() for t in threading.enumerate()):
+        # a background compilation (XLA) still running in a daemon thread would abort the
+        # interpreter's shutdown (SIGABRT): the work is only a cache warm-up, so leave now
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(0)
     return 0

@@ -160,6 +160,8 @@ class Live:
         self._entries: dict[int, _Entry] = {}
         self._current = 0
         self._seq = itertools.count(1)
+        self._order = itertools.count(1)
+        self._started = 0
         self._committed_seq = 0
         self._latest: tuple[_Entry, Any] | None = None
         self._stats: list[list[float]] = []
@@ -207,11 +209,20 @@ class Live:
         self, request: Request, view: dict[str, Any], job_id: str
     ) -> Callable[[Callable[..., None], threading.Event], Any]:
         """``fn(progress, stop)`` for :meth:`gnurbs.lab.jobs.Jobs.start` (job ``job_id``):
-        starts the session job, follows it, commits its result and returns ``None``."""
+        starts the session job, follows it, commits its result and returns ``None``.
+
+        Requests start in the order this method was called (the server calls it as requests
+        arrive): a job whose thread comes after a newer request's has already started is
+        superseded before it starts (its target is stale)."""
+        order = next(self._order)
 
         def fn(progress: Callable[..., None], stop: threading.Event) -> Any:
             progress(iterations=0, energy=None, violation=None, gradient_norm=None, live=True)
             with self._lock:
+                if order < self._started:
+                    progress(superseded=True)
+                    return None
+                self._started = order
                 self.view = dict(view)
                 session = self._session_for(request)
                 entry = _Entry(next(self._seq), job_id, progress, request.drag, request.op)
