@@ -414,10 +414,8 @@ def pick(geometry: Curve | Surface, u: float, v: float | None) -> dict[str, Any]
         }
     assert v is not None
     uu, vv = np.array([u]), np.array([v])
-    with np.errstate(all="ignore"):
-        k = float(np.asarray(geometry.gaussian_curvature(uu, vv))[0])
-        h = float(np.asarray(geometry.mean_curvature(uu, vv))[0])
-    points, normals, _, _ = _differential(geometry, uu, vv)
+    points, normals, kk, hh = _differential(geometry, uu, vv)  # nan where S_u x S_v = 0
+    k, h = float(kk[0, 0]), float(hh[0, 0])
     n = normals[0]
     return {
         "u": u,
