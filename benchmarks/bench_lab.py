@@ -132,9 +132,10 @@ def sculpt_case(browser, tmp: Path, name: str, targets: int) -> dict[str, float]
     page = browser.new_page(viewport={"width": 1300, "height": 1000})
     page.goto(lab.url)
     page.evaluate("window.gnurbsLab.ready")
-    page.wait_for_function(
-        "document.querySelector('#warmup').dataset.state === 'ready'", timeout=1_200_000
-    )
+    # polled: the page's CSP refuses wait_for_function's eval of a string predicate
+    while page.evaluate("document.querySelector('#warmup').dataset.state") != "ready":
+        assert time.perf_counter() - t0 < 1200, "background compilation not done in 20 min"
+        page.wait_for_timeout(100)
     warm = time.perf_counter() - t0
     x, y = _visible(page)
     page.evaluate(SCULPT_JS, [x, y, 3, 300])  # the first jobs of a drag (compiled already)
