@@ -40,7 +40,15 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
         ),
     ),
     ("algorithms", ("gnurbs.algorithms",)),
-    ("core geometry", ("gnurbs.core.geometry", "gnurbs.core.curve", "gnurbs.core.surface")),
+    (
+        "core geometry",
+        (
+            "gnurbs.core.geometry",
+            "gnurbs.core.differential",
+            "gnurbs.core.curve",
+            "gnurbs.core.surface",
+        ),
+    ),
     (
         "shapes and products",
         (

@@ -24,11 +24,11 @@ from .._guards import MAX_GRID_POINTS, bounded_int, real_array
 from ..algorithms import insertion as _insertion
 from . import kernels as _kernels
 from .basis import check_parameters
+from .differential import CurveDifferential
 from .evaluation import curve_hders as _curve_hders
-from .geometry import Array, Geometry, check_derivative_order, register_pytree
+from .geometry import Array, check_derivative_order, register_pytree
 from .geometry import check_multiplier as check_multiplier
 from .homogeneous import rational_derivatives, to_homogeneous
-from .kernels.scaled import unit, unscale
 from .knots import validate_degree, validate_knots, wrap_parameters
 from .validation import as_control_points, as_weights, frozen, is_traced
 
@@ -67,7 +67,7 @@ def toolkit_method(name: str) -> Any:
     return fn
 
 
-class Curve(Geometry):
+class Curve(CurveDifferential):
     """A B-spline, NURBS or GNURBS curve.
 
     Parameters
@@ -261,190 +261,6 @@ class Curve(Geometry):
         return self.derivatives(u, 0)[0]
 
     __call__ = evaluate
-
-    # -- differential geometry --
-    def tangent(self, u: ArrayLike) -> Array:
-        """Unit tangent ``C' / |C'|``.
-
-        Parameters
-        ----------
-        u : float or array_like, shape (m,)
-
-        Returns
-        -------
-        ndarray, shape (m, dim), or (dim,) for a scalar ``u``
-
-        Examples
-        --------
-        >>> import gnurbs
-        >>> gnurbs.line([0, 0], [0, 3]).tangent(0.5).tolist()
-        [0.0, 1.0]
-        """
-        d, xp, _ = self._geometry_derivatives(u, 1)
-        t, speed = unit(d[1], xp)
-        self._defined(u, speed == 0, xp, "the tangent", "speed")
-        return t
-
-    def _geometry_derivatives(self, u: ArrayLike, n: int) -> tuple[Any, Any, int]:
-        """Derivatives for curvature and frames: host exactly rescaled (kernels.scaled), ``e_h``.
-
-        On the host the curve is ``2**e_h`` times the rescaled curve whose
-        derivatives (in a rescaled parameter) are returned; curvatures are
-        ``kappa(d) * 2**-e_h``, directions are those of ``d``. Traced: the
-        plain derivatives and ``e_h = 0``.
-        """
-        if is_traced(u, self.knots, self.control_points, self.weights):
-            return self.derivatives(u, n), jnp, 0
-        (x,), _ = self._parameters((u,), ("u",))
-        scalar = x.ndim == 0
-        d, e_h = _kernels.curve_derivatives_normalized(
-            self.knots,
-            self.degree,
-            self.homogeneous,
-            np.atleast_1d(x),
-            n,
-            self.dim,
-            self.n_weight_columns,
-        )
-        return (d[:, 0] if scalar else d), np, e_h
-
-    def _defined(self, u: ArrayLike, zero: Any, xp: Any, what: str, why: str) -> None:
-        """Host: ``ParameterError`` where ``zero`` (e.g. the speed) leaves ``what`` undefined."""
-        if xp is np and np.any(zero):
-            i = int(np.flatnonzero(np.reshape(zero, -1))[0])
-            raise ParameterError(
-                f"{what} is undefined where the curve's {why} vanishes: at u[{i}]="
-                f"{float(np.reshape(np.asarray(u, dtype=np.float64), -1)[i])}"
-            )
-
-    def curvature(self, u: ArrayLike) -> Array:
-        """Curvature ``|C' x C''| / |C'|^3`` in any dimension.
-
-        Computed as ``|C''_perp| / |C'|^2`` with ``C''_perp`` the part of ``C''``
-        normal to ``C'``, from exactly rescaled derivatives on the host (huge or
-        tiny coordinates and parameters neither overflow nor underflow).
-
-        Parameters
-        ----------
-        u : float or array_like, shape (m,)
-
-        Returns
-        -------
-        ndarray, shape (m,), or () for a scalar ``u``
-
-        Raises
-        ------
-        ParameterError
-            Where the speed ``|C'|`` vanishes (host).
-        OperationError
-            Where ``C''`` is outside the float64 range even rescaled (host).
-
-        Examples
-        --------
-        >>> import gnurbs
-        >>> round(float(gnurbs.circle([0, 0], 2.0).curvature(0.3)), 12)
-        0.5
-        """
-        d, xp, e_h = self._geometry_derivatives(u, 2)
-        t, speed = unit(d[1], xp)
-        self._defined(u, speed == 0, xp, "curvature", "speed")
-        s = xp.where(speed > 0, speed, 1.0)[..., None]
-        with np.errstate(over="ignore", invalid="ignore"):  # unscale() reports an overflow
-            a2 = d[2] / s
-            perp = unit(a2 - xp.sum(a2 * t, axis=-1, keepdims=True) * t, xp)[1]
-            kappa = perp / s[..., 0]
-        return unscale(kappa, -e_h, "curvature") if xp is np else kappa
-
-    def normal(self, u: ArrayLike) -> Array:
-        """Unit principal normal of the Frenet frame (``dim >= 2``).
-
-        Parameters
-        ----------
-        u : float or array_like, shape (m,)
-
-        Returns
-        -------
-        ndarray, shape (m, dim), or (dim,) for a scalar ``u``
-
-        Examples
-        --------
-        >>> import gnurbs
-        >>> import numpy as np
-        >>> np.round(gnurbs.circle([0, 0], 1.0).normal(0.0), 12).tolist()
-        [-1.0, 0.0]
-        """
-        return self._frame(u)[1]
-
-    def _frame(self, u: ArrayLike) -> tuple[Any, Any, Any]:
-        """Host-checked ``(T, N, xp)``: errors where the speed or the curvature vanishes."""
-        d, xp, _ = self._geometry_derivatives(u, 2)
-        t, speed = unit(d[1], xp)
-        self._defined(u, speed == 0, xp, "the Frenet frame", "speed")
-        a2 = xp.where(speed[..., None] > 0, d[2], 0.0)
-        n, bend = unit(a2 - xp.sum(a2 * t, axis=-1, keepdims=True) * t, xp)
-        self._defined(u, bend == 0, xp, "the principal normal", "curvature")
-        return t, n, xp
-
-    def binormal(self, u: ArrayLike) -> Array:
-        """Unit binormal ``T x N`` of a 3-D curve.
-
-        Parameters
-        ----------
-        u : float or array_like, shape (m,)
-
-        Returns
-        -------
-        ndarray, shape (m, 3), or (3,) for a scalar ``u``
-
-        Examples
-        --------
-        >>> import gnurbs
-        >>> import numpy as np
-        >>> np.round(gnurbs.circle([0, 0, 0], 1.0).binormal(0.2), 12).tolist()
-        [0.0, 0.0, 1.0]
-        """
-        from .._errors import OperationError
-
-        if self.dim != 3:
-            raise OperationError(f"binormal needs a 3-D curve: dim={self.dim}")
-        t, n, xp = self._frame(u)
-        return xp.cross(t, n)
-
-    def torsion(self, u: ArrayLike) -> Array:
-        """Torsion ``(C' x C'') . C''' / |C' x C''|^2`` of a 3-D curve.
-
-        From exactly rescaled derivatives on the host, as :meth:`curvature`:
-        with ``t = C'/|C'|``, ``b = C''/|C'|``, ``c = C'''/|C'|`` it is
-        ``(t x b) . c / |t x b|^2 / |C'|`` (no product of large values).
-
-        Parameters
-        ----------
-        u : float or array_like, shape (m,)
-
-        Returns
-        -------
-        ndarray, shape (m,), or () for a scalar ``u``
-
-        Examples
-        --------
-        >>> import gnurbs
-        >>> round(float(gnurbs.circle([0, 0, 0], 1.0).torsion(0.2)), 12)
-        0.0
-        """
-        from .._errors import OperationError
-
-        if self.dim != 3:
-            raise OperationError(f"torsion needs a 3-D curve: dim={self.dim}")
-        d, xp, e_h = self._geometry_derivatives(u, 3)
-        t, speed = unit(d[1], xp)
-        self._defined(u, speed == 0, xp, "torsion", "speed")
-        s = xp.where(speed > 0, speed, 1.0)[..., None]
-        with np.errstate(over="ignore", invalid="ignore"):  # unscale() reports an overflow
-            cr = xp.cross(t, d[2] / s)
-            zero = np.all(cr == 0, axis=-1) if xp is np else False
-            self._defined(u, zero, xp, "torsion", "curvature")
-            tau = xp.sum(cr * (d[3] / s), axis=-1) / xp.sum(cr * cr, axis=-1) / s[..., 0]
-        return unscale(tau, -e_h, "torsion") if xp is np else tau
 
     def arc_length(
         self,

@@ -22,24 +22,23 @@ from .._errors import ControlPointError, ParameterError, ShapeError
 from .._guards import MAX_GRID_POINTS, bounded_int
 from . import kernels as _kernels
 from .curve import Curve, toolkit_method
+from .differential import SurfaceDifferential
 from .evaluation import grid_hders as _grid_hders
 from .evaluation import surface_hders as _surface_hders
 from .geometry import (
     Array,
-    Geometry,
     check_derivative_order,
     deprecated_keyword,
     register_pytree,
 )
 from .homogeneous import rational_surface_derivatives, to_homogeneous
-from .kernels.scaled import unit, unscale
 from .knots import validate_degree, validate_knots, wrap_parameters
-from .validation import as_control_points, as_weights, is_traced
+from .validation import as_control_points, as_weights
 
 __all__ = ["Surface"]
 
 
-class Surface(Geometry):
+class Surface(SurfaceDifferential):
     """A tensor-product B-spline, NURBS or GNURBS surface.
 
     Parameters
@@ -305,208 +304,6 @@ class Surface(Geometry):
         (2, 3, 3)
         """
         return self.derivatives_grid(u, v, 0)[0, 0]
-
-    # -- differential geometry --
-    def _fundamental(
-        self, u: ArrayLike, v: ArrayLike, *, invariant: bool, normal: bool = True
-    ) -> tuple[Any, ...]:
-        """Normal, ``E, F, G, L, M, N`` and ``e_h``.
-
-        ``invariant=True``: the forms after a reparameterization at each point
-        that makes ``|S_u| = |S_v| = 1`` (curvatures and the normal do not
-        change), on the host from exactly rescaled derivatives of the surface
-        divided by ``2**e_h`` (kernels.scaled): Gaussian curvature is then
-        ``K * 2**(-2 e_h)``, mean curvature ``H * 2**-e_h``. Huge or tiny
-        coordinates and parameters neither overflow nor underflow.
-        """
-        if self.dim != 3:
-            from .._errors import OperationError
-
-            raise OperationError(f"surface differential geometry needs dim == 3: dim={self.dim}")
-        e_h = 0
-        if invariant and not is_traced(u, v, *self.knots, self.control_points, self.weights):
-            x, y, scalar, _ = self._paired(u, v)
-            (p, q), (ku, kv), dim, nwc = self.degrees, self.knots, self.dim, self.n_weight_columns
-            d, e_h = _kernels.surface_derivatives_normalized(
-                ku, kv, p, q, self.homogeneous, x, y, 2, dim, nwc
-            )
-            d = d[:, :, 0] if scalar else d
-        else:
-            d = self.derivatives(u, v, 2)
-        xp = jnp if is_traced(d) else np
-        su, sv = d[1, 0], d[0, 1]
-        suu, suv, svv = d[2, 0], d[1, 1], d[0, 2]
-        with np.errstate(over="ignore", invalid="ignore"):  # overflows: unscale() reports them
-            if invariant:
-                su, a = unit(su, xp)
-                sv, b = unit(sv, xp)
-                a = xp.where(a > 0, a, 1.0)[..., None]
-                b = xp.where(b > 0, b, 1.0)[..., None]
-                suu, suv, svv = suu / a / a, suv / a / b, svv / b / b
-            nrm, area = unit(xp.cross(su, sv), xp)
-            if normal and xp is np and not np.all(area > 0):  # zero, or NaN from S_u = 0
-                i = int(np.flatnonzero(~(area > 0))[0])
-                ui, vi = np.broadcast_arrays(np.atleast_1d(u), np.atleast_1d(v))
-                raise ParameterError(
-                    f"the normal is undefined where S_u x S_v vanishes (a degenerate point, e.g. a "
-                    f"pole): at u[{i}]={float(ui[i])}, v[{i}]={float(vi[i])}"
-                )
-            e = xp.sum(su * su, -1)
-            f = xp.sum(su * sv, -1)
-            g = xp.sum(sv * sv, -1)
-            ll = xp.sum(suu * nrm, -1)
-            mm = xp.sum(suv * nrm, -1)
-            nn = xp.sum(svv * nrm, -1)
-        return xp, nrm, e, f, g, ll, mm, nn, e_h
-
-    def _forms(self, u: ArrayLike, v: ArrayLike, which: slice) -> Any:
-        first = which.start == 1
-        xp, *rest, _ = self._fundamental(u, v, invariant=False, normal=not first)
-        out = xp.stack(rest[which])
-        if xp is np and not np.isfinite(out).all():
-            from .._errors import OperationError
-
-            raise OperationError(
-                "the fundamental form is outside the float64 range (|S_u|^2 or |S_v|^2 above "
-                "1.8e308): scale the geometry or the parameters; the curvatures stay available"
-            )
-        return out
-
-    def normal(self, u: ArrayLike, v: ArrayLike) -> Array:
-        """Unit normal ``S_u x S_v / |S_u x S_v|`` of a 3-D surface.
-
-        Parameters
-        ----------
-        u, v : float or array_like, shape (m,)
-            Paired parameters, as in :meth:`evaluate`.
-
-        Returns
-        -------
-        ndarray, shape (m, 3), or (3,) when both are scalars
-
-        Examples
-        --------
-        >>> import gnurbs
-        >>> s = gnurbs.Surface((1, 1), ([0, 0, 1, 1], [0, 0, 1, 1]),
-        ...                    [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 0]]])
-        >>> s.normal(0.5, 0.5).tolist()
-        [0.0, 0.0, 1.0]
-        """
-        return self._fundamental(u, v, invariant=True)[1]
-
-    def first_fundamental_form(self, u: ArrayLike, v: ArrayLike) -> Array:
-        """The coefficients ``(E, F, G)`` of the first fundamental form.
-
-        Parameters
-        ----------
-        u, v : float or array_like, shape (m,)
-
-        Returns
-        -------
-        ndarray, shape (3, m), or (3,) when both are scalars
-
-        Examples
-        --------
-        >>> import gnurbs
-        >>> s = gnurbs.Surface((1, 1), ([0, 0, 1, 1], [0, 0, 1, 1]),
-        ...                    [[[0, 0, 0], [0, 2, 0]], [[1, 0, 0], [1, 2, 0]]])
-        >>> s.first_fundamental_form(0.5, 0.5).tolist()
-        [1.0, 0.0, 4.0]
-        """
-        return self._forms(u, v, slice(1, 4))
-
-    def second_fundamental_form(self, u: ArrayLike, v: ArrayLike) -> Array:
-        """The coefficients ``(L, M, N)`` with respect to the unit normal.
-
-        Parameters
-        ----------
-        u, v : float or array_like, shape (m,)
-
-        Returns
-        -------
-        ndarray, shape (3, m), or (3,) when both are scalars
-
-        Examples
-        --------
-        >>> import gnurbs
-        >>> s = gnurbs.Surface((1, 1), ([0, 0, 1, 1], [0, 0, 1, 1]),
-        ...                    [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 0]]])
-        >>> s.second_fundamental_form(0.5, 0.5).tolist()
-        [0.0, 0.0, 0.0]
-        """
-        return self._forms(u, v, slice(4, 7))
-
-    def gaussian_curvature(self, u: ArrayLike, v: ArrayLike) -> Array:
-        """Gaussian curvature ``K = (LN - M^2) / (EG - F^2)``.
-
-        Parameters
-        ----------
-        u, v : float or array_like, shape (m,)
-
-        Returns
-        -------
-        ndarray, shape (m,), or () when both are scalars
-
-        Examples
-        --------
-        >>> import gnurbs
-        >>> round(float(gnurbs.sphere([0, 0, 0], 2.0).gaussian_curvature(0.3, 0.2)), 12)
-        0.25
-        """
-        xp, _, e, f, g, ll, mm, nn, e_h = self._fundamental(u, v, invariant=True)
-        with np.errstate(over="ignore", invalid="ignore"):  # unscale() reports an overflow
-            k = (ll * nn - mm * mm) / (e * g - f * f)
-        return unscale(k, -2 * e_h, "Gaussian curvature") if xp is np else k
-
-    def mean_curvature(self, u: ArrayLike, v: ArrayLike) -> Array:
-        """Mean curvature ``H = (EN - 2FM + GL) / (2 (EG - F^2))`` (sign follows the normal).
-
-        Parameters
-        ----------
-        u, v : float or array_like, shape (m,)
-
-        Returns
-        -------
-        ndarray, shape (m,), or () when both are scalars
-
-        Examples
-        --------
-        >>> import gnurbs
-        >>> round(abs(float(gnurbs.sphere([0, 0, 0], 2.0).mean_curvature(0.3, 0.2))), 12)
-        0.5
-        """
-        xp, _, e, f, g, ll, mm, nn, e_h = self._fundamental(u, v, invariant=True)
-        with np.errstate(over="ignore", invalid="ignore"):
-            hm = (e * nn - 2 * f * mm + g * ll) / (2 * (e * g - f * f))
-        return unscale(hm, -e_h, "mean curvature") if xp is np else hm
-
-    def principal_curvatures(self, u: ArrayLike, v: ArrayLike) -> Array:
-        """Principal curvatures ``(k1, k2)`` with ``k1 >= k2``.
-
-        Parameters
-        ----------
-        u, v : float or array_like, shape (m,)
-
-        Returns
-        -------
-        ndarray, shape (2, m), or (2,) when both are scalars
-
-        Examples
-        --------
-        >>> import gnurbs
-        >>> import numpy as np
-        >>> k = gnurbs.sphere([0, 0, 0], 2.0).principal_curvatures(0.3, 0.2)
-        >>> np.round(np.abs(k), 12).tolist()
-        [0.5, 0.5]
-        """
-        xp, _, e, f, g, ll, mm, nn, e_h = self._fundamental(u, v, invariant=True)
-        with np.errstate(over="ignore", invalid="ignore"):
-            den = e * g - f * f
-            k = (ll * nn - mm * mm) / den
-            hm = (e * nn - 2 * f * mm + g * ll) / (2 * den)
-            disc = xp.sqrt(xp.maximum(hm * hm - k, 0.0))
-            out = xp.stack([hm + disc, hm - disc])
-        return unscale(out, -e_h, "principal curvature") if xp is np else out
 
     # -- toolkit methods (implemented in gnurbs.toolkit, see TOOLKIT_METHODS) --
     def project(self, points: ArrayLike) -> tuple[Array, Array, Array, Array]:
