@@ -111,8 +111,8 @@ def test_separable_multiplier_equals_direction_by_direction_elevation() -> None:
     ref = base.elevate_degree(
         multiplier_u=Curve(2, [0, 0, 0, 1, 1, 1], g[:, None]),
         multiplier_v=Curve(1, [0, 0, 1, 1], h[:, None]),
-        u=2,
-        v=1,
+        times_u=2,
+        times_v=1,
     )
     assert np.allclose(s.control_points, ref.control_points, atol=1e-13)
     assert np.allclose(s.weights, ref.weights, rtol=1e-13)

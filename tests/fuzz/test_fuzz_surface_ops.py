@@ -60,7 +60,9 @@ def _surface_call(s: Surface, op: str, a, b):  # noqa: PLR0911 (one dispatch tab
     if op == "remove_knot":
         return s.remove_knot(u=a, times=b if isinstance(b, int) and not isinstance(b, bool) else 1)
     if op == "elevate_degree":
-        return s.elevate_degree(u=a, v=b if isinstance(b, int) and not isinstance(b, bool) else 0)
+        return s.elevate_degree(
+            times_u=a, times_v=b if isinstance(b, int) and not isinstance(b, bool) else 0
+        )
     if op == "split":
         return s.split(v=a)
     if op == "derivatives":
