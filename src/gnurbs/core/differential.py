@@ -233,9 +233,11 @@ class CurveDifferential(Geometry):
         s = xp.where(speed > 0, speed, 1.0)[..., None]
         with np.errstate(over="ignore", invalid="ignore"):  # unscale() reports an overflow
             cr = xp.cross(t, d[2] / s)
-            zero = np.all(cr == 0, axis=-1) if xp is np else False
+            cr2 = xp.sum(cr * cr, axis=-1)
+            # |t x b|^2 == 0 also where t x b is tiny but not zero (its square underflows)
+            zero = np.asarray(cr2 == 0) if xp is np else False
             self._defined(u, zero, xp, "torsion", "curvature")
-            tau = xp.sum(cr * (d[3] / s), axis=-1) / xp.sum(cr * cr, axis=-1) / s[..., 0]
+            tau = xp.sum(cr * (d[3] / s), axis=-1) / cr2 / s[..., 0]
         return unscale(tau, -e_h, "torsion") if xp is np else tau
 
 

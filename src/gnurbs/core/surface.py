@@ -264,14 +264,14 @@ class Surface(SurfaceDifferential):
         (2, 2, 2, 1, 3)
         """
         n = check_derivative_order(n_derivs)
-        m_u, m_v = max(int(np.size(u)), 1), max(int(np.size(v)), 1)
+        (x, y), xp = self._parameters((u, v), ("u", "v"))
+        x, y = xp.atleast_1d(x), xp.atleast_1d(y)
+        m_u, m_v = max(int(np.size(x)), 1), max(int(np.size(y)), 1)
         if m_u * m_v > MAX_GRID_POINTS:
             raise ParameterError(
                 f"u x v: a grid of {m_u} x {m_v} = {m_u * m_v} nodes exceeds "
                 f"MAX_GRID_POINTS={MAX_GRID_POINTS} (docs/limits.md)"
             )
-        (x, y), xp = self._parameters((u, v), ("u", "v"))
-        x, y = xp.atleast_1d(x), xp.atleast_1d(y)
         if x.ndim != 1 or y.ndim != 1:
             raise ShapeError(f"u and v must be 1-D: got shapes {x.shape} and {y.shape}")
         (p, q), (ku, kv) = self.degrees, self.knots

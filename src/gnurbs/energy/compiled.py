@@ -58,8 +58,14 @@ UPGRADE_AFTER = int(os.environ.get("GNURBS_JIT_UPGRADE_AFTER", "16"))
 """Level-0 calls of one stage after which its optimized executable is compiled in the background
 (0: never)."""
 
-OPTIMIZE_AFTER = 64
-"""Evaluations after which an optimization run switches to the optimized executables."""
+OPTIMIZE_AFTER = 0
+"""Evaluations after which an optimization run switches to the optimized executables.
+
+0: an optimization run uses them from its first evaluation. The fast level's rounding differs
+from the optimized code's in the last bits, and that was enough to change the path of the
+bottle's knot step (`gnurbs sculpt bottle-two-step`: curvature variation 58.5 after step 2 with
+64 fast evaluations first, 48.2 with optimized code throughout, as before the fast level
+existed). One-off evaluations and compilation without a run keep the fast level."""
 
 _MAGIC = b"GNURBSX2"
 

@@ -578,7 +578,9 @@ def _knot_specs(spec: Any, is_curve: bool) -> list[Any]:
     pair = (
         isinstance(spec, tuple | list)
         and len(spec) == 2
-        and not all(isinstance(s, int | np.integer) for s in spec)
+        and not all(
+            isinstance(s, int | np.integer) and not isinstance(s, bool | np.bool_) for s in spec
+        )
     )
     if pair:
         return [False if s is None else s for s in spec]

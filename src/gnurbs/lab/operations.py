@@ -289,7 +289,7 @@ def _set_surface_knots(s: Surface, a: dict[str, Any]) -> Edit:
     d = a["direction"]
     knots = [np.asarray(k, dtype=np.float64) for k in s.knots]
     knots[d] = np.asarray(a["knots"], dtype=np.float64)
-    out = Surface(s.degrees, tuple(knots), s.control_points, s.weights)
+    out = Surface(s.degrees, (knots[0], knots[1]), s.control_points, s.weights)
     return Edit(out, note=f"{'uv'[d]} knots set")
 
 
