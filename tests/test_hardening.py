@@ -305,6 +305,44 @@ def test_toolkit_entry_points_name_wrong_arguments(call, error, pattern):
         call()
 
 
+@pytest.mark.parametrize(
+    "call, error, pattern",
+    [
+        (lambda: gnurbs.io.dumps(None), gnurbs.ArgumentTypeError, "document: cannot serialize"),
+        (lambda: gnurbs.toolkit.derivative_curve(None), gnurbs.ArgumentTypeError, "curve must be"),
+        (lambda: gnurbs.toolkit.derivative_curve("x"), gnurbs.ArgumentTypeError, "got str 'x'"),
+        (lambda: gnurbs.toolkit.interpolation_knots("x", 2), ParameterError, "params must be"),
+        (lambda: gnurbs.toolkit.interpolation_knots([0, 1, 0.5], 2), ParameterError, "decreas"),
+        (lambda: gnurbs.toolkit.interpolation_knots([0, np.nan, 1], 2), ParameterError, "finite"),
+        (lambda: gnurbs.toolkit.interpolation_knots(np.eye(3), 2), ParameterError, "axes"),
+        (lambda: gnurbs.toolkit.approximation_knots([0, 1, 0, 1], 1, 3), ParameterError, "decr"),
+        (lambda: PARABOLA.arc_length("x"), ParameterError, "a must be a real number: got str"),
+        (lambda: PARABOLA.arc_length(0.0, 1j), ParameterError, "b must be a real number"),
+        (lambda: PARABOLA.arc_length([0.5]), ParameterError, "a must be a real number"),
+        (lambda: PARABOLA.arc_length(n_gauss=10**9), ParameterError, "MAX_QUADRATURE_POINTS"),
+        (lambda: PARABOLA.arc_length(rtol=float("nan")), ParameterError, "rtol must be a finite"),
+        (lambda: gnurbs.revolve(None), gnurbs.ArgumentTypeError, "profile must be"),
+    ],
+)
+def test_leftover_bare_errors_are_gnurbs_errors(call, error, pattern):
+    """Were TypeError, AttributeError, numpy ValueError or a silent result (issue 13 item 7)."""
+    with pytest.raises(error, match=pattern):
+        call()
+
+
+def test_argument_type_error_is_both_a_value_and_a_type_error():
+    assert issubclass(gnurbs.ArgumentTypeError, gnurbs.GnurbsError)
+    assert issubclass(gnurbs.ArgumentTypeError, ValueError)
+    assert issubclass(gnurbs.ArgumentTypeError, TypeError)  # older `except TypeError` still holds
+
+
+def test_arc_length_takes_a_zero_dimensional_array():
+    # The parabola x(t) = 2t, y(t) = 2t(1 - t) has speed 2 sqrt(1 + (1 - 2t)^2);
+    # its length is sqrt(2) + asinh(1) (closed form), half of it up to t = 0.5 by symmetry.
+    full = np.sqrt(2.0) + np.arcsinh(1.0)
+    assert PARABOLA.arc_length(np.array(0.0), np.array(0.5)) == pytest.approx(full / 2, rel=1e-12)
+
+
 def test_fit_curve_with_the_smallest_tolerance_interpolates():
     pts = np.random.default_rng(9).standard_normal((10, 2))
     res = gnurbs.toolkit.fit_curve(pts, tolerance=5e-324)  # was OverflowError (err / tol = inf)

@@ -21,6 +21,7 @@ from . import properties as properties
 from . import toolkit as toolkit
 from ._config import PrecisionError
 from ._errors import (
+    ArgumentTypeError,
     ControlPointError,
     DegreeError,
     FormatError,
@@ -96,7 +97,7 @@ __all__ = [
     "PrecisionError",
     "FormatError",
     "MissingDependencyError",
-    "PrecisionError",
+    "ArgumentTypeError",
     "__version__",
 ]
 

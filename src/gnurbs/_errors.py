@@ -19,6 +19,7 @@ __all__ = [
     "OperationError",
     "FormatError",
     "MissingDependencyError",
+    "ArgumentTypeError",
 ]
 
 
@@ -72,4 +73,13 @@ class MissingDependencyError(GnurbsError, ImportError):
     """An optional dependency is not installed; the message says what to install.
 
     Both a :class:`GnurbsError` (a ``ValueError``) and an :class:`ImportError`.
+    """
+
+
+class ArgumentTypeError(GnurbsError, TypeError):
+    """An argument is not of the kind the function takes (``None`` or a string for a curve...).
+
+    Both a :class:`GnurbsError` (a ``ValueError``) and a :class:`TypeError`,
+    so ``except TypeError`` written against earlier versions still catches it.
+    The message names the argument, what it got and what it takes.
     """

@@ -31,7 +31,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ._config import PrecisionError, require_x64
-from ._errors import GnurbsError, ParameterError
+from ._errors import ArgumentTypeError, GnurbsError, ParameterError
 
 __all__ = [
     "plain",
@@ -50,6 +50,7 @@ __all__ = [
     "MAX_ITERATIONS",
     "MAX_RESULT_DEGREE",
     "as_path",
+    "expect_type",
 ]
 
 MAX_DERIVATIVE_ORDER = 64
@@ -164,6 +165,8 @@ def finite_scalar(
     ...
     gnurbs._errors.ParameterError: gtol must be a finite real number: got nan
     """
+    if isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "iuf":
+        value = value.item()  # a 0-d array is a number
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise error(f"{name} must be a real number: got {type(value).__name__} {value!r}")
     x = float(value)
@@ -207,6 +210,37 @@ def bounded_int(
         why = f" ({limit_name}, docs/limits.md)" if limit_name else ""
         raise error(f"{name} must be <= {high}{why}: got {n}")
     return n
+
+
+def expect_type(value: Any, name: str, kinds: type | tuple[type, ...], what: str) -> Any:
+    """``value`` when it is an instance of ``kinds``, else :class:`~gnurbs.ArgumentTypeError`.
+
+    Parameters
+    ----------
+    value : object
+        User input.
+    name : str
+        Argument name used in the message.
+    kinds : type or tuple of type
+        Accepted classes.
+    what : str
+        What the argument takes, in words (``"a gnurbs.Curve"``).
+
+    Returns
+    -------
+    object
+        ``value``, unchanged.
+
+    Examples
+    --------
+    >>> expect_type(None, "curve", int, "an int")
+    Traceback (most recent call last):
+    ...
+    gnurbs._errors.ArgumentTypeError: curve must be an int: got NoneType None
+    """
+    if not isinstance(value, kinds):
+        raise ArgumentTypeError(f"{name} must be {what}: got {type(value).__name__} {value!r:.60}")
+    return value
 
 
 def atomic_write(

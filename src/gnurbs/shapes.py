@@ -37,7 +37,13 @@ from typing import Any, Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._errors import ControlPointError, OperationError, ParameterError, ShapeError
+from ._errors import (
+    ArgumentTypeError,
+    ControlPointError,
+    OperationError,
+    ParameterError,
+    ShapeError,
+)
 from .core.curve import Curve
 from .core.knots import chord_length_parameters, uniform_parameters
 from .core.surface import Surface
@@ -497,7 +503,7 @@ def revolve(
     [[0.0, 1.0, 1.0]]
     """
     if not isinstance(profile, Curve):
-        raise TypeError(f"profile must be a gnurbs.Curve: got {type(profile).__name__}")
+        raise ArgumentTypeError(f"profile must be a gnurbs.Curve: got {type(profile).__name__}")
     if profile.dim != 3:
         raise ShapeError(f"profile must be a 3-D curve: profile.dim={profile.dim}")
     if profile.is_gnurbs:

@@ -20,10 +20,14 @@ from gnurbs import Surface
 ARGS = st.one_of(
     reals, st.sampled_from(HOSTILE), st.integers(-2, 5), st.sampled_from([10**6, 10**9])
 )
-# Not yet here: insert_knot, refine, remove_knot, elevate_degree, split, isocurve and ragged
-# evaluate (their argument checks come with the core's Geometry base, helper s2core; the
-# dispatch below already handles them: add their names to SURFACE_OPS when it lands).
 SURFACE_OPS = [
+    "insert_knot",
+    "refine",
+    "remove_knot",
+    "elevate_degree",
+    "split",
+    "isocurve",
+    "evaluate_ragged",
     "derivatives",
     "derivatives_grid",
     "evaluate",

@@ -210,6 +210,9 @@ def test_jax_arrays_serialize_like_numpy():
 
 
 def test_dumps_rejects_other_objects():
+    # A gnurbs error that is also a TypeError (issue 13 item 7: was a bare TypeError).
+    with pytest.raises(gnurbs.ArgumentTypeError, match="document: cannot serialize NoneType"):
+        gio.dumps(None)  # type: ignore[arg-type]
     with pytest.raises(TypeError, match="cannot serialize dict"):
         gio.dumps({"degree": 1})  # type: ignore[arg-type]
     with pytest.raises(TypeError, match=r"items\[1\]: cannot serialize int"):

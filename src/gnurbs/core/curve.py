@@ -20,7 +20,13 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._errors import ParameterError
-from .._guards import MAX_GRID_POINTS, bounded_int, real_array
+from .._guards import (
+    MAX_GRID_POINTS,
+    MAX_QUADRATURE_POINTS,
+    bounded_int,
+    finite_scalar,
+    real_array,
+)
 from ..algorithms import insertion as _insertion
 from . import kernels as _kernels
 from .basis import check_parameters
@@ -313,8 +319,16 @@ class Curve(CurveDifferential):
         3.25
         """
         d0, d1 = self.domain
-        a = d0 if a is None else float(a)
-        b = d1 if b is None else float(b)
+        a = d0 if a is None else finite_scalar(a, "a")
+        b = d1 if b is None else finite_scalar(b, "b")
+        n_gauss = bounded_int(
+            n_gauss,
+            "n_gauss",
+            low=1,
+            high=MAX_QUADRATURE_POINTS,
+            limit_name="MAX_QUADRATURE_POINTS",
+        )
+        rtol = finite_scalar(rtol, "rtol", low=0.0)
         if b < a:
             a, b = b, a
         if not self.is_periodic:

@@ -22,7 +22,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from .._errors import MissingDependencyError, OperationError
+from .._errors import ArgumentTypeError, MissingDependencyError, OperationError
 from ..core import knots as _knots
 from ..core.curve import Curve
 from ..core.surface import Surface
@@ -256,7 +256,7 @@ def to_occ(obj: Curve | Surface) -> Any:
     except Standard_Failure as exc:
         what = type(obj).__name__.lower()
         raise OperationError(f"{what}: OpenCASCADE refused it: {exc}") from None
-    raise TypeError(f"obj: expected a gnurbs Curve or Surface, got {type(obj).__name__}")
+    raise ArgumentTypeError(f"obj: expected a gnurbs Curve or Surface, got {type(obj).__name__}")
 
 
 def _poles1(h: Any, dim: int) -> NDArray[np.float64]:

@@ -33,6 +33,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._errors import (
+    ArgumentTypeError,
     ControlPointError,
     DegreeError,
     GnurbsError,
@@ -113,7 +114,7 @@ def _geometry_document(obj: Any, path: str) -> dict[str, Any]:
             "weights": None if obj.weights is None else _floats(obj.weights),
             "periodic": [bool(obj.is_periodic[0]), bool(obj.is_periodic[1])],
         }
-    raise TypeError(
+    raise ArgumentTypeError(
         f"{path}: cannot serialize {type(obj).__name__}: expected a Curve, a Surface or a "
         "list of them"
     )

@@ -19,7 +19,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._errors import ParameterError
-from .._guards import MAX_RESULT_DEGREE
+from .._guards import MAX_RESULT_DEGREE, expect_type
 from ..core.curve import Curve
 from ..core.surface import Surface
 from ..operations import multiply
@@ -180,7 +180,7 @@ def derivative_curve(curve: Curve, order: int = 1) -> Curve:
     >>> bool(np.allclose(d.evaluate(u), gnurbs.circle([0, 0], 1.0).derivatives(u, 1)[1]))
     True
     """
-    c = curve
+    c = expect_type(curve, "curve", Curve, "a gnurbs.Curve")
     for _ in range(_check_order(order, degree=curve.degree, rational=curve.weights is not None)):
         if c.weights is None:
             c = Curve(*hodograph(c.degree, np.asarray(c.knots), np.asarray(c.control_points)))

@@ -184,6 +184,18 @@ def periodic_knots_from_breaks(breaks: ArrayLike, degree: int) -> NDArray[np.flo
     return b[idx % n] + period * (idx // n)
 
 
+def _increasing(params: ArrayLike, name: str) -> NDArray[np.float64]:
+    """``params`` as a finite, non-decreasing 1-D float64 array, else :class:`ParameterError`."""
+    t = real_array(params, name, ndim=(0, 1)).reshape(-1)
+    if t.size > 1 and np.any(np.diff(t) < 0):
+        i = int(np.flatnonzero(np.diff(t) < 0)[0])
+        raise ParameterError(
+            f"{name} must be non-decreasing: {name}[{i}]={float(t[i])} > "
+            f"{name}[{i + 1}]={float(t[i + 1])}"
+        )
+    return t
+
+
 def interpolation_knots(
     params: ArrayLike, degree: int, *, end_derivatives: bool = False, periodic: bool = False
 ) -> NDArray[np.float64]:
@@ -219,7 +231,7 @@ def interpolation_knots(
     [-0.75, -0.5, -0.25, 0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75]
     """
     p = validate_degree(degree)
-    t = np.asarray(params, dtype=np.float64).reshape(-1)
+    t = _increasing(params, "params")
     if periodic:
         breaks = t.copy()
         if p % 2 == 0:
@@ -259,7 +271,7 @@ def approximation_knots(
     [0.0, 0.0, 0.0, 0.4375, 1.0, 1.0, 1.0]
     """
     p = validate_degree(degree)
-    t = np.asarray(params, dtype=np.float64).reshape(-1)
+    t = _increasing(params, "params")
     m = t.size
     hi = m - 1 if periodic else m
     if not isinstance(n_ctrl, int | np.integer) or not p + 1 <= n_ctrl <= hi:
@@ -283,7 +295,7 @@ def resolve_parameters(
     """``parameters`` as given (an array) or computed by :func:`curve_parameters`."""
     if isinstance(parameters, str):
         return curve_parameters(points, parameters, closed=closed)  # type: ignore[arg-type]
-    t = np.asarray(parameters, dtype=np.float64).reshape(-1)
+    t = real_array(parameters, "parameters", finite=False).reshape(-1)
     m = points.shape[0] + (1 if closed else 0)
     if t.size != m or not np.all(np.isfinite(t)) or np.any(np.diff(t) < 0):
         raise ParameterError(
