@@ -19,7 +19,7 @@ from .error import error_pair, relative_l2_error
 from .grbezier import elevation_operator, fit_gr
 from .grsurface import elevate_surface_with_multiplier, fit_gr_surface, surface_elevation_operator
 from .linear import fit_linear, lstsq_fixed, rational_design_matrix
-from .ma import fit_ma, ma_solve, ma_weights
+from .ma import fit_ma, ma_solve, ma_solve_shared, ma_weights
 from .results import FitResult, SolverReport
 from .surfaces import fit_surface_linear, fit_surface_ma, surface_design_matrix
 
@@ -41,5 +41,6 @@ __all__ = [
     "rational_design_matrix",
     "surface_design_matrix",
     "ma_solve",
+    "ma_solve_shared",
     "ma_weights",
 ]

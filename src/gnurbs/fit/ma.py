@@ -82,7 +82,7 @@ from .linear import DENSE_LIMIT, check_samples, end_values, lstsq_fixed, make_re
 from .results import FitResult, SolverReport, check_positive
 from .sparse_lm import bounded_sparse_lm
 
-__all__ = ["ma_weights", "ma_solve", "rational_polish", "fit_ma"]
+__all__ = ["ma_weights", "ma_solve", "ma_solve_shared", "rational_polish", "fit_ma"]
 
 Positivity = Literal["qp", "raise"]
 
@@ -114,31 +114,33 @@ def _split_columns(
     return a_z, a_w, free
 
 
-def _schur_dense(
-    a_z: sparse.csc_array, a_w: sparse.csc_array
-) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
-    """``(B, eigenvalues ascending, eigenvectors)`` of ``M = B^T B`` (eq. 48), by QR and SVD."""
+def _schur_factor(a_z: sparse.csc_array, a_w: sparse.csc_array) -> NDArray[np.float64]:
+    """``B = (I - Q Q^T) A_w``, ``M = B^T B`` (eq. 48), ``Q`` an orthonormal basis of ``A_z``."""
     az, aw = a_z.toarray(), a_w.toarray()
     q, _ = np.linalg.qr(az)
-    b = aw - q @ (q.T @ aw)
+    return aw - q @ (q.T @ aw)
+
+
+def _schur_dense(
+    blocks: list[NDArray[np.float64]],
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """``(B, eigenvalues ascending, eigenvectors)`` of ``M = sum_j B_j^T B_j``, by one SVD.
+
+    One block ``B_j`` per fitted column (one for a GNURBS coordinate, all
+    coordinates for shared weights): stacked, ``M = B^T B``.
+    """
+    b = blocks[0] if len(blocks) == 1 else np.vstack(blocks)
     _, s, vt = np.linalg.svd(b, full_matrices=False)
     return b, (s**2)[::-1], vt[::-1].T
 
 
-def _bordered(
+def _bordered_blocks(
     n_mat: sparse.csc_array,
     zbar: NDArray[np.float64],
     fixed: dict[int, float],
     sw: NDArray[np.float64],
-) -> tuple[sparse.csc_array, int]:
-    """Sparse normal matrix ``G = [A_z A_w]^T [A_z A_w]`` (eq. 46-47) and ``n_free``.
-
-    Assembled from three products with the pattern of ``N^T N``
-    (``P_k = N^T diag(s^2 z^k) N``): ``K = P_0[f, f]``,
-    ``C = (P_0 D - P_1)[f, :]``, ``H = D P_0 D - D P_1 - P_1 D + P_2`` with
-    ``D = diag(zeta)`` the prescribed values (zero where free) and ``f`` the
-    free indices, so ``A_z``, ``A_w`` are never built.
-    """
+) -> tuple[sparse.csr_array, sparse.csr_array, sparse.csr_array]:
+    """Blocks ``K``, ``C``, ``H`` of :func:`_bordered` for one fitted column."""
     n = _shape(n_mat)[1]
     idx = np.array(sorted(fixed), dtype=np.int64)
     free = np.setdiff1d(np.arange(n), idx)
@@ -151,10 +153,39 @@ def _bordered(
         sparse.csr_array(nt @ (sparse.diags_array(d) @ nc)) for d in (d0, d0 * zbar, d0 * zbar**2)
     )
     ds = sparse.diags_array(shift)
-    k = p0[free][:, free]
-    c = sparse.csr_array(p0 @ ds - p1)[free]
-    h = ds @ p0 @ ds - ds @ p1 - p1 @ ds + p2
-    return sparse.csc_array(sparse.block_array([[k, c], [c.T, h]])), int(free.size)
+    k = sparse.csr_array(p0[free][:, free])
+    c = sparse.csr_array(sparse.csr_array(p0 @ ds - p1)[free])
+    h = sparse.csr_array(ds @ p0 @ ds - ds @ p1 - p1 @ ds + p2)
+    return k, c, h
+
+
+def _bordered(
+    n_mat: sparse.csc_array,
+    columns: list[tuple[NDArray[np.float64], dict[int, float]]],
+    sw: NDArray[np.float64],
+) -> tuple[sparse.csc_array, int]:
+    """Sparse normal matrix ``G = [A_z A_w]^T [A_z A_w]`` (eq. 46-47) and ``n_free``.
+
+    Assembled from three products with the pattern of ``N^T N``
+    (``P_k = N^T diag(s^2 z^k) N``): ``K = P_0[f, f]``,
+    ``C = (P_0 D - P_1)[f, :]``, ``H = D P_0 D - D P_1 - P_1 D + P_2`` with
+    ``D = diag(zeta)`` the prescribed values (zero where free) and ``f`` the
+    free indices, so ``A_z``, ``A_w`` are never built. Several columns sharing
+    the weights (``columns``: ``(zbar_j, fixed_j)``) give the block matrix
+    ``[[K_1, 0, C_1], [0, K_2, C_2], [C_1^T, C_2^T, H_1 + H_2]]``: the ``z^w_j``
+    of each column, then the common ``w``.
+    """
+    parts = [_bordered_blocks(n_mat, z, f, sw) for z, f in columns]
+    d = len(parts)
+    rows: list[list[Any]] = []
+    for j, (k, c, _) in enumerate(parts):
+        rows.append([k if i == j else None for i in range(d)] + [c])
+    h = parts[0][2]
+    for part in parts[1:]:
+        h = h + part[2]
+    rows.append([part[1].T for part in parts] + [h])
+    nf = sum(_shape(part[0])[0] for part in parts)
+    return sparse.csc_array(sparse.block_array(rows)), int(nf)
 
 
 def _factor(g: sparse.csc_array) -> Any:
@@ -361,13 +392,25 @@ def ma_weights(
         QP's working-set steps), ``message``.
     """
     n_mat = sparse.csc_array(n_mat)
+    zbar = np.asarray(zbar, dtype=np.float64)
+    return _weights(n_mat, [(zbar, fixed or {})], row_scale, positivity, min_weight, dense)
+
+
+def _weights(
+    n_mat: sparse.csc_array,
+    columns: list[tuple[NDArray[np.float64], dict[int, float]]],
+    row_scale: NDArray[np.float64] | None,
+    positivity: Positivity,
+    min_weight: float,
+    dense: bool | None,
+) -> tuple[NDArray[np.float64], dict[str, Any]]:
+    """:func:`ma_weights` for one or several columns sharing the weights."""
     m_rows, n = _shape(n_mat)
     sw = np.ones(m_rows) if row_scale is None else np.asarray(row_scale, dtype=np.float64)
-    zbar = np.asarray(zbar, dtype=np.float64)
-    fixed = fixed or {}
     if dense is None:
-        dense = n < 3 or m_rows * (2 * n - len(fixed)) <= DENSE_LIMIT
-    lam, vec, route, bounded_qp = _eigen(n_mat, zbar, fixed, sw, dense=dense)
+        unknowns = n + sum(n - len(f) for _, f in columns)
+        dense = n < 3 or m_rows * len(columns) * unknowns <= DENSE_LIMIT
+    lam, vec, route, bounded_qp = _eigen(n_mat, columns, sw, dense=dense)
     v = vec[:, 0]
     v = v * (1.0 if v.sum() >= 0 else -1.0)
     info: dict[str, Any] = {
@@ -399,23 +442,24 @@ def ma_weights(
 
 def _eigen(
     n_mat: sparse.csc_array,
-    zbar: NDArray[np.float64],
-    fixed: dict[int, float],
+    columns: list[tuple[NDArray[np.float64], dict[int, float]]],
     sw: NDArray[np.float64],
     *,
     dense: bool,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], str, Callable[[float], Any]]:
     """Eigenvalues and eigenvectors of ``M`` (eq. 46-48), the route, and its bounded QP.
 
-    The QP (``min_weight -> (w, ok, n_iterations, message)``) is the fallback
-    when the smallest eigenvector has mixed signs: NNLS on the dense Schur
-    factor, or the sparse active-set method on the bordered system.
+    ``columns``: ``(zbar_j, fixed_j)`` of every column that shares the weights
+    (``M = sum_j M_j``). The QP (``min_weight -> (w, ok, n_iterations,
+    message)``) is the fallback when the smallest eigenvector has mixed signs:
+    NNLS on the dense Schur factor, or the sparse active-set method on the
+    bordered system.
     """
     if dense:
-        a_z, a_w, _ = _split_columns(n_mat, zbar, fixed, sw)
-        b, lam, vec = _schur_dense(a_z, a_w)
+        blocks = [_schur_factor(*_split_columns(n_mat, z, f, sw)[:2]) for z, f in columns]
+        b, lam, vec = _schur_dense(blocks)
         return lam, vec, "dense QR + SVD", lambda mw: _positive_nnls(b, mw)
-    g, nf = _bordered(n_mat, zbar, fixed, sw)
+    g, nf = _bordered(n_mat, columns, sw)
     lam, vec, route = _schur_sparse(g, nf)
     return lam, vec, route, lambda mw: _positive_sparse(g, nf, mw)
 
@@ -462,6 +506,85 @@ def ma_solve(
     rhs = np.asarray(zbar) * (n_mat @ w)
     zw = lstsq_fixed(n_mat, rhs, {i: v * w[i] for i, v in fixed.items()}, row_scale=row_scale)
     return zw / w, w, info
+
+
+def ma_solve_shared(
+    n_mat: Any,
+    values: ArrayLike,
+    fixed: list[dict[int, float]] | None = None,
+    *,
+    row_scale: NDArray[np.float64] | None = None,
+    positivity: Positivity = "qp",
+    min_weight: float = 1e-6,
+    dense: bool | None = None,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], dict[str, Any]]:
+    """Ma & Kruth's linear rational fit with one weight vector for all coordinates (NURBS).
+
+    A classic NURBS ``C(t) = N(t) (w P) / N(t) w`` shares its weights between
+    the coordinates, so the homogeneous systems ``N (w P_j) = Q_j N w`` of the
+    coordinates (eq. 40-45, one per column of ``values``) have one ``w``:
+    eliminating every column's ``z^w_j = w P_j`` leaves ``M w = 0`` with
+    ``M = sum_j M_j`` the sum of the columns' Schur complements (eq. 48), whose
+    smallest eigenvector (positive, or the bounded QP) is ``w`` (Ma & Kruth
+    1995, Sec. 3: the combined homogeneous least-squares system). Step 2 is
+    the linear least squares of every coordinate on the rational basis of
+    ``w`` (:func:`gnurbs.fit.lstsq_fixed` on ``R = N diag(w) / N w``), i.e. the
+    true residual ``|C(t_s) - Q_s|`` for the weights found, not the algebraic
+    one. The same code as :func:`ma_solve` (one column) on the stacked
+    blocks (dense: one SVD of ``[B_1; ...; B_d]``; sparse: the bordered normal
+    matrix with one ``z^w`` block per column).
+
+    Parameters
+    ----------
+    n_mat : sparse array, shape (m, n)
+        B-spline collocation matrix.
+    values : array_like, shape (m, d)
+        Samples, one column per coordinate.
+    fixed : list of d dicts of int to float, optional
+        Prescribed control values of each coordinate (interpolated ends).
+    row_scale : ndarray, shape (m,), optional
+        Square roots of per-sample weights.
+    positivity : {"qp", "raise"}
+    min_weight : float
+    dense : bool, optional
+        As :func:`ma_weights`.
+
+    Returns
+    -------
+    p : ndarray, shape (n, d)
+        Control points.
+    w : ndarray, shape (n,)
+        Weights, positive, mean 1.
+    info : dict
+        As :func:`ma_weights`.
+
+    Examples
+    --------
+    A quarter circle (weights ``1, 1/sqrt(2), 1``) from its samples:
+
+    >>> from gnurbs.domains import quarter_circle
+    >>> c = quarter_circle(1.0, degree=2)
+    >>> t = np.linspace(0, 1, 20)
+    >>> a = design_matrix(np.asarray(c.knots), 2, t)
+    >>> p, w, _ = ma_solve_shared(a, c.evaluate(t))
+    >>> np.round(w / w[0], 12).tolist()
+    [1.0, 0.707106781187, 1.0]
+    """
+    n_mat = sparse.csc_array(n_mat)
+    q = np.asarray(values, dtype=np.float64)
+    if q.ndim != 2 or q.shape[0] != _shape(n_mat)[0]:
+        raise ParameterError(f"values must have shape ({_shape(n_mat)[0]}, d): got {q.shape}")
+    fx = fixed or [{} for _ in range(q.shape[1])]
+    if len(fx) != q.shape[1]:
+        raise ParameterError(f"fixed must hold one dict per column ({q.shape[1]}): got {len(fx)}")
+    columns = [(q[:, j], fx[j]) for j in range(q.shape[1])]
+    w, info = _weights(n_mat, columns, row_scale, positivity, min_weight, dense)
+    nw = sparse.csr_array(n_mat @ sparse.diags_array(w))
+    r = sparse.csr_array(sparse.diags_array(1.0 / (n_mat @ w)) @ nw)
+    p = np.column_stack(
+        [lstsq_fixed(r, q[:, j], fx[j], row_scale=row_scale) for j in range(q.shape[1])]
+    )
+    return p, w, info
 
 
 def rational_polish(

@@ -46,6 +46,12 @@ __all__ = [
 #: rows from which :func:`least_squares_rows` solves the sparse normal equations
 SPARSE_FROM = 2000
 
+#: the fit kinds whose weights are fitted (Ma & Kruth's linear method)
+RATIONAL = ("nurbs", "gnurbs")
+KINDS = ("bspline", *RATIONAL)
+
+Kind = Literal["bspline", "nurbs", "gnurbs"]
+
 
 @dataclass(frozen=True)
 class ApproximationResult:
@@ -159,6 +165,7 @@ def least_squares_curve(
     point_weights: ArrayLike | None = None,
     weights: ArrayLike | None = None,
     periodic: bool = False,
+    kind: Kind = "bspline",
 ) -> Curve:
     """Least-squares curve with given knots or ``n_ctrl`` (Piegl & Tiller A9.6, eq. 9.63-9.67).
 
@@ -184,6 +191,11 @@ def least_squares_curve(
         control points (the first ``degree`` are repeated at the end), knots by
         the periodic eq. 9.68 over the closed parameters (``m + 1`` values when
         given); a last point equal to the first is dropped.
+    kind : {"bspline", "nurbs", "gnurbs"}
+        ``"nurbs"`` / ``"gnurbs"``: the weights are fitted too (one vector, or
+        one per coordinate), by Ma & Kruth's linear method
+        (:func:`gnurbs.fit.ma.ma_solve_shared`, :func:`gnurbs.fit.ma_solve`)
+        at the given parameters; not with ``weights`` or ``periodic``.
 
     Returns
     -------
@@ -203,6 +215,10 @@ def least_squares_curve(
     p = validate_degree(degree)
     if (n_ctrl is None) == (knots is None):
         raise ParameterError("least_squares_curve needs exactly one of n_ctrl and knots")
+    if kind not in KINDS:
+        raise ParameterError(f"kind must be 'bspline', 'nurbs' or 'gnurbs': got {kind!r}")
+    if kind in RATIONAL and (periodic or weights is not None):
+        raise ParameterError(f"kind={kind!r} fits the weights: not with periodic or weights")
     if periodic:
         if weights is not None:
             raise ParameterError("weights cannot be combined with periodic=True")
@@ -220,7 +236,10 @@ def least_squares_curve(
             raise WeightError(
                 f"weights must be positive, shape ({n},) or ({n}, {q.shape[1]}): got {w.shape}"
             )
-    return _fit_fixed(q, t, p, k, fix_ends=fix_ends, sw=_row_scale(point_weights, m), weights=w)
+    sw = _row_scale(point_weights, m)
+    if kind in RATIONAL:
+        return _rational_solver({"fix_ends": fix_ends, "sw": sw, "kind": kind})(q, t, p, k)
+    return _fit_fixed(q, t, p, k, fix_ends=fix_ends, sw=sw, weights=w)
 
 
 def _periodic_least_squares(
@@ -344,27 +363,33 @@ def _fit_corrected(
     return curve, t, err
 
 
-def _gnurbs_solver(opts: dict[str, Any]) -> Any:
-    """``solve(q, t, p, knots) -> Curve``: a GNURBS by Ma's method, one coordinate at a time.
+def _rational_solver(opts: dict[str, Any]) -> Any:
+    """``solve(q, t, p, knots) -> Curve``: a NURBS or GNURBS by Ma & Kruth's linear method.
 
-    Each coordinate of a GNURBS is its own rational function
-    ``x_j(t) = N(t) . (w_j P_j) / N(t) . w_j`` (decoupled weights), so the
-    linearized fit of every coordinate is the two-step method of
-    :func:`gnurbs.fit.ma_solve` (Ma & Kruth; Taheri et al. eq. 38-49) on the
-    B-spline collocation matrix at the current parameters, end points
-    interpolated as its fixed values.
+    ``kind="gnurbs"``: each coordinate of a GNURBS is its own rational function
+    ``x_j(t) = N(t) . (w_j P_j) / N(t) . w_j`` (decoupled weights), so every
+    coordinate is fitted by the two-step method of :func:`gnurbs.fit.ma_solve`
+    (Ma & Kruth; Taheri et al. eq. 38-49). ``kind="nurbs"``: one weight
+    vector for all coordinates, from the combined homogeneous system of
+    :func:`gnurbs.fit.ma.ma_solve_shared`. Both on the B-spline collocation
+    matrix at the current parameters, end points interpolated as fixed values.
     """
-    from ..fit import ma_solve
+    from ..fit import ma_solve, ma_solve_shared
 
-    fe, sw = bool(opts["fix_ends"]), opts["sw"]
+    fe, sw, shared = bool(opts["fix_ends"]), opts["sw"], opts.get("kind") == "nurbs"
 
     def solve(q: Any, t: Any, p: int, knots: Any) -> Curve:
         a = design_matrix(knots, p, t)
         n = knots.size - p - 1
+        fixed = [
+            {0: float(q[0, j]), n - 1: float(q[-1, j])} if fe else {} for j in range(q.shape[1])
+        ]
+        if shared:
+            cp, ws, _ = ma_solve_shared(a, q, fixed, row_scale=sw)
+            return Curve(p, knots, cp, ws)
         cp, w = np.empty((n, q.shape[1])), np.empty((n, q.shape[1]))
         for j in range(q.shape[1]):  # coordinates, each with its own weights
-            fixed = {0: float(q[0, j]), n - 1: float(q[-1, j])} if fe else None
-            cp[:, j], w[:, j], _ = ma_solve(a, q[:, j], fixed, row_scale=sw)
+            cp[:, j], w[:, j], _ = ma_solve(a, q[:, j], fixed[j] or None, row_scale=sw)
         return Curve(p, knots, cp, w)
 
     return solve
@@ -382,7 +407,7 @@ def _round_functions(
     from .kernels import banded_least_squares, curve_feet
 
     per, fe, sw = bool(opts["periodic"]), bool(opts["fix_ends"]), opts["sw"]
-    rational = _gnurbs_solver(opts) if opts.get("kind") == "gnurbs" else None
+    rational = _rational_solver(opts) if opts.get("kind") in RATIONAL else None
 
     def general(t: NDArray[np.float64]) -> Curve:
         if rational is not None:
@@ -508,7 +533,7 @@ def fit_curve(
     knot_placement: Literal["count", "insert"] = "count",
     max_rounds: int = 64,
     periodic: bool = False,
-    kind: Literal["bspline", "gnurbs"] = "bspline",
+    kind: Kind = "bspline",
 ) -> ApproximationResult:
     """Least-squares curve within ``tolerance`` of every point (Piegl & Tiller Sec. 9.4.1, A9.7).
 
@@ -545,10 +570,13 @@ def fit_curve(
     periodic : bool
         A closed ``C^(degree-1)`` curve (``"count"``, periodic eq. 9.68 knots,
         ``m + 1`` closed parameters when given).
-    kind : {"bspline", "gnurbs"}
-        ``"gnurbs"``: rational, one weight vector per coordinate (shape
-        ``(n_ctrl, dim)``), fitted with the control points; it represents
-        conics exactly, so arcs need far fewer control points.
+    kind : {"bspline", "nurbs", "gnurbs"}
+        ``"nurbs"``: rational with one weight per control point (shape
+        ``(n_ctrl,)``, :func:`gnurbs.fit.ma.ma_solve_shared`); ``"gnurbs"``:
+        one weight vector per coordinate (shape ``(n_ctrl, dim)``,
+        :func:`gnurbs.fit.ma_solve`). Weights are fitted with the control
+        points (positive); both represent conics exactly, so arcs need far
+        fewer control points.
 
     Returns
     -------
@@ -565,6 +593,8 @@ def fit_curve(
     (True, 9)
     >>> fit_curve(arc, 3, tolerance=1e-5, kind="gnurbs").geometry.n_ctrl
     4
+    >>> fit_curve(arc, 3, tolerance=1e-5, kind="nurbs").geometry.kind
+    'NURBS'
     """
     if periodic and knot_placement != "count":
         raise ParameterError("periodic fits use knot_placement='count'")
@@ -598,10 +628,10 @@ def _tolerance_options(
         raise DegreeError(f"degree must be at most the number of points - 1 = {m - 1}: got {p}")
     if not (isinstance(tolerance, int | float) and np.isfinite(tolerance) and tolerance > 0):
         raise ParameterError(f"tolerance must be a positive finite number: got {tolerance!r}")
-    if kind not in ("bspline", "gnurbs"):
-        raise ParameterError(f"kind must be 'bspline' or 'gnurbs': got {kind!r}")
-    if kind == "gnurbs" and periodic:
-        raise ParameterError("kind='gnurbs' cannot be combined with periodic=True")
+    if kind not in KINDS:
+        raise ParameterError(f"kind must be 'bspline', 'nurbs' or 'gnurbs': got {kind!r}")
+    if kind in RATIONAL and periodic:
+        raise ParameterError(f"kind={kind!r} cannot be combined with periodic=True")
     if periodic and np.array_equal(q[0], q[-1]):
         q = q[:-1]
         m -= 1
@@ -631,8 +661,9 @@ def approximate(
     fix_ends: bool = True,
     point_weights: ArrayLike | None = None,
     periodic: bool = False,
+    kind: Kind = "bspline",
 ) -> Curve:
-    """Least-squares B-spline curve through ``points``: ``n_ctrl`` control points or a tolerance.
+    """Least-squares curve through ``points``: ``n_ctrl`` control points or a tolerance.
 
     Exactly one of ``n_ctrl`` (:func:`least_squares_curve`, knots by eq. 9.68)
     and ``tolerance`` (:func:`fit_curve`: knots added and parameters corrected
@@ -649,6 +680,10 @@ def approximate(
     point_weights : array_like, shape (m,), optional
     periodic : bool
         A closed ``C^(degree-1)`` curve; ``n_ctrl`` then counts distinct control points.
+    kind : {"bspline", "nurbs", "gnurbs"}
+        A B-spline, or a rational curve whose weights are fitted too: one
+        weight per control point (``"nurbs"``) or one per control point and
+        coordinate (``"gnurbs"``), as :func:`fit_curve`.
 
     Returns
     -------
@@ -676,6 +711,7 @@ def approximate(
             fix_ends=fix_ends,
             point_weights=point_weights,
             periodic=periodic,
+            kind=kind,
         ).geometry
     q = as_points(points)
     if not isinstance(n_ctrl, int | np.integer):
@@ -688,4 +724,5 @@ def approximate(
         fix_ends=fix_ends,
         point_weights=point_weights,
         periodic=periodic,
+        kind=kind,
     )
