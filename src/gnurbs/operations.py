@@ -61,8 +61,8 @@ def multiply(f: Curve | Surface, g: Curve | Surface) -> Curve | Surface:
             f"multiply needs scalar factors (dim 1): got f.dim={f.dim}, g.dim={g.dim}"
         )
     rational = f.is_rational or g.is_rational
-    hf = to_homogeneous(np.asarray(f.control_points), _w(f))
-    hg = to_homogeneous(np.asarray(g.control_points), _w(g))
+    hf = np.asarray(to_homogeneous(np.asarray(f.control_points), _w(f)))
+    hg = np.asarray(to_homogeneous(np.asarray(g.control_points), _w(g)))
     if rational:
         hf, hg = _with_weight(hf, f), _with_weight(hg, g)
     knots, h = multiply_tensor(degs_f, kf, hf, degs_g, kg, hg)

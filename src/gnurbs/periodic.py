@@ -193,7 +193,7 @@ def make_periodic(
     direction: int = 0,
     continuity: int = 0,
     tol: float = 1e-9,
-) -> Any:
+) -> Curve | Surface:
     """The periodic form of a closed geometry with clamped ends (a full circle, a revolve).
 
     The clamped ends become the seam, ``C^0`` and exact (only the two outer

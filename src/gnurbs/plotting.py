@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 from numpy.typing import NDArray
@@ -19,6 +19,9 @@ from ._errors import OperationError, ParameterError
 from ._guards import atomic_write
 from .core.curve import Curve
 from .core.surface import Surface
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
 
 __all__ = ["surface_grid", "plot_surface", "plot_curve", "save_surface_png", "save_curve_png"]
 
@@ -100,7 +103,7 @@ def plot_surface(
     color_by: ColorBy = "gaussian",
     cmap: str = "coolwarm",
     colorbar: bool = True,
-) -> Any:
+) -> Axes:
     """Draw a shaded surface coloured by its curvature.
 
     Parameters
@@ -166,8 +169,24 @@ def save_surface_png(
     title: str | None = None,
     dpi: int = 110,
 ) -> Path:
-    """Render :func:`plot_surface` to a PNG file and return its path."""
-    ax = plot_surface(surface, resolution=resolution, color_by=color_by)
+    """Render :func:`plot_surface` to a PNG file and return its path.
+
+    Parameters
+    ----------
+    surface : Surface
+    path : str or os.PathLike
+    resolution : int or (int, int)
+        Samples per direction.
+    color_by : {"gaussian", "mean"}
+        Curvature shown.
+    title : str, optional
+    dpi : int
+
+    Returns
+    -------
+    pathlib.Path
+    """
+    ax: Any = plot_surface(surface, resolution=resolution, color_by=color_by)  # its own figure
     if title:
         ax.set_title(title)
     p = Path(path)
@@ -176,7 +195,7 @@ def save_surface_png(
 
 def plot_curve(
     curve: Curve, *, ax: Any = None, resolution: int = 200, control_polygon: bool = True
-) -> Any:
+) -> Axes:
     """Draw a 2-D or 3-D curve, with its control polygon.
 
     Parameters
@@ -220,7 +239,20 @@ def plot_curve(
 def save_curve_png(
     curve: Curve, path: str | os.PathLike[str], *, resolution: int = 200, dpi: int = 110
 ) -> Path:
-    """Render :func:`plot_curve` to a PNG file and return its path."""
-    ax = plot_curve(curve, resolution=resolution)
+    """Render :func:`plot_curve` to a PNG file and return its path.
+
+    Parameters
+    ----------
+    curve : Curve
+    path : str or os.PathLike
+    resolution : int
+        Samples along the curve.
+    dpi : int
+
+    Returns
+    -------
+    pathlib.Path
+    """
+    ax: Any = plot_curve(curve, resolution=resolution)  # its own figure
     p = Path(path)
     return atomic_write(p, lambda tmp: ax.figure.savefig(tmp, dpi=dpi, format="png"))

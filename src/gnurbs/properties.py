@@ -31,6 +31,10 @@ __all__ = [
 def span_bounding_boxes(curve: Curve) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Axis-aligned box of the control points of every non-empty knot span.
 
+    Parameters
+    ----------
+    curve : Curve
+
     Returns
     -------
     spans : ndarray, shape (n_spans, 2)
@@ -57,6 +61,14 @@ def span_bounding_boxes(curve: Curve) -> tuple[NDArray[np.float64], NDArray[np.f
 def in_bounding_boxes(curve: Curve, u: NDArray, *, atol: float = 1e-12) -> NDArray[np.bool_]:
     """Whether ``C(u)`` lies in the bounding box of its span's control points.
 
+    Parameters
+    ----------
+    curve : Curve
+    u : ndarray, shape (m,)
+        Parameters in the domain.
+    atol : float
+        Slack of the box test.
+
     Returns
     -------
     ndarray of bool, shape (m,)
@@ -78,6 +90,14 @@ def in_convex_hull(curve: Curve, u: NDArray, *, atol: float = 1e-9) -> NDArray[n
 
     Decided by a linear-programming feasibility problem (scipy ``linprog``) per
     point; a NURBS always passes, a GNURBS may not (Fig. 1b).
+
+    Parameters
+    ----------
+    curve : Curve
+    u : ndarray, shape (m,)
+        Parameters in the domain.
+    atol : float
+        Feasibility slack.
 
     Returns
     -------
@@ -112,6 +132,17 @@ def in_convex_hull(curve: Curve, u: NDArray, *, atol: float = 1e-9) -> NDArray[n
 def weight_support(curve: Curve, index: int) -> tuple[float, float]:
     """Parameter interval ``[knots[i], knots[i + p + 1]]`` affected by control point ``i``.
 
+    Parameters
+    ----------
+    curve : Curve
+    index : int
+        Control point index ``i``.
+
+    Returns
+    -------
+    tuple of float
+        ``(knots[i], knots[i + p + 1])``.
+
     >>> weight_support(Curve(2, [0, 0, 0, .5, 1, 1, 1], [[0.], [1], [2], [3]]), 1)
     (0.0, 1.0)
     """
@@ -122,7 +153,16 @@ def weight_support(curve: Curve, index: int) -> tuple[float, float]:
 
 
 def is_nurbs_inclusion(curve: Curve) -> bool:
-    """True when every weight column is equal, so the GNURBS is a classic NURBS (property 6)."""
+    """True when every weight column is equal, so the GNURBS is a classic NURBS (property 6).
+
+    Parameters
+    ----------
+    curve : Curve
+
+    Returns
+    -------
+    bool
+    """
     if not curve.is_gnurbs:
         return True
     w = np.asarray(curve.weights)
@@ -134,6 +174,15 @@ def as_nurbs(curve: Curve) -> Curve:
 
     Raises :class:`~gnurbs.OperationError` when the weights are truly decoupled
     (use :meth:`Curve.to_nurbs`, which raises the degree, instead).
+
+    Parameters
+    ----------
+    curve : Curve
+
+    Returns
+    -------
+    Curve
+        A NURBS (or the curve itself when it has no per-coordinate weights).
     """
     from ._errors import OperationError
 

@@ -31,6 +31,11 @@ def weight_groups(weights: NDArray) -> list[list[int]]:
     weights : ndarray, shape (..., dim)
         GNURBS weights, one column per coordinate.
 
+    Returns
+    -------
+    list of list of int
+        The coordinate indices of each group.
+
     >>> weight_groups(np.array([[1., 1., 2.], [3., 3., 1.]]))
     [[0, 1], [2]]
     """

@@ -22,7 +22,7 @@ pass the user's values straight through.
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numba
 import numpy as np
@@ -30,6 +30,10 @@ from numpy.typing import ArrayLike, NDArray
 
 from .._errors import KnotVectorError, ParameterError
 from ._axis import as_columns, from_columns
+
+if TYPE_CHECKING:
+    from scipy import sparse
+
 
 __all__ = ["insert_knot", "refine", "refine_cartesian", "insertion_matrix"]
 
@@ -191,6 +195,19 @@ def refine_kernel(
     ``x`` is sorted and non-empty; ``knots_out`` (``len(knots) + len(x)``) and ``h_out``
     (``(n_ctrl + len(x), n_cols)``) are filled in place. The pure-Python version
     (``refine_kernel.py_func``) runs on object arrays of fractions.
+
+    Parameters
+    ----------
+    p : int
+        Degree.
+    knots : ndarray, shape (n_ctrl + p + 1,)
+    h : ndarray, shape (n_ctrl, n_cols)
+    x : ndarray, shape (r,)
+        Sorted knots to insert.
+    knots_out : ndarray, shape (n_ctrl + p + 1 + r,)
+        Filled with the refined knots.
+    h_out : ndarray, shape (n_ctrl + r, n_cols)
+        Filled with the refined coefficients.
     """
     n_ctrl = h.shape[0]
     n_cols = h.shape[1]
@@ -504,7 +521,7 @@ def refine_cartesian(
     return kn, cp, w
 
 
-def insertion_matrix(degree: int, knots: ArrayLike, new_knots: ArrayLike) -> Any:
+def insertion_matrix(degree: int, knots: ArrayLike, new_knots: ArrayLike) -> sparse.csr_array:
     """The knot insertion operator ``T`` with ``h_new = T @ h_old``.
 
     Obtained by refining the identity (Piegl & Tiller A5.4 on the unit

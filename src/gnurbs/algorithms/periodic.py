@@ -92,6 +92,19 @@ def _count_near(k: NDArray[np.float64], x: float, tol: float) -> int:
 def knot_seam(degree: int, knots: ArrayLike, n_ctrl: int, *, rtol: float = _RTOL) -> Seam | None:
     """The :class:`Seam` the knots alone give (the rows are not checked), or None.
 
+    Parameters
+    ----------
+    degree : int
+    knots : array_like
+    n_ctrl : int
+        Number of coefficient rows.
+    rtol : float
+        Relative tolerance of the cyclic-knot test.
+
+    Returns
+    -------
+    Seam or None
+
     >>> knot_seam(2, [-1, 0, 0, 1, 2, 3, 4, 4, 5], 6)
     Seam(n_period=5, period=4.0, continuity=0, n_wrapped=1)
     """
@@ -121,6 +134,10 @@ def seam(
     h : array_like, shape (..., n_ctrl, ...)
     axis : int
 
+    Returns
+    -------
+    Seam or None
+
     >>> k = [-3, -2, -1, 0, 1, 2, 2.5, 4, 5, 6, 7, 8, 9, 9.5]
     >>> rows = np.arange(7.0)[[0, 1, 2, 3, 4, 5, 6, 0, 1, 2]][:, None]
     >>> seam(3, k, rows)
@@ -143,6 +160,15 @@ def extend(
     degree: int, knots: ArrayLike, h: ArrayLike, s: Seam, *, axis: int = 0
 ) -> tuple[NDArray[np.float64], NDArray[Any], float, float]:
     """The window continued by its period, clamped at ``a - T`` and ``b + T``.
+
+    Parameters
+    ----------
+    degree : int
+    knots : array_like
+    h : array_like
+        Homogeneous coefficients, the periodic direction on ``axis``.
+    s : Seam
+    axis : int
 
     Returns
     -------
@@ -184,6 +210,22 @@ def extract(
     and ``m`` the multiplicity of ``a``; its last ``p - m + 1`` rows are set
     to the first (they agree up to rounding).
 
+    Parameters
+    ----------
+    degree : int
+    knots : ndarray
+        Knots of the extended spline.
+    h : ndarray
+        Its coefficients, the direction on ``axis``.
+    a, b : float
+        The domain of the window.
+    axis : int
+
+    Returns
+    -------
+    knots : ndarray
+    h : ndarray
+
     Raises
     ------
     OperationError
@@ -213,8 +255,23 @@ def extract(
     return kw, hw
 
 
-def wrap_knots(values: ArrayLike, knots: NDArray[np.float64], degree: int, n_ctrl: int) -> Any:
+def wrap_knots(
+    values: ArrayLike, knots: NDArray[np.float64], degree: int, n_ctrl: int
+) -> NDArray[np.float64]:
     """Parameters mapped into ``[a, b)``, snapped to an existing knot within ``1e-12 T``.
+
+    Parameters
+    ----------
+    values : array_like
+    knots : ndarray
+        Periodic knot vector.
+    degree : int
+    n_ctrl : int
+
+    Returns
+    -------
+    ndarray
+        The values in ``[a, b)``.
 
     Raises
     ------
@@ -305,6 +362,22 @@ def insert_knot(
 ) -> tuple[NDArray[np.float64], NDArray[Any]]:
     """Insert ``u`` (any real value, taken modulo the period) ``times`` times with its copies.
 
+    Parameters
+    ----------
+    degree : int
+    knots : array_like
+    h : array_like
+        Homogeneous coefficients, the periodic direction on ``axis``.
+    u : float
+    times : int
+    s : Seam
+    axis : int
+
+    Returns
+    -------
+    knots : ndarray
+    h : ndarray
+
     >>> from gnurbs.knots import periodic_knots
     >>> k = periodic_knots(5, 3)
     >>> h = np.arange(5.0)[[0, 1, 2, 3, 4, 0, 1, 2]][:, None]
@@ -324,6 +397,22 @@ def elevate_degree(
 
     Every knot's multiplicity, the seam's too, grows by ``times``, so the seam
     continuity ``C^r`` is kept.
+
+    Parameters
+    ----------
+    degree : int
+    knots : array_like
+    h : array_like
+        Homogeneous coefficients, the periodic direction on ``axis``.
+    times : int
+    s : Seam
+    axis : int
+
+    Returns
+    -------
+    degree : int
+    knots : ndarray
+    h : ndarray
 
     >>> from gnurbs.knots import periodic_knots
     >>> k = periodic_knots(4, 2)
@@ -360,6 +449,22 @@ def remove_knot(
     The copy inside the period decides how many removals stay within ``tol``;
     the other copies are then removed as many times. The seam keeps at least
     one copy: it starts the domain.
+
+    Parameters
+    ----------
+    degree : int
+    knots : array_like
+    h : array_like
+        Homogeneous coefficients, the periodic direction on ``axis``.
+    u : float
+    times : int
+        Most removals.
+    s : Seam
+    tol : float
+        Largest deviation of a removal (A5.8).
+    dim, n_weight_columns : int
+        Layout of the homogeneous columns.
+    axis : int
 
     Returns
     -------
@@ -407,6 +512,17 @@ def split_periodic(
     ``u_1 < ... < u_k`` (taken modulo the period) give the ``k`` pieces
     ``[u_1, u_2], ..., [u_k, u_1 + T]``.
 
+    Parameters
+    ----------
+    degree : int
+    knots : array_like
+    h : array_like
+        Homogeneous coefficients, the periodic direction on ``axis``.
+    params : array_like
+        Split parameters.
+    s : Seam
+    axis : int
+
     Returns
     -------
     list of (knots, h)
@@ -445,6 +561,17 @@ def split_periodic(
 def period_knots(degree: int, knots: ArrayLike, n_period: int) -> NDArray[np.float64]:
     """The knots of one period ``[a, b)`` followed by ``b`` (inverse of
     :func:`gnurbs.knots.periodic_window`).
+
+    Parameters
+    ----------
+    degree : int
+    knots : array_like
+    n_period : int
+        Number of knots in one period.
+
+    Returns
+    -------
+    ndarray, shape (n_period + 1,)
 
     >>> period_knots(2, [-1, 0, 0, 1, 2, 3, 4, 4, 5], 5).tolist()
     [0.0, 0.0, 1.0, 2.0, 3.0, 4.0]
@@ -508,6 +635,26 @@ def close(
     The clamped ends ``a`` and ``b`` become the seam with multiplicity
     ``degree`` (``C^0``, exact: only the two outer knots change); the seam is
     then removed ``continuity`` times by A5.8 within ``tol``.
+
+    Parameters
+    ----------
+    degree : int
+    knots : array_like
+        Clamped knots.
+    h : array_like
+        Homogeneous coefficients, the direction on ``axis``.
+    continuity : int
+        Seam continuity to reach.
+    tol : float
+        Largest deviation of a removal.
+    dim, n_weight_columns : int
+        Layout of the homogeneous columns.
+    axis : int
+
+    Returns
+    -------
+    knots : ndarray
+    h : ndarray
 
     Raises
     ------
@@ -573,6 +720,16 @@ def gnurbs_to_nurbs(
     periodic windows are cut out: the seam keeps its continuity ``C^r`` at
     degree ``k p``.
 
+    Parameters
+    ----------
+    degrees : tuple of int
+    knots : tuple of ndarray
+    h : ndarray
+        Homogeneous coefficients (``dim`` weight columns).
+    seams : tuple of Seam or None
+        Per direction.
+    dim : int
+
     Returns
     -------
     degrees, knots, h
@@ -604,6 +761,19 @@ def canonical(
 
     A window with more wrapped rows stores the same periodic spline; splipy's
     and OpenCASCADE's periodic layouts are the canonical one.
+
+    Parameters
+    ----------
+    degree : int
+    knots : array_like
+    h : array_like
+    s : Seam
+    axis : int
+
+    Returns
+    -------
+    knots : ndarray
+    h : ndarray
 
     >>> k = [-1, 0, 0, 1, 2, 3, 3, 4, 5]  # degree 2, C^0 seam, one wrapped row too many
     >>> h = np.array([[0.0], [1.0], [2.0], [3.0], [0.0], [1.0]])
@@ -637,6 +807,28 @@ def elevate_with_multiplier(
     Both the spline and ``f`` (same domain, seam ``s_f``) are extended, multiplied
     (:func:`gnurbs.algorithms.generalized.elevate_with_multiplier`, Lemma 2) and the
     periodic window of the product is cut out: ``C^min(r, r_f)`` at the seam.
+
+    Parameters
+    ----------
+    degree : int
+    knots : array_like
+    h : array_like
+        Homogeneous coefficients, the direction on ``axis``.
+    q : int
+        Degree of the multiplier.
+    multiplier_knots : array_like
+    multiplier : array_like
+        Coefficients of the multiplier ``f``.
+    s, s_f : Seam
+        Seams of the spline and of ``f``.
+    axis : int
+
+    Returns
+    -------
+    degree : int
+        ``degree + q``.
+    knots : ndarray
+    h : ndarray
     """
     from .generalized import elevate_with_multiplier as _elevate
 

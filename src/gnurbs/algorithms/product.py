@@ -54,6 +54,11 @@ def _product_tensor(p: int, q: int) -> NDArray[np.float64]:
 def bezier_product_tensor(p: int, q: int) -> NDArray[np.float64]:
     """Coefficient tensor of Lemma 1 (eq. 11).
 
+    Parameters
+    ----------
+    p, q : int
+        Degrees of the two factors.
+
     Returns
     -------
     ndarray, shape (p + 1, q + 1, p + q + 1)
@@ -118,6 +123,17 @@ def product_knots(p: int, knots_f: NDArray, q: int, knots_g: NDArray) -> NDArray
     ``p + q - min(C_f, C_g)`` (continuities as in the module docstring); the
     ends get ``p + q + 1``.
 
+    Parameters
+    ----------
+    p : int
+    knots_f : ndarray
+    q : int
+    knots_g : ndarray
+
+    Returns
+    -------
+    ndarray
+
     >>> product_knots(2, np.array([0, 0, 0, .5, 1, 1, 1.]), 2,
     ...               np.array([0, 0, 0, .5, 1, 1, 1.])).tolist()
     [0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.5, 1.0, 1.0, 1.0, 1.0, 1.0]
@@ -127,7 +143,9 @@ def product_knots(p: int, knots_f: NDArray, q: int, knots_g: NDArray) -> NDArray
     return np.concatenate([np.full(r + 1, a), np.repeat(inner, mult), np.full(r + 1, b)])
 
 
-def clamp(degree: int, knots: NDArray, h: NDArray, *, axis: int = 0):
+def clamp(
+    degree: int, knots: NDArray, h: NDArray, *, axis: int = 0
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Clamped knot vector and coefficients of the same spline on its domain.
 
     Unclamped and periodic splines are clamped by inserting the domain ends
@@ -135,9 +153,23 @@ def clamp(degree: int, knots: NDArray, h: NDArray, *, axis: int = 0):
     knot indices ``s..s+p-1`` and ``b`` at ``t..t+p-1`` the curve on ``[a, b]``
     has coefficients ``s-1 .. t-1`` and knots ``[a]*(p+1) + knots[s+p:t] + [b]*(p+1)``.
 
+    Parameters
+    ----------
+    degree : int
+    knots : ndarray
+    h : ndarray
+        Coefficients, the direction on ``axis``.
+    axis : int
+
     Returns
     -------
     knots : ndarray, shape (n_new + degree + 1,)
+    h : ndarray
+
+    Returns
+    -------
+    knots : ndarray
+        Clamped.
     h : ndarray
     """
     from . import insertion

@@ -222,7 +222,7 @@ def remove_curve_knot(
     dim: int,
     k: int,
     n_cols: int,
-) -> Any:  # pragma: no cover - compiled
+) -> tuple[int, float]:  # pragma: no cover - compiled
     """Piegl & Tiller A5.8 (RemoveCurveKnot) in place on ``uk[:n_knots]``, ``pw[:n_coefs]``.
 
     The one A5.8 kernel of the package (also behind the exact recomposition of
@@ -237,6 +237,34 @@ def remove_curve_knot(
     (:func:`_store_step`) and the arrays shifted in place (:func:`_shift_out`).
     Returns ``(n_removed, error_used)``: the first ``n_knots - n_removed`` knots and
     ``n_coefs - n_removed`` rows are the result.
+
+    Parameters
+    ----------
+    p : int
+        Degree.
+    uk : ndarray
+        Knots, modified in place.
+    pw : ndarray, shape (n_ctrl, n_rows * n_cols)
+        Coefficients, modified in place.
+    n_knots, n_coefs : int
+        Used lengths of ``uk`` and ``pw``.
+    r : int
+        Index of the last copy of the knot.
+    s : int
+        Its multiplicity.
+    num : int
+        Most removals.
+    budget : float
+        Deviation allowed in total.
+    dim, k, n_cols : int
+        Layout of the homogeneous columns.
+
+    Returns
+    -------
+    t : int
+        Removals done.
+    used : float
+        Deviation spent.
     """
     u = uk[r]
     order = p + 1

@@ -35,7 +35,12 @@ SUBCOMMANDS = (demo, info, evaluate, convert, reproduce, sculpt, lab)
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The argument parser of ``gnurbs`` with all subcommands."""
+    """The argument parser of ``gnurbs`` with all subcommands.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+    """
     from .._version import __version__
 
     parser = argparse.ArgumentParser(
@@ -55,6 +60,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     ----------
     argv : sequence of str, optional
         Arguments after the program name (default: ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+        The exit status: 0 on success, 1 for a gnurbs error or an OS error (one
+        line on stderr); a usage error exits with status 2 (argparse).
     """
     parser = build_parser()
     args = parser.parse_args(argv)

@@ -15,7 +15,12 @@ __all__ = ["add_parser", "run"]
 
 
 def add_parser(sub: Any) -> None:
-    """Declare ``gnurbs convert`` on the subparsers ``sub``."""
+    """Declare ``gnurbs convert`` on the subparsers ``sub``.
+
+    Parameters
+    ----------
+    sub : argparse subparsers action
+    """
     p = sub.add_parser(
         "convert",
         help="convert between formats (by extension); GNURBS become their exact NURBS",
@@ -36,7 +41,16 @@ def add_parser(sub: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Run ``gnurbs convert``; returns the exit status."""
+    """Run ``gnurbs convert``; returns the exit status.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+
+    Returns
+    -------
+    int
+    """
     from .. import io
 
     same = args.output.exists() and args.input.exists() and args.output.samefile(args.input)

@@ -4,18 +4,26 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 
 from .._errors import ParameterError
 from .common import kind, num
 
+if TYPE_CHECKING:
+    from ..core.surface import Surface
+
 __all__ = ["add_parser", "run"]
 
 
 def add_parser(sub: Any) -> None:
-    """Declare ``gnurbs demo`` on the subparsers ``sub``."""
+    """Declare ``gnurbs demo`` on the subparsers ``sub``.
+
+    Parameters
+    ----------
+    sub : argparse subparsers action
+    """
     p = sub.add_parser(
         "demo",
         help="build an exact torus, save it as JSON and render it coloured by Gaussian curvature",
@@ -38,7 +46,16 @@ MAX_RESOLUTION = 4096
 
 
 def run(args: argparse.Namespace) -> int:
-    """Run ``gnurbs demo``; returns the exit status."""
+    """Run ``gnurbs demo``; returns the exit status.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+
+    Returns
+    -------
+    int
+    """
     from .. import io, shapes
 
     big, small, n = float(args.major_radius), float(args.minor_radius), int(args.resolution)
@@ -69,7 +86,7 @@ def run(args: argparse.Namespace) -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     json_path = io.save(torus, out / "torus.json")
-    back = io.load(json_path)
+    back = cast("Surface", io.load(json_path))  # the torus saved just above
     exact = all(
         np.asarray(a).tobytes() == np.asarray(b).tobytes()
         for a, b in zip(

@@ -44,7 +44,12 @@ def _params(tokens: Sequence[NDArray[np.float64]] | None) -> NDArray[np.float64]
 
 
 def add_parser(sub: Any) -> None:
-    """Declare ``gnurbs eval`` on the subparsers ``sub``."""
+    """Declare ``gnurbs eval`` on the subparsers ``sub``.
+
+    Parameters
+    ----------
+    sub : argparse subparsers action
+    """
     p = sub.add_parser(
         "eval",
         help="evaluate a curve or surface at parameters",
@@ -62,7 +67,16 @@ def add_parser(sub: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Run ``gnurbs eval``; returns the exit status."""
+    """Run ``gnurbs eval``; returns the exit status.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+
+    Returns
+    -------
+    int
+    """
     _, obj = select(args.file, args.index)
     u, v = _params(args.u), _params(args.v)
     assert u is not None

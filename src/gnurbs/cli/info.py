@@ -74,7 +74,12 @@ def _describe(obj: Any) -> dict[str, Any]:
 
 
 def add_parser(sub: Any) -> None:
-    """Declare ``gnurbs info`` on the subparsers ``sub``."""
+    """Declare ``gnurbs info`` on the subparsers ``sub``.
+
+    Parameters
+    ----------
+    sub : argparse subparsers action
+    """
     p = sub.add_parser(
         "info",
         help="describe the curves, surfaces or mesh in a file of any format gnurbs reads "
@@ -86,7 +91,16 @@ def add_parser(sub: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Run ``gnurbs info``; returns the exit status."""
+    """Run ``gnurbs info``; returns the exit status.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+
+    Returns
+    -------
+    int
+    """
     items = load_items(args.file)
     described = [_describe(o) for o in items]
     if args.json:

@@ -9,7 +9,16 @@ __all__ = ["add_parser"]
 
 
 def add_parser(sub: Any) -> argparse.ArgumentParser:
-    """Declare ``gnurbs reproduce`` (arguments and runner of :mod:`gnurbs.paper.reproduce`)."""
+    """Declare ``gnurbs reproduce`` (arguments and runner of :mod:`gnurbs.paper.reproduce`).
+
+    Parameters
+    ----------
+    sub : argparse subparsers action
+
+    Returns
+    -------
+    argparse.ArgumentParser
+    """
     from ..paper import reproduce
 
     return reproduce.add_parser(sub)

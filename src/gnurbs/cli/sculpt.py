@@ -66,7 +66,16 @@ class _Progress:
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
-    """Register ``sculpt`` on an argparse subparsers object; sets ``run``."""
+    """Register ``sculpt`` on an argparse subparsers object; sets ``run``.
+
+    Parameters
+    ----------
+    subparsers : argparse subparsers action
+
+    Returns
+    -------
+    argparse.ArgumentParser
+    """
     p = subparsers.add_parser(
         "sculpt",
         help="run the sculpting examples of Xie & Qin Sec. 7 (JSON, PNG and a report)",
@@ -127,7 +136,16 @@ def _entry(result: Any, method: str) -> dict[str, Any]:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Run the examples named in ``args``; print reports; write files; return 0."""
+    """Run the examples named in ``args``; print reports; write files; return 0.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+
+    Returns
+    -------
+    int
+    """
     from .._config import enable_compilation_cache
     from ..io import load, save
     from ..paper import catalog

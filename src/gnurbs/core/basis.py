@@ -9,14 +9,18 @@ parameters.
 from __future__ import annotations
 
 from math import comb
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._errors import ParameterError
 from .._guards import real_array
-from .knots import domain, find_span, validate_degree, validate_knots
+from .knots import Array, domain, find_span, validate_degree, validate_knots
+
+if TYPE_CHECKING:
+    from scipy import sparse
+
 
 __all__ = [
     "basis_functions",
@@ -77,7 +81,7 @@ def check_parameters(
     return x
 
 
-def basis_kernel(knots: Any, degree: int, u: Any, span: Any, xp: Any) -> Any:
+def basis_kernel(knots: Any, degree: int, u: Any, span: Any, xp: Any) -> Array:
     """Non-zero basis functions at ``u`` in ``span`` (Piegl & Tiller A2.2).
 
     Returns an array of shape ``u.shape + (degree + 1,)`` holding
@@ -115,7 +119,7 @@ def basis_kernel(knots: Any, degree: int, u: Any, span: Any, xp: Any) -> Any:
 
 def basis_derivatives_kernel(
     knots: Any, degree: int, u: Any, span: Any, n_derivs: int, xp: Any
-) -> Any:
+) -> Array:
     """Basis functions and derivatives (Piegl & Tiller A2.3).
 
     Returns shape ``(n_derivs + 1,) + u.shape + (degree + 1,)``; entry
@@ -183,7 +187,7 @@ def basis_derivatives_kernel(
     return xp.stack(out, axis=0)
 
 
-def prepare_samples(knots: ArrayLike, degree: int, u: ArrayLike):
+def _prepare_samples(knots: ArrayLike, degree: int, u: ArrayLike):
     p = validate_degree(degree)
     k = validate_knots(knots, p)
     x = check_parameters(u, domain(k, p))
@@ -212,8 +216,8 @@ def basis_functions(
     >>> vals.tolist(), span.tolist()
     ([[0.25, 0.5, 0.25]], [2])
     """
-    p, k, x, span = prepare_samples(knots, degree, u)
-    return basis_kernel(k, p, x, span, np), span
+    p, k, x, span = _prepare_samples(knots, degree, u)
+    return np.asarray(basis_kernel(k, p, x, span, np)), np.asarray(span)
 
 
 def basis_derivatives(
@@ -238,12 +242,23 @@ def basis_derivatives(
     >>> d[:, 0].tolist()
     [[0.75, 0.25], [-1.0, 1.0]]
     """
-    p, k, x, span = prepare_samples(knots, degree, u)
-    return basis_derivatives_kernel(k, p, x, span, int(n_derivs), np), span
+    p, k, x, span = _prepare_samples(knots, degree, u)
+    return np.asarray(basis_derivatives_kernel(k, p, x, span, int(n_derivs), np)), np.asarray(span)
 
 
-def design_matrix(knots: ArrayLike, degree: int, u: ArrayLike, *, deriv: int = 0):
+def design_matrix(
+    knots: ArrayLike, degree: int, u: ArrayLike, *, deriv: int = 0
+) -> sparse.csr_array:
     """Sparse collocation matrix ``A[i, j] = N_j^(deriv)(u[i])``.
+
+    Parameters
+    ----------
+    knots : array_like, shape (n_ctrl + degree + 1,)
+    degree : int
+    u : array_like, shape (m,)
+        Parameters in the domain.
+    deriv : int, default 0
+        Derivative order of the basis functions.
 
     Returns
     -------
@@ -254,7 +269,7 @@ def design_matrix(knots: ArrayLike, degree: int, u: ArrayLike, *, deriv: int = 0
     """
     from scipy import sparse
 
-    p, k, x, span = prepare_samples(knots, degree, np.atleast_1d(u))
+    p, k, x, span = _prepare_samples(knots, degree, np.atleast_1d(u))
     x = x.reshape(-1)
     span = span.reshape(-1)
     vals = basis_derivatives_kernel(k, p, x, span, deriv, np)[deriv]

@@ -13,6 +13,7 @@ the pytree plumbing) is in :class:`gnurbs.core.geometry.Geometry`.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any, Literal, overload
 
 import jax.numpy as jnp
@@ -47,7 +48,7 @@ __all__ = ["Curve", "TOOLKIT_METHODS", "toolkit_method"]
 TOOLKIT_METHODS: dict[str, Any] = {}
 
 
-def toolkit_method(name: str) -> Any:
+def toolkit_method(name: str) -> Callable[..., Any]:
     """The registered implementation of ``name`` (e.g. ``"Curve.project"``).
 
     Parameters

@@ -13,19 +13,37 @@ from __future__ import annotations
 from typing import Any
 
 from .basis import basis_derivatives_kernel, basis_kernel
-from .knots import find_span
+from .knots import Array, find_span
 
 __all__ = ["curve_hders", "surface_hders", "grid_hders"]
 
 
-def curve_hders(knots: Any, degree: int, h: Any, u: Any, n_derivs: int, xp: Any) -> Any:
-    """Derivatives of the homogeneous curve: shape ``(n_derivs + 1, m, c)`` (P&T A3.2)."""
+def curve_hders(knots: Any, degree: int, h: Any, u: Any, n_derivs: int, xp: Any) -> Array:
+    """Derivatives of the homogeneous curve: shape ``(n_derivs + 1, m, c)`` (P&T A3.2).
+
+    Parameters
+    ----------
+    knots : array, shape (n_ctrl + degree + 1,)
+    degree : int
+    h : array, shape (n_ctrl, c)
+        Homogeneous control points (``c = dim + k``).
+    u : array, shape (m,)
+        Parameters in the domain.
+    n_derivs : int
+    xp : module
+        ``numpy`` or ``jax.numpy``.
+
+    Returns
+    -------
+    array, shape (n_derivs + 1, m, c)
+        ``out[k, i]`` is the ``k``-th derivative at ``u[i]``.
+    """
     span = find_span(knots, degree, u, xp=xp)
     if n_derivs == 0:
         nb = basis_kernel(knots, degree, u, span, xp)[None]
     else:
         nb = basis_derivatives_kernel(knots, degree, u, span, n_derivs, xp)
-    out = 0.0
+    out: Any = 0.0
     for j in range(degree + 1):
         out = out + nb[..., j, None] * h[span - degree + j]
     return out
@@ -33,8 +51,29 @@ def curve_hders(knots: Any, degree: int, h: Any, u: Any, n_derivs: int, xp: Any)
 
 def surface_hders(
     knots_u: Any, knots_v: Any, p: int, q: int, h: Any, u: Any, v: Any, n: int, xp: Any
-) -> Any:
-    """Homogeneous derivatives at paired ``(u, v)``: shape ``(n+1, n+1, m, c)`` (P&T A3.6)."""
+) -> Array:
+    """Homogeneous derivatives at paired ``(u, v)``: shape ``(n+1, n+1, m, c)`` (P&T A3.6).
+
+    Parameters
+    ----------
+    knots_u, knots_v : array
+        Knot vectors of the two directions.
+    p, q : int
+        Degrees in ``u`` and ``v``.
+    h : array, shape (n_u, n_v, c)
+        Homogeneous control points.
+    u, v : array, shape (m,)
+        Paired parameters.
+    n : int
+        Highest derivative order in each direction.
+    xp : module
+        ``numpy`` or ``jax.numpy``.
+
+    Returns
+    -------
+    array, shape (n + 1, n + 1, m, c)
+        ``out[a, b, i]`` is ``d^(a+b) H / du^a dv^b`` at ``(u[i], v[i])``.
+    """
     su = find_span(knots_u, p, u, xp=xp)
     sv = find_span(knots_v, q, v, xp=xp)
     nu = basis_derivatives_kernel(knots_u, p, u, su, n, xp)  # (n+1, m, p+1)
@@ -47,8 +86,28 @@ def surface_hders(
 
 def grid_hders(
     knots_u: Any, knots_v: Any, p: int, q: int, h: Any, u: Any, v: Any, n: int, xp: Any
-) -> Any:
-    """Homogeneous derivatives on the grid ``u x v``: shape ``(n+1, n+1, m_u, m_v, c)``."""
+) -> Array:
+    """Homogeneous derivatives on the grid ``u x v``: shape ``(n+1, n+1, m_u, m_v, c)``.
+
+    Parameters
+    ----------
+    knots_u, knots_v : array
+        Knot vectors of the two directions.
+    p, q : int
+        Degrees in ``u`` and ``v``.
+    h : array, shape (n_u, n_v, c)
+        Homogeneous control points.
+    u : array, shape (m_u,)
+    v : array, shape (m_v,)
+    n : int
+        Highest derivative order in each direction.
+    xp : module
+        ``numpy`` or ``jax.numpy``.
+
+    Returns
+    -------
+    array, shape (n + 1, n + 1, m_u, m_v, c)
+    """
     su = find_span(knots_u, p, u, xp=xp)
     sv = find_span(knots_v, q, v, xp=xp)
     nu = basis_derivatives_kernel(knots_u, p, u, su, n, xp)

@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import warnings
 from collections.abc import Callable
-from typing import Any, ClassVar, Self, TypeAlias
+from typing import Any, ClassVar, Self, TypeAlias, TypeVar
 
 import jax
 import jax.numpy as jnp
@@ -176,12 +176,12 @@ class Geometry:
 
     # -- properties --
     @property
-    def n_ctrl(self) -> Any:
+    def n_ctrl(self) -> int | tuple[int, int]:
         """Number of control points (per direction for a surface)."""
         raise NotImplementedError
 
     @property
-    def domain(self) -> Any:
+    def domain(self) -> tuple[float, float] | tuple[tuple[float, float], tuple[float, float]]:
         """The parameter domain (per direction for a surface)."""
         raise NotImplementedError
 
@@ -588,6 +588,11 @@ def register_pytree(cls: type[Geometry]) -> None:
     periodic seams in the aux data; ``knots``, ``control_points``, ``weights`` leaves.
 
     Traced leaves carry the periodicity of the geometry they were flattened from.
+
+    Parameters
+    ----------
+    cls : type
+        :class:`~gnurbs.Curve` or :class:`~gnurbs.Surface`.
     """
     keys = jax.tree_util.GetAttrKey
 
@@ -610,6 +615,16 @@ def register_pytree(cls: type[Geometry]) -> None:
 
 def check_derivative_order(n_derivs: Any) -> int:
     """``n_derivs`` as an int in ``0 .. MAX_DERIVATIVE_ORDER`` (docs/limits.md).
+
+    Parameters
+    ----------
+    n_derivs : int
+        Requested derivative order.
+
+    Returns
+    -------
+    int
+        ``n_derivs`` as a Python int.
 
     >>> check_derivative_order(2)
     2
@@ -667,8 +682,29 @@ def check_multiplier(
     return np.asarray(multiplier.knots, dtype=np.float64), coefs
 
 
-def deprecated_keyword(old: str, new: str, value: Any, current: Any, default: Any) -> Any:
-    """The value of a renamed keyword: ``new``'s, or ``old``'s with a DeprecationWarning."""
+T = TypeVar("T")
+
+
+def deprecated_keyword(old: str, new: str, value: T | None, current: T, default: T) -> T:
+    """The value of a renamed keyword: ``new``'s, or ``old``'s with a DeprecationWarning.
+
+    Parameters
+    ----------
+    old, new : str
+        The deprecated and the current keyword's names.
+    value : object or None
+        What was passed as ``old`` (None: not passed).
+    current : object
+        What was passed as ``new``.
+    default : object
+        ``new``'s default (passing both ``old`` and a non-default ``new`` is a
+        :class:`~gnurbs.ParameterError`).
+
+    Returns
+    -------
+    object
+        The value to use.
+    """
     if value is None:
         return current
     if current != default:
@@ -684,7 +720,17 @@ def deprecated_keyword(old: str, new: str, value: Any, current: Any, default: An
 # -- helpers on either class --
 def owned(a: Any) -> NDArray[np.float64]:
     """A read-only float64 array that no caller can mutate: ``a`` itself when it is a
-    fresh float64 result of a kernel (not user input), else a copy."""
+    fresh float64 result of a kernel (not user input), else a copy.
+
+    Parameters
+    ----------
+    a : array_like
+
+    Returns
+    -------
+    ndarray
+        Read-only float64.
+    """
     if isinstance(a, np.ndarray) and a.dtype == np.float64:
         out = a.view()
         out.setflags(write=False)
@@ -692,14 +738,24 @@ def owned(a: Any) -> NDArray[np.float64]:
     return frozen(np.array(a, dtype=np.float64))
 
 
-def homogeneous_of(obj: Any) -> Any:
-    """``[w P, w]`` of a curve or surface; computed once for host (NumPy) geometry."""
+def homogeneous_of(obj: Any) -> Array:
+    """``[w P, w]`` of a curve or surface; computed once for host (NumPy) geometry.
+
+    Parameters
+    ----------
+    obj : Curve or Surface
+
+    Returns
+    -------
+    array, shape grid + (dim + k,)
+        NumPy for host geometry (cached on ``obj``), JAX when traced.
+    """
     h = obj._h
     if h is not None:
         return h
     if is_traced(obj.control_points, obj.weights):
         return to_homogeneous(obj.control_points, obj.weights, jnp)
-    h = to_homogeneous(np.asarray(obj.control_points), np_or_none(obj.weights), np)
+    h = np.asarray(to_homogeneous(np.asarray(obj.control_points), np_or_none(obj.weights), np))
     if h is not obj.control_points:
         h.setflags(write=False)
     if isinstance(obj.control_points, np.ndarray):
@@ -707,8 +763,17 @@ def homogeneous_of(obj: Any) -> Any:
     return h
 
 
-def np_or_none(w: Any) -> Any:
-    """``None`` or ``w`` as a NumPy array."""
+def np_or_none(w: Any) -> NDArray[np.float64] | None:
+    """``None`` or ``w`` as a NumPy array.
+
+    Parameters
+    ----------
+    w : array_like or None
+
+    Returns
+    -------
+    ndarray or None
+    """
     return None if w is None else np.asarray(w)
 
 
@@ -717,6 +782,19 @@ def seams_of(obj: Any, degrees: tuple[int, ...], knots: tuple[Any, ...]) -> tupl
 
     Traced control points with concrete knots: the knots' structure alone (the
     rows cannot be compared); traced knots: None.
+
+    Parameters
+    ----------
+    obj : Curve or Surface
+    degrees : tuple of int
+        Degree per direction.
+    knots : tuple of array
+        Knot vector per direction.
+
+    Returns
+    -------
+    tuple of Seam or None
+        One entry per direction.
     """
     cached = obj._seam
     if cached is not None:
@@ -744,7 +822,21 @@ def seams_of(obj: Any, degrees: tuple[int, ...], knots: tuple[Any, ...]) -> tupl
 
 def aux_seams(obj: Any, degrees: tuple[int, ...], knots: tuple[Any, ...]) -> tuple[Any, ...]:
     """The seams recorded in the pytree structure: None where they cannot be told (pytrees
-    of other shapes that JAX builds from a geometry's structure, e.g. Jacobians)."""
+    of other shapes that JAX builds from a geometry's structure, e.g. Jacobians).
+
+    Parameters
+    ----------
+    obj : Curve or Surface
+    degrees : tuple of int
+        Degree per direction.
+    knots : tuple of array
+        Knot vector per direction.
+
+    Returns
+    -------
+    tuple of Seam or None
+        One entry per direction.
+    """
     try:
         return seams_of(obj, degrees, knots)
     except (ValueError, TypeError, IndexError):
@@ -752,6 +844,16 @@ def aux_seams(obj: Any, degrees: tuple[int, ...], knots: tuple[Any, ...]) -> tup
 
 
 def keep_seams(obj: Any, seams: Any, children: Any) -> None:
-    """Traced leaves carry the periodicity of the geometry they were flattened from."""
+    """Traced leaves carry the periodicity of the geometry they were flattened from.
+
+    Parameters
+    ----------
+    obj : Curve or Surface
+        The geometry being unflattened.
+    seams : tuple of Seam or None
+        The seams from the pytree's aux data.
+    children : tuple
+        The pytree leaves.
+    """
     if is_traced(*jax.tree_util.tree_leaves(children)):
         object.__setattr__(obj, "_seam", seams)

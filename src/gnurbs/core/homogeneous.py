@@ -16,9 +16,12 @@ serves B-splines, NURBS and GNURBS, curves and surfaces.
 from __future__ import annotations
 
 from math import comb
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from .knots import Array
 
 __all__ = ["n_weight_columns", "to_homogeneous", "from_homogeneous", "rational_derivatives"]
 
@@ -43,7 +46,7 @@ def n_weight_columns(weights: Any, dim: int, param_ndim: int) -> int:
     return 1 if weights.ndim == param_ndim else dim
 
 
-def to_homogeneous(control_points: Any, weights: Any, xp: Any = np) -> Any:
+def to_homogeneous(control_points: Any, weights: Any, xp: Any = np) -> Array:
     """``H`` of shape ``(..., dim + k)`` from points ``(..., dim)`` and weights.
 
     ``weights`` is None, of shape ``control_points.shape[:-1]`` (NURBS) or of
@@ -95,7 +98,7 @@ def from_homogeneous(h: Any, dim: int, k: int, xp: Any = np) -> tuple[Any, Any]:
     return p, (w[..., 0] if k == 1 else w)
 
 
-def rational_derivatives(ders: Any, dim: int, k: int, xp: Any = np) -> Any:
+def rational_derivatives(ders: Any, dim: int, k: int, xp: Any = np) -> Array:
     """Cartesian derivatives from homogeneous ones (Piegl & Tiller A4.2, eq. 4.8).
 
     ``C^(n) = (A^(n) - sum_{i=1}^{n} binom(n, i) w^(i) C^(n-i)) / w``, applied
@@ -127,7 +130,7 @@ def rational_derivatives(ders: Any, dim: int, k: int, xp: Any = np) -> Any:
     return xp.stack(out, axis=0)
 
 
-def rational_surface_derivatives(ders: Any, dim: int, k: int, xp: Any = np) -> Any:
+def rational_surface_derivatives(ders: Any, dim: int, k: int, xp: Any = np) -> Array:
     """Cartesian surface derivatives from homogeneous ones (Piegl & Tiller A4.4, eq. 4.20).
 
     Parameters

@@ -10,13 +10,21 @@ All constructors return fresh read-only ``float64`` arrays.
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any, TypeAlias
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+if TYPE_CHECKING:
+    import jax
+
 from .._errors import DegreeError, KnotVectorError, ParameterError, ShapeError
 from .._guards import real_array
+
+Array: TypeAlias = "NDArray[np.float64] | jax.Array"
+"""A float64 array of NumPy (host) or JAX (traced) of the ``xp``-generic kernels."""
+IndexArray: TypeAlias = "NDArray[np.intp] | jax.Array"
+"""An integer array of NumPy or JAX (knot-span indices)."""
 
 __all__ = [
     "validate_degree",
@@ -176,7 +184,7 @@ def domain(knots: ArrayLike, degree: int) -> tuple[float, float]:
     return float(k[degree]), float(k[k.size - degree - 1])
 
 
-def find_span(knots: Any, degree: int, u: Any, *, xp: Any = np) -> Any:
+def find_span(knots: Any, degree: int, u: Any, *, xp: Any = np) -> IndexArray:
     """Knot-span indices of parameters (Piegl & Tiller A2.1, vectorized).
 
     Returns ``i`` with ``knots[i] <= u < knots[i + 1]`` and ``degree <= i <= n_ctrl - 1``;
@@ -189,6 +197,11 @@ def find_span(knots: Any, degree: int, u: Any, *, xp: Any = np) -> Any:
     knots : array, shape (n_ctrl + degree + 1,)
     degree : int
     u : array, shape (m,)
+
+    Returns
+    -------
+    array of int, shape (m,)
+        The span index of each parameter.
 
     >>> find_span(np.array([0, 0, 0, .5, 1, 1, 1.]), 2, np.array([0, .25, .5, 1.])).tolist()
     [2, 2, 3, 3]
@@ -566,7 +579,9 @@ def is_periodic(knots: ArrayLike, degree: int, *, rtol: float = 1e-12) -> bool:
     return cyclic_structure(knots, degree, rtol=rtol) is not None
 
 
-def wrap_parameters(u: ArrayLike, domain: tuple[Any, Any], *, name: str = "u", xp: Any = np) -> Any:
+def wrap_parameters(
+    u: ArrayLike, domain: tuple[Any, Any], *, name: str = "u", xp: Any = np
+) -> Array:
     """Map parameters into the period ``[a, b)`` of a periodic direction: ``a + (u - a) mod T``.
 
     Parameters already in the closed domain ``[a, b]`` are returned unchanged

@@ -15,12 +15,31 @@ __all__ = ["is_traced", "as_control_points", "as_weights", "frozen"]
 
 
 def is_traced(*values: Any) -> bool:
-    """True when any value is a JAX tracer (inside ``jit``, ``grad``, ``vmap``...)."""
+    """True when any value is a JAX tracer (inside ``jit``, ``grad``, ``vmap``...).
+
+    Parameters
+    ----------
+    *values : object
+
+    Returns
+    -------
+    bool
+    """
     return any(isinstance(v, Tracer) for v in values)
 
 
 def frozen(a: NDArray[Any]) -> NDArray[Any]:
-    """Mark a NumPy array read-only and return it."""
+    """Mark a NumPy array read-only and return it.
+
+    Parameters
+    ----------
+    a : ndarray
+
+    Returns
+    -------
+    ndarray
+        ``a`` itself, now read-only.
+    """
     a.setflags(write=False)
     return a
 
@@ -28,7 +47,21 @@ def frozen(a: NDArray[Any]) -> NDArray[Any]:
 def as_control_points(
     control_points: Any, *, grid_ndim: int, name: str = "control_points"
 ) -> NDArray[np.float64]:
-    """Float64 copy of control points of shape ``grid + (dim,)``, checked finite."""
+    """Float64 copy of control points of shape ``grid + (dim,)``, checked finite.
+
+    Parameters
+    ----------
+    control_points : array_like
+    grid_ndim : int
+        1 for a curve, 2 for a surface.
+    name : str
+        Argument name used in messages.
+
+    Returns
+    -------
+    ndarray, shape grid + (dim,)
+        Read-only float64.
+    """
     p = np.array(real_array(control_points, name, error=ControlPointError, finite=False))
     if p.ndim != grid_ndim + 1:
         shape = "(n_ctrl, dim)" if grid_ndim == 1 else "(n_u, n_v, dim)"
@@ -49,6 +82,18 @@ def as_weights(
 
     Raises :class:`WeightError` for NaN, infinite, zero or negative weights and
     :class:`ShapeError` when the shape fits neither form.
+
+    Parameters
+    ----------
+    weights : array_like or None
+    control_points : ndarray, shape grid + (dim,)
+    name : str
+        Argument name used in messages.
+
+    Returns
+    -------
+    ndarray or None
+        Read-only float64; None for a B-spline.
     """
     if weights is None:
         return None

@@ -221,8 +221,18 @@ def fit_surface_ma(
 ) -> FitResult:
     """Height as a 1st GNURBS over a fixed surface: Ma's method (eq. 38-49) per control value.
 
-    Parameters are those of :func:`fit_surface_linear` plus ``positivity``,
-    ``min_weight``, ``polish`` and ``max_nfev`` of :func:`gnurbs.fit.fit_ma`.
+    Parameters
+    ----------
+    base : Surface
+        The fixed base surface.
+    u, v : array_like, shape (m,)
+        Sample parameters.
+    values : array_like, shape (m,)
+        Sampled heights.
+    exact, sample_weights, fixed, fix_corners, n_gauss
+        As in :func:`fit_surface_linear`.
+    positivity, min_weight, polish, max_nfev
+        As in :func:`gnurbs.fit.fit_ma`.
 
     Returns
     -------

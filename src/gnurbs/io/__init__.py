@@ -35,13 +35,19 @@ import os
 import warnings
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from .._errors import FormatError
 from .._guards import finite_scalar
 from . import json as json
 from ._formats import FORMATS, Format, ReadResult, TrimmedFaceWarning, format_for
 from .json import MAX_BYTES, MAX_NUMBERS, SCHEMA_VERSION, dumps, from_document, loads, to_document
+
+if TYPE_CHECKING:
+    from ..core.curve import Curve
+    from ..core.surface import Surface
+    from .tessellate import Mesh
+
 
 __all__ = [
     "SCHEMA_VERSION",
@@ -131,6 +137,15 @@ def read(path: str | os.PathLike[str]) -> ReadResult:
 
     A trimmed face comes in as its underlying (untrimmed) surface, flagged in
     ``trimmed`` and announced by a :class:`TrimmedFaceWarning`.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The format is chosen by the extension (:func:`format_for`).
+
+    Returns
+    -------
+    ReadResult
     """
     return _read(path, 3)
 
@@ -156,6 +171,15 @@ def _read(path: str | os.PathLike[str], stacklevel: int) -> ReadResult:
     return result
 
 
-def load(path: str | os.PathLike[str]) -> Any:
-    """The curve or surface of a file, or a list when it holds several (see :func:`read`)."""
+def load(path: str | os.PathLike[str]) -> Curve | Surface | Mesh | list[Any]:
+    """The curve or surface of a file, or a list when it holds several (see :func:`read`).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+
+    Returns
+    -------
+    Curve, Surface, Mesh or list of them
+    """
     return _read(path, 3).value

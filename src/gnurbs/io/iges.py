@@ -83,7 +83,20 @@ def _section(lines: list[str], letter: str, width: int = 72) -> list[str]:
 
 
 def iges_text(items: list[Curve | Surface], notes: list[str]) -> str:
-    """The IGES file of 3-D NURBS ``items`` (one entity 126 or 128 each)."""
+    """The IGES file of 3-D NURBS ``items`` (one entity 126 or 128 each).
+
+    Parameters
+    ----------
+    items : list of Curve and Surface
+        3-D NURBS or B-spline geometry.
+    notes : list of str
+        Lines for the start section.
+
+    Returns
+    -------
+    str
+        The whole file.
+    """
     stamp = time.strftime("%Y%m%d.%H%M%S", time.gmtime())
     start = ["gnurbs IGES 5.3 export (entities 126 and 128, full float64 precision)"]
     for n in notes:
@@ -136,7 +149,14 @@ def iges_text(items: list[Curve | Surface], notes: list[str]) -> str:
 
 
 def write(items: list[Any], path: str | os.PathLike[str]) -> None:
-    """Write curves and surfaces to an IGES file (see the module docstring)."""
+    """Write curves and surfaces to an IGES file (see the module docstring).
+
+    Parameters
+    ----------
+    items : list of Curve and Surface
+    path : str or os.PathLike
+        Written atomically.
+    """
     prepared = [prepare_for_cad(o, f"{path}: item {i}") for i, o in enumerate(items)]
     notes = [f"gnurbs item {i}: {n}" for i, (_, n) in enumerate(prepared)]
     atomic_write(path, iges_text([g for g, _ in prepared], notes).encode("ascii"))
@@ -147,7 +167,16 @@ def _start_text(data: str) -> str:
 
 
 def read(path: str | os.PathLike[str]) -> ReadResult:
-    """Every face and free edge of an IGES file, as a :class:`ReadResult`."""
+    """Every face and free edge of an IGES file, as a :class:`ReadResult`.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+
+    Returns
+    -------
+    ReadResult
+    """
     igesc, iface = occ_module("IGESControl"), occ_module("IFSelect")
     p = Path(path)
     data = p.read_bytes()

@@ -168,6 +168,15 @@ def _format(value: Any, indent: int) -> str:
 def dumps(obj: Geometry | Sequence[Geometry]) -> str:
     """Serialize a curve, a surface or a list of them to JSON text.
 
+    Parameters
+    ----------
+    obj : Curve, Surface, or sequence of Curve and Surface
+
+    Returns
+    -------
+    str
+        The JSON text, ending with a newline.
+
     Examples
     --------
     >>> from gnurbs import Curve
@@ -189,6 +198,16 @@ def save(obj: Geometry | Sequence[Geometry], path: str | os.PathLike[str]) -> Pa
 
     The write is atomic (a temporary file in the same directory, then a
     rename): a crash or a full disk never leaves a truncated file.
+
+    Parameters
+    ----------
+    obj : Curve, Surface, or sequence of Curve and Surface
+    path : str or os.PathLike
+
+    Returns
+    -------
+    pathlib.Path
+        ``path``.
     """
     return atomic_write(path, dumps(obj))
 
@@ -477,8 +496,18 @@ def _read_geometry(doc: Any, prefix: str, *, top: bool, version: int = SCHEMA_VE
     raise SchemaError(f"{prefix}type: must be {allowed}: got {_json_type(kind)}")
 
 
-def from_document(doc: Any) -> Any:
-    """Curve, Surface or list of them from a parsed JSON document (see :func:`loads`)."""
+def from_document(doc: Any) -> Geometry | list[Geometry]:
+    """Curve, Surface or list of them from a parsed JSON document (see :func:`loads`).
+
+    Parameters
+    ----------
+    doc : dict
+        A parsed JSON document.
+
+    Returns
+    -------
+    Curve, Surface, or list of Curve and Surface
+    """
     return _read_geometry(doc, "", top=True)
 
 
@@ -581,7 +610,7 @@ def loads(
     *,
     max_bytes: int = MAX_BYTES,
     max_numbers: int = MAX_NUMBERS,
-) -> Any:
+) -> Geometry | list[Geometry]:
     """Read a curve, a surface or a list of them from JSON text.
 
     Large arrays of numbers are parsed in bulk (NumPy), so reading runs at tens
@@ -632,11 +661,21 @@ def load(
     *,
     max_bytes: int = MAX_BYTES,
     max_numbers: int = MAX_NUMBERS,
-) -> Any:
+) -> Geometry | list[Geometry]:
     """Read a file written by :func:`save`; see :func:`loads` (same limits, same BOM rule).
 
     The size is checked before the file is read. The :class:`~gnurbs.SchemaError`
     message is prefixed by the file name.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+    max_bytes, max_numbers : int
+        The limits of :func:`loads`.
+
+    Returns
+    -------
+    Curve, Surface, or list of Curve and Surface
     """
     p = as_path(path, SchemaError)
     _check_limits(max_bytes, max_numbers)

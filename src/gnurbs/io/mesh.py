@@ -49,6 +49,20 @@ def to_mesh(
 
     ``sag`` defaults to 1e-3 of the largest bounding-box side of the surfaces'
     control points.
+
+    Parameters
+    ----------
+    items : list of Surface and Mesh
+    sag : float, optional
+        Largest distance between a triangle and the surface.
+    max_edge : float, optional
+        Longest triangle edge.
+    where : str
+        Prefix of error messages (the file name).
+
+    Returns
+    -------
+    Mesh
     """
     parts: list[Mesh] = []
     for i, obj in enumerate(items):
@@ -87,7 +101,18 @@ def write(
     max_edge: float | None = None,
     binary: bool = True,
 ) -> None:
-    """Write surfaces and meshes to a mesh file; STL is binary unless ``binary=False``."""
+    """Write surfaces and meshes to a mesh file; STL is binary unless ``binary=False``.
+
+    Parameters
+    ----------
+    items : list of Surface and Mesh
+    path : str or os.PathLike
+        ``.stl``, ``.obj`` or ``.ply`` (see :data:`FORMATS`); written atomically.
+    sag, max_edge : float, optional
+        Tessellation accuracy (see :func:`to_mesh`).
+    binary : bool, default True
+        Binary STL.
+    """
     meshio = _meshio()
     p = Path(path)
     fmt = _FORMATS.get(p.suffix.lower())
@@ -112,7 +137,16 @@ def write(
 
 
 def read(path: str | os.PathLike[str]) -> ReadResult:
-    """The triangle mesh of a mesh file, as a :class:`ReadResult` of one :class:`Mesh`."""
+    """The triangle mesh of a mesh file, as a :class:`ReadResult` of one :class:`Mesh`.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+
+    Returns
+    -------
+    ReadResult
+    """
     meshio = _meshio()
     p = Path(path)
     if p.stat().st_size == 0:

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
+from types import ModuleType
 from typing import Any
 
 import numpy as np
@@ -32,8 +33,14 @@ __all__ = ["write", "read", "rhino_module"]
 _KEY = "gnurbs"
 
 
-def rhino_module() -> Any:
-    """The ``rhino3dm`` module, or :class:`MissingDependencyError` saying what to install."""
+def rhino_module() -> ModuleType:
+    """The ``rhino3dm`` module, or :class:`MissingDependencyError` saying what to install.
+
+    Returns
+    -------
+    module
+        ``rhino3dm``.
+    """
     import importlib
 
     try:
@@ -75,7 +82,14 @@ def _homogeneous4(g: Curve | Surface) -> Any:
 
 
 def write(items: list[Any], path: str | os.PathLike[str]) -> None:
-    """Write curves and surfaces to a ``.3dm`` file (see the module docstring)."""
+    """Write curves and surfaces to a ``.3dm`` file (see the module docstring).
+
+    Parameters
+    ----------
+    items : list of Curve and Surface
+    path : str or os.PathLike
+        Written atomically.
+    """
     r = rhino_module()
     model = r.File3dm()
     for i, obj in enumerate(items):
@@ -123,7 +137,16 @@ def _cyclic_ends(knots: Any, degree: int) -> Any:
 
 
 def curve_from_rhino(nc: Any) -> Curve:
-    """The exact gnurbs curve of a rhino3dm ``NurbsCurve``."""
+    """The exact gnurbs curve of a rhino3dm ``NurbsCurve``.
+
+    Parameters
+    ----------
+    nc : rhino3dm.NurbsCurve
+
+    Returns
+    -------
+    Curve
+    """
     pts = [nc.Points[i] for i in range(len(nc.Points))]
     h = np.array([[p.X, p.Y, p.Z, p.W] for p in pts], dtype=np.float64)
     w = h[:, 3] if nc.IsRational else None
@@ -134,7 +157,16 @@ def curve_from_rhino(nc: Any) -> Curve:
 
 
 def surface_from_rhino(ns: Any) -> Surface:
-    """The exact gnurbs surface of a rhino3dm ``NurbsSurface``."""
+    """The exact gnurbs surface of a rhino3dm ``NurbsSurface``.
+
+    Parameters
+    ----------
+    ns : rhino3dm.NurbsSurface
+
+    Returns
+    -------
+    Surface
+    """
     nu, nv = int(ns.Points.CountU), int(ns.Points.CountV)
     h = np.empty((nu, nv, 4))
     for i in range(nu):
@@ -180,7 +212,16 @@ def _geometries(r: Any, geometry: Any, where: str) -> list[tuple[Any, bool]]:
 
 
 def read(path: str | os.PathLike[str]) -> ReadResult:
-    """Every curve, surface and Brep face of a ``.3dm`` file, as a :class:`ReadResult`."""
+    """Every curve, surface and Brep face of a ``.3dm`` file, as a :class:`ReadResult`.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+
+    Returns
+    -------
+    ReadResult
+    """
     r = rhino_module()
     p = Path(path)
     if p.stat().st_size == 0:

@@ -41,7 +41,14 @@ def _quiet(mod: Any) -> None:
 
 
 def write(items: list[Any], path: str | os.PathLike[str]) -> None:
-    """Write curves and surfaces to a STEP file (see the module docstring)."""
+    """Write curves and surfaces to a STEP file (see the module docstring).
+
+    Parameters
+    ----------
+    items : list of Curve and Surface
+    path : str or os.PathLike
+        Written atomically.
+    """
     stepc, iface = occ_module("STEPControl"), occ_module("IFSelect")
     _quiet(stepc)
     prepared = [prepare_for_cad(o, f"{path}: item {i}") for i, o in enumerate(items)]
@@ -68,7 +75,16 @@ def write(items: list[Any], path: str | os.PathLike[str]) -> None:
 
 
 def read(path: str | os.PathLike[str]) -> ReadResult:
-    """Every face and free edge of a STEP file, as a :class:`ReadResult`."""
+    """Every face and free edge of a STEP file, as a :class:`ReadResult`.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+
+    Returns
+    -------
+    ReadResult
+    """
     stepc, iface = occ_module("STEPControl"), occ_module("IFSelect")
     _quiet(stepc)
     p = Path(path)

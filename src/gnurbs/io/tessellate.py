@@ -76,7 +76,12 @@ class Mesh:
         return int(self.triangles.shape[0])
 
     def edges(self) -> NDArray[np.int64]:
-        """Directed edges ``(3 m, 2)`` of the triangles, in triangle order."""
+        """Directed edges ``(3 m, 2)`` of the triangles, in triangle order.
+
+        Returns
+        -------
+        ndarray of int64, shape (3 m, 2)
+        """
         t = self.triangles
         return np.concatenate([t[:, [0, 1]], t[:, [1, 2]], t[:, [2, 0]]])
 

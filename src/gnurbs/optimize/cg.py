@@ -288,6 +288,16 @@ def line_minimize(
         Wolfe constants.
     max_evals : int
 
+    Returns
+    -------
+    s : float
+        The step (0 when no decrease was found).
+    f : float
+        ``phi(s)``'s value.
+    payload : object
+        ``phi(s)``'s payload.
+    n_evals : int
+
     Notes
     -----
     About 65 lines of code: the bracketing and zoom phases of one strong

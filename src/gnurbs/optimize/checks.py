@@ -132,6 +132,11 @@ def diagnose(energy: Any, constraints: Sequence[Any], geometry: Any) -> str:
     constraints : sequence of callable
     geometry : Curve or Surface
         Where the run stopped.
+
+    Returns
+    -------
+    str
+        The first non-finite term, or ``""``.
     """
     try:
         bad = _describe(energy(geometry))

@@ -308,7 +308,23 @@ def correct_parameters(
 def split_spans(
     knots: NDArray[np.float64], p: int, t: NDArray[np.float64], bad: NDArray[np.bool_]
 ) -> NDArray[np.float64]:
-    """New knots: one per span with a bad sample, at the median parameter of the span's samples."""
+    """New knots: one per span with a bad sample, at the median parameter of the span's samples.
+
+    Parameters
+    ----------
+    knots : ndarray
+    p : int
+        Degree.
+    t : ndarray, shape (m,)
+        Parameters of the samples.
+    bad : ndarray of bool, shape (m,)
+        Samples past the tolerance.
+
+    Returns
+    -------
+    ndarray
+        The new interior knots, sorted.
+    """
     brk = np.unique(knots)
     span = np.clip(np.searchsorted(brk, t, side="right") - 1, 0, brk.size - 2)
     new = []

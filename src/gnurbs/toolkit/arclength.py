@@ -27,6 +27,14 @@ def length_table(
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Breakpoints ``u_j`` and cumulative lengths ``L(u_j)`` (Gauss-Legendre per piece).
 
+    Parameters
+    ----------
+    curve : Curve
+    n_sub : int
+        Pieces per knot span.
+    n_gauss : int
+        Gauss-Legendre points per piece.
+
     Returns
     -------
     u : ndarray, shape (n,)
@@ -121,6 +129,12 @@ def parameter_at_length(
 
 def equally_spaced(curve: Curve, n: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """``n >= 2`` points equally spaced along the curve, both ends included.
+
+    Parameters
+    ----------
+    curve : Curve
+    n : int
+        Number of points, ``2 <= n <= MAX_GRID_POINTS``.
 
     Returns
     -------

@@ -14,7 +14,7 @@ parameters and knots break the Schoenberg-Whitney condition) raises
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -26,6 +26,10 @@ from ..core.curve import Curve
 from ..core.knots import validate_degree, validate_knots
 from ..core.surface import Surface
 from .parameterize import as_points, grid_parameters, interpolation_knots, resolve_parameters
+
+if TYPE_CHECKING:
+    from scipy import sparse
+
 
 __all__ = ["interpolate", "interpolate_surface", "solve_collocation", "periodic_design_matrix"]
 
@@ -89,11 +93,18 @@ def _periodic(q: NDArray[np.float64], p: int, parameters: Any, knots: ArrayLike 
     return Curve(p, k, np.concatenate([ctrl, ctrl[:p]]))
 
 
-def periodic_design_matrix(knots: ArrayLike, degree: int, u: ArrayLike) -> Any:
+def periodic_design_matrix(knots: ArrayLike, degree: int, u: ArrayLike) -> sparse.csr_array:
     """Collocation matrix of a periodic spline on its ``n_unique`` distinct control points.
 
     The columns of the wrapped control points ``n_unique .. n_ctrl - 1`` (copies of
     the first ``degree``) are added to those they repeat.
+
+    Parameters
+    ----------
+    knots : array_like
+        Periodic knot vector.
+    degree : int
+    u : array_like, shape (m,)
 
     Returns
     -------

@@ -39,7 +39,20 @@ _EXPONENT = {"uniform": 0.0, "chord": 1.0, "centripetal": 0.5}
 
 
 def as_points(points: ArrayLike, *, name: str = "points", min_rows: int = 2) -> NDArray[np.float64]:
-    """Points as a finite float array of shape ``(m, dim)`` (1-D input is ``(m, 1)``)."""
+    """Points as a finite float array of shape ``(m, dim)`` (1-D input is ``(m, 1)``).
+
+    Parameters
+    ----------
+    points : array_like, shape (m, dim) or (m,)
+    name : str
+        Argument name used in messages.
+    min_rows : int
+        Fewest points accepted.
+
+    Returns
+    -------
+    ndarray, shape (m, dim)
+    """
     q = real_array(points, "points", finite=False)
     if q.ndim == 1:
         q = q[:, None]
@@ -292,7 +305,20 @@ def approximation_knots(
 def resolve_parameters(
     points: NDArray[np.float64], parameters: Any, *, closed: bool = False
 ) -> NDArray[np.float64]:
-    """``parameters`` as given (an array) or computed by :func:`curve_parameters`."""
+    """``parameters`` as given (an array) or computed by :func:`curve_parameters`.
+
+    Parameters
+    ----------
+    points : ndarray, shape (m, dim)
+    parameters : {"uniform", "chord", "centripetal"} or array_like
+    closed : bool
+        A closed sequence (``m + 1`` parameters).
+
+    Returns
+    -------
+    ndarray
+        The parameters, non-decreasing.
+    """
     if isinstance(parameters, str):
         return curve_parameters(points, parameters, closed=closed)  # type: ignore[arg-type]
     t = real_array(parameters, "parameters", finite=False).reshape(-1)

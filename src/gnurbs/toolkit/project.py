@@ -491,6 +491,17 @@ def invert_curve(
     Raises :class:`gnurbs.ParameterError` for a point farther than
     ``tolerance`` times the control net's size from the curve.
 
+    Parameters
+    ----------
+    curve : Curve
+    points : array_like, shape (m, dim)
+    tolerance : float
+        Largest accepted distance, relative to the control net's size.
+
+    Returns
+    -------
+    ndarray, shape (m,)
+
     >>> import gnurbs
     >>> c = gnurbs.line([0, 0], [2, 0])
     >>> invert_curve(c, [[0.5, 0.0]]).tolist()
@@ -505,6 +516,17 @@ def invert_surface(
     surface: Surface, points: ArrayLike, *, tolerance: float = 1e-9
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Parameters ``(u, v)`` of points that lie on the surface (point inversion).
+
+    Parameters
+    ----------
+    surface : Surface
+    points : array_like, shape (m, dim)
+    tolerance : float
+        Largest accepted distance, relative to the control net's size.
+
+    Returns
+    -------
+    u, v : ndarray, shape (m,)
 
     >>> import gnurbs
     >>> s = gnurbs.Surface((1, 1), ([0, 0, 1, 1], [0, 0, 1, 1]),

@@ -44,6 +44,7 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
 from .common import HAVE_NUMBA, as_f64, as_lanes, binomial_table
 from .common import find_in_table as find_in_table  # re-exported for the tests
@@ -67,7 +68,7 @@ __all__ = [
 
 def curve_derivatives(
     knots: Any, degree: int, h: Any, u: Any, n_derivs: int, dim: int, n_weight_columns: int
-) -> Any:
+) -> NDArray[np.float64]:
     """Cartesian curve derivatives (P&T A3.2/A3.4 and A4.2 fused).
 
     Parameters
@@ -135,10 +136,22 @@ def _curve_derivatives(
     return out.reshape((n + 1, *shape, dim))
 
 
-def curve_hders(knots: Any, degree: int, h: Any, u: Any, n_derivs: int) -> Any:
+def curve_hders(knots: Any, degree: int, h: Any, u: Any, n_derivs: int) -> NDArray[np.float64]:
     """Homogeneous curve derivatives (P&T A3.2), shape ``(n_derivs + 1, m, c)``.
 
     Same contract as :func:`gnurbs.core.evaluation.curve_hders` with ``xp=numpy``.
+
+    Parameters
+    ----------
+    knots : ndarray
+    degree : int
+    h : ndarray, shape (n_ctrl, c)
+    u : ndarray, shape (m,)
+    n_derivs : int
+
+    Returns
+    -------
+    ndarray, shape (n_derivs + 1, m, c)
     """
     return curve_derivatives(knots, degree, h, u, n_derivs, int(np.shape(h)[-1]), 0)
 
@@ -154,7 +167,7 @@ def surface_derivatives(
     n: int,
     dim: int,
     n_weight_columns: int,
-) -> Any:
+) -> NDArray[np.float64]:
     """Cartesian surface derivatives at paired ``(u[i], v[i])`` (P&T A3.6 and A4.4 fused).
 
     Parameters
@@ -205,8 +218,23 @@ def _surface_derivatives(
     return out[:, :, :, 0]
 
 
-def surface_hders(ku: Any, kv: Any, p: int, q: int, h: Any, u: Any, v: Any, n: int) -> Any:
-    """Homogeneous surface derivatives at paired parameters, ``(n+1, n+1, m, c)`` (P&T A3.6)."""
+def surface_hders(
+    ku: Any, kv: Any, p: int, q: int, h: Any, u: Any, v: Any, n: int
+) -> NDArray[np.float64]:
+    """Homogeneous surface derivatives at paired parameters, ``(n+1, n+1, m, c)`` (P&T A3.6).
+
+    Parameters
+    ----------
+    ku, kv : ndarray
+    p, q : int
+    h : ndarray, shape (n_u, n_v, c)
+    u, v : ndarray, shape (m,)
+    n : int
+
+    Returns
+    -------
+    ndarray, shape (n + 1, n + 1, m, c)
+    """
     return surface_derivatives(ku, kv, p, q, h, u, v, n, int(np.shape(h)[-1]), 0)
 
 
@@ -221,11 +249,21 @@ def grid_derivatives(
     n: int,
     dim: int,
     n_weight_columns: int,
-) -> Any:
+) -> NDArray[np.float64]:
     """Cartesian surface derivatives on the grid ``u x v`` (P&T A3.6 and A4.4 fused).
 
     Parameters are those of :func:`surface_derivatives`, with ``u`` of shape
     (m_u,) and ``v`` of shape (m_v,).
+
+    Parameters
+    ----------
+    ku, kv : ndarray
+    p, q : int
+    h : ndarray, shape (n_u, n_v, c)
+    u : ndarray, shape (m_u,)
+    v : ndarray, shape (m_v,)
+    n : int
+    dim, n_weight_columns : int
 
     Returns
     -------
@@ -270,8 +308,24 @@ def _grid_derivatives(
     return out
 
 
-def grid_hders(ku: Any, kv: Any, p: int, q: int, h: Any, u: Any, v: Any, n: int) -> Any:
-    """Homogeneous surface derivatives on a grid, ``(n+1, n+1, m_u, m_v, c)`` (P&T A3.6)."""
+def grid_hders(
+    ku: Any, kv: Any, p: int, q: int, h: Any, u: Any, v: Any, n: int
+) -> NDArray[np.float64]:
+    """Homogeneous surface derivatives on a grid, ``(n+1, n+1, m_u, m_v, c)`` (P&T A3.6).
+
+    Parameters
+    ----------
+    ku, kv : ndarray
+    p, q : int
+    h : ndarray, shape (n_u, n_v, c)
+    u : ndarray, shape (m_u,)
+    v : ndarray, shape (m_v,)
+    n : int
+
+    Returns
+    -------
+    ndarray, shape (n + 1, n + 1, m_u, m_v, c)
+    """
     return grid_derivatives(ku, kv, p, q, h, u, v, n, int(np.shape(h)[-1]), 0)
 
 
@@ -284,6 +338,20 @@ def curve_derivatives_normalized(
     (:func:`gnurbs.core.kernels.scaled.normalized_derivatives`): the curve is
     ``2**e_h`` times the rescaled one, whose derivatives are returned, shape
     ``(n_derivs + 1, m, dim)``.
+
+    Parameters
+    ----------
+    knots : ndarray
+    degree : int
+    h : ndarray, shape (n_ctrl, c)
+    u : ndarray, shape (m,)
+    n_derivs : int
+    dim, n_weight_columns : int
+
+    Returns
+    -------
+    ders : ndarray, shape (n_derivs + 1, m, dim)
+    e_h : int
     """
     nwc = n_weight_columns
     return normalized_derivatives(
@@ -299,7 +367,23 @@ def curve_derivatives_normalized(
 def surface_derivatives_normalized(
     ku: Any, kv: Any, p: int, q: int, h: Any, u: Any, v: Any, n: int, dim: int, nwc: int
 ) -> tuple[Any, int]:
-    """Surface counterpart of :func:`curve_derivatives_normalized` at paired ``(u[i], v[i])``."""
+    """Surface counterpart of :func:`curve_derivatives_normalized` at paired ``(u[i], v[i])``.
+
+    Parameters
+    ----------
+    ku, kv : ndarray
+    p, q : int
+    h : ndarray, shape (n_u, n_v, c)
+    u, v : ndarray, shape (m,)
+    n : int
+    dim, nwc : int
+        Dimension and number of weight columns.
+
+    Returns
+    -------
+    ders : ndarray, shape (n + 1, n + 1, m, dim)
+    e_h : int
+    """
     return normalized_derivatives(
         lambda k, hh, x: _surface_derivatives(k[0], k[1], p, q, hh, x[0], x[1], n, dim, nwc),
         [ku, kv],

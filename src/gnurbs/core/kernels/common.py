@@ -9,18 +9,33 @@ argument normalization of the entry points. Curve loops live in
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from math import comb
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numba as numba_module  # a required dependency (pyproject.toml): no fallback
 import numpy as np
+from numpy.typing import NDArray
+
+if TYPE_CHECKING:
+    from numba.core.dispatcher import Dispatcher
 
 #: Always True: numba is required (kept for code that tested it).
 HAVE_NUMBA = True
 
 
-def jit_kernel(fn: Any) -> Any:
-    """``numba.njit`` with the project options."""
+def jit_kernel(fn: Callable[..., Any]) -> Dispatcher[Any]:
+    """``numba.njit`` with the project options.
+
+    Parameters
+    ----------
+    fn : callable
+
+    Returns
+    -------
+    callable
+        The compiled dispatcher.
+    """
     return numba_module.njit(cache=True, fastmath=False, error_model="numpy", nogil=True)(fn)
 
 
@@ -30,7 +45,7 @@ def jit_kernel(fn: Any) -> Any:
 
 
 @jit_kernel
-def span_table(knots: Any, degree: int, n_ctrl: int) -> Any:
+def span_table(knots: Any, degree: int, n_ctrl: int) -> tuple[NDArray[np.int64], float]:
     """Span ranges of ``4 (n_ctrl - degree)`` equal buckets of the domain ``[a, b]``.
 
     ``table[t] = (lo, hi)``: the spans of the first and of the last parameter
@@ -39,6 +54,18 @@ def span_table(knots: Any, degree: int, n_ctrl: int) -> Any:
     non-empty span (the largest ``i`` with ``knots[i] < b``; ``b`` may be a
     repeated knot of an unclamped vector). Returns ``(table, scale)``; a
     parameter ``x`` falls in bucket ``int((x - a) * scale)``.
+
+    Parameters
+    ----------
+    knots : ndarray
+    degree : int
+    n_ctrl : int
+
+    Returns
+    -------
+    table : ndarray of int64, shape (4 (n_ctrl - degree) + 1, 2)
+    scale : float
+        Buckets per unit parameter, for :func:`find_in_table`.
     """
     a = knots[degree]
     b = knots[n_ctrl]
@@ -73,6 +100,20 @@ def find_in_table(knots: Any, degree: int, table: Any, scale: float, x: float) -
     is branch-free, and it is skipped when the bucket holds no knot (the
     usual case); the two fix-up loops, almost never entered, make the result
     exact whatever the rounding of the bucket index.
+
+    Parameters
+    ----------
+    knots : ndarray
+    degree : int
+    table : ndarray
+        From :func:`span_table`.
+    scale : float
+        Buckets per unit parameter.
+    x : float
+
+    Returns
+    -------
+    int
     """
     n_buckets = table.shape[0] - 1
     top = table[n_buckets, 0]
@@ -92,12 +133,22 @@ def find_in_table(knots: Any, degree: int, table: Any, scale: float, x: float) -
 
 
 @jit_kernel
-def inv_table(knots: Any, degree: int, n_ctrl: int) -> Any:
+def inv_table(knots: Any, degree: int, n_ctrl: int) -> NDArray[np.float64]:
     """Reciprocal knot differences of A2.2: ``inv[s, j, r] = 1 / (U[s+r+1] - U[s+r+1-j])``.
 
     For every span ``s`` in ``[degree, n_ctrl - 1]``, ``1 <= j <= degree`` and
     ``0 <= r < j`` (zero where the difference is zero), so the point loop
     multiplies instead of dividing.
+
+    Parameters
+    ----------
+    knots : ndarray
+    degree : int
+    n_ctrl : int
+
+    Returns
+    -------
+    ndarray, shape (n_ctrl, degree + 1, degree + 1)
     """
     p = degree
     inv = np.zeros((n_ctrl, p + 1, p + 1))
@@ -127,6 +178,18 @@ def basis_levels(
     The triangular recurrence of A2.2 passes through every lower degree;
     ``levels[k, j] = N[span - p + k + j, p - k](x)`` keeps the degrees needed
     by the derivative control points (P&T A3.4). ``nb`` ends as degree ``p``.
+
+    Parameters
+    ----------
+    inv : ndarray
+        From :func:`inv_table`.
+    knots : ndarray
+    degree : int
+    span : int
+    x : float
+    n_levels : int
+    nb, left, right, levels : ndarray
+        Work arrays; ``nb`` and ``levels`` hold the result.
     """
     p = degree
     nb[0] = 1.0
@@ -163,6 +226,18 @@ def basis_ders(
 
     Rows ``k > degree`` are zero. Zero denominators (only possible outside
     the support) give zero, as in :func:`gnurbs.basis._basis_derivatives_kernel`.
+
+    Parameters
+    ----------
+    knots : ndarray
+    degree : int
+    span : int
+    x : float
+    n_derivs : int
+    ders : ndarray, shape (n_derivs + 1, degree + 1)
+        Filled with the result.
+    ndu, a, left, right : ndarray
+        Work arrays.
     """
     p = degree
     ndu[0, 0] = 1.0
@@ -216,7 +291,17 @@ def basis_ders(
 
 @jit_kernel
 def lane_value(a0: float, a1: float, a2: float, a3: float, i: int) -> float:
-    """``(a0, a1, a2, a3)[i]`` without memory traffic."""
+    """``(a0, a1, a2, a3)[i]`` without memory traffic.
+
+    Parameters
+    ----------
+    a0, a1, a2, a3 : float
+    i : int
+
+    Returns
+    -------
+    float
+    """
     if i == 0:
         return a0
     if i == 1:
@@ -236,6 +321,16 @@ def store4(
     ``k = dim``: coordinate ``d`` divided by lane ``dim + d`` (GNURBS, so
     ``dim <= 2``). Straight-line code: the branches depend on ``dim`` and
     ``k`` only and are always predicted.
+
+    Parameters
+    ----------
+    out : ndarray
+    i, j : int
+        Index in ``out``.
+    a0, a1, a2, a3 : float
+        The homogeneous lanes.
+    dim, k : int
+        Dimension and number of weight columns.
     """
     if k == 0:
         out[i, j, 0] = a0
@@ -264,16 +359,34 @@ def store4(
 # ---------------------------------------------------------------------------
 
 
-def as_f64(a: Any) -> Any:
-    """C-contiguous, writable float64 array (copy only when needed)."""
+def as_f64(a: Any) -> NDArray[np.float64]:
+    """C-contiguous, writable float64 array (copy only when needed).
+
+    Parameters
+    ----------
+    a : array_like
+
+    Returns
+    -------
+    ndarray
+    """
     a = np.asarray(a, dtype=np.float64)
     if not (a.flags.c_contiguous and a.flags.writeable):
         a = np.array(a, dtype=np.float64, order="C")
     return a
 
 
-def as_lanes(h: Any) -> Any:
-    """``h`` zero-padded to four columns (``c <= 4``), or None when it has more."""
+def as_lanes(h: Any) -> NDArray[np.float64] | None:
+    """``h`` zero-padded to four columns (``c <= 4``), or None when it has more.
+
+    Parameters
+    ----------
+    h : array_like, shape (..., c)
+
+    Returns
+    -------
+    ndarray, shape (..., 4), or None
+    """
     h = np.asarray(h, dtype=np.float64)
     c = h.shape[-1]
     if c > 4:
@@ -288,8 +401,17 @@ def as_lanes(h: Any) -> Any:
 _BINOM: dict[int, Any] = {}
 
 
-def binomial_table(n: int) -> Any:
-    """Binomial table ``B[i, j] = comb(i, j)``, shape (n + 1, n + 1), memoized."""
+def binomial_table(n: int) -> NDArray[np.float64]:
+    """Binomial table ``B[i, j] = comb(i, j)``, shape (n + 1, n + 1), memoized.
+
+    Parameters
+    ----------
+    n : int
+
+    Returns
+    -------
+    ndarray, shape (n + 1, n + 1)
+    """
     b = _BINOM.get(n)
     if b is None:
         b = np.array([[comb(i, j) for j in range(n + 1)] for i in range(n + 1)], np.float64)

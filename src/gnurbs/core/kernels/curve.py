@@ -116,6 +116,17 @@ def curve_points(knots: Any, degree: int, h: Any, u: Any, dim: int, k: int, out:
     dim). For degree <= 3 and many points (``m > 4 n_ctrl``) each span is
     first converted to its Taylor form (:func:`_taylor`) and a point costs one
     Horner evaluation; otherwise the basis is computed per point (A2.2).
+
+    Parameters
+    ----------
+    knots : ndarray
+    degree : int
+    h : ndarray, shape (n_ctrl, 4)
+    u : ndarray, shape (m,)
+    dim, k : int
+        Dimension and number of weight columns.
+    out : ndarray, shape (m, 1, dim)
+        Filled with the points.
     """
     p = degree
     n_ctrl = h.shape[0]
@@ -167,6 +178,20 @@ def curve_ders_taylor(
     Degree <= 3, ``n_derivs <= 2``, ``h``: (n_ctrl, 4); ``out``: (n_derivs +
     1, m, dim). Value, first and second derivative of the four homogeneous
     lanes are accumulated in registers, then divided by :func:`_rational_point`.
+
+    Parameters
+    ----------
+    knots : ndarray
+    degree : int
+    h : ndarray, shape (n_ctrl, 4)
+    u : ndarray, shape (m,)
+    n_derivs : int
+    dim, k : int
+        Dimension and number of weight columns.
+    binom : ndarray
+        :func:`binomial_table`.
+    out : ndarray, shape (n_derivs + 1, m, dim)
+        Filled with the derivatives.
     """
     p = degree
     n_ctrl = h.shape[0]
@@ -224,6 +249,20 @@ def curve_general(
     control points are computed once; per point, the lower-degree basis
     functions come from the same A2.2 triangle (:func:`basis_levels`).
     ``k = 0`` with ``dim = c`` gives the homogeneous derivatives themselves.
+
+    Parameters
+    ----------
+    knots : ndarray
+    degree : int
+    h : ndarray, shape (n_ctrl, c)
+    u : ndarray, shape (m,)
+    n_derivs : int
+    dim, k : int
+        Dimension and number of weight columns.
+    binom : ndarray
+        :func:`binomial_table`.
+    out : ndarray, shape (n_derivs + 1, m, dim)
+        Filled with the derivatives.
     """
     p = degree
     n_ctrl, c = h.shape

@@ -35,6 +35,7 @@ from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
 from ..._errors import OperationError
 
@@ -112,7 +113,7 @@ def finite_or_rescaled(
     n_weight_columns: int,
     *,
     grid: bool = False,
-) -> Any:
+) -> NDArray[np.float64]:
     """``out`` if finite, else the exactly rescaled computation; an error if that overflows too.
 
     Parameters
@@ -187,6 +188,20 @@ def normalized_derivatives(
     (curvatures do not depend on the parameterization).
     Parameters are paired (a curve, or a surface at ``(u[i], v[i])``).
 
+    Parameters
+    ----------
+    compute : callable
+        ``compute(knots, h, params)`` evaluates the derivatives.
+    knots : sequence of ndarray
+    params : sequence of ndarray
+    h : ndarray
+    dim, n_weight_columns : int
+
+    Returns
+    -------
+    ders : ndarray
+    e_h : int
+
     Raises
     ------
     OperationError
@@ -226,13 +241,24 @@ def unit(v: Any, xp: Any) -> tuple[Any, Any]:
     return u, (n * top)[..., 0]
 
 
-def unscale(value: Any, exponent: int, what: str) -> Any:
+def unscale(value: Any, exponent: int, what: str) -> NDArray[np.float64]:
     """``value * 2**exponent`` on the host; :class:`~gnurbs.OperationError` if it overflows.
 
     ``what`` names the quantity in the message (e.g. ``"Gaussian curvature"``);
     ``value`` may hold infinities from an overflow of its own computation (the
     callers compute it with float64 overflow ignored). An underflow gives 0 (or
     a subnormal), the correctly rounded value.
+
+    Parameters
+    ----------
+    value : ndarray
+    exponent : int
+    what : str
+        The quantity, for the message.
+
+    Returns
+    -------
+    ndarray
 
     Examples
     --------

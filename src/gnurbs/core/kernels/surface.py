@@ -68,6 +68,17 @@ def surface_points(
     """Surface points at paired ``(u[i], v[i])`` (P&T A3.5, A4.3), four lanes.
 
     ``h``: (n_u, n_v, 4) zero-padded homogeneous grid; ``out``: (m, 1, dim).
+
+    Parameters
+    ----------
+    ku, kv : ndarray
+    p, q : int
+    h : ndarray, shape (n_u, n_v, 4)
+    u, v : ndarray, shape (m,)
+    dim, k : int
+        Dimension and number of weight columns.
+    out : ndarray, shape (m, 1, dim)
+        Filled with the points.
     """
     n_u, n_v, _ = h.shape
     tu, scu = span_table(ku, p, n_u)
@@ -120,6 +131,20 @@ def surface_general(
 
     ``h``: (n_u, n_v, c); ``out``: (n + 1, n + 1, m, 1, dim). The v direction
     is contracted first, then u, as in :func:`gnurbs.core.evaluation.surface_hders`.
+
+    Parameters
+    ----------
+    ku, kv : ndarray
+    p, q : int
+    h : ndarray, shape (n_u, n_v, c)
+    u, v : ndarray, shape (m,)
+    n : int
+    dim, k : int
+        Dimension and number of weight columns.
+    binom : ndarray
+        :func:`binomial_table`.
+    out : ndarray, shape (n + 1, n + 1, m, 1, dim)
+        Filled with the derivatives.
     """
     n_u, n_v, c = h.shape
     tu, scu = span_table(ku, p, n_u)
@@ -166,6 +191,18 @@ def grid_points(
     ``u[i]`` the u direction is contracted once into a row of v-curves ``r``
     of shape (n_v, 4); a grid point then costs one curve point in v, with the
     v basis computed once per ``v[j]``.
+
+    Parameters
+    ----------
+    ku, kv : ndarray
+    p, q : int
+    h : ndarray, shape (n_u, n_v, 4)
+    u : ndarray, shape (m_u,)
+    v : ndarray, shape (m_v,)
+    dim, k : int
+        Dimension and number of weight columns.
+    out : ndarray, shape (m_u, m_v, dim)
+        Filled with the points.
     """
     n_u, n_v, _ = h.shape
     m_v = v.shape[0]
@@ -224,6 +261,21 @@ def grid_general(
     ``h``: (n_u, n_v, c); ``out``: (n + 1, n + 1, m_u, m_v, dim). The u
     direction is contracted once per ``u[i]`` (rows ``r[a]`` of shape (n_v,
     c)), then v per grid point, as in :func:`gnurbs.core.evaluation.grid_hders`.
+
+    Parameters
+    ----------
+    ku, kv : ndarray
+    p, q : int
+    h : ndarray, shape (n_u, n_v, c)
+    u : ndarray, shape (m_u,)
+    v : ndarray, shape (m_v,)
+    n : int
+    dim, k : int
+        Dimension and number of weight columns.
+    binom : ndarray
+        :func:`binomial_table`.
+    out : ndarray, shape (n + 1, n + 1, m_u, m_v, dim)
+        Filled with the derivatives.
     """
     n_u, n_v, c = h.shape
     m_v = v.shape[0]

@@ -1,0 +1,296 @@
+"""Every public function and method of gnurbs is documented and typed (issue 15 point 3).
+
+An AST scan of every module under ``src/gnurbs`` (no import, so no optional
+dependency is needed). A function or method is public when neither its name,
+its class's name nor any part of its module's path starts with an underscore
+(``__init__`` and ``__main__`` modules count as public; dunder methods are
+exempt: numpydoc documents a class's constructor in the class docstring).
+Each public one needs
+
+- a docstring;
+- a numpydoc ``Parameters`` section when it takes arguments other than
+  ``self``/``cls`` (properties exempt);
+- a ``Returns`` (or ``Yields``) section when it returns a value (properties
+  exempt: their docstring is the value's description);
+- a return annotation that is not ``Any``.
+
+``KNOWN_GAPS`` lists the functions that did not meet the rule when the scan was
+written: it may only shrink. A new public function that misses a section fails
+the test; the entries fixed since are reported by ``test_known_gaps_are_current``'s
+message only when the list has to be rewritten (the count may not grow).
+``src/gnurbs/lab`` (the lab application, maintained with its web page) is
+exempt as a whole.
+"""
+
+from __future__ import annotations
+
+import ast
+import re
+from pathlib import Path
+
+SRC = Path(__file__).resolve().parents[1] / "src" / "gnurbs"
+EXEMPT_PACKAGES = ("lab",)
+
+
+def _section(name: str) -> re.Pattern[str]:
+    return re.compile(rf"^\s*{name}\s*\n\s*-{{3,}}\s*$", re.M)
+
+
+PARAMETERS, RETURNS, YIELDS = _section("Parameters"), _section("Returns"), _section("Yields")
+
+
+def _public_module(rel: Path) -> bool:
+    parts = rel.with_suffix("").parts
+    if parts[0] in EXEMPT_PACKAGES:
+        return False
+    return all(not p.startswith("_") or p in ("__init__", "__main__") for p in parts)
+
+
+def _returns_value(fn: ast.FunctionDef | ast.AsyncFunctionDef) -> bool:
+    """A ``return <value>`` (not ``None``) or a ``yield`` in ``fn``, not in nested functions."""
+    todo: list[ast.AST] = list(fn.body)
+    while todo:
+        node = todo.pop()
+        if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef | ast.Lambda | ast.ClassDef):
+            continue
+        if isinstance(node, ast.Yield | ast.YieldFrom):
+            return True
+        if isinstance(node, ast.Return) and node.value is not None:
+            if not (isinstance(node.value, ast.Constant) and node.value.value is None):
+                return True
+        todo.extend(ast.iter_child_nodes(node))
+    return False
+
+
+def _functions(tree: ast.Module):
+    for node in tree.body:
+        if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef):
+            yield node.name, node, False
+        elif isinstance(node, ast.ClassDef) and not node.name.startswith("_"):
+            for sub in node.body:
+                if isinstance(sub, ast.FunctionDef | ast.AsyncFunctionDef):
+                    yield f"{node.name}.{sub.name}", sub, True
+
+
+def _gaps_of(fn: ast.FunctionDef | ast.AsyncFunctionDef, method: bool) -> list[str]:
+    decorators = [ast.unparse(d) for d in fn.decorator_list]
+    is_property = any(
+        d in ("property", "cached_property", "functools.cached_property") or d.endswith(".setter")
+        for d in decorators
+    )
+    doc = ast.get_docstring(fn) or ""
+    args = [a.arg for a in fn.args.posonlyargs + fn.args.args + fn.args.kwonlyargs]
+    if method and "staticmethod" not in decorators and args and args[0] in ("self", "cls"):
+        args = args[1:]
+    if fn.args.vararg or fn.args.kwarg:
+        args.append("*")
+    gaps = []
+    if not doc:
+        gaps.append("docstring")
+    if not is_property:
+        if args and not PARAMETERS.search(doc):
+            gaps.append("Parameters")
+        if _returns_value(fn) and not (RETURNS.search(doc) or YIELDS.search(doc)):
+            gaps.append("Returns")
+    if fn.returns is None:
+        gaps.append("annotation")
+    elif ast.unparse(fn.returns).strip("'\"") in ("Any", "typing.Any"):
+        gaps.append("Any")
+    return gaps
+
+
+def scan() -> dict[str, tuple[str, ...]]:
+    """``{"path::qualname": gaps}`` of every public function or method missing something."""
+    out: dict[str, tuple[str, ...]] = {}
+    for path in sorted(SRC.rglob("*.py")):
+        rel = path.relative_to(SRC)
+        if not _public_module(rel):
+            continue
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        for qualname, fn, method in _functions(tree):
+            if qualname.split(".")[-1].startswith("_"):
+                continue
+            if any(ast.unparse(d).endswith("overload") for d in fn.decorator_list):
+                continue
+            gaps = _gaps_of(fn, method)
+            if gaps:
+                out[f"{rel.as_posix()}::{qualname}"] = tuple(gaps)
+    return out
+
+
+# The public functions that missed part of the rule when the scan was written (it may only
+# shrink; see the module docstring). Regenerate with:
+#   python -c "import tests.test_docstrings as t; t.print_known()"
+KNOWN_GAPS: dict[str, tuple[str, ...]] = {
+    "energy/compiled.py::Stage.levels": ("Parameters", "Returns"),
+    "energy/compiled.py::Stage.run": ("Parameters", "Returns", "Any"),
+    "energy/compiled.py::compile_options": ("Parameters", "Returns"),
+    "energy/compiled.py::quiet": ("Returns",),
+    "energy/compiled.py::stable_key": ("Parameters", "Returns"),
+    "energy/compose.py::Functional.value_and_grad": ("Parameters", "Returns"),
+    "energy/compose.py::Primitive.using": ("Parameters", "Returns"),
+    "energy/curves.py::along": ("Parameters", "Returns", "Any"),
+    "energy/curves.py::arc_length_impl": ("Parameters", "Returns", "Any"),
+    "energy/curves.py::curvature": ("Parameters", "Returns", "Any"),
+    "energy/curves.py::dot": ("Parameters", "Returns", "Any"),
+    "energy/curves.py::integrate_curve": ("Parameters", "Returns", "Any"),
+    "energy/curves.py::safe_div": ("Parameters", "Returns", "Any"),
+    "energy/curves.py::safe_sqrt": ("Parameters", "Returns", "Any"),
+    "energy/curves.py::speed": ("Parameters", "Returns", "Any"),
+    "energy/curves.py::torsion": ("Parameters", "Returns", "Any"),
+    "energy/elements.py::bernstein_table": ("Parameters",),
+    "energy/elements.py::bezier_elements": ("Parameters", "Any"),
+    "energy/elements.py::curve_samples": ("Parameters", "Returns"),
+    "energy/elements.py::extraction_matrices": ("Any",),
+    "energy/elements.py::stack_partials": ("Parameters", "Returns", "Any"),
+    "energy/elements.py::surface_data": ("Parameters", "Returns"),
+    "energy/elements.py::surface_samples": ("Parameters", "Returns"),
+    "energy/motion.py::hold_curvature": ("Parameters", "Returns"),
+    "energy/motion.py::hold_normal": ("Parameters", "Returns"),
+    "energy/motion.py::hold_position": ("Parameters", "Returns"),
+    "energy/motion.py::unit_normal": ("Parameters", "Returns"),
+    "energy/quadrature.py::adaptive": ("Parameters", "Returns"),
+    "energy/quadrature.py::as_rule": ("Parameters", "Returns"),
+    "energy/quadrature.py::gauss_legendre": ("Parameters", "Returns"),
+    "energy/quadrature.py::graded": ("Parameters", "Returns"),
+    "energy/quadrature.py::integrate": ("Parameters", "Returns", "Any"),
+    "energy/quadrature.py::simpson": ("Parameters", "Returns"),
+    "energy/staging.py::Program.value": ("Parameters", "Returns", "Any"),
+    "energy/staging.py::Program.value_and_grad": ("Parameters", "Returns"),
+    "energy/staging.py::compiler_options": ("Returns",),
+    "energy/staging.py::integral": ("Parameters", "Returns", "Any"),
+    "energy/staging.py::n_traces": ("Returns",),
+    "energy/staging.py::option_key": ("Parameters", "Returns"),
+    "energy/staging.py::program": ("Parameters", "Returns"),
+    "energy/staging.py::record": ("Parameters", "Returns"),
+    "energy/staging.py::rule_key": ("Parameters", "Returns"),
+    "energy/surfaces.py::area_impl": ("Parameters", "Returns", "Any"),
+    "energy/surfaces.py::fundamental_forms": ("Parameters", "Returns"),
+    "energy/surfaces.py::gaussian_curvature": ("Parameters", "Returns", "Any"),
+    "energy/surfaces.py::gaussian_curvature_of": ("Parameters", "Returns", "Any"),
+    "energy/surfaces.py::integrate_surface": ("Parameters", "Returns", "Any"),
+    "energy/surfaces.py::mean_curvature": ("Parameters", "Returns", "Any"),
+    "energy/surfaces.py::mean_curvature_of": ("Parameters", "Returns", "Any"),
+    "paper/bottle.py::bottle_radius": ("Parameters", "Returns"),
+    "paper/bottle.py::deform_bottom": ("Parameters", "Returns"),
+    "paper/bottle.py::free_mask": ("Parameters",),
+    "paper/bottle.py::out_of_round": ("Parameters", "Returns"),
+    "paper/bottle.py::run_bottle_one_step": ("Parameters", "Returns"),
+    "paper/bottle.py::run_bottle_two_step": ("Parameters", "Returns"),
+    "paper/bottle.py::upper_profile_change": ("Parameters", "Returns"),
+    "paper/catalog.py::examples": ("Returns",),
+    "paper/catalog.py::get": ("Parameters", "Returns"),
+    "paper/examples.py::arc_samples": ("Parameters", "Returns"),
+    "paper/examples.py::bump_surface": ("Parameters", "Returns"),
+    "paper/examples.py::circle_start": ("Parameters", "Returns"),
+    "paper/examples.py::run_area": ("Parameters", "Returns"),
+    "paper/examples.py::run_area_preserving": ("Parameters", "Returns"),
+    "paper/examples.py::run_circle": ("Parameters", "Returns"),
+    "paper/examples.py::run_curvature_point": ("Parameters", "Returns"),
+    "paper/examples.py::run_curvature_variation": ("Parameters", "Returns"),
+    "paper/examples.py::run_mean_curvature_point": ("Parameters", "Returns"),
+    "paper/examples.py::run_move_point": ("Parameters", "Returns"),
+    "paper/examples.py::run_set_curvature": ("Parameters", "Returns"),
+    "paper/examples.py::run_set_normal": ("Parameters", "Returns"),
+    "paper/examples.py::weighted_surface": ("Returns",),
+    "paper/figures.py::denominator": ("Any",),
+    "paper/figures.py::save_result_png": ("Returns",),
+    "paper/reproduce.py::add_parser": ("Parameters", "Returns"),
+    "paper/reproduce.py::fig11": ("Parameters", "Returns"),
+    "paper/reproduce.py::fig4": ("Returns",),
+    "paper/reproduce.py::helix": ("Parameters", "Returns"),
+    "paper/reproduce.py::parameter_angle": ("Parameters", "Returns"),
+    "paper/reproduce.py::polar_angle": ("Parameters", "Returns"),
+    "paper/reproduce.py::rapid": ("Parameters", "Returns"),
+    "paper/reproduce.py::run": ("Parameters", "Returns"),
+    "paper/reproduce.py::table1": ("Parameters", "Returns"),
+    "paper/reproduce.py::table2": ("Parameters", "Returns"),
+    "paper/torus.py::cyclic_errors": ("Parameters", "Returns"),
+    "paper/torus.py::cyclic_knot_vector": ("Parameters",),
+    "paper/torus.py::deform_half": ("Parameters", "Returns"),
+    "paper/torus.py::deform_knots": ("Parameters", "Returns"),
+    "paper/torus.py::half_fixed_mask": ("Parameters",),
+    "paper/torus.py::run_torus_half": ("Parameters", "Returns"),
+    "paper/torus.py::run_torus_half_motion": ("Parameters", "Returns"),
+    "paper/torus.py::run_torus_knots": ("Parameters", "Returns"),
+    "paper/torus.py::torus_distance": ("Parameters",),
+    "sculpt/live.py::Session.free": ("Parameters", "Returns"),
+    "sculpt/live.py::Session.geometry": ("Any",),
+    "sculpt/live.py::Session.minimize": ("Parameters", "Returns"),
+    "sculpt/live.py::Session.move_point": ("Parameters", "Returns"),
+    "sculpt/live.py::Session.next_iterate": ("Parameters", "Returns"),
+    "sculpt/live.py::Session.result": ("Any",),
+    "sculpt/live.py::Session.stop": ("Parameters",),
+    "sculpt/live.py::Session.wait": ("Parameters", "Returns", "Any"),
+    "sculpt/live.py::Session.warmup": ("Parameters", "Returns"),
+    "sculpt/operations.py::boundary_mask": ("Parameters", "Returns"),
+    "sculpt/operations.py::change_area": ("Parameters", "Returns"),
+    "sculpt/operations.py::curvature_constraint": ("Parameters", "Returns"),
+    "sculpt/operations.py::curvature_jump": ("Parameters", "Returns"),
+    "sculpt/operations.py::fit_samples": ("Parameters", "Returns"),
+    "sculpt/operations.py::fit_sphere": ("Parameters", "Returns"),
+    "sculpt/operations.py::least_squares_curve": ("Parameters", "Returns"),
+    "sculpt/operations.py::minimize_curvature_variation": ("Parameters", "Returns"),
+    "sculpt/operations.py::minimize_point_curvature": ("Parameters", "Returns"),
+    "sculpt/operations.py::move_point": ("Parameters", "Returns"),
+    "sculpt/operations.py::net_motion": ("Parameters", "Returns"),
+    "sculpt/operations.py::point_curvature_energy": ("Parameters", "Returns"),
+    "sculpt/operations.py::radial_misfit": ("Parameters", "Returns"),
+    "sculpt/operations.py::radius_error": ("Parameters", "Returns"),
+    "sculpt/operations.py::sample_distance": ("Returns",),
+    "sculpt/result.py::SculptResult.summary": ("Returns",),
+}
+
+
+def print_known() -> None:  # pragma: no cover (maintenance helper)
+    for key, gaps in sorted(scan().items()):
+        print(f"    {key!r}: {gaps!r},")
+
+
+def test_no_new_undocumented_public_function():
+    new = {k: v for k, v in scan().items() if not set(v) <= set(KNOWN_GAPS.get(k, ()))}
+    assert not new, "public functions missing docstring sections or annotations:\n" + "\n".join(
+        f"  {k}: {', '.join(v)}" for k, v in sorted(new.items())
+    )
+
+
+def test_known_gaps_only_shrink():
+    assert len(scan()) <= len(KNOWN_GAPS)
+
+
+def test_the_scan_sees_a_gap_and_a_documented_function():
+    """The scanner itself: a hand-made module with one gap of each kind and one clean function."""
+    tree = ast.parse(
+        '''
+def clean(x: int) -> int:
+    """Double.
+
+    Parameters
+    ----------
+    x : int
+
+    Returns
+    -------
+    int
+    """
+    return 2 * x
+
+def bare(x):
+    return x
+
+def any_typed(x: int) -> Any:
+    """Doc.
+
+    Parameters
+    ----------
+    x : int
+    """
+    return x
+'''
+    )
+    found = {name: _gaps_of(fn, method) for name, fn, method in _functions(tree)}
+    assert found["clean"] == []
+    assert found["bare"] == ["docstring", "Parameters", "Returns", "annotation"]
+    assert found["any_typed"] == ["Returns", "Any"]
+    assert _public_module(Path("core/curve.py")) and not _public_module(Path("core/_x.py"))
+    assert not _public_module(Path("lab/server.py"))
