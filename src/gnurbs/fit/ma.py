@@ -297,10 +297,14 @@ def _positive_sparse(
     with one sparse LU of ``G`` (SuperLU) and one cached solve per constraint,
     so the cost is one factorization plus one solve per working-set change.
     Exact and finite like the NNLS of the dense route, but on the normal
-    equations (condition number squared).
+    equations (condition number squared). ``G`` is factored with the shift
+    ``diag(0, delta I)`` of :func:`_schur_sparse` (``M + delta I`` for ``M``):
+    near-exact data make ``M``, hence ``G``, singular.
     """
     n = _shape(g)[0] - nf
-    lu = _factor(g)
+    h_diag = g.diagonal()[nf:]
+    delta = 1e-14 * float(h_diag.max() if h_diag.size else 1.0) or 1e-300
+    lu = _factor(sparse.csc_array(g + sparse.diags_array(np.r_[np.zeros(nf), np.full(n, delta)])))
     cache: dict[int, NDArray[np.float64]] = {}
 
     def column(j: int) -> NDArray[np.float64]:  # G^{-1} e_j; j = -1: the sum row
@@ -423,6 +427,11 @@ def _weights(
         w = v * (n / v.sum())
         info["iterations"] = 1
         return w, info
+    w_null = _positive_null_vector(lam, vec, min_weight)
+    if w_null is not None:
+        info.update(strategy="null space", iterations=1)
+        info["message"] = "smallest eigenvector had mixed signs; a positive null vector of M"
+        return w_null, info
     if positivity == "raise":
         raise WeightError(
             f"the smallest eigenvector of M has mixed signs (min {v.min():.3g}, max "
@@ -438,6 +447,48 @@ def _weights(
         message=f"smallest eigenvector had mixed signs; bounded QP: {msg}",
     )
     return w, info
+
+
+#: eigenvalues of ``M`` within this fraction of the largest count as its null space
+NULL_SPACE = 1e-20
+
+
+def _positive_null_vector(
+    lam: NDArray[np.float64], vec: NDArray[np.float64], min_weight: float
+) -> NDArray[np.float64] | None:
+    """The most positive weights in a multiple null space of ``M``, or None.
+
+    Exactly representable data can make ``M`` singular with a null space of
+    dimension ``k > 1`` (a tensor-product GNURBS coordinate that depends on
+    one parameter only: any ``a_i b_j`` with the right ``b`` is exact), and the
+    eigensolver returns an arbitrary, possibly mixed-sign, basis of it. When
+    the eigenvalues ``lam_1..lam_k`` are below ``NULL_SPACE * lam_max``, the
+    linear program ``max s`` s.t. ``V c >= s``, ``sum V c = n`` (HiGHS, over
+    the ``k`` coefficients ``c``) gives the null vector whose smallest weight
+    is largest; it is returned when that weight is at least ``min_weight``
+    (mean 1). One eigenvalue, or all eigenvalues known only in part (the
+    sparse route), give None (the bounded QP follows).
+    """
+    from scipy.optimize import linprog
+
+    n = vec.shape[0]
+    if lam.size < n or lam.size < 2:
+        return None
+    k = int(np.sum(lam <= lam[0] + NULL_SPACE * max(float(lam[-1]), 0.0)))
+    if k < 2:
+        return None
+    v = vec[:, :k]
+    cost = np.r_[np.zeros(k), -1.0]
+    a_ub = np.c_[-v, np.ones(n)]
+    a_eq = np.r_[v.sum(axis=0), 0.0][None, :]
+    bounds = [(None, None)] * k + [(None, 1.0)]
+    res = linprog(cost, A_ub=a_ub, b_ub=np.zeros(n), A_eq=a_eq, b_eq=[float(n)], bounds=bounds)
+    if res.status != 0:
+        return None
+    w = v @ res.x[:k]
+    if not np.all(w >= min_weight):
+        return None
+    return np.asarray(w * (n / w.sum()), dtype=np.float64)
 
 
 def _eigen(

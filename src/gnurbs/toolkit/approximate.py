@@ -468,7 +468,12 @@ def _interpolant(
 
 
 def _by_count(
-    q: NDArray[np.float64], t0: NDArray[np.float64], p: int, tol: float, opts: dict[str, Any]
+    q: NDArray[np.float64],
+    t0: NDArray[np.float64],
+    p: int,
+    tol: float,
+    opts: dict[str, Any],
+    upper: ApproximationResult | None = None,
 ) -> ApproximationResult:
     """Fewest control points (knots by eq. 9.68) that meet ``tol``: growth, then a search.
 
@@ -476,12 +481,17 @@ def _by_count(
     tries the count where the log-log line through their errors reaches the
     tolerance (the error falls like a power of ``n_ctrl``; at least the count
     of the asymptotic rate ``n^-(p+1)`` from the passing end), and bisects
-    after two tries that did not halve the interval.
+    after two tries that did not halve the interval. ``upper``: a fit known
+    to pass; no trial uses its count or more.
     """
     m = q.shape[0]
     n, bad, e_bad, best, rounds = p + 1, p, np.inf, None, 0
     while best is None:
         rounds += 1
+        if upper is not None and n >= upper.geometry.n_ctrl:
+            n = upper.geometry.n_ctrl
+            best = (upper.geometry, upper.parameters, upper.max_error)
+            break
         if n >= m:
             best = (_interpolant(q, p, t0, opts), t0, 0.0)
             n = m
@@ -591,8 +601,10 @@ def fit_curve(
         ``(n_ctrl,)``, :func:`gnurbs.fit.ma.ma_solve_shared`); ``"gnurbs"``:
         one weight vector per coordinate (shape ``(n_ctrl, dim)``,
         :func:`gnurbs.fit.ma_solve`). Weights are fitted with the control
-        points (positive); both represent conics exactly, so arcs need far
-        fewer control points.
+        points (positive); both represent conics exactly, so arcs can need
+        far fewer control points. With ``"count"``, the B-spline fit is found
+        first and rational trials use fewer control points only: where none
+        meets the tolerance, the result is the B-spline fit with unit weights.
 
     Returns
     -------
@@ -619,10 +631,21 @@ def fit_curve(
         periodic, kind,
     )  # fmt: skip
     if knot_placement == "count":
-        return _by_count(q, t0, p, float(tolerance), opts)
+        if kind not in RATIONAL:
+            return _by_count(q, t0, p, float(tolerance), opts)
+        plain = _by_count(q, t0, p, float(tolerance), {**opts, "kind": "bspline", "fast": True})
+        return _by_count(q, t0, p, float(tolerance), opts, _as_kind(plain, kind))
     if knot_placement == "insert":
         return _by_insertion(q, t0, p, float(tolerance), opts, max_rounds)
     raise ParameterError(f"knot_placement must be 'count' or 'insert': got {knot_placement!r}")
+
+
+def _as_kind(res: ApproximationResult, kind: str) -> ApproximationResult:
+    """A B-spline fit as the rational kind: unit weights (the same curve)."""
+    c = res.geometry
+    shape = (c.n_ctrl,) if kind == "nurbs" else (c.n_ctrl, c.dim)
+    g = Curve(c.degree, c.knots, c.control_points, np.ones(shape))
+    return ApproximationResult(g, res.parameters, res.max_error, res.iterations)
 
 
 def _tolerance_options(

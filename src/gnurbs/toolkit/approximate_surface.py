@@ -21,7 +21,7 @@ from .._guards import real_array
 from ..core.basis import design_matrix
 from ..core.knots import validate_degree, validate_knots
 from ..core.surface import Surface
-from .approximate import ApproximationResult, least_squares_rows
+from .approximate import KINDS, ApproximationResult, Kind, least_squares_rows
 from .parameterize import (
     approximation_knots,
     grid_parameters,
@@ -100,6 +100,7 @@ def least_squares_surface(
     knots: tuple[ArrayLike, ArrayLike] | None = None,
     parameters: Any = "chord",
     fix_ends: bool = True,
+    kind: Kind = "bspline",
 ) -> Surface:
     """Least-squares surface over a point grid with given knots or control-net size.
 
@@ -116,6 +117,11 @@ def least_squares_surface(
     fix_ends : bool
         Boundary control rows and columns from least squares of the boundary
         (corners interpolated), as A9.7.
+    kind : {"bspline", "nurbs", "gnurbs"}
+        ``"nurbs"`` / ``"gnurbs"``: the weights are fitted too, by Ma & Kruth's
+        linear method (one weight per control point / per control point and
+        coordinate) at the grid parameters; the four corners are interpolated
+        with ``fix_ends``.
 
     Returns
     -------
@@ -143,7 +149,17 @@ def least_squares_surface(
         )
     else:
         kk = tuple(validate_knots(k, d) for k, d in zip(knots, degs, strict=True))
-    return _solve(q, degs, tu, tv, (kk[0], kk[1]), fix_ends)
+    _check_kind(kind)
+    s = _solve(q, degs, tu, tv, (kk[0], kk[1]), fix_ends)
+    if kind == "bspline":
+        return s
+    uu, vv = np.meshgrid(tu, tv, indexing="ij")
+    return _rational(q, s, uu, vv, fix_ends, kind)
+
+
+def _check_kind(kind: Any) -> None:
+    if kind not in KINDS:
+        raise ParameterError(f"kind must be 'bspline', 'nurbs' or 'gnurbs': got {kind!r}")
 
 
 def _rows_error(
@@ -206,8 +222,52 @@ def _scattered(
     return Surface(base.degrees, base.knots, net.reshape(n_u, n_v, -1))
 
 
+def _rational(
+    q: NDArray[np.float64],
+    base: Surface,
+    uu: NDArray[np.float64],
+    vv: NDArray[np.float64],
+    fix_ends: bool,
+    kind: str,
+) -> Surface:
+    """NURBS or GNURBS least squares at per-point parameters by Ma & Kruth's linear method.
+
+    The collocation matrix ``N_i(u_kl) N_j(v_kl)`` of the trial's knots
+    (:func:`gnurbs.fit.surface_design_matrix`, plain products) in
+    :func:`gnurbs.fit.ma.ma_solve_shared` (``kind="nurbs"``: one weight per
+    control point, the coordinates' homogeneous systems combined) or in
+    :func:`gnurbs.fit.ma_solve` per coordinate (``kind="gnurbs"``: one weight
+    grid per coordinate), the code of the height fits of
+    :func:`gnurbs.fit.fit_surface_ma`; with ``fix_ends`` the four corner
+    control points interpolate the grid's corners.
+    """
+    from ..fit import ma_solve, ma_solve_shared, surface_design_matrix
+
+    n_u, n_v = base.n_ctrl
+    a = surface_design_matrix(base, uu.reshape(-1), vv.reshape(-1), rational=False)
+    flat = q.reshape(-1, q.shape[-1])
+    corners = {0: q[0, 0], n_v - 1: q[0, -1], (n_u - 1) * n_v: q[-1, 0], n_u * n_v - 1: q[-1, -1]}
+    dim = q.shape[-1]
+    fixed = [{i: float(c[j]) for i, c in corners.items()} if fix_ends else {} for j in range(dim)]
+    if kind == "nurbs":
+        net, w, _ = ma_solve_shared(a, flat, fixed)
+        return Surface(base.degrees, base.knots, net.reshape(n_u, n_v, dim), w.reshape(n_u, n_v))
+    net, wg = np.empty((n_u * n_v, dim)), np.empty((n_u * n_v, dim))
+    for j in range(dim):  # coordinates, each with its own weights
+        net[:, j], wg[:, j], _ = ma_solve(a, flat[:, j], fixed[j] or None)
+    shape = (n_u, n_v, dim)
+    return Surface(base.degrees, base.knots, net.reshape(shape), wg.reshape(shape))
+
+
+def _refit(q: NDArray[np.float64], s: Surface, uu: Any, vv: Any, fe: bool, kind: str) -> Surface:
+    """The trial's solve at per-point parameters: B-spline (sparse) or rational (Ma)."""
+    if kind == "bspline":
+        return _scattered(q, s, uu, vv, fe)
+    return _rational(q, s, uu, vv, fe, kind)
+
+
 def _corrected_trial(
-    q: NDArray[np.float64], s: Surface, tu: Any, tv: Any, corrections: int, tol: float, fe: bool
+    q: NDArray[np.float64], s: Surface, tu: Any, tv: Any, ctx: dict[str, Any]
 ) -> tuple[Surface, tuple[Any, Any], float]:
     """Feet of the perpendiculars on ``s`` and refits at them (Hoschek), as for curves.
 
@@ -225,11 +285,12 @@ def _corrected_trial(
         u1, v1, _, d = refine_surface_parameters(surf, flat, uu.reshape(-1), vv.reshape(-1))
         return u1.reshape(q.shape[:2]), v1.reshape(q.shape[:2]), float(d.max())
 
+    corrections, tol, fe, kind = ctx["corrections"], ctx["tol"], ctx["fix_ends"], ctx["kind"]
     uu, vv, err = feet(s, uu, vv)
     for _ in range(corrections):
         if err <= tol or err > HOPELESS * tol:
             break
-        s2 = _scattered(q, s, uu, vv, fe)
+        s2 = _refit(q, s, uu, vv, fe, kind)
         u2, v2, e2 = feet(s2, uu, vv)
         if e2 >= err:
             break
@@ -250,9 +311,12 @@ def _surface_trial(
         for t, d, k in zip((tu, tv), degs, n, strict=True)
     )
     s = _solve(q, degs, tu, tv, (knots[0], knots[1]), fe)
+    if ctx["kind"] != "bspline":
+        uu, vv = np.meshgrid(tu, tv, indexing="ij")
+        s = _rational(q, s, uu, vv, fe, ctx["kind"])
     if not ctx["corrections"]:
         return s, (tu, tv), float(np.linalg.norm(s.evaluate_grid(tu, tv) - q, axis=-1).max())
-    return _corrected_trial(q, s, tu, tv, ctx["corrections"], ctx["tol"], fe)
+    return _corrected_trial(q, s, tu, tv, ctx)
 
 
 def _shrink(
@@ -290,6 +354,7 @@ def fit_surface(
     fix_ends: bool = True,
     correction_iterations: int = 3,
     max_rounds: int = 64,
+    kind: Kind = "bspline",
 ) -> ApproximationResult:
     """Least-squares surface within ``tolerance`` of every grid point (P&T A9.7 with Hoschek).
 
@@ -316,6 +381,14 @@ def fit_surface(
         0: none; the error is then the residual at the grid parameters.
     max_rounds : int
         Growth steps after the first estimate before giving up.
+    kind : {"bspline", "nurbs", "gnurbs"}
+        Rational trials fit the weights too, by Ma & Kruth's linear method on
+        the tensor collocation matrix: one weight per control point
+        (``"nurbs"``, :func:`gnurbs.fit.ma.ma_solve_shared`) or one weight grid
+        per coordinate (``"gnurbs"``, :func:`gnurbs.fit.ma_solve`), at the grid
+        parameters and at every correction. The B-spline fit is found first;
+        each direction's count is then bisected below it while a rational fit
+        meets the tolerance (the B-spline fit with unit weights when none does).
 
     Returns
     -------
@@ -339,8 +412,55 @@ def fit_surface(
         raise ParameterError(f"tolerance must be a positive finite number: got {tolerance!r}")
     tu, tv = _params(q, parameters)
     tol = float(tolerance)
+    _check_kind(kind)
     ctx = {"tu": tu, "tv": tv, "degrees": degs, "fix_ends": fix_ends, "tol": tol}
-    ctx["corrections"] = int(correction_iterations)
+    ctx |= {"corrections": int(correction_iterations), "kind": "bspline"}
+    plain = _bspline_fit(q, ctx, max_rounds)
+    if kind == "bspline":
+        return plain
+    return _rational_fit(q, _as_kind(plain, kind), {**ctx, "kind": kind})
+
+
+def _as_kind(res: ApproximationResult, kind: str) -> ApproximationResult:
+    """A B-spline fit as the rational kind: unit weights (the same surface)."""
+    s = res.geometry
+    shape = s.n_ctrl if kind == "nurbs" else (*s.n_ctrl, s.dim)
+    g = Surface(s.degrees, s.knots, s.control_points, np.ones(shape))
+    return ApproximationResult(g, res.parameters, res.max_error, res.iterations)
+
+
+def _rational_fit(
+    q: NDArray[np.float64], start: ApproximationResult, ctx: dict[str, Any]
+) -> ApproximationResult:
+    """Fewer control rows than the B-spline fit ``start`` with a rational kind, while tol holds.
+
+    Each direction in turn is bisected between its degree + 1 and the count
+    of the best passing fit (the error is taken to fall with the count);
+    every trial fits the weights (Ma & Kruth) at the grid parameters and at
+    each Hoschek correction. ``start`` (unit weights) when no trial passes.
+    """
+    best = (start.geometry, start.parameters, start.max_error)
+    n, rounds = list(start.geometry.n_ctrl), start.iterations
+    for axis in (0, 1):
+        bad, good = ctx["degrees"][axis], n[axis]
+        while good - bad > 1:
+            mid = (good + bad) // 2
+            cand = [mid, n[1]] if axis == 0 else [n[0], mid]
+            rounds += 1
+            trial = _surface_trial(q, cand, ctx)
+            if trial[2] <= ctx["tol"]:
+                good, best = mid, trial
+            else:
+                bad = mid
+        n[axis] = good
+    return ApproximationResult(best[0], best[1], best[2], rounds)
+
+
+def _bspline_fit(
+    q: NDArray[np.float64], ctx: dict[str, Any], max_rounds: int
+) -> ApproximationResult:
+    """The B-spline search of :func:`fit_surface`: per-direction estimates, growth, shrinking."""
+    tu, tv, degs, tol, fix_ends = ctx["tu"], ctx["tv"], ctx["degrees"], ctx["tol"], ctx["fix_ends"]
     qv = np.swapaxes(q, 0, 1)
     n = [_smallest_count(q, tu, degs[0], tol / 2, fix_ends), 0]
     n[1] = _smallest_count(qv, tv, degs[1], tol / 2, fix_ends)
@@ -368,6 +488,7 @@ def approximate_surface(
     tolerance: float | None = None,
     parameters: Any = "chord",
     fix_ends: bool = True,
+    kind: Kind = "bspline",
 ) -> Surface:
     """Least-squares surface over a grid: a control-net size or a tolerance (exactly one).
 
@@ -381,6 +502,8 @@ def approximate_surface(
         :func:`fit_surface`.
     parameters : {"chord", "centripetal", "uniform"} or (array_like, array_like)
     fix_ends : bool
+    kind : {"bspline", "nurbs", "gnurbs"}
+        A B-spline, or a rational surface with fitted weights (as :func:`fit_surface`).
 
     Returns
     -------
@@ -399,8 +522,13 @@ def approximate_surface(
         )
     if tolerance is not None:
         return fit_surface(
-            points, degrees, tolerance=tolerance, parameters=parameters, fix_ends=fix_ends
+            points,
+            degrees,
+            tolerance=tolerance,
+            parameters=parameters,
+            fix_ends=fix_ends,
+            kind=kind,
         ).geometry
     return least_squares_surface(
-        points, degrees, n_ctrl=n_ctrl, parameters=parameters, fix_ends=fix_ends
+        points, degrees, n_ctrl=n_ctrl, parameters=parameters, fix_ends=fix_ends, kind=kind
     )
