@@ -113,18 +113,26 @@ def test_move_point_objective_is_one_program_and_exact():
     np.testing.assert_allclose(np.asarray(grads[1]), np.asarray(g_ref.weights), rtol=0, atol=1e-12)
 
 
-def test_optimization_result_does_not_depend_on_history():
-    # the run switches to the optimized executables at a fixed evaluation count, so a second
-    # identical run (which finds them compiled) repeats the first bit for bit
+def test_optimization_runs_at_one_level_and_do_not_depend_on_history():
+    # every evaluation of a run uses the optimized executables (RUN_LEVEL), the first one
+    # included; level-0 evaluations in between (which compile the fast executables and reach
+    # the background upgrade's count) leave a second identical run bit for bit the same
+    from gnurbs.optimize import RUN_LEVEL
+
     s = _surface(7)
+    f = energy.thin_plate_energy
     free = {"control_points": True, "weights": True}
-    runs = []
-    for _ in range(2):
-        r = minimize(energy.thin_plate_energy, s, free=free, max_iterations=60)
-        assert r.report.n_evaluations > compiled.OPTIMIZE_AFTER
-        runs.append(r)
-        compiled.wait_upgrades()
-    a, b = runs
+    a = minimize(f, s, free=free, max_iterations=60)
+    prog = staging.program(tuple(t for _, t in f._terms), s)
+    leaves = jax.tree_util.tree_leaves(s)
+    (sampling,) = prog._stages
+    assert RUN_LEVEL == 2 and a.report.n_evaluations > 1
+    assert sampling.samples.levels(leaves) == (2,)  # the run compiled nothing at level 0
+    for _ in range(compiled.UPGRADE_AFTER + 1):
+        f.value_and_grad(s)
+    assert sampling.samples.levels(leaves) == (0, 2)
+    compiled.wait_upgrades()
+    b = minimize(f, s, free=free, max_iterations=60)
     np.testing.assert_array_equal(
         np.asarray(a.geometry.control_points), np.asarray(b.geometry.control_points)
     )
@@ -166,3 +174,25 @@ def test_point_curvature_energy_is_structural_in_the_point():
         np.testing.assert_allclose(
             _flat(grad), _flat(ref), rtol=0, atol=1e-10 * np.abs(_flat(ref)).max()
         )
+
+
+def test_direct_terms_are_not_traced_to_classify_them():
+    # a term marked direct goes to the direct stage unprobed: its function is traced once, to
+    # compile (nothing when loaded from the store); an unmarked one is probed first
+    calls = []
+
+    def fn(g, p):
+        calls.append(1)
+        return p * jnp.sum(jnp.asarray(g.control_points) ** 2)
+
+    s = _surface()
+    leaves = jax.tree_util.tree_leaves(s)
+    direct = staging.Term(("test-direct", id(fn)), fn, np.float64(2.0), direct=True)
+    prog = staging.Program((direct,), s)
+    assert not calls and len(prog.direct) == 1 and not prog.integrals
+    v, _ = prog.value_and_grad(leaves, np.ones(1), (direct,))
+    assert len(calls) == 1
+    assert float(v) == pytest.approx(2.0 * np.sum(np.asarray(s.control_points) ** 2), rel=1e-14)
+    probed = staging.Term(("test-probed", id(fn)), fn, np.float64(2.0))
+    prog = staging.Program((probed,), s)
+    assert len(calls) == 2 and len(prog.direct) == 1  # the abstract probe

@@ -10,11 +10,12 @@ this project's 2-core machine, one XLA thread). A :class:`Stage` therefore
    it at XLA backend optimization level 0 (:meth:`Stage.__call__`): the
    first result comes quickly;
 2. compiles the optimized executable (XLA's default level) only for callers
-   that ask for it (:meth:`Stage.run` with level 2; an optimization run does
-   after :data:`OPTIMIZE_AFTER` evaluations), and prepares it in a background
-   thread once a stage has been called :data:`UPGRADE_AFTER` times. The level
-   is the caller's choice, never the history's, so a call's floating-point
-   result never depends on what ran before (the levels agree to rounding);
+   that ask for it (:meth:`Stage.run` with level 2; every evaluation of an
+   optimization run does, :data:`gnurbs.optimize.RUN_LEVEL`), and prepares it
+   in a background thread once a stage has been called :data:`UPGRADE_AFTER`
+   times at level 0. The level is the caller's choice, never the history's, so
+   a call's floating-point result never depends on what ran before (the levels
+   agree to rounding, not bit for bit);
 3. when JAX's persistent compilation cache is on
    (``jax_compilation_cache_dir``, see :func:`gnurbs._config.enable_compilation_cache`),
    stores each executable under a *structural* key and loads it in a later
@@ -49,7 +50,6 @@ __all__ = [
     "Stage",
     "stable_key",
     "UPGRADE_AFTER",
-    "OPTIMIZE_AFTER",
     "compile_options",
     "wait_upgrades",
 ]
@@ -57,15 +57,6 @@ __all__ = [
 UPGRADE_AFTER = int(os.environ.get("GNURBS_JIT_UPGRADE_AFTER", "16"))
 """Level-0 calls of one stage after which its optimized executable is compiled in the background
 (0: never)."""
-
-OPTIMIZE_AFTER = 0
-"""Evaluations after which an optimization run switches to the optimized executables.
-
-0: an optimization run uses them from its first evaluation. The fast level's rounding differs
-from the optimized code's in the last bits, and that was enough to change the path of the
-bottle's knot step (`gnurbs sculpt bottle-two-step`: curvature variation 58.5 after step 2 with
-64 fast evaluations first, 48.2 with optimized code throughout, as before the fast level
-existed). One-off evaluations and compilation without a run keep the fast level."""
 
 _MAGIC = b"GNURBSX2"
 
@@ -268,8 +259,8 @@ class Stage:
     same floating-point result whatever ran before (the two levels agree to
     rounding, not bit for bit). After :data:`UPGRADE_AFTER` level-0 calls the
     optimized executable is compiled in a background thread, ready for
-    callers that switch to level 2 (:func:`gnurbs.optimize.minimize` does
-    after :data:`OPTIMIZE_AFTER` evaluations of a run).
+    callers that ask for level 2 (every evaluation of
+    :func:`gnurbs.optimize.minimize` does).
 
     Parameters
     ----------

@@ -90,7 +90,7 @@ def least_motion(
         tuple(zip(s_k, ref_k, strict=True)),
     )
     key = ("least_motion", params[1] is not None, len(ref_k))
-    term = Term(key, _motion, params)
+    term = Term(key, _motion, params, direct=True)
     return Functional(
         lambda g: _motion(g, params),
         name="least_motion",

@@ -144,12 +144,17 @@ class Term(NamedTuple):
     """One term of a linear combination: ``coefficient * fn(geometry, params)``.
 
     ``key`` is hashable and structural: two terms with equal keys compute the
-    same function of ``(geometry, params)``.
+    same function of ``(geometry, params)``. ``direct=True`` says the term is
+    not a plain :func:`integral` (least motion, a point's curvature, a
+    penalty): it goes to the direct stage without the abstract trace that
+    otherwise tells the two kinds apart (:func:`record`), so a process that
+    loads its programs from the persistent store traces nothing for it.
     """
 
     key: Hashable
     fn: Callable[[Any, Any], Any]
     params: Any
+    direct: bool = False
 
 
 def _leaf_spec(geometry: Any) -> tuple[Any, tuple[Any, ...]]:
@@ -168,7 +173,7 @@ class Program:
         samplers: list[Callable[[Any], Any]] = []
         parts: list[tuple[int, Integral]] = []
         for i, t in enumerate(terms):
-            part = record(lambda g, t=t: t.fn(g, t.params), template)
+            part = None if t.direct else record(lambda g, t=t: t.fn(g, t.params), template)
             if part is None:
                 self.direct.append((i, t))
             else:

@@ -41,7 +41,6 @@ from numpy.typing import NDArray
 
 from .._config import require_x64
 from .._errors import WeightError
-from ..energy.compiled import OPTIMIZE_AFTER
 from ..energy.freedom import Freedom
 from .cg import conjugate_gradient
 from .checks import diagnose, validate_constraints, validate_options
@@ -50,6 +49,17 @@ from .quasi_newton import Reparameterization, lbfgs
 from .result import OptimizeResult, Progress, Report
 
 __all__ = ["minimize", "OptimizeResult", "Progress", "Report", "Freedom"]
+
+RUN_LEVEL = 2
+"""XLA optimization level of every evaluation of a run (:class:`gnurbs.energy.compiled.Stage`).
+
+A run evaluates its objective tens to thousands of times, so it uses the optimized
+executables throughout (about 3x faster to run than the fast-compile level 0), from the
+first evaluation to the final energy: one level for the whole run, so its result never
+depends on what ran before. The two levels differ in the last bits, and a run that started
+at level 0 followed another path on the bottle's knot step (`gnurbs sculpt bottle-two-step`:
+curvature variation 58.5 after step 2, against 48.2 at level 2 throughout).
+"""
 
 
 def minimize(
@@ -214,7 +224,6 @@ class _Run:
         self.n_eval = self.n_it = self.n_proj = 0
         self.last: list[Any] = [self.x0, 0]  # last accepted iterate, accepted steps so far
         self.first_call: list[float] = []
-        self.n_calls = 0  # evaluations so far: the first OPTIMIZE_AFTER use fast-compiled code
         self.first_jac: list[float] = []
         self.hist_f: list[float] = []
         self.hist_g: list[float] = []
@@ -243,9 +252,7 @@ class _Run:
         if self.stop is not None and self.stop():
             raise _Stopped
         t = time.perf_counter()
-        level = 2 if self.n_calls >= OPTIMIZE_AFTER else 0  # by count: never by history
-        self.n_calls += 1
-        f, grads = self.vg(_leaf_arrays(self.fr, xk), self.lam, self.mu, level)
+        f, grads = self.vg(_leaf_arrays(self.fr, xk), self.lam, self.mu, RUN_LEVEL)
         out = float(f), self.fr.gather(grads)
         if not self.first_call:  # tracing and compilation happen here (unless cached)
             self.first_call.append(time.perf_counter() - t)
@@ -366,8 +373,7 @@ class _Run:
         """The validated geometry, the energy without penalty terms, and the report."""
         fr, m = self.fr, self.m
         result_geometry = fr.finish(x)
-        level = 2 if self.n_calls > OPTIMIZE_AFTER else 0
-        e_val, _ = self.vg(_leaf_arrays(fr, x), np.zeros(m), 0.0, level)
+        e_val, _ = self.vg(_leaf_arrays(fr, x), np.zeros(m), 0.0, RUN_LEVEL)
         viol = float(np.max(np.abs(self.residual(x)))) if m else 0.0
         converged = bool(out["converged"]) and viol <= ctol
         reason = out["stop_reason"]

@@ -212,13 +212,15 @@ def _fused(
 
     base = tuple(t for _, t in energy._terms)
     pkey = ("penalty", _constraint_key(cons))
-    terms = base + ((Term(pkey, penalty, None),) if cons else ())
+    terms = base + ((Term(pkey, penalty, None, direct=True),) if cons else ())
     coefs = np.asarray([c for c, _ in energy._terms] + ([1.0] if cons else []), dtype=np.float64)
     prog = program(terms, geometry)
 
     def vg(leaves: tuple[Any, ...], lam: Any, mu: Any, level: int = 0) -> tuple[Any, Any]:
         g = _rebuild(geometry, leaves)
-        now = base + ((Term(pkey, penalty, (params, lam, _scalar(mu))),) if cons else ())
+        now = base + (
+            (Term(pkey, penalty, (params, lam, _scalar(mu)), direct=True),) if cons else ()
+        )
         value, grads = prog.value_and_grad(jax.tree_util.tree_leaves(g), coefs, now, level)
         return value, _leaves(jax.tree_util.tree_unflatten(prog.treedef, grads))
 

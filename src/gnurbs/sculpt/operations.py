@@ -97,7 +97,9 @@ def point_curvature_energy(u: float, v: float, *, kind: str = "gaussian") -> en.
     _check_kind(kind, _KINDS)
     at = (np.float64(u), np.float64(v))
     # structural key, (u, v) as arguments: another point reuses the compiled code (and the store)
-    term = Term(("point_curvature", kind, _point_curvature), _point_curvature_term(kind), at)
+    term = Term(
+        ("point_curvature", kind, _point_curvature), _point_curvature_term(kind), at, direct=True
+    )
     return en.Functional(
         lambda s: _point_curvature(s, at, kind),
         name=f"point_curvature[{kind}]",
