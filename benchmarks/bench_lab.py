@@ -12,7 +12,13 @@ Needs ``.[test]`` (starlette, uvicorn, playwright) and Debian's ``/usr/bin/chrom
    redrawn with the server's reply (WebSocket message, ``move_point``, the scene with
    ``to_nurbs``, the basis panel, JSON, parse, SVG redraw of the view, ruler, basis panel and
    hodograph), and to the next animation frame (what the user sees). The goal of issue 10 is a
-   95th percentile under 30 ms.
+   95th percentile under 30 ms. The drag starts right after the page is ready, while the
+   lab's background compilation of the document's energies (issue 11, a nice-19 process,
+   :mod:`gnurbs.lab.warmup`) runs: that server gets an empty compilation cache of its own, so
+   the compiling really overlaps the drag (``--warm-cache``: the user's cache, where a
+   previous run left the executables to load). The CPU time per step of the server process
+   and of Chromium's renderer processes (Linux /proc) is reported beside the wall times: it is
+   less sensitive to other load on the machine.
 3. The same step on the server alone, in this process (``Document.apply`` + ``scene`` +
    the reply's JSON encoding), wall and CPU time, the reference for the page's figure.
 4. ``--sculpt`` (issue 11): live sculpting of the 6 x 6 periodic torus (Fig. 9) and the
@@ -29,11 +35,13 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import statistics
 import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -184,6 +192,21 @@ def pct(xs: list[float], q: float) -> float:
     return float(np.percentile(np.asarray(xs), q))
 
 
+def _drag_lab(tmp: Path, file: Path, *, warm: bool) -> Any:
+    """The lab of the drag benchmark; unless ``warm``, with an empty compilation cache."""
+    if warm:
+        return start_lab(tmp, str(file))
+    old = os.environ.get("GNURBS_CACHE_DIR")
+    os.environ["GNURBS_CACHE_DIR"] = tempfile.mkdtemp(prefix="jax-", dir=tmp)
+    try:
+        return start_lab(tmp, str(file))
+    finally:
+        if old is None:
+            del os.environ["GNURBS_CACHE_DIR"]
+        else:
+            os.environ["GNURBS_CACHE_DIR"] = old
+
+
 def time_to_interactive(browser, tmp: Path, file: Path) -> dict[str, float]:
     t0 = time.perf_counter()
     lab = start_lab(tmp, str(file))
@@ -207,6 +230,44 @@ def _cpu_seconds(pid: int) -> float:
     except OSError:
         return float("nan")
     return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def _tree_cpu(root: int, server: int) -> dict[str, float]:
+    """CPU seconds so far of the lab ``server`` (its own, children apart), of its warm-up
+    children, and of the Chromium renderers among the descendants of ``root`` (Linux /proc)."""
+    import os
+
+    tck = os.sysconf("SC_CLK_TCK")
+    info: dict[int, tuple[int, bytes, float]] = {}
+    for p in Path("/proc").iterdir():
+        if not p.name.isdigit():
+            continue
+        try:
+            st = (p / "stat").read_text().rsplit(")", 1)[1].split()
+            info[int(p.name)] = (
+                int(st[1]),
+                (p / "cmdline").read_bytes(),
+                (int(st[11]) + int(st[12])) / tck,
+            )
+        except (OSError, IndexError):
+            continue
+
+    def under(pid: int, top: int) -> bool:
+        while pid in info and pid > 1:
+            if pid == top:
+                return True
+            pid = info[pid][0]
+        return False
+
+    out = {"server": 0.0, "warmup": 0.0, "renderer": 0.0}
+    for pid, (_, cmd, t) in info.items():
+        if pid == server:
+            out["server"] += t
+        elif under(pid, server):
+            out["warmup"] += t
+        elif b"--type=renderer" in cmd and under(pid, root):
+            out["renderer"] += t
+    return out
 
 
 def server_step(n: int) -> dict[str, float]:
@@ -233,27 +294,34 @@ def server_step(n: int) -> dict[str, float]:
 
 
 def main() -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
     ap.add_argument("--steps", type=int, default=300)
     ap.add_argument("--json", action="store_true")
     ap.add_argument("--webgl", action="store_true", help="launch with SwiftShader WebGL")
     ap.add_argument("--sculpt", action="store_true", help="only the live-sculpting figures")
     ap.add_argument("--targets", type=int, default=20, help="drag targets per sculpt case")
+    ap.add_argument(
+        "--warm-cache",
+        action="store_true",
+        help="drag with the user's compilation cache (default: an empty one, so the background "
+        "compilation runs during the drag)",
+    )
     args = ap.parse_args()
     if args.sculpt:
         return sculpt_main(args.targets, args.json)
     tmp = Path(tempfile.mkdtemp(prefix="bench-lab-"))
     file = tmp / "gnurbs20.json"
     gnurbs.io.save(gnurbs20(), file)
-    out: dict[str, object] = {}
+    out: dict[str, Any] = {}
     with chromium(webgl=args.webgl) as browser:
         time_to_interactive(browser, tmp, file)  # warms numba's cache and the OS caches
         out["time_to_interactive"] = time_to_interactive(browser, tmp, file)
-        lab = start_lab(tmp, str(file))
+        lab = _drag_lab(tmp, file, warm=args.warm_cache)
         page = browser.new_page(viewport={"width": 1300, "height": 900})
         page.goto(lab.url)
         page.evaluate("window.gnurbsLab.ready")
         page.evaluate(DRAG_JS, 20)  # warm-up
+        warm0 = page.evaluate("document.querySelector('#warmup').dataset.state")
         cdp = page.context.new_cdp_session(page)
         cdp.send("Performance.enable")
 
@@ -262,9 +330,10 @@ def main() -> int:
             return next(m["value"] for m in metrics if m["name"] == "TaskDuration")
 
         n0 = len(page.evaluate("window.gnurbsLab.renderTimes()"))
-        b0 = busy()
+        b0, c0 = busy(), _tree_cpu(os.getpid(), lab.proc.pid)
         res = page.evaluate(DRAG_JS, args.steps)
-        b1 = busy()
+        b1, c1 = busy(), _tree_cpu(os.getpid(), lab.proc.pid)
+        warm1 = page.evaluate("document.querySelector('#warmup').dataset.state")
         draw = page.evaluate("window.gnurbsLab.renderTimes()")[n0:]
         doc = gnurbs.io.loads(json.dumps(lab.document()))
         page.close()
@@ -280,6 +349,9 @@ def main() -> int:
         "page_draw_median": statistics.median(draw),
         "page_draw_p95": pct(draw, 95),
         "renderer_busy_per_step": (b1 - b0) * 1e3 / args.steps,
+        "cpu_per_step": {k: (c1[k] - c0[k]) * 1e3 / args.steps for k in c1},
+        "warmup_state": [warm0, warm1],  # at the drag's start and end
+        "cache": "user's" if args.warm_cache else "empty",
     }
     out["server_only_ms"] = server_step(args.steps)
     if args.json:
@@ -305,6 +377,12 @@ def main() -> int:
         f"p95 {d['page_draw_p95']:.1f} ms; renderer main thread busy "  # type: ignore[index]
         f"{d['renderer_busy_per_step']:.1f} ms per step"
     )  # type: ignore[index]
+    cpu, ws = d["cpu_per_step"], d["warmup_state"]  # type: ignore[index]
+    print(
+        f"  CPU per step: server {cpu['server']:.1f} ms, renderer {cpu['renderer']:.1f} ms, "
+        f"background compilation {cpu['warmup']:.1f} ms; compilation {ws[0]} at the drag's "
+        f"start, {ws[1]} at its end ({d['cache']} compilation cache)"  # type: ignore[index]
+    )
     print(
         f"  server alone:       median {s['median_ms']:.1f} ms, p95 {s['p95_ms']:.1f} ms; "  # type: ignore[index]
         f"CPU median {s['cpu_median_ms']:.1f} ms, p95 {s['cpu_p95_ms']:.1f} ms"

@@ -83,10 +83,26 @@ def test_drag_control_point_2_moves_exactly_that_point(env):
     assert np.array_equal(c1.weights, c0.weights) and np.array_equal(c1.knots, c0.knots)
     q = page.evaluate("window.gnurbsLab.controlPointScreen(2)")  # the point follows the mouse
     assert abs(q["x"] - p["x"] - 50) < 1.5 and abs(q["y"] - p["y"] + 30) < 1.5
+    _same_as_a_full_render(page)
     # one drag, one undo step
     page.click("#undo")
     _idle(page)
     assert gnurbs.io.loads(json.dumps(lab.document())).allclose(c0, atol=0)
+    _same_as_a_full_render(page)
+
+
+def _same_as_a_full_render(page) -> None:
+    """The main view, patched scene after scene during the drag, is the DOM that Chromium parses
+    from the full markup of the current state."""
+    dom, full, n = page.evaluate(
+        """() => {
+      const main = document.querySelector('#main-view');
+      const t = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
+      t.innerHTML = window.gnurbsLab.mainMarkup();
+      return [main.innerHTML, t.innerHTML, main.childElementCount];
+    }"""
+    )
+    assert n > 20 and dom == full
 
 
 def test_drag_along_x_with_snap(env):

@@ -65,3 +65,112 @@ def test_the_page_ships_inside_the_package_and_the_readme_shows_it():
     assert (root / "docs" / "lab.png").read_bytes()[:4] == b"\x89PNG"
     pyproject = (root / "pyproject.toml").read_text()
     assert '"gnurbs.lab" = ["static/*"]' in pyproject
+
+
+def _children(pid: int) -> dict[int, int]:
+    """``{child pid: nice}`` of the processes whose parent is ``pid`` (Linux /proc)."""
+    import os
+
+    out = {}
+    for p in os.listdir("/proc"):
+        if not p.isdigit():
+            continue
+        try:
+            st = Path(f"/proc/{p}/stat").read_text().rsplit(")", 1)[1].split()
+            cmd = Path(f"/proc/{p}/cmdline").read_bytes()
+        except OSError:
+            continue
+        if int(st[1]) == pid and b"gnurbs.lab.warmup" in cmd:
+            out[int(p)] = int(st[16])
+    return out
+
+
+def _alive(pid: int) -> bool:
+    try:
+        st = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    except OSError:
+        return False
+    return st[0] != "Z"
+
+
+def _warm_lab(tmp_path):
+    import os
+    import time
+
+    # a fresh cache: the child has real compiling to do, so it is there to be seen
+    os.environ["GNURBS_CACHE_DIR"] = str(tmp_path / "cache")
+    try:
+        file = tmp_path / "arc.json"
+        gnurbs.io.save(gnurbs.quarter_circle(), file)
+        lab = start_lab(tmp_path, str(file))
+    finally:
+        del os.environ["GNURBS_CACHE_DIR"]
+    t0 = time.monotonic()
+    kids: dict[int, int] = {}
+    while not kids or 0 in kids.values():  # nice is set by the child's first statement
+        assert time.monotonic() - t0 < 60, "no warm-up process"
+        kids = _children(lab.proc.pid)
+        time.sleep(0.05)
+    return lab, kids
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads /proc (Linux)")
+def test_the_warmup_compiles_in_a_nice_19_process_then_the_page_hears_ready(tmp_path):
+    import time
+
+    lab, kids = _warm_lab(tmp_path)
+    try:
+        assert list(kids.values()) == [19]
+        state = json.loads(lab.api("GET", "/api/live")[1])["warmup"]
+        assert state["state"] == "compiling" and "curvature variation" in state["what"]
+        t0 = time.monotonic()
+        while state["state"] == "compiling":
+            assert time.monotonic() - t0 < 600, "warm-up not done in 10 min"
+            time.sleep(0.2)
+            state = json.loads(lab.api("GET", "/api/live")[1])["warmup"]
+        assert state["state"] == "ready", state
+        assert state["seconds"] > 0 and state["error"] is None
+        assert _children(lab.proc.pid) == {}  # the process is gone once done
+        assert any((tmp_path / "cache" / "gnurbs-stages").iterdir())  # it wrote the store
+    finally:
+        assert lab.stop() == 0
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="reads /proc (Linux)")
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL])
+def test_the_warmup_process_ends_with_the_server(tmp_path, sig):
+    import time
+
+    lab, kids = _warm_lab(tmp_path)
+    (child,) = kids
+    lab.stop(sig)
+    t0 = time.monotonic()
+    while _alive(child):  # SIGTERM: the server ends it; SIGKILL: it sees its parent gone
+        assert time.monotonic() - t0 < 10, f"warm-up process {child} outlived the server ({sig})"
+        time.sleep(0.05)
+
+
+def test_a_failed_background_compilation_is_reported(tmp_path, monkeypatch):
+    from gnurbs.lab import warmup
+    from gnurbs.lab.live import Live
+
+    blocker = tmp_path / "a-file"
+    blocker.write_text("")
+    # the warm-up process is told to use a cache it cannot create (a path under a file)
+    monkeypatch.setattr(warmup, "cache_dir", lambda: blocker / "cache")
+    sent: list[dict] = []
+    from gnurbs.lab.document import Document
+
+    live = Live(Document(geometry=gnurbs.quarter_circle()), sent.append)
+    thread = live.warmup()
+    assert thread is not None and live.status()["state"] == "compiling"
+    assert live.warmup() is None  # the same shape is not started twice
+    thread.join(300)
+    state = live.status()
+    assert state["state"] == "failed", state
+    assert "cannot create the compilation cache" in state["error"]
+    assert str(blocker) in state["error"]
+    assert [m["state"] for m in sent] == ["compiling", "failed"]
+    assert all(m["type"] == "warmup" for m in sent)
+    assert live.warmup_pid() is None  # the process is gone
+    live.close()

@@ -2,7 +2,8 @@
 import { Client } from "./client";
 import { Coalescer } from "./coalesce";
 import { canvasToPng, download, svgDocument, svgToPng } from "./export";
-import { esc, fmt, renderBasis, renderHodograph, renderMain, renderRuler } from "./render2d";
+import { esc, fmt, hodographElements, mainElements, markup, renderBasis, renderRuler, type El } from "./render2d";
+import { patch } from "./patch";
 import { defaultOverlays, type CurveScene, type Overlays, type Reply, type Scene, type Vec } from "./types";
 import {
   bounds, clampKnot, dragPoint, fit, niceStep, parseNumbers, rulerU, toScreen, toWorld, zoomAt,
@@ -126,14 +127,40 @@ function refitViews(s: CurveScene): void {
   state.viewport = fit(lo, hi, w, h);
 }
 
+let mainShown: El[] | undefined; // the main view's elements as drawn (patch compares with them)
+
+function mainMarkup(s: CurveScene, v: Viewport): [El[], string] {
+  const els = mainElements(s, v, { overlays: state.overlays, selected: state.selected, pending: state.pending });
+  return [els, renderSamples(s, v)];
+}
+
 function drawCurve(s: CurveScene): void {
   const v = state.viewport!;
   setAttr(main, "viewBox", `0 0 ${v.width} ${v.height}`);
-  setHTML(
-    main,
-    renderMain(s, v, { overlays: state.overlays, selected: state.selected, pending: state.pending }) + renderSamples(s, v),
-  );
+  const [els, samples] = mainMarkup(s, v);
+  if (samples) {
+    mainShown = undefined; // samples: markup of their own, drawn in full
+    setHTML(main, markup(els) + samples);
+  } else {
+    shown.delete(main);
+    mainShown = patch<Element>(main, mainShown, els); // only what changed since the last scene
+  }
   drawPanels(s);
+}
+
+let hodoShown: El[] | undefined; // the hodograph's elements as drawn
+
+let basisShown: { basis: CurveScene["basis"]; key: unknown[] } | null = null;
+
+function sameNumbers(a: unknown, b: unknown): boolean {
+  if (a === b) return true;
+  if (!Array.isArray(a) || !Array.isArray(b) || a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (!sameNumbers(a[i], b[i])) return false;
+  return true;
+}
+
+function sameBasis(shown: typeof basisShown, b: CurveScene["basis"], key: unknown[]): boolean {
+  return shown !== null && sameNumbers(shown.key, key) && sameNumbers(shown.basis.u, b.u) && sameNumbers(shown.basis.columns, b.columns);
 }
 
 function drawPanels(s: CurveScene): void {
@@ -145,12 +172,18 @@ function drawPanels(s: CurveScene): void {
   const bh = rowH * s.basis.columns.length;
   setAttr(basis, "viewBox", `0 0 ${bw} ${bh}`);
   if (basis.style.height !== `${bh}px`) basis.style.height = `${bh}px`;
-  setHTML(basis, renderBasis(s, bw, rowH, state.selected));
+  // a control-point drag leaves the basis functions as they were: compare the numbers (cheap)
+  // before formatting ~60 KB of path data again
+  const key = [bw, rowH, state.selected, s.kind];
+  if (!sameBasis(basisShown, s.basis, key)) {
+    basisShown = { basis: s.basis, key };
+    setHTML(basis, renderBasis(s, bw, rowH, state.selected));
+  }
   const [hw, hh] = size(hodograph);
   const [lo, hi] = bounds([s.hodograph, [[0, 0]]]);
   state.hodo = fit(lo, hi, hw, hh, 12);
   setAttr(hodograph, "viewBox", `0 0 ${hw} ${hh}`);
-  setHTML(hodograph, renderHodograph(s, state.hodo));
+  hodoShown = patch<Element>(hodograph, hodoShown, hodographElements(s, state.hodo));
 }
 
 // A panel's markup is rebuilt from every scene, but handed to the DOM only when it changed: while
@@ -302,8 +335,8 @@ function select(i: number | null): void {
 
 let dragSeq = 0;
 
-function local(ev: MouseEvent | PointerEvent, el: Element): [number, number] {
-  const r = el.getBoundingClientRect();
+function local(ev: MouseEvent | PointerEvent, el: Element | DOMRect): [number, number] {
+  const r = el instanceof Element ? el.getBoundingClientRect() : el;
   return [ev.clientX - r.left, ev.clientY - r.top];
 }
 
@@ -312,7 +345,10 @@ main.addEventListener("pointerdown", (ev) => {
   const v = state.viewport;
   if (!s || !v) return;
   const target = ev.target as Element;
-  const [sx, sy] = local(ev, main);
+  // the view's rectangle, read once per drag: reading it on each move, right after the last
+  // reply's DOM writes, forced a synchronous style and layout per drag step
+  const rect = main.getBoundingClientRect();
+  const [sx, sy] = local(ev, rect);
   if (state.newMode) {
     const p = toWorld(v, sx, sy);
     const snapped = state.snap ? dragPoint([0, 0], p, "free", niceStep(v.scale)) : p;
@@ -329,7 +365,7 @@ main.addEventListener("pointerdown", (ev) => {
       const drag = `c${++dragSeq}`;
       void tools.pick(u, null);
       const move = (e: PointerEvent): void => {
-        const [mx, my] = local(e, main);
+        const [mx, my] = local(e, rect);
         tools.drag(u, null, toWorld(v, mx, my), drag);
       };
       const up = (): void => {
@@ -347,7 +383,7 @@ main.addEventListener("pointerdown", (ev) => {
     const start = s.control_points[i].slice();
     const drag = `d${++dragSeq}`;
     const move = (e: PointerEvent): void => {
-      const [mx, my] = local(e, main);
+      const [mx, my] = local(e, rect);
       const w = toWorld(v, mx, my);
       const step = state.snap ? niceStep(v.scale) : null;
       const p = dragPoint(start, w, state.constraint, step);
@@ -367,7 +403,7 @@ main.addEventListener("pointerdown", (ev) => {
   // background: pan
   const v0 = { ...v };
   const move = (e: PointerEvent): void => {
-    const [mx, my] = local(e, main);
+    const [mx, my] = local(e, rect);
     state.viewport = { ...v0, ox: v0.ox + mx - sx, oy: v0.oy + my - sy };
     drawCurve(s);
   };
@@ -417,8 +453,9 @@ ruler.addEventListener("pointerdown", (ev) => {
   const b = s.knots[s.knots.length - 1];
   const knots = s.knots.slice();
   const drag = `k${++dragSeq}`;
+  const rect = ruler.getBoundingClientRect();
   const move = (e: PointerEvent): void => {
-    const [mx] = local(e, ruler);
+    const [mx] = local(e, rect);
     const u = clampKnot(knots, k, rulerU(mx, a, b, 20, rw - 20));
     drags.push({ op: "move_knot", args: { index: k, value: Number(u.toPrecision(12)), drag } });
   };
@@ -689,6 +726,7 @@ declare global {
       version: () => number;
       scene: () => Scene | null;
       renderTimes: () => number[];
+      mainMarkup: () => string;
     };
   }
 }
@@ -714,4 +752,11 @@ window.gnurbsLab = {
   version: () => state.version,
   scene: () => state.scene,
   renderTimes: () => renderTimes.slice(),
+  mainMarkup: () => {
+    // the main view's full markup for the current state (tests compare the patched DOM with it)
+    const s = curve();
+    if (!s || !state.viewport) return "";
+    const [els, samples] = mainMarkup(s, state.viewport);
+    return markup(els) + samples;
+  },
 };

@@ -21,12 +21,30 @@ export function path(v: Viewport, pts: Vec[]): string {
   return d;
 }
 
-function polyline(v: Viewport, pts: Vec[], cls: string, close = false): string {
-  if (pts.length === 0) return "";
-  return `<path class="${cls}" d="${path(v, pts)}${close ? "Z" : ""}"/>`;
+/** One SVG element of a view: tag, attributes as flat [name, value, ...] pairs, text content. */
+export interface El {
+  t: string;
+  a: string[];
+  x?: string;
 }
 
-function grid(v: Viewport): string {
+/** The markup of `els` (attribute values as given; text escaped). */
+export function markup(els: El[]): string {
+  let out = "";
+  for (const e of els) {
+    out += "<" + e.t;
+    for (let i = 0; i < e.a.length; i += 2) out += ` ${e.a[i]}="${e.a[i + 1]}"`;
+    out += e.x === undefined ? "/>" : `>${esc(e.x)}</${e.t}>`;
+  }
+  return out;
+}
+
+function polyline(out: El[], v: Viewport, pts: Vec[], cls: string, close = false): void {
+  if (pts.length === 0) return;
+  out.push({ t: "path", a: ["class", cls, "d", path(v, pts) + (close ? "Z" : "")] });
+}
+
+function grid(out: El[], v: Viewport): void {
   const step = niceStep(v.scale);
   const x0 = Math.floor(-v.ox / v.scale / step) * step;
   const x1 = (v.width - v.ox) / v.scale;
@@ -42,7 +60,8 @@ function grid(v: Viewport): string {
     d += `M0 ${sy}H${v.width}`;
   }
   const [ax, ay] = toScreen(v, [0, 0]);
-  return `<path class="grid" d="${d}"/><path class="axes" d="M${f(ax)} 0V${v.height}M0 ${f(ay)}H${v.width}"/>`;
+  out.push({ t: "path", a: ["class", "grid", "d", d] });
+  out.push({ t: "path", a: ["class", "axes", "d", `M${f(ax)} 0V${v.height}M0 ${f(ay)}H${v.width}`] });
 }
 
 function weightText(w: number[] | number[][] | null, i: number): string {
@@ -51,33 +70,35 @@ function weightText(w: number[] | number[][] | null, i: number): string {
   return Array.isArray(wi) ? `(${wi.map(fmt).join(", ")})` : fmt(wi);
 }
 
-function labels(s: CurveScene, v: Viewport, mode: Overlays["labels"]): string {
-  let out = "";
+function text(out: El[], cls: string, x: number, y: number, t: string): void {
+  out.push({ t: "text", a: ["class", cls, "x", f(x), "y", f(y)], x: t });
+}
+
+function labels(out: El[], s: CurveScene, v: Viewport, mode: Overlays["labels"]): void {
   if (mode === "spans") {
     for (let j = 0; j + 1 < s.joints.u.length; j++) {
       const um = (s.joints.u[j] + s.joints.u[j + 1]) / 2;
       let k = 0;
       while (k + 1 < s.u.length && s.u[k] < um) k++;
       const [x, y] = toScreen(v, s.points[k]);
-      out += `<text class="label span" x="${f(x)}" y="${f(y - 10)}">[${fmt(s.joints.u[j])}, ${fmt(s.joints.u[j + 1])})</text>`;
+      text(out, "label span", x, y - 10, `[${fmt(s.joints.u[j])}, ${fmt(s.joints.u[j + 1])})`);
     }
-    return out;
+    return;
   }
   s.control_points.forEach((p, i) => {
     const [x, y] = toScreen(v, p);
     let t = `P${i}`;
     if (mode === "weights") t = `w${i}=${weightText(s.weights, i) || "1"}`;
     if (mode === "blossoms") t = `P(${s.blossoms[i].map(fmt).join(",")})`;
-    out += `<text class="label" x="${f(x + 8)}" y="${f(y - 8)}">${esc(t)}</text>`;
+    text(out, "label", x + 8, y - 8, t);
   });
   if (mode === "weights" && s.kind === "GNURBS") {
     // the equivalent NURBS's own weights beside its control points (orange squares)
     s.equivalent.control_points.forEach((p, i) => {
       const [x, y] = toScreen(v, p);
-      out += `<text class="label label-eq" x="${f(x + 6)}" y="${f(y + 14)}">${esc(weightText(s.equivalent.weights, i))}</text>`;
+      text(out, "label label-eq", x + 6, y + 14, weightText(s.equivalent.weights, i));
     });
   }
-  return out;
 }
 
 export interface MainOptions {
@@ -88,89 +109,102 @@ export interface MainOptions {
 
 /** The inner markup of the main 2-D view (an <svg> of v.width x v.height). */
 export function renderMain(s: CurveScene, v: Viewport, o: MainOptions): string {
-  const ov = o.overlays;
-  const parts: string[] = [`<rect class="bg" width="${v.width}" height="${v.height}"/>`];
-  if (ov.grid) parts.push(grid(v));
-  if (ov.bbox) {
-    // the bounding-box property holds span by span (a GNURBS keeps it, Fig. 1)
-    for (const [cls, [lo, hi]] of [["bbox", s.bbox], ...(s.span_boxes ?? []).map((b) => ["span-box", b])] as [string, [Vec, Vec]][]) {
-      const [x0, y0] = toScreen(v, lo);
-      const [x1, y1] = toScreen(v, hi);
-      parts.push(
-        `<rect class="${cls}" x="${f(x0)}" y="${f(y1)}" width="${f(x1 - x0)}" height="${f(y0 - y1)}"/>`,
-      );
-    }
+  return markup(mainElements(s, v, o));
+}
+
+function boxes(out: El[], s: CurveScene, v: Viewport): void {
+  // the bounding-box property holds span by span (a GNURBS keeps it, Fig. 1)
+  for (const [cls, [lo, hi]] of [["bbox", s.bbox], ...(s.span_boxes ?? []).map((b) => ["span-box", b])] as [string, [Vec, Vec]][]) {
+    const [x0, y0] = toScreen(v, lo);
+    const [x1, y1] = toScreen(v, hi);
+    out.push({ t: "rect", a: ["class", cls, "x", f(x0), "y", f(y1), "width", f(x1 - x0), "height", f(y0 - y1)] });
   }
+}
+
+function comb(out: El[], s: CurveScene, v: Viewport): void {
+  const [lo, hi] = s.bbox;
+  const diag = Math.hypot(hi[0] - lo[0], hi[1] - lo[1]) || 1;
+  const kmax = Math.max(1e-12, ...s.comb.map((k) => Math.hypot(k[0], k[1])));
+  const c = (0.15 * diag) / kmax;
+  let d = "";
+  let tip = "";
+  s.points.forEach((p, j) => {
+    if (j % 2) return;
+    const q = [p[0] - c * s.comb[j][0], p[1] - c * s.comb[j][1]];
+    const [x0, y0] = toScreen(v, p);
+    const [x1, y1] = toScreen(v, q);
+    d += `M${f(x0)} ${f(y0)}L${f(x1)} ${f(y1)}`;
+    tip += (tip ? "L" : "M") + `${f(x1)} ${f(y1)}`;
+  });
+  out.push({ t: "path", a: ["class", "comb", "d", d] }, { t: "path", a: ["class", "comb-tip", "d", tip] });
+}
+
+function circle(out: El[], cls: string, x: number, y: number, r: string): void {
+  out.push({ t: "circle", a: ["class", cls, "cx", f(x), "cy", f(y), "r", r] });
+}
+
+function deboor(out: El[], s: CurveScene, v: Viewport): void {
+  if (!s.deboor) return;
+  s.deboor.levels.forEach((lev, r) => {
+    polyline(out, v, lev, `deboor level${r % 4}`);
+    for (const p of lev) {
+      const [x, y] = toScreen(v, p);
+      circle(out, `deboor-pt level${r % 4}`, x, y, "3");
+    }
+  });
+  const [x, y] = toScreen(v, s.deboor.point);
+  circle(out, "deboor-point", x, y, "5");
+}
+
+/** The elements of the main 2-D view, in drawing order (`renderMain` is their markup; the page
+ * patches the elements that changed from one scene to the next, see `patch`). */
+export function mainElements(s: CurveScene, v: Viewport, o: MainOptions): El[] {
+  const ov = o.overlays;
+  const out: El[] = [{ t: "rect", a: ["class", "bg", "width", `${v.width}`, "height", `${v.height}`] }];
+  if (ov.grid) grid(out, v);
+  if (ov.bbox) boxes(out, s, v);
   if (ov.hulls) {
-    if (s.hull) parts.push(polyline(v, s.hull.map((i) => s.control_points[i]), "hull", true));
+    if (s.hull) polyline(out, v, s.hull.map((i) => s.control_points[i]), "hull", true);
     const e = s.equivalent;
-    if (e.hull) parts.push(polyline(v, e.hull.map((i) => e.control_points[i]), "hull-eq", true));
+    if (e.hull) polyline(out, v, e.hull.map((i) => e.control_points[i]), "hull-eq", true);
   }
   if (ov.equivalent && s.kind === "GNURBS") {
-    parts.push(polyline(v, s.equivalent.control_points, "polygon-eq"));
+    polyline(out, v, s.equivalent.control_points, "polygon-eq");
     for (const p of s.equivalent.control_points) {
       const [x, y] = toScreen(v, p);
-      parts.push(`<rect class="point-eq" x="${f(x - 3)}" y="${f(y - 3)}" width="6" height="6"/>`);
+      out.push({ t: "rect", a: ["class", "point-eq", "x", f(x - 3), "y", f(y - 3), "width", "6", "height", "6"] });
     }
-    parts.push(polyline(v, s.equivalent.points, "curve-eq"));
+    polyline(out, v, s.equivalent.points, "curve-eq");
   }
-  if (ov.comb) {
-    const [lo, hi] = s.bbox;
-    const diag = Math.hypot(hi[0] - lo[0], hi[1] - lo[1]) || 1;
-    const kmax = Math.max(1e-12, ...s.comb.map((k) => Math.hypot(k[0], k[1])));
-    const c = (0.15 * diag) / kmax;
-    let d = "";
-    let tip = "";
-    s.points.forEach((p, j) => {
-      if (j % 2) return;
-      const q = [p[0] - c * s.comb[j][0], p[1] - c * s.comb[j][1]];
-      const [x0, y0] = toScreen(v, p);
-      const [x1, y1] = toScreen(v, q);
-      d += `M${f(x0)} ${f(y0)}L${f(x1)} ${f(y1)}`;
-      tip += (tip ? "L" : "M") + `${f(x1)} ${f(y1)}`;
-    });
-    parts.push(`<path class="comb" d="${d}"/><path class="comb-tip" d="${tip}"/>`);
-  }
-  parts.push(polyline(v, s.points, "curve"));
+  if (ov.comb) comb(out, s, v);
+  polyline(out, v, s.points, "curve");
   if (ov.support && o.selected !== null && o.selected < s.n_ctrl) {
     const [a, b] = s.support[o.selected];
-    const pts = s.points.filter((_, j) => s.u[j] >= a && s.u[j] <= b);
-    parts.push(polyline(v, pts, "support"));
+    polyline(out, v, s.points.filter((_, j) => s.u[j] >= a && s.u[j] <= b), "support");
   }
   if (ov.joints) {
     for (const p of s.joints.points) {
       const [x, y] = toScreen(v, p);
-      parts.push(`<path class="joint" d="M${f(x)} ${f(y - 5)}l5 5l-5 5l-5 -5z"/>`);
+      out.push({ t: "path", a: ["class", "joint", "d", `M${f(x)} ${f(y - 5)}l5 5l-5 5l-5 -5z`] });
     }
   }
   if (s.seam) {
     const [x, y] = toScreen(v, s.seam.point);
-    parts.push(`<path class="seam" d="M${f(x - 7)} ${f(y - 7)}l14 14m0 -14l-14 14"/>`);
-    parts.push(`<text class="seam-label" x="${f(x + 9)}" y="${f(y - 9)}">seam C${s.seam.continuity}</text>`);
+    out.push({ t: "path", a: ["class", "seam", "d", `M${f(x - 7)} ${f(y - 7)}l14 14m0 -14l-14 14`] });
+    text(out, "seam-label", x + 9, y - 9, `seam C${s.seam.continuity}`);
   }
-  if (ov.deboor && s.deboor) {
-    s.deboor.levels.forEach((lev, r) => {
-      parts.push(polyline(v, lev, `deboor level${r % 4}`));
-      for (const p of lev) {
-        const [x, y] = toScreen(v, p);
-        parts.push(`<circle class="deboor-pt level${r % 4}" cx="${f(x)}" cy="${f(y)}" r="3"/>`);
-      }
-    });
-    const [x, y] = toScreen(v, s.deboor.point);
-    parts.push(`<circle class="deboor-point" cx="${f(x)}" cy="${f(y)}" r="5"/>`);
-  }
-  if (ov.polygon) parts.push(polyline(v, s.control_points, "polygon"));
+  if (ov.deboor) deboor(out, s, v);
+  if (ov.polygon) polyline(out, v, s.control_points, "polygon");
   s.control_points.forEach((p, i) => {
     const [x, y] = toScreen(v, p);
-    const cls = i === o.selected ? "ctrl selected" : "ctrl";
-    parts.push(`<circle class="${cls}" data-i="${i}" cx="${f(x)}" cy="${f(y)}" r="6"/>`);
+    out.push({ t: "circle", a: ["class", i === o.selected ? "ctrl selected" : "ctrl", "data-i", `${i}`, "cx", f(x), "cy", f(y), "r", "6"] });
   });
   for (const p of o.pending) {
     const [x, y] = toScreen(v, p);
-    parts.push(`<circle class="pending" cx="${f(x)}" cy="${f(y)}" r="5"/>`);
+    circle(out, "pending", x, y, "5");
   }
-  if (ov.labels !== "none") parts.push(labels(s, v, ov.labels));
-  return parts.join("");
+  if (ov.labels !== "none") labels(out, s, v, ov.labels);
+  return out;
 }
 
 export interface RulerGeometry {
@@ -243,10 +277,15 @@ export function renderBasis(s: CurveScene, width: number, rowHeight: number, sel
 
 /** The hodograph C'(u) (first two coordinates) with its origin. */
 export function renderHodograph(s: CurveScene, v: Viewport): string {
+  return markup(hodographElements(s, v));
+}
+
+/** The elements of the hodograph panel (`renderHodograph` is their markup). */
+export function hodographElements(s: CurveScene, v: Viewport): El[] {
   const [ox, oy] = toScreen(v, [0, 0]);
-  return (
-    `<rect class="bg" width="${v.width}" height="${v.height}"/>` +
-    `<path class="axes" d="M${f(ox)} 0V${v.height}M0 ${f(oy)}H${v.width}"/>` +
-    `<path class="hodograph" d="${path(v, s.hodograph)}"/>`
-  );
+  return [
+    { t: "rect", a: ["class", "bg", "width", `${v.width}`, "height", `${v.height}`] },
+    { t: "path", a: ["class", "axes", "d", `M${f(ox)} 0V${v.height}M0 ${f(oy)}H${v.width}`] },
+    { t: "path", a: ["class", "hodograph", "d", path(v, s.hodograph)] },
+  ];
 }

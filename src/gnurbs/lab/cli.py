@@ -136,6 +136,11 @@ def run(args: argparse.Namespace) -> int:
     for message in doc.messages:
         print(f"gnurbs lab: {message}", file=sys.stderr)
     scene(doc.geometry)  # compiles (or loads) the kernels before the page asks
+    from .._config import enable_compilation_cache
+
+    # the background compilation (gnurbs.lab.warmup) runs in a process of its own that leaves
+    # its executables in JAX's persistent cache; the server loads them from there
+    enable_compilation_cache()
     sock = _socket(args.host, args.port)
     port = sock.getsockname()[1]
     token = secrets.token_urlsafe(24)

@@ -24,8 +24,8 @@ points, weights and knots follow "in real time". :class:`Live` holds one
   a new session from it.
 
 :meth:`Live.warmup` compiles the document's drag and its curvature-variation
-energy in the background (the page says so while :meth:`Live.status` is
-``compiling``).
+energy in the background, in a low-priority process (:mod:`gnurbs.lab.warmup`);
+the page says so while :meth:`Live.status` is ``compiling``.
 
 >>> from gnurbs.lab.sculpting import parse
 >>> handles(parse({"op": "move_point", "u": 0.5, "v": 0.5, "target": [0, 0, 1]},
@@ -57,6 +57,7 @@ from .sculpting import Request
 __all__ = ["Live", "handles", "energy_of", "default_fixed"]
 
 POLL_S = 0.005  # how often a lab job looks at its session job (ends, stop requests)
+QUIET_S = 0.5  # the warm-up loads into the server once no edit came for this long
 
 
 def handles(request: Request) -> bool:
@@ -170,6 +171,11 @@ class Live:
         self.view: dict[str, Any] = {}
         self._warm: dict[str, Any] = {"state": "idle", "seconds": None, "what": "", "error": None}
         self._warm_shape: Any = None
+        self._warm_gen = 0
+        self._child: Any = None  # the warm-up process (gnurbs.lab.warmup.Child)
+        self._touched = 0.0
+        self._closed = False
+        self.warmup_in_process = False  # True: never a child process (compile in the thread)
 
     # ---------------------------------------------------------------- sessions
 
@@ -309,9 +315,12 @@ class Live:
         return "idle" if s is None else s.state
 
     def close(self) -> None:
+        """Close the session and end the warm-up process."""
         with self._lock:
+            self._closed = True
             if self._session is not None:
                 self._session.close()
+        self._stop_child()
 
     # ---------------------------------------------------------------- frames
 
@@ -403,44 +412,95 @@ class Live:
         "seconds", "what", "error"}``."""
         return dict(self._warm)
 
+    def touch(self) -> None:
+        """Note that the page just sent an edit (the warm-up's in-process step waits for a
+        pause of :data:`QUIET_S`)."""
+        self._touched = time.monotonic()
+
     def warmup(self) -> threading.Thread | None:
-        """Compile the open document's drag and curvature-variation energy in a background
-        thread (once per shape of document); returns the thread, or None when already done."""
+        """Compile the open document's drag and curvature-variation energy in the background
+        (once per shape of document); returns the thread that follows it, or None when this
+        shape is done or under way.
+
+        With a persistent compilation cache (``gnurbs lab`` turns it on) the compiling is done
+        by a :class:`gnurbs.lab.warmup.Child` process at nice 19, then the server loads the
+        executables from the cache once no edit has come for :data:`QUIET_S` (so a drag made
+        meanwhile does not compete with it for the GIL and the cores). Without a cache the
+        compiling runs in the thread itself, at nice 19 where the OS allows."""
         geometry = self.doc.geometry
         shape = _shape(geometry)
         if shape == self._warm_shape:
             return None
         self._warm_shape = shape
-        what = "drag (move_point) and curvature variation"
-        self._warm = {"state": "compiling", "seconds": None, "what": what, "error": None}
-        self.emit({"type": "warmup", **self._warm})
-
-        def work() -> None:
-            from .. import energy as en
-            from ..sculpt.live import Session
-
-            t0 = time.perf_counter()
-            try:
-                cv = en.curvature_variation
-                if not isinstance(geometry, Curve):
-                    cv = cv.using(measure="parameter", n_gauss=6)
-                # the page's default drag: control points and weights free, nothing fixed
-                Session(geometry, weights=True).warmup(energy=cv, wait=True)
-                state, error = "ready", None
-            except Exception as exc:  # reported to the page; sculpting still works (slower)
-                state, error = "failed", f"{type(exc).__name__}: {exc}"
-            if self._warm_shape == shape:
-                self._warm = {
-                    "state": state,
-                    "seconds": round(time.perf_counter() - t0, 2),
-                    "what": what,
-                    "error": error,
-                }
-                self.emit({"type": "warmup", **self._warm})
-
-        thread = threading.Thread(target=work, name="gnurbs-lab-warmup", daemon=True)
+        self._warm_gen += 1
+        gen = self._warm_gen
+        self._stop_child()
+        self._set_warm(gen, "compiling", None, None)
+        thread = threading.Thread(
+            target=self._warm_work, args=(gen, geometry), name="gnurbs-lab-warmup", daemon=True
+        )
         thread.start()
         return thread
+
+    def _warm_work(self, gen: int, geometry: Any) -> None:
+        from . import warmup as _w
+
+        t0 = time.perf_counter()
+        cache = None if self.warmup_in_process else _w.cache_dir()
+        state, error = "ready", None
+        try:
+            if cache is not None:
+                error = self._warm_child(gen, geometry, cache)
+            if error is None and gen == self._warm_gen:
+                self._wait_quiet(gen)
+                if cache is None:
+                    _w.lower_priority(thread=True)
+                if gen == self._warm_gen:
+                    _w.compile_for(geometry)  # with a cache: loads what the child compiled
+        except Exception as exc:  # reported to the page; sculpting still works (slower)
+            error = f"{type(exc).__name__}: {exc}"
+        if error is not None:
+            state = "failed"
+        self._set_warm(gen, state, round(time.perf_counter() - t0, 2), error)
+
+    def _warm_child(self, gen: int, geometry: Any, cache: Any) -> str | None:
+        from . import warmup as _w
+
+        with self._lock:
+            if gen != self._warm_gen or self._closed:
+                return None
+            child = self._child = _w.Child(geometry, cache)
+        error = child.wait()
+        with self._lock:
+            if self._child is child:
+                self._child = None
+        return error
+
+    def _wait_quiet(self, gen: int) -> None:
+        while gen == self._warm_gen and not self._closed:
+            left = self._touched + QUIET_S - time.monotonic()
+            if left <= 0:
+                return
+            time.sleep(min(left, QUIET_S))
+
+    def _set_warm(self, gen: int, state: str, seconds: float | None, error: str | None) -> None:
+        from .warmup import WHAT
+
+        if gen != self._warm_gen or (self._closed and state != "compiling"):
+            return
+        self._warm = {"state": state, "seconds": seconds, "what": WHAT, "error": error}
+        self.emit({"type": "warmup", **self._warm})
+
+    def _stop_child(self) -> None:
+        with self._lock:
+            child, self._child = self._child, None
+        if child is not None:
+            child.stop()
+
+    def warmup_pid(self) -> int | None:
+        """The process id of the running warm-up process (None when there is none)."""
+        child = self._child
+        return None if child is None else child.pid
 
 
 def _shape(g: Any) -> tuple[Any, ...]:

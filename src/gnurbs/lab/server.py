@@ -286,6 +286,7 @@ class _Lab:
     async def post_op(self, request: Request) -> Response:
         try:
             _, op, args, view = parse_message(await _body(request))
+            self.live.touch()
             reply = await run_in_threadpool(self._op, op, args, view)
         except (GnurbsError, RecursionError) as exc:
             return _error(exc)
@@ -430,6 +431,7 @@ class _Lab:
                     "bytes (8 MiB)"
                 )
             mid, op, args, view = parse_message(data)
+            self.live.touch()
             if self._small():  # a few ms: skip the thread hop (it costs more under load)
                 reply = self._op(op, args, view)
             else:

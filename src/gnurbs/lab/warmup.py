@@ -1,0 +1,173 @@
+"""The lab's background compilation, in a separate low-priority process.
+
+Compiling a document's drag and curvature-variation energy (JAX tracing, XLA's
+LLVM) takes seconds of CPU. Run in a thread of the server, it holds the GIL
+while it traces and its compile threads compete with the browser for the
+cores, so a control-point drag made meanwhile was about twice as slow
+(benchmarks/bench_lab.py). :class:`Child` therefore compiles in a child
+process at the lowest CPU priority (``nice 19``) that writes JAX's persistent
+compilation cache and gnurbs' stage store (:mod:`gnurbs.energy.compiled`); the
+server then *loads* the same executables from there (:func:`compile_for`,
+about a second of CPU instead of several, no LLVM), at a moment when no edit
+has come for a while.
+
+The child is ``python -m gnurbs.lab.warmup CACHE_DIR`` with the document as
+gnurbs JSON on stdin; it exits 0 when done, 1 with one line ``error: ...`` on
+stderr when the compilation failed, and leaves by itself when its parent
+(the server) is gone, even after a SIGKILL.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import threading
+from pathlib import Path
+from typing import Any
+
+__all__ = ["Child", "compile_for", "cache_dir", "lower_priority", "WHAT"]
+
+WHAT = "drag (move_point) and curvature variation"
+"""What :func:`compile_for` compiles, as the page says it."""
+
+NICE = 19
+PARENT_POLL_S = 0.5
+
+
+def compile_for(geometry: Any) -> None:
+    """Compile (or load from the caches) the drag and the curvature variation of ``geometry``.
+
+    The page's default drag (control points and weights free, nothing fixed) and the
+    curvature-variation energy of ``Fair`` (parameter measure, 6 Gauss points on surfaces), as
+    :meth:`gnurbs.sculpt.live.Session.warmup` runs them.
+    """
+    from .. import energy as en
+    from ..core.curve import Curve
+    from ..sculpt.live import Session
+
+    cv = en.curvature_variation
+    if not isinstance(geometry, Curve):
+        cv = cv.using(measure="parameter", n_gauss=6)
+    Session(geometry, weights=True).warmup(energy=cv, wait=True)
+
+
+def cache_dir() -> Path | None:
+    """The persistent compilation cache in use in this process (None: off)."""
+    import jax
+
+    d = getattr(jax.config, "jax_compilation_cache_dir", None)
+    return Path(d) if d else None
+
+
+def lower_priority(thread: bool = False) -> None:
+    """Lower the CPU priority of this process (or, ``thread``, of the calling thread only, which
+    Linux allows) to nice 19; threads started afterwards inherit it. A no-op where the OS has no
+    such call."""
+    try:
+        if thread and hasattr(threading, "get_native_id") and sys.platform.startswith("linux"):
+            os.setpriority(os.PRIO_PROCESS, threading.get_native_id(), NICE)
+        elif not thread and hasattr(os, "nice"):
+            os.nice(NICE)
+    except OSError:
+        pass
+
+
+class Child:
+    """One warm-up process for one geometry (see the module docstring).
+
+    Parameters
+    ----------
+    geometry : gnurbs.Curve or gnurbs.Surface
+    cache : path-like
+        The persistent compilation cache the child writes (the server's own).
+    """
+
+    def __init__(self, geometry: Any, cache: Path) -> None:
+        from .. import io as _io
+
+        env = dict(os.environ)
+        src = str(Path(__file__).resolve().parents[2])  # the gnurbs this server runs
+        env["PYTHONPATH"] = src + os.pathsep + env.get("PYTHONPATH", "")
+        self.proc = subprocess.Popen(
+            [sys.executable, "-m", "gnurbs.lab.warmup", str(cache)],
+            stdin=subprocess.PIPE,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.PIPE,
+            text=True,
+            env=env,
+        )
+        self._text = _io.dumps(geometry)
+        self._stopped = False
+
+    @property
+    def pid(self) -> int:
+        return self.proc.pid
+
+    def wait(self) -> str | None:
+        """Block until the child ends; ``None`` when it compiled, else the error (its stderr's
+        last line, or how it ended)."""
+        try:
+            _, err = self.proc.communicate(self._text)
+        except (OSError, ValueError):  # stopped meanwhile (pipes closed)
+            self.proc.wait()
+            err = ""
+        rc = self.proc.returncode
+        if rc == 0:
+            return None
+        if self._stopped:
+            return "stopped"
+        lines = [ln for ln in (err or "").splitlines() if ln.strip()]
+        last = lines[-1].removeprefix("error: ") if lines else ""
+        return last or f"the compilation process ended with status {rc}"
+
+    def stop(self) -> None:
+        """End the child (SIGTERM, then SIGKILL after 2 s) and reap it."""
+        self._stopped = True
+        if self.proc.poll() is None:
+            self.proc.terminate()
+            try:
+                self.proc.wait(timeout=2)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait()
+
+
+def _watch_parent(parent: int) -> None:
+    """Leave (exit status 3) once the parent process is gone (its children are re-parented)."""
+    import time
+
+    def loop() -> None:
+        while True:
+            time.sleep(PARENT_POLL_S)
+            if os.getppid() != parent:
+                os._exit(3)
+
+    threading.Thread(target=loop, name="gnurbs-lab-warmup-parent", daemon=True).start()
+
+
+def main(argv: list[str]) -> int:
+    """The child: ``python -m gnurbs.lab.warmup CACHE_DIR < document.json``."""
+    lower_priority()
+    _watch_parent(os.getppid())
+    try:
+        from .. import io as _io
+        from .._config import enable_compilation_cache
+
+        if len(argv) != 1:
+            raise ValueError(f"usage: python -m gnurbs.lab.warmup CACHE_DIR (got {argv!r})")
+        if enable_compilation_cache(argv[0]) is None:
+            raise OSError(f"cannot create the compilation cache {argv[0]!r}")
+        geometry = _io.loads(sys.stdin.read())
+        compile_for(geometry)
+    except Exception as exc:  # noqa: BLE001 - reported to the server, which says so in the page
+        print(f"error: {type(exc).__name__}: {exc}", file=sys.stderr, flush=True)
+        sys.stderr.flush()
+        os._exit(1)
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(0)  # XLA's threads may still be winding down: never abort in the interpreter's exit
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
