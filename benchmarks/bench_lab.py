@@ -239,16 +239,17 @@ def _tree_cpu(root: int, server: int) -> dict[str, float]:
 
     tck = os.sysconf("SC_CLK_TCK")
     info: dict[int, tuple[int, bytes, float]] = {}
+    reaped_s = 0.0
     for p in Path("/proc").iterdir():
         if not p.name.isdigit():
             continue
         try:
             st = (p / "stat").read_text().rsplit(")", 1)[1].split()
-            info[int(p.name)] = (
-                int(st[1]),
-                (p / "cmdline").read_bytes(),
-                (int(st[11]) + int(st[12])) / tck,
-            )
+            # utime + stime; for the server also cutime + cstime (its warm-up children reaped)
+            own, reaped = int(st[11]) + int(st[12]), int(st[13]) + int(st[14])
+            info[int(p.name)] = (int(st[1]), (p / "cmdline").read_bytes(), own / tck)
+            if int(p.name) == server:
+                reaped_s = reaped / tck
         except (OSError, IndexError):
             continue
 
@@ -259,7 +260,7 @@ def _tree_cpu(root: int, server: int) -> dict[str, float]:
             pid = info[pid][0]
         return False
 
-    out = {"server": 0.0, "warmup": 0.0, "renderer": 0.0}
+    out = {"server": 0.0, "warmup": reaped_s, "renderer": 0.0}
     for pid, (_, cmd, t) in info.items():
         if pid == server:
             out["server"] += t
