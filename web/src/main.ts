@@ -42,8 +42,19 @@ const hodograph = $("hodograph") as unknown as SVGSVGElement;
 
 function status(text: string, error = false): void {
   const el = $("status");
-  el.textContent = text;
-  el.className = error ? "error" : "";
+  setText(el, text);
+  if (el.className !== (error ? "error" : "")) el.className = error ? "error" : "";
+}
+
+// the writes of every drag step go through these: writing a value the DOM already has still
+// invalidates style (and, for text, the layout of its box)
+function setText(el: HTMLElement, text: string): void {
+  if (el.textContent !== text) el.textContent = text;
+}
+
+function setHidden(id: string, hidden: boolean): void {
+  const el = $(id);
+  if (el.hidden !== hidden) el.hidden = hidden;
 }
 
 function view(): object {
@@ -220,16 +231,18 @@ function setScene(s: Scene, version: number, refit: boolean, reply?: Reply): voi
   state.scene = s;
   state.version = version;
   if (reply && reply.undo !== undefined) {
-    ($("undo") as HTMLButtonElement).disabled = reply.undo === 0;
-    ($("redo") as HTMLButtonElement).disabled = reply.redo === 0;
+    for (const [id, off] of [["undo", reply.undo === 0], ["redo", reply.redo === 0]] as [string, boolean][]) {
+      const b = $(id) as HTMLButtonElement;
+      if (b.disabled !== off) b.disabled = off;
+    }
   }
   const three = s.type === "surface" || s.dim === 3;
   const wasHidden = $("view2d-wrap").hidden;
-  $("view2d-wrap").hidden = three;
-  $("view3d").hidden = !three;
-  $("surface-tools").hidden = s.type !== "surface";
-  $("curve-sculpt-tools").hidden = s.type !== "curve";
-  $("tools").hidden = s.type !== "curve";
+  setHidden("view2d-wrap", three);
+  setHidden("view3d", !three);
+  setHidden("surface-tools", s.type !== "surface");
+  setHidden("curve-sculpt-tools", s.type !== "curve");
+  setHidden("tools", s.type !== "curve");
   const netKey = s.type === "surface" ? `${s.control_points.length}x${s.control_points[0].length}` : `${s.n_ctrl}`;
   if (netKey !== state.netKey) {
     state.netKey = netKey;
@@ -274,7 +287,9 @@ function updateInfo(s: CurveScene): void {
   if (document.activeElement !== knotsInput && knotsInput.value !== knotsText) knotsInput.value = knotsText;
   const degreeInput = $("degree-input") as HTMLInputElement;
   if (document.activeElement !== degreeInput && degreeInput.value !== String(s.degree)) degreeInput.value = String(s.degree);
-  ($("weight-mode") as HTMLSelectElement).value = s.kind === "B-spline" ? "bspline" : s.kind === "NURBS" ? "nurbs" : "gnurbs";
+  const mode = $("weight-mode") as HTMLSelectElement;
+  const kind = s.kind === "B-spline" ? "bspline" : s.kind === "NURBS" ? "nurbs" : "gnurbs";
+  if (mode.value !== kind) mode.value = kind;
 }
 
 function weightCols(s: CurveScene): string[] {
@@ -626,9 +641,10 @@ function nearestSample(s: CurveScene, v: Viewport, sx: number, sy: number): numb
 
 function drawSampleInfo(s: CurveScene): void {
   const r = s.samples;
-  $("samples-info").textContent = r
-    ? `${r.points.length} samples: distance to the curve max ${r.max.toExponential(3)}, rms ${r.rms.toExponential(3)}`
-    : "";
+  setText(
+    $("samples-info"),
+    r ? `${r.points.length} samples: distance to the curve max ${r.max.toExponential(3)}, rms ${r.rms.toExponential(3)}` : "",
+  );
 }
 
 on("fair-curve", () =>

@@ -175,7 +175,6 @@ class Live:
         self._child: Any = None  # the warm-up process (gnurbs.lab.warmup.Child)
         self._touched = 0.0
         self._closed = False
-        self.warmup_in_process = False  # True: never a child process (compile in the thread)
 
     # ---------------------------------------------------------------- sessions
 
@@ -446,7 +445,7 @@ class Live:
         from . import warmup as _w
 
         t0 = time.perf_counter()
-        cache = None if self.warmup_in_process else _w.cache_dir()
+        cache = _w.cache_dir()
         state, error = "ready", None
         try:
             if cache is not None:
@@ -455,7 +454,7 @@ class Live:
                 self._wait_quiet(gen)
                 if cache is None:
                     _w.lower_priority(thread=True)
-                if gen == self._warm_gen:
+                if gen == self._warm_gen and not self._closed:
                     _w.compile_for(geometry)  # with a cache: loads what the child compiled
         except Exception as exc:  # reported to the page; sculpting still works (slower)
             error = f"{type(exc).__name__}: {exc}"
