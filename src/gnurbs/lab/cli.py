@@ -141,6 +141,12 @@ def run(args: argparse.Namespace) -> int:
     # the background compilation (gnurbs.lab.warmup) runs in a process of its own that leaves
     # its executables in JAX's persistent cache; the server loads them from there
     enable_compilation_cache()
+    import gc
+
+    # the ~200,000 objects of the imports (jax, numba, starlette) never become garbage: keep the
+    # cyclic collector from scanning them (a full collection of them took about 0.1 s of CPU on
+    # the event loop, mid-drag, whenever one came due)
+    gc.freeze()
     sock = _socket(args.host, args.port)
     port = sock.getsockname()[1]
     token = secrets.token_urlsafe(24)
