@@ -429,3 +429,124 @@ def test_a_failing_cad_write_keeps_the_old_file(tmp_path, monkeypatch):
     with pytest.raises(OSError, match="disk full"):
         gnurbs.io.iges.write([PARABOLA.translate([1.0, 0.0])], p)  # the module's own writer
     assert p.read_bytes() == before and [x.name for x in tmp_path.iterdir()] == ["c.igs"]
+
+
+# ---------------------------------------------------------------- docs/limits.md matches the code
+def _documented_limits() -> dict[str, int]:
+    text = (Path(__file__).resolve().parents[1] / "docs" / "limits.md").read_text()
+    out = {}
+    for name, base, exp in re.findall(r"^\| `(MAX_[A-Z_]+)` \| (\d+)(?:\^(\d+))?", text, re.M):
+        out[name] = int(base) ** int(exp) if exp else int(base)
+    return out
+
+
+def test_every_limit_constant_is_documented_with_its_default():
+    """Each ``MAX_*`` constant of the library has a row in docs/limits.md with its value."""
+    import importlib
+
+    modules = [
+        "gnurbs._guards",
+        "gnurbs.io.json",
+        "gnurbs.energy.measure",
+        "gnurbs.optimize.checks",
+    ]
+    found = {}
+    for m in modules:
+        mod = importlib.import_module(m)
+        consts = {k: v for k, v in vars(mod).items() if k.startswith("MAX_") and type(v) is int}
+        found.update(consts)
+    documented = _documented_limits()
+    assert set(found) <= set(documented), sorted(set(found) - set(documented))
+    for name, value in found.items():
+        assert documented[name] == value, (name, documented[name], value)
+
+
+# ---------------------------------------------------------------- keyword-only options (issue 15.3)
+def test_surface_knot_options_are_keyword_only_with_a_deprecation_path():
+    s = gnurbs.sphere([0, 0, 0], 1.0)
+    new = s.insert_knot(u=0.3, times=2)
+    with pytest.warns(DeprecationWarning, match=r"passing times to Surface.insert_knot"):
+        old = s.insert_knot(0.3, None, 2)
+    assert old.allclose(new, atol=0) and old.n_ctrl == (s.n_ctrl[0] + 2, s.n_ctrl[1])
+    with pytest.warns(DeprecationWarning, match=r"passing times, tol to Surface.remove_knot"):
+        back = new.remove_knot(0.3, None, 2, 1e-9)
+    assert back.n_ctrl == s.n_ctrl  # the two inserted copies leave again (inserted, so exact)
+    with pytest.raises(ParameterError, match="got times twice"):
+        s.insert_knot(0.3, None, 2, times=2)
+    with pytest.raises(ParameterError, match="at most 2 positional"):
+        s.insert_knot(0.3, None, 2, 3)
+
+
+# ------------------------------------------------------------ found by tests/fuzz/test_fuzz_api.py
+_K = [0, 0, 0, 0.5, 1, 1, 1]
+
+
+@pytest.mark.parametrize(
+    "call, error, pattern",
+    [
+        # were MemoryError / numpy "Maximum allowed size" (unbounded counts)
+        (lambda: gnurbs.circle([0, 0], 1.0, n_arcs=10**9), ParameterError, "MAX_GRID_POINTS"),
+        (lambda: gnurbs.quarter_circle(n_spans=10**9), ParameterError, "MAX_GRID_POINTS"),
+        (lambda: gnurbs.knots.clamped([0.5], 10**9), gnurbs.DegreeError, "MAX_GRID_POINTS"),
+        (lambda: gnurbs.knots.clamped_uniform(10**9, 2), KnotVectorError, "MAX_GRID_POINTS"),
+        (lambda: gnurbs.knots.uniform_parameters(10**30), ParameterError, "MAX_GRID_POINTS"),
+        # were hangs (a loop over 10**9 derivative rows / a 10**9-degree table)
+        (
+            lambda: gnurbs.basis.basis_derivatives(_K, 2, [0.5], 10**9),
+            ParameterError,
+            "MAX_DERIVATIVE_ORDER",
+        ),
+        (lambda: gnurbs.basis.bernstein(10**9, [0.5]), gnurbs.DegreeError, "MAX_RESULT_DEGREE"),
+        # were AttributeError / TypeError / IndexError
+        (lambda: gnurbs.make_periodic(None), gnurbs.ArgumentTypeError, "geometry must be"),
+        (
+            lambda: gnurbs.make_periodic(gnurbs.circle([0, 0], 1.0), continuity="x"),
+            ParameterError,
+            "continuity must be an integer",
+        ),
+        (lambda: gnurbs.lift("x", [1.0]), gnurbs.ArgumentTypeError, "base must be a gnurbs.Curve"),
+        (lambda: gnurbs.lift_surface(None, [1.0]), gnurbs.ArgumentTypeError, "base must be"),
+        (lambda: gnurbs.quarter_circle("x"), ParameterError, "radius must be a real number"),
+        (
+            lambda: gnurbs.periodic_surface(None, np.zeros((4, 4, 3))),
+            ShapeError,
+            "degrees must be a pair",
+        ),
+        (lambda: gnurbs.knots.domain(None, 2), KnotVectorError, "knots must be an array"),
+        (lambda: gnurbs.knots.domain(_K, None), gnurbs.DegreeError, "degree"),
+        (lambda: gnurbs.knots.breakpoints("x", 2), KnotVectorError, "knots must be"),
+        (lambda: gnurbs.knots.multiplicity(_K, 1j), KnotVectorError, "u must be a real number"),
+        (lambda: gnurbs.knots.is_periodic(_K, "x"), gnurbs.DegreeError, "degree"),
+        (lambda: gnurbs.knots.knot_gap_floor(_K, 2, None), ParameterError, "knot_gap must be"),
+        (lambda: gnurbs.knots.periodic_knots("x", 2), KnotVectorError, "n_unique must be"),
+        (lambda: gnurbs.knots.wrap_parameters([0.5], np.array(0.5)), KnotVectorError, "pair"),
+        (lambda: gnurbs.knots.chord_length_parameters("x"), ParameterError, "points must be"),
+        (lambda: gnurbs.knots.greville([1, 0, 0, 1], 1), KnotVectorError, "non-decreasing"),
+        (lambda: gnurbs.basis.check_parameters([0.5], None), ParameterError, "domain must be"),
+        (lambda: PARABOLA.allclose(PARABOLA, atol="x"), ParameterError, "atol must be"),
+        (lambda: PARABOLA.add_coordinate(["x"] * 3), ControlPointError, "values must be"),
+        (
+            lambda: gnurbs.sphere([0, 0, 0], 1.0).reverse(u=np.zeros(3)),
+            ParameterError,
+            "u must be True or False",
+        ),
+        (lambda: gnurbs.properties.weight_support(None, 1), gnurbs.ArgumentTypeError, "curve"),
+        (lambda: gnurbs.properties.as_nurbs("x"), gnurbs.ArgumentTypeError, "curve must be"),
+        (lambda: gnurbs.fit.fit_linear(None, [0.5], [1.0]), gnurbs.ArgumentTypeError, "base"),
+        (lambda: gnurbs.fit.rational_design_matrix("x", [0.5]), gnurbs.ArgumentTypeError, "base"),
+        (
+            lambda: gnurbs.fit.surface_design_matrix(None, [0.5], [0.5]),
+            gnurbs.ArgumentTypeError,
+            "base must be a gnurbs.Surface",
+        ),
+        (
+            lambda: gnurbs.fit.relative_l2_error(None, lambda u: u),
+            gnurbs.ArgumentTypeError,
+            "fitted must be",
+        ),
+    ],
+)
+def test_sweep_findings_are_gnurbs_errors(call, error, pattern):
+    """Each was a bare exception, a hang or a MemoryError on main before this change."""
+    with pytest.raises(error, match=pattern):
+        call()

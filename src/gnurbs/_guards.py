@@ -23,6 +23,7 @@ from __future__ import annotations
 import numbers
 import os
 import secrets
+import types
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -212,7 +213,9 @@ def bounded_int(
     return n
 
 
-def expect_type(value: Any, name: str, kinds: type | tuple[type, ...], what: str) -> Any:
+def expect_type(
+    value: Any, name: str, kinds: type | types.UnionType | tuple[type, ...], what: str
+) -> Any:
     """``value`` when it is an instance of ``kinds``, else :class:`~gnurbs.ArgumentTypeError`.
 
     Parameters
@@ -221,7 +224,7 @@ def expect_type(value: Any, name: str, kinds: type | tuple[type, ...], what: str
         User input.
     name : str
         Argument name used in the message.
-    kinds : type or tuple of type
+    kinds : type, union of types or tuple of type
         Accepted classes.
     what : str
         What the argument takes, in words (``"a gnurbs.Curve"``).

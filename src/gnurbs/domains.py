@@ -17,7 +17,15 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ._errors import DegreeError, OperationError, ParameterError, ShapeError, WeightError
+from ._errors import DegreeError, OperationError, ShapeError, WeightError
+from ._guards import (
+    MAX_GRID_POINTS,
+    MAX_RESULT_DEGREE,
+    bounded_int,
+    expect_type,
+    finite_scalar,
+    real_array,
+)
 from .core.curve import Curve
 from .core.surface import Surface
 
@@ -55,13 +63,16 @@ def quarter_circle(radius: float = 1.0, *, degree: int = 2, n_spans: int = 1) ->
     >>> bool(np.allclose(np.linalg.norm(c.evaluate(np.linspace(0, 1, 9)), axis=1), 2.0))
     True
     """
-    r = float(radius)
-    if not (math.isfinite(r) and r > 0):
-        raise ParameterError(f"radius must be finite and positive: got {radius!r}")
-    if isinstance(degree, bool) or not isinstance(degree, int) or degree < 2:
+    r = finite_scalar(radius, "radius", low=0.0, low_open=True)
+    if (
+        isinstance(degree, bool)
+        or not isinstance(degree, int)
+        or not 2 <= degree <= MAX_RESULT_DEGREE
+    ):
         raise DegreeError(f"degree must be an integer >= 2 for the exact arc: got {degree!r}")
-    if isinstance(n_spans, bool) or not isinstance(n_spans, int) or n_spans < 1:
-        raise ParameterError(f"n_spans must be an integer >= 1: got {n_spans!r}")
+    n_spans = bounded_int(
+        n_spans, "n_spans", low=1, high=MAX_GRID_POINTS, limit_name="MAX_GRID_POINTS"
+    )
     c = Curve(
         2,
         [0, 0, 0, 1, 1, 1],
@@ -93,13 +104,14 @@ def lift(base: Curve, heights: ArrayLike, *, height_weights: ArrayLike | None = 
         ``dim + 1`` coordinates; weights of shape ``(n_ctrl, dim + 1)`` with the
         base weights in the first ``dim`` columns and ``w^z`` in the last.
     """
+    expect_type(base, "base", Curve, "a gnurbs.Curve")
     if base.is_gnurbs:
         raise OperationError("lift needs a B-spline or NURBS base curve, not a GNURBS")
     n = base.n_ctrl
-    z = np.asarray(heights, dtype=np.float64)
+    z = real_array(heights, "heights")
     if z.shape != (n,):
         raise ShapeError(f"heights must have shape ({n},): got {z.shape}")
-    wz = np.ones(n) if height_weights is None else np.asarray(height_weights, dtype=np.float64)
+    wz = np.ones(n) if height_weights is None else real_array(height_weights, "height_weights")
     if wz.shape != (n,):
         raise ShapeError(f"height_weights must have shape ({n},): got {wz.shape}")
     if not np.all(wz > 0):
@@ -128,13 +140,14 @@ def lift_surface(
     Surface
         The lifted surface (one more coordinate).
     """
+    expect_type(base, "base", Surface, "a gnurbs.Surface")
     if base.is_gnurbs:
         raise OperationError("lift_surface needs a B-spline or NURBS base surface, not a GNURBS")
     grid = base.n_ctrl
-    z = np.asarray(heights, dtype=np.float64)
+    z = real_array(heights, "heights")
     if z.shape != grid:
         raise ShapeError(f"heights must have shape {grid}: got {z.shape}")
-    wz = np.ones(grid) if height_weights is None else np.asarray(height_weights, dtype=np.float64)
+    wz = np.ones(grid) if height_weights is None else real_array(height_weights, "height_weights")
     if wz.shape != grid:
         raise ShapeError(f"height_weights must have shape {grid}: got {wz.shape}")
     if not np.all(wz > 0):

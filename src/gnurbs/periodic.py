@@ -16,7 +16,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._errors import ControlPointError, DegreeError, KnotVectorError, ShapeError
+from ._errors import ControlPointError, DegreeError, KnotVectorError, ShapeError, WeightError
+from ._guards import bounded_int, expect_type, finite_scalar, real_array
 from .core.curve import Curve
 from .core.knots import clamped_uniform, periodic_knots, periodic_window, validate_degree
 from .core.surface import Surface
@@ -165,8 +166,13 @@ def periodic_surface(
     >>> s.n_ctrl, s.is_periodic
     ((9, 9), (True, True))
     """
+    if not isinstance(degrees, tuple | list) or len(degrees) != 2:
+        raise ShapeError(f"degrees must be a pair (p, q): got {degrees!r:.60}")
+    for name, flags in (("periodic", periodic), ("knots", knots), ("continuity", continuity)):
+        if not isinstance(flags, tuple | list) or len(flags) != 2:
+            raise ShapeError(f"{name} must be a pair (one entry per direction): got {flags!r:.60}")
     cp = as_control_points(control_points, grid_ndim=2)
-    w = None if weights is None else np.asarray(weights, dtype=np.float64)
+    w = None if weights is None else real_array(weights, "weights", error=WeightError)
     if w is not None and w.shape[:2] != cp.shape[:2]:
         raise ShapeError(
             f"weights must have shape {cp.shape[:2]} or {cp.shape} to match control_points: "
@@ -233,7 +239,10 @@ def make_periodic(
     """
     from .algorithms import periodic as _periodic
 
+    expect_type(geometry, "geometry", Curve | Surface, "a gnurbs.Curve or gnurbs.Surface")
     is_curve = isinstance(geometry, Curve)
+    tol = finite_scalar(tol, "tol", low=0.0)
+    continuity = bounded_int(continuity, "continuity")
     if direction not in ((0,) if is_curve else (0, 1)):
         raise ShapeError(f"direction must be 0{'' if is_curve else ' or 1'}: got {direction!r}")
     p = geometry.degree if isinstance(geometry, Curve) else geometry.degrees[direction]

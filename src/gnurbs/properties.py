@@ -16,6 +16,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ._errors import ParameterError
+from ._guards import expect_type
 from .core.curve import Curve
 
 __all__ = [
@@ -47,6 +48,7 @@ def span_bounding_boxes(curve: Curve) -> tuple[NDArray[np.float64], NDArray[np.f
     >>> span_bounding_boxes(c)[1].tolist()
     [[[0.0, 0.0], [1.0, 2.0]], [[1.0, 1.0], [3.0, 2.0]]]
     """
+    expect_type(curve, "curve", Curve, "a gnurbs.Curve")
     p = curve.degree
     k = np.asarray(curve.knots)
     cp = np.asarray(curve.control_points)
@@ -73,6 +75,7 @@ def in_bounding_boxes(curve: Curve, u: NDArray, *, atol: float = 1e-12) -> NDArr
     -------
     ndarray of bool, shape (m,)
     """
+    expect_type(curve, "curve", Curve, "a gnurbs.Curve")
     from .core.knots import find_span
 
     p = curve.degree
@@ -103,6 +106,7 @@ def in_convex_hull(curve: Curve, u: NDArray, *, atol: float = 1e-9) -> NDArray[n
     -------
     ndarray of bool, shape (m,)
     """
+    expect_type(curve, "curve", Curve, "a gnurbs.Curve")
     from scipy.optimize import linprog
 
     from .core.knots import find_span
@@ -146,6 +150,7 @@ def weight_support(curve: Curve, index: int) -> tuple[float, float]:
     >>> weight_support(Curve(2, [0, 0, 0, .5, 1, 1, 1], [[0.], [1], [2], [3]]), 1)
     (0.0, 1.0)
     """
+    expect_type(curve, "curve", Curve, "a gnurbs.Curve")
     if not 0 <= index < curve.n_ctrl:
         raise ParameterError(f"index must be in [0, {curve.n_ctrl}): got {index}")
     k = np.asarray(curve.knots)
@@ -163,6 +168,7 @@ def is_nurbs_inclusion(curve: Curve) -> bool:
     -------
     bool
     """
+    expect_type(curve, "curve", Curve, "a gnurbs.Curve")
     if not curve.is_gnurbs:
         return True
     w = np.asarray(curve.weights)
@@ -184,6 +190,7 @@ def as_nurbs(curve: Curve) -> Curve:
     Curve
         A NURBS (or the curve itself when it has no per-coordinate weights).
     """
+    expect_type(curve, "curve", Curve, "a gnurbs.Curve")
     from ._errors import OperationError
 
     if not curve.is_gnurbs:

@@ -44,6 +44,7 @@ from ._errors import (
     ParameterError,
     ShapeError,
 )
+from ._guards import MAX_GRID_POINTS
 from .core.curve import Curve
 from .core.knots import chord_length_parameters, uniform_parameters
 from .core.surface import Surface
@@ -356,6 +357,10 @@ def circle(
     r = _positive(radius, "radius")
     if isinstance(n_arcs, bool) or not isinstance(n_arcs, int | np.integer) or n_arcs < 3:
         raise ParameterError(f"n_arcs must be an integer >= 3: got {n_arcs!r}")
+    if n_arcs > MAX_GRID_POINTS:
+        raise ParameterError(
+            f"n_arcs must be <= {MAX_GRID_POINTS} (MAX_GRID_POINTS, docs/limits.md): got {n_arcs}"
+        )
     x, y = _frame(c.size, normal, x_axis)
     return _planar_conic(c, (r * x, r * y), _unit_arc(0.0, _TWO_PI, int(n_arcs)))
 

@@ -8,14 +8,15 @@ parameters.
 
 from __future__ import annotations
 
+import numbers
 from math import comb
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._errors import ParameterError
-from .._guards import real_array
+from .._errors import DegreeError, ParameterError
+from .._guards import MAX_DERIVATIVE_ORDER, MAX_RESULT_DEGREE, bounded_int, real_array
 from .knots import Array, domain, find_span, validate_degree, validate_knots
 
 if TYPE_CHECKING:
@@ -64,6 +65,8 @@ def check_parameters(
         If a parameter is NaN, infinite or outside the closed domain.
     """
     x = real_array(u, name, finite=False)
+    if np.shape(dom) != (2,) or not all(isinstance(d, numbers.Real) for d in dom):
+        raise ParameterError(f"domain must be a pair of real numbers (a, b): got {dom!r:.60}")
     a, b = dom
     if x.size and a <= x.min() and x.max() <= b:  # fast path: NaN and inf fail these tests
         return x
@@ -243,7 +246,10 @@ def basis_derivatives(
     [[0.75, 0.25], [-1.0, 1.0]]
     """
     p, k, x, span = _prepare_samples(knots, degree, u)
-    return np.asarray(basis_derivatives_kernel(k, p, x, span, int(n_derivs), np)), np.asarray(span)
+    n = bounded_int(
+        n_derivs, "n_derivs", high=MAX_DERIVATIVE_ORDER, limit_name="MAX_DERIVATIVE_ORDER"
+    )
+    return np.asarray(basis_derivatives_kernel(k, p, x, span, n, np)), np.asarray(span)
 
 
 def design_matrix(
@@ -272,6 +278,9 @@ def design_matrix(
     p, k, x, span = _prepare_samples(knots, degree, np.atleast_1d(u))
     x = x.reshape(-1)
     span = span.reshape(-1)
+    deriv = bounded_int(
+        deriv, "deriv", high=MAX_DERIVATIVE_ORDER, limit_name="MAX_DERIVATIVE_ORDER"
+    )
     vals = basis_derivatives_kernel(k, p, x, span, deriv, np)[deriv]
     n_ctrl = k.size - p - 1
     rows = np.repeat(np.arange(x.size), p + 1)
@@ -313,6 +322,10 @@ def bernstein(degree: int, t: ArrayLike) -> NDArray[np.float64]:
     [[0.25, 0.5, 0.25]]
     """
     p = validate_degree(degree)
+    if p > MAX_RESULT_DEGREE:
+        raise DegreeError(
+            f"degree must be <= {MAX_RESULT_DEGREE} (MAX_RESULT_DEGREE, docs/limits.md): got {p}"
+        )
     x = check_parameters(t, (0.0, 1.0), name="t")
     return _bernstein_kernel(p, x, np)
 

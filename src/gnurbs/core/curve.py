@@ -20,7 +20,7 @@ import jax.numpy as jnp
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._errors import ParameterError
+from .._errors import ControlPointError, ParameterError
 from .._guards import (
     MAX_GRID_POINTS,
     MAX_QUADRATURE_POINTS,
@@ -595,7 +595,7 @@ class Curve(CurveDifferential):
         """
         from .._errors import OperationError, ShapeError
 
-        z = np.asarray(values, dtype=np.float64)
+        z = real_array(values, "values", error=ControlPointError)
         if z.shape != (self.n_ctrl,):
             raise ShapeError(f"values must have shape ({self.n_ctrl},): got {z.shape}")
         if self.is_gnurbs:

@@ -25,6 +25,8 @@ kernels.
 
 from __future__ import annotations
 
+import functools
+import inspect
 import warnings
 from collections.abc import Callable
 from typing import Any, ClassVar, Self, TypeAlias, TypeVar
@@ -566,6 +568,7 @@ class Geometry:
         >>> c.allclose(c.insert_knot(0.3).remove_knot(0.3, tol=1e-12))
         True
         """
+        atol = finite_scalar(atol, "atol", low=0.0)
         if type(self) is not type(other) or self._degs != other._degs:
             return False
         if self.n_weight_columns != other.n_weight_columns:
@@ -683,6 +686,58 @@ def check_multiplier(
 
 
 T = TypeVar("T")
+F = TypeVar("F", bound=Callable[..., Any])
+
+
+def positional_deprecated(*names: str) -> Callable[[F], F]:
+    """Let the keyword-only options ``names`` still come by position, for one release.
+
+    The decorated method declares ``names`` keyword-only (after ``*``); a call
+    that passes them by position, in that order, after the positional
+    parameters still works and gets a :class:`DeprecationWarning`.
+
+    Parameters
+    ----------
+    *names : str
+        The keyword-only parameters that used to be positional, in their old order.
+
+    Returns
+    -------
+    callable
+        The decorator.
+    """
+
+    def decorate(fn: F) -> F:
+        params = inspect.signature(fn).parameters.values()
+        n_positional = sum(p.kind is p.POSITIONAL_OR_KEYWORD for p in params)
+
+        @functools.wraps(fn)
+        def wrapper(*args: Any, **kwargs: Any) -> Any:
+            if len(args) > n_positional:
+                extra = args[n_positional:]
+                if len(extra) > len(names):
+                    raise ParameterError(
+                        f"{fn.__qualname__} takes at most {n_positional - 1} positional "
+                        f"arguments; pass {', '.join(n + '=' for n in names)} by keyword"
+                    )
+                moved = names[: len(extra)]
+                for name, value in zip(moved, extra, strict=True):
+                    if name in kwargs:
+                        raise ParameterError(f"{fn.__qualname__} got {name} twice")
+                    kwargs[name] = value
+                warnings.warn(
+                    f"passing {', '.join(moved)} to {fn.__qualname__} by position is deprecated "
+                    f"(keyword-only in the next release): use "
+                    f"{', '.join(n + '=' for n in moved)}",
+                    DeprecationWarning,
+                    stacklevel=2,
+                )
+                args = args[:n_positional]
+            return fn(*args, **kwargs)
+
+        return wrapper  # type: ignore[return-value]
+
+    return decorate
 
 
 def deprecated_keyword(old: str, new: str, value: T | None, current: T, default: T) -> T:

@@ -19,7 +19,7 @@ if TYPE_CHECKING:
     import jax
 
 from .._errors import DegreeError, KnotVectorError, ParameterError, ShapeError
-from .._guards import real_array
+from .._guards import MAX_GRID_POINTS, bounded_int, finite_scalar, real_array
 
 Array: TypeAlias = "NDArray[np.float64] | jax.Array"
 """A float64 array of NumPy (host) or JAX (traced) of the ``xp``-generic kernels."""
@@ -55,6 +55,37 @@ __all__ = [
 def _frozen(a: NDArray[np.float64]) -> NDArray[np.float64]:
     a.setflags(write=False)
     return a
+
+
+_ANY_LENGTH: Any = object()
+
+
+def _knot_array(knots: ArrayLike, degree: Any = _ANY_LENGTH) -> NDArray[np.float64]:
+    """``knots`` as a finite, non-decreasing 1-D float64 array (long enough for ``degree``)."""
+    k = real_array(knots, "knots", error=KnotVectorError, ndim=1)
+    dec = np.flatnonzero(k[1:] < k[:-1])
+    if dec.size:
+        i = int(dec[0]) + 1
+        raise KnotVectorError(
+            f"knots must be non-decreasing: knots[{i}]={float(k[i])} < "
+            f"knots[{i - 1}]={float(k[i - 1])}"
+        )
+    if degree is not _ANY_LENGTH and k.size < 2 * (validate_degree(degree) + 1):
+        raise KnotVectorError(
+            f"knots must have at least 2 * (degree + 1) = {2 * (int(degree) + 1)} entries for "
+            f"degree {int(degree)}: got {k.size}"
+        )
+    return k
+
+
+def _domain_pair(domain: Any) -> tuple[float, float]:
+    if not isinstance(domain, tuple | list | np.ndarray) or np.shape(domain) != (2,):
+        raise KnotVectorError(f"domain must be a pair (a, b): got {domain!r:.60}")
+    a = finite_scalar(domain[0], "domain[0]", error=KnotVectorError)
+    b = finite_scalar(domain[1], "domain[1]", error=KnotVectorError)
+    if not a < b:
+        raise KnotVectorError(f"domain must satisfy a < b: got ({a}, {b})")
+    return a, b
 
 
 def validate_degree(degree: Any, *, name: str = "degree") -> int:
@@ -180,7 +211,7 @@ def domain(knots: ArrayLike, degree: int) -> tuple[float, float]:
     >>> domain([0, 0, 0, 2, 3, 3, 3], 2)
     (0.0, 3.0)
     """
-    k = np.asarray(knots, dtype=np.float64)
+    k = _knot_array(knots, degree)
     return float(k[degree]), float(k[k.size - degree - 1])
 
 
@@ -230,7 +261,7 @@ def unique_knots(knots: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.int6
     >>> v.tolist(), m.tolist()
     ([0.0, 0.5, 1.0], [3, 1, 3])
     """
-    v, m = np.unique(np.asarray(knots, dtype=np.float64), return_counts=True)
+    v, m = np.unique(_knot_array(knots), return_counts=True)
     return v, m.astype(np.int64)
 
 
@@ -249,7 +280,8 @@ def multiplicity(knots: ArrayLike, u: float) -> int:
     >>> multiplicity([0, 0, 0, .5, .5, 1, 1, 1], .5)
     2
     """
-    return int(np.count_nonzero(np.asarray(knots, dtype=np.float64) == u))
+    x = finite_scalar(u, "u", error=KnotVectorError)
+    return int(np.count_nonzero(_knot_array(knots) == x))
 
 
 def breakpoints(knots: ArrayLike, degree: int) -> NDArray[np.float64]:
@@ -267,7 +299,7 @@ def breakpoints(knots: ArrayLike, degree: int) -> NDArray[np.float64]:
     >>> breakpoints([0, 0, 0, .5, .5, 1, 1, 1], 2).tolist()
     [0.0, 0.5, 1.0]
     """
-    k = np.asarray(knots, dtype=np.float64)
+    k = _knot_array(knots, degree)
     a, b = domain(k, degree)
     v = np.unique(k)
     return v[(v >= a) & (v <= b)]
@@ -288,7 +320,7 @@ def is_clamped(knots: ArrayLike, degree: int) -> bool:
     >>> is_clamped([0, 0, 1, 1], 1), is_clamped([0, 1, 2, 3], 1)
     (True, False)
     """
-    k = np.asarray(knots, dtype=np.float64)
+    k = _knot_array(knots, degree)
     p = degree
     return bool(np.all(k[: p + 1] == k[0]) and np.all(k[-p - 1 :] == k[-1]))
 
@@ -312,9 +344,15 @@ def clamped(
     >>> clamped([0.5], 2).tolist()
     [0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0]
     """
-    p = validate_degree(degree)
-    a, b = float(domain[0]), float(domain[1])
-    inner = np.asarray(interior, dtype=np.float64).reshape(-1)
+    p = bounded_int(
+        validate_degree(degree),
+        "degree",
+        high=MAX_GRID_POINTS,
+        error=DegreeError,
+        limit_name="MAX_GRID_POINTS",
+    )
+    a, b = _domain_pair(domain)
+    inner = real_array(interior, "interior", error=KnotVectorError).reshape(-1)
     k = np.concatenate([np.full(p + 1, a), inner, np.full(p + 1, b)])
     return validate_knots(k, p)
 
@@ -339,11 +377,15 @@ def clamped_uniform(
     [0.0, 0.0, 0.0, 0.3333333333333333, 0.6666666666666666, 1.0, 1.0, 1.0]
     """
     p = validate_degree(degree)
-    if n_ctrl < p + 1:
-        raise KnotVectorError(f"n_ctrl must be at least degree + 1 = {p + 1}: got {n_ctrl}")
-    a, b = float(domain[0]), float(domain[1])
-    if not a < b:
-        raise KnotVectorError(f"domain must satisfy a < b: got {domain}")
+    n_ctrl = bounded_int(
+        n_ctrl,
+        "n_ctrl",
+        low=p + 1,
+        high=MAX_GRID_POINTS,
+        error=KnotVectorError,
+        limit_name="MAX_GRID_POINTS",
+    )
+    a, b = _domain_pair(domain)
     n_spans = n_ctrl - p
     inner = a + (b - a) * np.arange(1, n_spans) / n_spans
     return clamped(inner, p, (a, b))
@@ -388,13 +430,19 @@ def periodic_knots(
     """
     p = validate_degree(degree)
     r = p - 1 if continuity is None else _check_continuity(continuity, p)
+    n_unique = bounded_int(
+        n_unique,
+        "n_unique",
+        low=1,
+        high=MAX_GRID_POINTS,
+        error=KnotVectorError,
+        limit_name="MAX_GRID_POINTS",
+    )
     if n_unique < max(p, 1) + 1 and not (p == 0 and n_unique >= 1):
         raise KnotVectorError(
             f"n_unique must be at least degree + 1 = {p + 1} for a periodic spline: got {n_unique}"
         )
-    a, b = float(domain[0]), float(domain[1])
-    if not a < b:
-        raise KnotVectorError(f"domain must satisfy a < b: got {domain}")
+    a, b = _domain_pair(domain)
     if r == p - 1:
         h = (b - a) / n_unique
         return _frozen(a + h * np.arange(-p, n_unique + p + 1, dtype=np.float64))
@@ -532,8 +580,9 @@ def cyclic_structure(
     >>> cyclic_structure([0, 0, 0, 1, 1, 1], 2) is None
     True
     """
-    k = np.asarray(knots, dtype=np.float64)
-    p = degree
+    k = _knot_array(knots)
+    p = validate_degree(degree)
+    rtol = finite_scalar(rtol, "rtol", low=0.0)
     n_ctrl = k.size - p - 1
     if n_ctrl < 1 or p < 1:
         return None
@@ -608,11 +657,12 @@ def wrap_parameters(
     >>> wrap_parameters([7.125, -0.5, 7.0], (0.0, 7.0)).tolist()
     [0.125, 6.5, 7.0]
     """
-    a, b = domain
     if xp is not np:
+        a, b = domain
         x = xp.asarray(u, dtype=xp.float64)
         return xp.where((x >= a) & (x <= b), x, a + xp.mod(x - a, b - a))
-    x = np.asarray(u, dtype=np.float64)
+    a, b = _domain_pair(domain)
+    x = real_array(u, name, finite=False)
     if x.size and a <= x.min() and x.max() <= b:
         return x
     bad = ~np.isfinite(x)
@@ -639,7 +689,9 @@ def uniform_parameters(m: int, domain: tuple[float, float] = (0.0, 1.0)) -> NDAr
     >>> uniform_parameters(3).tolist()
     [0.0, 0.5, 1.0]
     """
-    return _frozen(np.linspace(float(domain[0]), float(domain[1]), m))
+    m = bounded_int(m, "m", low=1, high=MAX_GRID_POINTS, limit_name="MAX_GRID_POINTS")
+    a, b = _domain_pair(domain)
+    return _frozen(np.linspace(a, b, m))
 
 
 def _parameters_from_distances(d: NDArray[np.float64], name: str) -> NDArray[np.float64]:
@@ -652,7 +704,7 @@ def _parameters_from_distances(d: NDArray[np.float64], name: str) -> NDArray[np.
 
 
 def _points(points: ArrayLike) -> NDArray[np.float64]:
-    q = np.asarray(points, dtype=np.float64)
+    q = real_array(points, "points", finite=False)
     if q.ndim == 1:
         q = q[:, None]
     if q.ndim != 2 or q.shape[0] < 2:
@@ -718,7 +770,7 @@ def averaging_knots(params: ArrayLike, degree: int) -> NDArray[np.float64]:
     [0.0, 0.0, 0.0, 0.375, 1.0, 1.0, 1.0]
     """
     p = validate_degree(degree)
-    t = np.asarray(params, dtype=np.float64)
+    t = real_array(params, "params", ndim=1)
     m = t.size
     if m < p + 1:
         raise KnotVectorError(f"params must have at least degree + 1 = {p + 1} entries: got {m}")
@@ -746,7 +798,7 @@ def greville(knots: ArrayLike, degree: int) -> NDArray[np.float64]:
     >>> greville([0, 0, 0, .5, 1, 1, 1], 2).tolist()
     [0.0, 0.25, 0.75, 1.0]
     """
-    k = np.asarray(knots, dtype=np.float64)
+    k = _knot_array(knots, degree)
     p = validate_degree(degree)
     n = k.size - p - 1
     if p == 0:
@@ -778,7 +830,7 @@ def reparameterize(
     >>> reparameterize([0, 0, 1, 2, 2], 1, (0, 1)).tolist()
     [0.0, 0.0, 0.5, 1.0, 1.0]
     """
-    k = np.asarray(knots, dtype=np.float64)
+    k = _knot_array(knots, degree)
     a, b = domain(k, degree)
     nd = real_array(new_domain, "new_domain", error=KnotVectorError)
     if nd.shape != (2,):
@@ -827,6 +879,7 @@ def knot_gap_floor(knots: ArrayLike, degree: int, knot_gap: float) -> NDArray[np
     >>> knot_gap_floor([0, 0, 0.5, 0.5, 1, 1], 1, 0.01).tolist()
     [0.0, 0.01, 0.0, 0.01, 0.0]
     """
-    k = np.asarray(knots, dtype=np.float64)
+    k = _knot_array(knots, degree)
+    knot_gap = finite_scalar(knot_gap, "knot_gap", low=0.0)
     length = k[k.size - degree - 1] - k[degree]
     return np.minimum(knot_gap * length, np.diff(k))

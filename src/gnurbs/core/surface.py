@@ -29,6 +29,7 @@ from .geometry import (
     Array,
     check_derivative_order,
     deprecated_keyword,
+    positional_deprecated,
     register_pytree,
 )
 from .homogeneous import rational_surface_derivatives, to_homogeneous
@@ -407,8 +408,9 @@ class Surface(SurfaceDifferential):
             raise ParameterError(f"{op} needs exactly one of u= or v=")
         return given[0]
 
+    @positional_deprecated("times")
     def insert_knot(
-        self, u: float | None = None, v: float | None = None, times: int = 1
+        self, u: float | None = None, v: float | None = None, *, times: int = 1
     ) -> Surface:
         """Insert the knot ``u`` and/or ``v`` ``times`` times (Piegl & Tiller A5.3).
 
@@ -471,9 +473,9 @@ class Surface(SurfaceDifferential):
         self,
         u: float | None = None,
         v: float | None = None,
+        *,
         times: int = 1,
         tol: float = 1e-9,
-        *,
         return_count: Literal[False] = False,
     ) -> Surface: ...
 
@@ -482,19 +484,20 @@ class Surface(SurfaceDifferential):
         self,
         u: float | None = None,
         v: float | None = None,
+        *,
         times: int = 1,
         tol: float = 1e-9,
-        *,
         return_count: Literal[True],
     ) -> tuple[Surface, int]: ...
 
+    @positional_deprecated("times", "tol")
     def remove_knot(
         self,
         u: float | None = None,
         v: float | None = None,
+        *,
         times: int = 1,
         tol: float = 1e-9,
-        *,
         return_count: bool = False,
     ) -> Surface | tuple[Surface, int]:
         """Remove a u or v knot up to ``times`` times within ``tol`` (A5.8 along rows).
@@ -626,7 +629,11 @@ class Surface(SurfaceDifferential):
         True
         """
         s = self
-        for axis, t in ((0, u), (1, v)):
+        for axis, t, name in ((0, u, "u"), (1, v, "v")):
+            if not isinstance(t, bool | np.bool_):
+                raise ParameterError(
+                    f"{name} must be True or False: got {type(t).__name__} {t!r:.40}"
+                )
             if t:
                 s = s._reverse_along(axis)
         return s

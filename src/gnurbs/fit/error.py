@@ -30,6 +30,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._errors import ParameterError
+from .._guards import expect_type
 from ..core.curve import Curve
 from ..core.surface import Surface
 
@@ -125,6 +126,7 @@ def error_pair(
         The relative L2 error of eq. 52 and the variant with
         ``sqrt(int z^2 dGamma)`` as denominator.
     """
+    expect_type(fitted, "fitted", Curve | Surface, "a gnurbs.Curve or gnurbs.Surface")
     if isinstance(fitted, Surface):
         num, den, den2 = _surface_terms(fitted, exact, n_gauss)
     else:
@@ -166,6 +168,7 @@ def relative_l2_error(
     >>> relative_l2_error(c, lambda t: np.ones_like(t))
     0.5
     """
+    expect_type(fitted, "fitted", Curve | Surface, "a gnurbs.Curve or gnurbs.Surface")
     if denominator not in ("integral", "root"):
         raise ParameterError(f"denominator must be 'integral' or 'root': got {denominator!r}")
     e, e_root = error_pair(fitted, exact, n_gauss=n_gauss)

@@ -38,6 +38,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import sparse
 
 from .._errors import OperationError, ParameterError
+from .._guards import expect_type
 from ..algorithms.product import multiply
 from ..core.basis import design_matrix
 from ..core.curve import Curve
@@ -76,6 +77,7 @@ def elevation_operator(
         ``W = lam @ w^z``.
     multiplier_knots : ndarray, shape (n_f + q + 1,)
     """
+    expect_type(base, "base", Curve, "a gnurbs.Curve")
     if base.is_gnurbs:
         raise OperationError("the base must be B-spline or NURBS, not GNURBS")
     if isinstance(q, bool) or not isinstance(q, int) or q < 0:
@@ -167,6 +169,7 @@ def fit_gr(
     >>> bool(np.allclose(a, b, atol=1e-10))
     True
     """
+    expect_type(base, "base", Curve, "a gnurbs.Curve")
     x, z, sw = check_samples(u, values, sample_weights, base.domain)
     deg, kh, lam, fk = elevation_operator(base, q, multiplier_knots=multiplier_knots)
     n_new, n_f = lam.shape

@@ -39,6 +39,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._errors import OperationError, ParameterError, ShapeError, WeightError
+from .._guards import expect_type
 from ..algorithms.product import multiply_tensor
 from ..core.surface import Surface
 from .error import DEFAULT_N_GAUSS
@@ -117,6 +118,8 @@ def elevate_surface_with_multiplier(surface: Surface, multiplier: Surface) -> Su
     >>> bool(np.allclose(s.evaluate([0.3], [0.6]), base.evaluate([0.3], [0.6])))
     True
     """
+    expect_type(multiplier, "multiplier", Surface, "a gnurbs.Surface")
+    expect_type(surface, "surface", Surface, "a gnurbs.Surface")
     coefs = _check_surface_multiplier(surface, multiplier)
     h = np.asarray(surface.homogeneous, dtype=np.float64)
     k = surface.n_weight_columns
@@ -195,6 +198,7 @@ def surface_elevation_operator(
         ``W.reshape(-1) = lam @ w^z.reshape(-1)`` (row-major grids).
     multiplier_knots : tuple of ndarray
     """
+    expect_type(base, "base", Surface, "a gnurbs.Surface")
     if base.is_gnurbs:
         raise OperationError("the base surface must be B-spline or NURBS, not GNURBS")
     fk = _multiplier_knots(base, q, multiplier_knots)
@@ -306,6 +310,7 @@ def fit_gr_surface(
     >>> bool(np.allclose(a.surface.control_points, b.surface.control_points, atol=1e-10))
     True
     """
+    expect_type(base, "base", Surface, "a gnurbs.Surface")
     if base.is_gnurbs:
         raise OperationError("the base surface must be B-spline or NURBS, not GNURBS")
     degrees, kh, lam, fk = surface_elevation_operator(base, q, multiplier_knots=multiplier_knots)

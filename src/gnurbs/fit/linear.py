@@ -25,6 +25,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import sparse
 
 from .._errors import OperationError, ParameterError, ShapeError
+from .._guards import expect_type
 from ..core.basis import design_matrix
 from ..core.curve import Curve
 from .error import DEFAULT_N_GAUSS, error_pair
@@ -59,6 +60,7 @@ def rational_design_matrix(base: Curve, u: ArrayLike) -> sparse.csr_array:
     scipy.sparse.csr_array, shape (m, n_ctrl)
         ``degree + 1`` non-zeros per row, rows summing to 1.
     """
+    expect_type(base, "base", Curve, "a gnurbs.Curve")
     if base.is_gnurbs:
         raise OperationError("the fixed basis must be B-spline or NURBS, not GNURBS")
     n = design_matrix(np.asarray(base.knots), base.degree, u)
@@ -245,6 +247,7 @@ def fit_linear(
     >>> bool(np.allclose(res.geometry.control_points[:, 2], zi))
     True
     """
+    expect_type(base, "base", Curve, "a gnurbs.Curve")
     x, z, sw = check_samples(u, values, sample_weights, base.domain)
     a = rational_design_matrix(base, x)
     fixed: dict[int, float] = {}

@@ -33,6 +33,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import sparse
 
 from .._errors import OperationError, ParameterError, ShapeError
+from .._guards import expect_type
 from ..core.basis import basis_functions
 from ..core.surface import Surface
 from ..domains import lift_surface
@@ -60,6 +61,7 @@ def surface_design_matrix(
     -------
     scipy.sparse.csr_array, shape (m, n_u * n_v)
     """
+    expect_type(base, "base", Surface, "a gnurbs.Surface")
     (p, q), (ku, kv) = base.degrees, base.knots
     n_u, n_v = base.n_ctrl
     x = np.asarray(u, dtype=np.float64).reshape(-1)
@@ -185,6 +187,7 @@ def fit_surface_linear(
     FitResult
         ``geometry`` is the base with the height as an extra coordinate (NURBS).
     """
+    expect_type(base, "base", Surface, "a gnurbs.Surface")
     x, y, z, sw, flat = prepare_samples(
         base, u, v, values, sample_weights, exact, fixed, fix_corners
     )
@@ -240,6 +243,7 @@ def fit_surface_ma(
         ``geometry`` is :func:`gnurbs.domains.lift_surface` of the base with the
         fitted heights and out-of-plane weights ``w^z`` (shape ``(n_u, n_v)``).
     """
+    expect_type(base, "base", Surface, "a gnurbs.Surface")
     x, y, z, sw, flat = prepare_samples(
         base, u, v, values, sample_weights, exact, fixed, fix_corners
     )
