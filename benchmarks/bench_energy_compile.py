@@ -9,8 +9,9 @@ patches), each case in a fresh Python process:
 * ``cached``: the same first call in a second fresh process that finds the
   persistent cache filled by the first;
 * ``ms/eval``: one value-and-gradient evaluation afterwards (best of 10);
-  ``opt``: the same with ``optimized=True`` (the executables an optimization
-  run switches to after 64 evaluations; absent before this work).
+  ``opt``: the same with ``optimized=True`` (the executables every
+  evaluation of an optimization run uses, :data:`gnurbs.optimize.RUN_LEVEL`;
+  absent in trees from before the fast-compile stages).
 
 Each time is given as wall and process CPU seconds (``time.process_time``):
 on a shared, loaded machine the CPU time is the figure to compare. The
@@ -23,7 +24,9 @@ residuals and their Jacobian) and its time per iteration. The ``live`` rows
 new target to its first streamed iterate, and the streaming rate.
 
 Run: ``python benchmarks/bench_energy_compile.py [--quick] [--json FILE]``
-(``--quick``: torus only, a few energies). XLA is pinned to one thread.
+(``--quick``: torus only, a few energies). XLA is pinned to one thread. With
+``PYTHONPATH=OTHER_TREE/src`` the same script times another checkout (trees
+from before ``gnurbs.paper`` included) for before/after figures.
 """
 
 from __future__ import annotations
@@ -57,13 +60,13 @@ GEOMETRIES = ("torus", "bottle")
 
 
 def _geometry(name: str):
-    if name == "torus":
-        from gnurbs.paper import torus
+    import importlib
 
-        return torus.torus_surface()
-    from gnurbs.paper import bottle
-
-    return bottle.bottle_surface()
+    try:  # trees from before gnurbs.paper kept the examples in gnurbs.sculpt
+        mod = importlib.import_module(f"gnurbs.paper.{name}")
+    except ImportError:
+        mod = importlib.import_module(f"gnurbs.sculpt.{name}")
+    return mod.torus_surface() if name == "torus" else mod.bottle_surface()
 
 
 def _functional(name: str, geometry):
