@@ -140,9 +140,11 @@ def test_one_step():
 @pytest.mark.slow
 @pytest.mark.xfail(
     strict=True,
-    reason="found at the example's 200 steps: the knot step stops after 15 steps (not converged) "
-    "and its reported energy 58.343 is not that of the returned geometry, 58.439 (at 30 steps "
-    "they agree to 1e-14); an optimizer bug, reported in the issue-15 note",
+    reason="found at the example's 200 steps: the knot step stops after 65 steps (not converged, "
+    "line search made no progress) and its reported energy 48.1231 is not that of the returned "
+    "geometry, 48.1603 (measured with every evaluation at RUN_LEVEL; when the run began at the "
+    "fast level: 15 steps, 58.343 vs 58.439; at 30 steps they agree to 1e-14); an optimizer bug, "
+    "reported in the issue-15 note",
 )
 def test_two_step_reports_the_energy_of_its_result():
     res = example("bottle-two-step")
