@@ -140,11 +140,15 @@ def test_one_step():
 @pytest.mark.slow
 @pytest.mark.xfail(
     strict=True,
-    reason="found at the example's 200 steps: the knot step stops after 65 steps (not converged, "
-    "line search made no progress) and its reported energy 48.1231 is not that of the returned "
-    "geometry, 48.1603 (measured with every evaluation at RUN_LEVEL; when the run began at the "
-    "fast level: 15 steps, 58.343 vs 58.439; at 30 steps they agree to 1e-14); an optimizer bug, "
-    "reported in the issue-15 note",
+    reason="found at the example's 200 steps (knot step: 65 steps, line search made no progress): "
+    "the reported energy 48.1231 (the run's level-2 executables) is not the 48.1603 that "
+    "energy.curvature_variation (level-0 value program) gives for the returned geometry. Cause, "
+    "measured: the run drives quadrature nodes onto the umbilic cut-off of the curvature "
+    "variation (min (H^2 - K) / (H^2 + |K|) = 9.99999962e-09 against umbilic_tol = 1e-8, with "
+    "H^2 / (H^2 - K) = 5e7 cancellation), where the singular term, 0.01238 per node, is dropped "
+    "or kept by the last bits: level-0 value_and_grad gives 48.1355 (1 node more), the value "
+    "program 48.1603 (3 more). A discontinuity of the energy, not of the optimizer; it also makes "
+    "the knot step's path rounding-sensitive (58.5 when the run began at the fast level)",
 )
 def test_two_step_reports_the_energy_of_its_result():
     res = example("bottle-two-step")
