@@ -13,8 +13,8 @@ has come for a while.
 
 The child is ``python -m gnurbs.lab.warmup CACHE_DIR`` with the document as
 gnurbs JSON on stdin; it exits 0 when done, 1 with one line ``error: ...`` on
-stderr when the compilation failed, and leaves by itself when its parent
-(the server) is gone, even after a SIGKILL.
+stderr when the compilation failed, and is ended when its parent (the server)
+is gone, even after a SIGKILL (:func:`_die_with_parent`).
 """
 
 from __future__ import annotations
@@ -33,6 +33,7 @@ WHAT = "drag (move_point) and curvature variation"
 
 NICE = 19
 PARENT_POLL_S = 0.5
+PARENT_ENV = "GNURBS_LAB_WARMUP_PARENT"  # the server's process id, given to the child
 
 
 def compile_for(geometry: Any) -> None:
@@ -89,6 +90,7 @@ class Child:
         env = dict(os.environ)
         src = str(Path(__file__).resolve().parents[2])  # the gnurbs this server runs
         env["PYTHONPATH"] = src + os.pathsep + env.get("PYTHONPATH", "")
+        env[PARENT_ENV] = str(os.getpid())
         self.proc = subprocess.Popen(
             [sys.executable, "-m", "gnurbs.lab.warmup", str(cache)],
             stdin=subprocess.PIPE,
@@ -133,6 +135,24 @@ class Child:
                 self.proc.wait()
 
 
+def _die_with_parent(parent: int) -> None:
+    """Leave once the server is gone. Linux: the kernel sends SIGKILL when the thread that started
+    this process ends (``PR_SET_PDEATHSIG``; the server's warm-up thread waits for this process,
+    so it ends only with the server), which works while a compile holds the GIL. Elsewhere, and
+    as well, a thread polls the parent process id every :data:`PARENT_POLL_S`."""
+    if sys.platform.startswith("linux"):
+        try:
+            import ctypes
+            import signal
+
+            ctypes.CDLL(None, use_errno=True).prctl(1, int(signal.SIGKILL), 0, 0, 0)
+        except (OSError, AttributeError):
+            pass
+    if os.getppid() != parent:  # gone before the call above
+        os._exit(3)
+    _watch_parent(parent)
+
+
 def _watch_parent(parent: int) -> None:
     """Leave (exit status 3) once the parent process is gone (its children are re-parented)."""
     import time
@@ -149,7 +169,7 @@ def _watch_parent(parent: int) -> None:
 def main(argv: list[str]) -> int:
     """The child: ``python -m gnurbs.lab.warmup CACHE_DIR < document.json``."""
     lower_priority()
-    _watch_parent(os.getppid())
+    _die_with_parent(int(os.environ.get(PARENT_ENV) or os.getppid()))
     try:
         from .. import io as _io
         from .._config import enable_compilation_cache
