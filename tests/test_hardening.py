@@ -550,3 +550,22 @@ def test_sweep_findings_are_gnurbs_errors(call, error, pattern):
     """Each was a bare exception, a hang or a MemoryError on main before this change."""
     with pytest.raises(error, match=pattern):
         call()
+
+
+@pytest.mark.parametrize(
+    "call, pattern",
+    [
+        (
+            lambda: gnurbs.properties.in_bounding_boxes(PARABOLA, np.array(0.5)),
+            "u must have 1 axes",
+        ),
+        (lambda: gnurbs.properties.in_bounding_boxes(PARABOLA, [1.5]), "u must lie in the domain"),
+        (lambda: gnurbs.properties.in_convex_hull(PARABOLA, ["x"]), "u must be an array"),
+        (lambda: gnurbs.properties.in_convex_hull(PARABOLA, [0.5], atol=None), "atol must be"),
+        (lambda: gnurbs.properties.weight_support(PARABOLA, None), "index must be an integer"),
+    ],
+)
+def test_properties_check_their_arguments(call, pattern):
+    """Were numpy AxisError, ValueError and TypeError (found by the API sweep)."""
+    with pytest.raises(ParameterError, match=pattern):
+        call()

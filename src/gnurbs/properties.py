@@ -16,7 +16,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ._errors import ParameterError
-from ._guards import expect_type
+from ._guards import bounded_int, expect_type, finite_scalar, real_array
+from .core.basis import check_parameters
 from .core.curve import Curve
 
 __all__ = [
@@ -79,8 +80,10 @@ def in_bounding_boxes(curve: Curve, u: NDArray, *, atol: float = 1e-12) -> NDArr
     from .core.knots import find_span
 
     p = curve.degree
-    x = curve.evaluate(u)
-    span = find_span(np.asarray(curve.knots), p, np.asarray(u, dtype=np.float64))
+    uu = check_parameters(real_array(u, "u", ndim=1), curve.domain)
+    atol = finite_scalar(atol, "atol", low=0.0)
+    x = curve.evaluate(uu)
+    span = find_span(np.asarray(curve.knots), p, uu)
     cp = np.asarray(curve.control_points)
     win = np.stack([cp[span - p + j] for j in range(p + 1)], axis=1)
     lo, hi = win.min(axis=1), win.max(axis=1)
@@ -112,7 +115,8 @@ def in_convex_hull(curve: Curve, u: NDArray, *, atol: float = 1e-9) -> NDArray[n
     from .core.knots import find_span
 
     p = curve.degree
-    uu = np.atleast_1d(np.asarray(u, dtype=np.float64))
+    uu = check_parameters(np.atleast_1d(real_array(u, "u", ndim=(0, 1))), curve.domain)
+    atol = finite_scalar(atol, "atol", low=0.0)
     x = curve.evaluate(uu)
     span = find_span(np.asarray(curve.knots), p, uu)
     cp = np.asarray(curve.control_points)
@@ -151,6 +155,7 @@ def weight_support(curve: Curve, index: int) -> tuple[float, float]:
     (0.0, 1.0)
     """
     expect_type(curve, "curve", Curve, "a gnurbs.Curve")
+    index = bounded_int(index, "index")
     if not 0 <= index < curve.n_ctrl:
         raise ParameterError(f"index must be in [0, {curve.n_ctrl}): got {index}")
     k = np.asarray(curve.knots)
