@@ -14,17 +14,23 @@ the query points:
    bound where the gradient points outwards, and a step that does not reduce
    the distance is halved) gives an upper bound ``d1`` of the distance;
 2. every element whose box is closer than ``d1`` is a candidate (the box
-   bound is exact: an element outside the ball cannot hold a closer point);
-   each candidate is halved by de Casteljau (on the homogeneous control
-   points) ``_DEPTH`` times per parameter (4 for curves: 16 pieces, 2 for
-   surfaces: 16 patches), every piece whose control-point box is farther than
-   the best distance so far is dropped (hull-distance pruning; the bound
-   falls with the pieces' corner points, which lie on the geometry), and a
-   Newton descent confined to each surviving piece starts at its centre; the
-   smallest result wins. Every point closer than ``d1`` lies in a surviving
-   piece, so the global minimum is missed only if its piece (1/16 of an
-   element for curves, 1/4 per direction for surfaces) holds a second local
-   minimum of the distance and the descent from the centre ends there.
+   bound is exact: an element outside the ball cannot hold a closer point).
+   *Curves*: Bezier clipping (Sederberg & Nishita 1990,
+   :mod:`gnurbs.toolkit.clipping`) of the distance derivative
+   ``(C - Q) . C'`` in Bernstein form on each candidate element gives
+   intervals that hold every stationary point; a Newton descent confined to
+   each interval, and the two element ends, give the candidates, and the
+   smallest wins: the global minimum is never missed (up to rounding).
+   *Surfaces* (hull-based pruning, not clipping): each candidate is halved
+   by de Casteljau (on the homogeneous control points) ``_DEPTH`` times per
+   parameter (16 patches), every piece whose control-point box is farther
+   than the best distance so far is dropped (the bound falls with the
+   pieces' corner points, which lie on the surface), and a Newton descent
+   confined to each surviving piece starts at its centre; the smallest
+   result wins. Every point closer than ``d1`` lies in a surviving piece, so
+   the global minimum is missed only if its piece (1/4 of an element per
+   direction) holds a second local minimum of the distance and the descent
+   from the centre ends there.
 
 Minima on an element edge, and on the boundary of the geometry (where the
 interior has no perpendicular foot), are reached by the active set.
@@ -56,7 +62,7 @@ __all__ = [
 ]
 
 _CHUNK = 1 << 15
-#: de Casteljau halvings of a candidate element per parameter direction (curves, surfaces)
+#: de Casteljau halvings of a candidate element per parameter direction (surfaces; curves clip)
 _DEPTH = {1: 4, 2: 2}
 
 
@@ -86,6 +92,7 @@ class _Elements:
     params: NDArray[np.float64]  # (E, S, n_params)
     hull: NDArray[np.float64]  # (E, p + 1[, r + 1], dim + k) homogeneous Bezier control points
     dim: int
+    clip: NDArray[np.float64] | None = None  # curves: (E, P + 1, dim[ + 1]) for Bezier clipping
 
 
 def _box_d2(q: NDArray[np.float64], lo: NDArray[np.float64], hi: NDArray[np.float64]) -> Any:
@@ -113,7 +120,14 @@ def _curve_elements(curve: Curve, n_samples: int) -> _Elements:
     t[:, -1] = b
     x = np.asarray(curve.evaluate(t.reshape(-1))).reshape(t.shape + (dim,))
     hull = np.stack([h for _, h in segs])
-    return _Elements(cart.min(axis=1), cart.max(axis=1), np.c_[a, b], x, t[..., None], hull, dim)
+    clip = hull
+    if curve.is_gnurbs:  # clipping on the exact equivalent NURBS (same breakpoints)
+        nc = curve.to_nurbs()
+        clip = np.stack(
+            [h for _, h in bezier.decompose(nc.degree, np.asarray(nc.knots), nc.homogeneous)]
+        )
+    box = np.c_[a, b]
+    return _Elements(cart.min(axis=1), cart.max(axis=1), box, x, t[..., None], hull, dim, clip)
 
 
 def _surface_elements(surface: Surface, n_samples: int) -> _Elements:
@@ -274,6 +288,25 @@ def _leaves(
     return owner, box
 
 
+def _clipped(el: _Elements, q: NDArray[np.float64], qi: Any, ei: Any) -> tuple[Any, Any]:
+    """Parameter intervals of every stationary point of the distance (Bezier clipping).
+
+    :func:`gnurbs.toolkit.clipping.clip_roots` of the distance derivative of
+    each (query, element) pair (:func:`~gnurbs.toolkit.clipping.distance_derivative`),
+    mapped to the element's parameters, and both element ends (a minimum at
+    a domain end or a kink is not stationary).
+    """
+    from .clipping import clip_roots, distance_derivative
+
+    assert el.clip is not None
+    g = distance_derivative(el.clip[ei], q[qi])
+    k, local = clip_roots(g)
+    a, b = el.pbox[ei[k], 0], el.pbox[ei[k], 1]
+    roots = np.stack([a + local[:, 0] * (b - a), a + local[:, 1] * (b - a)], axis=1)
+    ends = [np.repeat(el.pbox[ei, j : j + 1], 2, axis=1) for j in (0, 1)]
+    return np.concatenate([qi[k], qi, qi]), np.concatenate([roots, *ends])
+
+
 def _search(
     el: _Elements, q: NDArray[np.float64], step_fn: Any, *, max_iter: int
 ) -> tuple[Any, Any, Any]:
@@ -298,7 +331,11 @@ def _search(
     owners, boxes = [], []
     step = max(_CHUNK // (2**depth), 1)
     for lo in range(0, qi.size, step):  # chunks bound the pieces in memory
-        o, b = _leaves(el, q, qi[lo : lo + step], ei[lo : lo + step], best, depth)
+        sl = slice(lo, lo + step)
+        if el.clip is not None:
+            o, b = _clipped(el, q, qi[sl], ei[sl])
+        else:
+            o, b = _leaves(el, q, qi[sl], ei[sl], best, depth)
         owners.append(o)
         boxes.append(b)
     qs = np.concatenate(owners) if owners else np.zeros(0, dtype=np.int64)
