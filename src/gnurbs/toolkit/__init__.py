@@ -9,7 +9,8 @@
   least squares (fixed ends or not, per-point weights, given knots or weights)
   and fits to a tolerance with Hoschek parameter correction.
 * :mod:`~gnurbs.toolkit.project`: global closest points on curves and surfaces
-  (NURBS and GNURBS), vectorized over the query points.
+  (NURBS and GNURBS), vectorized over the query points; curves by the Bezier
+  clipping of :mod:`~gnurbs.toolkit.clipping`.
 * :mod:`~gnurbs.toolkit.derivative`: the derivative of a curve as a curve (the
   hodograph; the exact quotient rule for rational curves), surface partials.
 * :mod:`~gnurbs.toolkit.arclength`: parameter at an arc length, equally spaced
