@@ -96,6 +96,7 @@ def test_nurbs_tolerance_fit_meets_the_tolerance(degree: int, tol: float) -> Non
     d = _distance(g, q)
     assert d.max() <= tol * (1 + 1e-9)
     assert res.max_error == pytest.approx(d.max(), rel=1e-7)
+    assert g.n_ctrl <= fit_curve(q, degree, tolerance=tol).geometry.n_ctrl
 
 
 def test_approximate_selects_the_kind() -> None:
