@@ -100,6 +100,16 @@ def bottle_radius(s: Any) -> NDArray[np.float64]:
 
     A rounded heel (0.85 at the rim), a waist (0.85 at ``s = 0.4``), the
     shoulder narrowing to a neck of radius 0.35 from ``s = 0.6`` to ``0.92``.
+
+    Parameters
+    ----------
+    s : array_like
+        Height fractions in ``[0, 1]``.
+
+    Returns
+    -------
+    ndarray
+        Radii, the shape of ``s``.
     """
     s = np.asarray(s, dtype=np.float64)
     heel = 0.85 + 0.15 * _smoothstep(s / 0.1)
@@ -153,6 +163,11 @@ def bottle_surface(*, n_around: int = _AROUND, n_profile: int = _PROFILE) -> Sur
 def free_mask(surface: Any) -> NDArray[np.bool_]:
     """Control points free in Fig. 10: ``v`` rows 1..5 above the rim, all around.
 
+    Parameters
+    ----------
+    surface : Surface
+        The bottle.
+
     Returns
     -------
     ndarray of bool, shape ``surface.n_ctrl``
@@ -170,6 +185,17 @@ def deform_bottom(surface: Any, *, amount: float = 1.0) -> Surface:
     with ``a_j = amount * (0.6, 1.0, 0.8, 0.4)``: five lobes, twisted and waved
     like a petaloid bottle base. The rim (row 0) and the rows above are not
     moved; the wrapped ``u`` columns are re-wrapped.
+
+    Parameters
+    ----------
+    surface : Surface
+        The bottle.
+    amount : float
+        Size of the deformation.
+
+    Returns
+    -------
+    Surface
     """
     p = surface.degrees[0]
     n_unique = surface.n_ctrl[0] - p
@@ -187,6 +213,17 @@ def out_of_round(surface: Any, *, n: int = _GRID) -> float:
     """``max_v (max_u rho - min_u rho)``, ``rho = sqrt(x^2 + y^2)``, on an ``n`` x ``n`` grid.
 
     0 for an exact surface of revolution about ``z``.
+
+    Parameters
+    ----------
+    surface : Surface
+        The bottle.
+    n : int
+        Samples per direction.
+
+    Returns
+    -------
+    float
     """
     (a0, b0), (a1, b1) = surface.domain
     pts = np.asarray(
@@ -205,6 +242,17 @@ def upper_profile_change(surface: Any, reference: Any, *, n: int = _GRID) -> flo
     column and height (``z`` is increasing in ``v`` along a column, so the
     reference radius is interpolated in ``z``). 0 when the fixed part of the
     bottle keeps its shape; step 2 (knots) moves it.
+
+    Parameters
+    ----------
+    surface, reference : Surface
+        The result and the starting bottle.
+    n : int
+        Samples per direction.
+
+    Returns
+    -------
+    float
     """
     (a0, b0), (a1, b1) = surface.domain
     u = a0 + (b0 - a0) * np.arange(n) / n
@@ -258,6 +306,20 @@ def run_bottle_two_step(
     optimizer); step 2 starts from step 1's result and frees the interior
     ``v`` knots only (the paper's Fig. 10 (i) keeps ``u``; the end knots of
     multiplicity 4 are never free). ``max_iterations`` applies to each step.
+
+    Parameters
+    ----------
+    method : {"cg", "lbfgs"}
+        Optimizer of :func:`gnurbs.minimize`.
+    max_iterations : int
+        Iterations of each optimization step.
+    callback : callable, optional
+        Called with each :class:`gnurbs.optimize.Progress`.
+
+    Returns
+    -------
+    SculptResult
+        The steps, the final geometry, the metrics and the verdict.
     """
     cv = _energy.curvature_variation
     reference, start, free = _setup()
@@ -332,6 +394,20 @@ def run_bottle_one_step(
 
     For comparison with :func:`run_bottle_two_step` (same energy, start and
     free set; ``max_iterations`` defaults to the two-step total).
+
+    Parameters
+    ----------
+    method : {"cg", "lbfgs"}
+        Optimizer of :func:`gnurbs.minimize`.
+    max_iterations : int
+        Iterations of each optimization step.
+    callback : callable, optional
+        Called with each :class:`gnurbs.optimize.Progress`.
+
+    Returns
+    -------
+    SculptResult
+        The steps, the final geometry, the metrics and the verdict.
     """
     cv = _energy.curvature_variation
     reference, start, free = _setup()

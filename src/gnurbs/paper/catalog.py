@@ -22,7 +22,13 @@ MODULES = ("examples", "torus", "bottle")
 
 
 def examples() -> dict[str, Callable[..., Any]]:
-    """``{name: run function}`` of every built-in example, in module and source order."""
+    """``{name: run function}`` of every built-in example, in module and source order.
+
+    Returns
+    -------
+    dict
+        Example name to its ``run_*`` function.
+    """
     out: dict[str, Callable[..., Any]] = {}
     for mod_name in MODULES:
         mod = importlib.import_module(f"{__package__}.{mod_name}")
@@ -37,7 +43,18 @@ def examples() -> dict[str, Callable[..., Any]]:
 
 
 def get(name: str) -> Callable[..., Any]:
-    """The run function of example ``name``; :class:`ParameterError` naming the choices."""
+    """The run function of example ``name``; :class:`ParameterError` naming the choices.
+
+    Parameters
+    ----------
+    name : str
+        An example name (:func:`examples`).
+
+    Returns
+    -------
+    callable
+        Its ``run_*`` function.
+    """
     table = examples()
     if name not in table:
         raise ParameterError(f"unknown sculpting example {name!r}: choose from {sorted(table)}")

@@ -75,6 +75,15 @@ def bump_surface(*, knots: tuple[Any, Any] = (FIG8_KNOTS_U, FIG8_KNOTS_V)) -> Su
 
     The boundary ring is flat (z = 0), the next ring at 0.6 and the middle
     2 x 2 at 1.5; the knots default to the paper's start knots (Fig. 8g).
+
+    Parameters
+    ----------
+    knots : (array_like, array_like)
+        Knot vectors in u and v.
+
+    Returns
+    -------
+    Surface
     """
     i, j = np.meshgrid(np.arange(6), np.arange(6), indexing="ij")
     z = np.zeros((6, 6))
@@ -99,6 +108,10 @@ def weighted_surface() -> Surface:
     Heights ``0.8 sin(pi x / 3) sin(pi y / 3)`` at the control points, weights
     ``1 + 0.6 cos(x) sin(y)`` (between 0.4 and 1.6), uniform clamped knots on
     ``[0, 1]``.
+
+    Returns
+    -------
+    Surface
     """
     t = np.linspace(0.0, 3.0, 7)
     x, y = np.meshgrid(t, t, indexing="ij")
@@ -114,6 +127,19 @@ def arc_samples(
     """``n`` samples at uniform angles on an arc of the circle ``CIRCLE_CENTER``, ``CIRCLE_RADIUS``.
 
     Returns ``(samples (n, 2), center, radius)``; the arc starts at angle 20 degrees.
+
+    Parameters
+    ----------
+    n : int
+        Number of samples.
+    sweep_degrees : float
+        Angle of the arc.
+
+    Returns
+    -------
+    u : ndarray, shape (n,)
+    points : ndarray, shape (n, 2)
+    radius : float
     """
     th = np.radians(20.0 + sweep_degrees * np.arange(n) / (n - 1))
     c = np.asarray(CIRCLE_CENTER, dtype=np.float64)
@@ -182,6 +208,22 @@ def run_curvature_point(
     """Fig. 8b: Gaussian curvature squared at ``FIG8_POINT`` minimized, boundary fixed, knots free.
 
     Metrics: see :func:`~gnurbs.sculpt.operations.minimize_point_curvature`.
+
+    Parameters
+    ----------
+    method : {"cg", "lbfgs"}
+        Optimizer of :func:`gnurbs.minimize`.
+    max_iterations : int
+        Iterations of each optimization step.
+    callback : callable, optional
+        Called with each :class:`gnurbs.optimize.Progress`.
+    geometry : Surface, optional
+        Start from this surface instead of the example's own.
+
+    Returns
+    -------
+    SculptResult
+        The steps, the final geometry, the metrics and the verdict.
     """
     return _point_curvature(
         "gaussian", "curvature_point", method, max_iterations, callback, geometry
@@ -198,6 +240,22 @@ def run_mean_curvature_point(
     """Fig. 8b with the mean curvature: ``H(FIG8_POINT)^2`` minimized, boundary fixed, knots free.
 
     Metrics: see :func:`~gnurbs.sculpt.operations.minimize_point_curvature`.
+
+    Parameters
+    ----------
+    method : {"cg", "lbfgs"}
+        Optimizer of :func:`gnurbs.minimize`.
+    max_iterations : int
+        Iterations of each optimization step.
+    callback : callable, optional
+        Called with each :class:`gnurbs.optimize.Progress`.
+    geometry : Surface, optional
+        Start from this surface instead of the example's own.
+
+    Returns
+    -------
+    SculptResult
+        The steps, the final geometry, the metrics and the verdict.
     """
     return _point_curvature(
         "mean", "mean_curvature_point", method, max_iterations, callback, geometry
@@ -231,6 +289,22 @@ def run_curvature_variation(
     ``energy_result_uniform_start`` (the repeat's final energy) and
     ``shape_difference`` (max distance between the two results over a
     41 x 41 grid of the common domain).
+
+    Parameters
+    ----------
+    method : {"cg", "lbfgs"}
+        Optimizer of :func:`gnurbs.minimize`.
+    max_iterations : int
+        Iterations of each optimization step.
+    callback : callable, optional
+        Called with each :class:`gnurbs.optimize.Progress`.
+    geometry : Surface, optional
+        Start from this surface instead of the example's own.
+
+    Returns
+    -------
+    SculptResult
+        The steps, the final geometry, the metrics and the verdict.
     """
     if geometry is None:
         start, fixed = bump_surface(), _fig8c_fixed()
@@ -351,6 +425,22 @@ def run_move_point(
     """Fig. 11a-b: middle point moved by (0.3, -0.2, 0.6); least motion, points and weights free.
 
     Metrics: see :func:`~gnurbs.sculpt.operations.move_point`.
+
+    Parameters
+    ----------
+    method : {"cg", "lbfgs"}
+        Optimizer of :func:`gnurbs.minimize`.
+    max_iterations : int
+        Iterations of each optimization step.
+    callback : callable, optional
+        Called with each :class:`gnurbs.optimize.Progress`.
+    geometry : Surface, optional
+        Start from this surface instead of the example's own.
+
+    Returns
+    -------
+    SculptResult
+        The steps, the final geometry, the metrics and the verdict.
     """
     return _move("move_point", method, max_iterations, callback, geometry)
 
@@ -365,6 +455,22 @@ def run_set_normal(
     """Fig. 11: as :func:`run_move_point`, and the normal there turned by 25 degrees.
 
     Metrics: see :func:`~gnurbs.sculpt.operations.move_point`.
+
+    Parameters
+    ----------
+    method : {"cg", "lbfgs"}
+        Optimizer of :func:`gnurbs.minimize`.
+    max_iterations : int
+        Iterations of each optimization step.
+    callback : callable, optional
+        Called with each :class:`gnurbs.optimize.Progress`.
+    geometry : Surface, optional
+        Start from this surface instead of the example's own.
+
+    Returns
+    -------
+    SculptResult
+        The steps, the final geometry, the metrics and the verdict.
     """
     s = weighted_surface() if geometry is None else _user_surface(geometry)
     point = FIG11_POINT if geometry is None else _middle(s)
@@ -381,6 +487,22 @@ def run_set_curvature(
     """Fig. 11: as :func:`run_set_normal`, and the mean curvature there set to -1.
 
     Metrics: see :func:`~gnurbs.sculpt.operations.move_point`.
+
+    Parameters
+    ----------
+    method : {"cg", "lbfgs"}
+        Optimizer of :func:`gnurbs.minimize`.
+    max_iterations : int
+        Iterations of each optimization step.
+    callback : callable, optional
+        Called with each :class:`gnurbs.optimize.Progress`.
+    geometry : Surface, optional
+        Start from this surface instead of the example's own.
+
+    Returns
+    -------
+    SculptResult
+        The steps, the final geometry, the metrics and the verdict.
     """
     s = weighted_surface() if geometry is None else _user_surface(geometry)
     point = FIG11_POINT if geometry is None else _middle(s)
@@ -405,6 +527,22 @@ def run_area(
     """Fig. 11c: the area of :func:`weighted_surface` raised by 10 %, boundary fixed, least motion.
 
     Metrics: see :func:`~gnurbs.sculpt.operations.change_area`.
+
+    Parameters
+    ----------
+    method : {"cg", "lbfgs"}
+        Optimizer of :func:`gnurbs.minimize`.
+    max_iterations : int
+        Iterations of each optimization step.
+    callback : callable, optional
+        Called with each :class:`gnurbs.optimize.Progress`.
+    geometry : Surface, optional
+        Start from this surface instead of the example's own.
+
+    Returns
+    -------
+    SculptResult
+        The steps, the final geometry, the metrics and the verdict.
     """
     s = weighted_surface() if geometry is None else _user_surface(geometry)
     a0 = float(en.area(s, n_gauss=10))
@@ -431,6 +569,22 @@ def run_area_preserving(
     """Fig. 11c's area-preserving change: the move of :func:`run_move_point` at constant area.
 
     Metrics: see :func:`~gnurbs.sculpt.operations.move_point`.
+
+    Parameters
+    ----------
+    method : {"cg", "lbfgs"}
+        Optimizer of :func:`gnurbs.minimize`.
+    max_iterations : int
+        Iterations of each optimization step.
+    callback : callable, optional
+        Called with each :class:`gnurbs.optimize.Progress`.
+    geometry : Surface, optional
+        Start from this surface instead of the example's own.
+
+    Returns
+    -------
+    SculptResult
+        The steps, the final geometry, the metrics and the verdict.
     """
     return _move("area_preserving", method, max_iterations, callback, geometry, keep_area=True)
 
@@ -439,7 +593,16 @@ def run_area_preserving(
 # reverse engineering
 # ---------------------------------------------------------------------------
 def circle_start(samples: NDArray[np.float64]) -> Curve:
-    """The non-rational start: a uniform quadratic with 4 control points (least squares)."""
+    """The non-rational start: a uniform quadratic with 4 control points (least squares).
+
+    Parameters
+    ----------
+    samples : ndarray, shape (m, 2)
+
+    Returns
+    -------
+    Curve
+    """
     return ops.least_squares_curve(samples, degree=2, n_ctrl=4)
 
 
@@ -458,6 +621,20 @@ def run_circle(
     ``radius_error_fixed_parameters``: the radius error reached by the same
     run with the misfit ``sum_i |C(u_i) - q_i|^2`` at the fixed chord-length
     parameters, whose minimizer is not the circle.
+
+    Parameters
+    ----------
+    method : {"cg", "lbfgs"}
+        Optimizer of :func:`gnurbs.minimize`.
+    max_iterations : int
+        Iterations of each optimization step.
+    callback : callable, optional
+        Called with each :class:`gnurbs.optimize.Progress`.
+
+    Returns
+    -------
+    SculptResult
+        The steps, the final geometry, the metrics and the verdict.
     """
     q, _, _ = arc_samples()
     c, rad = ops.fit_sphere(q)

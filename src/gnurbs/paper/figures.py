@@ -26,7 +26,9 @@ from ..sculpt.result import SculptResult
 __all__ = ["denominator", "save_result_png"]
 
 
-def denominator(surface: Surface, u: NDArray[np.float64], v: NDArray[np.float64]) -> Any:
+def denominator(
+    surface: Surface, u: NDArray[np.float64], v: NDArray[np.float64]
+) -> NDArray[np.float64]:
     """The NURBS denominator ``W(u, v) = sum_ij N_i(u) M_j(v) w_ij`` on a grid.
 
     Parameters
@@ -141,6 +143,10 @@ def save_result_png(
     resolution : int
         Samples per parameter direction of the shaded surfaces.
     dpi : int
+
+    Returns
+    -------
+    pathlib.Path
     """
     import matplotlib
     from matplotlib.backends.backend_agg import FigureCanvasAgg

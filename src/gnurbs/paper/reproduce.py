@@ -107,7 +107,18 @@ Height = Callable[[NDArray[np.float64]], NDArray[np.float64]]
 
 
 def polar_angle(radius: float = 1.0) -> Height:
-    """``phi(xi) = atan2(y, x)`` of the exact arc ``C(xi)`` (reading ``"angle"``)."""
+    """``phi(xi) = atan2(y, x)`` of the exact arc ``C(xi)`` (reading ``"angle"``).
+
+    Parameters
+    ----------
+    radius : float
+        Radius of the quarter circle.
+
+    Returns
+    -------
+    callable
+        ``phi(xi)``.
+    """
     arc = quarter_circle(radius)
 
     def phi(t: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -118,7 +129,18 @@ def polar_angle(radius: float = 1.0) -> Height:
 
 
 def parameter_angle(radius: float = 1.0) -> Height:
-    """``phi(xi) = (pi / 2) xi`` (reading ``"parameter"``)."""
+    """``phi(xi) = (pi / 2) xi`` (reading ``"parameter"``).
+
+    Parameters
+    ----------
+    radius : float
+        Unused (the same signature as :func:`polar_angle`).
+
+    Returns
+    -------
+    callable
+        ``phi(xi)``.
+    """
     del radius
     return lambda t: 0.5 * np.pi * np.asarray(t, dtype=np.float64)
 
@@ -128,12 +150,38 @@ def _phi(name: str, radius: float) -> Height:
 
 
 def helix(phi: Height, b: float = 1.0) -> Height:
-    """Eq. 53: ``z = b phi``."""
+    """Eq. 53: ``z = b phi``.
+
+    Parameters
+    ----------
+    phi : callable
+        The angle ``phi(xi)``.
+    b : float
+        Pitch.
+
+    Returns
+    -------
+    callable
+        ``z(xi)``.
+    """
     return lambda t: b * phi(t)
 
 
 def rapid(phi: Height, alpha: float) -> Height:
-    """Eq. 54: ``z = phi (1 + exp(-alpha (phi - 0.5)^2) + exp(-alpha (phi - 0.8)^2))``."""
+    """Eq. 54: ``z = phi (1 + exp(-alpha (phi - 0.5)^2) + exp(-alpha (phi - 0.8)^2))``.
+
+    Parameters
+    ----------
+    phi : callable
+        The angle ``phi(xi)``.
+    alpha : float
+        Sharpness of the two bumps.
+
+    Returns
+    -------
+    callable
+        ``z(xi)``.
+    """
 
     def z(t: NDArray[np.float64]) -> NDArray[np.float64]:
         f = phi(t)
@@ -178,7 +226,26 @@ def table1(
     phi: str = "angle",
     keep: bool = False,
 ) -> list[dict[str, Any]]:
-    """Table 1: helix height, R-Bezier (linear) vs 2nd GR-Bezier (``q = degree - 2``)."""
+    """Table 1: helix height, R-Bezier (linear) vs 2nd GR-Bezier (``q = degree - 2``).
+
+    Parameters
+    ----------
+    radius : float
+        Radius of the quarter circle.
+    samples : int
+        Number of samples of the height.
+    degrees : tuple of int
+        The degrees of the table's rows.
+    phi : {"angle", "parameter"}
+        Reading of the angle (:func:`polar_angle`, :func:`parameter_angle`).
+    keep : bool
+        Keep the fitted geometry in the rows.
+
+    Returns
+    -------
+    list of dict
+        One row per degree.
+    """
     from ..fit import fit_gr, fit_linear
 
     z = helix(_phi(phi, radius))
@@ -230,6 +297,24 @@ def table2(
     ``min_weight`` bounds the GNURBS weights (:func:`gnurbs.fit.fit_ma`: Ma's
     QP keeps ``w >= min_weight`` at mean weight 1, the polish
     ``min w / max w >= min_weight``).
+
+    Parameters
+    ----------
+    radius, samples, degrees, phi, keep
+        As in :func:`table1`.
+    spans : int
+        Uniform spans of the base.
+    alpha : float
+        Sharpness of the height (:func:`rapid`).
+    starts : int
+        Extra random starts of the weight fit.
+    max_nfev, min_weight
+        Options of :func:`gnurbs.fit.fit_ma`.
+
+    Returns
+    -------
+    list of dict
+        One row per degree.
     """
     from ..fit import fit_linear, fit_ma
 
@@ -291,7 +376,21 @@ def fig11(
     degree: int = 2,
     phi: str = "angle",
 ) -> dict[str, Any]:
-    """Fig. 11: helix, NURBS vs 1st GNURBS under uniform refinement, convergence rates."""
+    """Fig. 11: helix, NURBS vs 1st GNURBS under uniform refinement, convergence rates.
+
+    Parameters
+    ----------
+    radius, samples, phi
+        As in :func:`table1`.
+    levels : tuple of int
+        Span counts of the refinement study.
+    degree : int
+
+    Returns
+    -------
+    dict
+        The figure's series.
+    """
     from ..fit import fit_linear, fit_ma
 
     z = helix(_phi(phi, radius))
@@ -333,7 +432,13 @@ def fig11(
 
 
 def fig4() -> dict[str, Any]:
-    """Fig. 4: weights of the quartic NURBS equal to a quadratic 2-D GNURBS (Theorem, eq. 15)."""
+    """Fig. 4: weights of the quartic NURBS equal to a quadratic 2-D GNURBS (Theorem, eq. 15).
+
+    Returns
+    -------
+    dict
+        The figure's numbers.
+    """
     from ..algorithms.convert import gnurbs_to_nurbs
 
     knots = np.array([0, 0, 0, 0.5, 1, 1, 1], dtype=np.float64)
@@ -542,7 +647,16 @@ def _figures(out: Path, args: argparse.Namespace, results: dict[str, Any]) -> li
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
-    """Register ``reproduce`` on an argparse subparsers object; sets ``run``."""
+    """Register ``reproduce`` on an argparse subparsers object; sets ``run``.
+
+    Parameters
+    ----------
+    subparsers : argparse subparsers action
+
+    Returns
+    -------
+    argparse.ArgumentParser
+    """
     p = subparsers.add_parser(
         "reproduce",
         help="recompute the experiments of Taheri et al. Sec. 4 beside the paper's values",
@@ -592,7 +706,17 @@ def add_parser(subparsers: Any) -> argparse.ArgumentParser:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Run the experiments named in ``args``; print text or JSON; return 0."""
+    """Run the experiments named in ``args``; print text or JSON; return 0.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+
+    Returns
+    -------
+    int
+        The exit status.
+    """
     names = list(args.experiments) or list(EXPERIMENTS)
     _check_options(args)
     phis = ["angle", "parameter"] if args.phi == "both" else [args.phi]

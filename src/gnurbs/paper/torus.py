@@ -202,6 +202,14 @@ def torus_distance(
     parameters ``a + (b - a) k / n`` of each direction's domain (the seam
     counted once).
 
+    Parameters
+    ----------
+    surface : Surface
+    major_radius, minor_radius : float
+        The exact torus.
+    n : int
+        Samples per direction.
+
     Returns
     -------
     ndarray, shape (n, n)
@@ -223,6 +231,13 @@ def cyclic_knot_vector(
     ``t_p = a``, ``t_{p+1..p+L-1} = interior``, ``t_{p+L} = b`` and the rest by
     ``t_{i+L} = t_i + T``.
 
+    Parameters
+    ----------
+    interior : array_like
+        Interior knots of one period.
+    degree : int
+    domain : (float, float)
+
     Returns
     -------
     ndarray, shape (L + 2 degree + 1,)
@@ -241,6 +256,19 @@ def cyclic_errors(surface: Any, directions: tuple[int, ...] = (0, 1)) -> tuple[f
     """``(max |t_{i+L} - t_i - T|, max |P_{i+L} - P_i|)`` over the given closed directions.
 
     ``L = n_ctrl - degree``; the control point term also covers the weights.
+
+    Parameters
+    ----------
+    surface : Surface
+    directions : tuple of int
+        The periodic directions checked.
+
+    Returns
+    -------
+    knot_error : float
+        ``max |t_{i+L} - t_i - T|``.
+    wrap_error : float
+        ``max |P_{i+L} - P_i|``.
     """
     knot_err, wrap_err = 0.0, 0.0
     cp = np.asarray(surface.control_points)
@@ -268,6 +296,19 @@ def deform_knots(
     Each interior knot of the period moves by ``amount * h * U(-1, 1)`` (``h`` the
     uniform span, ``amount < 0.5`` keeps them ordered), then
     :func:`cyclic_knot_vector` restores ``t_{i+L} = t_i + T``.
+
+    Parameters
+    ----------
+    knots : array_like
+    degree : int
+    amount : float
+        Size of the random deformation.
+    seed : int
+
+    Returns
+    -------
+    ndarray
+        The deformed knots.
     """
     if not 0 <= amount < 0.5:
         raise ParameterError(f"amount must be in [0, 0.5) to keep knots ordered: got {amount}")
@@ -282,6 +323,11 @@ def deform_knots(
 
 def half_fixed_mask(surface: Any) -> NDArray[np.bool_]:
     """Control points held fixed in Fig. 9 (b, c): the first half of the distinct ``u`` rows.
+
+    Parameters
+    ----------
+    surface : Surface
+        The torus.
 
     Returns
     -------
@@ -307,6 +353,18 @@ def deform_half(
     ``amount * r * N(0, 1)`` per coordinate and are re-wrapped; both knot
     vectors get :func:`deform_knots` (the paper's Fig. 9 (h) moves knots of
     both directions all around the period).
+
+    Parameters
+    ----------
+    surface : Surface
+        The torus.
+    amount, knot_amount : float
+        Size of the deformation of the control points and of the knots.
+    seed : int
+
+    Returns
+    -------
+    Surface
     """
     p, q = surface.degrees
     lu, lv = surface.n_ctrl[0] - p, surface.n_ctrl[1] - q
@@ -482,6 +540,24 @@ def run_torus_knots(
     knots of one period in both directions are deformed by
     :func:`deform_knots` and are the only free variables (kept cyclic by the
     optimizer's ties). Metrics: see the module docstring.
+
+    Parameters
+    ----------
+    method : {"cg", "lbfgs"}
+        Optimizer of :func:`gnurbs.minimize`.
+    max_iterations : int
+        Iterations of each optimization step.
+    callback : callable, optional
+        Called with each :class:`gnurbs.optimize.Progress`.
+    amount : float
+        Size of the random knot deformation.
+    seed : int
+        Seed of the deformation.
+
+    Returns
+    -------
+    SculptResult
+        The steps, the final geometry, the metrics and the verdict.
     """
     reference = torus_surface()
     start = _knots_deformed(reference, amount=amount, seed=seed)
@@ -513,6 +589,24 @@ def run_torus_half(
     Start: :func:`deform_half` (the free half's control points and all
     interior knots moved). Minimizes curvature variation over the free half's
     control points (wrapped copies tied) and the cyclic knots.
+
+    Parameters
+    ----------
+    method : {"cg", "lbfgs"}
+        Optimizer of :func:`gnurbs.minimize`.
+    max_iterations : int
+        Iterations of each optimization step.
+    callback : callable, optional
+        Called with each :class:`gnurbs.optimize.Progress`.
+    amount, knot_amount : float
+        Size of the random deformation of the control points and of the knots.
+    seed : int
+        Seed of the deformation.
+
+    Returns
+    -------
+    SculptResult
+        The steps, the final geometry, the metrics and the verdict.
     """
     reference = torus_surface()
     start = deform_half(reference, amount=amount, knot_amount=knot_amount, seed=seed)
@@ -547,6 +641,26 @@ def run_torus_half_motion(
     (Xie & Qin eq. 3, unit stiffness on control points and knots): the motion
     is measured from the deformed start, the only shape the user has; the
     undeformed torus is not used by the energy.
+
+    Parameters
+    ----------
+    method : {"cg", "lbfgs"}
+        Optimizer of :func:`gnurbs.minimize`.
+    max_iterations : int
+        Iterations of each optimization step.
+    callback : callable, optional
+        Called with each :class:`gnurbs.optimize.Progress`.
+    amount, knot_amount : float
+        Size of the random deformation of the control points and of the knots.
+    seed : int
+        Seed of the deformation.
+    motion_weight : float
+        Weight of the least-motion term.
+
+    Returns
+    -------
+    SculptResult
+        The steps, the final geometry, the metrics and the verdict.
     """
     reference = torus_surface()
     start = deform_half(reference, amount=amount, knot_amount=knot_amount, seed=seed)
