@@ -183,20 +183,22 @@ def clip_roots(g: NDArray[np.float64]) -> tuple[NDArray[np.int64], NDArray[np.fl
     ([0], True)
     """
     k = g.shape[0]
-    owner = np.arange(k)
-    box = np.tile([0.0, 1.0], (k, 1))
-    splits = np.zeros(k, dtype=np.int64)
-    done_o, done_b = [], []
+    owner: Any = np.arange(k)
+    box: Any = np.tile([0.0, 1.0], (k, 1))
+    splits: Any = np.zeros(k, dtype=np.int64)
+    done_o: list[Any] = []
+    done_b: list[Any] = []
     scale = np.abs(g).max(axis=1, keepdims=True)
-    g = g / np.where(scale > 0, scale, 1.0)
+    cur: Any = g / np.where(scale > 0, scale, 1.0)
     for _ in range(MAX_ROUNDS):
         if owner.size == 0:
             break
-        lo, hi, meets = _hull_range(g)
-        owner, box, splits, g, lo, hi = (a[meets] for a in (owner, box, splits, g, lo, hi))
+        lo, hi, meets = _hull_range(cur)
+        owner, box, splits, cur = owner[meets], box[meets], splits[meets], cur[meets]
+        lo, hi = lo[meets], hi[meets]
         width = box[:, 1] - box[:, 0]
         new = np.stack([box[:, 0] + lo * width, box[:, 0] + hi * width], axis=1)
-        g = bernstein_subdivide(g, lo, hi)
+        cur = bernstein_subdivide(cur, lo, hi)
         finished = (new[:, 1] - new[:, 0] <= WIDTH) | ((hi - lo > 0.8) & (splits >= MAX_SPLITS))
         done_o.append(owner[finished])
         done_b.append(new[finished])
@@ -204,18 +206,18 @@ def clip_roots(g: NDArray[np.float64]) -> tuple[NDArray[np.int64], NDArray[np.fl
         keep = ~finished & ~halve
         half = 0.5 * (new[halve, 0] + new[halve, 1])
         zeros, ones, mids = np.zeros(half.size), np.ones(half.size), np.full(half.size, 0.5)
-        g_h = g[halve]
+        g_h = cur[halve]
         owner = np.concatenate([owner[keep], owner[halve], owner[halve]])
         box = np.concatenate(
             [new[keep], np.c_[new[halve, 0], half], np.c_[half, new[halve, 1]]], axis=0
         )
         splits = np.concatenate([splits[keep], splits[halve] + 1, splits[halve] + 1])
-        g = np.concatenate(
-            [g[keep], bernstein_subdivide(g_h, zeros, mids), bernstein_subdivide(g_h, mids, ones)]
+        cur = np.concatenate(
+            [cur[keep], bernstein_subdivide(g_h, zeros, mids), bernstein_subdivide(g_h, mids, ones)]
         )
         # rescale: the coefficients shrink with the interval near a root
-        s = np.abs(g).max(axis=1, keepdims=True)
-        g = g / np.where(s > 0, s, 1.0)
+        s = np.abs(cur).max(axis=1, keepdims=True)
+        cur = cur / np.where(s > 0, s, 1.0)
     done_o.append(owner)
     done_b.append(box)
     return np.concatenate(done_o), np.concatenate(done_b).reshape(-1, 2)

@@ -123,9 +123,8 @@ def _curve_elements(curve: Curve, n_samples: int) -> _Elements:
     clip = hull
     if curve.is_gnurbs:  # clipping on the exact equivalent NURBS (same breakpoints)
         nc = curve.to_nurbs()
-        clip = np.stack(
-            [h for _, h in bezier.decompose(nc.degree, np.asarray(nc.knots), nc.homogeneous)]
-        )
+        hn = np.asarray(nc.homogeneous)
+        clip = np.stack([h for _, h in bezier.decompose(nc.degree, np.asarray(nc.knots), hn)])
     box = np.c_[a, b]
     return _Elements(cart.min(axis=1), cart.max(axis=1), box, x, t[..., None], hull, dim, clip)
 
