@@ -36,7 +36,11 @@ import numpy as np  # noqa: E402
 
 import gnurbs  # noqa: E402
 from gnurbs import energy  # noqa: E402
-from gnurbs.optimize import minimize  # noqa: E402
+
+try:  # noqa: E402
+    from gnurbs.optimize import minimize
+except ImportError:  # trees from before gnurbs.optimize.minimize: the function itself
+    from gnurbs import optimize as minimize  # type: ignore[assignment]
 
 
 def _torus(n: int = 6, major: float = 2.0, minor: float = 0.7) -> gnurbs.Surface:
