@@ -30,6 +30,7 @@ import time
 from pathlib import Path
 
 import jax
+import pytest
 from hypothesis import settings
 
 _ROOT = Path(__file__).resolve().parent.parent
@@ -100,3 +101,31 @@ settings.register_profile("ci", derandomize=True, deadline=None, print_blob=True
 
 if os.environ.get("CI", "").strip().lower() not in ("", "0", "false", "no"):
     settings.load_profile("ci")
+
+
+_IN_CI = os.environ.get("CI", "").strip().lower() not in ("", "0", "false", "no")
+
+
+def pytest_sessionfinish(session: pytest.Session, exitstatus: int) -> None:
+    """In CI, a test skipped because a module could not be imported fails the run.
+
+    The ``[test]`` extra installs every peer the tests use; a skip by
+    ``pytest.importorskip`` in CI means a test silently stopped running (the lab's
+    server tests once skipped on ``httpx`` while starlette's TestClient had moved
+    to ``httpx2``).
+    """
+    reporter = session.config.pluginmanager.get_plugin("terminalreporter")
+    if not _IN_CI or reporter is None:
+        return
+    missing = sorted(
+        {
+            str(r.longrepr[2]) if isinstance(r.longrepr, tuple) else str(r.longrepr)
+            for r in reporter.stats.get("skipped", [])
+            if "could not import" in str(r.longrepr)
+        }
+    )
+    if missing:
+        reporter.write_line(
+            "tests skipped for a missing module in CI: " + "; ".join(missing), red=True
+        )
+        session.exitstatus = pytest.ExitCode.TESTS_FAILED

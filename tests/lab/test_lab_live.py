@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 pytest.importorskip("starlette")
-pytest.importorskip("httpx")
+pytest.importorskip("httpx2")  # what starlette.testclient imports (the [test] extra installs it)
 
 from starlette.testclient import TestClient  # noqa: E402
 
