@@ -28,7 +28,11 @@ Needs ``.[test]`` (starlette, uvicorn, playwright) and Debian's ``/usr/bin/chrom
    the first streamed frame of the job that target started (POST, ``gnurbs.sculpt.live``
    restart from the current iterate, first accepted step, scene, WebSocket); the
    *streaming rate* counts, for the last target (a long move), the iterates per second the
-   frames report and the frames per second the page receives. Goals: < 100 ms, >= 20 Hz.
+   frames report and the frames per second the page receives and draws. Goals: < 100 ms,
+   >= 20 Hz. Load-insensitive figures beside them: the page's drawing time per frame, the
+   renderer's main-thread busy time and the GPU process's CPU (SwiftShader) per render, the
+   server's CPU per target, and the median of each stage of the first-iterate path (page
+   marks against the frames' server clock); the 1-minute load average before and after.
 """
 
 from __future__ import annotations
@@ -95,16 +99,22 @@ SCULPT_JS = """async ([x, y, n, pauseMs]) => {
     }
   };
   el.dispatchEvent(new PointerEvent('pointerdown', {bubbles: true, clientX: x, clientY: y}));
-  const lat = [];
+  const lat = [], shown = [], trace = [];
   for (let i = 1; i <= n; i++) {
     const t0 = performance.now();
     window.dispatchEvent(new PointerEvent('pointermove',
       {clientX: x + 12 * Math.sin(i / 3), clientY: y - 10 * Math.cos(i / 4)}));
-    const f = await until(() => {
+    const first = () => {
       const l = lab.lastSculpt();
       return l && l.sent >= t0 && lab.frames().find((f) => f.job === l.job && f.at >= t0);
-    }, 10000);
+    };
+    const f = await until(first, 10000);
     lat.push(f ? f.at - t0 : null);
+    const d = f && await until(() => { const g = first(); return g && g.drawn && g; }, 10000);
+    shown.push(d ? d.drawn - t0 : null);
+    const l = lab.lastSculpt();
+    if (f) trace.push({t0: performance.timeOrigin + t0, sent: performance.timeOrigin + l.sent,
+                       at: performance.timeOrigin + f.at, clock: f.clock});
     await sleep(pauseMs);
   }
   window.dispatchEvent(new PointerEvent('pointermove', {clientX: x + 60, clientY: y - 45}));
@@ -112,7 +122,9 @@ SCULPT_JS = """async ([x, y, n, pauseMs]) => {
   await lab.sculptIdle();
   const job = lab.lastSculpt().job;
   const fr = lab.frames().filter((f) => f.job === job);
-  return {lat, frames: fr.map((f) => [f.iteration, f.at])};
+  const all = lab.frames().filter((f) => f.draw !== undefined);
+  return {lat, shown, trace, frames: fr.map((f) => [f.iteration, f.at, f.drawn ?? null]),
+          draw: all.map((f) => f.draw)};
 }"""
 
 
@@ -130,7 +142,62 @@ def _visible(page) -> tuple[float, float]:
     raise AssertionError("no visible surface point")
 
 
+def _stages(trace: list[dict]) -> dict[str, float]:
+    """Median milliseconds of each stage of the first-iterate path, from the page's marks
+    (performance.timeOrigin + now) and the frames' server clock (epoch seconds, same host)."""
+    stages = {
+        "pointermove_to_post": lambda t: t["sent"] - t["t0"],
+        "post_to_server": lambda t: t["clock"]["posted"] * 1e3 - t["sent"],
+        "server_to_job_started": lambda t: (t["clock"]["started"] - t["clock"]["posted"]) * 1e3,
+        "job_started_to_iterate": lambda t: (t["clock"]["iterate"] - t["clock"]["started"]) * 1e3,
+        "iterate_to_scene": lambda t: (t["clock"]["drawn"] - t["clock"]["iterate"]) * 1e3,
+        "scene_to_page": lambda t: t["at"] - t["clock"]["drawn"] * 1e3,
+    }
+    out = {}
+    for name, f in stages.items():
+        xs = [f(t) for t in trace if t.get("clock") and "started" in t["clock"]]
+        out[name] = statistics.median(xs) if xs else float("nan")
+    return out
+
+
+def _tree_cpu(root: int) -> dict[str, float]:
+    """CPU seconds (user + system) of the descendants of process ``root`` by kind: Chromium's
+    GPU process (SwiftShader rasterizes there), its renderers, the lab server, the rest."""
+    import os
+
+    children: dict[int, list[tuple[int, float, str]]] = {}
+    tick = os.sysconf("SC_CLK_TCK")
+    for d in os.listdir("/proc"):
+        if not d.isdigit():
+            continue
+        try:
+            rest = Path(f"/proc/{d}/stat").read_text().rsplit(")", 1)[1].split()
+            cmd = Path(f"/proc/{d}/cmdline").read_text()
+        except OSError:
+            continue
+        cpu = (int(rest[11]) + int(rest[12])) / tick
+        children.setdefault(int(rest[1]), []).append((int(d), cpu, cmd))
+    out: dict[str, float] = {}
+    todo = [root]
+    while todo:
+        for pid, cpu, cmd in children.get(todo.pop(), []):
+            todo.append(pid)
+            kind = (
+                "gpu"
+                if "--type=gpu-process" in cmd
+                else "renderer"
+                if "--type=renderer" in cmd
+                else "lab"
+                if "gnurbs.cli" in cmd
+                else "other"
+            )
+            out[kind] = out.get(kind, 0.0) + cpu
+    return out
+
+
 def sculpt_case(browser, tmp: Path, name: str, targets: int) -> dict[str, float]:
+    import os
+
     from gnurbs.lab.examples import example
 
     file = tmp / f"{name}.json"
@@ -141,29 +208,55 @@ def sculpt_case(browser, tmp: Path, name: str, targets: int) -> dict[str, float]
     page.goto(lab.url)
     page.evaluate("window.gnurbsLab.ready")
     # polled: the page's CSP refuses wait_for_function's eval of a string predicate
-    while page.evaluate("document.querySelector('#warmup').dataset.state") != "ready":
+    while (state := page.evaluate("document.querySelector('#warmup').dataset.state")) != "ready":
+        assert state != "failed", page.locator("#warmup").inner_text()
         assert time.perf_counter() - t0 < 1200, "background compilation not done in 20 min"
         page.wait_for_timeout(100)
     warm = time.perf_counter() - t0
     x, y = _visible(page)
     page.evaluate(SCULPT_JS, [x, y, 3, 300])  # the first jobs of a drag (compiled already)
+    page.evaluate("window.gnurbsLab.idle()")
+    x, y = _visible(page)  # that drag moved the surface: a point on it now
+    cdp = page.context.new_cdp_session(page)
+    cdp.send("Performance.enable")
+
+    def busy() -> float:
+        metrics = cdp.send("Performance.getMetrics")["metrics"]
+        return next(m["value"] for m in metrics if m["name"] == "TaskDuration")
+
+    load0, b0, k0 = os.getloadavg()[0], busy(), _tree_cpu(os.getpid())
+    n0 = page.evaluate("window.gnurbsLab.renders()")
     res = page.evaluate(SCULPT_JS, [x, y, targets, 250])
-    cpu = _cpu_seconds(lab.proc.pid)
+    b1, k1, load1 = busy(), _tree_cpu(os.getpid()), os.getloadavg()[0]
+    renders = page.evaluate("window.gnurbsLab.renders()") - n0
     page.close()
     lab.stop()
+    cpu = {k: k1[k] - k0.get(k, 0.0) for k in k1}
     lat = [t for t in res["lat"] if t is not None]
+    shown = [t for t in res["shown"] if t is not None]
     fr = res["frames"]
     span = (fr[-1][1] - fr[0][1]) / 1e3 if len(fr) > 1 else float("nan")
+    drawn = [f for f in fr if f[2] is not None]
+    nan = float("nan")
     return {
         "warmup_wall_s": warm,
-        "server_cpu_s": cpu,
         "targets": targets,
         "missed": len(res["lat"]) - len(lat),
-        "first_iterate_median_ms": statistics.median(lat) if lat else float("nan"),
-        "first_iterate_p95_ms": pct(lat, 95) if lat else float("nan"),
-        "iterates_per_s": (fr[-1][0] - fr[0][0]) / span if len(fr) > 1 else float("nan"),
-        "frames_per_s": (len(fr) - 1) / span if len(fr) > 1 else float("nan"),
+        "first_iterate_median_ms": statistics.median(lat) if lat else nan,
+        "first_iterate_p95_ms": pct(lat, 95) if lat else nan,
+        "first_iterate_drawn_median_ms": statistics.median(shown) if shown else nan,
+        "stages_median_ms": _stages(res["trace"]),
+        "iterates_per_s": (fr[-1][0] - fr[0][0]) / span if len(fr) > 1 else nan,
+        "frames_per_s": (len(fr) - 1) / span if len(fr) > 1 else nan,
+        "frames_drawn_per_s": len(drawn) / span if len(fr) > 1 else nan,
         "last_job_iterations": fr[-1][0] if fr else 0,
+        "page_draw_median_ms": statistics.median(res["draw"]) if res["draw"] else nan,
+        "renders": renders,
+        "renderer_busy_per_render_ms": (b1 - b0) * 1e3 / renders if renders else nan,
+        "gpu_process_cpu_per_render_ms": cpu.get("gpu", nan) * 1e3 / renders if renders else nan,
+        # the optimizer's iterations toward each target included (the job runs until the next)
+        "server_cpu_per_target_ms": cpu.get("lab", nan) * 1e3 / (targets + 1),
+        "loadavg_1min": [load0, load1],
     }
 
 
@@ -181,9 +274,20 @@ def sculpt_main(targets: int, as_json: bool) -> int:
         print(
             f"  {name}: compiled in the background in {r['warmup_wall_s']:.1f} s wall; "
             f"first iterate after a pointermove median {r['first_iterate_median_ms']:.0f} ms, "
-            f"p95 {r['first_iterate_p95_ms']:.0f} ms ({r['missed']} of {r['targets']} missed); "
+            f"p95 {r['first_iterate_p95_ms']:.0f} ms ({r['missed']} of {r['targets']} missed), "
+            f"drawn {r['first_iterate_drawn_median_ms']:.0f} ms; "
             f"stream {r['iterates_per_s']:.0f} iterates/s, {r['frames_per_s']:.0f} frames/s "
-            f"(goals < 100 ms, >= 20 Hz)"
+            f"received, {r['frames_drawn_per_s']:.0f} drawn (goals < 100 ms, >= 20 Hz)"
+        )
+        st = ", ".join(f"{k} {v:.0f}" for k, v in r["stages_median_ms"].items())
+        print(f"    stages (median ms): {st}")
+        print(
+            f"    per render: page draw {r['page_draw_median_ms']:.1f} ms, renderer main thread "
+            f"{r['renderer_busy_per_render_ms']:.1f} ms, GPU process (SwiftShader) "
+            f"{r['gpu_process_cpu_per_render_ms']:.1f} ms CPU; server "
+            f"{r['server_cpu_per_target_ms']:.0f} ms CPU per target (its iterations "
+            "included); load "
+            f"{r['loadavg_1min'][0]:.1f} -> {r['loadavg_1min'][1]:.1f}"
         )
     return 0
 

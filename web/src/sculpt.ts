@@ -27,7 +27,7 @@ export class Sculptor {
   private posting: Promise<void> | null = null;
   private polling: Promise<void> | null = null;
   /** The last request sent and its job id (browser tests read them). */
-  last: { request: SculptRequest; job: string; sent: number } | null = null;
+  last: { request: SculptRequest; job: string; sent: number; replied: number } | null = null;
   onState: (s: JobState) => void = () => {};
   onError: (message: string) => void = () => {};
   /** Called once nothing runs or waits any more (the page then shows the document). */
@@ -80,7 +80,7 @@ export class Sculptor {
         continue;
       }
       this.running = body.job as string;
-      this.last = { request, job: this.running, sent };
+      this.last = { request, job: this.running, sent, replied: performance.now() };
       if (!this.polling) this.polling = this.poll().finally(() => { this.polling = null; this.settle(); });
     }
   }

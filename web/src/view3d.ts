@@ -19,19 +19,27 @@ export class View3D {
   readonly camera: THREE.PerspectiveCamera;
   readonly controls: OrbitControls;
   private scene = new THREE.Scene();
-  private group = new THREE.Group();
+  private group = new THREE.Group(); // a curve's objects (rebuilt per scene)
+  private surfGroup = new THREE.Group(); // a surface's objects (updated in place)
   private fitted = false;
+  /** Whether WebGL runs on a software rasterizer (then without multisampling). */
+  readonly software: boolean;
 
   constructor(private readonly host: HTMLElement) {
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    // multisampling costs a software rasterizer (SwiftShader, llvmpipe: no GPU) about 2.5x
+    // per frame (48 vs 19 ms of CPU for the torus at 896 x 560 in SwiftShader); a GPU does it
+    // for nearly nothing
+    this.software = softwareRenderer();
+    this.renderer = new THREE.WebGLRenderer({ antialias: !this.software, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(Math.min(2, window.devicePixelRatio || 1));
     this.renderer.setClearColor(0xffffff);
     host.appendChild(this.renderer.domElement);
     this.camera = new THREE.PerspectiveCamera(40, 1, 0.001, 1e5);
     this.camera.up.set(0, 0, 1);
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
-    this.controls.addEventListener("change", () => this.render());
+    this.controls.addEventListener("change", () => this.requestRender());
     this.scene.add(this.group);
+    this.scene.add(this.surfGroup);
     this.installDrag();
     this.scene.add(new THREE.AmbientLight(0xffffff, 0.7));
     const light = new THREE.DirectionalLight(0xffffff, 0.8);
@@ -40,9 +48,15 @@ export class View3D {
     this.resize();
   }
 
+  private size = "";
+
+  /** Fit the canvas to its host (nothing when the size is the same: setting a canvas's size
+   * reallocates its drawing buffer). */
   resize(): void {
     const w = this.host.clientWidth || 600;
     const h = this.host.clientHeight || 400;
+    if (`${w}x${h}` === this.size) return;
+    this.size = `${w}x${h}`;
     this.renderer.setSize(w, h);
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
@@ -83,14 +97,15 @@ export class View3D {
     // on the host, capturing: runs before OrbitControls' listener on the canvas and stops it
     this.host.addEventListener("pointerdown", (ev) => {
       ray.setFromCamera(ndc(ev), this.camera);
-      const hit = ray.intersectObjects(this.ctrl, false)[0];
       if (this.surfaceMesh && this.selectMode) {
         ev.stopPropagation();
         ev.preventDefault();
-        if (hit) this.onSurfaceCtrl(this.ctrl.indexOf(hit.object as THREE.Mesh), ev.shiftKey);
+        const net = this.surf && this.surf.ctrl.visible ? ray.intersectObject(this.surf.ctrl, false)[0] : undefined;
+        if (net && net.instanceId !== undefined) this.onSurfaceCtrl(net.instanceId, ev.shiftKey);
         else this.boxSelect(ev);
         return;
       }
+      const hit = ray.intersectObjects(this.ctrl, false)[0];
       if (this.surfaceMesh) {  // outside select mode the net's points do not catch the pointer
         if (!ev.shiftKey) this.surfacePointerDown(ev, ray, ndc);
         return;
@@ -183,10 +198,11 @@ export class View3D {
       window.removeEventListener("pointermove", move);
       window.removeEventListener("pointerup", up);
       this.controls.enabled = true;
+      if (!last) return; // a click picks; only a drag moves the surface
       ray.setFromCamera(ndc(e), this.camera);
       const q = ray.ray.intersectPlane(plane, new THREE.Vector3());
       if (q) last = [q.x, q.y, q.z];
-      if (last) this.onSurfaceDrag(u, v, last, drag, true);
+      this.onSurfaceDrag(u, v, last, drag, true);
     };
     window.addEventListener("pointermove", move);
     window.addEventListener("pointerup", up);
@@ -204,8 +220,8 @@ export class View3D {
     });
   }
 
+  /** Remove the curve's objects (a surface's are kept: see showSurface). */
   private clear(): void {
-    this.surfaceMesh = null;
     for (const child of [...this.group.children]) {
       this.group.remove(child);
       const any = child as THREE.Mesh;
@@ -227,6 +243,8 @@ export class View3D {
   }
 
   showCurve(s: CurveScene, ov: Overlays, selected: number | null, refit: boolean): void {
+    this.dropSurface();
+    this.surfaceScene = null;
     this.clear();
     this.fit([...s.control_points, ...s.points], refit);
     const [lo, hi] = s.bbox;
@@ -241,73 +259,147 @@ export class View3D {
     }
     if (ov.joints) this.points(s.joints.points, 0x000000, size * 0.5);
     if (ov.deboor && s.deboor) for (const lev of s.deboor.levels) this.line(lev, 0x2ca02c);
-    this.render();
+    this.requestRender();
   }
 
+  /** Draw a surface scene. The three.js objects are built once per topology (grid, net and
+   * knot-line sizes) and updated in place afterwards: a streamed frame writes the vertex
+   * positions, normals and colours, the net's segments and the instanced control points into
+   * the existing buffers (no allocation, no shader compile); the render waits for the next
+   * animation frame (one per frame however many scenes came). */
   showSurface(s: SurfaceScene, refit: boolean, opts: SurfaceOptions = defaultSurfaceOptions): void {
-    this.clear();
+    if (this.group.children.length > 0) this.clear(); // a curve was shown
     this.ctrl = [];
-    const rows = s.grid;
-    const pos: number[] = [];
-    const nor: number[] = [];
-    const uv: number[] = [];
-    const col: number[] = [];
-    const idx: number[] = [];
-    const n = rows[0].length;
-    const values = s.colour ? s.colour.values : s.gaussian;
-    const [lo, hi] = s.colour ? s.colour.range : s.gaussian_range;
-    rows.forEach((row, i) =>
-      row.forEach((p, j) => {
-        pos.push(p[0], p[1], p[2]);
-        const q = s.normals ? s.normals[i][j] : [0, 0, 0];
-        nor.push(q[0], q[1], q[2]);
-        uv.push(s.u[i], s.v[j]);
-        col.push(...colourOf(values[i][j], lo, hi));
-      }),
-    );
-    for (let i = 0; i + 1 < rows.length; i++)
-      for (let j = 0; j + 1 < n; j++) {
-        const a = i * n + j;
-        idx.push(a, a + n, a + 1, a + 1, a + n, a + n + 1);
-      }
-    const g = new THREE.BufferGeometry();
-    g.setAttribute("position", new THREE.Float32BufferAttribute(pos, 3));
-    g.setAttribute("uv", new THREE.Float32BufferAttribute(uv, 2));
-    g.setAttribute("color", new THREE.Float32BufferAttribute(col, 3));
-    g.setIndex(idx);
-    // the server's exact unit normals: a closed (periodic) direction's seam rows are equal,
-    // so the shading has no seam (computeVertexNormals would see two open edges there)
-    if (s.normals) g.setAttribute("normal", new THREE.Float32BufferAttribute(nor, 3));
-    else g.computeVertexNormals();
-    const mesh = new THREE.Mesh(
-      g,
-      new THREE.MeshStandardMaterial({ vertexColors: true, side: THREE.DoubleSide, roughness: 0.8 }),
-    );
-    this.group.add(mesh);
-    this.surfaceMesh = mesh;
+    const topo = surfaceTopology(s);
+    if (!this.surf || this.surf.topo !== topo) this.buildSurface(s, topo);
+    const d = this.surf!;
+    fillSurface(d, s);
+    d.mesh.geometry.computeBoundingSphere();
+    d.mesh.geometry.boundingBox = null;
+    this.fillNet(d, s, opts);
+    this.fillKnots(d, s, opts);
+    this.surfaceMesh = d.mesh;
     this.surfaceScene = s;
-    if (opts.knots) for (const line of s.knot_lines ?? []) this.line(line, 0x222222);
-    if (opts.net) {
-      for (const row of s.control_points) this.line(row, 0x7f7f7f);
-      for (let j = 0; j < s.control_points[0].length; j++) this.line(s.control_points.map((r) => r[j]), 0x7f7f7f);
-      const flat = s.control_points.flat();
-      const box = new THREE.Box3().setFromPoints(flat.map((p) => new THREE.Vector3(p[0], p[1], p[2])));
-      const size = Math.max(1e-3, 0.008 * box.getSize(new THREE.Vector3()).length());
-      const nv = s.control_points[0].length;
-      flat.forEach((p, k) => {
-        const key = `${Math.floor(k / nv)},${k % nv}`;
-        const colour = opts.fixed.has(key) ? 0xd62728 : opts.selected.has(key) ? 0xffb000 : 0x333333;
-        const mesh = new THREE.Mesh(
-          new THREE.SphereGeometry(opts.selected.has(key) ? size * 1.5 : size, 10, 6),
-          new THREE.MeshBasicMaterial({ color: colour }),
-        );
-        mesh.position.set(p[0], p[1], p[2]);
-        this.group.add(mesh);
-        this.ctrl.push(mesh);
-      });
-    }
     this.fit(s.control_points.flat(), refit);
-    this.render();
+    this.requestRender();
+  }
+
+  private surf: SurfaceDraw | null = null;
+
+  private buildSurface(s: SurfaceScene, topo: string): void {
+    this.dropSurface();
+    const nu = s.grid.length;
+    const nv = s.grid[0].length;
+    const g = new THREE.BufferGeometry();
+    const attr = (k: number): THREE.BufferAttribute =>
+      new THREE.BufferAttribute(new Float32Array(nu * nv * k), k).setUsage(THREE.DynamicDrawUsage);
+    g.setAttribute("position", attr(3));
+    g.setAttribute("normal", attr(3));
+    g.setAttribute("color", attr(3));
+    g.setAttribute("uv", new THREE.BufferAttribute(new Float32Array(nu * nv * 2), 2));
+    const idx: number[] = [];
+    for (let i = 0; i + 1 < nu; i++)
+      for (let j = 0; j + 1 < nv; j++) {
+        const a = i * nv + j;
+        idx.push(a, a + nv, a + 1, a + 1, a + nv, a + nv + 1);
+      }
+    g.setIndex(idx);
+    const mesh = new THREE.Mesh(g, new THREE.MeshStandardMaterial({ vertexColors: true, side: THREE.DoubleSide, roughness: 0.8 }));
+    const cu = s.control_points.length;
+    const cv = s.control_points[0].length;
+    const segments = (cu * (cv - 1) + cv * (cu - 1)) * 2;
+    const net = new THREE.LineSegments(lineGeometry(segments), new THREE.LineBasicMaterial({ color: 0x7f7f7f }));
+    const knotPts = (s.knot_lines ?? []).reduce((n, l) => n + 2 * Math.max(0, l.length - 1), 0);
+    const knots = new THREE.LineSegments(lineGeometry(knotPts), new THREE.LineBasicMaterial({ color: 0x222222 }));
+    const ctrl = new THREE.InstancedMesh(
+      new THREE.SphereGeometry(1, 10, 6),
+      new THREE.MeshBasicMaterial({ color: 0xffffff }),
+      cu * cv,
+    );
+    ctrl.instanceMatrix.setUsage(THREE.DynamicDrawUsage);
+    ctrl.setColorAt(0, new THREE.Color(0x333333)); // creates instanceColor
+    for (const o of [mesh, net, knots, ctrl]) this.surfGroup.add(o);
+    this.surf = { topo, nu, nv, cu, cv, mesh, net, knots, ctrl, knotSegments: knotPts / 2 };
+  }
+
+  /** The net's segments and the control points (an InstancedMesh: one draw call). */
+  private fillNet(d: SurfaceDraw, s: SurfaceScene, opts: SurfaceOptions): void {
+    d.net.visible = d.ctrl.visible = opts.net;
+    if (!opts.net) return;
+    const P = d.net.geometry.getAttribute("position") as THREE.BufferAttribute;
+    const a = P.array as Float32Array;
+    let k = 0;
+    const put = (p: Vec): void => {
+      a[k++] = p[0];
+      a[k++] = p[1];
+      a[k++] = p[2];
+    };
+    const cp = s.control_points;
+    for (let i = 0; i < d.cu; i++)
+      for (let j = 0; j + 1 < d.cv; j++) {
+        put(cp[i][j]);
+        put(cp[i][j + 1]);
+      }
+    for (let j = 0; j < d.cv; j++)
+      for (let i = 0; i + 1 < d.cu; i++) {
+        put(cp[i][j]);
+        put(cp[i + 1][j]);
+      }
+    P.needsUpdate = true;
+    d.net.geometry.computeBoundingSphere();
+    let lo = [Infinity, Infinity, Infinity];
+    let hi = [-Infinity, -Infinity, -Infinity];
+    for (const row of cp)
+      for (const p of row) {
+        lo = lo.map((x, c) => Math.min(x, p[c]));
+        hi = hi.map((x, c) => Math.max(x, p[c]));
+      }
+    const size = Math.max(1e-3, 0.008 * Math.hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]));
+    const m = new THREE.Matrix4();
+    const colour = new THREE.Color();
+    for (let i = 0; i < d.cu; i++)
+      for (let j = 0; j < d.cv; j++) {
+        const key = `${i},${j}`;
+        const r = opts.selected.has(key) ? size * 1.5 : size;
+        const p = cp[i][j];
+        m.makeScale(r, r, r).setPosition(p[0], p[1], p[2]);
+        d.ctrl.setMatrixAt(i * d.cv + j, m);
+        colour.setHex(opts.fixed.has(key) ? 0xd62728 : opts.selected.has(key) ? 0xffb000 : 0x333333);
+        d.ctrl.setColorAt(i * d.cv + j, colour);
+      }
+    d.ctrl.instanceMatrix.needsUpdate = true;
+    d.ctrl.instanceColor!.needsUpdate = true;
+    d.ctrl.computeBoundingSphere();
+  }
+
+  private fillKnots(d: SurfaceDraw, s: SurfaceScene, opts: SurfaceOptions): void {
+    d.knots.visible = opts.knots;
+    if (!opts.knots) return;
+    const P = d.knots.geometry.getAttribute("position") as THREE.BufferAttribute;
+    const a = P.array as Float32Array;
+    let k = 0;
+    for (const line of s.knot_lines ?? [])
+      for (let t = 0; t + 1 < line.length; t++)
+        for (const p of [line[t], line[t + 1]]) {
+          a[k++] = p[0];
+          a[k++] = p[1];
+          a[k++] = p[2];
+        }
+    P.needsUpdate = true;
+    d.knots.geometry.computeBoundingSphere();
+  }
+
+  private dropSurface(): void {
+    const d = this.surf;
+    this.surf = null;
+    this.surfaceMesh = null;
+    if (!d) return;
+    for (const o of [d.mesh, d.net, d.knots, d.ctrl]) {
+      this.surfGroup.remove(o);
+      o.geometry.dispose();
+      (o.material as THREE.Material).dispose();
+    }
+    d.ctrl.dispose();
   }
 
   /** Largest difference of position and of normal between the drawn mesh's first and last
@@ -370,9 +462,106 @@ export class View3D {
     return { x: r.left + ((v.x + 1) / 2) * r.width, y: r.top + ((1 - v.y) / 2) * r.height };
   }
 
+  private pendingRender = 0;
+  /** Renders done (tests and benchmarks read it: one per animation frame at most). */
+  renders = 0;
+
+  /** Render now (exports, boot). */
   render(): void {
+    if (this.pendingRender) cancelAnimationFrame(this.pendingRender);
+    this.pendingRender = 0;
     this.renderer.render(this.scene, this.camera);
+    this.renders++;
   }
+
+  /** Render at the next animation frame (once, however many requests come before it). */
+  requestRender(): void {
+    if (!this.pendingRender) this.pendingRender = requestAnimationFrame(() => this.render());
+  }
+}
+
+/** Whether the browser's WebGL is a software rasterizer (SwiftShader, llvmpipe, ...). */
+function softwareRenderer(): boolean {
+  try {
+    const gl = document.createElement("canvas").getContext("webgl2") ?? document.createElement("canvas").getContext("webgl");
+    if (!gl) return false;
+    const info = gl.getExtension("WEBGL_debug_renderer_info");
+    const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+    gl.getExtension("WEBGL_lose_context")?.loseContext();
+    return /swiftshader|llvmpipe|softpipe|software/i.test(name);
+  } catch {
+    return false;
+  }
+}
+
+/** The three.js objects of a shown surface (built per topology, updated in place). */
+interface SurfaceDraw {
+  topo: string;
+  nu: number;
+  nv: number;
+  cu: number;
+  cv: number;
+  mesh: THREE.Mesh;
+  net: THREE.LineSegments;
+  knots: THREE.LineSegments;
+  ctrl: THREE.InstancedMesh;
+  knotSegments: number;
+}
+
+/** What fixes the buffers' sizes: the sample grid, the control net and the knot lines. */
+function surfaceTopology(s: SurfaceScene): string {
+  const lines = (s.knot_lines ?? []).map((l) => l.length).join(",");
+  return `${s.grid.length}x${s.grid[0].length}:${s.control_points.length}x${s.control_points[0].length}:${lines}`;
+}
+
+function lineGeometry(vertices: number): THREE.BufferGeometry {
+  const g = new THREE.BufferGeometry();
+  g.setAttribute("position", new THREE.BufferAttribute(new Float32Array(Math.max(1, vertices) * 3), 3).setUsage(THREE.DynamicDrawUsage));
+  g.setDrawRange(0, vertices);
+  return g;
+}
+
+/** Write the scene's points, normals, parameters and colours into the mesh's buffers. */
+function fillSurface(d: SurfaceDraw, s: SurfaceScene): void {
+  const g = d.mesh.geometry;
+  const P = g.getAttribute("position") as THREE.BufferAttribute;
+  const N = g.getAttribute("normal") as THREE.BufferAttribute;
+  const C = g.getAttribute("color") as THREE.BufferAttribute;
+  const T = g.getAttribute("uv") as THREE.BufferAttribute;
+  const pa = P.array as Float32Array;
+  const na = N.array as Float32Array;
+  const ca = C.array as Float32Array;
+  const ta = T.array as Float32Array;
+  const values = s.colour ? s.colour.values : s.gaussian;
+  const [lo, hi] = s.colour ? s.colour.range : s.gaussian_range;
+  let k = 0;
+  for (let i = 0; i < d.nu; i++) {
+    const row = s.grid[i];
+    const nrow = s.normals ? s.normals[i] : null;
+    for (let j = 0; j < d.nv; j++, k++) {
+      const p = row[j];
+      pa[3 * k] = p[0];
+      pa[3 * k + 1] = p[1];
+      pa[3 * k + 2] = p[2];
+      if (nrow) {
+        const q = nrow[j];
+        na[3 * k] = q[0];
+        na[3 * k + 1] = q[1];
+        na[3 * k + 2] = q[2];
+      }
+      const c = colourOf(values[i][j], lo, hi);
+      ca[3 * k] = c[0];
+      ca[3 * k + 1] = c[1];
+      ca[3 * k + 2] = c[2];
+      ta[2 * k] = s.u[i];
+      ta[2 * k + 1] = s.v[j];
+    }
+  }
+  P.needsUpdate = C.needsUpdate = T.needsUpdate = true;
+  // the server's exact unit normals: a closed (periodic) direction's seam rows are equal,
+  // so the shading has no seam (computeVertexNormals would see two open edges there)
+  if (s.normals) N.needsUpdate = true;
+  else g.computeVertexNormals();
 }
 
 const STOPS: [number, number, number][] = [

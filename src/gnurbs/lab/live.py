@@ -15,8 +15,14 @@ points, weights and knots follow "in real time". :class:`Live` holds one
   call);
 * every accepted iterate is recorded in the lab job's state (iterations,
   energy, gradient norm, violation) and the newest one is sent to the page as a
-  *frame* (``{"type": "frame", "job", "iteration", "stats", "scene", ...}``) by
-  a frame thread, which drops iterates it cannot draw in time;
+  *frame* (``{"type": "frame", "job", "iteration", "stats", "scene", "clock",
+  ...}``) by a frame thread, which drops iterates it cannot draw in time: a
+  job's first iterate is drawn at once, later ones at most every
+  :data:`FRAME_S`, and the iterates of a superseded target not at all (their
+  statistics go with the next frame). ``clock`` holds epoch seconds of the
+  request's arrival (``posted``), its job's start (``began``, ``started``), the
+  iterate's acceptance (``iterate``) and the scene's end (``drawn``): the
+  page's latency trace (``benchmarks/bench_lab.py --sculpt``);
 * the result of a job (or the last iterate of a stopped or superseded one)
   becomes the document; successive jobs of one drag merge into one undo step.
   A commit happens only while the document is the one the session started
@@ -58,6 +64,10 @@ __all__ = ["Live", "handles", "energy_of", "default_fixed"]
 
 POLL_S = 0.005  # how often a lab job looks at its session job (ends, stop requests)
 QUIET_S = 0.5  # the warm-up loads into the server once no edit came for this long
+# Frames of one job are drawn at most every FRAME_S (30 per second: above the 20 Hz of
+# issue 11, below what a page can show; drawing a scene costs the worker ~10 ms of the GIL).
+# A job's first frame is drawn at once.
+FRAME_S = 1.0 / 30.0
 
 
 def handles(request: Request) -> bool:
@@ -123,6 +133,7 @@ class _Entry:
     iterations: int = 0
     committed: bool = False
     wake: threading.Event = field(default_factory=threading.Event)
+    clock: dict[str, float] = field(default_factory=dict)  # epoch seconds (see frames)
 
 
 def _key(request: Request, geometry: Any) -> tuple[Any, ...]:
@@ -164,9 +175,13 @@ class Live:
         self._order = itertools.count(1)
         self._started = 0
         self._committed_seq = 0
-        self._latest: tuple[_Entry, Any] | None = None
+        self._latest: tuple[_Entry, Any, float] | None = None
         self._stats: list[list[float]] = []
         self._wake = threading.Event()
+        self._urgent = threading.Event()  # an iterate of a job not drawn yet (first frame)
+        self._newest = 0  # the newest session entry: older ones' frames are not drawn
+        self._drawn_entry: _Entry | None = None
+        self._drawn_at = 0.0
         self._frames: threading.Thread | None = None
         self.view: dict[str, Any] = {}
         self._warm: dict[str, Any] = {"state": "idle", "seconds": None, "what": "", "error": None}
@@ -220,9 +235,11 @@ class Live:
         arrive): a job whose thread comes after a newer request's has already started is
         superseded before it starts (its target is stale)."""
         order = next(self._order)
+        posted = time.time()
 
         def fn(progress: Callable[..., None], stop: threading.Event) -> Any:
             progress(iterations=0, energy=None, violation=None, gradient_norm=None, live=True)
+            began = time.time()
             with self._lock:
                 if order < self._started:
                     progress(superseded=True)
@@ -231,6 +248,7 @@ class Live:
                 self.view = dict(view)
                 session = self._session_for(request)
                 entry = _Entry(next(self._seq), job_id, progress, request.drag, request.op)
+                entry.clock = {"posted": posted, "began": began}
                 o = request.options
                 if request.op == "move_point":
                     target = np.asarray(o["target"], dtype=np.float64)
@@ -240,8 +258,10 @@ class Live:
                 else:
                     energy = energy_of(request, session.geometry)
                     n = session.minimize(energy, max_iterations=o["max_iterations"])
+                entry.clock["started"] = time.time()
                 self._entries[n] = entry
                 self._current = n
+                self._newest = entry.seq
             return self._follow(session, n, entry, stop)
 
         return fn
@@ -340,7 +360,9 @@ class Live:
         )
         with self._plock:
             self._stats.append([it.iteration, it.energy, it.gradient_norm, it.violation])
-            self._latest = (entry, it)
+            self._latest = (entry, it, time.time())
+        if entry is not self._drawn_entry:
+            self._urgent.set()
         self._wake_frames()
 
     def sink(self, job_id: str, op: str) -> Callable[[Any, int], None]:
@@ -355,7 +377,9 @@ class Live:
             nan = float("nan")
             it = Iterate(0, iteration, geometry, nan, nan, nan, time.perf_counter() - t0)
             with self._plock:
-                self._latest = (entry, it)
+                self._latest = (entry, it, time.time())
+            if entry is not self._drawn_entry:
+                self._urgent.set()
             self._wake_frames()
 
         return frame
@@ -372,16 +396,27 @@ class Live:
         while True:
             self._wake.wait()
             self._wake.clear()
+            # pace a job's frames; an iterate of a job not drawn yet (urgent) goes at once
+            wait = self._drawn_at + FRAME_S - time.perf_counter()
+            if wait > 0:
+                self._urgent.wait(wait)
+            self._urgent.clear()
             with self._plock:
                 latest, stats = self._latest, self._stats
                 self._latest, self._stats = None, []
             if latest is None:
                 continue
-            entry, it = latest
+            entry, it, accepted = latest
+            if 0 < entry.seq < self._newest:  # a superseded target: the new job's iterate is next
+                with self._plock:
+                    self._stats = stats + self._stats  # its statistics go with the next frame
+                continue
+            self._drawn_entry, self._drawn_at = entry, time.perf_counter()
             try:
                 drawn = self.draw(it.geometry, self.view)
             except Exception:  # noqa: BLE001 - a frame that cannot be drawn is sent without
                 drawn = None
+            clock = {**entry.clock, "iterate": accepted, "drawn": time.time()}
             self._send(
                 {
                     "type": "frame",
@@ -394,6 +429,7 @@ class Live:
                     "time": it.time,
                     "stats": [[_finite(x) for x in row] for row in stats],
                     "version": self.doc.version,
+                    "clock": clock,
                     "scene": drawn,
                 }
             )
