@@ -106,3 +106,51 @@ def chromium(*, webgl: bool = True) -> Iterator[Any]:
         )
         yield b
         b.close()
+
+
+@contextlib.contextmanager
+def lab_page(tmp: Path, file: str, *, height: int = 1000) -> Iterator[dict[str, Any]]:
+    """``gnurbs lab tmp/FILE`` and a Chromium page on it (WebGL, 1300 x ``height``), ready:
+    ``{"lab": LabProcess, "page": Page, "errors": [console errors and page errors]}``."""
+    lab = start_lab(tmp, str(tmp / file))
+    try:
+        with chromium() as browser:
+            page = browser.new_page(viewport={"width": 1300, "height": height})
+            errors: list[str] = []
+            page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+            page.on("pageerror", lambda e: errors.append(str(e)))
+            page.goto(lab.url)
+            page.evaluate("window.gnurbsLab.ready")
+            yield {"lab": lab, "page": page, "errors": errors}
+    finally:
+        lab.stop()
+
+
+def until(page: Any, expr: str, timeout: float = 600.0) -> None:
+    """Poll the JavaScript expression ``expr`` in the page until it is true (the page's CSP
+    forbids wait_for_function's string predicates, which are evaluated with eval)."""
+    import time
+
+    t0 = time.monotonic()
+    while not page.evaluate(f"() => Boolean({expr})"):
+        assert time.monotonic() - t0 < timeout, f"{expr} not true in {timeout} s"
+        page.wait_for_timeout(50)
+
+
+def geometry(lab: LabProcess) -> Any:
+    """The document (``GET /api/document``) read by gnurbs."""
+    import gnurbs.io
+
+    return gnurbs.io.loads(json.dumps(lab.document()))
+
+
+def version(lab: LabProcess) -> int:
+    """The document's version (``GET /api/scene``)."""
+    status, body = lab.api("GET", "/api/scene")
+    assert status == 200, body
+    return json.loads(body)["version"]
+
+
+def shown(page: Any, lab: LabProcess) -> None:
+    """Wait until the page shows the server's current document version."""
+    until(page, f"window.gnurbsLab.version() >= {version(lab)}")

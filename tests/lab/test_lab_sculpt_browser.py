@@ -1,13 +1,11 @@
 """Sculpting tools in headless Chromium (issue 11): fix a row of the net, run an energy, stop
 it (the fixed row unchanged bit for bit through ``GET /api/document``); the colour maps and
 their legend; the periodic seam of the Fig. 9 torus; the background compilation status;
-streamed frames; a curve dragged by a point on it and fitted to pasted samples; no console
+streamed frames; a curve dragged by a point on it and fitted to pasted samples; curve
+control points fixed and freed (the fixed one unchanged bit for bit by a fairing); no console
 errors. One server and one browser for the module."""
 
 from __future__ import annotations
-
-import json
-import time
 
 import numpy as np
 import pytest
@@ -15,9 +13,8 @@ import pytest
 pytest.importorskip("playwright")
 pytest.importorskip("uvicorn")
 
-import gnurbs  # noqa: E402
 import gnurbs.io  # noqa: E402
-from lab_common import CHROMIUM, chromium, start_lab  # noqa: E402
+from lab_common import CHROMIUM, geometry, lab_page, until  # noqa: E402
 
 if not CHROMIUM.exists():  # pragma: no cover
     pytest.fail("/usr/bin/chromium is missing: apt-get install -y chromium", pytrace=False)
@@ -25,52 +22,28 @@ if not CHROMIUM.exists():  # pragma: no cover
 
 @pytest.fixture(scope="module")
 def env(tmp_path_factory):
-    tmp = tmp_path_factory.mktemp("labsculpt")
-    lab = start_lab(tmp, str(tmp / "doc.json"))
-    with chromium() as browser:
-        page = browser.new_page(viewport={"width": 1300, "height": 1000})
-        errors: list[str] = []
-        page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
-        page.on("pageerror", lambda e: errors.append(str(e)))
-        page.goto(lab.url)
-        page.evaluate("window.gnurbsLab.ready")
-        try:
-            yield {"lab": lab, "page": page, "errors": errors}
-        finally:
-            lab.stop()
-
-
-def _until(page, expr: str, timeout: float = 600.0) -> None:
-    """Poll ``expr`` in the page until it is true (the page's CSP forbids wait_for_function's
-    string predicates, which are evaluated with eval)."""
-    t0 = time.monotonic()
-    while not page.evaluate(f"() => Boolean({expr})"):
-        assert time.monotonic() - t0 < timeout, f"{expr} not true in {timeout} s"
-        page.wait_for_timeout(50)
-
-
-def _doc(lab):
-    return gnurbs.io.loads(json.dumps(lab.document()))
+    with lab_page(tmp_path_factory.mktemp("labsculpt"), "doc.json") as e:
+        yield e
 
 
 def _load(page, name: str) -> None:
     page.select_option("#example", name)
     page.evaluate("window.gnurbsLab.idle()")
     kind = "curve" if name == "fig4_gnurbs" else "surface"
-    _until(page, f"window.gnurbsLab.scene() && window.gnurbsLab.scene().type === '{kind}'")
+    until(page, f"window.gnurbsLab.scene() && window.gnurbsLab.scene().type === '{kind}'")
 
 
 def test_the_page_says_it_compiles_in_the_background(env):
     page = env["page"]
     text = page.locator("#warmup").inner_text()
     assert "compil" in text  # "compiling the drag ... in the background" or "compiled: ..."
-    _until(page, "document.querySelector('#warmup').dataset.state === 'ready'")
+    until(page, "document.querySelector('#warmup').dataset.state === 'ready'")
 
 
 def test_fix_a_row_run_an_energy_stop_it(env):
     page, lab = env["page"], env["lab"]
     _load(page, "fig8_patch")
-    s0 = _doc(lab)
+    s0 = geometry(lab)
     page.check("#select-mode")
     p = page.evaluate("window.gnurbsLab.netPointScreen(0, 2)")
     page.mouse.click(p["x"], p["y"])
@@ -81,7 +54,7 @@ def test_fix_a_row_run_an_energy_stop_it(env):
     page.fill("#energy-iterations", "5000")
     page.fill('input[data-energy="thin_plate"]', "0.1")
     page.click("#run-energy")
-    _until(
+    until(
         page,
         "(() => { const l = window.gnurbsLab.lastSculpt(); return l && l.request.op === 'minimize'"
         " && window.gnurbsLab.frames().filter((f) => f.job === l.job).length >= 2; })()",
@@ -96,7 +69,7 @@ def test_fix_a_row_run_an_energy_stop_it(env):
     page.click("#stop-job")
     page.evaluate("window.gnurbsLab.sculptIdle()")
     assert "(stopped)" in page.locator("#job-status").inner_text()
-    s1 = _doc(lab)
+    s1 = geometry(lab)
     cp0, cp1 = np.asarray(s0.control_points), np.asarray(s1.control_points)
     assert np.array_equal(cp1[0], cp0[0])  # the fixed row, bit for bit
     w1 = np.ones((6, 6)) if s1.weights is None else np.asarray(s1.weights)
@@ -122,7 +95,7 @@ def test_colour_maps_and_legend_render(env, colour, label):
     page = env["page"]
     _load(page, "weighted_surface")
     page.select_option("#surface-colour", colour)
-    _until(
+    until(
         page,
         f"window.gnurbsLab.scene().colour && window.gnurbsLab.scene().colour.name === '{colour}'",
     )
@@ -167,7 +140,7 @@ def test_a_curve_dragged_by_a_point_and_fitted_to_samples(env):
     page.evaluate("window.gnurbsLab.sculptIdle()")
     req = page.evaluate("window.gnurbsLab.lastSculpt()")["request"]
     assert req["op"] == "move_point" and abs(req["u"] - u) < 1e-12 and "v" not in req
-    c = _doc(lab)
+    c = geometry(lab)
     assert np.max(np.abs(np.asarray(c.evaluate([req["u"]]))[0] - req["target"])) < 1e-9
     page.uncheck("#curve-sculpt")
     t = np.linspace(0, 1.5, 25)
@@ -176,12 +149,44 @@ def test_a_curve_dragged_by_a_point_and_fitted_to_samples(env):
     page.fill("#fit-n", "5")
     page.click("#fit-samples")
     page.evaluate("window.gnurbsLab.sculptIdle()")
-    _until(page, "window.gnurbsLab.scene().samples")
+    until(page, "window.gnurbsLab.scene().samples")
     info = page.locator("#samples-info").inner_text()
     assert info.startswith("25 samples: distance to the curve max")
     assert page.locator("#main-view circle.sample").count() == 25
-    fitted = _doc(lab)
+    fitted = geometry(lab)
     assert fitted.n_ctrl == 5 and fitted.degree == 3
+
+
+def test_curve_control_points_fixed_and_freed(env):
+    page, lab = env["page"], env["lab"]
+    _load(page, "fig4_gnurbs")
+    c0 = geometry(lab)
+
+    def click(i: int) -> None:  # selects control point i (a click: no drag, no edit)
+        p = page.evaluate(f"window.gnurbsLab.controlPointScreen({i})")
+        page.mouse.click(p["x"], p["y"])
+
+    for i in (1, 2):
+        click(i)
+        page.click("#curve-fix")
+    assert page.locator("#curve-fixed-info").inner_text() == "fixed: 1, 2"
+    page.click("#curve-free")  # point 2 is still the selected one
+    assert page.locator("#curve-fixed-info").inner_text() == "fixed: 1"
+    assert gnurbs.io.dumps(geometry(lab)) == gnurbs.io.dumps(c0)  # clicks edited nothing
+    page.click("#fair-curve")
+    page.evaluate("window.gnurbsLab.sculptIdle()")
+    req = page.evaluate("window.gnurbsLab.lastSculpt()")["request"]
+    assert req["op"] == "minimize" and req["fixed"] == [1]
+    c1 = geometry(lab)
+    cp0, cp1 = np.asarray(c0.control_points), np.asarray(c1.control_points)
+    assert np.array_equal(cp1[1], cp0[1])  # bit for bit
+    assert np.array_equal(np.asarray(c1.weights)[1], np.asarray(c0.weights)[1])
+    assert not np.array_equal(np.delete(cp1, 1, axis=0), np.delete(cp0, 1, axis=0))
+    page.click("#curve-free-all")
+    assert page.locator("#curve-fixed-info").inner_text() == ""
+    page.click("#fair-curve")
+    page.evaluate("window.gnurbsLab.sculptIdle()")
+    assert "fixed" not in page.evaluate("window.gnurbsLab.lastSculpt()")["request"]
 
 
 def test_no_console_errors(env):

@@ -10,7 +10,7 @@ import {
   type Constraint, type Viewport,
 } from "./viewport";
 import { View3D } from "./view3d";
-import { SculptTools } from "./surface";
+import { SculptTools, type FrameRecord } from "./surface";
 import { parseSamples, renderSamples } from "./samples";
 
 const $ = <T extends HTMLElement = HTMLElement>(id: string): T => document.getElementById(id) as T;
@@ -619,6 +619,7 @@ const tools = new SculptTools(
   status,
   (op, args) => void request(op, args),
 );
+tools.curveSelected = () => state.selected;
 tools.onFrameScene = (s) => {
   state.scene = s;
   if (s.type === "curve" && s.dim === 2 && state.viewport) drawCurve(s);
@@ -735,7 +736,7 @@ declare global {
       surfacePick: (x: number, y: number) => [number, number] | null;
       sculptIdle: () => Promise<void>;
       lastSculpt: () => { request: object; job: string; sent: number } | null;
-      frames: () => { job: string; iteration: number; at: number }[];
+      frames: () => FrameRecord[];
       seamGap: (axis: 0 | 1) => { position: number; normal: number };
       netPointScreen: (i: number, j: number) => { x: number; y: number };
       idle: () => Promise<void>;
@@ -743,6 +744,7 @@ declare global {
       scene: () => Scene | null;
       renderTimes: () => number[];
       mainMarkup: () => string;
+      renders: () => number;
     };
   }
 }
@@ -775,4 +777,5 @@ window.gnurbsLab = {
     const [els, samples] = mainMarkup(s, state.viewport);
     return markup(els) + samples;
   },
+  renders: () => state.view3d?.renders ?? 0,
 };

@@ -25,6 +25,15 @@ export interface Pick {
   curvature?: number | null;
 }
 
+export interface FrameRecord {
+  job: string;
+  iteration: number;
+  at: number;
+  clock: Record<string, number>;
+  drawn?: number;
+  draw?: number;
+}
+
 export class SculptTools {
   readonly sculptor: Sculptor;
   colour = "gaussian";
@@ -34,8 +43,11 @@ export class SculptTools {
   plot: PlotRow[] = [];
   plotJob = "";
   private knotKey = "";
-  /** Frames received (benchmarks and tests read them): job, iteration, time received. */
-  frames: { job: string; iteration: number; at: number }[] = [];
+  /** Frames received (benchmarks and tests read them): job, iteration, time received
+   * (``performance.now()``), the server's clock stamps (epoch seconds: request posted, job
+   * began, iterate accepted, scene drawn) and, for a frame drawn, when its drawing ended
+   * and how long it took (ms). */
+  frames: FrameRecord[] = [];
 
   constructor(
     private readonly client: Client,
@@ -122,13 +134,16 @@ export class SculptTools {
       .join("");
   }
 
-  private drawn: { scene: Scene; job: string; stats: (number | null)[][] } | null = null;
+  private drawn: { scene: Scene; job: string; stats: (number | null)[][]; record: FrameRecord } | null = null;
 
   /** A frame of a running job: recorded at once, drawn at the next animation frame (only
    * the newest one when several came meanwhile), the plot extended by every iterate. */
   frame(msg: Record<string, unknown>, version: number): void {
     const job = String(msg.job);
-    this.frames.push({ job, iteration: Number(msg.iteration), at: performance.now() });
+    const record: FrameRecord = {
+      job, iteration: Number(msg.iteration), at: performance.now(), clock: (msg.clock as Record<string, number>) ?? {},
+    };
+    this.frames.push(record);
     if (this.frames.length > 5000) this.frames.splice(0, 1000);
     const stats = (msg.stats as (number | null)[][]) ?? [];
     const s = msg.scene as Scene | null;
@@ -140,7 +155,7 @@ export class SculptTools {
       this.drawn = null;
       return;
     }
-    this.drawn = { scene: s, job, stats: [...carried, ...stats] };
+    this.drawn = { scene: s, job, stats: [...carried, ...stats], record };
     if (!pending) requestAnimationFrame(() => this.drawFrame());
   }
 
@@ -148,9 +163,12 @@ export class SculptTools {
     const d = this.drawn;
     this.drawn = null;
     if (!d) return;
+    const t0 = performance.now();
     this.addStats(d.job, d.stats);
     if (d.scene.type === "surface") this.show(d.scene, false);
     this.onFrameScene(d.scene);
+    d.record.drawn = performance.now();
+    d.record.draw = d.record.drawn - t0;
   }
 
   /** Called with the scene of every drawn frame (main.ts keeps it for its own views). */
@@ -260,7 +278,11 @@ export class SculptTools {
     this.selected.clear();
     this.fixed.clear();
     $("fixed-info").textContent = "";
+    $("curve-fixed-info").textContent = "";
   }
+
+  /** The curve control point selected in the page (main.ts sets it). */
+  curveSelected: () => number | null = () => null;
 
   // ------------------------------------------------------------------ controls
 
@@ -308,6 +330,7 @@ export class SculptTools {
     on("sel-clear", () => this.select(new Set(), false));
     on("fix-sel", () => { for (const k of this.selected) this.fixed.add(k); this.redraw(); });
     on("free-sel", () => { for (const k of this.selected) this.fixed.delete(k); this.redraw(); });
+    on("free-all", () => { this.fixed.clear(); this.redraw(); });
     on("set-normal", () => {
       const p = this.needPick();
       if (p) this.send({ op: "set_normal", u: p.u, v: p.v, normal: ["normal-x", "normal-y", "normal-z"].map(val), free: this.free(), max_iterations: 500 });
@@ -328,6 +351,22 @@ export class SculptTools {
     on("fair-surface", () =>
       this.send({ op: "minimize", terms: [{ energy: "curvature_variation", coefficient: 1.0 }], free: this.free(), max_iterations: 200 }),
     );
+    const curveFix = (fix: boolean | null): void => {
+      const s = this.scene();
+      if (!s || s.type !== "curve") return;
+      const i = this.curveSelected();
+      if (fix === null) this.fixed.clear();
+      else if (i === null) {
+        this.status("select a control point first (click it)", true);
+        return;
+      } else if (fix) this.fixed.add(key(i, 0));
+      else this.fixed.delete(key(i, 0));
+      const list = indices(this.fixed).map((p) => p[0]);
+      $("curve-fixed-info").textContent = list.length ? `fixed: ${list.join(", ")}` : "";
+    };
+    on("curve-fix", () => curveFix(true));
+    on("curve-free", () => curveFix(false));
+    on("curve-free-all", () => curveFix(null));
     on("stop-job", () => void this.sculptor.stop());
     on("pause-job", () => void this.sculptor.hold(false));
     on("resume-job", () => void this.sculptor.hold(true));
