@@ -169,7 +169,8 @@ def test_box_select_fix_and_set_the_normal(env):
     for k, c in zip("xyz", want, strict=True):
         page.fill(f"#normal-{k}", str(c))
     req = _run(page, "#set-normal")
-    assert req["op"] == "set_normal" and (req["u"], req["v"]) == (u, v)
+    assert req["op"] == "set_normal" and abs(req["u"] - u) < 1e-3 and abs(req["v"] - v) < 1e-3
+    u, v = req["u"], req["v"]  # the page's pick (its mesh's interpolated parameters)
     assert sorted(map(tuple, req["fixed"])) == sorted(inside)
     s2 = geometry(lab)
     n = np.asarray(s2.normal([u], [v]))[0]
@@ -248,6 +249,8 @@ def test_set_the_mean_curvature_at_the_picked_point(env):
     page.fill("#curv-value", str(want))
     req = _run(page, "#set-curvature")
     assert req["op"] == "set_curvature" and req["kind"] == "mean" and req["value"] == want
+    assert abs(req["u"] - u) < 1e-3 and abs(req["v"] - v) < 1e-3
+    u, v = req["u"], req["v"]
     s1 = geometry(lab)
     h1 = float(np.asarray(s1.mean_curvature([u], [v]))[0])
     assert abs(abs(h1) - abs(want)) < 1e-7  # H's sign follows the normal's orientation

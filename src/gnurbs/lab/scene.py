@@ -196,9 +196,6 @@ def curve_scene(c: Curve, *, view: dict[str, Any] | None = None) -> dict[str, An
 
 def _finite(a: np.ndarray) -> list[Any]:
     """Rows of floats with ``None`` where the value is not finite (a degenerate normal)."""
-    a = np.asarray(a, dtype=np.float64)
-    if np.isfinite(a).all():  # the usual case: one C loop (frames are drawn per iterate)
-        return a.tolist()
     return [[float(x) if math.isfinite(x) else None for x in row] for row in a]
 
 
@@ -331,12 +328,9 @@ def _knot_lines(s: Surface, uu: np.ndarray, vv: np.ndarray) -> list[list[list[fl
     for axis, knots in enumerate(s.knots):
         breaks, _ = unique_knots(knots)
         lo, hi = s.domain[axis]
-        ts = breaks[(breaks > lo) & (breaks < hi)]
-        if not len(ts):
-            continue
-        grid = np.asarray(s.evaluate_grid(ts, vv) if axis == 0 else s.evaluate_grid(uu, ts))
-        rows = grid if axis == 0 else np.swapaxes(grid, 0, 1)  # one evaluation per direction
-        lines.extend(_draw(r) for r in rows)
+        for t in breaks[(breaks > lo) & (breaks < hi)]:
+            grid = s.evaluate_grid([t], vv) if axis == 0 else s.evaluate_grid(uu, [t])
+            lines.append(_draw(np.asarray(grid).reshape(-1, 3)))
     return lines
 
 
