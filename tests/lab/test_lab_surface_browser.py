@@ -143,15 +143,19 @@ def test_box_select_fix_and_set_the_normal(env):
     s0 = geometry(lab)
     page.check("#select-mode")
     xy = _net_screen(page, s0)
-    # a box from beyond the net's top-left corner to the net's middle (screen pixels)
+    # a box from beyond the net's top-left corner part of the way to its middle (screen
+    # pixels): a corner of the net, away from the point picked below
     lo = xy.reshape(-1, 2).min(axis=0) - 8
-    mid = np.median(xy.reshape(-1, 2), axis=0)
-    inside = {
-        (i, j)
-        for i in range(6)
-        for j in range(6)
-        if lo[0] <= xy[i, j, 0] <= mid[0] and lo[1] <= xy[i, j, 1] <= mid[1]
-    }
+    for f in (0.6, 0.8, 1.0):
+        mid = lo + f * (np.median(xy.reshape(-1, 2), axis=0) - lo)
+        inside = {
+            (i, j)
+            for i in range(6)
+            for j in range(6)
+            if lo[0] <= xy[i, j, 0] <= mid[0] and lo[1] <= xy[i, j, 1] <= mid[1]
+        }
+        if len(inside) >= 2:
+            break
     assert 2 <= len(inside) < 36
     page.mouse.move(*lo)
     page.mouse.down()
@@ -174,7 +178,9 @@ def test_box_select_fix_and_set_the_normal(env):
     assert sorted(map(tuple, req["fixed"])) == sorted(inside)
     s2 = geometry(lab)
     n = np.asarray(s2.normal([u], [v]))[0]
-    assert np.max(np.abs(n - want / np.linalg.norm(want))) < 1e-8  # gnurbs's unit normal
+    job = lab.api("GET", f"/api/jobs/{page.evaluate('window.gnurbsLab.lastSculpt()')['job']}")
+    err = np.max(np.abs(n - want / np.linalg.norm(want)))
+    assert err < 1e-8, (err, sorted(inside), u, v, job)  # gnurbs's unit normal
     p1, p2 = (np.asarray(s.evaluate([u], [v]))[0] for s in (s1, s2))
     assert np.max(np.abs(p2 - p1)) < 1e-8  # the point stays
     _fixed_unchanged(s1, s2, inside)
