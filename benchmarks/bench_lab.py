@@ -160,7 +160,7 @@ def _stages(trace: list[dict]) -> dict[str, float]:
     return out
 
 
-def _tree_cpu(root: int) -> dict[str, float]:
+def _cpu_by_kind(root: int) -> dict[str, float]:
     """CPU seconds (user + system) of the descendants of process ``root`` by kind: Chromium's
     GPU process (SwiftShader rasterizes there), its renderers, the lab server, the rest."""
     import os
@@ -224,10 +224,10 @@ def sculpt_case(browser, tmp: Path, name: str, targets: int) -> dict[str, float]
         metrics = cdp.send("Performance.getMetrics")["metrics"]
         return next(m["value"] for m in metrics if m["name"] == "TaskDuration")
 
-    load0, b0, k0 = os.getloadavg()[0], busy(), _tree_cpu(os.getpid())
+    load0, b0, k0 = os.getloadavg()[0], busy(), _cpu_by_kind(os.getpid())
     n0 = page.evaluate("window.gnurbsLab.renders()")
     res = page.evaluate(SCULPT_JS, [x, y, targets, 250])
-    b1, k1, load1 = busy(), _tree_cpu(os.getpid()), os.getloadavg()[0]
+    b1, k1, load1 = busy(), _cpu_by_kind(os.getpid()), os.getloadavg()[0]
     renders = page.evaluate("window.gnurbsLab.renders()") - n0
     page.close()
     lab.stop()
