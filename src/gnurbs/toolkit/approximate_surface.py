@@ -205,20 +205,26 @@ def _scattered(
     """Least squares at per-point parameters (no tensor structure left): one sparse solve.
 
     The collocation matrix ``N_i(u_kl) N_j(v_kl)`` is
-    :func:`gnurbs.fit.surface_design_matrix` of the trial's knots, solved by
-    :func:`gnurbs.fit.lstsq_fixed` per coordinate; with ``fix_ends`` the four
+    :func:`gnurbs.fit.surface_design_matrix` of the trial's knots; the sparse
+    normal equations (the elimination of :func:`gnurbs.fit.lstsq_fixed`) are
+    factored once (SuperLU) for all coordinates; with ``fix_ends`` the four
     corner control points interpolate the grid's corners.
     """
-    from ..fit import lstsq_fixed, surface_design_matrix
+    from scipy.sparse.linalg import splu
+
+    from ..fit import surface_design_matrix
 
     n_u, n_v = base.n_ctrl
-    a = surface_design_matrix(base, uu.reshape(-1), vv.reshape(-1), rational=False)
+    a = surface_design_matrix(base, uu.reshape(-1), vv.reshape(-1), rational=False).tocsc()
     flat = q.reshape(-1, q.shape[-1])
-    corners = {0: q[0, 0], n_v - 1: q[0, -1], (n_u - 1) * n_v: q[-1, 0], n_u * n_v - 1: q[-1, -1]}
-    net = np.empty((n_u * n_v, q.shape[-1]))
-    for j in range(q.shape[-1]):  # coordinates
-        fixed = {i: float(c[j]) for i, c in corners.items()} if fix_ends else None
-        net[:, j] = lstsq_fixed(a, flat[:, j], fixed, solver="sparse")
+    idx = np.array([0, n_v - 1, (n_u - 1) * n_v, n_u * n_v - 1]) if fix_ends else np.zeros(0, int)
+    net = np.zeros((n_u * n_v, q.shape[-1]))
+    net[idx] = q[[0, 0, -1, -1], [0, -1, 0, -1]][: idx.size]
+    free = np.setdiff1d(np.arange(n_u * n_v), idx)
+    af = a[:, free]
+    # one sparse factorization of the normal matrix for every coordinate (same free set)
+    lu = splu((af.T @ af).tocsc())
+    net[free] = lu.solve(np.asarray(af.T @ (flat - a @ net)))
     return Surface(base.degrees, base.knots, net.reshape(n_u, n_v, -1))
 
 
