@@ -8,7 +8,13 @@ One naming scheme for every result type of gnurbs (:class:`OptimizeResult`,
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, NamedTuple
+from typing import TYPE_CHECKING, Any, Generic, NamedTuple, TypeVar
+
+if TYPE_CHECKING:
+    from ..core.curve import Curve
+    from ..core.surface import Surface
+
+G = TypeVar("G", bound="Curve | Surface")
 
 __all__ = ["OptimizeResult", "Progress", "Report"]
 
@@ -75,7 +81,7 @@ class Report:
 
 
 @dataclass(frozen=True)
-class OptimizeResult:
+class OptimizeResult(Generic[G]):
     """Result of :func:`gnurbs.optimize.minimize`.
 
     Attributes
@@ -96,12 +102,12 @@ class OptimizeResult:
         Why the run stopped (``report.stop_reason``).
     """
 
-    geometry: Any  # Curve or Surface (Any: callers know which they passed)
+    geometry: G  # the kind of geometry the run started from
     energy: float
     converged: bool
     n_iterations: int
     report: Report
-    iterates: list[Any] = field(default_factory=list)
+    iterates: list[G] = field(default_factory=list)
 
     @property
     def stop_reason(self) -> str:
