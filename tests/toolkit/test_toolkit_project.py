@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 from scipy.optimize import minimize
 
@@ -99,6 +99,7 @@ def test_curve_projection_vs_brute_force(seed: int, gn: bool) -> None:
 
 @settings(max_examples=12, deadline=None)
 @given(seed=st.integers(0, 2**31), gn=st.booleans())
+@example(seed=756, gn=False)  # one depth-2 pass missed by 5.5e-4 (the piece had two minima)
 def test_surface_projection_vs_brute_force(seed: int, gn: bool) -> None:
     s = _random_surface(seed, gnurbs_weights=gn)
     rng = np.random.default_rng(seed + 1)

@@ -27,10 +27,12 @@ the query points:
    than the best distance so far is dropped (the bound falls with the
    pieces' corner points, which lie on the surface), and a Newton descent
    confined to each surviving piece starts at its centre; the smallest
-   result wins. Every point closer than ``d1`` lies in a surviving piece, so
-   the global minimum is missed only if its piece (1/4 of an element per
-   direction) holds a second local minimum of the distance and the descent
-   from the centre ends there.
+   result wins. A second pass halves the candidates ``_REFINE`` more times,
+   pruned by the minima of the first pass (few pieces survive), and descends
+   again from each survivor. Every point closer than the best distance lies
+   in a surviving piece, so the global minimum is missed only if its piece of
+   the second pass (1/8 of an element per direction) holds a second local
+   minimum of the distance and the descent from the centre ends there.
 
 Minima on an element edge, and on the boundary of the geometry (where the
 interior has no perpendicular foot), are reached by the active set.
@@ -64,6 +66,8 @@ __all__ = [
 _CHUNK = 1 << 15
 #: de Casteljau halvings of a candidate element per parameter direction (surfaces; curves clip)
 _DEPTH = {1: 4, 2: 2}
+#: extra halvings of the second surface pass, pruned by the first pass's minima
+_REFINE = 1
 
 
 def _cartesian(h: NDArray[np.float64], dim: int) -> NDArray[np.float64]:
@@ -325,8 +329,26 @@ def _search(
     ei = np.concatenate([np.asarray(b, dtype=np.int64) for b in ball]) if qi.size else qi
     keep = _box_d2(q[qi], el.lo[ei], el.hi[ei]) < f1[qi] * (1 - 1e-12)
     qi, ei = qi[keep], ei[keep]
-    depth = _DEPTH[n_par]
-    best = f1.copy()
+    found = (np.arange(q.shape[0]), f1, x1, p1)
+    # surfaces: a second, finer pass pruned by the minima of the first (_REFINE)
+    for depth in (_DEPTH[n_par],) if el.clip is not None else (_DEPTH[2], _DEPTH[2] + _REFINE):
+        best, _, _ = _best_per_query(q.shape[0], *found)
+        qs, pb = _pieces(el, q, qi, ei, best.copy(), depth)
+        start = 0.5 * (pb[:, 0::2] + pb[:, 1::2])  # Newton from each piece's centre, inside it
+        x2, f2, p2 = _descend(step_fn, q[qs], start, pb, max_iter)
+        found = (
+            np.concatenate([found[0], qs]),
+            np.concatenate([found[1], f2]),
+            np.concatenate([found[2], x2]),
+            np.concatenate([found[3], p2]),
+        )
+    return _best_per_query(q.shape[0], *found)
+
+
+def _pieces(
+    el: _Elements, q: NDArray[np.float64], qi: Any, ei: Any, best: Any, depth: int
+) -> tuple[Any, Any]:
+    """Owners and parameter boxes of the candidate pieces: clipped intervals or pruned leaves."""
     owners, boxes = [], []
     step = max(_CHUNK // (2**depth), 1)
     for lo in range(0, qi.size, step):  # chunks bound the pieces in memory
@@ -337,17 +359,10 @@ def _search(
             o, b = _leaves(el, q, qi[sl], ei[sl], best, depth)
         owners.append(o)
         boxes.append(b)
+    n_par = el.params.shape[-1]
     qs = np.concatenate(owners) if owners else np.zeros(0, dtype=np.int64)
     pb = np.concatenate(boxes) if boxes else np.zeros((0, 2 * n_par))
-    start = 0.5 * (pb[:, 0::2] + pb[:, 1::2])  # Newton from each piece's centre, inside it
-    x2, f2, p2 = _descend(step_fn, q[qs], start, pb, max_iter)
-    return _best_per_query(
-        q.shape[0],
-        np.concatenate([np.arange(q.shape[0]), qs]),
-        np.concatenate([f1, f2]),
-        np.concatenate([x1, x2]),
-        np.concatenate([p1, p2]),
-    )
+    return qs, pb
 
 
 def project_curve(
