@@ -174,3 +174,35 @@ def test_a_failed_background_compilation_is_reported(tmp_path, monkeypatch):
     assert all(m["type"] == "warmup" for m in sent)
     assert live.warmup_pid() is None  # the process is gone
     live.close()
+
+
+def test_the_lab_socket_sends_without_nagle_delay() -> None:
+    """Accepted connections get TCP_NODELAY (asyncio sets it only when the listening socket's
+    proto is IPPROTO_TCP; with proto 0 each drag reply waited on Nagle: 37-39 ms round trips
+    against 13-21 ms, measured by a WebSocket client on the lab)."""
+    import asyncio
+    import socket
+
+    from gnurbs.lab.cli import _socket
+
+    sock = _socket("127.0.0.1", 0)
+    seen: list[int] = []
+
+    async def main() -> None:
+        def accepted(reader: asyncio.StreamReader, writer: asyncio.StreamWriter) -> None:
+            s = writer.get_extra_info("socket")
+            seen.append(s.getsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY))
+            writer.close()
+
+        server = await asyncio.start_server(accepted, sock=sock)
+        _, writer = await asyncio.open_connection(*sock.getsockname())
+        for _ in range(100):
+            if seen:
+                break
+            await asyncio.sleep(0.01)
+        writer.close()
+        server.close()
+        await server.wait_closed()
+
+    asyncio.run(main())
+    assert seen and seen[0] != 0
