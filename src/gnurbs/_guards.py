@@ -50,6 +50,8 @@ __all__ = [
     "MAX_QUADRATURE_POINTS",
     "MAX_ITERATIONS",
     "MAX_RESULT_DEGREE",
+    "MAX_GRADED_LEVELS",
+    "MAX_SIMPSON_INTERVALS",
     "as_path",
     "expect_type",
 ]
@@ -65,6 +67,13 @@ MAX_ELEVATION = 64
 
 MAX_QUADRATURE_POINTS = 64
 """Largest Gauss-Legendre order per span accepted by the energies."""
+
+MAX_GRADED_LEVELS = 64
+"""Largest ``n_levels`` of the graded quadrature rule (``energy.graded``): ``2 n_levels + 2``
+pieces per span; at the default ratio 0.2 level 64 is a piece of width ~1e-45."""
+
+MAX_SIMPSON_INTERVALS = 4096
+"""Largest ``n_intervals`` of the composite Simpson rule (``energy.simpson``) per span."""
 
 MAX_ITERATIONS = 10**7
 """Largest iteration count an optimizer option may ask for."""

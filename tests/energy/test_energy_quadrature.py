@@ -84,3 +84,36 @@ def test_bad_options():
         energy.arc_length(c, measure="area")
     with pytest.raises(ParameterError, match="option"):
         energy.arc_length.using(bogus=1)
+
+
+def test_rule_sizes_are_bounded_before_allocation():
+    """Issue 13 item 6: each count has its documented limit (docs/limits.md), plain numbers."""
+    from gnurbs import ArgumentTypeError, ParameterError
+    from gnurbs._guards import MAX_GRADED_LEVELS, MAX_QUADRATURE_POINTS, MAX_SIMPSON_INTERVALS
+
+    assert q.gauss_legendre(MAX_QUADRATURE_POINTS).n_points == 64
+    with pytest.raises(ParameterError, match=r"n_gauss must be <= 64 .*: got 65"):
+        q.gauss_legendre(65)
+    assert q.graded(2, MAX_GRADED_LEVELS).n_points == 2 * (2 * 64 + 2)
+    with pytest.raises(ParameterError, match=r"n_levels must be <= 64 .*: got 1000000000"):
+        q.graded(4, 10**9)
+    with pytest.raises(ParameterError, match=r"ratio must lie in \(0, 1\): got 1.5"):
+        q.graded(4, 2, ratio=1.5)
+    with pytest.raises(ParameterError, match="ratio must be a real number"):
+        q.graded(4, 2, ratio="x")  # type: ignore[arg-type]
+    assert q.simpson(MAX_SIMPSON_INTERVALS).n_points == 4097
+    with pytest.raises(ParameterError, match=r"n_intervals must be <= 4096 .*: got 4098"):
+        q.simpson(4098)
+    c = gnurbs.Curve(1, [0, 0, 1, 1], [[0.0, 0.0], [1.0, 0.0]])
+    with pytest.raises(ParameterError, match=r"order must be <= 64 .*: got 1000000000"):
+        energy.derivative_energy(c, order=10**9)
+    with pytest.raises(ParameterError, match=r"order must be <= 64"):
+        energy.derivative_energy.using(order=65)
+    with pytest.raises(ArgumentTypeError, match="surface must be a gnurbs.Surface: got Curve"):
+        energy.gaussian_curvature(c, 0.5, 0.5)  # type: ignore[arg-type]
+    with pytest.raises(ArgumentTypeError, match="reference must be a gnurbs.Curve or"):
+        energy.least_motion(None)
+    with pytest.raises(ArgumentTypeError, match="geometry must be a gnurbs.Curve or"):
+        energy.measure(energy.arc_length, "x")
+    with pytest.raises(ParameterError, match="arc_length is a curve energy"):
+        energy.measure(energy.arc_length, gnurbs.sphere([0, 0, 0], 1.0))

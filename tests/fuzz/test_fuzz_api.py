@@ -337,16 +337,6 @@ KNOWN_FAILING: dict[str, str] = {
     "fit.surface_design_matrix": "u/v parsed by np.asarray(float); ragged lengths",
     "fit.elevation_operator": "q unbounded (MemoryError at q=10**9)",
     "fit.relative_l2_error": "exact/n_gauss not checked (TypeError, unbounded n_gauss)",
-    "energy.derivative_energy": "order unbounded (MemoryError at order=10**9)",
-    "energy.gauss_legendre": "n_gauss unbounded (MemoryError at 10**9)",
-    "energy.graded": "n_gauss unbounded (MemoryError at 10**9)",
-    "energy.simpson": "n_intervals unbounded (MemoryError at 10**9)",
-    "energy.gaussian_curvature": "surface not type-checked (AttributeError)",
-    "energy.mean_curvature": "surface not type-checked (AttributeError)",
-    "energy.least_motion": "reference not type-checked (AttributeError)",
-    "energy.measure": "geometry not type-checked (AttributeError)",
-    "sculpt.move_point": "target parsed by float(): numpy ValueError",
-    "sculpt.curvature_constraint": "target/u/v parsed by float(): TypeError",
 }
 
 

@@ -215,3 +215,20 @@ def test_change_area_says_when_the_target_is_infeasible():
     assert r.metrics["constraint_violation"] > 1e-3
     assert r.metrics["area_result"] >= 1.0 - 1e-9  # never below the plane's area, 1
     assert "NOT reached" in r.verdict
+
+
+def test_move_point_and_curvature_constraint_check_their_arguments():
+    """Issue 13 item 7: gnurbs errors naming the argument, before any optimization."""
+    from gnurbs import ArgumentTypeError, ParameterError, ShapeError
+
+    c = gnurbs.Curve(1, [0, 0, 1, 1], [[0.0, 0.0], [1.0, 0.0]])
+    with pytest.raises(ArgumentTypeError, match="geometry must be a gnurbs.Curve or"):
+        ops.move_point(None, 0.5, None, [0.0, 1.0])
+    with pytest.raises(ParameterError, match="target must be an array of real numbers"):
+        ops.move_point(c, 0.5, None, [[0.5], "x"])
+    with pytest.raises(ShapeError, match=r"target must have shape \(2,\): got shape \(3,\)"):
+        ops.move_point(c, 0.5, None, [0.0, 1.0, 2.0])
+    with pytest.raises(ParameterError, match="target must be a real number: got str 'x'"):
+        ops.curvature_constraint("x", 0.3, 0.4)  # type: ignore[arg-type]
+    with pytest.raises(ParameterError, match="v must be a finite real number: got nan"):
+        ops.curvature_constraint(0.5, 0.3, float("nan"))

@@ -45,7 +45,7 @@ import numpy as np
 
 from .._config import require_x64
 from .._errors import ParameterError
-from .._guards import MAX_QUADRATURE_POINTS, bounded_int
+from .._guards import MAX_DERIVATIVE_ORDER, MAX_QUADRATURE_POINTS, bounded_int
 from ..core.curve import Curve
 from ..core.surface import Surface
 from ..core.validation import is_traced
@@ -217,7 +217,16 @@ def _traced_geometry(geometry: Any) -> bool:
 
 
 def _check_options(options: dict[str, Any]) -> None:
-    """The documented limit of ``n_gauss`` (``MAX_QUADRATURE_POINTS``), before any tracing."""
+    """The documented limits of ``n_gauss`` (``MAX_QUADRATURE_POINTS``) and ``order``
+    (``MAX_DERIVATIVE_ORDER``), before any tracing."""
+    if "order" in options:
+        bounded_int(
+            options["order"],
+            "order",
+            low=0,
+            high=MAX_DERIVATIVE_ORDER,
+            limit_name="MAX_DERIVATIVE_ORDER",
+        )
     if options.get("n_gauss") is not None:
         bounded_int(
             options["n_gauss"],

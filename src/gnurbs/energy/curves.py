@@ -18,6 +18,7 @@ import jax
 import jax.numpy as jnp
 
 from .._errors import OperationError, ParameterError
+from .._guards import MAX_DERIVATIVE_ORDER, bounded_int
 from .compose import Primitive
 from .elements import CurveSamples, curve_samples
 from .quadrature import Rule, as_rule
@@ -152,8 +153,9 @@ def _derivative_energy(
     With ``measure="arc_length"``: ``int |d^order C / ds^order|^2 ds``
     (``order=2`` gives ``int kappa^2 ds``).
     """
-    if isinstance(order, bool) or not isinstance(order, int) or order < 0:
-        raise ParameterError(f"order must be a non-negative integer: got {order!r}")
+    order = bounded_int(
+        order, "order", low=0, high=MAX_DERIVATIVE_ORDER, limit_name="MAX_DERIVATIVE_ORDER"
+    )
     _check(curve, measure)
     if measure == "parameter":
         return integrate_curve(

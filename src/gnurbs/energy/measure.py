@@ -35,7 +35,7 @@ import numpy as np
 
 from .._config import require_x64
 from .._errors import ParameterError
-from .._guards import bounded_int, finite_scalar
+from .._guards import bounded_int, expect_type, finite_scalar
 from .compose import Functional
 from .quadrature import Rule, gauss_legendre
 
@@ -137,6 +137,11 @@ def measure(
             "functional must be a built-in gnurbs.energy functional with a rule option "
             f"(e.g. energy.area): got {functional!r}"
         )
+    from ..core.curve import Curve
+    from ..core.surface import Surface
+
+    expect_type(geometry, "geometry", Curve | Surface, "a gnurbs.Curve or gnurbs.Surface")
+    functional._check(geometry)  # a curve energy of a curve, a surface energy of a surface
     opts = dict(options or {})
     if "rule" in opts or "n_gauss" in opts:
         raise ParameterError("options must not hold rule or n_gauss: measure chooses the rule")

@@ -16,6 +16,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from .._errors import OperationError, ParameterError
+from .._guards import expect_type
 from .compose import Functional
 from .curves import curvature, dot, safe_div, safe_sqrt
 from .elements import curve_samples, surface_samples
@@ -30,6 +31,14 @@ def _is_curve(geometry: Any) -> bool:
     from ..core.curve import Curve
 
     return isinstance(geometry, Curve)
+
+
+def _check_reference(reference: Any) -> None:
+    """``reference`` is a concrete Curve or Surface (:class:`~gnurbs.ArgumentTypeError`)."""
+    from ..core.curve import Curve
+    from ..core.surface import Surface
+
+    expect_type(reference, "reference", Curve | Surface, "a gnurbs.Curve or gnurbs.Surface")
 
 
 def least_motion(
@@ -64,6 +73,7 @@ def least_motion(
     >>> least_motion(c, knots=0.0)(moved)
     4.0
     """
+    _check_reference(reference)
     ref_cp = np.asarray(reference.control_points, dtype=np.float64)
     ref_w = None if reference.weights is None else np.asarray(reference.weights, dtype=np.float64)
     ref_k = [np.asarray(k, dtype=np.float64) for k in _knot_list(reference)]

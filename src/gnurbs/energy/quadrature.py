@@ -24,7 +24,14 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .._errors import ParameterError
-from .._guards import MAX_QUADRATURE_POINTS, bounded_int
+from .._guards import (
+    MAX_GRADED_LEVELS,
+    MAX_QUADRATURE_POINTS,
+    MAX_SIMPSON_INTERVALS,
+    bounded_int,
+    finite_scalar,
+)
+from ..core.knots import Array
 
 __all__ = ["Rule", "gauss_legendre", "graded", "simpson", "as_rule", "integrate", "adaptive"]
 
@@ -52,20 +59,39 @@ class Rule:
         return int(self.nodes.size)
 
 
-def _check_count(n: Any, name: str, minimum: int = 1) -> int:
-    if isinstance(n, bool) or not isinstance(n, int | np.integer) or n < minimum:
-        raise ParameterError(f"{name} must be an integer >= {minimum}: got {n!r}")
-    return int(n)
+def _n_gauss(n_gauss: Any) -> int:
+    """``n_gauss`` in ``1 .. MAX_QUADRATURE_POINTS`` (docs/limits.md)."""
+    return bounded_int(
+        n_gauss, "n_gauss", low=1, high=MAX_QUADRATURE_POINTS, limit_name="MAX_QUADRATURE_POINTS"
+    )
 
 
 def gauss_legendre(n_gauss: int) -> Rule:
     """Gauss-Legendre rule with ``n_gauss`` nodes mapped to ``[0, 1]``.
 
+    Parameters
+    ----------
+    n_gauss : int
+        Number of nodes, ``1 .. MAX_QUADRATURE_POINTS`` (64, docs/limits.md); exact
+        for polynomials of degree ``2 n_gauss - 1``.
+
+    Returns
+    -------
+    Rule
+        Nodes and weights, each of shape ``(n_gauss,)``; the weights sum to 1.
+
+    Raises
+    ------
+    ParameterError
+        When ``n_gauss`` is not an integer in ``1 .. 64``.
+
+    Examples
+    --------
     >>> r = gauss_legendre(2)
     >>> bool(np.isclose(np.sum(r.weights * r.nodes**3), 0.25))
     True
     """
-    n = _check_count(n_gauss, "n_gauss")
+    n = _n_gauss(n_gauss)
     x, w = np.polynomial.legendre.leggauss(n)
     return Rule(0.5 * (x + 1.0), 0.5 * w, f"gauss({n})")
 
@@ -78,16 +104,40 @@ def graded(n_gauss: int, n_levels: int, *, ratio: float = 0.2) -> Rule:
     end singularities (``x**-0.5``, ``log x``) then converge geometrically in
     ``n_levels``, where a single Gauss rule converges slowly (Xie & Qin, Fig. 3).
 
+    Parameters
+    ----------
+    n_gauss : int
+        Gauss nodes per piece, ``1 .. MAX_QUADRATURE_POINTS`` (64).
+    n_levels : int
+        Graded pieces towards each end, ``0 .. MAX_GRADED_LEVELS`` (64, docs/limits.md).
+    ratio : float, default 0.2
+        Ratio of successive piece widths, in ``(0, 1)``.
+
+    Returns
+    -------
+    Rule
+        ``n_gauss * (2 n_levels + 2)`` nodes and weights; the weights sum to 1.
+
+    Raises
+    ------
+    ParameterError
+        When a count is not an integer in its range or ``ratio`` not in ``(0, 1)``.
+
+    Examples
+    --------
     >>> r = graded(8, 16)
     >>> exact = 4.0  # int_0^1 x^-1/2 + (1 - x)^-1/2 dx
     >>> f = r.nodes**-0.5 + (1 - r.nodes) ** -0.5
     >>> bool(abs(np.sum(r.weights * f) - exact) < 1e-6)
     True
     """
-    n = _check_count(n_gauss, "n_gauss")
-    levels = _check_count(n_levels, "n_levels", 0)
-    if not 0.0 < ratio < 1.0:
-        raise ParameterError(f"ratio must lie in (0, 1): got {ratio!r}")
+    n = _n_gauss(n_gauss)
+    levels = bounded_int(
+        n_levels, "n_levels", low=0, high=MAX_GRADED_LEVELS, limit_name="MAX_GRADED_LEVELS"
+    )
+    ratio = finite_scalar(ratio, "ratio", low=0.0, low_open=True)
+    if not ratio < 1.0:
+        raise ParameterError(f"ratio must lie in (0, 1): got {ratio}")
     left = 0.5 * ratio ** np.arange(levels, 0, -1, dtype=np.float64)
     cuts = np.concatenate([[0.0], left, [0.5], 1.0 - left[::-1], [1.0]])
     return _composite(gauss_legendre(n), cuts, f"graded({n}, {levels})")
@@ -96,11 +146,34 @@ def graded(n_gauss: int, n_levels: int, *, ratio: float = 0.2) -> Rule:
 def simpson(n_intervals: int) -> Rule:
     """Composite Simpson rule with ``n_intervals`` (even) sub-intervals; samples the ends.
 
+    Parameters
+    ----------
+    n_intervals : int
+        Even number of sub-intervals, ``2 .. MAX_SIMPSON_INTERVALS`` (4096, docs/limits.md).
+
+    Returns
+    -------
+    Rule
+        ``n_intervals + 1`` equally spaced nodes (0 and 1 included) and their weights.
+
+    Raises
+    ------
+    ParameterError
+        When ``n_intervals`` is not an even integer in ``2 .. 4096``.
+
+    Examples
+    --------
     >>> r = simpson(2)
     >>> r.nodes.tolist(), (r.weights * 6).tolist()
     ([0.0, 0.5, 1.0], [1.0, 4.0, 1.0])
     """
-    m = _check_count(n_intervals, "n_intervals", 2)
+    m = bounded_int(
+        n_intervals,
+        "n_intervals",
+        low=2,
+        high=MAX_SIMPSON_INTERVALS,
+        limit_name="MAX_SIMPSON_INTERVALS",
+    )
     if m % 2:
         raise ParameterError(f"n_intervals must be even for Simpson's rule: got {m}")
     x = np.linspace(0.0, 1.0, m + 1)
@@ -120,27 +193,50 @@ def _composite(base: Rule, cuts: NDArray[np.float64], name: str) -> Rule:
 def as_rule(rule: Rule | None, n_gauss: int) -> Rule:
     """``rule`` if given, else the Gauss-Legendre rule with ``n_gauss`` nodes.
 
-    ``n_gauss`` is checked against ``MAX_QUADRATURE_POINTS`` (docs/limits.md).
+    Parameters
+    ----------
+    rule : Rule or None
+        A rule on ``[0, 1]``; ``None`` selects Gauss-Legendre.
+    n_gauss : int
+        Nodes of the Gauss-Legendre rule when ``rule`` is None, checked against
+        ``MAX_QUADRATURE_POINTS`` (64, docs/limits.md).
+
+    Returns
+    -------
+    Rule
+        ``rule``, or ``gauss_legendre(n_gauss)``.
     """
     if rule is None:
-        n = bounded_int(
-            n_gauss,
-            "n_gauss",
-            low=1,
-            high=MAX_QUADRATURE_POINTS,
-            limit_name="MAX_QUADRATURE_POINTS",
-        )
-        return gauss_legendre(n)
+        return gauss_legendre(n_gauss)
     if not isinstance(rule, Rule):
         raise ParameterError(f"rule must be a gnurbs.energy.quadrature.Rule: got {rule!r}")
     return rule
 
 
-def integrate(f: Callable[[Any], Any], breaks: Any, rule: Rule, xp: Any = np) -> Any:
+def integrate(f: Callable[[Any], Any], breaks: Any, rule: Rule, xp: Any = np) -> Array:
     """``int f`` over the pieces ``[breaks[i], breaks[i + 1]]``, ``rule`` on each piece.
 
     ``breaks`` may be traced; a zero-length piece contributes nothing.
 
+    Parameters
+    ----------
+    f : callable
+        ``f(t)`` of parameters of shape ``(n_pieces, n_points)``, returning values of
+        the same shape.
+    breaks : array_like, shape (n_pieces + 1,)
+        Nondecreasing piece ends (NumPy or JAX).
+    rule : Rule
+        The rule applied on every piece.
+    xp : module, default numpy
+        The array module (``numpy`` or ``jax.numpy``).
+
+    Returns
+    -------
+    Array
+        The integral, a 0-d array (NumPy or JAX, as ``xp``).
+
+    Examples
+    --------
     >>> round(float(integrate(lambda t: t**2, np.array([0.0, 0.5, 1.0]), gauss_legendre(2))), 15)
     0.333333333333333
     """
@@ -168,6 +264,26 @@ def adaptive(
     parameters and returns an array of values; it is never called at ``a`` or
     ``b``, so integrable singularities at the ends are handled.
 
+    Parameters
+    ----------
+    f : callable
+        ``f(t)`` of parameters of shape ``(n_gauss,)``, returning values of that shape.
+    a, b : float
+        Interval ends.
+    tol : float, default 1e-10
+        Absolute tolerance over the whole interval.
+    n_gauss : int, default 7
+        Gauss nodes per interval, ``1 .. 64``.
+    max_depth : int, default 44
+        Most bisections of one interval.
+
+    Returns
+    -------
+    float
+        The integral.
+
+    Examples
+    --------
     >>> bool(abs(adaptive(lambda x: x**-0.5, 0.0, 1.0, tol=1e-9) - 2.0) < 1e-7)
     True
     """

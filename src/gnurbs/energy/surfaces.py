@@ -23,6 +23,8 @@ import jax.numpy as jnp
 import numpy as np
 
 from .._errors import OperationError, ParameterError
+from .._guards import expect_type
+from ..core.surface import Surface
 from ..core.validation import is_traced
 from .compose import Primitive
 from .curves import safe_div, safe_sqrt
@@ -332,7 +334,10 @@ def _area_variation(
 
 
 def _pointwise(surface: Any, u: Any, v: Any, fn: Callable[[Any], Any]) -> Any:
+    expect_type(surface, "surface", Surface, "a gnurbs.Surface")
     _need_3d(surface)
+    if 0 in (np.size(u), np.size(v)) and 0 in (np.ndim(u), np.ndim(v)):
+        return np.zeros(0)  # no point and a scalar (broadcast): the empty answer, shape (0,)
     d = surface.derivatives(u, v, 2)
     out = fn(jnp.asarray(d))
     return out if is_traced(out) else np.asarray(out)

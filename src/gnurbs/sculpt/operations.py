@@ -37,6 +37,7 @@ from numpy.typing import NDArray
 
 from .. import energy as en
 from .._errors import OperationError, ParameterError, ShapeError
+from .._guards import expect_type, finite_scalar, real_vector
 from ..core.curve import Curve
 from ..core.surface import Surface
 from ..energy.staging import Term
@@ -130,7 +131,9 @@ def curvature_constraint(
     constraints but none for curvature.
     """
     _check_kind(kind, ("gaussian", "mean"))
-    value = float(target)
+    value = finite_scalar(target, "target")
+    u = finite_scalar(u, "u")
+    v = None if v is None else finite_scalar(v, "v")
 
     def fn(geometry: Any) -> Any:
         if isinstance(geometry, Curve):
@@ -538,9 +541,11 @@ def move_point(
     ``constraint_violation``, ``weight_min``, ``weight_max``, ``max_motion``,
     ``rms_motion``.
     """
+    expect_type(geometry, "geometry", Curve | Surface, "a gnurbs.Curve or gnurbs.Surface")
     is_curve = isinstance(geometry, Curve)
     if not is_curve and v is None:
         raise ParameterError("v is required for a surface: got None")
+    tgt = real_vector(target, "target", geometry.dim)
     free, fx = _free(geometry, fixed, weights=weights, knots=knots)
     start = geometry
     if weights and geometry.weights is None:  # least motion needs the unit weights
@@ -548,7 +553,6 @@ def move_point(
 
         start = Freedom(geometry, free).geometry
     lm = en.least_motion(start, control_points=stiffness, weights=weight_stiffness, knots=0.0)
-    tgt = np.asarray(target, dtype=np.float64)
     cons, area0 = _move_constraints(start, u, v, tgt, normal, curvature, keep_area)
     opts = _opts(method, max_iterations, callback, cons, monitor=monitor, stop=stop)
     res = _optimize(lm, start, free, opts)
