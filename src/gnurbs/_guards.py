@@ -52,8 +52,10 @@ __all__ = [
     "MAX_RESULT_DEGREE",
     "MAX_GRADED_LEVELS",
     "MAX_SIMPSON_INTERVALS",
+    "MAX_SUBDIVISIONS",
     "as_path",
     "expect_type",
+    "int_pair",
 ]
 
 MAX_DERIVATIVE_ORDER = 64
@@ -77,6 +79,9 @@ MAX_SIMPSON_INTERVALS = 4096
 
 MAX_ITERATIONS = 10**7
 """Largest iteration count an optimizer option may ask for."""
+
+MAX_SUBDIVISIONS = 1024
+"""Largest number of pieces per knot span of an arc-length table (``n_sub``)."""
 
 MAX_RESULT_DEGREE = 256
 """Largest degree of a curve (product of the two degrees of a surface) that an exact
@@ -220,6 +225,59 @@ def bounded_int(
         why = f" ({limit_name}, docs/limits.md)" if limit_name else ""
         raise error(f"{name} must be <= {high}{why}: got {n}")
     return n
+
+
+def int_pair(
+    value: Any,
+    name: str,
+    *,
+    low: int = 0,
+    high: int | None = None,
+    error: type[GnurbsError] = ParameterError,
+    limit_name: str | None = None,
+) -> tuple[int, int]:
+    """``value`` as a pair of Python ints, each in ``[low, high]`` (degrees, net sizes).
+
+    A tuple, list or 1-d array of two integers; anything else (a scalar, a
+    string, a nested list, floats, bools) raises ``error`` naming the argument,
+    the value and the rule, before any allocation.
+
+    Parameters
+    ----------
+    value : object
+        User input.
+    name : str
+        Argument name used in the message (entries are ``name[0]``, ``name[1]``).
+    low, high : int
+        Bounds of each entry (``high`` optional).
+    error : type, default ParameterError
+        The :class:`~gnurbs.GnurbsError` subclass raised.
+    limit_name : str, optional
+        The documented limit of ``high`` (``docs/limits.md``), named in the message.
+
+    Returns
+    -------
+    (int, int)
+
+    Examples
+    --------
+    >>> int_pair((2, 3), "degrees")
+    (2, 3)
+    >>> int_pair(3, "degrees")
+    Traceback (most recent call last):
+    ...
+    gnurbs._errors.ParameterError: degrees must be a pair of integers: got int 3
+    """
+    ok = isinstance(value, tuple | list) or (isinstance(value, np.ndarray) and value.ndim == 1)
+    if not ok or len(value) != 2:
+        raise error(f"{name} must be a pair of integers: got {type(value).__name__} {value!r:.60}")
+    a, b = (
+        bounded_int(
+            plain(v), f"{name}[{i}]", low=low, high=high, error=error, limit_name=limit_name
+        )
+        for i, v in enumerate(value)
+    )
+    return a, b
 
 
 def expect_type(

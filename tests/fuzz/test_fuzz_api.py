@@ -258,7 +258,8 @@ def _table() -> list[Call]:  # noqa: PLR0915 (one table)
     uu, vv = np.meshgrid(su, su, indexing="ij")
     add("fit.fit_surface_linear", fit.fit_surface_linear, sb, uu.ravel(), vv.ravel(), uu.ravel())
     add("fit.surface_design_matrix", fit.surface_design_matrix, sb, uu.ravel(), vv.ravel())
-    add("fit.relative_l2_error", fit.relative_l2_error, SCALAR, lambda u: np.ones(len(u)))
+    height = Curve(1, [0, 0, 1, 1], [[0.0, 1.5], [1.0, 1.5]])  # base x, height 1.5
+    add("fit.relative_l2_error", fit.relative_l2_error, height, lambda u: np.ones(len(u)))
 
     # energy (values of a functional; building only for the constraints)
     add("energy.arc_length", lambda g, **kw: energy.arc_length(g, **kw), CURVE, n_gauss=4)
@@ -310,34 +311,9 @@ def _table() -> list[Call]:  # noqa: PLR0915 (one table)
 TABLE = _table()
 
 # Entry points that still let a hostile argument through as a bare exception (or would
-# allocate past memory): issue 13 item 7, still open for these. They are not run (a huge
-# count could exhaust the machine); the list may only shrink. See /work/notes/hard.md.
-KNOWN_FAILING: dict[str, str] = {
-    "interpolate_surface": "degrees not checked as a pair (TypeError / ValueError from unpacking)",
-    "approximate_surface": "degrees / n_ctrl not checked as pairs (toolkit)",
-    "toolkit.curve_parameters": "a list as method: unhashable-type TypeError",
-    "toolkit.grid_parameters": "a list as method: unhashable-type TypeError",
-    "toolkit.periodic_knots_from_breaks": "breaks parsed by float(): numpy ValueError/TypeError",
-    "toolkit.fit_curve": "tolerance=10**30 (an int past float64 ufuncs): TypeError",
-    "toolkit.correct_parameters": "curve not type-checked (AttributeError)",
-    "toolkit.least_squares_surface": "degrees / n_ctrl not checked as pairs",
-    "toolkit.fit_surface": "degrees not checked as a pair",
-    "toolkit.project_curve": "curve not type-checked (AttributeError)",
-    "toolkit.project_surface": "surface not type-checked (AttributeError)",
-    "toolkit.invert_curve": "curve not type-checked (AttributeError)",
-    "toolkit.invert_surface": "surface not type-checked (AttributeError)",
-    "toolkit.derivative_surface": "surface not type-checked (AttributeError)",
-    "toolkit.parameter_at_length": "curve not type-checked (AttributeError)",
-    "toolkit.equally_spaced": "curve not type-checked (AttributeError)",
-    "toolkit.arc_length_parameterization": "curve not type-checked (AttributeError)",
-    "fit.fit_linear": "u/values parsed by np.asarray(float): numpy ValueError/TypeError",
-    "fit.fit_ma": "base not type-checked (fit/ma.py, AttributeError)",
-    "fit.fit_gr": "u/values parsed by np.asarray(float)",
-    "fit.fit_surface_linear": "u/v/values parsed by np.asarray(float)",
-    "fit.surface_design_matrix": "u/v parsed by np.asarray(float); ragged lengths",
-    "fit.elevation_operator": "q unbounded (MemoryError at q=10**9)",
-    "fit.relative_l2_error": "exact/n_gauss not checked (TypeError, unbounded n_gauss)",
-}
+# allocate past memory): issue 13 item 7. They are not run (a huge count could exhaust the
+# machine); the list may only shrink. Empty: every entry of the table is swept.
+KNOWN_FAILING: dict[str, str] = {}
 
 
 def _params():

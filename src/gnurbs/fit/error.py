@@ -24,13 +24,13 @@ the tests).
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import NDArray
 
-from .._errors import ParameterError
-from .._guards import expect_type
+from .._errors import ArgumentTypeError, ParameterError, ShapeError
+from .._guards import MAX_QUADRATURE_POINTS, bounded_int, expect_type, real_array
 from ..core.curve import Curve
 from ..core.surface import Surface
 
@@ -59,8 +59,9 @@ def span_gauss_points(
     w : ndarray, shape (n_spans * n_gauss,)
         Weights including the Jacobian of the map to each span.
     """
-    if isinstance(n_gauss, bool) or not isinstance(n_gauss, int) or n_gauss < 1:
-        raise ParameterError(f"n_gauss must be an integer >= 1: got {n_gauss!r}")
+    n_gauss = bounded_int(
+        n_gauss, "n_gauss", low=1, high=MAX_QUADRATURE_POINTS, limit_name="MAX_QUADRATURE_POINTS"
+    )
     k = np.asarray(knots, dtype=np.float64)
     a, b = k[degree], k[k.size - degree - 1]
     brk = np.unique(k[(k >= a) & (k <= b)])
@@ -72,6 +73,16 @@ def span_gauss_points(
     return t.reshape(-1), w.reshape(-1)
 
 
+def _exact_values(z: Any, shape: tuple[int, ...]) -> NDArray[np.float64]:
+    """``exact``'s values at the quadrature nodes: real, finite, one per node."""
+    a = real_array(z, "exact(...)")
+    if a.size != int(np.prod(shape)):
+        raise ShapeError(
+            f"exact must return one value per node: {a.size} values for {int(np.prod(shape))} nodes"
+        )
+    return a.reshape(shape)
+
+
 def _curve_terms(
     fitted: Curve, exact: Callable[[NDArray], NDArray], n_gauss: int
 ) -> tuple[float, float, float]:
@@ -79,7 +90,7 @@ def _curve_terms(
     d = np.asarray(fitted.derivatives(t, 1))
     speed = np.linalg.norm(d[1, :, :-1], axis=-1)
     z_hat = d[0, :, -1]
-    z = np.asarray(exact(t), dtype=np.float64).reshape(-1)
+    z = _exact_values(exact(t), t.shape)
     dg = w * speed
     return float(np.sum(dg * (z_hat - z) ** 2)), float(np.sum(dg * z)), float(np.sum(dg * z * z))
 
@@ -98,7 +109,7 @@ def _surface_terms(
     area = np.sqrt(np.maximum(e * g - f * f, 0.0))
     z_hat = d[0, 0, ..., -1]
     uu, vv = np.meshgrid(tu, tv, indexing="ij")
-    z = np.asarray(exact(uu, vv), dtype=np.float64).reshape(uu.shape)
+    z = _exact_values(exact(uu, vv), uu.shape)
     dg = wu[:, None] * wv[None, :] * area
     return float(np.sum(dg * (z_hat - z) ** 2)), float(np.sum(dg * z)), float(np.sum(dg * z * z))
 
@@ -127,10 +138,23 @@ def error_pair(
         ``sqrt(int z^2 dGamma)`` as denominator.
     """
     expect_type(fitted, "fitted", Curve | Surface, "a gnurbs.Curve or gnurbs.Surface")
+    if fitted.dim < 2:
+        raise ShapeError(
+            f"fitted must have base coordinates and a height (dim >= 2): got dim {fitted.dim}"
+        )
+    if not callable(exact):
+        raise ArgumentTypeError(f"exact must be callable: got {type(exact).__name__} {exact!r:.60}")
+    n_gauss = bounded_int(
+        n_gauss, "n_gauss", low=1, high=MAX_QUADRATURE_POINTS, limit_name="MAX_QUADRATURE_POINTS"
+    )
     if isinstance(fitted, Surface):
         num, den, den2 = _surface_terms(fitted, exact, n_gauss)
     else:
         num, den, den2 = _curve_terms(fitted, exact, n_gauss)
+    if den == 0 or den2 == 0:
+        raise ParameterError(
+            f"the relative error is undefined: int z dGamma = {den}, int z^2 dGamma = {den2}"
+        )
     return float(np.sqrt(num) / den), float(np.sqrt(num / den2))
 
 

@@ -37,8 +37,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import sparse
 
-from .._errors import OperationError, ParameterError
-from .._guards import expect_type
+from .._errors import OperationError
+from .._guards import MAX_ELEVATION, bounded_int, expect_type
 from ..algorithms.product import multiply
 from ..core.basis import design_matrix
 from ..core.curve import Curve
@@ -80,8 +80,7 @@ def elevation_operator(
     expect_type(base, "base", Curve, "a gnurbs.Curve")
     if base.is_gnurbs:
         raise OperationError("the base must be B-spline or NURBS, not GNURBS")
-    if isinstance(q, bool) or not isinstance(q, int) or q < 0:
-        raise ParameterError(f"q must be a non-negative integer: got {q!r}")
+    q = bounded_int(q, "q", high=MAX_ELEVATION, limit_name="MAX_ELEVATION")
     a, b = base.domain
     if multiplier_knots is None:
         fk = np.concatenate([np.full(q + 1, a), np.full(q + 1, b)])

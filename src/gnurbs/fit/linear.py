@@ -25,7 +25,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import sparse
 
 from .._errors import OperationError, ParameterError, ShapeError
-from .._guards import expect_type
+from .._guards import expect_type, real_array
 from ..core.basis import design_matrix
 from ..core.curve import Curve
 from .error import DEFAULT_N_GAUSS, error_pair
@@ -92,8 +92,8 @@ def check_samples(
     -------
     tuple of ndarray, shape (m,)
     """
-    x = np.asarray(u, dtype=np.float64).reshape(-1)
-    z = np.asarray(values, dtype=np.float64).reshape(-1)
+    x = real_array(u, "u", finite=False).reshape(-1)
+    z = real_array(values, "values", finite=False).reshape(-1)
     if x.shape != z.shape:
         raise ShapeError(f"u and values must have the same length: {x.size} != {z.size}")
     if x.size == 0 or not np.all(np.isfinite(x)) or not np.all(np.isfinite(z)):
@@ -103,7 +103,7 @@ def check_samples(
         raise ParameterError(f"u must lie in the domain [{a}, {b}]: got [{x.min()}, {x.max()}]")
     if sample_weights is None:
         return x, z, np.ones_like(x)
-    c = np.asarray(sample_weights, dtype=np.float64).reshape(-1)
+    c = real_array(sample_weights, "sample_weights", finite=False).reshape(-1)
     if c.shape != x.shape or not np.all(np.isfinite(c)) or np.any(c < 0):
         raise ParameterError(
             f"sample_weights must be {x.size} finite non-negative numbers: got shape {c.shape}"

@@ -74,6 +74,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import sparse
 
 from .._errors import OperationError, ParameterError, WeightError
+from .._guards import expect_type
 from ..core.basis import design_matrix
 from ..core.curve import Curve
 from ..domains import lift
@@ -911,6 +912,7 @@ def fit_ma(
     >>> bool(np.allclose(res.height_weights / res.height_weights[0], wz))
     True
     """
+    expect_type(base, "base", Curve, "a gnurbs.Curve")
     x, z, sw = check_samples(u, values, sample_weights, base.domain)
     n_mat = design_matrix(np.asarray(base.knots), base.degree, x)
     fixed: dict[int, float] = {}

@@ -33,7 +33,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import sparse
 
 from .._errors import OperationError, ParameterError, ShapeError
-from .._guards import expect_type
+from .._guards import expect_type, real_array
 from ..core.basis import basis_functions
 from ..core.surface import Surface
 from ..domains import lift_surface
@@ -64,8 +64,10 @@ def surface_design_matrix(
     expect_type(base, "base", Surface, "a gnurbs.Surface")
     (p, q), (ku, kv) = base.degrees, base.knots
     n_u, n_v = base.n_ctrl
-    x = np.asarray(u, dtype=np.float64).reshape(-1)
-    y = np.asarray(v, dtype=np.float64).reshape(-1)
+    x = real_array(u, "u").reshape(-1)
+    y = real_array(v, "v").reshape(-1)
+    if x.shape != y.shape:
+        raise ShapeError(f"u and v must have one equal length: {x.size} != {y.size}")
     nu, su = basis_functions(np.asarray(ku), p, x)
     nv, sv = basis_functions(np.asarray(kv), q, y)
     vals = nu[:, :, None] * nv[:, None, :]  # loops over the degrees only
@@ -115,9 +117,9 @@ def prepare_samples(
     tuple
         ``(u, v, values, sqrt(sample_weights), fixed by flat index)``.
     """
-    x = np.asarray(u, dtype=np.float64).reshape(-1)
-    y = np.asarray(v, dtype=np.float64).reshape(-1)
-    z = np.asarray(values, dtype=np.float64).reshape(-1)
+    x = real_array(u, "u").reshape(-1)
+    y = real_array(v, "v").reshape(-1)
+    z = real_array(values, "values").reshape(-1)
     if not (x.shape == y.shape == z.shape) or x.size == 0:
         raise ShapeError(f"u, v, values must have one equal length: {x.size}, {y.size}, {z.size}")
     (a0, a1), (b0, b1) = base.domain
@@ -126,7 +128,7 @@ def prepare_samples(
     if sample_weights is None:
         sw = np.ones_like(x)
     else:
-        c = np.asarray(sample_weights, dtype=np.float64).reshape(-1)
+        c = real_array(sample_weights, "sample_weights", finite=False).reshape(-1)
         if c.shape != x.shape or np.any(~np.isfinite(c)) or np.any(c < 0):
             raise ParameterError("sample_weights must be finite, non-negative, one per sample")
         sw = np.sqrt(c)

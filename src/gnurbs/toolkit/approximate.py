@@ -26,6 +26,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._errors import DegreeError, KnotVectorError, ParameterError, ShapeError, WeightError
+from .._guards import MAX_ITERATIONS, bounded_int, expect_type, finite_scalar, real_array
 from ..core.basis import design_matrix
 from ..core.curve import Curve
 from ..core.knots import validate_degree, validate_knots
@@ -297,8 +298,16 @@ def correct_parameters(
     """
     from .project import refine_curve_parameters
 
+    expect_type(curve, "curve", Curve, "a gnurbs.Curve")
     q = as_points(points)
-    t = np.array(parameters, dtype=np.float64)
+    t = real_array(parameters, "parameters", ndim=1).copy()
+    if t.shape != (q.shape[0],):
+        raise ShapeError(
+            f"parameters must have shape ({q.shape[0]},), one per point: got shape {t.shape}"
+        )
+    iterations = bounded_int(
+        iterations, "iterations", high=MAX_ITERATIONS, limit_name="MAX_ITERATIONS"
+    )
     sl = slice(1, t.size - 1) if keep_ends else slice(None)
     if q[sl].shape[0]:
         t[sl] = refine_curve_parameters(curve, q[sl], t[sl], max_iter=iterations)[0]
@@ -665,8 +674,7 @@ def _tolerance_options(
     p = validate_degree(degree)
     if p > m - 1:
         raise DegreeError(f"degree must be at most the number of points - 1 = {m - 1}: got {p}")
-    if not (isinstance(tolerance, int | float) and np.isfinite(tolerance) and tolerance > 0):
-        raise ParameterError(f"tolerance must be a positive finite number: got {tolerance!r}")
+    tolerance = finite_scalar(tolerance, "tolerance", low=0.0, low_open=True)
     if kind not in KINDS:
         raise ParameterError(f"kind must be 'bspline', 'nurbs' or 'gnurbs': got {kind!r}")
     if kind in RATIONAL and periodic:

@@ -17,9 +17,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._errors import DegreeError, ParameterError, ShapeError
-from .._guards import real_array
+from .._guards import finite_scalar, int_pair, real_array
 from ..core.basis import design_matrix
-from ..core.knots import validate_degree, validate_knots
+from ..core.knots import validate_knots
 from ..core.surface import Surface
 from .approximate import KINDS, ApproximationResult, Kind, least_squares_rows
 from .parameterize import (
@@ -42,10 +42,7 @@ def _grid(points: ArrayLike) -> NDArray[np.float64]:
 
 
 def _degrees(degrees: Any, q: NDArray[np.float64]) -> tuple[int, int]:
-    try:
-        p, r = (validate_degree(d, name="degrees") for d in degrees)
-    except TypeError as err:
-        raise DegreeError(f"degrees must be a pair of integers: got {degrees!r}") from err
+    p, r = int_pair(degrees, "degrees", error=DegreeError)
     for name, d, m in (("degrees[0]", p, q.shape[0]), ("degrees[1]", r, q.shape[1])):
         if d > m - 1:
             raise DegreeError(f"{name} must be at most the grid size - 1 = {m - 1}: got {d}")
@@ -142,10 +139,9 @@ def least_squares_surface(
     if (n_ctrl is None) == (knots is None):
         raise ParameterError("least_squares_surface needs exactly one of n_ctrl and knots")
     if knots is None:
-        assert n_ctrl is not None
+        counts = int_pair(n_ctrl, "n_ctrl")
         kk = tuple(
-            approximation_knots(t, d, int(n))
-            for t, d, n in zip((tu, tv), degs, n_ctrl, strict=True)
+            approximation_knots(t, d, n) for t, d, n in zip((tu, tv), degs, counts, strict=True)
         )
     else:
         kk = tuple(validate_knots(k, d) for k, d in zip(knots, degs, strict=True))
@@ -414,8 +410,7 @@ def fit_surface(
     """
     q = _grid(points)
     degs = _degrees(degrees, q)
-    if not (isinstance(tolerance, int | float) and np.isfinite(tolerance) and tolerance > 0):
-        raise ParameterError(f"tolerance must be a positive finite number: got {tolerance!r}")
+    tolerance = finite_scalar(tolerance, "tolerance", low=0.0, low_open=True)
     tu, tv = _params(q, parameters)
     tol = float(tolerance)
     _check_kind(kind)

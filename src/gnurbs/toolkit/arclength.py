@@ -16,7 +16,16 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._errors import ParameterError
-from .._guards import MAX_GRID_POINTS, bounded_int, real_array
+from .._guards import (
+    MAX_GRID_POINTS,
+    MAX_ITERATIONS,
+    MAX_QUADRATURE_POINTS,
+    MAX_SUBDIVISIONS,
+    bounded_int,
+    expect_type,
+    finite_scalar,
+    real_array,
+)
 from ..core.curve import Curve
 
 __all__ = ["parameter_at_length", "equally_spaced", "arc_length_parameterization", "length_table"]
@@ -46,6 +55,11 @@ def length_table(
     >>> float(s[-1])
     5.0
     """
+    expect_type(curve, "curve", Curve, "a gnurbs.Curve")
+    n_sub = bounded_int(n_sub, "n_sub", low=1, high=MAX_SUBDIVISIONS, limit_name="MAX_SUBDIVISIONS")
+    n_gauss = bounded_int(
+        n_gauss, "n_gauss", low=1, high=MAX_QUADRATURE_POINTS, limit_name="MAX_QUADRATURE_POINTS"
+    )
     a, b = curve.domain
     brk = np.unique(np.asarray(curve.knots, dtype=np.float64))
     brk = brk[(brk >= a) & (brk <= b)]
@@ -94,6 +108,8 @@ def parameter_at_length(
     >>> (np.round(c.evaluate(u), 12) + 0.0).tolist()
     [0.0, 1.0]
     """
+    expect_type(curve, "curve", Curve, "a gnurbs.Curve")
+    max_iter = bounded_int(max_iter, "max_iter", high=MAX_ITERATIONS, limit_name="MAX_ITERATIONS")
     sv = real_array(s, "s", finite=False)
     flat = sv.reshape(-1)
     tu, tl = length_table(curve, n_sub=n_sub, n_gauss=n_gauss)
@@ -146,6 +162,7 @@ def equally_spaced(curve: Curve, n: int) -> tuple[NDArray[np.float64], NDArray[n
     >>> (np.round(x, 12) + 0.0).tolist()
     [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [1.0, 2.0], [1.0, 3.0]]
     """
+    expect_type(curve, "curve", Curve, "a gnurbs.Curve")
     n = bounded_int(n, "n", low=2, high=MAX_GRID_POINTS, limit_name="MAX_GRID_POINTS")
     total = length_table(curve)[1][-1]
     u = parameter_at_length(curve, np.linspace(0.0, total, int(n)))
@@ -188,6 +205,12 @@ def arc_length_parameterization(
     """
     from .approximate import fit_curve
 
+    expect_type(curve, "curve", Curve, "a gnurbs.Curve")
+    tolerance = finite_scalar(tolerance, "tolerance", low=0.0, low_open=True)
+    if n_samples is not None:
+        n_samples = bounded_int(
+            n_samples, "n_samples", low=2, high=MAX_GRID_POINTS, limit_name="MAX_GRID_POINTS"
+        )
     total = float(length_table(curve)[1][-1])
     spans = np.unique(np.asarray(curve.knots)).size
     m = int(n_samples or max(101, 32 * spans))

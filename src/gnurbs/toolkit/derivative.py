@@ -261,7 +261,7 @@ def derivative_surface(surface: Surface, u: int = 1, v: int = 0) -> Surface:
     >>> bool(np.allclose(su.evaluate(x, y), s.derivatives(x, y, 1)[1, 0]))
     True
     """
-    s = surface
+    s = expect_type(surface, "surface", Surface, "a gnurbs.Surface")
     (p, q), rational = surface.degrees, surface.weights is not None
     orders = [_check_order(u, "u", degree=p, rational=False)]
     orders.append(_check_order(v, "v", degree=q, rational=False))

@@ -20,7 +20,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._errors import DegreeError, KnotVectorError, ParameterError, ShapeError
-from .._guards import real_array
+from .._guards import int_pair, real_array
 from ..core.basis import design_matrix
 from ..core.curve import Curve
 from ..core.knots import validate_degree, validate_knots
@@ -250,9 +250,7 @@ def interpolate_surface(
     else:
         tu = resolve_parameters(q[:, 0], parameters[0])
         tv = resolve_parameters(q[0], parameters[1])
-    degs = tuple(int(x) for x in degrees)
-    if len(degs) != 2:
-        raise DegreeError(f"degrees must be a pair of integers: got {degrees!r}")
+    degs = int_pair(degrees, "degrees", error=DegreeError)
     p = _check_degree(degs[0], n_u, name="degrees[0]")
     r = _check_degree(degs[1], n_v, name="degrees[1]")
     ku, kv = interpolation_knots(tu, p), interpolation_knots(tv, r)

@@ -75,9 +75,10 @@ def _from_steps(d: NDArray[np.float64], method: str) -> NDArray[np.float64]:
 
 
 def _steps(q: NDArray[np.float64], method: str) -> NDArray[np.float64]:
-    if method not in _EXPONENT:
+    if not isinstance(method, str) or method not in _EXPONENT:
         raise ParameterError(
-            f"parameters must be 'uniform', 'chord', 'centripetal' or an array: got {method!r}"
+            f"parameters must be 'uniform', 'chord', 'centripetal' or an array: got "
+            f"{type(method).__name__} {method!r:.60}"
         )
     chord = np.linalg.norm(np.diff(q, axis=-2), axis=-1)
     if method == "uniform":
@@ -188,7 +189,13 @@ def periodic_knots_from_breaks(breaks: ArrayLike, degree: int) -> NDArray[np.flo
     [-0.5, 0.0, 0.5, 1.0, 1.5]
     """
     p = validate_degree(degree)
-    b = np.asarray(breaks, dtype=np.float64).reshape(-1)
+    b = real_array(breaks, "breaks", error=KnotVectorError, ndim=1)
+    if np.any(np.diff(b) <= 0):
+        i = int(np.flatnonzero(np.diff(b) <= 0)[0])
+        raise KnotVectorError(
+            f"breaks must be increasing: breaks[{i}]={float(b[i])} >= "
+            f"breaks[{i + 1}]={float(b[i + 1])}"
+        )
     n = b.size - 1
     if n < max(p, 1):
         raise KnotVectorError(f"breaks must have at least degree + 2 = {p + 2} entries: {b.size}")

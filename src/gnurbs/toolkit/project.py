@@ -49,7 +49,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._errors import ParameterError, ShapeError
-from .._guards import real_array
+from .._guards import expect_type, finite_scalar, real_array
 from ..algorithms import bezier
 from ..core.curve import Curve
 from ..core.surface import Surface
@@ -394,6 +394,7 @@ def project_curve(
     >>> np.round(x, 12).tolist(), np.round(d, 12).tolist()
     ([[1.0, 0.0], [0.0, 1.0]], [1.0, 0.5])
     """
+    expect_type(curve, "curve", Curve, "a gnurbs.Curve")
     q = _queries(points, curve.dim)
     el = _curve_elements(curve, n_samples or 4 * curve.degree + 5)
 
@@ -435,6 +436,7 @@ def project_surface(
     >>> np.round(d, 12).tolist()
     [3.0, 0.267949192431]
     """
+    expect_type(surface, "surface", Surface, "a gnurbs.Surface")
     q = _queries(points, surface.dim)
     el = _surface_elements(surface, n_samples or 2 * max(surface.degrees) + 3)
 
@@ -558,6 +560,8 @@ def invert_curve(
     >>> invert_curve(c, [[0.5, 0.0]]).tolist()
     [0.25]
     """
+    expect_type(curve, "curve", Curve, "a gnurbs.Curve")
+    tolerance = finite_scalar(tolerance, "tolerance", low=0.0)
     u, _, d = project_curve(curve, points)
     _check_on(d, tolerance, float(np.abs(np.asarray(curve.control_points)).max()))
     return u
@@ -585,6 +589,8 @@ def invert_surface(
     >>> [t.tolist() for t in invert_surface(s, [[0.25, 0.75, 0.0]])]
     [[0.25], [0.75]]
     """
+    expect_type(surface, "surface", Surface, "a gnurbs.Surface")
+    tolerance = finite_scalar(tolerance, "tolerance", low=0.0)
     u, v, _, d = project_surface(surface, points)
     _check_on(d, tolerance, float(np.abs(np.asarray(surface.control_points)).max()))
     return u, v
