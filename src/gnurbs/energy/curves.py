@@ -22,7 +22,7 @@ from .._guards import MAX_DERIVATIVE_ORDER, bounded_int
 from .compose import Primitive
 from .elements import CurveSamples, curve_samples
 from .quadrature import Rule, as_rule
-from .staging import integral, rule_key
+from .staging import IntegralValue, integral, rule_key
 
 __all__ = [
     "integrate_curve",
@@ -40,35 +40,98 @@ __all__ = [
 MEASURES = ("parameter", "arc_length")
 
 
-def safe_sqrt(x: Any) -> Any:
-    """``sqrt(x)`` for ``x > 0``, else 0, with finite gradients (double ``where``)."""
+def safe_sqrt(x: Any) -> jax.Array:
+    """``sqrt(x)`` for ``x > 0``, else 0, with finite gradients (double ``where``).
+
+    Parameters
+    ----------
+    x : array_like, any shape
+
+    Returns
+    -------
+    jax.Array, shape of ``x``
+    """
     pos = x > 0
     return jnp.where(pos, jnp.sqrt(jnp.where(pos, x, 1.0)), 0.0)
 
 
-def safe_div(a: Any, b: Any) -> Any:
-    """``a / b`` where ``b != 0``, else 0, with finite gradients (double ``where``)."""
+def safe_div(a: Any, b: Any) -> jax.Array:
+    """``a / b`` where ``b != 0``, else 0, with finite gradients (double ``where``).
+
+    Parameters
+    ----------
+    a, b : array_like
+        Broadcastable arrays.
+
+    Returns
+    -------
+    jax.Array, the broadcast shape
+    """
     nz = b != 0
     return jnp.where(nz, a / jnp.where(nz, b, 1.0), 0.0)
 
 
-def dot(a: Any, b: Any) -> Any:
-    """Dot product over the last axis."""
+def dot(a: Any, b: Any) -> jax.Array:
+    """Dot product over the last axis.
+
+    Parameters
+    ----------
+    a, b : array_like, shape (..., dim)
+
+    Returns
+    -------
+    jax.Array, shape (...)
+    """
     return jnp.sum(a * b, axis=-1)
 
 
-def along(f: Callable[[Any], Any], ders: Any, m: int) -> Any:
-    """``d/du f(ders[:m])`` by the chain rule: a JVP with tangents ``ders[1 : m + 1]``."""
+def along(f: Callable[[Any], Any], ders: Any, m: int) -> jax.Array:
+    """``d/du f(ders[:m])`` by the chain rule: a JVP with tangents ``ders[1 : m + 1]``.
+
+    Parameters
+    ----------
+    f : callable
+        A function of the derivatives ``ders[:m]``.
+    ders : array_like, shape (n_derivs + 1, ..., dim)
+        Derivatives ``d^k C / du^k``, ``k = 0 .. n_derivs``, ``n_derivs >= m``.
+    m : int
+        Number of derivative orders ``f`` reads.
+
+    Returns
+    -------
+    jax.Array
+        ``d f / du``, the shape of ``f``'s output.
+    """
     return jax.jvp(f, (ders[:m],), (ders[1 : m + 1],))[1]
 
 
-def speed(d: Any) -> Any:
-    """``|C'|`` from derivatives ``d`` (``d[1]`` used)."""
+def speed(d: Any) -> jax.Array:
+    """``|C'|`` from derivatives ``d`` (``d[1]`` used).
+
+    Parameters
+    ----------
+    d : array_like, shape (n_derivs + 1, ..., dim)
+        Derivatives, ``n_derivs >= 1``.
+
+    Returns
+    -------
+    jax.Array, shape (...)
+    """
     return safe_sqrt(dot(d[1], d[1]))
 
 
-def curvature(d: Any) -> Any:
-    """Curvature from derivatives ``d[1], d[2]``: signed in 2-D, ``|C' x C''| / |C'|^3`` else."""
+def curvature(d: Any) -> jax.Array:
+    """Curvature from derivatives ``d[1], d[2]``: signed in 2-D, ``|C' x C''| / |C'|^3`` else.
+
+    Parameters
+    ----------
+    d : array_like, shape (n_derivs + 1, ..., dim)
+        Derivatives, ``n_derivs >= 2``.
+
+    Returns
+    -------
+    jax.Array, shape (...)
+    """
     d1, d2 = d[1], d[2]
     a = dot(d1, d1)
     if d1.shape[-1] == 2:
@@ -83,8 +146,18 @@ def _curvature2(d: Any) -> Any:
     return jnp.maximum(a * dot(d2, d2) - dot(d1, d2) ** 2, 0.0) / a**3
 
 
-def torsion(d: Any) -> Any:
-    """Torsion ``det(C', C'', C''') / |C' x C''|^2`` of a 3-D curve (0 where ``C' x C'' = 0``)."""
+def torsion(d: Any) -> jax.Array:
+    """Torsion ``det(C', C'', C''') / |C' x C''|^2`` of a 3-D curve (0 where ``C' x C'' = 0``).
+
+    Parameters
+    ----------
+    d : array_like, shape (n_derivs + 1, ..., 3)
+        Derivatives, ``n_derivs >= 3``.
+
+    Returns
+    -------
+    jax.Array, shape (...)
+    """
     c = jnp.cross(d[1], d[2])
     return safe_div(dot(c, d[3]), dot(c, c))
 
@@ -102,10 +175,30 @@ def integrate_curve(
     measure: str = "parameter",
     n_gauss: int = 8,
     rule: Rule | None = None,
-) -> Any:
+) -> IntegralValue:
     """``sum_e int_e integrand dmu`` over the spans of ``curve`` (Xie & Qin eq. 9).
 
     ``measure="arc_length"`` multiplies the integrand by ``|C'|``.
+
+    Parameters
+    ----------
+    curve : Curve
+        Concrete or traced.
+    integrand : callable
+        ``integrand(samples)`` of the :class:`~.elements.CurveSamples` at the
+        nodes, values of shape ``(n_spans, n_points)``.
+    n_derivs : int
+        Highest derivative order the integrand reads.
+    measure : {"parameter", "arc_length"}, default "parameter"
+    n_gauss : int, default 8
+        Gauss nodes per span when ``rule`` is None (``1 .. 64``).
+    rule : Rule, optional
+        Quadrature rule on each span.
+
+    Returns
+    -------
+    jax.Array or placeholder
+        The 0-d integral (:func:`.staging.integral`).
     """
     _check(curve, measure)
     n = max(n_derivs, 1 if measure == "arc_length" else 0)
@@ -177,8 +270,22 @@ def _derivative_energy(
 
 def arc_length_impl(
     curve: Any, *, measure: str = "parameter", n_gauss: int = 8, rule: Rule | None = None
-) -> Any:
-    """Arc length ``int |C'| du`` (the same for both measures)."""
+) -> IntegralValue:
+    """Arc length ``int |C'| du`` (the same for both measures).
+
+    Parameters
+    ----------
+    curve : Curve
+    measure : {"parameter", "arc_length"}, default "parameter"
+    n_gauss : int, default 8
+        Gauss nodes per span when ``rule`` is None.
+    rule : Rule, optional
+
+    Returns
+    -------
+    jax.Array or placeholder
+        The 0-d arc length (:func:`.staging.integral`).
+    """
     _check(curve, measure)
     return integrate_curve(curve, lambda s: speed(s.ders), n_derivs=1, n_gauss=n_gauss, rule=rule)
 

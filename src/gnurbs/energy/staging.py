@@ -31,7 +31,7 @@ from __future__ import annotations
 import threading
 from collections import OrderedDict
 from collections.abc import Callable, Hashable
-from typing import Any, NamedTuple
+from typing import Any, NamedTuple, TypeAlias
 
 import jax
 import jax.numpy as jnp
@@ -65,6 +65,9 @@ class _Recorded:
 
 
 RECORDED = _Recorded()
+
+IntegralValue: TypeAlias = "jax.Array | _Recorded"
+"""What :func:`integral` returns: the value, or a placeholder while a functional is staged."""
 _LOCAL = threading.local()
 _TRACES = [0]
 _LOCK = threading.Lock()
@@ -100,13 +103,27 @@ def integral(
     order: int = 0,
     family: Hashable = None,
     widen: Callable[[int], tuple[Hashable, Callable[[Any], Any]]] | None = None,
-) -> Any:
+) -> IntegralValue:
     """``integrand(sample(geometry))``, or record the term while a functional is staged.
 
-    ``sample(geometry)`` returns a pytree of arrays (derivatives and
-    quadrature weights at the nodes), ``integrand(data)`` a scalar; ``key``
-    identifies ``sample`` (the same key must mean the same sampling);
-    ``order``, ``family`` and ``widen`` as in :class:`Integral`.
+    Parameters
+    ----------
+    geometry : Curve or Surface
+        The geometry (concrete or traced).
+    key : hashable
+        Identifies ``sample`` (the same key must mean the same sampling).
+    sample : callable
+        ``sample(geometry)``: a pytree of arrays (derivatives and quadrature
+        weights at the nodes).
+    integrand : callable
+        ``integrand(data)``: a scalar.
+    order, family, widen
+        As in :class:`Integral`.
+
+    Returns
+    -------
+    jax.Array or placeholder
+        The 0-d value; while a functional is staged, the placeholder ``RECORDED``.
     """
     parts = getattr(_LOCAL, "parts", None)
     if parts is not None:

@@ -19,18 +19,20 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
+import jax
 import jax.numpy as jnp
 import numpy as np
 
 from .._errors import OperationError, ParameterError
 from .._guards import expect_type
+from ..core.knots import Array
 from ..core.surface import Surface
 from ..core.validation import is_traced
 from .compose import Primitive
 from .curves import safe_div, safe_sqrt
 from .elements import SurfaceSamples, surface_data, surface_samples
 from .quadrature import Rule, as_rule
-from .staging import integral, rule_key
+from .staging import IntegralValue, integral, rule_key
 
 __all__ = [
     "integrate_surface",
@@ -90,12 +92,24 @@ def _forms(su: Any, sv: Any, suu: Any, suv: Any, svv: Any) -> tuple[Any, ...]:
     return e, f, g, _dot(suu, n), _dot(suv, n), _dot(svv, n), e * g - f * f
 
 
-def fundamental_forms(d: Any) -> tuple[Any, Any, Any, Any, Any, Any]:
+def fundamental_forms(
+    d: Any,
+) -> tuple[jax.Array, jax.Array, jax.Array, jax.Array, jax.Array, jax.Array]:
     """``(E, F, G, L, M, N)`` from partial derivatives ``d[a, b]`` (``a + b <= 2``).
 
     ``d`` has shape ``(>= 3, >= 3, ..., 3)`` (component axis last). ``L, M, N``
     are taken with respect to the unit normal ``S_u x S_v / |S_u x S_v|``
     (0 where ``S_u x S_v = 0``).
+
+    Parameters
+    ----------
+    d : array_like, shape (>= 3, >= 3, ..., 3)
+        Partial derivatives ``d[a, b] = d^(a+b) S / du^a dv^b``, component axis last.
+
+    Returns
+    -------
+    E, F, G, L, M, N : jax.Array, shape (...)
+        The first and second fundamental form coefficients.
     """
     t = _split(d)
     e, f, g, ll, mm, nn, w2 = _forms(t[1][0], t[0][1], t[2][0], t[1][1], t[0][2])
@@ -116,13 +130,35 @@ def _second(t: Any) -> tuple[Any, Any, Any, Any, Any]:
     return t[1][0], t[0][1], t[2][0], t[1][1], t[0][2]
 
 
-def mean_curvature_of(d: Any) -> Any:
-    """Mean curvature from component-last partials ``d[a, b]`` (``a + b <= 2``)."""
+def mean_curvature_of(d: Any) -> jax.Array:
+    """Mean curvature from component-last partials ``d[a, b]`` (``a + b <= 2``).
+
+    Parameters
+    ----------
+    d : array_like, shape (>= 3, >= 3, ..., 3)
+        Partial derivatives ``d[a, b]``, component axis last.
+
+    Returns
+    -------
+    jax.Array, shape (...)
+        ``H`` at each point.
+    """
     return _hk_parts(*_second(_split(d)))[0]
 
 
-def gaussian_curvature_of(d: Any) -> Any:
-    """Gaussian curvature from component-last partials ``d[a, b]`` (``a + b <= 2``)."""
+def gaussian_curvature_of(d: Any) -> jax.Array:
+    """Gaussian curvature from component-last partials ``d[a, b]`` (``a + b <= 2``).
+
+    Parameters
+    ----------
+    d : array_like, shape (>= 3, >= 3, ..., 3)
+        Partial derivatives ``d[a, b]``, component axis last.
+
+    Returns
+    -------
+    jax.Array, shape (...)
+        ``K`` at each point.
+    """
     return _hk_parts(*_second(_split(d)))[1]
 
 
@@ -181,11 +217,30 @@ def integrate_surface(
     measure: str = "parameter",
     n_gauss: int = 6,
     rule: Rule | None = None,
-) -> Any:
+) -> IntegralValue:
     """``sum_patches int int integrand dmu`` (Xie & Qin eq. 9); ``"area"`` multiplies by ``dA``.
 
     ``integrand`` receives a :class:`~gnurbs.energy.elements.SurfaceSamples`
     (component axis last).
+
+    Parameters
+    ----------
+    surface : Surface
+        Concrete or traced.
+    integrand : callable
+        ``integrand(samples)``: values at the nodes, shape of ``samples.weights``.
+    n_derivs : int
+        Highest total derivative order the integrand reads.
+    measure : {"parameter", "area"}, default "parameter"
+    n_gauss : int, default 6
+        Gauss nodes per span and direction when ``rule`` is None (``1 .. 64``).
+    rule : Rule, optional
+        Quadrature rule in each direction.
+
+    Returns
+    -------
+    jax.Array or placeholder
+        The 0-d integral (:func:`.staging.integral`).
     """
     _check(measure)
     n = max(n_derivs, 1 if measure == "area" else 0)
@@ -268,8 +323,22 @@ def _principal_curvature_energy(
 
 def area_impl(
     surface: Any, *, measure: str = "parameter", n_gauss: int = 6, rule: Rule | None = None
-) -> Any:
-    """Area ``int int |S_u x S_v| du dv`` (the same for both measures; any dimension)."""
+) -> IntegralValue:
+    """Area ``int int |S_u x S_v| du dv`` (the same for both measures; any dimension).
+
+    Parameters
+    ----------
+    surface : Surface
+    measure : {"parameter", "area"}, default "parameter"
+    n_gauss : int, default 6
+        Gauss nodes per span and direction when ``rule`` is None.
+    rule : Rule, optional
+
+    Returns
+    -------
+    jax.Array or placeholder
+        The 0-d area (:func:`.staging.integral`).
+    """
     _check(measure)
     return _integrate(surface, lambda d: safe_sqrt(_jac_c(d)), 1, "parameter", n_gauss, rule)
 
@@ -343,16 +412,55 @@ def _pointwise(surface: Any, u: Any, v: Any, fn: Callable[[Any], Any]) -> Any:
     return out if is_traced(out) else np.asarray(out)
 
 
-def gaussian_curvature(surface: Any, u: Any, v: Any) -> Any:
+def gaussian_curvature(surface: Surface, u: Any, v: Any) -> Array:
     """Gaussian curvature ``K = (LN - M^2) / (EG - F^2)`` at paired ``(u, v)``; shape ``(m,)``.
 
     Differentiable in the surface's variables (and in ``u``, ``v``).
+
+    Parameters
+    ----------
+    surface : Surface
+        A 3-D surface (concrete or traced).
+    u, v : float or array_like, shape (m,)
+        Paired parameters (equal lengths, or one a scalar).
+
+    Returns
+    -------
+    ndarray or jax.Array, shape (m,)
+        ``K`` at each ``(u[i], v[i])``; a JAX array when traced.
+
+    Raises
+    ------
+    ArgumentTypeError
+        When ``surface`` is not a :class:`~gnurbs.Surface`.
+    OperationError
+        When ``surface.dim != 3``.
     """
     return _pointwise(surface, u, v, gaussian_curvature_of)
 
 
-def mean_curvature(surface: Any, u: Any, v: Any) -> Any:
-    """Mean curvature ``H = (EN - 2FM + GL) / (2 (EG - F^2))`` (normal ``S_u x S_v``)."""
+def mean_curvature(surface: Surface, u: Any, v: Any) -> Array:
+    """Mean curvature ``H = (EN - 2FM + GL) / (2 (EG - F^2))`` (normal ``S_u x S_v``).
+
+    Parameters
+    ----------
+    surface : Surface
+        A 3-D surface (concrete or traced).
+    u, v : float or array_like, shape (m,)
+        Paired parameters (equal lengths, or one a scalar).
+
+    Returns
+    -------
+    ndarray or jax.Array, shape (m,)
+        ``H`` at each ``(u[i], v[i])``; a JAX array when traced.
+
+    Raises
+    ------
+    ArgumentTypeError
+        When ``surface`` is not a :class:`~gnurbs.Surface`.
+    OperationError
+        When ``surface.dim != 3``.
+    """
     return _pointwise(surface, u, v, mean_curvature_of)
 
 
