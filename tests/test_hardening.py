@@ -477,6 +477,21 @@ def test_surface_knot_options_are_keyword_only_with_a_deprecation_path():
         s.insert_knot(0.3, None, 2, 3)
 
 
+def test_curve_remove_knot_tol_is_keyword_only_with_a_deprecation_path():
+    c = gnurbs.circle([0, 0], 1.0)
+    twice = c.insert_knot(0.3, 2)
+    with pytest.warns(DeprecationWarning, match=r"passing tol to Curve.remove_knot"):
+        old, n_old = twice.remove_knot(0.3, 2, 1e-9, return_count=True)
+    new, n_new = twice.remove_knot(0.3, 2, tol=1e-9, return_count=True)
+    # the two inserted copies leave again, by either call: the circle's own net comes back
+    assert n_old == n_new == 2 and old.n_ctrl == new.n_ctrl == c.n_ctrl
+    assert np.array_equal(np.asarray(old.control_points), np.asarray(new.control_points))
+    with pytest.raises(ParameterError, match="got tol twice"):
+        twice.remove_knot(0.3, 2, 1e-9, tol=1e-9)
+    with pytest.raises(ParameterError, match="at most 2 positional"):
+        twice.remove_knot(0.3, 2, 1e-9, 5)
+
+
 # ------------------------------------------------------------ found by tests/fuzz/test_fuzz_api.py
 _K = [0, 0, 0, 0.5, 1, 1, 1]
 

@@ -196,9 +196,9 @@ def test_tolerance_is_cartesian(kind, offset):
     h = np.array(c.homogeneous)
     h[2, :3] += 1e-3 * (h[2, 3:] if kind != "bspline" else 1.0)
     c = with_homogeneous(c, c.knots, h)
-    tight, n_tight = c.remove_knot(0.25, 1, 1e-7, return_count=True)
+    tight, n_tight = c.remove_knot(0.25, 1, tol=1e-7, return_count=True)
     assert n_tight == 0 and tight.allclose(c, atol=0)
-    loose, n_loose = c.remove_knot(0.25, 1, 0.5, return_count=True)
+    loose, n_loose = c.remove_knot(0.25, 1, tol=0.5, return_count=True)
     assert n_loose == 1
     dev = deviation(c, loose)
     assert 1e-6 < dev <= 0.5
@@ -215,9 +215,9 @@ def test_repeated_removal_budget_is_shared():
     h = h + 1e-3 * rng.normal(size=h.shape) * np.array([1, 1, 0])
     noisy = with_homogeneous(c, knots, h)
     for tol in (1e-4, 3e-3, 1e-2, 0.1, 1.0):
-        out, n = noisy.remove_knot(0.4, 3, tol, return_count=True)
+        out, n = noisy.remove_knot(0.4, 3, tol=tol, return_count=True)
         assert deviation(noisy, out) <= tol
-    assert noisy.remove_knot(0.4, 3, 1.0, return_count=True)[1] == 3
+    assert noisy.remove_knot(0.4, 3, tol=1.0, return_count=True)[1] == 3
 
 
 # -- discontinuities, unconditional removal, all knots ---------------------------------
@@ -232,15 +232,15 @@ def test_full_multiplicity_and_discontinuity():
     for _ in range(p + 1):
         k, h = boehm_insert(p, k, h, 0.5)
     d = with_homogeneous(c, k, h)  # multiplicity p + 1: a removable "discontinuity"
-    back, n = d.remove_knot(0.5, p + 1, 1e-10, return_count=True)
+    back, n = d.remove_knot(0.5, p + 1, tol=1e-10, return_count=True)
     assert n == p + 1 and back.allclose(c, atol=1e-13)
     # a real jump cannot be removed
     cp = np.array([[0, 0], [1, 1], [2, 0], [2, 1], [3, 2], [4, 0.0]])
     jump = Curve(2, [0, 0, 0, 0.5, 0.5, 0.5, 1, 1, 1], cp)
-    kept, n = jump.remove_knot(0.5, 1, 0.1, return_count=True)
+    kept, n = jump.remove_knot(0.5, 1, tol=0.1, return_count=True)
     assert n == 0 and kept.allclose(jump, atol=0)
     # ... unless the tolerance covers the jump (the gap is |(2,1) - (2,0)| = 1)
-    closed, n = jump.remove_knot(0.5, 1, 1.01, return_count=True)
+    closed, n = jump.remove_knot(0.5, 1, tol=1.01, return_count=True)
     assert n == 1 and np.count_nonzero(closed.knots == 0.5) == 2
 
 
@@ -345,7 +345,7 @@ def test_matches_opencascade():
         ms.SetValue(i + 1, int(m))
     occ = geom.Geom_BSplineCurve(poles, ws, ks, ms, p)
     assert occ.RemoveKnot(3, 0, 1e-9)  # knot 0.45 is the third distinct value
-    ours, n_removed = ins.remove_knot(0.45, 1, 1e-9, return_count=True)
+    ours, n_removed = ins.remove_knot(0.45, 1, tol=1e-9, return_count=True)
     assert n_removed == 1 and ours.n_ctrl == occ.NbPoles()
     occ_pts = np.array(
         [[occ.Pole(i).X(), occ.Pole(i).Y(), occ.Pole(i).Z()] for i in range(1, occ.NbPoles() + 1)]
@@ -367,7 +367,7 @@ def test_unclamped_removal_undoes_insertion(p, knots, x):
     k, h = np.asarray(c.knots), np.asarray(c.homogeneous)
     for _ in range(2):
         k, h = boehm_insert(p, k, h, x)
-    back, n = with_homogeneous(c, k, h).remove_knot(x, 3, 1e-9, return_count=True)
+    back, n = with_homogeneous(c, k, h).remove_knot(x, 3, tol=1e-9, return_count=True)
     assert n == 2
     assert same(back, c, atol=1e-12)
 

@@ -33,7 +33,7 @@ from . import kernels as _kernels
 from .basis import check_parameters
 from .differential import CurveDifferential
 from .evaluation import curve_hders as _curve_hders
-from .geometry import Array, check_derivative_order, register_pytree
+from .geometry import Array, check_derivative_order, positional_deprecated, register_pytree
 from .geometry import check_multiplier as check_multiplier
 from .homogeneous import rational_derivatives, to_homogeneous
 from .knots import validate_degree, validate_knots, wrap_parameters
@@ -498,16 +498,17 @@ class Curve(CurveDifferential):
 
     @overload
     def remove_knot(
-        self, u: float, times: int = 1, tol: float = 1e-9, *, return_count: Literal[False] = False
+        self, u: float, times: int = 1, *, tol: float = 1e-9, return_count: Literal[False] = False
     ) -> Curve: ...
 
     @overload
     def remove_knot(
-        self, u: float, times: int = 1, tol: float = 1e-9, *, return_count: Literal[True]
+        self, u: float, times: int = 1, *, tol: float = 1e-9, return_count: Literal[True]
     ) -> tuple[Curve, int]: ...
 
+    @positional_deprecated("tol")
     def remove_knot(
-        self, u: float, times: int = 1, tol: float = 1e-9, *, return_count: bool = False
+        self, u: float, times: int = 1, *, tol: float = 1e-9, return_count: bool = False
     ) -> Curve | tuple[Curve, int]:
         """Remove ``u`` up to ``times`` times within ``tol`` (Piegl & Tiller A5.8).
 
@@ -522,7 +523,9 @@ class Curve(CurveDifferential):
         times : int
             ``>= 1``; above ``degree + 1`` it means ``degree + 1``.
         tol : float
-            ``>= 0``, in the curve's units.
+            Keyword-only, ``>= 0``, in the curve's units. Passing it by position
+            (``remove_knot(u, times, tol)``) still works in this release, with a
+            :class:`DeprecationWarning`.
         return_count : bool
             Keyword-only. True: also return how many times the knot was removed.
             Before 0.3 ``remove_knot`` always returned ``(curve, n_removed)``;

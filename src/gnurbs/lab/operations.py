@@ -272,7 +272,7 @@ def _elevate_degree(c: Curve, a: dict[str, Any]) -> Edit:
 
 
 def _remove_knot(c: Curve, a: dict[str, Any]) -> Edit:
-    out, n = c.remove_knot(a["u"], a["times"], a["tol"], return_count=True)
+    out, n = c.remove_knot(a["u"], a["times"], tol=a["tol"], return_count=True)
     if n == 0:
         raise OperationError(
             f"knot {a['u']} cannot be removed within tol={a['tol']}: the curve would move"
