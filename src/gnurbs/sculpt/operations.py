@@ -69,7 +69,17 @@ _KINDS = ("gaussian", "mean", "both")
 # building blocks
 # ---------------------------------------------------------------------------
 def boundary_mask(surface: Surface) -> NDArray[np.bool_]:
-    """Control points on the border rows and columns of the net, shape ``(n_u, n_v)``."""
+    """Control points on the border rows and columns of the net, shape ``(n_u, n_v)``.
+
+    Parameters
+    ----------
+    surface : Surface
+
+    Returns
+    -------
+    ndarray of bool, shape (n_u, n_v)
+        True on the first and last rows and columns.
+    """
     m = np.zeros(surface.n_ctrl, dtype=bool)
     m[[0, -1], :] = True
     m[:, [0, -1]] = True
@@ -94,6 +104,18 @@ def point_curvature_energy(u: float, v: float, *, kind: str = "gaussian") -> en.
     (:func:`gnurbs.energy.gaussian_curvature`, :func:`~gnurbs.energy.mean_curvature`).
     Minimizing the squares drives the curvature to 0 (minimizing ``K`` itself
     has no lower bound).
+
+    Parameters
+    ----------
+    u, v : float
+        The surface parameter.
+    kind : {"gaussian", "mean", "both"}, default "gaussian"
+        ``K^2``, ``H^2`` or ``K^2 + H^2``.
+
+    Returns
+    -------
+    Functional
+        A scalar functional of a 3-D surface.
     """
     _check_kind(kind, _KINDS)
     at = (np.float64(u), np.float64(v))
@@ -129,6 +151,27 @@ def curvature_constraint(
     ``kappa(u)`` (signed in 2-D, :func:`gnurbs.energy.curves.curvature`).
     Written here because :mod:`gnurbs.energy` has point, normal and area
     constraints but none for curvature.
+
+    Parameters
+    ----------
+    target : float
+        The curvature value (finite).
+    u : float
+        Curve or surface parameter (finite).
+    v : float, optional
+        Second surface parameter; ``None`` for a curve.
+    kind : {"gaussian", "mean"}, default "gaussian"
+        Which surface curvature.
+
+    Returns
+    -------
+    Constraint
+        Its value has shape ``(1,)``.
+
+    Raises
+    ------
+    ParameterError
+        When ``target``, ``u`` or ``v`` is not a finite real number or ``kind`` unknown.
     """
     _check_kind(kind, ("gaussian", "mean"))
     value = finite_scalar(target, "target")
@@ -211,7 +254,14 @@ def sample_distance(samples: Any, *, n_grid: int = 200, n_newton: int = 6) -> en
     ----------
     samples : array_like, shape (m, dim)
     n_grid : int
+        Parameter samples of the foot-point search (per direction), ``>= 2``.
     n_newton : int
+        Gauss-Newton steps, ``>= 0``.
+
+    Returns
+    -------
+    Functional
+        A scalar functional of a curve or surface of dimension ``dim``.
     """
     q = np.asarray(samples, dtype=np.float64)
     if q.ndim != 2:
@@ -240,6 +290,18 @@ def radial_misfit(center: Any, radius: float, *, n: int = 100) -> en.Functional:
 
     Zero exactly when the whole geometry lies on the circle / sphere of centre
     ``c`` and radius ``r`` (known, e.g. from :func:`fit_sphere`).
+
+    Parameters
+    ----------
+    center : array_like, shape (dim,)
+    radius : float
+    n : int, default 100
+        Uniform parameters (per direction on a surface).
+
+    Returns
+    -------
+    Functional
+        A scalar functional of a curve or surface.
     """
     c0 = np.asarray(center, dtype=np.float64)
     r2 = float(radius) ** 2
@@ -262,6 +324,16 @@ def fit_sphere(samples: Any) -> tuple[NDArray[np.float64], float]:
     """Algebraic (Kasa) circle / sphere fit: ``|x|^2 = 2 c . x + (r^2 - |c|^2)`` by least squares.
 
     Returns ``(center, radius)``; exact for exact samples.
+
+    Parameters
+    ----------
+    samples : array_like, shape (m, dim)
+        ``m > dim`` points.
+
+    Returns
+    -------
+    center : ndarray, shape (dim,)
+    radius : float
     """
     q = np.asarray(samples, dtype=np.float64)
     if q.ndim != 2 or q.shape[0] < q.shape[1] + 1:
@@ -276,6 +348,18 @@ def least_squares_curve(samples: Any, *, degree: int, n_ctrl: int) -> Curve:
     """Non-rational clamped uniform B-spline fit at chord-length parameters (least squares).
 
     :func:`gnurbs.toolkit.least_squares_curve` with uniform knots and free ends.
+
+    Parameters
+    ----------
+    samples : array_like, shape (m, dim)
+    degree : int
+    n_ctrl : int
+        ``degree + 1 <= n_ctrl <= m``.
+
+    Returns
+    -------
+    Curve
+        Non-rational, ``n_ctrl`` control points.
     """
     from ..core.knots import clamped_uniform
     from ..toolkit import least_squares_curve as fit
@@ -291,7 +375,17 @@ def least_squares_curve(samples: Any, *, degree: int, n_ctrl: int) -> Curve:
 
 
 def net_motion(start: Any, result: Any) -> dict[str, float]:
-    """``{"max_motion", "rms_motion"}``: control point displacement (max and RMS norm)."""
+    """``{"max_motion", "rms_motion"}``: control point displacement (max and RMS norm).
+
+    Parameters
+    ----------
+    start, result : Curve or Surface
+        Geometries with the same control net shape.
+
+    Returns
+    -------
+    dict of str to float
+    """
     d = np.asarray(result.control_points) - np.asarray(start.control_points)
     n = np.linalg.norm(d.reshape(-1, d.shape[-1]), axis=1)
     return {"max_motion": float(n.max()), "rms_motion": float(np.sqrt(np.mean(n**2)))}
@@ -404,6 +498,32 @@ def minimize_point_curvature(
     The energy has a whole manifold of minimizers (every surface flat enough at
     one point), so the result is the one the descent path reaches first, not a
     unique shape; the metrics report how far the net moved.
+
+    Parameters
+    ----------
+    surface : Surface
+        A 3-D surface.
+    u, v : float
+        The point's parameters.
+    kind : {"gaussian", "mean", "both"}, default "gaussian"
+        See :func:`point_curvature_energy`.
+    fixed : array_like of bool, shape (n_u, n_v), optional
+        Control points held (default the boundary).
+    knots, weights : bool
+        Free the interior knots / the weights.
+    method : {"cg", "lbfgs"}, default "cg"
+        The :func:`gnurbs.optimize.minimize` method.
+    max_iterations : int
+        Iterations of the optimizer (``<= MAX_ITERATIONS``).
+    callback : callable, optional
+        Called with each iterate.
+    name : str
+        The result's name.
+
+    Returns
+    -------
+    SculptResult
+        The start, the result geometry, the optimizer's step and the metrics above.
     """
     _need_surface(surface, "minimize_point_curvature")
     fixed = boundary_mask(surface) if fixed is None else fixed
@@ -457,6 +577,30 @@ def minimize_curvature_variation(
     knot line of the result, by one-sided evaluation at ``knot -/+ 1e-9``):
     the energy is a sum of span integrals, so it does not see such jumps,
     which appear when knots collide and the continuity drops below C2.
+
+    Parameters
+    ----------
+    surface : Surface
+    fixed : array_like of bool, shape (n_u, n_v), optional
+        Control points held (default the boundary).
+    knots, weights : bool
+        Free the interior knots / the weights.
+    measure : {"parameter", "area"}, default "parameter"
+    n_gauss : int, default 6
+        Gauss nodes per span and direction.
+    method : {"cg", "lbfgs"}, default "cg"
+        The :func:`gnurbs.optimize.minimize` method.
+    max_iterations : int
+        Iterations of the optimizer (``<= MAX_ITERATIONS``).
+    callback : callable, optional
+        Called with each iterate.
+    name : str
+        The result's name.
+
+    Returns
+    -------
+    SculptResult
+        The start, the result geometry, the optimizer's step and the metrics above.
     """
     _need_surface(surface, "minimize_curvature_variation")
     fixed = boundary_mask(surface) if fixed is None else fixed
@@ -483,7 +627,22 @@ def minimize_curvature_variation(
 
 
 def curvature_jump(surface: Surface, *, n: int = 21, eps: float = 1e-9) -> float:
-    """Largest jump of ``K`` or ``H`` across the interior knot lines (``n`` points per line)."""
+    """Largest jump of ``K`` or ``H`` across the interior knot lines (``n`` points per line).
+
+    Parameters
+    ----------
+    surface : Surface
+        A 3-D surface.
+    n : int, default 21
+        Points per knot line.
+    eps : float, default 1e-9
+        One-sided offset from the knot.
+
+    Returns
+    -------
+    float
+        0 for a surface without interior knots.
+    """
     best = 0.0
     (a, b), (c, d) = surface.domain
     for axis, (p, k) in enumerate(zip(surface.degrees, surface.knots, strict=True)):
@@ -540,6 +699,51 @@ def move_point(
     ``area_start`` / ``area_result`` (with ``keep_area``),
     ``constraint_violation``, ``weight_min``, ``weight_max``, ``max_motion``,
     ``rms_motion``.
+
+    Parameters
+    ----------
+    geometry : Curve or Surface
+    u : float
+    v : float or None
+        ``None`` for a curve; required for a surface.
+    target : array_like, shape (dim,)
+        Where the point goes (finite).
+    normal : array_like, shape (3,), optional
+        The normal to set at the point (surfaces).
+    curvature : (str, float), optional
+        ``("gaussian" | "mean", value)`` to set at the point.
+    keep_area : bool, default False
+        Hold the start's area (arc length of a curve).
+    fixed : array_like of bool, optional
+        Control points held, shape ``(n_ctrl,)`` or ``(n_u, n_v)`` (default none).
+    weights, knots : bool
+        Free the weights / the interior knots.
+    stiffness, weight_stiffness : float
+        Least-motion stiffness of control points and weights.
+    method : {"cg", "lbfgs"}, default "cg"
+        The :func:`gnurbs.optimize.minimize` method.
+    max_iterations : int
+        Iterations of the optimizer (``<= MAX_ITERATIONS``).
+    callback : callable, optional
+        Called with each iterate.
+    monitor : callable, optional
+        Per-step progress (:func:`gnurbs.optimize.minimize`).
+    stop : callable, optional
+        Returns True to cancel.
+    name : str
+        The result's name.
+
+    Returns
+    -------
+    SculptResult
+        The start, the result geometry, the optimizer's step and the metrics above.
+
+    Raises
+    ------
+    ArgumentTypeError
+        When ``geometry`` is not a Curve or Surface.
+    ShapeError
+        When ``target`` does not have shape ``(dim,)``.
     """
     expect_type(geometry, "geometry", Curve | Surface, "a gnurbs.Curve or gnurbs.Surface")
     is_curve = isinstance(geometry, Curve)
@@ -657,6 +861,33 @@ def change_area(
     Metrics: ``area_start``, ``area_target``, ``area_result`` (by the
     constraint's quadrature), ``constraint_violation``, ``weight_min``,
     ``weight_max``, ``max_motion``, ``rms_motion``.
+
+    Parameters
+    ----------
+    geometry : Curve or Surface
+    value : float
+        The target area (arc length), ``> 0``.
+    fixed : array_like of bool, optional
+        Control points held (default: boundary / end points).
+    weights : bool, default True
+        Free the weights.
+    n_gauss : int, default 10
+        Gauss nodes of the area constraint.
+    stiffness, weight_stiffness : float
+        Least-motion stiffness of control points and weights.
+    method : {"cg", "lbfgs"}, default "cg"
+        The :func:`gnurbs.optimize.minimize` method.
+    max_iterations : int
+        Iterations of the optimizer (``<= MAX_ITERATIONS``).
+    callback : callable, optional
+        Called with each iterate.
+    name : str
+        The result's name.
+
+    Returns
+    -------
+    SculptResult
+        The start, the result geometry, the optimizer's step and the metrics above.
     """
     if not value > 0:
         raise ParameterError(f"value must be a positive area: got {value!r}")
@@ -741,6 +972,33 @@ def fit_samples(
     ``radius_error_start`` / ``radius_error_result``, the max of
     ``| |X - c| - r |`` over 2001 (curve) or 101 x 101 (surface) uniform
     parameters.
+
+    Parameters
+    ----------
+    start : Curve or Surface
+        The starting geometry.
+    samples : array_like, shape (m, dim)
+    misfit : Functional, optional
+        The energy (default :func:`sample_distance` of ``samples``).
+    knots, weights : bool
+        Free the interior knots / the weights.
+    method : {"cg", "lbfgs"}, default "cg"
+        The :func:`gnurbs.optimize.minimize` method.
+    max_iterations : int
+        Iterations of the optimizer (``<= MAX_ITERATIONS``).
+    callback : callable, optional
+        Called with each iterate.
+    gtol : float, default 1e-14
+        Gradient tolerance.
+    sphere : (array_like, float), optional
+        ``(center, radius)`` of the analytic shape, for the radius metrics.
+    name : str
+        The result's name.
+
+    Returns
+    -------
+    SculptResult
+        The start, the result geometry, the optimizer's step and the metrics above.
     """
     e = sample_distance(samples) if misfit is None else misfit
     free: dict[str, Any] = {"control_points": True}
@@ -778,7 +1036,18 @@ def fit_samples(
 
 
 def radius_error(geometry: Any, center: Any, radius: float) -> float:
-    """``max | |X(t) - c| - r |`` over 2001 (curve) or 101 x 101 (surface) uniform parameters."""
+    """``max | |X(t) - c| - r |`` over 2001 (curve) or 101 x 101 (surface) uniform parameters.
+
+    Parameters
+    ----------
+    geometry : Curve or Surface
+    center : array_like, shape (dim,)
+    radius : float
+
+    Returns
+    -------
+    float
+    """
     c0 = np.asarray(center, dtype=np.float64)
     if isinstance(geometry, Curve):
         a, b = geometry.domain
