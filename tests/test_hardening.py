@@ -567,6 +567,126 @@ def test_sweep_findings_are_gnurbs_errors(call, error, pattern):
         call()
 
 
+_PTS = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 0.5], [3.0, 2.0], [4.0, 1.0], [5.0, 0.0]])
+_GRID = np.array([[[i, j, np.sin(i + j)] for j in range(5)] for i in range(5)], dtype=float)
+_LINE = gnurbs.Curve(1, [0, 0, 1, 1], [[0.0], [1.0]])
+
+
+@pytest.mark.parametrize(
+    "call, error, pattern",
+    [
+        # were TypeError / ValueError from unpacking or int() (issue 13 item 7, toolkit)
+        (
+            lambda: gnurbs.interpolate_surface(_GRID, 3),
+            gnurbs.DegreeError,
+            r"degrees must be a pair of integers: got int 3",
+        ),
+        (
+            lambda: gnurbs.approximate_surface(_GRID, (2, 2), n_ctrl=(4, 4.5)),
+            ParameterError,
+            r"n_ctrl\[1\] must be an integer: got float 4.5",
+        ),
+        (
+            lambda: gnurbs.toolkit.fit_surface(_GRID, [], tolerance=0.1),
+            gnurbs.DegreeError,
+            "degrees must be a pair",
+        ),
+        # was "unhashable type: 'list'"
+        (lambda: gnurbs.toolkit.curve_parameters(_PTS, ["chord"]), ParameterError, "got list"),
+        (
+            lambda: gnurbs.toolkit.periodic_knots_from_breaks([0, 0.5, 0.5, 1], 1),
+            KnotVectorError,
+            r"breaks must be increasing: breaks\[1\]=0.5 >= breaks\[2\]=0.5",
+        ),
+        (
+            lambda: gnurbs.toolkit.periodic_knots_from_breaks([1j, 1.0], 1),
+            KnotVectorError,
+            "breaks must be real numbers",
+        ),
+        # were AttributeError ('NoneType' object has no attribute 'dim' / 'domain')
+        (
+            lambda: gnurbs.toolkit.project_curve(None, _PTS),
+            gnurbs.ArgumentTypeError,
+            "curve must be a gnurbs.Curve: got NoneType None",
+        ),
+        (
+            lambda: gnurbs.toolkit.invert_surface("x", [[0.0, 0.0, 0.0]]),
+            gnurbs.ArgumentTypeError,
+            "surface must be a gnurbs.Surface: got str 'x'",
+        ),
+        (
+            lambda: gnurbs.toolkit.arc_length_parameterization(PARABOLA, tolerance="x"),
+            ParameterError,
+            "tolerance must be a real number",
+        ),
+        (
+            lambda: gnurbs.toolkit.parameter_at_length(PARABOLA, [0.5], n_sub=10**9),
+            ParameterError,
+            r"n_sub must be <= 1024 \(MAX_SUBDIVISIONS",
+        ),
+        (
+            lambda: gnurbs.toolkit.correct_parameters(PARABOLA, _PTS[:3], [0.0, 1.0]),
+            ShapeError,
+            r"parameters must have shape \(3,\)",
+        ),
+        # fit: numpy ValueError / TypeError from np.asarray(float), MemoryError at q=10**9
+        (
+            lambda: gnurbs.fit.fit_linear(_LINE, ["x"], [1.0]),
+            ParameterError,
+            "u must be an array of real numbers",
+        ),
+        (lambda: gnurbs.fit.fit_ma(None, [0.5], [1.0]), gnurbs.ArgumentTypeError, "base"),
+        (
+            lambda: gnurbs.fit.elevation_operator(_LINE, 10**9),
+            ParameterError,
+            r"q must be <= 64 \(MAX_ELEVATION.*got 1000000000",
+        ),
+        (
+            lambda: gnurbs.fit.surface_design_matrix(
+                gnurbs.Surface((1, 1), ([0, 0, 1, 1], [0, 0, 1, 1]), np.zeros((2, 2, 1))),
+                [0.1, 0.2, 0.3],
+                [0.5, 0.5],
+            ),
+            ShapeError,
+            "u and v must have one equal length: 3 != 2",
+        ),
+        (
+            lambda: gnurbs.fit.relative_l2_error(_LINE, lambda u: np.ones(len(u))),
+            ShapeError,
+            "fitted must have base coordinates and a height",
+        ),
+        (
+            lambda: gnurbs.fit.relative_l2_error(PARABOLA, "x"),
+            gnurbs.ArgumentTypeError,
+            "exact must be callable",
+        ),
+        (
+            lambda: gnurbs.fit.relative_l2_error(PARABOLA, lambda u: u, n_gauss=10**9),
+            ParameterError,
+            "MAX_QUADRATURE_POINTS",
+        ),
+        (
+            lambda: gnurbs.fit.relative_l2_error(PARABOLA, lambda u: np.ones(3)),
+            ShapeError,
+            "exact must return one value per node",
+        ),
+    ],
+)
+def test_toolkit_and_fit_sweep_findings_are_gnurbs_errors(call, error, pattern):
+    """Each was a bare exception or a MemoryError on main before this change."""
+    with pytest.raises(error, match=pattern):
+        call()
+
+
+def test_an_integer_tolerance_past_float64_ufuncs_is_its_float():
+    """``tolerance=10**30`` (a Python int numpy cannot take) was a TypeError; now it is 1e30."""
+    a = gnurbs.toolkit.fit_curve(_PTS, 2, tolerance=10**30).geometry
+    b = gnurbs.toolkit.fit_curve(_PTS, 2, tolerance=1e30).geometry
+    assert a.allclose(b, atol=0)
+    # any fit meets 1e30: the fewest control points, degree + 1 (one Bezier piece)
+    assert a.n_ctrl == 3
+
+
 @pytest.mark.parametrize(
     "call, pattern",
     [
