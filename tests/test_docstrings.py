@@ -157,7 +157,6 @@ KNOWN_GAPS: dict[str, tuple[str, ...]] = {
     "sculpt/live.py::Session.stop": ("Parameters",),
     "sculpt/live.py::Session.wait": ("Parameters", "Returns", "Any"),
     "sculpt/live.py::Session.warmup": ("Parameters", "Returns"),
-    "sculpt/result.py::SculptResult.summary": ("Returns",),
 }
 
 

@@ -3,9 +3,15 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any, Generic, TypeVar
 
 from ..optimize.result import OptimizeResult
+
+if TYPE_CHECKING:
+    from ..core.curve import Curve
+    from ..core.surface import Surface
+
+G = TypeVar("G", bound="Curve | Surface")
 
 __all__ = ["SculptResult", "Step"]
 
@@ -26,7 +32,7 @@ class Step:
 
 
 @dataclass(frozen=True)
-class SculptResult:
+class SculptResult(Generic[G]):
     """What a sculpting operation did.
 
     Attributes
@@ -56,13 +62,13 @@ class SculptResult:
 
     name: str
     description: str
-    start: Any
-    geometry: Any
+    start: G
+    geometry: G  # the kind of geometry the operation started from
     steps: list[Step]
     metrics: dict[str, float] = field(default_factory=dict)
     verdict: str = ""
     fixed: Any = None
-    reference: Any = None
+    reference: Curve | Surface | None = None
     color: str = "curvature"
 
     @property
@@ -86,7 +92,13 @@ class SculptResult:
         return self.steps[-1].result.stop_reason if self.steps else ""
 
     def summary(self) -> str:
-        """A few lines for the terminal: description, steps, metrics, verdict."""
+        """A few lines for the terminal: description, steps, metrics, verdict.
+
+        Returns
+        -------
+        str
+            Newline-separated lines, no trailing newline.
+        """
         lines = [f"{self.name}: {self.description}"]
         for s in self.steps:
             lines.append(f"  step {s.name}: {s.result.report}")
