@@ -148,15 +148,6 @@ KNOWN_GAPS: dict[str, tuple[str, ...]] = {
     "energy/staging.py::program": ("Parameters", "Returns"),
     "energy/staging.py::record": ("Parameters", "Returns"),
     "energy/staging.py::rule_key": ("Parameters", "Returns"),
-    "sculpt/live.py::Session.free": ("Parameters", "Returns"),
-    "sculpt/live.py::Session.geometry": ("Any",),
-    "sculpt/live.py::Session.minimize": ("Parameters", "Returns"),
-    "sculpt/live.py::Session.move_point": ("Parameters", "Returns"),
-    "sculpt/live.py::Session.next_iterate": ("Parameters", "Returns"),
-    "sculpt/live.py::Session.result": ("Any",),
-    "sculpt/live.py::Session.stop": ("Parameters",),
-    "sculpt/live.py::Session.wait": ("Parameters", "Returns", "Any"),
-    "sculpt/live.py::Session.warmup": ("Parameters", "Returns"),
 }
 
 

@@ -44,11 +44,21 @@ import queue
 import threading
 import time
 from collections.abc import Callable
-from typing import Any, NamedTuple
+from typing import TYPE_CHECKING, Any, NamedTuple, TypeAlias
 
 import numpy as np
 
 from .._errors import ParameterError
+
+if TYPE_CHECKING:
+    from ..core.curve import Curve
+    from ..core.surface import Surface
+    from ..optimize.result import OptimizeResult
+    from .result import SculptResult
+
+JobResult: TypeAlias = "SculptResult[Any] | OptimizeResult[Any]"
+"""What a job returns: a :meth:`Session.move_point` job a SculptResult, a
+:meth:`Session.minimize` job an OptimizeResult."""
 
 __all__ = ["Iterate", "Session"]
 
@@ -143,7 +153,7 @@ class Session:
 
     # -- state --
     @property
-    def geometry(self) -> Any:
+    def geometry(self) -> Curve | Surface:
         """The current geometry: the last accepted iterate of the last job (or the start)."""
         with self._lock:
             return self._geometry
@@ -157,7 +167,7 @@ class Session:
         return "compiling" if self.compiling else "idle"
 
     @property
-    def result(self) -> Any:
+    def result(self) -> JobResult | None:
         """The last finished job's result (:class:`~gnurbs.sculpt.result.SculptResult` or
         :class:`~gnurbs.optimize.OptimizeResult`), ``None`` before."""
         job = self._job
@@ -174,6 +184,19 @@ class Session:
         session.geometry_at_start, u, v, target, fixed=..., weights=...,
         knots=..., stiffness=..., weight_stiffness=..., method=...,
         max_iterations=...)``.
+
+        Parameters
+        ----------
+        u : float
+        v : float or None
+            ``None`` for a curve.
+        target : array_like, shape (dim,)
+        max_iterations : int, default 500
+
+        Returns
+        -------
+        int
+            The job number (1, 2, ... in this session).
         """
         from . import operations
 
@@ -204,6 +227,17 @@ class Session:
         The result of a job run to its end equals ``gnurbs.minimize(
         energy, start, free=session.free(start), method=...,
         max_iterations=...)``.
+
+        Parameters
+        ----------
+        energy : Functional or callable
+            A scalar function of the geometry.
+        max_iterations : int, default 500
+
+        Returns
+        -------
+        int
+            The job number.
         """
         from ..optimize import minimize
 
@@ -220,8 +254,25 @@ class Session:
 
         return self._start(run)
 
-    def free(self, geometry: Any) -> dict[str, Any]:
-        """The ``free`` dictionary of :func:`gnurbs.optimize.optimize` for ``geometry``."""
+    def free(self, geometry: Curve | Surface) -> dict[str, Any]:
+        """The ``free`` dictionary of :func:`gnurbs.optimize.optimize` for ``geometry``.
+
+        Parameters
+        ----------
+        geometry : Curve or Surface
+            Its control net must have the shape of ``fixed``.
+
+        Returns
+        -------
+        dict
+            ``{"control_points": mask, "weights": mask, "knots": True}`` (masks of
+            shape ``(n_ctrl,)`` or ``(n_u, n_v)``; ``weights`` and ``knots`` when free).
+
+        Raises
+        ------
+        ParameterError
+            When ``fixed`` does not have the net's shape.
+        """
         grid = tuple(np.shape(geometry.control_points)[:-1])
         fx = np.zeros(grid, dtype=bool) if self.fixed is None else self.fixed
         if fx.shape != grid:
@@ -291,14 +342,40 @@ class Session:
             job.done.wait()
 
     def next_iterate(self, timeout: float | None = None) -> Iterate | None:
-        """The next streamed :class:`Iterate`; ``None`` at a job's end or after ``timeout`` s."""
+        """The next streamed :class:`Iterate`; ``None`` at a job's end or after ``timeout`` s.
+
+        Parameters
+        ----------
+        timeout : float, optional
+            Seconds to wait; ``None`` waits as long as it takes.
+
+        Returns
+        -------
+        Iterate or None
+        """
         try:
             return self._queue.get(timeout=timeout)
         except queue.Empty:
             return None
 
-    def wait(self, timeout: float | None = None) -> Any:
-        """Wait for the current job; returns its result (raises the job's exception)."""
+    def wait(self, timeout: float | None = None) -> JobResult | None:
+        """Wait for the current job; returns its result (raises the job's exception).
+
+        Parameters
+        ----------
+        timeout : float, optional
+            Seconds to wait; ``None`` waits as long as it takes.
+
+        Returns
+        -------
+        SculptResult or OptimizeResult or None
+            ``None`` when no job was started.
+
+        Raises
+        ------
+        TimeoutError
+            When the job is still running after ``timeout`` seconds.
+        """
         job = self._job
         if job is None:
             return None
@@ -317,7 +394,13 @@ class Session:
         self._resume.set()
 
     def stop(self, *, wait: bool = True) -> None:
-        """Stop the running job at its last accepted iterate (a valid geometry)."""
+        """Stop the running job at its last accepted iterate (a valid geometry).
+
+        Parameters
+        ----------
+        wait : bool, default True
+            Return only once the job has stopped.
+        """
         job = self._job
         if job is not None:
             job.cancel.set()
@@ -338,6 +421,17 @@ class Session:
         geometry (toward a point ``1e-3`` of the bounding box away) so the
         objective, the constraint residuals and their Jacobian are compiled and
         cached; ``state`` is ``"compiling"`` meanwhile. Returns the thread.
+
+        Parameters
+        ----------
+        energy : Functional, optional
+            Also compile this energy's value and gradient.
+        wait : bool, default False
+            Join the thread before returning.
+
+        Returns
+        -------
+        threading.Thread
         """
         geometry = self.geometry
 
