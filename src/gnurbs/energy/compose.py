@@ -152,7 +152,7 @@ class Functional:
         prog, leaves, terms, coefs = self._program(geometry)
         return _to_float(prog.value(leaves, coefs, terms))
 
-    def value_and_grad(self, geometry: Any, *, optimized: bool = False) -> tuple[Any, Any]:
+    def value_and_grad(self, geometry: Any, *, optimized: bool = False) -> tuple[jax.Array, Any]:
         """``(value, gradient)``; the gradient is geometry-shaped (knots included).
 
         Compiled on first use for each structure of functional and geometry
@@ -160,6 +160,20 @@ class Functional:
         level; ``optimized=True`` uses the optimized executables (slower to
         compile, about 3x faster to run: for loops of many evaluations; the two
         agree to rounding, see :class:`gnurbs.energy.compiled.Stage`).
+
+        Parameters
+        ----------
+        geometry : Curve or Surface
+            Concrete or traced, of a kind this functional applies to.
+        optimized : bool, default False
+            Use the optimized executables.
+
+        Returns
+        -------
+        value : jax.Array, shape ()
+        gradient : Curve or Surface
+            The derivative of ``value`` with respect to each leaf (control points,
+            weights, knots), in a geometry of ``geometry``'s structure.
         """
         require_x64()
         self._check(geometry)
@@ -277,7 +291,25 @@ class Primitive(Functional):
         return self.using(**options)(geometry)
 
     def using(self, **options: Any) -> Functional:
-        """The functional with ``options`` fixed (checked now against the signature)."""
+        """The functional with ``options`` fixed (checked now against the signature).
+
+        Parameters
+        ----------
+        **options
+            Keyword options of the implementation (``n_gauss``, ``measure``,
+            ``rule``, ...); ``n_gauss`` and ``order`` are checked against their
+            limits now (docs/limits.md).
+
+        Returns
+        -------
+        Functional
+            The same functional with the options bound.
+
+        Raises
+        ------
+        ParameterError
+            For an unknown option or a value past its limit.
+        """
         import inspect
 
         params = inspect.signature(self._impl).parameters

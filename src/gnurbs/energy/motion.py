@@ -131,7 +131,21 @@ def _knot_list(geometry: Any) -> list[Any]:
 
 def unit_normal(geometry: Any, d: Any) -> jax.Array:
     """Unit normal from derivatives: surface ``S_u x S_v``; 2-D curve rotated tangent;
-    other curves the Frenet principal normal."""
+    other curves the Frenet principal normal.
+
+    Parameters
+    ----------
+    geometry : Curve or Surface
+        Tells the kind and the dimension.
+    d : array_like
+        Derivatives: a curve's ``(n_derivs + 1, ..., dim)`` (``n_derivs >= 2``), a
+        surface's partials ``(>= 2, >= 2, ..., 3)``.
+
+    Returns
+    -------
+    jax.Array, shape (..., dim)
+        Unit normals (0 where undefined).
+    """
     if not _is_curve(geometry):
         n = jnp.cross(d[1, 0], d[0, 1])
         return safe_div(n, safe_sqrt(dot(n, n))[..., None])
@@ -167,6 +181,7 @@ def _hold(
     n_gauss: int,
     rule: Rule | None,
 ) -> Functional:
+    _check_reference(reference)
     n = 0 if kind == "position" else 2
     if kind == "normal" and not _is_curve(reference) and reference.dim != 3:
         raise OperationError(f"surface normals need dim == 3: dim={reference.dim}")
@@ -227,6 +242,24 @@ def hold_position(
     With ``u=None``: the continuous form ``int sigma |C(u) - C^0(u)|^2 du`` over
     the domain (Xie & Qin Sec. 3.4), by quadrature on the spans of the
     geometry being evaluated.
+
+    Parameters
+    ----------
+    reference : Curve or Surface
+        The geometry whose position is held.
+    u, v : array_like, shape (m,), optional
+        Paired parameters (``v`` for surfaces); ``u=None`` integrates over the domain.
+    stiffness : float or array_like, shape (m,)
+        ``sigma``, broadcast against the points.
+    n_gauss : int, default 6
+        Gauss nodes per span (and direction) of the continuous form, ``1 .. 64``.
+    rule : Rule, optional
+        Quadrature rule of the continuous form.
+
+    Returns
+    -------
+    Functional
+        A scalar functional of geometry of the reference's kind.
     """
     return _hold("position", reference, u, v, stiffness, n_gauss, rule)
 
@@ -244,6 +277,24 @@ def hold_normal(
 
     Surfaces: ``S_u x S_v / |S_u x S_v|``; planar curves: the tangent turned
     by +90 degrees; other curves: the Frenet principal normal.
+
+    Parameters
+    ----------
+    reference : Curve or Surface
+        The geometry whose unit normal is held.
+    u, v : array_like, shape (m,), optional
+        Paired parameters (``v`` for surfaces); ``u=None`` integrates over the domain.
+    stiffness : float or array_like, shape (m,)
+        ``sigma``, broadcast against the points.
+    n_gauss : int, default 6
+        Gauss nodes per span (and direction) of the continuous form, ``1 .. 64``.
+    rule : Rule, optional
+        Quadrature rule of the continuous form.
+
+    Returns
+    -------
+    Functional
+        A scalar functional of geometry of the reference's kind.
     """
     return _hold("normal", reference, u, v, stiffness, n_gauss, rule)
 
@@ -261,5 +312,23 @@ def hold_curvature(
 
     Surfaces hold the mean and Gaussian curvatures:
     ``(H - H^0)^2 + (K - K^0)^2``.
+
+    Parameters
+    ----------
+    reference : Curve or Surface
+        The geometry whose curvature is held.
+    u, v : array_like, shape (m,), optional
+        Paired parameters (``v`` for surfaces); ``u=None`` integrates over the domain.
+    stiffness : float or array_like, shape (m,)
+        ``sigma``, broadcast against the points.
+    n_gauss : int, default 6
+        Gauss nodes per span (and direction) of the continuous form, ``1 .. 64``.
+    rule : Rule, optional
+        Quadrature rule of the continuous form.
+
+    Returns
+    -------
+    Functional
+        A scalar functional of geometry of the reference's kind.
     """
     return _hold("curvature", reference, u, v, stiffness, n_gauss, rule)
