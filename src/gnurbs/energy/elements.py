@@ -27,11 +27,13 @@ from functools import lru_cache
 from math import comb
 from typing import Any, NamedTuple
 
+import jax
 import jax.numpy as jnp
 import numpy as np
 from numpy.typing import NDArray
 
 from ..core.homogeneous import rational_derivatives, to_homogeneous
+from ..core.knots import Array
 from .quadrature import Rule
 
 __all__ = [
@@ -65,6 +67,15 @@ def _interpolation(degree: int) -> tuple[NDArray[np.float64], NDArray[np.float64
 
 def bernstein_table(degree: int, nodes: NDArray[np.float64], n_derivs: int) -> NDArray[np.float64]:
     """Bernstein polynomials and derivatives at ``nodes`` (P&T eq. 1.8-1.9).
+
+    Parameters
+    ----------
+    degree : int
+        The degree ``p``.
+    nodes : ndarray, shape (n_points,)
+        Points of ``[0, 1]``.
+    n_derivs : int
+        Highest derivative order.
 
     Returns
     -------
@@ -139,17 +150,19 @@ def _extraction(degree: int, win: Any, zero: int, xp: Any) -> Any:
     return xp.einsum("ij,ejk->eik", xp.asarray(vinv), values)
 
 
-def extraction_matrices(degree: int, knots: Any, *, xp: Any = jnp) -> Any:
+def extraction_matrices(degree: int, knots: Any, *, xp: Any = jnp) -> Array:
     """Extraction matrices ``M_e`` of all spans (Xie & Qin eq. 7), differentiable in ``knots``.
 
     Parameters
     ----------
     degree : int
     knots : array, shape (n_ctrl + degree + 1,)
+    xp : module, default jax.numpy
+        The array module (``numpy`` or ``jax.numpy``).
 
     Returns
     -------
-    array, shape (n_ctrl - degree, degree + 1, degree + 1)
+    ndarray or jax.Array, shape (n_ctrl - degree, degree + 1, degree + 1)
         ``Q_e = M[e] @ H[e : e + degree + 1]`` are the Bezier coefficients of span
         ``e + degree`` (all spans, zero-length ones included).
 
@@ -161,12 +174,17 @@ def extraction_matrices(degree: int, knots: Any, *, xp: Any = jnp) -> Any:
     return _extraction(degree, win, zero, xp)
 
 
-def bezier_elements(geometry: Any) -> Any:
+def bezier_elements(geometry: Any) -> jax.Array:
     """Homogeneous Bezier coefficients of every element of a curve or surface.
+
+    Parameters
+    ----------
+    geometry : Curve or Surface
+        Concrete or traced; ``k`` is its number of weight columns.
 
     Returns
     -------
-    array
+    jax.Array
         Curve: shape ``(n_elements, p + 1, dim + k)``; surface: shape
         ``(n_el_u, n_el_v, p + 1, q + 1, dim + k)`` (Xie & Qin eq. 7-8). Rows of
         zero-length spans are included (their coefficients are meaningless).
@@ -310,6 +328,21 @@ def curve_samples(curve: Any, rule: Rule, n_derivs: int) -> CurveSamples:
     """Derivatives up to ``n_derivs`` at ``rule``'s nodes on every span (Xie & Qin eq. 7).
 
     Differentiable (JAX) in control points, weights and knots.
+
+    Parameters
+    ----------
+    curve : Curve
+        Concrete or traced.
+    rule : Rule
+        Quadrature rule on each span (``n_points`` nodes).
+    n_derivs : int
+        Highest derivative order.
+
+    Returns
+    -------
+    CurveSamples
+        ``ders`` of shape ``(n_derivs + 1, n_elements, n_points, dim)``, ``u`` and
+        ``weights`` of shape ``(n_elements, n_points)`` (weights 0 on zero-length spans).
     """
     p = curve.degree
     h = _homogeneous(curve)
@@ -382,6 +415,22 @@ def surface_data(surface: Any, rule_u: Rule, rule_v: Rule, n_derivs: int) -> _Su
     :func:`_standin` element (double ``where``: their weight is 0 and so are
     their gradients). Coordinates are kept as separate arrays: the functionals
     then compile to few, purely elementwise kernels.
+
+    Parameters
+    ----------
+    surface : Surface
+        Concrete or traced.
+    rule_u, rule_v : Rule
+        Quadrature rules of the two directions.
+    n_derivs : int
+        Highest derivative order per direction.
+
+    Returns
+    -------
+    _SurfaceData
+        ``ders[a][b]``: a tuple of ``dim`` arrays of shape ``(n_points,)`` for
+        ``a + b <= n_derivs`` (``None`` above); ``u``, ``v``, ``weights`` at the nodes;
+        ``shape`` ``(n_el_u, n_el_v, n_pts_u, n_pts_v)``.
     """
     (p, q), (ku, kv) = surface.degrees, surface.knots
     dim, k = surface.dim, surface.n_weight_columns
@@ -404,8 +453,20 @@ def surface_data(surface: Any, rule_u: Rule, rule_v: Rule, n_derivs: int) -> _Su
     )
 
 
-def stack_partials(ders: list[list[Any]], shape: tuple[int, ...]) -> Any:
-    """The nested per-coordinate partials as one array ``(n + 1, n + 1, *shape, dim)``."""
+def stack_partials(ders: list[list[Any]], shape: tuple[int, ...]) -> jax.Array:
+    """The nested per-coordinate partials as one array ``(n + 1, n + 1, *shape, dim)``.
+
+    Parameters
+    ----------
+    ders : list of list
+        ``ders[a][b]``: a tuple of ``dim`` arrays, or ``None`` (stacked as zeros).
+    shape : tuple of int
+        The node shape each coordinate array is reshaped to.
+
+    Returns
+    -------
+    jax.Array, shape (n + 1, n + 1, *shape, dim)
+    """
     n = len(ders) - 1
     dim = len(ders[0][0])
     zero = jnp.zeros(shape + (dim,), dtype=ders[0][0][0].dtype)
@@ -425,6 +486,22 @@ def surface_samples(surface: Any, rule_u: Rule, rule_v: Rule, n_derivs: int) -> 
     Differentiable (JAX) in control points, weights and both knot vectors.
     ``ders`` has the component axis last (:class:`SurfaceSamples`); the
     built-in functionals read :func:`surface_data` (one array per coordinate).
+
+    Parameters
+    ----------
+    surface : Surface
+        Concrete or traced.
+    rule_u, rule_v : Rule
+        Quadrature rules of the two directions.
+    n_derivs : int
+        Highest derivative order per direction.
+
+    Returns
+    -------
+    SurfaceSamples
+        ``ders`` of shape ``(n + 1, n + 1, n_el_u, n_el_v, n_pts_u, n_pts_v, dim)``,
+        ``weights`` of shape ``(n_el_u, n_el_v, n_pts_u, n_pts_v)``, ``u`` and ``v``
+        broadcastable to it (see :class:`SurfaceSamples`).
     """
     s = surface_data(surface, rule_u, rule_v, n_derivs)
     return SurfaceSamples(stack_partials(s.ders, s.shape), s.u, s.v, s.weights.reshape(s.shape))
