@@ -704,3 +704,44 @@ def test_properties_check_their_arguments(call, pattern):
     """Were numpy AxisError, ValueError and TypeError (found by the API sweep)."""
     with pytest.raises(ParameterError, match=pattern):
         call()
+
+
+def test_toolkit_work_arguments_are_bounded_before_any_allocation() -> None:
+    """Projection sample counts and iteration limits, the fits' rounds: checked up front
+    (before: a huge ``n_samples`` allocated the start grid, ``max_rounds`` / ``max_iter`` were
+    read with ``int()``), and an arc-length parameterization that misses its tolerance says so
+    (before: the last fit was returned without a word)."""
+    from gnurbs.toolkit import arclength, project
+    from gnurbs.toolkit.approximate import fit_curve
+    from gnurbs.toolkit.approximate_surface import fit_surface
+
+    c = gnurbs.circle([0.0, 0.0], 1.0)
+    s = gnurbs.sphere([0.0, 0.0, 0.0], 1.0)
+    with pytest.raises(ParameterError, match="n_samples=100000 gives"):
+        project.project_surface(s, [[0.0, 0.0, 2.0]], n_samples=10**5)
+    with pytest.raises(ParameterError, match="max_iter must be <= 10000000"):
+        project.project_curve(c, [[2.0, 0.0]], max_iter=10**12)
+    with pytest.raises(ParameterError, match="max_iter must be an integer"):
+        project.refine_curve_parameters(c, [[2.0, 0.0]], [0.1], max_iter=2.5)
+    x = c.evaluate(np.linspace(0.0, 1.0, 40))[:-1]
+    with pytest.raises(ParameterError, match="max_rounds must be <= 10000000"):
+        fit_curve(x, 3, tolerance=1e-3, knot_placement="insert", max_rounds=10**9)
+    with pytest.raises(ParameterError, match="correction_iterations must be >= 0"):
+        fit_curve(x, 3, tolerance=1e-3, correction_iterations=-1)
+    g = np.stack(np.meshgrid(np.linspace(0, 1, 8), np.linspace(0, 1, 7), indexing="ij"), -1)
+    g = np.concatenate([g, (g[..., :1] * g[..., 1:])], axis=-1)
+    with pytest.raises(ParameterError, match="max_rounds must be >= 1"):
+        fit_surface(g, (3, 3), tolerance=1e-3, max_rounds=0)
+    with pytest.raises(ParameterError, match="not reached by the arc-length parameterization"):
+        arclength.arc_length_parameterization(c, tolerance=1e-300, degree=1, n_samples=4)
+
+
+def test_a_fit_with_one_free_control_point_solves_it() -> None:
+    """Fixed ends and one free control point (3 in all): scipy's banded solver refuses the
+    1 x 1 system (bare ValueError before); the fit then interpolates 4 samples exactly."""
+    from gnurbs.toolkit.approximate import fit_curve
+
+    t = np.linspace(0.0, 1.0, 4)
+    x = gnurbs.circle([0.0, 0.0], 1.0).evaluate(t)
+    res = fit_curve(x, 1, tolerance=1e-14, parameters=t, correction_iterations=0)
+    np.testing.assert_allclose(res.geometry.evaluate(t), x, atol=1e-14)

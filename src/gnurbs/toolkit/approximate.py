@@ -635,6 +635,7 @@ def fit_curve(
     """
     if periodic and knot_placement != "count":
         raise ParameterError("periodic fits use knot_placement='count'")
+    correction_iterations, max_rounds = rounds_checked(correction_iterations, max_rounds)
     q, p, t0, opts = _tolerance_options(
         points, degree, tolerance, parameters, fix_ends, point_weights, correction_iterations,
         periodic, kind,
@@ -773,3 +774,30 @@ def approximate(
         periodic=periodic,
         kind=kind,
     )
+
+
+def rounds_checked(correction_iterations: Any, max_rounds: Any) -> tuple[int, int]:
+    """The tolerance fits' iteration counts, checked before any work.
+
+    Parameters
+    ----------
+    correction_iterations : int
+        Parameter-correction rounds per fit, ``0 <= correction_iterations <= MAX_ITERATIONS``.
+    max_rounds : int
+        Knot-insertion rounds, ``1 <= max_rounds <= MAX_ITERATIONS`` (docs/limits.md).
+
+    Returns
+    -------
+    tuple of int
+        ``(correction_iterations, max_rounds)`` as Python ints.
+    """
+    from .._guards import MAX_ITERATIONS, bounded_int
+
+    c = bounded_int(
+        correction_iterations, "correction_iterations", high=MAX_ITERATIONS,
+        limit_name="MAX_ITERATIONS",
+    )  # fmt: skip
+    r = bounded_int(
+        max_rounds, "max_rounds", low=1, high=MAX_ITERATIONS, limit_name="MAX_ITERATIONS"
+    )
+    return c, r

@@ -21,7 +21,7 @@ from .._guards import finite_scalar, int_pair, real_array
 from ..core.basis import design_matrix
 from ..core.knots import validate_knots
 from ..core.surface import Surface
-from .approximate import KINDS, ApproximationResult, Kind, least_squares_rows
+from .approximate import KINDS, ApproximationResult, Kind, least_squares_rows, rounds_checked
 from .parameterize import (
     approximation_knots,
     grid_parameters,
@@ -411,6 +411,7 @@ def fit_surface(
     q = _grid(points)
     degs = _degrees(degrees, q)
     tolerance = finite_scalar(tolerance, "tolerance", low=0.0, low_open=True)
+    correction_iterations, max_rounds = rounds_checked(correction_iterations, max_rounds)
     tu, tv = _params(q, parameters)
     tol = float(tolerance)
     _check_kind(kind)

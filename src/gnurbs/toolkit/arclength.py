@@ -24,6 +24,7 @@ from .._guards import (
     bounded_int,
     expect_type,
     finite_scalar,
+    plain,
     real_array,
 )
 from ..core.curve import Curve
@@ -186,12 +187,19 @@ def arc_length_parameterization(
     tolerance : float
     degree : int
     n_samples : int, optional
-        Samples of ``s`` (default ``32`` per knot span of ``curve``, at least 101).
+        Samples of ``s`` (default ``32`` per knot span of ``curve``, at least 101); at most
+        ``MAX_GRID_POINTS / 8``, which also caps the doubling.
 
     Returns
     -------
     Curve
         Domain ``[0, L]``; ``|D'(s)| = 1`` up to the fit's accuracy.
+
+    Raises
+    ------
+    ParameterError
+        When the fit misses ``tolerance`` after 7 doublings of the samples (or at the cap),
+        instead of returning a curve that does not meet it.
 
     Examples
     --------
@@ -207,9 +215,10 @@ def arc_length_parameterization(
 
     expect_type(curve, "curve", Curve, "a gnurbs.Curve")
     tolerance = finite_scalar(tolerance, "tolerance", low=0.0, low_open=True)
+    top = MAX_GRID_POINTS // 8  # the check evaluates 8 points per sample
     if n_samples is not None:
         n_samples = bounded_int(
-            n_samples, "n_samples", low=2, high=MAX_GRID_POINTS, limit_name="MAX_GRID_POINTS"
+            n_samples, "n_samples", low=2, high=top, limit_name="MAX_GRID_POINTS / 8"
         )
     total = float(length_table(curve)[1][-1])
     spans = np.unique(np.asarray(curve.knots)).size
@@ -231,6 +240,13 @@ def arc_length_parameterization(
         ).max()
         if err <= tolerance:
             break
-        m *= 2
+        if m >= top:
+            break
+        m = min(2 * m, top)
+    if err > tolerance:
+        raise ParameterError(
+            f"tolerance {plain(tolerance)} not reached by the arc-length parameterization with "
+            f"{m} samples (largest deviation {plain(err)}): ask for a larger tolerance"
+        )
     k = np.asarray(fit.knots) * total
     return Curve(fit.degree, k, fit.control_points)

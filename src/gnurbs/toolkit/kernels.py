@@ -295,6 +295,12 @@ def banded_least_squares(
                 rhs[i] -= ab[p - j, n - 1] * x[-1]
         if hi <= lo:
             return x
+    if hi - lo == 1:  # one unknown: scipy's banded solver refuses a 1 x 1 system
+        d = ab[p, lo]  # the diagonal (upper form, row p)
+        if not d > 0:
+            return None
+        x[lo] = rhs[lo] / d
+        return x
     try:
         x[lo:hi] = solveh_banded(ab[:, lo:hi], rhs[lo:hi], check_finite=False)
     except LinAlgError:

@@ -49,7 +49,14 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._errors import ParameterError, ShapeError
-from .._guards import expect_type, finite_scalar, real_array
+from .._guards import (
+    MAX_GRID_POINTS,
+    MAX_ITERATIONS,
+    bounded_int,
+    expect_type,
+    finite_scalar,
+    real_array,
+)
 from ..algorithms import bezier
 from ..core.curve import Curve
 from ..core.surface import Surface
@@ -111,6 +118,26 @@ def _left_of(b: NDArray[np.float64], end: float) -> NDArray[np.float64]:
     (one-sided) derivatives at its right end need the parameter just below it.
     """
     return np.where(b < end, np.nextafter(b, -np.inf), b)
+
+
+def _work(n_samples: Any, max_iter: Any, n_elements: int, n_par: int) -> tuple[int | None, int]:
+    """``n_samples`` and ``max_iter`` checked before any allocation: the start samples of all
+    elements (``n_elements * n_samples**n_par``) within ``MAX_GRID_POINTS``, ``max_iter`` within
+    ``MAX_ITERATIONS`` (docs/limits.md)."""
+    iters = bounded_int(
+        max_iter, "max_iter", low=1, high=MAX_ITERATIONS, limit_name="MAX_ITERATIONS"
+    )
+    if n_samples is None:
+        return None, iters
+    n = bounded_int(
+        n_samples, "n_samples", low=2, high=MAX_GRID_POINTS, limit_name="MAX_GRID_POINTS"
+    )
+    if n_elements * n**n_par > MAX_GRID_POINTS:
+        raise ParameterError(
+            f"n_samples={n} gives {n_elements} * {n}**{n_par} start samples, over MAX_GRID_POINTS "
+            f"= {MAX_GRID_POINTS} (docs/limits.md)"
+        )
+    return n, iters
 
 
 def _curve_elements(curve: Curve, n_samples: int) -> _Elements:
@@ -396,6 +423,8 @@ def project_curve(
     """
     expect_type(curve, "curve", Curve, "a gnurbs.Curve")
     q = _queries(points, curve.dim)
+    spans = int(np.unique(np.asarray(curve.knots)).size)
+    n_samples, max_iter = _work(n_samples, max_iter, spans, 1)
     el = _curve_elements(curve, n_samples or 4 * curve.degree + 5)
 
     def step_fn(qq: Any, x: Any, box: Any) -> tuple[Any, Any, Any]:
@@ -438,6 +467,8 @@ def project_surface(
     """
     expect_type(surface, "surface", Surface, "a gnurbs.Surface")
     q = _queries(points, surface.dim)
+    spans = int(np.prod([np.unique(np.asarray(k)).size for k in surface.knots]))
+    n_samples, max_iter = _work(n_samples, max_iter, spans, 2)
     el = _surface_elements(surface, n_samples or 2 * max(surface.degrees) + 3)
 
     def step_fn(qq: Any, x: Any, box: Any) -> tuple[Any, Any, Any]:
@@ -481,6 +512,7 @@ def refine_curve_parameters(
         f, st, pt = _curve_step(curve, qq, xx[:, 0])
         return f, st[:, None], pt
 
+    _, max_iter = _work(None, max_iter, 1, 1)
     x, f, pt = _descend(step_fn, q, x, box, max_iter)
     return x[:, 0], pt, np.sqrt(f)
 
@@ -523,6 +555,7 @@ def refine_surface_parameters(
     def step_fn(qq: Any, xx: Any, bb: Any) -> tuple[Any, Any, Any]:
         return _surface_step(surface, qq, xx, bb)
 
+    _, max_iter = _work(None, max_iter, 1, 1)
     x, f, pt = _descend(step_fn, q, x, box, max_iter)
     return x[:, 0], x[:, 1], pt, np.sqrt(f)
 
