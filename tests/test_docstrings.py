@@ -121,21 +121,7 @@ def scan() -> dict[str, tuple[str, ...]]:
 # The public functions that missed part of the rule when the scan was written (it may only
 # shrink; see the module docstring). Regenerate with:
 #   python -c "import tests.test_docstrings as t; t.print_known()"
-KNOWN_GAPS: dict[str, tuple[str, ...]] = {
-    "energy/compiled.py::Stage.levels": ("Parameters", "Returns"),
-    "energy/compiled.py::Stage.run": ("Parameters", "Returns", "Any"),
-    "energy/compiled.py::compile_options": ("Parameters", "Returns"),
-    "energy/compiled.py::quiet": ("Returns",),
-    "energy/compiled.py::stable_key": ("Parameters", "Returns"),
-    "energy/staging.py::Program.value": ("Parameters", "Returns", "Any"),
-    "energy/staging.py::Program.value_and_grad": ("Parameters", "Returns"),
-    "energy/staging.py::compiler_options": ("Returns",),
-    "energy/staging.py::n_traces": ("Returns",),
-    "energy/staging.py::option_key": ("Parameters", "Returns"),
-    "energy/staging.py::program": ("Parameters", "Returns"),
-    "energy/staging.py::record": ("Parameters", "Returns"),
-    "energy/staging.py::rule_key": ("Parameters", "Returns"),
-}
+KNOWN_GAPS: dict[str, tuple[str, ...]] = {}
 
 
 def print_known() -> None:  # pragma: no cover (maintenance helper)

@@ -41,7 +41,7 @@ import struct
 import threading
 from collections.abc import Callable, Hashable
 from pathlib import Path
-from typing import Any
+from typing import Any, Generic, TypeVar
 
 import jax
 import numpy as np
@@ -67,6 +67,15 @@ def compile_options(level: int) -> dict[str, Any]:
     On CPU the classic loop emitters are used at both levels (they compile
     elementwise kernels in about 60 % of the time of the fusion emitters,
     with the same arithmetic).
+
+    Parameters
+    ----------
+    level : {0, 2}
+
+    Returns
+    -------
+    dict
+        XLA option names to values (empty off CPU).
     """
     if jax.default_backend() != "cpu":
         return {}
@@ -86,6 +95,22 @@ def stable_key(key: Any) -> str:
     Strings, numbers, bytes, ``None``, tuples of them and gnurbs' module-level
     functions (by qualified name) are stable.
 
+    Parameters
+    ----------
+    key : hashable
+        A structural key.
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    Unstable
+        When a part of ``key`` differs between processes.
+
+    Examples
+    --------
     >>> from gnurbs.energy import surfaces
     >>> stable_key(("primitive", surfaces.area_impl, (("n_gauss", 4),)))
     "('primitive', 'gnurbs.energy.surfaces:area_impl', (('n_gauss', 4),))"
@@ -249,7 +274,10 @@ class _Entry:
         self.lock = threading.Lock()
 
 
-class Stage:
+R = TypeVar("R")
+
+
+class Stage(Generic[R]):
     """``fn`` jit-compiled per argument structure and optimization level, stored persistently.
 
     ``stage(*args)`` runs the level-0 executable (fast to compile);
@@ -283,7 +311,7 @@ class Stage:
     True
     """
 
-    def __init__(self, fn: Callable[..., Any], *, name: str, key: Hashable = None) -> None:
+    def __init__(self, fn: Callable[..., R], *, name: str, key: Hashable = None) -> None:
         self.name = name
         try:
             self._key: str | None = stable_key(key) if key is not None else None
@@ -293,11 +321,24 @@ class Stage:
         self._entries: dict[Hashable, _Entry] = {}
         self._lock = threading.Lock()
 
-    def __call__(self, *args: Any) -> Any:
+    def __call__(self, *args: Any) -> R:
         return self.run(0, *args)
 
-    def run(self, level: int, *args: Any) -> Any:
-        """``fn(*args)`` by the executable of optimization ``level`` (0 or 2)."""
+    def run(self, level: int, *args: Any) -> R:
+        """``fn(*args)`` by the executable of optimization ``level`` (0 or 2).
+
+        Parameters
+        ----------
+        level : {0, 2}
+            XLA optimization level of the executable.
+        *args
+            ``fn``'s arguments (pytrees of arrays).
+
+        Returns
+        -------
+        R
+            ``fn``'s result (a pytree of arrays).
+        """
         spec = _spec(args)
         entry = self._entries.get(spec)
         if entry is None:
@@ -313,7 +354,18 @@ class Stage:
         return exe(*args)
 
     def levels(self, *args: Any) -> tuple[int, ...]:
-        """Optimization levels compiled (or loaded) so far for arguments like ``args``."""
+        """Optimization levels compiled (or loaded) so far for arguments like ``args``.
+
+        Parameters
+        ----------
+        *args
+            Arguments of the structure and shapes asked about.
+
+        Returns
+        -------
+        tuple of int
+            Sorted levels, empty before the first call.
+        """
         entry = self._entries.get(_spec(args))
         return () if entry is None else tuple(sorted(entry.exes))
 
@@ -359,7 +411,12 @@ _QUIET = threading.local()
 
 
 def quiet() -> bool:
-    """True while a background upgrade re-traces a stage (not counted by trace counters)."""
+    """True while a background upgrade re-traces a stage (not counted by trace counters).
+
+    Returns
+    -------
+    bool
+    """
     return bool(getattr(_QUIET, "on", False))
 
 

@@ -74,7 +74,12 @@ _LOCK = threading.Lock()
 
 
 def n_traces() -> int:
-    """Number of staged programs traced so far in this process (each trace precedes a compile)."""
+    """Number of staged programs traced so far in this process (each trace precedes a compile).
+
+    Returns
+    -------
+    int
+    """
     return _TRACES[0]
 
 
@@ -90,6 +95,11 @@ def compiler_options() -> dict[str, Any]:
 
     Stages compile at level 0 first and are re-optimized with these options
     once they are called repeatedly (:class:`.compiled.Stage`).
+
+    Returns
+    -------
+    dict
+        XLA option names to values (level 2).
     """
     return compile_options(2)
 
@@ -136,6 +146,19 @@ def record(fn: Callable[[Any], Any], geometry: Any) -> Integral | None:
     """The :class:`Integral` that ``fn(geometry)`` returns directly, or ``None``.
 
     ``fn`` is traced abstractly (``jax.eval_shape``): nothing is computed.
+
+    Parameters
+    ----------
+    fn : callable
+        A functional's implementation, ``fn(geometry)``.
+    geometry : Curve or Surface
+        A geometry of the structure to trace with.
+
+    Returns
+    -------
+    Integral or None
+        The one integral term ``fn`` returns, or ``None`` when its value is not a
+        plain :func:`integral`.
     """
     found: list[bool] = []
 
@@ -240,17 +263,50 @@ class Program:
     def _params(self, terms: tuple[Term, ...]) -> tuple[Any, ...]:
         return tuple(terms[i].params for i, _ in self.direct)
 
-    def value(self, leaves: Any, coefs: Any, terms: tuple[Term, ...], level: int = 0) -> Any:
-        """The value (one compiled program, no gradient; ``level``: :class:`.compiled.Stage`)."""
+    def value(self, leaves: Any, coefs: Any, terms: tuple[Term, ...], level: int = 0) -> jax.Array:
+        """The value (one compiled program, no gradient; ``level``: :class:`.compiled.Stage`).
+
+        Parameters
+        ----------
+        leaves : sequence of array
+            The geometry's pytree leaves (control points, weights, knots).
+        coefs : array_like, shape (n_terms,)
+            The terms' coefficients.
+        terms : tuple of Term
+            The terms, whose ``params`` are passed to the direct stage.
+        level : int, default 0
+            XLA optimization level (0 compiles fast, 2 runs fast).
+
+        Returns
+        -------
+        jax.Array, shape ()
+        """
         return self._value.run(level, leaves, coefs, self._params(terms))
 
     def value_and_grad(
         self, leaves: Any, coefs: Any, terms: tuple[Term, ...], level: int = 0
-    ) -> tuple[Any, Any]:
+    ) -> tuple[jax.Array, list[jax.Array]]:
         """``(value, gradient leaves)``; the gradient has the structure of ``leaves``.
 
         ``level`` is the XLA optimization level of the executables
         (:class:`.compiled.Stage`: 0 compiles fast, 2 runs fast).
+
+        Parameters
+        ----------
+        leaves : sequence of array
+            The geometry's pytree leaves.
+        coefs : array_like, shape (n_terms,)
+            The terms' coefficients.
+        terms : tuple of Term
+            The terms (their ``params``).
+        level : int, default 0
+            XLA optimization level.
+
+        Returns
+        -------
+        value : jax.Array, shape ()
+        gradient : list of jax.Array
+            One array per leaf, of the leaf's shape.
         """
         value: Any = 0.0
         grads: list[Any] | None = None
@@ -329,6 +385,18 @@ def program(terms: tuple[Term, ...], geometry: Any) -> Program:
 
     The cache key is the terms' structural keys and the geometry's pytree
     structure and leaf shapes: coefficients and parameters are arguments.
+
+    Parameters
+    ----------
+    terms : tuple of Term
+    geometry : Curve or Surface
+        Its structure and leaf shapes select the program.
+
+    Returns
+    -------
+    Program
+        Shared by every call with the same key (64 programs kept, least recently
+        used dropped).
     """
     key = (tuple(t.key for t in terms), _leaf_spec(geometry))
     with _LOCK:
@@ -345,7 +413,18 @@ def program(terms: tuple[Term, ...], geometry: Any) -> Program:
 
 
 def option_key(options: dict[str, Any]) -> Hashable | None:
-    """A hashable, content-based key of keyword options (``None`` if one is not hashable)."""
+    """A hashable, content-based key of keyword options (``None`` if one is not hashable).
+
+    Parameters
+    ----------
+    options : dict
+        Keyword options of a functional (rules and arrays keyed by their bytes).
+
+    Returns
+    -------
+    tuple or None
+        Sorted ``(name, value)`` pairs, or ``None`` when a value is not hashable.
+    """
     from .quadrature import Rule
 
     items = []
@@ -363,5 +442,15 @@ def option_key(options: dict[str, Any]) -> Hashable | None:
 
 
 def rule_key(rule: Any) -> Hashable:
-    """Content key of a quadrature rule."""
+    """Content key of a quadrature rule.
+
+    Parameters
+    ----------
+    rule : Rule
+
+    Returns
+    -------
+    tuple of bytes
+        The nodes' and weights' bytes.
+    """
     return (rule.nodes.tobytes(), rule.weights.tobytes())
