@@ -745,3 +745,24 @@ def test_a_fit_with_one_free_control_point_solves_it() -> None:
     x = gnurbs.circle([0.0, 0.0], 1.0).evaluate(t)
     res = fit_curve(x, 1, tolerance=1e-14, parameters=t, correction_iterations=0)
     np.testing.assert_allclose(res.geometry.evaluate(t), x, atol=1e-14)
+
+
+def test_surface_derivatives_of_no_points_with_a_scalar_partner() -> None:
+    """An empty ``u`` paired with a scalar ``v``: an empty result (before: numpy's FutureWarning
+    on a broadcast view, an error under warnings-as-errors)."""
+    s = gnurbs.sphere([0.0, 0.0, 0.0], 1.0)
+    assert s.derivatives([], 0.4, 2).shape == (3, 3, 0, 3)
+    assert s.evaluate(0.4, []).shape == (0, 3)
+
+
+def test_the_functionals_fixed_rule_and_measure_differ_as_documented() -> None:
+    """The energy module's docstring: the exact sphere's area by the fixed default rule is off
+    by ~8.5e-8 relative; ``energy.measure`` reaches 1e-12 (closed form 4 pi r^2)."""
+    from gnurbs import energy
+
+    s = gnurbs.sphere([0.0, 0.0, 0.0], 2.0)
+    exact = 16.0 * np.pi
+    fixed = abs(float(energy.area(s)) - exact) / exact
+    assert 1e-8 < fixed < 1e-7
+    m = energy.measure(energy.area, s)
+    assert m.converged and abs(m.value - exact) / exact < 1e-12

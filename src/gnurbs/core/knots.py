@@ -378,13 +378,10 @@ def clamped_uniform(
     """
     p = validate_degree(degree)
     n_ctrl = bounded_int(
-        n_ctrl,
-        "n_ctrl",
-        low=p + 1,
-        high=MAX_GRID_POINTS,
-        error=KnotVectorError,
-        limit_name="MAX_GRID_POINTS",
+        n_ctrl, "n_ctrl", high=MAX_GRID_POINTS, error=KnotVectorError, limit_name="MAX_GRID_POINTS"
     )
+    if n_ctrl < p + 1:
+        raise KnotVectorError(f"n_ctrl must be at least degree + 1 = {p + 1}: got {n_ctrl}")
     a, b = _domain_pair(domain)
     n_spans = n_ctrl - p
     inner = a + (b - a) * np.arange(1, n_spans) / n_spans
@@ -579,8 +576,14 @@ def cyclic_structure(
     (7, 7.0)
     >>> cyclic_structure([0, 0, 0, 1, 1, 1], 2) is None
     True
+
+    A decreasing sequence is no window of a periodic one: None, not an error
+    (evaluation asks this of every geometry, also of a traced or perturbed one
+    built without validation, e.g. a finite-difference step on an end knot).
     """
-    k = _knot_array(knots)
+    k = real_array(knots, "knots", error=KnotVectorError, ndim=1)
+    if np.any(k[1:] < k[:-1]):
+        return None
     p = validate_degree(degree)
     rtol = finite_scalar(rtol, "rtol", low=0.0)
     n_ctrl = k.size - p - 1

@@ -169,6 +169,8 @@ class Surface(SurfaceDifferential):
         (x, y), xp = self._parameters((u, v), ("u", "v"))
         scalar = x.ndim == 0 and y.ndim == 0
         x, y = xp.broadcast_arrays(xp.atleast_1d(x), xp.atleast_1d(y))
+        if xp is np:  # own arrays: numpy's broadcast views warn when their flags are read
+            x, y = np.array(x), np.array(y)
         return x, y, scalar, xp
 
     def derivatives(self, u: ArrayLike, v: ArrayLike, n_derivs: int) -> Array:

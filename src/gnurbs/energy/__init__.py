@@ -9,6 +9,13 @@ functionals: call one with a geometry for its value, with keyword options
 (``measure``, ``n_gauss``, ``rule``, coefficients), and combine them
 linearly (``1.0 * curvature_variation + 0.1 * least_motion(c0)``).
 
+Calling a functional uses its fixed rule (``n_gauss`` Gauss nodes per span,
+or ``rule``): the same rule the optimizer differentiates, exact only for
+polynomial integrands (the exact sphere's area is off by 8.5e-8 relative at
+the default 6 nodes). For an accurate value use :func:`measure`: adaptive
+bisection to ``rtol=1e-12`` with an error estimate, and ``converged=False``
+when it stops short (``energy.measure(energy.area, surface).value``).
+
 Examples
 --------
 >>> import jax, numpy as np
