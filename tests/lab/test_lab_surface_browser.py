@@ -143,20 +143,27 @@ def test_box_select_fix_and_set_the_normal(env):
     s0 = geometry(lab)
     page.check("#select-mode")
     xy = _net_screen(page, s0)
-    # a box from beyond the net's top-left corner part of the way to its middle (screen
-    # pixels): a corner of the net, away from the point picked below
-    lo = xy.reshape(-1, 2).min(axis=0) - 8
-    for f in (0.6, 0.8, 1.0):
-        mid = lo + f * (np.median(xy.reshape(-1, 2), axis=0) - lo)
+    # a box from just beyond the net's corner point (0, 0) part of the way to the net's middle
+    # (screen pixels), grown until it holds 2 or more points, all on the boundary ring: away
+    # from the point picked below (the bump's interior points can project anywhere on screen,
+    # so a box from the screen's extreme corner caught them in one run and the normal could
+    # not be reached with them fixed)
+    med = np.median(xy.reshape(-1, 2), axis=0)
+    lo = xy[0, 0] + 8 * np.sign(xy[0, 0] - med)
+    ring = {(i, j) for i in range(6) for j in range(6) if {i, j} & {0, 5}}
+    inside: set[tuple[int, int]] = set()
+    for f in np.linspace(0.05, 1.0, 20):
+        mid = lo + f * (med - lo)
+        a, b = np.minimum(lo, mid), np.maximum(lo, mid)
         inside = {
             (i, j)
             for i in range(6)
             for j in range(6)
-            if lo[0] <= xy[i, j, 0] <= mid[0] and lo[1] <= xy[i, j, 1] <= mid[1]
+            if a[0] <= xy[i, j, 0] <= b[0] and a[1] <= xy[i, j, 1] <= b[1]
         }
         if len(inside) >= 2:
             break
-    assert 2 <= len(inside) < 36
+    assert 2 <= len(inside) and inside <= ring, inside
     page.mouse.move(*lo)
     page.mouse.down()
     page.mouse.move(*mid, steps=4)
