@@ -112,6 +112,9 @@ def _click_net(page, s: gnurbs.Surface, i: int, j: int) -> None:
 def _pick(page, s: gnurbs.Surface, first: tuple[float, float]) -> tuple[float, float]:
     """Click a visible surface point (a click picks, it does not drag); returns its (u, v)."""
     p, picked = _visible_point(page, s, first)
+    # the readout of an earlier pick would satisfy the wait below at once, and this pick's
+    # reply (slow while its code compiles) would then overwrite the normal typed next
+    page.evaluate("document.querySelector('#pick-info').textContent = ''")
     page.mouse.click(p["x"], p["y"])
     until(page, "document.querySelector('#pick-info').textContent.startsWith('picked (u, v)')")
     page.evaluate("window.gnurbsLab.sculptIdle()")
@@ -181,13 +184,14 @@ def test_box_select_fix_and_set_the_normal(env):
         page.fill(f"#normal-{k}", str(c))
     req = _run(page, "#set-normal")
     assert req["op"] == "set_normal" and abs(req["u"] - u) < 1e-3 and abs(req["v"] - v) < 1e-3
+    assert req["normal"] == want.tolist()  # what was typed (a late pick reply overwrote it once)
     u, v = req["u"], req["v"]  # the page's pick (its mesh's interpolated parameters)
     assert sorted(map(tuple, req["fixed"])) == sorted(inside)
     s2 = geometry(lab)
     n = np.asarray(s2.normal([u], [v]))[0]
     job = lab.api("GET", f"/api/jobs/{page.evaluate('window.gnurbsLab.lastSculpt()')['job']}")
     err = np.max(np.abs(n - want / np.linalg.norm(want)))
-    assert err < 1e-8, (err, sorted(inside), u, v, job)  # gnurbs's unit normal
+    assert err < 1e-8, f"err {err} fixed {sorted(inside)} u {u} v {v} job {job}"  # unit normal
     p1, p2 = (np.asarray(s.evaluate([u], [v]))[0] for s in (s1, s2))
     assert np.max(np.abs(p2 - p1)) < 1e-8  # the point stays
     _fixed_unchanged(s1, s2, inside)
