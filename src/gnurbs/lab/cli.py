@@ -34,7 +34,20 @@ LOCAL_HOSTS = ("127.0.0.1", "localhost", "::1")
 
 
 def add_parser(subparsers: Any) -> argparse.ArgumentParser:
-    """Declare ``gnurbs lab`` on an argparse subparsers object."""
+    """Declare ``gnurbs lab`` on an argparse subparsers object.
+
+    Parameters
+    ----------
+    subparsers : argparse subparsers action
+        What :meth:`argparse.ArgumentParser.add_subparsers` returns.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        The ``lab`` parser: ``FILE`` (optional, a :class:`~pathlib.Path`), ``--host``
+        (default ``127.0.0.1``), ``--port`` (default 0: a free port), ``--open``; its
+        default ``run`` is :func:`run`.
+    """
     p = subparsers.add_parser(
         "lab",
         help="the GNURBS Lab in the browser: edit a curve beside its exact NURBS",
@@ -111,7 +124,33 @@ def _require_server() -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Serve the lab until SIGINT/SIGTERM; returns the exit status."""
+    """Serve the lab until SIGINT/SIGTERM; returns the exit status.
+
+    Opens the document (:meth:`gnurbs.lab.document.Document.open`, its messages on stderr),
+    computes its scene once (the kernels compile before the page asks), turns the persistent
+    compilation cache on, binds the socket, prints the URL line on stdout once the server
+    listens and serves with the background compilation on.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed ``gnurbs lab`` arguments (:func:`add_parser`): ``file`` (a
+        :class:`~pathlib.Path` or None), ``host`` (str), ``port`` (int), ``open`` (bool).
+
+    Returns
+    -------
+    int
+        0: SIGINT and SIGTERM end the server normally. When a daemon thread (a background
+        compilation) is still alive at the end, the process leaves by ``os._exit(0)``
+        instead of returning.
+
+    Raises
+    ------
+    ParameterError
+        When ``args.port`` is outside ``[0, 65535]``.
+    OperationError
+        When starlette, uvicorn or websockets is missing (``pip install 'gnurbs[lab]'``).
+    """
     if not 0 <= args.port <= 65535:
         from .._errors import ParameterError
 

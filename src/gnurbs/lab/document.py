@@ -38,12 +38,33 @@ Geometry = Curve | Surface
 
 
 def autosave_path(file: Path) -> Path:
-    """The autosave of ``file``: ``.NAME.lab-autosave.json`` in the same folder."""
+    """The autosave of ``file``: ``.NAME.lab-autosave.json`` in the same folder.
+
+    Parameters
+    ----------
+    file : pathlib.Path
+        The document's FILE.
+
+    Returns
+    -------
+    pathlib.Path
+        ``file``'s folder / ``.NAME.lab-autosave.json`` (``NAME`` is ``file.name``).
+    """
     return file.with_name(f".{file.name}.lab-autosave.json")
 
 
 def write_atomic(path: Path, text: str, *, sync: bool = False) -> None:
-    """Write ``text`` to ``path`` through a temporary file in the same folder and a rename."""
+    """Write ``text`` to ``path`` through a temporary file in the same folder and a rename.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The file written (replaced whole, or created).
+    text : str
+        Its new content.
+    sync : bool, default False
+        Also fsync the data before the rename (:func:`gnurbs._guards.atomic_write`).
+    """
     atomic_write(path, text, fsync=sync)  # the one gnurbs writer (mode kept, umask applied)
 
 
@@ -70,7 +91,34 @@ class Document:
     def open(cls, file: Path | None, *, autosave: Path | None = None) -> Document:
         """Open ``file`` (a missing one starts from the default example and is created on
         save); restores its autosave when newer. Without ``file`` the example is edited
-        and autosaved to ``autosave`` (if given)."""
+        and autosaved to ``autosave`` (if given).
+
+        "Newer" means: the autosave is readable and its text differs from ``file``'s
+        content as gnurbs JSON (or ``file`` is missing); :attr:`messages` says so. An
+        unreadable autosave is ignored with a message. Without ``file`` an existing
+        ``autosave`` is read (an unreadable one noted) but not restored.
+
+        Parameters
+        ----------
+        file : pathlib.Path or None
+            The gnurbs JSON file edited (resolved to an absolute path); ``None``: edit the
+            default example (:data:`gnurbs.lab.examples.DEFAULT_EXAMPLE`).
+        autosave : pathlib.Path or None, optional
+            Where to autosave when ``file`` is None; with a ``file`` it is replaced by
+            :func:`autosave_path` of it.
+
+        Returns
+        -------
+        Document
+            At version 0 with an empty history.
+
+        Raises
+        ------
+        gnurbs.lab.protocol.ProtocolError
+            When ``file`` holds a geometry over the lab's limits or a collection
+            (:func:`gnurbs.lab.operations.check_geometry`); a ``file`` that is not valid
+            gnurbs JSON raises the reader's error.
+        """
         messages: list[str] = []
         if file is not None:
             file = Path(file).resolve()
@@ -99,28 +147,58 @@ class Document:
 
     @property
     def can_undo(self) -> bool:
+        """Whether there is a step to undo."""
         return bool(self._undo)
 
     @property
     def can_redo(self) -> bool:
+        """Whether there is an undone step to redo."""
         return bool(self._redo)
 
-    def history(self) -> dict[str, Any]:
-        """``{"undo": n, "redo": n, "version": v}``."""
+    def history(self) -> dict[str, int]:
+        """``{"undo": n, "redo": n, "version": v}``.
+
+        Returns
+        -------
+        dict of str to int
+            The number of undo steps (at most :data:`MAX_HISTORY`), of redo steps, and
+            :attr:`version`.
+        """
         with self._lock:
             return {"undo": len(self._undo), "redo": len(self._redo), "version": self.version}
 
-    def snapshot(self) -> tuple[Geometry, dict[str, Any]]:
-        """The geometry and :meth:`history` of one consistent moment."""
+    def snapshot(self) -> tuple[Geometry, dict[str, int]]:
+        """The geometry and :meth:`history` of one consistent moment.
+
+        Returns
+        -------
+        geometry : gnurbs.Curve or gnurbs.Surface
+        history : dict of str to int
+            :meth:`history`, read under the same lock as ``geometry``.
+        """
         with self._lock:
             return self.geometry, self.history()
 
     def dumps(self) -> str:
-        """The geometry as gnurbs JSON."""
+        """The geometry as gnurbs JSON.
+
+        Returns
+        -------
+        str
+            :func:`gnurbs.io.dumps` of :attr:`geometry`.
+        """
         return _io.dumps(self.geometry)
 
     def subscribe(self, fn: Callable[[int], None]) -> None:
-        """Call ``fn(version)`` after every change."""
+        """Call ``fn(version)`` after every change.
+
+        Parameters
+        ----------
+        fn : callable
+            ``fn(version: int) -> None``, called in the thread that made the change (an
+            edit, undo or redo), with the document's lock held, after the autosave was
+            written.
+        """
         self._listeners.append(fn)
 
     # -------------------------------------------------------------- changes
@@ -135,7 +213,17 @@ class Document:
 
     def commit(self, edit: Edit) -> None:
         """Make ``edit`` the current geometry: one undo step, or merged into the last one
-        when it continues the same drag (same non-empty merge key)."""
+        when it continues the same drag (same non-empty merge key).
+
+        The redo steps are dropped; the oldest undo steps beyond :data:`MAX_HISTORY` too.
+        The geometry is not checked here (:meth:`apply` checks).
+
+        Parameters
+        ----------
+        edit : gnurbs.lab.operations.Edit
+            Its ``geometry`` becomes :attr:`geometry`; its ``merge`` key decides the undo
+            step.
+        """
         with self._lock:
             if not (edit.merge and edit.merge == self._merge and self._undo):
                 self._undo.append((self.geometry, edit.merge))
@@ -145,14 +233,40 @@ class Document:
             self._set(edit.geometry)
 
     def apply(self, op: str, args: Any) -> Edit:
-        """Validate and apply operation ``op``; nothing changes when it raises."""
+        """Validate and apply operation ``op``; nothing changes when it raises.
+
+        Parameters
+        ----------
+        op : str
+            A name of :data:`gnurbs.lab.operations.OPERATIONS`.
+        args : dict
+            The operation's arguments (a decoded JSON object), checked against its specs.
+
+        Returns
+        -------
+        gnurbs.lab.operations.Edit
+            The edit, already committed (:meth:`commit`).
+
+        Raises
+        ------
+        gnurbs.lab.protocol.ProtocolError
+            For an unknown operation, one that does not apply to this kind of geometry,
+            invalid arguments or a result over the lab's limits; the operation's own gnurbs
+            error when the library refuses the edit.
+        """
         with self._lock:
             edit = apply(op, self.geometry, args)
             self.commit(edit)
             return edit
 
     def undo(self) -> bool:
-        """Go back one step; False when there is nothing to undo."""
+        """Go back one step; False when there is nothing to undo.
+
+        Returns
+        -------
+        bool
+            Whether a step was undone (it becomes a redo step).
+        """
         with self._lock:
             if not self._undo:
                 return False
@@ -162,7 +276,13 @@ class Document:
             return True
 
     def redo(self) -> bool:
-        """Redo one undone step; False when there is nothing to redo."""
+        """Redo one undone step; False when there is nothing to redo.
+
+        Returns
+        -------
+        bool
+            Whether a step was redone (it becomes an undo step again).
+        """
         with self._lock:
             if not self._redo:
                 return False
@@ -172,7 +292,18 @@ class Document:
             return True
 
     def save(self) -> Path:
-        """Write the geometry to FILE atomically (temporary file, fsync, rename)."""
+        """Write the geometry to FILE atomically (temporary file, fsync, rename).
+
+        Returns
+        -------
+        pathlib.Path
+            FILE.
+
+        Raises
+        ------
+        gnurbs.lab.protocol.ProtocolError
+            When the document has no FILE (the lab was started without one).
+        """
         from .protocol import ProtocolError
 
         with self._lock:

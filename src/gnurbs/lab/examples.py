@@ -134,7 +134,23 @@ DEFAULT_EXAMPLE = "fig4_gnurbs"
 
 
 def example(name: str) -> Curve | Surface:
-    """The built-in example ``name`` (one of :data:`EXAMPLES`)."""
+    """The built-in example ``name`` (one of :data:`EXAMPLES`).
+
+    Parameters
+    ----------
+    name : str
+        A key of :data:`EXAMPLES`.
+
+    Returns
+    -------
+    gnurbs.Curve or gnurbs.Surface
+        A new geometry, built at each call.
+
+    Raises
+    ------
+    ParameterError
+        When ``name`` is not a key of :data:`EXAMPLES`.
+    """
     if name not in EXAMPLES:
         raise ParameterError(f"example must be one of {sorted(EXAMPLES)}: got {name!r}")
     return EXAMPLES[name][1]()
@@ -142,7 +158,14 @@ def example(name: str) -> Curve | Surface:
 
 def sculpt_examples() -> dict[str, str]:
     """``{name: the first line of its docstring}`` of every ``gnurbs sculpt`` example
-    (:func:`gnurbs.paper.catalog.examples`), in the catalog's order."""
+    (:func:`gnurbs.paper.catalog.examples`), in the catalog's order.
+
+    Returns
+    -------
+    dict of str to str
+        Example name to the first line of its run function's docstring (the name itself
+        when the function has none).
+    """
     from ..paper.catalog import examples
 
     return {n: (f.__doc__ or n).strip().splitlines()[0] for n, f in examples().items()}

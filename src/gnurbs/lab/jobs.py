@@ -23,16 +23,23 @@ import itertools
 import threading
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Generic, TypeVar
 
 from .._errors import ParameterError
 
 __all__ = ["Job", "Jobs"]
 
+T = TypeVar("T")
+"""The result type of a job's function."""
+
 
 @dataclass
-class Job:
-    """One background computation; read it with :meth:`state`."""
+class Job(Generic[T]):
+    """One background computation; read it with :meth:`state`.
+
+    ``result`` is what the job's function returned (``None`` until then, and when it
+    raised); ``error`` is ``"ExceptionType: message"`` when it (or ``on_done``) raised.
+    """
 
     id: str
     kind: str
@@ -40,15 +47,31 @@ class Job:
     _state: dict[str, Any] = field(default_factory=dict)
     _done: threading.Event = field(default_factory=threading.Event)
     _lock: threading.Lock = field(default_factory=threading.Lock)
-    result: Any = None
+    result: T | None = None
     error: str | None = None
 
     def progress(self, **state: Any) -> None:
+        """Record the job's latest state (the ``progress`` the job's function is given).
+
+        Parameters
+        ----------
+        **state
+            JSON-able values (``iterations=3``, ``energy=0.5``, ...), merged into the
+            state :meth:`state` reports (a key given again replaces its old value).
+        """
         with self._lock:
             self._state.update(state)
 
     def state(self) -> dict[str, Any]:
-        """``{"id", "kind", "done", "stopped", "error", ...latest progress}``."""
+        """``{"id", "kind", "done", "stopped", "error", ...latest progress}``.
+
+        Returns
+        -------
+        dict of str to object
+            A new dict: ``done`` (the function has ended), ``stopped`` (a stop was asked),
+            ``error`` (None or ``"ExceptionType: message"``) and the keys given to
+            :meth:`progress` so far.
+        """
         with self._lock:
             return {
                 "id": self.id,
@@ -60,9 +83,24 @@ class Job:
             }
 
     def stop(self) -> None:
+        """Ask the job to stop: sets :attr:`stop_event`, which its function polls; returns at
+        once."""
         self.stop_event.set()
 
-    def wait(self, timeout: float | None = None) -> Any:
+    def wait(self, timeout: float | None = None) -> T | None:
+        """Block until the job's function has ended (or ``timeout`` has passed).
+
+        Parameters
+        ----------
+        timeout : float or None, default None
+            Seconds to wait at most; ``None``: until the end.
+
+        Returns
+        -------
+        T or None
+            :attr:`result`: what the function returned, ``None`` when it raised or has
+            not ended within ``timeout``.
+        """
         self._done.wait(timeout)
         return self.result
 
@@ -71,22 +109,42 @@ class Jobs:
     """The jobs of one lab server (thread-safe)."""
 
     def __init__(self) -> None:
-        self._jobs: dict[str, Job] = {}
+        self._jobs: dict[str, Job[Any]] = {}
         self._ids = itertools.count(1)
         self._lock = threading.Lock()
 
     def start(
         self,
         kind: str,
-        fn: Callable[[Callable[..., None], threading.Event], Any],
+        fn: Callable[[Callable[..., None], threading.Event], T],
         *,
-        on_done: Callable[[Any], None] | None = None,
+        on_done: Callable[[T], None] | None = None,
         job_id: str | None = None,
-    ) -> Job:
+    ) -> Job[T]:
         """Run ``fn(progress, stop)`` in a daemon thread; returns its :class:`Job` (its id
-        ``job_id`` when given, from :meth:`new_id`)."""
+        ``job_id`` when given, from :meth:`new_id`).
+
+        Parameters
+        ----------
+        kind : str
+            What the job does (``"sculpt:move_point"``, ...), reported in its state.
+        fn : callable
+            ``fn(progress, stop) -> result``: ``progress`` is the job's :meth:`Job.progress`,
+            ``stop`` its :attr:`Job.stop_event`.
+        on_done : callable, optional
+            ``on_done(result)``, called in the job's thread when ``fn`` returned (not when
+            it raised); an exception it raises becomes the job's ``error``.
+        job_id : str, optional
+            The job's id; default the next number of this :class:`Jobs` (``"1"``, ``"2"``,
+            ...).
+
+        Returns
+        -------
+        Job
+            The job, registered under its id and already started.
+        """
         with self._lock:
-            job = Job(id=job_id or str(next(self._ids)), kind=kind)
+            job: Job[T] = Job(id=job_id or str(next(self._ids)), kind=kind)
             self._jobs[job.id] = job
 
         def run() -> None:
@@ -103,11 +161,33 @@ class Jobs:
         return job
 
     def new_id(self) -> str:
-        """A fresh job id (for a function that must know its job's id before it starts)."""
+        """A fresh job id (for a function that must know its job's id before it starts).
+
+        Returns
+        -------
+        str
+            The next number of this :class:`Jobs`, as a string; pass it as ``job_id`` to
+            :meth:`start`.
+        """
         with self._lock:
             return str(next(self._ids))
 
-    def get(self, job_id: str) -> Job:
+    def get(self, job_id: str) -> Job[Any]:
+        """The job of id ``job_id`` (finished jobs stay registered).
+
+        Parameters
+        ----------
+        job_id : str
+
+        Returns
+        -------
+        Job
+
+        Raises
+        ------
+        ParameterError
+            When no job has that id.
+        """
         with self._lock:
             job = self._jobs.get(job_id)
         if job is None:
@@ -115,6 +195,7 @@ class Jobs:
         return job
 
     def stop_all(self) -> None:
+        """Ask every job to stop (:meth:`Job.stop`); does not wait for them."""
         with self._lock:
             jobs = list(self._jobs.values())
         for job in jobs:

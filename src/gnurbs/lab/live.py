@@ -51,14 +51,18 @@ import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+from numpy.typing import NDArray
 
 from ..core.curve import Curve
 from .operations import Edit
 from .scene import scene
 from .sculpting import Request
+
+if TYPE_CHECKING:
+    from ..energy import Functional
 
 __all__ = ["Live", "handles", "energy_of", "default_fixed"]
 
@@ -71,7 +75,20 @@ FRAME_S = 1.0 / 30.0
 
 
 def handles(request: Request) -> bool:
-    """Whether ``request`` runs as a live session job (streamed, restartable)."""
+    """Whether ``request`` runs as a live session job (streamed, restartable).
+
+    Parameters
+    ----------
+    request : gnurbs.lab.sculpting.Request
+        A checked sculpting request.
+
+    Returns
+    -------
+    bool
+        True for a ``move_point`` without ``normal`` and without ``keep_area``, and for a
+        ``minimize`` other than a lone ``point_curvature`` term; False for every other
+        operation.
+    """
     o = request.options
     if request.op == "move_point":
         return "normal" not in o and not o.get("keep_area")
@@ -81,8 +98,19 @@ def handles(request: Request) -> bool:
     return False
 
 
-def default_fixed(geometry: Any) -> np.ndarray:
-    """The boundary of the control net (a curve's end points): held by default in ``minimize``."""
+def default_fixed(geometry: Any) -> NDArray[np.bool_]:
+    """The boundary of the control net (a curve's end points): held by default in ``minimize``.
+
+    Parameters
+    ----------
+    geometry : gnurbs.Curve or gnurbs.Surface
+
+    Returns
+    -------
+    ndarray of bool, shape (n_ctrl,) or (n_u, n_v)
+        For a curve, True at the first and last control points; for a surface, True on the
+        border rows and columns of the net (:func:`gnurbs.sculpt.operations.boundary_mask`).
+    """
     if isinstance(geometry, Curve):
         m = np.zeros(geometry.n_ctrl, dtype=bool)
         m[[0, -1]] = True
@@ -92,13 +120,25 @@ def default_fixed(geometry: Any) -> np.ndarray:
     return boundary_mask(geometry)
 
 
-def energy_of(request: Request, geometry: Any) -> Any:
+def energy_of(request: Request, geometry: Any) -> Functional:
     """The :class:`gnurbs.energy.Functional` a ``minimize`` request names.
 
     One ``curvature_variation`` term of coefficient 1 is the functional of
     :func:`gnurbs.sculpt.minimize_curvature_variation` (parameter measure, 6
     Gauss points) on surfaces; other sums are ``sum c_i E_i`` as in
     :mod:`gnurbs.lab.sculpting`.
+
+    Parameters
+    ----------
+    request : gnurbs.lab.sculpting.Request
+        A ``minimize`` request (its ``terms``).
+    geometry : gnurbs.Curve or gnurbs.Surface
+        The geometry minimized: whether it is a curve chooses the lone
+        ``curvature_variation`` term's options, and ``least_motion`` is taken about it.
+
+    Returns
+    -------
+    gnurbs.energy.Functional
     """
     from .. import energy as en
     from ..sculpt.operations import point_curvature_energy
@@ -154,6 +194,9 @@ class Live:
     emit : callable
         ``emit(message)`` sends a JSON-able message to the page (called from
         worker threads).
+    draw : callable, optional
+        ``draw(geometry, view) -> scene`` of a frame; default
+        :func:`gnurbs.lab.scene.scene` (the server adds the fit's sample distances).
     """
 
     def __init__(
@@ -227,17 +270,39 @@ class Live:
 
     def job_function(
         self, request: Request, view: dict[str, Any], job_id: str
-    ) -> Callable[[Callable[..., None], threading.Event], Any]:
+    ) -> Callable[[Callable[..., None], threading.Event], None]:
         """``fn(progress, stop)`` for :meth:`gnurbs.lab.jobs.Jobs.start` (job ``job_id``):
         starts the session job, follows it, commits its result and returns ``None``.
 
         Requests start in the order this method was called (the server calls it as requests
         arrive): a job whose thread comes after a newer request's has already started is
-        superseded before it starts (its target is stale)."""
+        superseded before it starts (its target is stale).
+
+        Parameters
+        ----------
+        request : gnurbs.lab.sculpting.Request
+            A request :func:`handles` accepts (``move_point`` or ``minimize``).
+        view : dict
+            The display options (:func:`gnurbs.lab.scene.parse_view`) the frames are drawn
+            with; they become :attr:`view` when the job starts.
+        job_id : str
+            The lab job's id, sent with every frame.
+
+        Returns
+        -------
+        callable
+            ``fn(progress, stop) -> None``. It reuses the session when the document and
+            the request's structure (fixed set, free weights and knots, method) are those
+            of the running one, otherwise starts a new session (committing what the old one
+            reached). It returns when the session job ends (its result committed), when
+            ``stop`` is set (the last iterate committed) or when a newer job supersedes it
+            (its last iterate committed); a commit happens only while the document is still
+            the one the session continues.
+        """
         order = next(self._order)
         posted = time.time()
 
-        def fn(progress: Callable[..., None], stop: threading.Event) -> Any:
+        def fn(progress: Callable[..., None], stop: threading.Event) -> None:
             progress(iterations=0, energy=None, violation=None, gradient_norm=None, live=True)
             began = time.time()
             with self._lock:
@@ -329,7 +394,14 @@ class Live:
                 self._session.resume()
 
     def state(self) -> str:
-        """The session's state: ``compiling``, ``running``, ``paused`` or ``idle``."""
+        """The session's state: ``compiling``, ``running``, ``paused`` or ``idle``.
+
+        Returns
+        -------
+        str
+            ``"idle"`` before the first live job, else
+            :attr:`gnurbs.sculpt.live.Session.state`.
+        """
         s = self._session
         return "idle" if s is None else s.state
 
@@ -367,7 +439,22 @@ class Live:
 
     def sink(self, job_id: str, op: str) -> Callable[[Any, int], None]:
         """``frame(geometry, iteration)`` for a job that is not a session job (the page sees
-        its iterates too)."""
+        its iterates too).
+
+        Parameters
+        ----------
+        job_id : str
+            The lab job's id, sent with its frames.
+        op : str
+            The sculpting operation (its name).
+
+        Returns
+        -------
+        callable
+            ``frame(geometry, iteration) -> None``: hands the iterate to the frame thread,
+            which draws and sends it as a frame (paced like a session job's, energy,
+            gradient norm and violation null).
+        """
         from ..sculpt.live import Iterate
 
         entry = _Entry(0, job_id, lambda **_: None, "", op)
@@ -444,7 +531,16 @@ class Live:
 
     def status(self) -> dict[str, Any]:
         """The background compilation: ``{"state": "idle"|"compiling"|"ready"|"failed",
-        "seconds", "what", "error"}``."""
+        "seconds", "what", "error"}``.
+
+        Returns
+        -------
+        dict of str to object
+            A copy: ``state``; ``seconds`` (float, the wall time of the finished warm-up,
+            None before); ``what`` (:data:`gnurbs.lab.warmup.WHAT`, ``""`` before the
+            first); ``error`` (None or ``"ExceptionType: message"``, or the warm-up
+            process's error).
+        """
         return dict(self._warm)
 
     def touch(self) -> None:
@@ -461,7 +557,15 @@ class Live:
         by a :class:`gnurbs.lab.warmup.Child` process at nice 19, then the server loads the
         executables from the cache once no edit has come for :data:`QUIET_S` (so a drag made
         meanwhile does not compete with it for the GIL and the cores). Without a cache the
-        compiling runs in the thread itself, at nice 19 where the OS allows."""
+        compiling runs in the thread itself, at nice 19 where the OS allows.
+
+        Returns
+        -------
+        threading.Thread or None
+            The daemon thread ``gnurbs-lab-warmup``, already started; None when the
+            document has the shape (kind, net, weights, degree) of the last warm-up started,
+            finished or not.
+        """
         geometry = self.doc.geometry
         shape = _shape(geometry)
         if shape == self._warm_shape:
@@ -533,7 +637,12 @@ class Live:
             child.stop()
 
     def warmup_pid(self) -> int | None:
-        """The process id of the running warm-up process (None when there is none)."""
+        """The process id of the running warm-up process (None when there is none).
+
+        Returns
+        -------
+        int or None
+        """
         child = self._child
         return None if child is None else child.pid
 

@@ -64,7 +64,22 @@ OPERATIONS: dict[str, Operation] = {}
 
 
 def register(op: Operation) -> Operation:
-    """Add ``op`` to :data:`OPERATIONS` (names are unique)."""
+    """Add ``op`` to :data:`OPERATIONS` (names are unique).
+
+    Parameters
+    ----------
+    op : Operation
+
+    Returns
+    -------
+    Operation
+        ``op`` itself.
+
+    Raises
+    ------
+    OperationError
+        When an operation of that name is already registered.
+    """
     if op.name in OPERATIONS:
         raise OperationError(f"operation {op.name!r} is already registered")
     OPERATIONS[op.name] = op
@@ -72,11 +87,42 @@ def register(op: Operation) -> Operation:
 
 
 def kind_of(geometry: Geometry) -> str:
+    """The kind of ``geometry`` that :attr:`Operation.kinds` names.
+
+    Parameters
+    ----------
+    geometry : gnurbs.Curve or gnurbs.Surface
+
+    Returns
+    -------
+    str
+        ``"curve"`` for a :class:`~gnurbs.Curve`, ``"surface"`` otherwise.
+    """
     return "curve" if isinstance(geometry, Curve) else "surface"
 
 
 def check_geometry(geometry: Any) -> Geometry:
-    """The lab's size limits (:mod:`.protocol`); :class:`ProtocolError` when exceeded."""
+    """The lab's size limits (:mod:`.protocol`); :class:`ProtocolError` when exceeded.
+
+    Parameters
+    ----------
+    geometry : object
+        A decoded gnurbs document (anything :func:`gnurbs.io.from_document` returns).
+
+    Returns
+    -------
+    gnurbs.Curve or gnurbs.Surface
+        ``geometry`` itself: a curve of 2 or 3 coordinates with at most
+        :data:`~gnurbs.lab.protocol.MAX_CURVE_CTRL` control points, or a surface with at
+        most :data:`~gnurbs.lab.protocol.MAX_SURFACE_CTRL`; degrees at most
+        :data:`~gnurbs.lab.protocol.MAX_DEGREE`.
+
+    Raises
+    ------
+    ProtocolError
+        When a limit is exceeded, or ``geometry`` is neither a curve nor a surface (a
+        collection).
+    """
     if isinstance(geometry, Curve):
         if geometry.dim not in (2, 3):
             raise ProtocolError(f"the lab edits 2-D and 3-D curves: got dim={geometry.dim}")
@@ -100,7 +146,33 @@ def check_geometry(geometry: Any) -> Geometry:
 
 
 def apply(name: str, geometry: Geometry, args: Any) -> Edit:
-    """Validate ``args`` for operation ``name`` and apply it to ``geometry``."""
+    """Validate ``args`` for operation ``name`` and apply it to ``geometry``.
+
+    Parameters
+    ----------
+    name : str
+        A key of :data:`OPERATIONS`.
+    geometry : gnurbs.Curve or gnurbs.Surface
+        The current geometry (not modified: operations build a new one).
+    args : dict
+        The operation's arguments (a decoded JSON object), checked by
+        :func:`~gnurbs.lab.protocol.parse_args` against its specs.
+
+    Returns
+    -------
+    Edit
+        The new geometry (within the lab's limits, :func:`check_geometry`), its note and
+        merge key.
+
+    Raises
+    ------
+    ProtocolError
+        For an unknown operation, one that does not apply to this kind of geometry,
+        arguments that fail their specs, or a result over the lab's limits.
+    gnurbs.GnurbsError
+        The library's own error (a :class:`~gnurbs.ParameterError`, ...) when it refuses
+        the edit.
+    """
     op = OPERATIONS.get(name)
     if op is None:
         raise ProtocolError(f"unknown operation {name!r}: expected one of {sorted(OPERATIONS)}")

@@ -25,7 +25,7 @@ from __future__ import annotations
 import json
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, TypeAlias
 
 from .._errors import ParameterError
 
@@ -45,6 +45,9 @@ MAX_MESSAGE_BYTES = 8 * 1024 * 1024
 MAX_CURVE_CTRL = 1000
 MAX_SURFACE_CTRL = 100 * 100
 MAX_DEGREE = 10
+
+JSONValue: TypeAlias = "dict[str, JSONValue] | list[JSONValue] | str | int | float | bool | None"
+"""A decoded JSON value (what :func:`loads` returns)."""
 
 
 class ProtocolError(ParameterError):
@@ -143,7 +146,29 @@ def _check(name: str, spec: Spec, x: Any) -> Any:
 
 
 def parse_args(specs: dict[str, Spec], args: Any) -> dict[str, Any]:
-    """Check ``args`` against ``specs``; returns the parsed arguments (all names present)."""
+    """Check ``args`` against ``specs``; returns the parsed arguments (all names present).
+
+    Parameters
+    ----------
+    specs : dict of str to Spec
+        The operation's arguments.
+    args : dict
+        The message's ``args`` (a decoded JSON object); a null value counts as missing.
+
+    Returns
+    -------
+    dict of str to object
+        Every name of ``specs``: the checked value (``float`` for a ``float``, lists of
+        ``float`` for ``point``, ``floats`` and ``points``), or the ``default`` of a missing
+        optional argument.
+
+    Raises
+    ------
+    ProtocolError
+        When ``args`` is not a dict, names an argument ``specs`` lacks, misses a required
+        one, or a value breaks its rule (the message names the argument, the value and the
+        rule).
+    """
     if not isinstance(args, dict):
         raise ProtocolError(f"args must be a JSON object: got {_short(args)}")
     unknown = sorted(set(args) - set(specs))
@@ -165,8 +190,28 @@ def _reject_constant(name: str) -> Any:
     raise ProtocolError(f"malformed JSON: {name} is not a number")
 
 
-def loads(data: bytes | str) -> Any:
-    """Strict JSON (no NaN or Infinity), size-checked; :class:`ProtocolError` otherwise."""
+def loads(data: bytes | str) -> JSONValue:
+    """Strict JSON (no NaN or Infinity), size-checked; :class:`ProtocolError` otherwise.
+
+    Parameters
+    ----------
+    data : bytes or str
+        A request body or WebSocket message.
+
+    Returns
+    -------
+    JSONValue
+        The decoded value.
+
+    Raises
+    ------
+    TooLarge
+        When ``data`` holds more than :data:`MAX_MESSAGE_BYTES` bytes (characters for a
+        ``str``).
+    ProtocolError
+        When ``data`` is not valid JSON, holds ``NaN``, ``Infinity`` or ``-Infinity``, or
+        nests too deep for the decoder.
+    """
     if len(data) > MAX_MESSAGE_BYTES:
         raise TooLarge(
             f"message of {len(data)} bytes exceeds the limit of {MAX_MESSAGE_BYTES} bytes (8 MiB)"
@@ -179,8 +224,37 @@ def loads(data: bytes | str) -> Any:
         raise ProtocolError(f"malformed JSON: {exc}") from None
 
 
-def parse_message(data: bytes | str) -> tuple[int | None, str, Any, dict[str, Any]]:
-    """A WebSocket message: ``(id, op, args, view)``; args are checked later, per operation."""
+def parse_message(data: bytes | str) -> tuple[int | None, str, JSONValue, dict[str, Any]]:
+    """A WebSocket message: ``(id, op, args, view)``; args are checked later, per operation.
+
+    Also the body of ``POST /api/op``.
+
+    Parameters
+    ----------
+    data : bytes or str
+        The JSON object ``{"id"?, "op", "args"?, "view"?}`` (:func:`loads`).
+
+    Returns
+    -------
+    id : int or None
+        The message's ``id`` (echoed in the reply), None when absent.
+    op : str
+        The operation's name (not checked against the registry here).
+    args : JSONValue
+        The ``args`` field as decoded, ``{}`` when absent.
+    view : dict
+        The ``view`` field (display options, checked later by
+        :func:`gnurbs.lab.scene.parse_view`), ``{}`` when absent.
+
+    Raises
+    ------
+    TooLarge
+        When ``data`` is over :data:`MAX_MESSAGE_BYTES`.
+    ProtocolError
+        When ``data`` is not strict JSON, not an object, has a field other than ``id``,
+        ``op``, ``args`` and ``view``, or ``id`` is not an integer (or null), ``op`` not a
+        string, ``view`` not an object.
+    """
     msg = loads(data)
     if not isinstance(msg, dict):
         raise ProtocolError(f"a message must be a JSON object: got {_short(msg)}")

@@ -55,7 +55,26 @@ COLOURS = ("gaussian", "mean", "cv", "weight", "weight_x", "weight_y", "weight_z
 
 def parse_view(view: Any) -> dict[str, Any]:
     """Display options of a scene request: ``deboor`` (a parameter or null), ``samples``,
-    ``colour`` (one of :data:`COLOURS`: what colours a surface)."""
+    ``colour`` (one of :data:`COLOURS`: what colours a surface).
+
+    Parameters
+    ----------
+    view : dict
+        The request's ``view`` object (a decoded JSON object); each option may be missing.
+
+    Returns
+    -------
+    dict of str to object
+        All three options: ``deboor`` (float or None, default None), ``samples`` (int,
+        default :data:`N_SAMPLES`), ``colour`` (str, default ``"gaussian"``).
+
+    Raises
+    ------
+    gnurbs.lab.protocol.ProtocolError
+        When ``view`` is not a dict, has another key, ``colour`` is not in
+        :data:`COLOURS`, ``deboor`` is not a finite number or null, or ``samples`` is not an
+        integer in ``[16, 4000]``.
+    """
     if not isinstance(view, dict):
         raise ProtocolError(f"view must be a JSON object: got {view!r:.60}")
     unknown = sorted(set(view) - {"deboor", "samples", "colour"})
@@ -158,7 +177,28 @@ def _curve_part(c: Curve, u: np.ndarray) -> dict[str, Any]:
 
 
 def curve_scene(c: Curve, *, view: dict[str, Any] | None = None) -> dict[str, Any]:
-    """The scene of a curve (see the module docstring); ``view`` from :func:`parse_view`."""
+    """The scene of a curve (see the module docstring); ``view`` from :func:`parse_view`.
+
+    Parameters
+    ----------
+    c : gnurbs.Curve
+        A 2-D or 3-D curve.
+    view : dict, optional
+        Display options, checked by :func:`parse_view` (default: none given).
+
+    Returns
+    -------
+    dict of str to object
+        JSON-able: ``type`` (``"curve"``), ``kind``, ``degree``, ``knots``,
+        ``control_points``, ``weights``, ``dim``, ``n_ctrl``, ``domain``; ``u`` (the
+        ``view["samples"]`` uniform parameters) with ``points`` (the curve there),
+        ``comb`` (curvature vectors) and ``hodograph`` (``C'``); ``hull`` and ``bbox`` of
+        the control polygon; ``equivalent`` (the same fields of :meth:`Curve.to_nurbs`);
+        ``joints``, ``basis`` (:data:`N_BASIS` parameters and the rational basis of every
+        weight column), ``support``, ``span_boxes``, ``blossoms``, ``deboor`` (None
+        without ``view["deboor"]`` or outside the domain) and ``seam`` (None unless
+        periodic).
+    """
     view = parse_view(view or {})
     u = _params(c, view["samples"])
     eq = c.to_nurbs()
@@ -259,7 +299,20 @@ def curvature_variation_density(s: Surface, uu: np.ndarray, vv: np.ndarray) -> n
     """The curvature-variation density ``sum_ij (d k_i / d u_j)^2`` at paired parameters
     (Xie & Qin Sec. 3.3, the integrand of :data:`gnurbs.energy.curvature_variation`, parameter
     measure): ``2 |grad H|^2 + |grad (H^2 - K)|^2 / (2 (H^2 - K))``, the second term dropped
-    at umbilics (``H^2 - K <= 1e-8 (H^2 + |K|)``)."""
+    at umbilics (``H^2 - K <= 1e-8 (H^2 + |K|)``).
+
+    Parameters
+    ----------
+    s : gnurbs.Surface
+    uu, vv : ndarray, shape (m,)
+        Paired parameters: the density is taken at ``(uu[i], vv[i])``.
+
+    Returns
+    -------
+    ndarray, shape (m,)
+        The density, by a JAX-compiled kernel from the partial derivatives up to order 3
+        (:meth:`gnurbs.Surface.derivatives`).
+    """
     d = np.asarray(s.derivatives(uu, vv, 3))
     return np.asarray(_cv_kernel()(d))
 
@@ -345,6 +398,24 @@ def surface_scene(s: Surface, *, view: dict[str, Any] | None = None) -> dict[str
     On a periodic direction the last row of the grid *is* the first (points, normals and
     values copied), so the drawn mesh closes without a gap or a shading seam.
 
+    Parameters
+    ----------
+    s : gnurbs.Surface
+    view : dict, optional
+        Display options, checked by :func:`parse_view`; a surface uses ``colour``.
+
+    Returns
+    -------
+    dict of str to object
+        JSON-able: ``type`` (``"surface"``), ``kind``, ``dim`` (3), ``degrees``,
+        ``knots``, ``control_points``, ``weights``, ``periodic``; ``u`` and ``v`` (41
+        parameters each); ``grid`` and ``normals`` (41 x 41 x 3 lists), ``gaussian`` and
+        ``mean`` (41 x 41, None where not finite) with ``gaussian_range`` and
+        ``mean_range``; ``colour`` (``name``, ``label``, 41 x 41 ``values``, ``range``);
+        ``knot_lines`` (a list of polylines).
+
+    Examples
+    --------
     >>> from .examples import example
     >>> sc = surface_scene(example("sphere"))
     >>> round(sc["gaussian_range"][0], 9), round(sc["gaussian_range"][1], 9)
@@ -396,6 +467,25 @@ def pick(geometry: Curve | Surface, u: float, v: float | None) -> dict[str, Any]
     """What the page shows for a picked point: ``(u, v)``, the point, and for a surface the
     unit normal, ``K`` and ``H``; for a curve the unit tangent and the curvature.
 
+    Parameters
+    ----------
+    geometry : gnurbs.Curve or gnurbs.Surface
+    u : float
+        The parameter (in the domain: the server checks it).
+    v : float or None
+        The second parameter of a surface; ignored for a curve (must not be None for a
+        surface).
+
+    Returns
+    -------
+    dict of str to object
+        A surface: ``u``, ``v``, ``point`` (3 floats), ``normal`` (3 floats, None where
+        degenerate), ``gaussian`` and ``mean`` (floats, None where not finite). A curve:
+        ``u``, ``point`` (``dim`` floats), ``tangent`` (None where ``C'(u) = 0``),
+        ``curvature`` (``|C' x C''| / |C'|^3``, None where not finite).
+
+    Examples
+    --------
     >>> from .examples import example
     >>> p = pick(example("sphere"), 0.5, 0.5)
     >>> round(p["gaussian"], 9), round(abs(p["mean"]), 9)
@@ -428,7 +518,19 @@ def pick(geometry: Curve | Surface, u: float, v: float | None) -> dict[str, Any]
 
 
 def scene(geometry: Curve | Surface, *, view: dict[str, Any] | None = None) -> dict[str, Any]:
-    """The scene of a curve or surface."""
+    """The scene of a curve or surface.
+
+    Parameters
+    ----------
+    geometry : gnurbs.Curve or gnurbs.Surface
+    view : dict, optional
+        Display options (:func:`parse_view`).
+
+    Returns
+    -------
+    dict of str to object
+        :func:`curve_scene` of a curve, :func:`surface_scene` of a surface.
+    """
     if isinstance(geometry, Curve):
         return curve_scene(geometry, view=view)
     return surface_scene(geometry, view=view)

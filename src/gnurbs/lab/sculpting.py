@@ -51,13 +51,17 @@ import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from ..core.curve import Curve
 from ..core.surface import Surface
 from .protocol import ProtocolError
+
+if TYPE_CHECKING:
+    from ..optimize.result import OptimizeResult
+    from ..sculpt.result import SculptResult
 
 __all__ = ["Request", "parse", "ENERGIES", "OPS", "Stopped"]
 
@@ -157,10 +161,37 @@ class Request:
         *,
         monitor: Callable[[Any], None] | None = None,
         stop: Callable[[], bool] | None = None,
-    ) -> Any:
+    ) -> SculptResult[Any] | OptimizeResult[Any] | Curve:
         """Call the :mod:`gnurbs.sculpt` operation; returns its ``SculptResult`` (or, for a
         combined ``minimize``, the ``OptimizeResult``). ``monitor`` and ``stop`` (the
-        optimizer's per-step progress and cancel) reach the ``move_point`` family."""
+        optimizer's per-step progress and cancel) reach the ``move_point`` family.
+
+        Parameters
+        ----------
+        geometry : gnurbs.Curve or gnurbs.Surface
+            The start geometry (unused by ``fit`` and ``example``, which bring their own).
+        callback : callable, optional
+            ``callback(geometry)`` with every accepted iterate (not called by ``fit``).
+        monitor : callable, optional
+            ``monitor(progress)`` with the optimizer's per-step progress (``energy``,
+            ``violation``, ``gradient_norm``); ``move_point``, ``set_normal`` and
+            ``set_curvature`` only.
+        stop : callable, optional
+            ``stop() -> bool``, asked by the optimizer before every evaluation and after
+            every accepted step: True ends the run at its last accepted iterate; the
+            ``move_point`` family only.
+
+        Returns
+        -------
+        SculptResult or OptimizeResult or gnurbs.Curve
+            :func:`gnurbs.sculpt.move_point` (``move_point``, ``set_normal``,
+            ``set_curvature``), :func:`gnurbs.sculpt.change_area`, the example's run
+            function, :func:`gnurbs.sculpt.minimize_curvature_variation` or
+            :func:`gnurbs.sculpt.minimize_point_curvature` give a ``SculptResult``; a
+            combined ``minimize`` gives the ``OptimizeResult`` of
+            :func:`gnurbs.optimize.minimize`; ``fit`` gives the least-squares
+            :class:`~gnurbs.Curve`.
+        """
         from .. import sculpt
 
         o, fx = dict(self.options), self.fixed
@@ -228,7 +259,34 @@ class Request:
 
 def parse(a: Any, *, dim: int, grid: tuple[int, ...]) -> Request:
     """Check a request body (a decoded JSON object) against a geometry of ``dim`` coordinates
-    and control grid ``grid``; raises :class:`~gnurbs.lab.protocol.ProtocolError`."""
+    and control grid ``grid``; raises :class:`~gnurbs.lab.protocol.ProtocolError`.
+
+    Parameters
+    ----------
+    a : dict
+        The request (see the module docstring); keys no operation reads are ignored.
+    dim : int
+        The document's number of coordinates (the length of ``target``).
+    grid : tuple of int
+        The document's control grid: ``(n_ctrl,)`` for a curve, ``(n_u, n_v)`` for a
+        surface (the range of ``fixed`` indices; its length tells a surface).
+
+    Returns
+    -------
+    Request
+        ``options`` hold what the :mod:`gnurbs.sculpt` call takes (``method``,
+        ``max_iterations``, ``u``, ``v``, ``weights``, ``knots``, ...; for ``fit`` the
+        samples as a float64 array of shape ``(m, 2 or 3)``, ``degree`` and ``n_ctrl``; for
+        ``example`` its ``name``), ``fixed`` the boolean mask of shape ``grid`` (None when
+        not given), ``terms`` the energies of a ``minimize``.
+
+    Raises
+    ------
+    gnurbs.lab.protocol.ProtocolError
+        When ``a`` is not an object, names an unknown ``op`` or ``method``, or a field
+        breaks its rule (the message names the field and the value); ``set_normal`` and
+        ``set_curvature`` on a curve.
+    """
     if not isinstance(a, dict):
         raise ProtocolError(f"a sculpt request must be a JSON object: got {type(a).__name__}")
     op = a.get("op")
@@ -313,7 +371,20 @@ def _example(a: dict[str, Any], method: str) -> Request:
 
 def sample_distances(curve: Curve, samples: Any) -> dict[str, Any]:
     """Distances of ``samples`` (shape ``(m, dim)``) to ``curve`` by global closest points
-    (:func:`gnurbs.toolkit.project_curve`): ``{"points", "distances", "max", "rms"}``."""
+    (:func:`gnurbs.toolkit.project_curve`): ``{"points", "distances", "max", "rms"}``.
+
+    Parameters
+    ----------
+    curve : gnurbs.Curve
+    samples : array_like, shape (m, dim)
+        ``m >= 1`` points of the curve's dimension.
+
+    Returns
+    -------
+    dict of str to object
+        ``points`` (the samples, a list of ``m`` lists), ``distances`` (``m`` floats), and
+        their ``max`` and root mean square ``rms`` (floats).
+    """
     from ..toolkit import project_curve
 
     pts = np.asarray(samples, dtype=np.float64)
@@ -330,13 +401,36 @@ def job_function(
     request: Request,
     geometry: Curve | Surface,
     frame: Callable[[Any, int], None] | None = None,
-) -> Callable[[Callable[..., None], threading.Event], Any]:
+) -> Callable[[Callable[..., None], threading.Event], tuple[Curve | Surface, bool]]:
     """``fn(progress, stop)`` for :meth:`gnurbs.lab.jobs.Jobs.start`: runs ``request`` from
     ``geometry``, reports ``iterations`` (and, at the end, ``energy``, ``violation``,
     ``metrics``) and returns ``(geometry, stopped)``. ``frame(geometry, iteration)`` is
-    called with each iterate (the page's stream)."""
+    called with each iterate (the page's stream).
 
-    def fn(progress: Callable[..., None], stop: threading.Event) -> Any:
+    Parameters
+    ----------
+    request : Request
+        A checked request (:func:`parse`).
+    geometry : gnurbs.Curve or gnurbs.Surface
+        The start geometry (the document's).
+    frame : callable, optional
+        ``frame(geometry, iteration)``, called with each accepted iterate and its number
+        (1, 2, ...).
+
+    Returns
+    -------
+    callable
+        ``fn(progress, stop) -> (geometry, stopped)``. ``progress`` receives
+        ``iterations`` and ``seconds`` after every iterate (and ``energy``, ``violation``,
+        ``gradient_norm`` per step for the ``move_point`` family), then ``energy``,
+        ``violation``, ``converged`` and ``metrics`` at the end (a ``fit``: ``iterations=1``
+        and ``metrics`` ``max_distance``, ``rms_distance``). ``stopped`` is True when
+        ``stop`` was set: the ``move_point`` family ends through the optimizer's ``stop``,
+        the others raise :class:`Stopped` at the next iterate, whose geometry is returned
+        (a ``fit`` has no iterates: ``stopped`` is False).
+    """
+
+    def fn(progress: Callable[..., None], stop: threading.Event) -> tuple[Curve | Surface, bool]:
         count = [0]
         t0 = time.perf_counter()
 
@@ -357,8 +451,8 @@ def job_function(
 
         monitored = request.op in ("move_point", "set_normal", "set_curvature")
         progress(iterations=0, energy=None, violation=None)
-        try:
-            res = request.run(geometry, callback, monitor=monitor, stop=stop.is_set)
+        try:  # res: a SculptResult, an OptimizeResult or (fit) a Curve, read by duck typing
+            res: Any = request.run(geometry, callback, monitor=monitor, stop=stop.is_set)
         except Stopped as s:
             return s.geometry, True
         if request.op == "fit":  # a curve, not an optimizer result

@@ -30,6 +30,7 @@ from __future__ import annotations
 import asyncio
 import hmac
 import logging
+from collections.abc import Awaitable, Callable
 from pathlib import Path
 from typing import Any
 from urllib.parse import parse_qs
@@ -72,7 +73,22 @@ _CSP = (
 
 
 def allowed_hosts(host: str, port: int) -> set[str]:
-    """Host header values accepted for a server bound to ``host:port``."""
+    """Host header values accepted for a server bound to ``host:port``.
+
+    Parameters
+    ----------
+    host : str
+        The interface the server is bound to (``--host``).
+    port : int
+        The port it listens on.
+
+    Returns
+    -------
+    set of str
+        ``127.0.0.1:PORT``, ``localhost:PORT``, ``[::1]:PORT`` and, unless ``host`` is a
+        wildcard (``0.0.0.0``, ``::`` or empty), ``host:PORT`` (``[host]:PORT`` for an IPv6
+        address).
+    """
     names = {"127.0.0.1", "localhost", "[::1]"}
     if host not in ("0.0.0.0", "::", ""):
         names.add(f"[{host}]" if ":" in host else host)
@@ -80,7 +96,25 @@ def allowed_hosts(host: str, port: int) -> set[str]:
 
 
 class Guard:
-    """ASGI middleware: Host, Origin, token and body-size checks (403/401/413)."""
+    """ASGI middleware: Host, Origin, token and body-size checks (403/401/413).
+
+    An HTTP request refused gets ``{"error": message}`` with the status; a WebSocket refused
+    is closed with code 1008 and the message as its reason. Other ASGI scopes (lifespan)
+    pass through unchecked.
+
+    Parameters
+    ----------
+    app : ASGI application
+        The application guarded (the Starlette application of :func:`create_app`).
+    token : str
+        The access token (query ``token=`` or header ``X-Gnurbs-Token``; else 401).
+    hosts : set of str
+        The accepted Host header values (else 403); an Origin header, when present, must be
+        ``http://`` + one of them (else 403).
+    max_bytes : int
+        The largest ``Content-Length`` of an HTTP request (else 413, as for a length that
+        is not a number).
+    """
 
     def __init__(self, app: Any, *, token: str, hosts: set[str], max_bytes: int) -> None:
         self.app, self.token, self.hosts, self.max_bytes = app, token.encode(), hosts, max_bytes
@@ -235,12 +269,45 @@ class _Lab:
     # ---------------------------------------------------------------- HTTP
 
     async def index(self, request: Request) -> Response:
+        """``GET /``: the page.
+
+        Parameters
+        ----------
+        request : starlette.requests.Request
+            Not read (:class:`Guard` has checked the token).
+
+        Returns
+        -------
+        starlette.responses.Response
+            200, ``text/html``: the bundle's ``index.html`` with the access token written in
+            place of ``__GNURBS_TOKEN__`` (a bare page titled "GNURBS Lab" when the bundle
+            has none), with a ``Content-Security-Policy`` (scripts and connections from this
+            server only) and ``Cache-Control: no-store``.
+        """
         html = self.static.get("index.html", b"<!doctype html><title>GNURBS Lab</title>")
         html = html.replace(b"__GNURBS_TOKEN__", self.token.encode())
         headers = {"Content-Security-Policy": _CSP, "Cache-Control": "no-store"}
         return Response(html, media_type="text/html; charset=utf-8", headers=headers)
 
     async def static_file(self, request: Request) -> Response:
+        """``GET /static/NAME``: a file of the built bundle.
+
+        The files are those directly in ``static_dir``, read once when the application was
+        built; ``NAME`` is looked up by name (no path reaches the disk).
+
+        Parameters
+        ----------
+        request : starlette.requests.Request
+            Its path parameter ``name``.
+
+        Returns
+        -------
+        starlette.responses.Response
+            200 with the file's bytes, typed by suffix (``.js``, ``.css``, ``.html``,
+            ``.png``; ``application/octet-stream`` otherwise), ``Cache-Control: no-store``;
+            404 ``{"error": "no static file 'NAME'"}`` for an unknown name and for
+            ``index.html`` (served at ``/`` only, with the token).
+        """
         name = request.path_params["name"]
         data = self.static.get(name)
         if data is None or name == "index.html":
@@ -249,9 +316,37 @@ class _Lab:
         return Response(data, media_type=media, headers={"Cache-Control": "no-store"})
 
     async def get_document(self, request: Request) -> Response:
+        """``GET /api/document``: the geometry as gnurbs JSON.
+
+        Parameters
+        ----------
+        request : starlette.requests.Request
+            Not read.
+
+        Returns
+        -------
+        starlette.responses.Response
+            200, ``application/json``: :meth:`gnurbs.lab.document.Document.dumps`.
+        """
         return Response(self.doc.dumps(), media_type="application/json")
 
     async def put_document(self, request: Request) -> Response:
+        """``PUT /api/document``: replace the geometry (one undo step).
+
+        Parameters
+        ----------
+        request : starlette.requests.Request
+            Its body: a gnurbs JSON document (an object) holding one curve or one surface
+            within the lab's limits, applied as the ``replace`` operation in a worker thread.
+
+        Returns
+        -------
+        starlette.responses.JSONResponse
+            200 ``{"ok": true, "note", "undo", "redo", "version"}``; 400 ``{"error":
+            message}`` when the body is not strict JSON, not a JSON object, not a valid
+            gnurbs document, a collection or over the limits (nothing changes); 413
+            ``{"error"}`` for a body over :data:`~gnurbs.lab.protocol.MAX_MESSAGE_BYTES`.
+        """
         try:
             body = await _body(request)
             doc = loads(body)
@@ -261,11 +356,38 @@ class _Lab:
         return JSONResponse({"ok": True, "note": edit.note, **self.doc.history()})
 
     async def equivalent(self, request: Request) -> Response:
+        """``GET /api/equivalent``: the exact equivalent NURBS as gnurbs JSON.
+
+        Parameters
+        ----------
+        request : starlette.requests.Request
+            Not read.
+
+        Returns
+        -------
+        starlette.responses.Response
+            200, ``application/json``: the geometry's ``to_nurbs()``, computed in a worker
+            thread.
+        """
         geometry = self.doc.geometry
         text = await run_in_threadpool(lambda: _io.dumps(geometry.to_nurbs()))
         return Response(text, media_type="application/json")
 
     async def export(self, request: Request) -> Response:
+        """``GET /api/export``: ``[geometry, equivalent NURBS]`` as a download.
+
+        Parameters
+        ----------
+        request : starlette.requests.Request
+            Not read.
+
+        Returns
+        -------
+        starlette.responses.Response
+            200, ``application/json``: the gnurbs JSON collection of the geometry and its
+            ``to_nurbs()`` (computed in a worker thread), with
+            ``Content-Disposition: attachment; filename="gnurbs-lab.json"``.
+        """
         geometry = self.doc.geometry
         text = await run_in_threadpool(lambda: _io.dumps([geometry, geometry.to_nurbs()]))
         return Response(
@@ -275,6 +397,21 @@ class _Lab:
         )
 
     async def get_scene(self, request: Request) -> Response:
+        """``GET /api/scene[?deboor=T]``: what the page draws.
+
+        Parameters
+        ----------
+        request : starlette.requests.Request
+            Its optional query parameter ``deboor``: the parameter of the de Boor
+            scaffolding; the other display options take their defaults.
+
+        Returns
+        -------
+        starlette.responses.JSONResponse
+            200 ``{"ok": true, "note": "", "scene", "undo", "redo", "version"}``
+            (:func:`gnurbs.lab.scene.scene`, computed in a worker thread); 400
+            ``{"error"}`` when ``deboor`` is not a finite number.
+        """
         try:
             t = request.query_params.get("deboor")
             view = {} if t is None else {"deboor": float(t)}
@@ -284,6 +421,31 @@ class _Lab:
         return JSONResponse(reply)
 
     async def post_op(self, request: Request) -> Response:
+        """``POST /api/op``: one edit (or ``scene``, ``undo``, ``redo``, ``save``).
+
+        The request counts as an edit for the warm-up's quiet wait
+        (:meth:`gnurbs.lab.live.Live.touch`); the operation runs in a worker thread.
+
+        Parameters
+        ----------
+        request : starlette.requests.Request
+            Its body: ``{"op": NAME, "args": {...}, "view": {...}}`` (an ``id`` is allowed
+            and unused; :func:`~gnurbs.lab.protocol.parse_message`). ``NAME`` is an
+            operation of :data:`~gnurbs.lab.operations.OPERATIONS` (``args`` checked
+            against its specs) or ``scene``, ``undo``, ``redo``, ``save`` (``args``
+            ignored); ``view`` holds the display options of the reply's scene
+            (:func:`~gnurbs.lab.scene.parse_view`).
+
+        Returns
+        -------
+        starlette.responses.JSONResponse
+            200 ``{"ok": true, "note", "scene", "undo", "redo", "version"}`` (``note``: the
+            edit's note, ``"saved PATH"`` after ``save``, ``"nothing to undo"``; ``done``
+            added for ``undo`` and ``redo``: whether a step was taken); 400 ``{"error"}``
+            for an invalid message, view or arguments, an edit the library refuses or a
+            ``save`` without FILE (the document unchanged); 413 ``{"error"}`` for a body over
+            :data:`~gnurbs.lab.protocol.MAX_MESSAGE_BYTES`.
+        """
         try:
             _, op, args, view = parse_message(await _body(request))
             self.live.touch()
@@ -292,7 +454,24 @@ class _Lab:
             return _error(exc)
         return JSONResponse(reply)
 
-    def _simple(self, op: str) -> Any:
+    def _simple(self, op: str) -> Callable[[Request], Awaitable[Response]]:
+        """The handler of ``POST /api/undo``, ``/api/redo`` or ``/api/save``.
+
+        Parameters
+        ----------
+        op : {"undo", "redo", "save"}
+
+        Returns
+        -------
+        callable
+            ``async handler(request) -> JSONResponse``: reads the body (ignored; 413
+            ``{"error"}`` over :data:`~gnurbs.lab.protocol.MAX_MESSAGE_BYTES`), runs ``op``
+            in a worker thread and answers 200 ``{"ok": true, "note", "undo", "redo",
+            "version"}`` (``done`` added for ``undo`` and ``redo``: whether a step was taken;
+            ``note`` ``"nothing to undo"`` or ``"saved PATH"``), or 400 ``{"error"}`` (a
+            ``save`` without FILE).
+        """
+
         async def handler(request: Request) -> Response:
             try:
                 await _body(request)
@@ -305,6 +484,21 @@ class _Lab:
         return handler
 
     async def info(self, request: Request) -> Response:
+        """``GET /api/info``: what the page reads when it starts.
+
+        Parameters
+        ----------
+        request : starlette.requests.Request
+            Not read.
+
+        Returns
+        -------
+        starlette.responses.JSONResponse
+            200 ``{"file": FILE or null, "examples": {name: title}, "operations": [sorted
+            names], "messages": [what opening the document said], "limits":
+            {"max_message_bytes": 8388608}, "warmup": Live.status(), "sculpt_examples":
+            {name: first docstring line}}``.
+        """
         return JSONResponse(
             {
                 "file": None if self.doc.file is None else str(self.doc.file),
@@ -318,9 +512,38 @@ class _Lab:
         )
 
     async def live_state(self, request: Request) -> Response:
+        """``GET /api/live``: the background compilation and the live session's state.
+
+        Parameters
+        ----------
+        request : starlette.requests.Request
+            Not read.
+
+        Returns
+        -------
+        starlette.responses.JSONResponse
+            200 ``{"warmup": Live.status(), "state": Live.state()}``
+            (:meth:`gnurbs.lab.live.Live.status`, :meth:`gnurbs.lab.live.Live.state`).
+        """
         return JSONResponse({"warmup": self.live.status(), "state": self.live.state()})
 
     async def pick(self, request: Request) -> Response:
+        """``GET /api/pick?u=U[&v=V]``: the point, normal, ``K`` and ``H`` at ``(u, v)``.
+
+        Parameters
+        ----------
+        request : starlette.requests.Request
+            Its query parameters ``u`` and, for a surface document only, ``v``: finite
+            numbers inside the domain.
+
+        Returns
+        -------
+        starlette.responses.JSONResponse
+            200 :func:`gnurbs.lab.scene.pick` (computed in a worker thread); 400
+            ``{"error"}`` when ``u`` or ``v`` is missing or not a finite number, ``v`` is
+            given for a curve or missing for a surface, or a parameter lies outside the
+            domain.
+        """
         try:
             q = request.query_params
             u = _query_number(q, "u")
@@ -334,8 +557,30 @@ class _Lab:
             return _error(exc)
 
     async def sculpt(self, request: Request) -> Response:
+        """``POST /api/sculpt``: start a sculpting job.
+
+        One sculpting job runs at a time: a new request stops the previous one (and starts
+        once it has ended), except that a live request following a live job continues the
+        live session (:mod:`gnurbs.lab.live`). A job's result becomes the document as one
+        undo step (the results of one ``drag`` merge into one).
+
+        Parameters
+        ----------
+        request : starlette.requests.Request
+            Its body: a JSON object checked by :func:`gnurbs.lab.sculpting.parse` against
+            the document (its dimension and control grid), with an optional ``view`` (the
+            display options of the job's frames, :func:`~gnurbs.lab.scene.parse_view`).
+
+        Returns
+        -------
+        starlette.responses.JSONResponse
+            200 ``{"ok": true, "job": ID, ...}`` with the started job's
+            :meth:`~gnurbs.lab.jobs.Job.state`; 400 ``{"error"}`` when the body is invalid
+            (nothing starts); 413 ``{"error"}`` for a body over
+            :data:`~gnurbs.lab.protocol.MAX_MESSAGE_BYTES`.
+        """
         try:
-            body = loads(await _body(request))
+            body: Any = loads(await _body(request))  # a dict once sculpting.parse accepts it
             geometry = self.doc.geometry
             grid = (geometry.n_ctrl,) if isinstance(geometry, Curve) else tuple(geometry.n_ctrl)
             req = sculpting.parse(body, dim=geometry.dim, grid=grid)
@@ -390,12 +635,37 @@ class _Lab:
         return job
 
     async def job_state(self, request: Request) -> Response:
+        """``GET /api/jobs/ID``: a background job's state.
+
+        Parameters
+        ----------
+        request : starlette.requests.Request
+            Its path parameter ``id``.
+
+        Returns
+        -------
+        starlette.responses.JSONResponse
+            200 :meth:`gnurbs.lab.jobs.Job.state`; 404 ``{"error"}`` for an unknown ID.
+        """
         try:
             return JSONResponse(self.jobs.get(request.path_params["id"]).state())
         except GnurbsError as exc:
             return JSONResponse({"error": str(exc)}, status_code=404)
 
     async def job_stop(self, request: Request) -> Response:
+        """``POST /api/jobs/ID/stop``: ask a job to stop (:meth:`gnurbs.lab.jobs.Job.stop`).
+
+        Parameters
+        ----------
+        request : starlette.requests.Request
+            Its path parameter ``id`` (the body is not read).
+
+        Returns
+        -------
+        starlette.responses.JSONResponse
+            200 the job's state right after the request (it stops after its current
+            iteration: ``done`` may still be false); 404 ``{"error"}`` for an unknown ID.
+        """
         try:
             job = self.jobs.get(request.path_params["id"])
         except GnurbsError as exc:
@@ -403,7 +673,24 @@ class _Lab:
         job.stop()
         return JSONResponse(job.state())
 
-    def _job_hold(self, resume: bool) -> Any:
+    def _job_hold(self, resume: bool) -> Callable[[Request], Awaitable[Response]]:
+        """The handler of ``POST /api/jobs/ID/pause`` or ``/resume``.
+
+        Parameters
+        ----------
+        resume : bool
+            False: pause (:meth:`gnurbs.lab.live.Live.pause`); True: resume.
+
+        Returns
+        -------
+        callable
+            ``async handler(request) -> JSONResponse``: 404 ``{"error"}`` for an unknown
+            ID, 400 ``{"error"}`` for a job that is not live; otherwise, unless the job is
+            done, holds the live session's running job before its next evaluation (or lets
+            it go on) and answers 200 with the job's state and ``"paused"`` (whether the
+            session is paused).
+        """
+
         async def handler(request: Request) -> Response:
             try:
                 job = self.jobs.get(request.path_params["id"])
@@ -445,6 +732,24 @@ class _Lab:
         await ws.send_text(_dumps({"type": "reply", "id": mid, **reply}))
 
     async def websocket(self, ws: WebSocket) -> None:
+        """``WS /ws``: the page's channel.
+
+        Each message (text or binary) is a message as ``POST /api/op``'s body, with an
+        optional integer ``id``. The reply is ``{"type": "reply", "id", "ok": true, ...}``
+        with what ``POST /api/op`` answers, or ``{"type": "reply", "id", "ok": false,
+        "error", "status"}``: status 400 (invalid or refused), 413 (over
+        :data:`~gnurbs.lab.protocol.MAX_MESSAGE_BYTES`) or 500 (an internal error, logged;
+        the socket and the document stay). ``id`` is null when the message could not be
+        parsed. Curves of at most :data:`INLINE_MAX_CTRL` control points are edited on the
+        event loop, larger curves and surfaces in a worker thread. The socket also receives the
+        broadcasts: ``{"type": "changed", "version"}`` after every change, the sculpting
+        frames ``{"type": "frame", ...}`` and ``{"type": "warmup", ...}``.
+
+        Parameters
+        ----------
+        ws : starlette.websockets.WebSocket
+            Accepted here, and a receiver of the broadcasts until it disconnects.
+        """
         self.loop = asyncio.get_running_loop()
         await ws.accept()
         self.sockets.add(ws)
@@ -494,9 +799,32 @@ def create_app(
     hosts: set[str],
     static_dir: Path = STATIC_DIR,
     warmup: bool = False,
-) -> Any:
+) -> Guard:
     """The guarded ASGI application serving ``doc``; ``warmup`` compiles the document's
-    sculpting in the background (:meth:`gnurbs.lab.live.Live.warmup`)."""
+    sculpting in the background (:meth:`gnurbs.lab.live.Live.warmup`).
+
+    Parameters
+    ----------
+    doc : gnurbs.lab.document.Document
+        The document served (the application subscribes to its changes).
+    token : str
+        The access token every request must give (query ``token=`` or header
+        ``X-Gnurbs-Token``).
+    hosts : set of str
+        The accepted Host header values (:func:`allowed_hosts`); the accepted Origins are
+        ``http://`` + each.
+    static_dir : pathlib.Path, default STATIC_DIR
+        The built bundle (the files directly in it are read once, now).
+    warmup : bool, default False
+        Compile the document's drag and curvature variation in the background now and
+        after every change to a document of a new shape.
+
+    Returns
+    -------
+    Guard
+        The :class:`Guard` around the Starlette application of the routes of the module
+        docstring (and ``GET /api/info``); its ``app.state.lab`` holds the handlers.
+    """
     lab = _Lab(doc, token=token, static_dir=static_dir, warmup=warmup)
     routes = [
         Route("/", lab.index),

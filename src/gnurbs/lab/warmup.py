@@ -24,7 +24,7 @@ import subprocess
 import sys
 import threading
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
 __all__ = ["Child", "compile_for", "cache_dir", "lower_priority", "WHAT"]
 
@@ -42,6 +42,12 @@ def compile_for(geometry: Any) -> None:
     The page's default drag (control points and weights free, nothing fixed) and the
     curvature-variation energy of ``Fair`` (parameter measure, 6 Gauss points on surfaces), as
     :meth:`gnurbs.sculpt.live.Session.warmup` runs them.
+
+    Parameters
+    ----------
+    geometry : gnurbs.Curve or gnurbs.Surface
+        The document: the compiled code is keyed by its structure (kind, shapes), so any
+        geometry of the same structure reuses it.
     """
     from .. import energy as en
     from ..core.curve import Curve
@@ -54,7 +60,13 @@ def compile_for(geometry: Any) -> None:
 
 
 def cache_dir() -> Path | None:
-    """The persistent compilation cache in use in this process (None: off)."""
+    """The persistent compilation cache in use in this process (None: off).
+
+    Returns
+    -------
+    pathlib.Path or None
+        JAX's ``jax_compilation_cache_dir`` setting, None when it is unset or empty.
+    """
     import jax
 
     d = getattr(jax.config, "jax_compilation_cache_dir", None)
@@ -64,7 +76,14 @@ def cache_dir() -> Path | None:
 def lower_priority(thread: bool = False) -> None:
     """Lower the CPU priority of this process (or, ``thread``, of the calling thread only, which
     Linux allows) to nice 19; threads started afterwards inherit it. A no-op where the OS has no
-    such call."""
+    such call.
+
+    Parameters
+    ----------
+    thread : bool, default False
+        Lower the calling thread only (Linux); elsewhere with ``thread`` nothing changes.
+        An :class:`OSError` of the call is ignored.
+    """
     try:
         if thread and hasattr(threading, "get_native_id") and sys.platform.startswith("linux"):
             os.setpriority(os.PRIO_PROCESS, threading.get_native_id(), NICE)
@@ -104,11 +123,22 @@ class Child:
 
     @property
     def pid(self) -> int:
+        """The child's process id."""
         return self.proc.pid
 
     def wait(self) -> str | None:
         """Block until the child ends; ``None`` when it compiled, else the error (its stderr's
-        last line, or how it ended)."""
+        last line, or how it ended).
+
+        Sends the document to the child's stdin first.
+
+        Returns
+        -------
+        str or None
+            None on exit status 0; ``"stopped"`` after :meth:`stop`; else the last
+            non-empty line of its stderr without the ``error: `` prefix, or ``"the
+            compilation process ended with status RC"`` when it wrote none.
+        """
         try:
             _, err = self.proc.communicate(self._text)
         except (OSError, ValueError):  # stopped meanwhile (pipes closed)
@@ -166,8 +196,20 @@ def _watch_parent(parent: int) -> None:
     threading.Thread(target=loop, name="gnurbs-lab-warmup-parent", daemon=True).start()
 
 
-def main(argv: list[str]) -> int:
-    """The child: ``python -m gnurbs.lab.warmup CACHE_DIR < document.json``."""
+def main(argv: list[str]) -> NoReturn:
+    """The child: ``python -m gnurbs.lab.warmup CACHE_DIR < document.json``.
+
+    Lowers its priority to nice 19, arranges to end with its parent
+    (:func:`_die_with_parent`), turns on the persistent compilation cache ``CACHE_DIR``,
+    reads the document (gnurbs JSON) from stdin and runs :func:`compile_for` on it. It never
+    returns: it leaves by :func:`os._exit` with status 0 when done, or 1 after printing
+    ``error: ExceptionType: message`` on stderr (status 3 when the parent is gone).
+
+    Parameters
+    ----------
+    argv : list of str
+        The command-line arguments after the module: exactly one, ``CACHE_DIR``.
+    """
     lower_priority()
     _die_with_parent(int(os.environ.get(PARENT_ENV) or os.getppid()))
     try:
