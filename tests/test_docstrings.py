@@ -18,8 +18,7 @@ Each public one needs
 written: it may only shrink. A new public function that misses a section fails
 the test; the entries fixed since are reported by ``test_known_gaps_are_current``'s
 message only when the list has to be rewritten (the count may not grow).
-``src/gnurbs/lab`` (the lab application, maintained with its web page) is
-exempt as a whole.
+The lab application (``src/gnurbs/lab``) is scanned like every other package.
 """
 
 from __future__ import annotations
@@ -29,7 +28,6 @@ import re
 from pathlib import Path
 
 SRC = Path(__file__).resolve().parents[1] / "src" / "gnurbs"
-EXEMPT_PACKAGES = ("lab",)
 
 
 def _section(name: str) -> re.Pattern[str]:
@@ -41,8 +39,6 @@ PARAMETERS, RETURNS, YIELDS = _section("Parameters"), _section("Returns"), _sect
 
 def _public_module(rel: Path) -> bool:
     parts = rel.with_suffix("").parts
-    if parts[0] in EXEMPT_PACKAGES:
-        return False
     return all(not p.startswith("_") or p in ("__init__", "__main__") for p in parts)
 
 
@@ -175,4 +171,4 @@ def any_typed(x: int) -> Any:
     assert found["bare"] == ["docstring", "Parameters", "Returns", "annotation"]
     assert found["any_typed"] == ["Returns", "Any"]
     assert _public_module(Path("core/curve.py")) and not _public_module(Path("core/_x.py"))
-    assert not _public_module(Path("lab/server.py"))
+    assert _public_module(Path("lab/server.py")) and _public_module(Path("lab/__init__.py"))
