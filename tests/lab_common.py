@@ -20,6 +20,7 @@ import pytest
 CHROMIUM = Path("/usr/bin/chromium")
 _MAIN = "import sys; from gnurbs.cli import main; sys.exit(main(sys.argv[1:]))"
 SRC = Path(__file__).resolve().parents[1] / "src"
+JAX_CACHE = Path(__file__).resolve().parents[1] / ".pytest_cache" / "jax"
 
 
 @dataclass
@@ -65,6 +66,9 @@ class LabProcess:
 def start_lab(tmp: Path, *args: str) -> LabProcess:
     """Start ``gnurbs lab ARGS`` and wait for its one stdout line."""
     env = dict(os.environ, PYTHONPATH=str(SRC) + os.pathsep + os.environ.get("PYTHONPATH", ""))
+    # the test run's compilation cache (tests/conftest.py), not the user's ~/.cache: the lab
+    # processes of one run load what the workers and earlier labs compiled
+    env.setdefault("GNURBS_CACHE_DIR", str(JAX_CACHE))
     err = tmp / f"lab-stderr-{len(list(tmp.glob('lab-stderr-*')))}.txt"
     with err.open("w") as err_file:
         proc = subprocess.Popen(
