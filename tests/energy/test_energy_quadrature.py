@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import gnurbs
-from gnurbs import energy
+from gnurbs import ParameterError, energy
 from gnurbs.energy import quadrature as q
 
 
@@ -38,6 +38,34 @@ def test_fig3_singular_at_span_ends():
     assert abs(q.adaptive(f, 0.0, 1.0, tol=1e-10) - 4) < 1e-7
     h = lambda x: (x * (1 - x)) ** -0.5  # noqa: E731
     assert abs(q.adaptive(h, 0.0, 1.0, tol=1e-10) - np.pi) < 1e-7
+
+
+def test_adaptive_concentrates_its_work_at_the_singularities():
+    """Global error control (QUADPACK's QAG strategy): against scipy.integrate.quad, with the
+    number of calls bounded (the earlier local rule made 661,035 calls for ``x^-1/2 + (1-x)^-1/2``:
+    7 s; it is 351 now)."""
+    from scipy import integrate
+
+    cases = [
+        (lambda x: x**-0.5 + (1 - x) ** -0.5, 1e-7),  # both ends singular (Fig. 3): 4
+        (lambda x: np.log(x) ** 2, 1e-7),  # log singular at 0: 2
+        (lambda x: 1.0 / (1e-4 + (x - 0.3) ** 2), 1e-8),  # a sharp peak inside the interval
+        (lambda x: np.cos(40 * x) * np.exp(x), 1e-12),  # smooth, oscillating
+    ]
+    for f, err in cases:
+        calls = [0]
+
+        def counted(x, f=f, calls=calls):
+            calls[0] += 1
+            return f(x)
+
+        want = integrate.quad(f, 0.0, 1.0, epsabs=1e-13, epsrel=1e-13, limit=500, points=[0.3])[0]
+        assert abs(q.adaptive(counted, 0.0, 1.0, tol=1e-10) - want) < err
+        assert calls[0] < 2000, calls[0]
+    with pytest.raises(ParameterError, match=r"max_intervals=10 intervals"):
+        q.adaptive(lambda x: np.sign(np.sin(1e4 * x)), 0.0, 1.0, max_intervals=10)
+    with pytest.raises(ParameterError, match="max_intervals"):
+        q.adaptive(np.sin, 0.0, 1.0, max_intervals=0)
 
 
 def test_fig3_case_through_a_registered_functional():

@@ -16,6 +16,8 @@ samples the ends too), or, for a host-side value, adaptive subdivision
 
 from __future__ import annotations
 
+import heapq
+import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -30,6 +32,7 @@ from .._guards import (
     MAX_SIMPSON_INTERVALS,
     bounded_int,
     finite_scalar,
+    plain,
 )
 from ..core.knots import Array
 
@@ -254,15 +257,19 @@ def adaptive(
     tol: float = 1e-10,
     n_gauss: int = 7,
     max_depth: int = 44,
+    max_intervals: int = 100_000,
 ) -> float:
-    """Adaptive Gauss-Legendre quadrature by interval bisection (host only).
+    """Globally adaptive Gauss-Legendre quadrature by interval bisection (host only).
 
-    Each interval is accepted when the ``n_gauss`` rule on it and the sum over
-    its two halves agree within ``tol`` (scaled by the interval's share of
-    ``b - a``); otherwise both halves are refined, down to ``max_depth``
-    bisections (the default keeps every node representable next to ``b``). ``f`` takes an array of
-    parameters and returns an array of values; it is never called at ``a`` or
-    ``b``, so integrable singularities at the ends are handled.
+    The strategy of QUADPACK's QAG (Piessens et al. 1983, Sec. 2.2.2): every
+    interval carries its estimate (the ``n_gauss`` rule summed over its two
+    halves) and an error estimate (the difference from the rule on the whole
+    interval); the interval of largest error is bisected until the errors sum
+    to at most ``tol``. An interval ``max_depth`` bisections deep is not split
+    again (the default keeps every node representable next to ``b``). ``f``
+    takes an array of parameters and returns an array of values; it is never
+    called at ``a`` or ``b``, so integrable singularities at the ends are
+    handled: the refinement concentrates there.
 
     Parameters
     ----------
@@ -271,16 +278,24 @@ def adaptive(
     a, b : float
         Interval ends.
     tol : float, default 1e-10
-        Absolute tolerance over the whole interval.
+        Absolute tolerance on the sum of the intervals' error estimates.
     n_gauss : int, default 7
         Gauss nodes per interval, ``1 .. 64``.
     max_depth : int, default 44
         Most bisections of one interval.
+    max_intervals : int, default 100000
+        Most intervals (``1 .. 10**7``); each costs ``2 n_gauss`` calls' worth of nodes.
 
     Returns
     -------
     float
         The integral.
+
+    Raises
+    ------
+    ParameterError
+        When the error estimates still sum to more than ``tol`` with ``max_intervals``
+        intervals, or with every interval above it ``max_depth`` deep.
 
     Examples
     --------
@@ -288,21 +303,41 @@ def adaptive(
     True
     """
     rule = gauss_legendre(n_gauss)
+    limit = bounded_int(max_intervals, "max_intervals", low=1, high=10**7)
 
     def one(lo: float, hi: float) -> float:
         t = lo + (hi - lo) * rule.nodes
         return float((hi - lo) * np.sum(rule.weights * np.asarray(f(t), dtype=np.float64)))
 
-    total = 0.0
-    stack = [(float(a), float(b), one(float(a), float(b)), 0)]
-    span = max(abs(float(b) - float(a)), 1e-300)
-    while stack:
-        lo, hi, whole, depth = stack.pop()
+    def piece(lo: float, hi: float, whole: float, depth: int) -> tuple[float, ...]:
         mid = 0.5 * (lo + hi)
         left, right = one(lo, mid), one(mid, hi)
-        if abs(left + right - whole) <= tol * (hi - lo) / span or depth >= max_depth:
-            total += left + right
+        return -abs(left + right - whole), lo, hi, left, right, depth
+
+    heap: list[tuple[float, ...]] = []  # the intervals that may still be split
+    frozen: list[float] = []  # the estimates of intervals max_depth deep (accepted as they are)
+    error = 0.0  # the sum of the heap's error estimates
+
+    def add(p: tuple[float, ...]) -> None:
+        nonlocal error
+        if p[5] >= max_depth:
+            frozen.append(p[3] + p[4])
         else:
-            stack.append((lo, mid, left, depth + 1))
-            stack.append((mid, hi, right, depth + 1))
-    return total
+            heapq.heappush(heap, p)
+            error -= p[0]
+
+    add(piece(float(a), float(b), one(float(a), float(b)), 0))
+    while heap and error > tol:
+        if len(heap) + len(frozen) >= limit:
+            raise ParameterError(
+                f"adaptive: the error estimate {error:.3g} is above tol={plain(tol)} with "
+                f"max_intervals={limit} intervals: raise max_intervals or tol"
+            )
+        neg, lo, hi, left, right, depth = heapq.heappop(heap)
+        error += neg
+        mid = 0.5 * (lo + hi)
+        add(piece(lo, mid, left, int(depth) + 1))
+        add(piece(mid, hi, right, int(depth) + 1))
+        if error <= tol:  # the running sum drifts: confirm it with an exact one
+            error = -math.fsum(p[0] for p in heap)
+    return math.fsum([*frozen, *(p[3] + p[4] for p in heap)])
