@@ -282,3 +282,27 @@ def fd_gradient(
 
         g[idx] = central_difference(fi, float(x[idx]), h, order=order)
     return g
+
+
+def curve_distance(curve: Any, q: np.ndarray, n: int = 20001) -> np.ndarray:
+    """Distances of points ``q`` (shape ``(m, dim)``) to ``curve``, shape ``(m,)``: the nearest of
+    ``n`` dense samples, refined by scipy's bounded scalar minimizer within one sample spacing
+    (point by point; independent of :mod:`gnurbs.toolkit`'s projection)."""
+    from scipy.optimize import minimize_scalar
+
+    s = np.linspace(*curve.domain, n)
+    x = curve.evaluate(s)
+    h = s[1] - s[0]
+    d2 = np.sum((q[:, None, :] - x[None, :, :]) ** 2, axis=-1)
+    near = np.argmin(d2, axis=1)
+    out = np.empty(q.shape[0])
+    for i, p in enumerate(q):  # the reference, point by point
+        j = int(near[i])
+        r = minimize_scalar(
+            lambda u, p=p: float(np.sum((curve.evaluate([u])[0] - p) ** 2)),
+            bounds=(max(s[j] - h, s[0]), min(s[j] + h, s[-1])),
+            method="bounded",
+            options={"xatol": 1e-14},
+        )
+        out[i] = np.sqrt(min(float(r.fun), d2[i, j]))  # pyright: ignore[reportAttributeAccessIssue]
+    return out

@@ -10,33 +10,13 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from scipy.optimize import minimize_scalar
 
 import gnurbs
-from gnurbs import Curve
 from gnurbs.core.basis import design_matrix
 from gnurbs.fit import ma_solve
 from gnurbs.fit.ma import ma_solve_shared
 from gnurbs.toolkit import fit_curve, least_squares_curve
-
-
-def _distance(curve: Curve, q: np.ndarray, n: int = 20001) -> np.ndarray:
-    s = np.linspace(*curve.domain, n)
-    x = curve.evaluate(s)
-    h = s[1] - s[0]
-    d2 = np.sum((q[:, None, :] - x[None, :, :]) ** 2, axis=-1)
-    near = np.argmin(d2, axis=1)
-    out = np.empty(q.shape[0])
-    for i, p in enumerate(q):  # the reference, point by point
-        j = int(near[i])
-        r = minimize_scalar(
-            lambda u, p=p: float(np.sum((curve.evaluate([u])[0] - p) ** 2)),
-            bounds=(max(s[j] - h, s[0]), min(s[j] + h, s[-1])),
-            method="bounded",
-            options={"xatol": 1e-14},
-        )
-        out[i] = np.sqrt(min(float(r.fun), d2[i, j]))  # pyright: ignore[reportAttributeAccessIssue]
-    return out
+from reference import curve_distance
 
 
 @pytest.mark.parametrize(
@@ -93,7 +73,7 @@ def test_nurbs_tolerance_fit_meets_the_tolerance(degree: int, tol: float) -> Non
     res = fit_curve(q, degree, tolerance=tol, kind="nurbs")
     g = res.geometry
     assert g.kind == "NURBS" and np.all(np.asarray(g.weights) > 0)
-    d = _distance(g, q)
+    d = curve_distance(g, q)
     assert d.max() <= tol * (1 + 1e-9)
     assert res.max_error == pytest.approx(d.max(), rel=1e-7)
     assert g.n_ctrl <= fit_curve(q, degree, tolerance=tol).geometry.n_ctrl
@@ -104,7 +84,7 @@ def test_approximate_selects_the_kind() -> None:
     q = np.c_[np.cos(th), np.sin(th)]
     c = gnurbs.approximate(q, 2, tolerance=1e-6, kind="nurbs")
     assert c.kind == "NURBS" and np.all(np.asarray(c.weights) > 0)
-    assert _distance(c, q).max() <= 1e-6 * (1 + 1e-9)
+    assert curve_distance(c, q).max() <= 1e-6 * (1 + 1e-9)
     g = gnurbs.approximate(q, 2, tolerance=1e-6, kind="gnurbs")
     assert g.kind == "GNURBS"
     n = gnurbs.approximate(q, 2, n_ctrl=3, kind="nurbs")

@@ -8,29 +8,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from scipy.optimize import minimize_scalar
 
-from gnurbs import Curve
 from gnurbs.toolkit import fit_curve
-
-
-def _distance(curve: Curve, q: np.ndarray, n: int = 20001) -> np.ndarray:
-    s = np.linspace(*curve.domain, n)
-    x = curve.evaluate(s)
-    h = s[1] - s[0]
-    d2 = np.sum((q[:, None, :] - x[None, :, :]) ** 2, axis=-1)
-    near = np.argmin(d2, axis=1)
-    out = np.empty(q.shape[0])
-    for i, p in enumerate(q):  # the reference, point by point
-        j = int(near[i])
-        r = minimize_scalar(
-            lambda u, p=p: float(np.sum((curve.evaluate([u])[0] - p) ** 2)),
-            bounds=(max(s[j] - h, s[0]), min(s[j] + h, s[-1])),
-            method="bounded",
-            options={"xatol": 1e-14},
-        )
-        out[i] = np.sqrt(min(float(r.fun), d2[i, j]))  # pyright: ignore[reportAttributeAccessIssue]
-    return out
+from reference import curve_distance
 
 
 def _arc() -> np.ndarray:
@@ -56,7 +36,7 @@ def test_gnurbs_fit_uses_fewer_control_points(name: str, degree: int, tol: float
     assert np.all(np.asarray(g.weights) > 0)
     assert g.n_ctrl < plain.geometry.n_ctrl
     for res in (plain, rational):
-        d = _distance(res.geometry, q)
+        d = curve_distance(res.geometry, q)
         assert d.max() <= tol * (1 + 1e-9)
         # the reported error is the true point-to-curve distance, not a residual bound
         assert res.max_error == pytest.approx(d.max(), rel=1e-7)
