@@ -77,8 +77,9 @@ def _dot(g, d):
 def _check_all(functionals, geometry, seed):
     """Three-way check of every functional at once (one vector-valued function, two compiles).
 
-    Row ``i`` of ``jacfwd`` / ``jacrev`` of ``F = (f_1, ..., f_m)`` is the gradient of
-    ``f_i``; central differences of ``F`` along random directions, one per group.
+    Row ``i`` of ``jacfwd`` of ``F = (f_1, ..., f_m)`` and the reverse-mode gradient of
+    ``e_i . F`` are the gradient of ``f_i``; central differences of ``F`` along random
+    directions, one per group.
     """
     names = sorted(functionals)
     fns = [functionals[n]._fn for n in names]
@@ -97,7 +98,11 @@ def _check_all(functionals, geometry, seed):
         return fwd_and_value(g)[1]
 
     fwd = fwd_and_value(geometry)[0]
-    rev = quick_jit(jax.jacrev(vec))(geometry)
+    # reverse mode row by row: the gradient of c . F for each unit vector c is row i of jacrev,
+    # from one compiled program (a third cheaper to compile than jacrev's batched one)
+    row = quick_jit(jax.grad(lambda g, c: jnp.dot(c, vec(g))))
+    eye = np.eye(len(names))
+    rev = jax.tree_util.tree_map(lambda *r: np.stack(r), *(row(geometry, e) for e in eye))
     for a, b in zip(jax.tree_util.tree_leaves(fwd), jax.tree_util.tree_leaves(rev), strict=True):
         a, b = np.asarray(a), np.asarray(b)
         assert np.all(np.isfinite(a)) and np.all(np.isfinite(b))
