@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import gnurbs
+from compile_options import quick_jit
 from gnurbs import energy
 from gnurbs.energy import elements, quadrature, staging
 from gnurbs.optimize import constraints as oc
@@ -35,7 +36,8 @@ def test_staged_value_and_gradient_equal_one_program(name):
     s = _surface()
     f = getattr(energy, name)
     v, g = f.value_and_grad(s)
-    v_ref, g_ref = jax.jit(jax.value_and_grad(lambda x: f(x)))(s)  # traced: one program
+    # traced: one program (XLA level 0: the same float64 operations, compiled faster)
+    v_ref, g_ref = quick_jit(jax.value_and_grad(lambda x: f(x)))(s)
     assert abs(float(v) - float(v_ref)) <= 1e-12 * abs(float(v_ref))
     a, b = _flat(g), _flat(g_ref)
     assert np.max(np.abs(a - b)) <= 1e-10 * np.max(np.abs(b))
@@ -129,7 +131,7 @@ def test_surface_samples_per_coordinate_layout_matches_public_layout():
 def test_traced_use_inside_jax_still_works():
     s = _surface()
     f = 1.0 * energy.curvature_variation + 0.1 * energy.least_motion(s)
-    g = jax.jit(jax.grad(lambda x: f(x)))(s)
+    g = quick_jit(jax.grad(lambda x: f(x)))(s)  # a user's jit (at XLA level 0: faster)
     _, g2 = f.value_and_grad(s)
     np.testing.assert_allclose(
         _flat(g), _flat(g2), rtol=1e-10, atol=1e-10 * np.abs(_flat(g2)).max()
