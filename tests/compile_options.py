@@ -17,9 +17,14 @@ from typing import Any
 
 import jax
 
-QUICK = {"xla_backend_optimization_level": 0}
+from gnurbs.energy.compiled import compile_options
+
+QUICK = compile_options(0)
+"""The library's own fast-compile options (:func:`gnurbs.energy.compiled.compile_options`):
+level 0 and, on CPU, XLA's classic loop emitters (the jacfwd of the seven surface energies of
+``tests/energy/test_energy_gradients.py`` compiles in 2.7 s CPU with them, 6.2 s without)."""
 
 
 def quick_jit(fun: Callable[..., Any]) -> Any:
-    """``jax.jit(fun)`` compiled at XLA backend optimization level 0."""
+    """``jax.jit(fun)`` compiled with :data:`QUICK` (XLA backend optimization level 0)."""
     return jax.jit(fun, compiler_options=QUICK)

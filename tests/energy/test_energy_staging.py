@@ -10,7 +10,7 @@ import pytest
 import gnurbs
 from compile_options import quick_jit
 from gnurbs import energy
-from gnurbs.energy import elements, quadrature, staging
+from gnurbs.energy import compiled, elements, quadrature, staging
 from gnurbs.optimize import constraints as oc
 
 
@@ -65,7 +65,9 @@ def test_staged_gradient_matches_central_differences():
     assert abs(fd - float(np.asarray(g.knots[0])[4])) <= 1e-5 * max(1.0, abs(fd))
 
 
-def test_equal_functional_and_new_coefficients_do_not_recompile():
+def test_equal_functional_and_new_coefficients_do_not_recompile(monkeypatch):
+    # the persistent store of an earlier run would load a new structure without tracing it
+    monkeypatch.setattr(compiled, "_store_dir", lambda: None)
     s = _surface()
     a, b = energy.curvature_variation, energy.thin_plate_energy
     v1, g1 = (1.0 * a + 0.1 * b).value_and_grad(s)
