@@ -13,6 +13,14 @@ CI starts from an empty one). Compilation is most of the suite's CPU time
 and sculpting tests); the tests' own one-off jits use
 :func:`compile_options.quick_jit`.
 
+Every XLA compile of the run uses the CPU backend's classic loop emitters
+(``--xla_cpu_use_fusion_emitters=false`` added to ``XLA_FLAGS`` before JAX starts its
+backend, inherited by the lab processes the tests start): the library's own staged programs
+use them already (:func:`gnurbs.energy.compiled.compile_options`), and the eager operations
+(``energy.measure``, the fuzz sweeps) then compile in half the time with the same arithmetic
+(tests/energy/test_measure.py, test_hardening.py and test_fuzz_api.py: XLA compile 44.3 ->
+22.2 s, CPU 64.9 -> 42.2 s, benchmarks/pytest_profile.py, empty caches).
+
 Numba kernels (``cache=True``) are compiled once per run, not once per xdist
 worker: :func:`_compile_numba_once` makes a worker that needs a kernel another
 worker is compiling wait for it and load numba's cache file (measured on main
@@ -29,9 +37,14 @@ import threading
 import time
 from pathlib import Path
 
-import jax
 import pytest
 from hypothesis import settings
+
+_CLASSIC = "--xla_cpu_use_fusion_emitters=false"
+if _CLASSIC.split("=")[0] not in os.environ.get("XLA_FLAGS", ""):
+    os.environ["XLA_FLAGS"] = (os.environ.get("XLA_FLAGS", "") + " " + _CLASSIC).strip()
+
+import jax  # noqa: E402  (after XLA_FLAGS: the backend reads them when it starts)
 
 _ROOT = Path(__file__).resolve().parent.parent
 
