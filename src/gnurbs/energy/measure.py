@@ -11,8 +11,11 @@ with composite Gauss-Legendre rules that split every span into ``2**level``
 equal pieces, ``level = 0, 1, 2, ...``, until two successive values agree to
 ``rtol`` (relative; the difference is the error estimate of the coarser one,
 so the finer value returned is at least as good), or ``max_levels`` is
-reached, and says which happened. Each level runs eagerly (no compilation;
-a new rule would recompile anyway).
+reached, and says which happened. Each level is one program compiled with the
+fast-compile options (:func:`gnurbs.energy.compiled.compile_options`, level 0),
+the geometry as constants, and not cached (a new rule would recompile anyway):
+about 1 s CPU for an arc length or an area, where running the levels eagerly
+(one small compile per operation and shape) took 10-14 s.
 
 Examples
 --------
@@ -36,6 +39,7 @@ import numpy as np
 from .._config import require_x64
 from .._errors import ParameterError
 from .._guards import bounded_int, expect_type, finite_scalar
+from .compiled import compile_options
 from .compose import Functional
 from .quadrature import Rule, gauss_legendre
 
@@ -151,17 +155,19 @@ def measure(
     impl = getattr(functional, "__wrapped__")  # noqa: B009 (set by functools.update_wrapper)
     prev = math.nan
     value, error, rule = math.nan, math.inf, ""
-    with jax.disable_jit():
-        for level in range(levels + 1):
-            r = _split(n, level)
-            # the implementation itself, eagerly: no compiled entry cached per rule
-            value = float(np.asarray(impl(geometry, **opts, rule=r)))
-            rule = r.name
-            if not math.isfinite(value):
-                return Measurement(value, math.nan, False, level + 1, rule)
-            if level:
-                error = abs(value - prev)
-                if error <= rtol * abs(value):
-                    return Measurement(value, error, True, level + 1, rule)
-            prev = value
+    fast = compile_options(0)
+    for level in range(levels + 1):
+        r = _split(n, level)
+        # the implementation itself, one program per level with the geometry as constants
+        # (fast-compile options; not cached: a new rule would recompile anyway)
+        program = jax.jit(lambda r=r: impl(geometry, **opts, rule=r), compiler_options=fast)
+        value = float(np.asarray(program()))
+        rule = r.name
+        if not math.isfinite(value):
+            return Measurement(value, math.nan, False, level + 1, rule)
+        if level:
+            error = abs(value - prev)
+            if error <= rtol * abs(value):
+                return Measurement(value, error, True, level + 1, rule)
+        prev = value
     return Measurement(value, error, False, levels + 1, rule)
