@@ -66,6 +66,8 @@ def test_adaptive_concentrates_its_work_at_the_singularities():
         q.adaptive(lambda x: np.sign(np.sin(1e4 * x)), 0.0, 1.0, max_intervals=10)
     with pytest.raises(ParameterError, match="max_intervals"):
         q.adaptive(np.sin, 0.0, 1.0, max_intervals=0)
+    with pytest.raises(ParameterError, match="tol"):
+        q.adaptive(np.sin, 0.0, 1.0, tol=float("nan"))
 
 
 def test_fig3_case_through_a_registered_functional():

@@ -294,8 +294,9 @@ def adaptive(
     Raises
     ------
     ParameterError
-        When the error estimates still sum to more than ``tol`` with ``max_intervals``
-        intervals, or with every interval above it ``max_depth`` deep.
+        When ``tol`` is not a finite number ``>= 0``, or the error estimates of the intervals
+        that may still be split sum to more than ``tol`` with ``max_intervals`` intervals
+        (intervals ``max_depth`` deep are accepted with the estimate they have).
 
     Examples
     --------
@@ -304,6 +305,7 @@ def adaptive(
     """
     rule = gauss_legendre(n_gauss)
     limit = bounded_int(max_intervals, "max_intervals", low=1, high=10**7)
+    tol = finite_scalar(tol, "tol", low=0.0)
 
     def one(lo: float, hi: float) -> float:
         t = lo + (hi - lo) * rule.nodes
