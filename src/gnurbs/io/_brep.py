@@ -19,7 +19,7 @@ from ..core.curve import Curve
 from ..core.surface import Surface
 from ..interop._occ import from_occ, occ_module, to_occ
 
-__all__ = ["shape_of", "read_shape"]
+__all__ = ["shape_of", "read_shape", "read_with"]
 
 _EDGE_TOLERANCE = 1e-7
 
@@ -144,3 +144,40 @@ def read_shape(shape: Any, path: Any) -> list[tuple[Curve | Surface, bool, str]]
         index += 1
         explorer.Next()
     return out
+
+
+def read_with(reader: Any, path: Any, kind: str) -> list[tuple[Curve | Surface, bool, str]]:
+    """Read a file with an OpenCASCADE reader: ``read_shape`` of every root it transfers.
+
+    Parameters
+    ----------
+    reader : STEPControl_Reader or IGESControl_Reader
+        A reader with its options already set.
+    path : pathlib.Path
+        The file (named in the messages).
+    kind : str
+        The format's name in the messages (``"STEP"``, ``"IGES"``).
+
+    Returns
+    -------
+    list of (Curve or Surface, bool, str)
+        ``(geometry, trimmed, entity)`` for every face and free edge, at least one.
+
+    Raises
+    ------
+    FormatError
+        When OpenCASCADE cannot parse the file, reports failed entities, or the
+        file holds no curve or surface.
+    """
+    done = occ_module("IFSelect").IFSelect_ReturnStatus.IFSelect_RetDone
+    if reader.ReadFile(str(path)) != done:
+        raise FormatError(f"{path}: OpenCASCADE cannot parse this {kind} file")
+    if not reader.WS().ModelCheckList(False).IsEmpty(True):
+        raise FormatError(f"{path}: malformed {kind} data (OpenCASCADE reports failed entities)")
+    reader.TransferRoots()
+    found: list[tuple[Curve | Surface, bool, str]] = []
+    for i in range(1, reader.NbShapes() + 1):
+        found.extend(read_shape(reader.Shape(i), path))
+    if not found:
+        raise FormatError(f"{path}: the {kind} file holds no curve or surface gnurbs can read")
+    return found

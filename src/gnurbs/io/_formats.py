@@ -12,6 +12,7 @@ from __future__ import annotations
 import os
 import re
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -33,6 +34,7 @@ __all__ = [
     "prepare_for_cad",
     "restore_dim",
     "build_result",
+    "checked_file",
 ]
 
 
@@ -201,3 +203,33 @@ def build_result(found: list[tuple[Any, bool, str]], text: str, fmt: str) -> Rea
         trimmed.append(cut)
         names.append(note or entity)
     return ReadResult(tuple(items), tuple(trimmed), tuple(names), fmt)
+
+
+def checked_file(path: str | os.PathLike[str], kind: str, *, read: bool) -> tuple[Path, bytes]:
+    """The :class:`~pathlib.Path` of a file to read (and its bytes), checked not to be empty.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+    kind : str
+        The format's name in the message (``"STEP"``, ``"3dm"``, ``"mesh"``).
+    read : bool
+        True (text formats): read the bytes, and a file of white space only is
+        empty too. False (binary formats, read by their library): only the size
+        is checked, ``data`` is ``b""``.
+
+    Returns
+    -------
+    path : pathlib.Path
+    data : bytes
+
+    Raises
+    ------
+    FormatError
+        For an empty file.
+    """
+    p = Path(path)
+    data = p.read_bytes() if read else b""
+    if (not data.strip()) if read else p.stat().st_size == 0:
+        raise FormatError(f"{p}: empty file (0 bytes of {kind} data)")
+    return p, data

@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import os
 import time
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -24,8 +23,8 @@ from .._guards import atomic_write
 from ..core.curve import Curve
 from ..core.surface import Surface
 from ..interop._occ import occ_module
-from ._brep import read_shape
-from ._formats import ReadResult, build_result, prepare_for_cad
+from ._brep import read_with
+from ._formats import ReadResult, build_result, checked_file, prepare_for_cad
 
 __all__ = ["write", "read"]
 
@@ -172,16 +171,14 @@ def read(path: str | os.PathLike[str]) -> ReadResult:
     Parameters
     ----------
     path : str or os.PathLike
+        An IGES file (``.iges``, ``.igs``).
 
     Returns
     -------
     ReadResult
     """
-    igesc, iface = occ_module("IGESControl"), occ_module("IFSelect")
-    p = Path(path)
-    data = p.read_bytes()
-    if not data.strip():
-        raise FormatError(f"{p}: empty file (0 bytes of IGES data)")
+    igesc = occ_module("IGESControl")
+    p, data = checked_file(path, "IGES", read=True)
     text = data.decode("latin-1")
     lines = [ln for ln in text.splitlines() if ln.strip()]
     if not lines or len(lines[-1].rstrip()) < 73 or lines[-1][72] != "T":
@@ -189,16 +186,7 @@ def read(path: str | os.PathLike[str]) -> ReadResult:
             f"{p}: not a complete IGES file (no Terminate section: truncated or another format)"
         )
     # Keep C0 B-splines whole (OpenCASCADE splits them at C0 knots by default).
-    reader = igesc.IGESControl_Reader()  # (registers the static parameters first)
+    # The reader is made first: it registers the static parameters.
+    reader = igesc.IGESControl_Reader()
     occ_module("Interface").Interface_Static.SetIVal_s("read.iges.bspline.continuity", 0)
-    if reader.ReadFile(str(p)) != iface.IFSelect_ReturnStatus.IFSelect_RetDone:
-        raise FormatError(f"{p}: OpenCASCADE cannot parse this IGES file")
-    if not reader.WS().ModelCheckList(False).IsEmpty(True):
-        raise FormatError(f"{p}: malformed IGES data (OpenCASCADE reports failed entities)")
-    reader.TransferRoots()
-    found: list[tuple[Any, bool, str]] = []
-    for i in range(1, reader.NbShapes() + 1):
-        found.extend(read_shape(reader.Shape(i), p))
-    if not found:
-        raise FormatError(f"{p}: the IGES file holds no curve or surface gnurbs can read")
-    return build_result(found, _start_text(text), "iges")
+    return build_result(read_with(reader, p, "IGES"), _start_text(text), "iges")

@@ -23,7 +23,7 @@ from .._errors import FormatError, MissingDependencyError
 from .._guards import atomic_write
 from ..core.curve import Curve
 from ..core.surface import Surface
-from ._formats import ReadResult
+from ._formats import ReadResult, checked_file
 from .tessellate import Mesh, tessellate
 
 __all__ = ["write", "read", "to_mesh", "Mesh"]
@@ -142,15 +142,14 @@ def read(path: str | os.PathLike[str]) -> ReadResult:
     Parameters
     ----------
     path : str or os.PathLike
+        A mesh file (``.stl``, ``.obj``, ``.ply``, ``.vtk``, ``.vtu``).
 
     Returns
     -------
     ReadResult
     """
     meshio = _meshio()
-    p = Path(path)
-    if p.stat().st_size == 0:
-        raise FormatError(f"{p}: empty file (0 bytes of mesh data)")
+    p, _ = checked_file(path, "mesh", read=False)
     fmt = _FORMATS.get(p.suffix.lower())
     try:
         with warnings.catch_warnings():  # meshio's format sniffing overflows numpy scalars

@@ -26,7 +26,7 @@ from .._errors import FormatError, GnurbsError, MissingDependencyError
 from .._guards import atomic_write
 from ..core.curve import Curve
 from ..core.surface import Surface
-from ._formats import ReadResult, prepare_for_cad, restore_dim
+from ._formats import ReadResult, checked_file, prepare_for_cad, restore_dim
 
 __all__ = ["write", "read", "rhino_module"]
 
@@ -217,15 +217,14 @@ def read(path: str | os.PathLike[str]) -> ReadResult:
     Parameters
     ----------
     path : str or os.PathLike
+        A Rhino file (``.3dm``).
 
     Returns
     -------
     ReadResult
     """
     r = rhino_module()
-    p = Path(path)
-    if p.stat().st_size == 0:
-        raise FormatError(f"{p}: empty file (0 bytes of 3dm data)")
+    p, _ = checked_file(path, "3dm", read=False)
     model = r.File3dm.Read(str(p))
     if model is None:
         raise FormatError(f"{p}: rhino3dm cannot parse this 3dm file (truncated or another format)")

@@ -25,8 +25,8 @@ from .._errors import FormatError, OperationError
 from .._guards import atomic_write
 from ..interop._occ import occ_module
 from . import _part21
-from ._brep import read_shape, shape_of
-from ._formats import ReadResult, build_result, prepare_for_cad
+from ._brep import read_with, shape_of
+from ._formats import ReadResult, build_result, checked_file, prepare_for_cad
 
 __all__ = ["write", "read"]
 
@@ -80,31 +80,20 @@ def read(path: str | os.PathLike[str]) -> ReadResult:
     Parameters
     ----------
     path : str or os.PathLike
+        A STEP file (``.step``, ``.stp``).
 
     Returns
     -------
     ReadResult
     """
-    stepc, iface = occ_module("STEPControl"), occ_module("IFSelect")
+    stepc = occ_module("STEPControl")
     _quiet(stepc)
-    p = Path(path)
-    data = p.read_bytes()
-    if not data.strip():
-        raise FormatError(f"{p}: empty file (0 bytes of STEP data)")
+    p, data = checked_file(path, "STEP", read=True)
     if not data.lstrip().startswith(b"ISO-10303-21") or b"END-ISO-10303-21" not in data:
         raise FormatError(
             f"{p}: not a complete STEP file (ISO-10303-21 header or END-ISO-10303-21 missing: "
             "truncated or another format)"
         )
     reader = stepc.STEPControl_Reader()
-    if reader.ReadFile(str(p)) != iface.IFSelect_ReturnStatus.IFSelect_RetDone:
-        raise FormatError(f"{p}: OpenCASCADE cannot parse this STEP file")
-    if not reader.WS().ModelCheckList(False).IsEmpty(True):
-        raise FormatError(f"{p}: malformed STEP data (OpenCASCADE reports failed entities)")
-    reader.TransferRoots()
-    found: list[tuple[Any, bool, str]] = []
-    for i in range(1, reader.NbShapes() + 1):
-        found.extend(read_shape(reader.Shape(i), p))
-    if not found:
-        raise FormatError(f"{p}: the STEP file holds no curve or surface gnurbs can read")
+    found = read_with(reader, p, "STEP")
     return build_result(found, data.decode("latin-1"), "step")
