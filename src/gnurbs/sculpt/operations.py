@@ -467,6 +467,104 @@ def _need_surface(geometry: Any, what: str) -> None:
         raise OperationError(f"{what} needs a Surface: got {type(geometry).__name__}")
 
 
+def _fair(
+    surface: Surface,
+    fixed: Any,
+    make_energy: Callable[[], Callable[[Any], Any]],
+    *,
+    knots: bool,
+    weights: bool,
+    opts: dict[str, Any],
+    metrics: Callable[[Any, dict[str, float]], dict[str, float]],
+    name: str,
+    doing: str,
+) -> SculptResult:
+    """Minimize ``make_energy()`` with the net outside ``fixed`` (default: the boundary) free.
+
+    The shared part of :func:`minimize_point_curvature` and
+    :func:`minimize_curvature_variation`. The energy is built after the free
+    set is checked (the order in which bad arguments are reported).
+    ``metrics(result_geometry, common)`` gives the result's metrics from the
+    common ones: ``energy_start``, ``energy_result``, :func:`net_motion` and
+    the knot metrics. The description says what the run did (``doing``) and
+    what was free and fixed.
+    """
+    fixed = boundary_mask(surface) if fixed is None else fixed
+    free, fx = _free(surface, fixed, weights=weights, knots=knots)
+    energy = make_energy()
+    res = _optimize(energy, surface, free, opts)
+    g = res.geometry
+    m = {"energy_start": float(energy(surface)), "energy_result": float(res.energy)}
+    m |= net_motion(surface, g) | _knot_metrics(surface, g)
+    free_what = "control points" + (", weights" if weights else "") + (", knots" if knots else "")
+    return SculptResult(
+        name=name,
+        description=f"{doing}; {free_what} free, {int(fx.sum())} control points fixed",
+        start=surface,
+        geometry=g,
+        steps=[Step(name=free_what, result=res)],
+        metrics=metrics(g, m),
+        fixed=fx,
+    )
+
+
+def _least_motion_start(
+    geometry: Any,
+    fixed: Any,
+    *,
+    weights: bool,
+    knots: bool,
+    stiffness: float,
+    weight_stiffness: float,
+) -> tuple[Any, dict[str, Any], NDArray[np.bool_], en.Functional]:
+    """``(start, free, fixed mask, least motion energy)`` of a least-motion operation.
+
+    A B-spline whose weights are freed starts as the NURBS with unit weights
+    (least motion needs the start's weights).
+    """
+    free, fx = _free(geometry, fixed, weights=weights, knots=knots)
+    start = geometry
+    if weights and geometry.weights is None:
+        from ..optimize.freedom import Freedom
+
+        start = Freedom(geometry, free).geometry
+    lm = en.least_motion(start, control_points=stiffness, weights=weight_stiffness, knots=0.0)
+    return start, free, fx, lm
+
+
+def _least_motion_result(
+    name: str,
+    doing: str,
+    start: Any,
+    res: OptimizeResult,
+    fx: NDArray[np.bool_],
+    *,
+    weights: bool,
+    metrics: dict[str, float],
+    verdict: str = "",
+) -> SculptResult:
+    """The :class:`SculptResult` of a least-motion operation that did ``doing``.
+
+    ``metrics`` gets the weight range and :func:`net_motion` appended.
+    """
+    g = res.geometry
+    metrics |= _weight_metrics(g) | net_motion(start, g)
+    return SculptResult(
+        name=name,
+        description=(
+            f"{doing} with least motion; control points"
+            f"{' and weights' if weights else ''} free, {int(fx.sum())} fixed"
+        ),
+        start=start,
+        geometry=g,
+        steps=[Step(name="least motion", result=res)],
+        metrics=metrics,
+        verdict=verdict,
+        fixed=fx,
+        color="weights",
+    )
+
+
 # ---------------------------------------------------------------------------
 # operations
 # ---------------------------------------------------------------------------
@@ -526,28 +624,22 @@ def minimize_point_curvature(
         The start, the result geometry, the optimizer's step and the metrics above.
     """
     _need_surface(surface, "minimize_point_curvature")
-    fixed = boundary_mask(surface) if fixed is None else fixed
-    free, fx = _free(surface, fixed, weights=weights, knots=knots)
-    e = point_curvature_energy(u, v, kind=kind)
-    res = _optimize(e, surface, free, _opts(method, max_iterations, callback, gtol=1e-14))
-    g = res.geometry
-    k0, h0 = (float(x) for x in _hk(surface, u, v))
-    k1, h1 = (float(x) for x in _hk(g, u, v))
-    m = {"K_start": k0, "K_result": k1, "H_start": h0, "H_result": h1}
-    m |= {"energy_start": float(e(surface)), "energy_result": float(res.energy)}
-    m |= net_motion(surface, g) | _knot_metrics(surface, g)
-    free_what = "control points" + (", weights" if weights else "") + (", knots" if knots else "")
-    return SculptResult(
+
+    def metrics(g: Any, common: dict[str, float]) -> dict[str, float]:
+        k0, h0 = (float(x) for x in _hk(surface, u, v))
+        k1, h1 = (float(x) for x in _hk(g, u, v))
+        return {"K_start": k0, "K_result": k1, "H_start": h0, "H_result": h1} | common
+
+    return _fair(
+        surface,
+        fixed,
+        lambda: point_curvature_energy(u, v, kind=kind),
+        knots=knots,
+        weights=weights,
+        opts=_opts(method, max_iterations, callback, gtol=1e-14),
+        metrics=metrics,
         name=name,
-        description=(
-            f"minimize {kind} curvature squared at (u, v) = ({u:g}, {v:g}); {free_what} free, "
-            f"{int(fx.sum())} control points fixed"
-        ),
-        start=surface,
-        geometry=g,
-        steps=[Step(name=free_what, result=res)],
-        metrics=m,
-        fixed=fx,
+        doing=f"minimize {kind} curvature squared at (u, v) = ({u:g}, {v:g})",
     )
 
 
@@ -603,26 +695,16 @@ def minimize_curvature_variation(
         The start, the result geometry, the optimizer's step and the metrics above.
     """
     _need_surface(surface, "minimize_curvature_variation")
-    fixed = boundary_mask(surface) if fixed is None else fixed
-    free, fx = _free(surface, fixed, weights=weights, knots=knots)
-    e = en.curvature_variation.using(measure=measure, n_gauss=n_gauss)
-    res = _optimize(e, surface, free, _opts(method, max_iterations, callback))
-    g = res.geometry
-    m = {"energy_start": float(e(surface)), "energy_result": float(res.energy)}
-    m |= net_motion(surface, g) | _knot_metrics(surface, g)
-    m["max_curvature_jump"] = curvature_jump(g)
-    free_what = "control points" + (", weights" if weights else "") + (", knots" if knots else "")
-    return SculptResult(
+    return _fair(
+        surface,
+        fixed,
+        lambda: en.curvature_variation.using(measure=measure, n_gauss=n_gauss),
+        knots=knots,
+        weights=weights,
+        opts=_opts(method, max_iterations, callback),
+        metrics=lambda g, common: common | {"max_curvature_jump": curvature_jump(g)},
         name=name,
-        description=(
-            f"minimize curvature variation ({measure} measure); {free_what} free, "
-            f"{int(fx.sum())} control points fixed"
-        ),
-        start=surface,
-        geometry=g,
-        steps=[Step(name=free_what, result=res)],
-        metrics=m,
-        fixed=fx,
+        doing=f"minimize curvature variation ({measure} measure)",
     )
 
 
@@ -750,13 +832,14 @@ def move_point(
     if not is_curve and v is None:
         raise ParameterError("v is required for a surface: got None")
     tgt = real_vector(target, "target", geometry.dim)
-    free, fx = _free(geometry, fixed, weights=weights, knots=knots)
-    start = geometry
-    if weights and geometry.weights is None:  # least motion needs the unit weights
-        from ..optimize.freedom import Freedom
-
-        start = Freedom(geometry, free).geometry
-    lm = en.least_motion(start, control_points=stiffness, weights=weight_stiffness, knots=0.0)
+    start, free, fx, lm = _least_motion_start(
+        geometry,
+        fixed,
+        weights=weights,
+        knots=knots,
+        stiffness=stiffness,
+        weight_stiffness=weight_stiffness,
+    )
     cons, area0 = _move_constraints(start, u, v, tgt, normal, curvature, keep_area)
     opts = _opts(method, max_iterations, callback, cons, monitor=monitor, stop=stop)
     res = _optimize(lm, start, free, opts)
@@ -765,23 +848,11 @@ def move_point(
         g, u, None if is_curve else v, tgt, normal=normal, curvature=curvature, area0=area0
     )
     m["constraint_violation"] = res.report.constraint_violation
-    m |= _weight_metrics(g) | net_motion(start, g)
     what = ["point"] + (["normal"] if normal is not None else [])
     what += [f"{curvature[0]} curvature"] if curvature is not None else []
     what += ["area"] if keep_area else []
-    return SculptResult(
-        name=name,
-        description=(
-            f"set {', '.join(what)} at {(u,) if is_curve else (u, v)} with least motion; "
-            f"control points{' and weights' if weights else ''} free, {int(fx.sum())} fixed"
-        ),
-        start=start,
-        geometry=g,
-        steps=[Step(name="least motion", result=res)],
-        metrics=m,
-        fixed=fx,
-        color="weights",
-    )
+    doing = f"set {', '.join(what)} at {(u,) if is_curve else (u, v)}"
+    return _least_motion_result(name, doing, start, res, fx, weights=weights, metrics=m)
 
 
 def _move_constraints(
@@ -897,37 +968,27 @@ def change_area(
             fixed[[0, -1]] = True
         else:
             fixed = boundary_mask(geometry)
-    free, fx = _free(geometry, fixed, weights=weights, knots=False)
-    start = geometry
-    if weights and geometry.weights is None:
-        from ..optimize.freedom import Freedom
-
-        start = Freedom(geometry, free).geometry
-    lm = en.least_motion(start, control_points=stiffness, weights=weight_stiffness, knots=0.0)
+    start, free, fx, lm = _least_motion_start(
+        geometry,
+        fixed,
+        weights=weights,
+        knots=False,
+        stiffness=stiffness,
+        weight_stiffness=weight_stiffness,
+    )
     area = en.area_constraint(0.0, n_gauss=n_gauss)
     cons = [en.area_constraint(float(value), n_gauss=n_gauss)]
     res = _optimize(lm, start, free, _opts(method, max_iterations, callback, cons))
-    g = res.geometry
     m = {
         "area_start": float(area(start)[0]),
         "area_target": float(value),
-        "area_result": float(area(g)[0]),
+        "area_result": float(area(res.geometry)[0]),
         "constraint_violation": res.report.constraint_violation,
     }
-    m |= _weight_metrics(g) | net_motion(start, g)
-    return SculptResult(
-        name=name,
-        description=(
-            f"change the area to {value:g} with least motion; control points"
-            f"{' and weights' if weights else ''} free, {int(fx.sum())} fixed"
-        ),
-        start=start,
-        geometry=g,
-        steps=[Step(name="least motion", result=res)],
-        metrics=m,
-        verdict=_area_verdict(m),
-        fixed=fx,
-        color="weights",
+    doing = f"change the area to {value:g}"
+    verdict = _area_verdict(m)
+    return _least_motion_result(
+        name, doing, start, res, fx, weights=weights, metrics=m, verdict=verdict
     )
 
 
