@@ -35,24 +35,28 @@ def test_fig3_singular_at_span_ends():
     assert abs(np.sum(g.weights * f(g.nodes)) - 4) > 1e-2
     r = q.graded(8, 16)
     assert abs(np.sum(r.weights * f(r.nodes)) - 4) < 1e-6
-    assert abs(q.adaptive(f, 0.0, 1.0, tol=1e-10) - 4) < 1e-7
+    assert abs(q.adaptive(f, 0.0, 1.0, tol=1e-10) - 4) < 1e-10
     h = lambda x: (x * (1 - x)) ** -0.5  # noqa: E731
-    assert abs(q.adaptive(h, 0.0, 1.0, tol=1e-10) - np.pi) < 1e-7
+    assert abs(q.adaptive(h, 0.0, 1.0, tol=1e-10) - np.pi) < 1e-10
 
 
-def test_adaptive_concentrates_its_work_at_the_singularities():
-    """Global error control (QUADPACK's QAG strategy): against scipy.integrate.quad, with the
-    number of calls bounded (the earlier local rule made 661,035 calls for ``x^-1/2 + (1-x)^-1/2``:
-    7 s; it is 351 now)."""
+def test_adaptive_meets_tol_at_the_singularities():
+    """Global error control with extrapolation (QUADPACK's QAGS strategy): the result is within
+    ``tol`` of scipy.integrate.quad (QUADPACK's own QAGS) on singular, peaked and oscillating
+    integrands, with the number of calls bounded (the earlier local rule made 661,035 calls for
+    ``x^-1/2 + (1-x)^-1/2``; global bisection without extrapolation 351 calls, 4e-8 off)."""
     from scipy import integrate
 
     cases = [
-        (lambda x: x**-0.5 + (1 - x) ** -0.5, 1e-7),  # both ends singular (Fig. 3): 4
-        (lambda x: np.log(x) ** 2, 1e-7),  # log singular at 0: 2
-        (lambda x: 1.0 / (1e-4 + (x - 0.3) ** 2), 1e-8),  # a sharp peak inside the interval
-        (lambda x: np.cos(40 * x) * np.exp(x), 1e-12),  # smooth, oscillating
+        lambda x: x**-0.5 + (1 - x) ** -0.5,  # both ends singular (Fig. 3): 4
+        lambda x: np.log(x) ** 2,  # log singular at 0: 2
+        lambda x: np.log(x) / np.sqrt(x),  # -4
+        lambda x: x**-0.9,  # 10: a strong singularity, slowly convergent without extrapolation
+        lambda x: 1.0 / (1e-4 + (x - 0.3) ** 2),  # a sharp peak inside the interval
+        lambda x: np.cos(40 * x) * np.exp(x),  # smooth, oscillating
+        lambda x: np.abs(x - 1 / 3),  # a kink
     ]
-    for f, err in cases:
+    for f in cases:
         calls = [0]
 
         def counted(x, f=f, calls=calls):
@@ -60,14 +64,36 @@ def test_adaptive_concentrates_its_work_at_the_singularities():
             return f(x)
 
         want = integrate.quad(f, 0.0, 1.0, epsabs=1e-13, epsrel=1e-13, limit=500, points=[0.3])[0]
-        assert abs(q.adaptive(counted, 0.0, 1.0, tol=1e-10) - want) < err
-        assert calls[0] < 2000, calls[0]
+        assert abs(q.adaptive(counted, 0.0, 1.0, tol=1e-10) - want) < 1e-10
+        assert calls[0] < 500, calls[0]
+    # closed form: int_0^1 x^-0.99 dx = 100 (scipy's quad reports roundoff trouble here)
+    assert abs(q.adaptive(lambda x: x**-0.99, 0.0, 1.0, tol=1e-8) - 100.0) < 1e-8
     with pytest.raises(ParameterError, match=r"max_intervals=10 intervals"):
         q.adaptive(lambda x: np.sign(np.sin(1e4 * x)), 0.0, 1.0, max_intervals=10)
     with pytest.raises(ParameterError, match="max_intervals"):
         q.adaptive(np.sin, 0.0, 1.0, max_intervals=0)
     with pytest.raises(ParameterError, match="tol"):
         q.adaptive(np.sin, 0.0, 1.0, tol=float("nan"))
+
+
+def test_adaptive_refuses_a_divergent_integral():
+    """int_0^1 dx / x diverges: each level of bisection adds about log 2. The earlier code
+    accepted the intervals max_depth deep and returned about 44 log 2 = 30.5 silently."""
+    with pytest.raises(ParameterError, match=r"max_depth=44 bisections deep"):
+        q.adaptive(lambda x: 1.0 / x, 0.0, 1.0)
+    with pytest.raises(ParameterError, match=r"max_depth=10 bisections deep"):
+        q.adaptive(lambda x: 1.0 / x, 0.0, 1.0, max_depth=10)
+
+
+def test_wynn_epsilon_sums_a_series_to_its_limit():
+    """The epsilon algorithm on partial sums of sum (-1)^k / (k + 1) (limit log 2, error of
+    the partial sums ~1/n) and of a geometric-like sequence (limit known): Wynn 1956."""
+    partial = np.cumsum([(-1) ** k / (k + 1) for k in range(12)]).tolist()
+    value, err = q._wynn_epsilon(partial)
+    assert abs(partial[-1] - np.log(2)) > 1e-2
+    assert abs(value - np.log(2)) < 1e-8 and err < 1e-6  # six orders better than the last sum
+    seq = [2.0 - 0.7**n + 0.1 * 0.3**n for n in range(10)]
+    assert abs(q._wynn_epsilon(seq)[0] - 2.0) < 1e-12
 
 
 def test_fig3_case_through_a_registered_functional():

@@ -249,6 +249,101 @@ def integrate(f: Callable[[Any], Any], breaks: Any, rule: Rule, xp: Any = np) ->
     return xp.sum(length[:, None] * xp.asarray(rule.weights)[None, :] * f(t))
 
 
+class _Intervals:
+    """The subintervals of :func:`adaptive`, by error estimate: the wide, the narrow, the frozen.
+
+    Each interval carries its estimate (the rule summed over its two halves), its error
+    estimate (the difference from the rule on the whole interval) and its depth (number of
+    bisections from ``[a, b]``). ``wide`` and ``narrow`` are heaps split at the width
+    ``small`` (QUADPACK's "large" and "small" intervals); intervals ``max_depth`` deep are
+    frozen: never split, their error still counted. ``errsum`` and ``erlarg`` (the wide
+    intervals' errors) are running sums, confirmed by exact ones before a decision.
+    """
+
+    def __init__(self, one: Callable[[float, float], float], a: float, b: float, max_depth: int):
+        self.one, self.max_depth, self.small = one, max_depth, math.inf
+        self.wide: list[tuple[float, float, float, float, float, int]] = []
+        self.narrow: list[tuple[float, float, float, float, float, int]] = []
+        self.frozen: list[tuple[float, float]] = []  # (estimate, error)
+        self.errsum = self.erlarg = 0.0
+        self.count = 0
+        self._add(a, b, one(a, b), 0)
+
+    def _add(self, lo: float, hi: float, whole: float, depth: int) -> None:
+        mid = 0.5 * (lo + hi)
+        left, right = self.one(lo, mid), self.one(mid, hi)
+        err = abs(left + right - whole)
+        self.errsum += err
+        self.count += 1
+        if depth >= self.max_depth:
+            self.frozen.append((left + right, err))
+        elif abs(hi - lo) > self.small:
+            heapq.heappush(self.wide, (-err, lo, hi, left, right, depth))
+            self.erlarg += err
+        else:
+            heapq.heappush(self.narrow, (-err, lo, hi, left, right, depth))
+
+    def narrow_to(self, small: float) -> None:
+        """Set the width ``small``: the narrow intervals now wider than it become wide."""
+        self.small = small
+        moved = [p for p in self.narrow if abs(p[2] - p[1]) > small]
+        self.narrow = [p for p in self.narrow if abs(p[2] - p[1]) <= small]
+        heapq.heapify(self.narrow)
+        for p in moved:
+            heapq.heappush(self.wide, p)
+        self.exact_sums()
+
+    def split_largest(self) -> bool:
+        """Bisect the wide interval of largest error; ``False`` when there is none."""
+        if not self.wide:
+            return False
+        neg, lo, hi, left, right, depth = heapq.heappop(self.wide)
+        self.errsum += neg
+        self.erlarg += neg
+        self.count -= 1
+        mid = 0.5 * (lo + hi)
+        self._add(lo, mid, left, int(depth) + 1)
+        self._add(mid, hi, right, int(depth) + 1)
+        return True
+
+    def exact_sums(self) -> None:
+        """Replace the running sums by exact ones (they drift)."""
+        self.erlarg = math.fsum(-p[0] for p in self.wide)
+        narrow = (-p[0] for p in self.narrow)
+        self.errsum = math.fsum([self.erlarg, *narrow, *(e for _, e in self.frozen)])
+
+    def area(self) -> float:
+        every = [*self.wide, *self.narrow]
+        return math.fsum([*(p[3] + p[4] for p in every), *(v for v, _ in self.frozen)])
+
+
+def _wynn_epsilon(seq: list[float]) -> tuple[float, float]:
+    """Extrapolate the limit of ``seq`` by Wynn's epsilon algorithm (QUADPACK's ``dqelg``).
+
+    Builds the epsilon table (Wynn 1956: ``e_{k+1}^{(n)} = e_{k-1}^{(n+1)} + 1 / (e_k^{(n+1)}
+    - e_k^{(n)})``, the even columns estimating the limit) and returns the entry of the
+    last ascending diagonal whose local change ``|e2 - e1| + |res - e2| + |e1 - e0|`` is the
+    smallest (Piessens et al. 1983, Sec. 2.2.3), with that change. A table that breaks (two
+    equal entries, an overflow) ends there.
+    """
+    best, best_err = seq[-1], math.inf
+    prev, cur = [0.0] * (len(seq) + 1), list(seq)
+    while len(cur) >= 3:
+        odd = [prev[i + 1] + _inverse(cur[i + 1] - cur[i]) for i in range(len(cur) - 1)]
+        even = [cur[i + 1] + _inverse(odd[i + 1] - odd[i]) for i in range(len(odd) - 1)]
+        if not all(map(math.isfinite, [*odd, *even])):
+            break
+        err = abs(cur[-1] - cur[-2]) + abs(even[-1] - cur[-1]) + abs(cur[-2] - cur[-3])
+        if err < best_err:
+            best, best_err = even[-1], err
+        prev, cur = odd, even
+    return best, best_err
+
+
+def _inverse(d: float) -> float:
+    return 1.0 / d if d != 0.0 else math.inf
+
+
 def adaptive(
     f: Callable[[NDArray[np.float64]], NDArray[np.float64]],
     a: float,
@@ -259,17 +354,20 @@ def adaptive(
     max_depth: int = 44,
     max_intervals: int = 100_000,
 ) -> float:
-    """Globally adaptive Gauss-Legendre quadrature by interval bisection (host only).
+    """Globally adaptive Gauss-Legendre quadrature with extrapolation (host only).
 
-    The strategy of QUADPACK's QAG (Piessens et al. 1983, Sec. 2.2.2): every
-    interval carries its estimate (the ``n_gauss`` rule summed over its two
-    halves) and an error estimate (the difference from the rule on the whole
-    interval); the interval of largest error is bisected until the errors sum
-    to at most ``tol``. An interval ``max_depth`` bisections deep is not split
-    again (the default keeps every node representable next to ``b``). ``f``
-    takes an array of parameters and returns an array of values; it is never
-    called at ``a`` or ``b``, so integrable singularities at the ends are
-    handled: the refinement concentrates there.
+    The strategy of QUADPACK's QAGS (Piessens et al. 1983, Sec. 2.2.3, ``dqagse``): every
+    interval carries its estimate (the ``n_gauss`` rule summed over its two halves) and an
+    error estimate (the difference from the rule on the whole interval). Level by level, the
+    intervals wider than a width that halves at each level are bisected, largest error
+    first, until their errors sum to at most ``tol / 2``; the total after each level enters
+    Wynn's epsilon algorithm (:func:`_wynn_epsilon`), which extrapolates the limit of the
+    sequence that refinement towards a singularity makes. The result is the plain sum when
+    all errors sum to at most ``tol``, else the extrapolated limit once its error estimate
+    (its spread against the last three extrapolations, as in QUADPACK) and the wide
+    intervals' errors sum to at most ``tol``. ``f`` takes an array of parameters and returns
+    an array of values; it is never called at ``a`` or ``b``, so integrable singularities
+    at the ends (Xie & Qin, Fig. 3) are handled.
 
     Parameters
     ----------
@@ -278,11 +376,12 @@ def adaptive(
     a, b : float
         Interval ends.
     tol : float, default 1e-10
-        Absolute tolerance on the sum of the intervals' error estimates.
+        Absolute tolerance on the error estimate of the result.
     n_gauss : int, default 7
         Gauss nodes per interval, ``1 .. 64``.
     max_depth : int, default 44
-        Most bisections of one interval.
+        Most bisections of one interval (the default keeps every node representable next
+        to ``b``).
     max_intervals : int, default 100000
         Most intervals (``1 .. 10**7``); each costs ``2 n_gauss`` calls' worth of nodes.
 
@@ -294,13 +393,14 @@ def adaptive(
     Raises
     ------
     ParameterError
-        When ``tol`` is not a finite number ``>= 0``, or the error estimates of the intervals
-        that may still be split sum to more than ``tol`` with ``max_intervals`` intervals
-        (intervals ``max_depth`` deep are accepted with the estimate they have).
+        When ``tol`` is not a finite number ``>= 0``, or the error estimate is still above
+        ``tol`` with ``max_intervals`` intervals, or with every interval that matters
+        ``max_depth`` bisections deep (a non-integrable singularity, or a ``tol`` below what
+        float64 can resolve).
 
     Examples
     --------
-    >>> bool(abs(adaptive(lambda x: x**-0.5, 0.0, 1.0, tol=1e-9) - 2.0) < 1e-7)
+    >>> bool(abs(adaptive(lambda x: x**-0.5, 0.0, 1.0, tol=1e-9) - 2.0) < 1e-9)
     True
     """
     rule = gauss_legendre(n_gauss)
@@ -311,35 +411,37 @@ def adaptive(
         t = lo + (hi - lo) * rule.nodes
         return float((hi - lo) * np.sum(rule.weights * np.asarray(f(t), dtype=np.float64)))
 
-    def piece(lo: float, hi: float, whole: float, depth: int) -> tuple[float, ...]:
-        mid = 0.5 * (lo + hi)
-        left, right = one(lo, mid), one(mid, hi)
-        return -abs(left + right - whole), lo, hi, left, right, depth
-
-    heap: list[tuple[float, ...]] = []  # the intervals that may still be split
-    frozen: list[float] = []  # the estimates of intervals max_depth deep (accepted as they are)
-    error = 0.0  # the sum of the heap's error estimates
-
-    def add(p: tuple[float, ...]) -> None:
-        nonlocal error
-        if p[5] >= max_depth:
-            frozen.append(p[3] + p[4])
-        else:
-            heapq.heappush(heap, p)
-            error -= p[0]
-
-    add(piece(float(a), float(b), one(float(a), float(b)), 0))
-    while heap and error > tol:
-        if len(heap) + len(frozen) >= limit:
-            raise ParameterError(
-                f"adaptive: the error estimate {error:.3g} is above tol={plain(tol)} with "
-                f"max_intervals={limit} intervals: raise max_intervals or tol"
-            )
-        neg, lo, hi, left, right, depth = heapq.heappop(heap)
-        error += neg
-        mid = 0.5 * (lo + hi)
-        add(piece(lo, mid, left, int(depth) + 1))
-        add(piece(mid, hi, right, int(depth) + 1))
-        if error <= tol:  # the running sum drifts: confirm it with an exact one
-            error = -math.fsum(p[0] for p in heap)
-    return math.fsum([*frozen, *(p[3] + p[4] for p in heap)])
+    ivs = _Intervals(one, float(a), float(b), max_depth)
+    small, sums, extrapolated = 0.375 * abs(float(b) - float(a)), [], []
+    best, best_err = math.nan, math.inf
+    for _level in range(max_depth + 1):
+        ivs.narrow_to(small)
+        while ivs.errsum > tol and ivs.erlarg > 0.5 * tol:
+            if ivs.count >= limit:
+                ivs.exact_sums()
+                raise ParameterError(
+                    f"adaptive: the error estimate {ivs.errsum:.3g} is above tol={plain(tol)} "
+                    f"with max_intervals={limit} intervals: raise max_intervals or tol"
+                )
+            if not ivs.split_largest():
+                break
+            if ivs.errsum <= tol or ivs.erlarg <= 0.5 * tol:
+                ivs.exact_sums()  # confirm the running sums before deciding on them
+        if ivs.errsum <= tol:
+            return ivs.area()
+        sums = [*sums, ivs.area()][-50:]
+        if len(sums) >= 3:
+            value, _ = _wynn_epsilon(sums)
+            spread = sum(abs(value - r) for r in extrapolated[-3:])
+            if len(extrapolated) >= 3 and spread < best_err:
+                best, best_err = value, max(spread, 5 * np.finfo(np.float64).eps * abs(value))
+            extrapolated.append(value)
+            if best_err + ivs.erlarg <= tol:
+                return best
+        small *= 0.5
+    extra = f" (extrapolated: {best_err:.3g})" if math.isfinite(best_err) else ""
+    raise ParameterError(
+        f"adaptive: the error estimate {ivs.errsum:.3g}{extra} is above tol={plain(tol)} with "
+        f"every interval that matters max_depth={max_depth} bisections deep: a non-integrable "
+        "singularity, or tol below what float64 resolves"
+    )
