@@ -83,6 +83,9 @@ def test_adaptive_refuses_a_divergent_integral():
         q.adaptive(lambda x: 1.0 / x, 0.0, 1.0)
     with pytest.raises(ParameterError, match=r"max_depth=10 bisections deep"):
         q.adaptive(lambda x: 1.0 / x, 0.0, 1.0, max_depth=10)
+    for bad in (-1, 1075, 2.5, True):
+        with pytest.raises(ParameterError, match="max_depth"):
+            q.adaptive(np.sin, 0.0, 1.0, max_depth=bad)
 
 
 def test_wynn_epsilon_sums_a_series_to_its_limit():

@@ -380,8 +380,8 @@ def adaptive(
     n_gauss : int, default 7
         Gauss nodes per interval, ``1 .. 64``.
     max_depth : int, default 44
-        Most bisections of one interval (the default keeps every node representable next
-        to ``b``).
+        Most bisections of one interval, ``0 .. 1074`` (the default keeps every node
+        representable next to ``b``; float64 widths end at ``2**-1074``).
     max_intervals : int, default 100000
         Most intervals (``1 .. 10**7``); each costs ``2 n_gauss`` calls' worth of nodes.
 
@@ -393,10 +393,10 @@ def adaptive(
     Raises
     ------
     ParameterError
-        When ``tol`` is not a finite number ``>= 0``, or the error estimate is still above
-        ``tol`` with ``max_intervals`` intervals, or with every interval that matters
-        ``max_depth`` bisections deep (a non-integrable singularity, or a ``tol`` below what
-        float64 can resolve).
+        When ``tol`` is not a finite number ``>= 0``, ``max_intervals`` or ``max_depth`` is out
+        of its range, or the error estimate is still above ``tol`` with ``max_intervals``
+        intervals, or with every interval that matters ``max_depth`` bisections deep (a
+        non-integrable singularity, or a ``tol`` below what float64 can resolve).
 
     Examples
     --------
@@ -405,6 +405,7 @@ def adaptive(
     """
     rule = gauss_legendre(n_gauss)
     limit = bounded_int(max_intervals, "max_intervals", low=1, high=10**7)
+    max_depth = bounded_int(max_depth, "max_depth", low=0, high=1074)
     tol = finite_scalar(tol, "tol", low=0.0)
 
     def one(lo: float, hi: float) -> float:
