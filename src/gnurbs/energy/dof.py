@@ -53,7 +53,7 @@ from .._guards import (
 )
 from ..core.curve import Curve
 from ..core.surface import Surface
-from .freedom import Freedom
+from .freedom import Freedom, VectorMap
 
 __all__ = [
     "Freedom",
@@ -121,8 +121,11 @@ class Dof(Freedom):
         self.reference = reference
 
 
-class Reduction:
+class Reduction(VectorMap):
     """Linear equality constraints by reduction: ``x = x0 + N z`` (Xie & Qin Sec. 3.4).
+
+    :meth:`objective` (``z -> functional(unpack(z))``) comes from
+    :class:`~gnurbs.energy.freedom.VectorMap`.
 
     Parameters
     ----------
@@ -180,20 +183,6 @@ class Reduction:
         Curve or Surface
         """
         return self.dof.unpack(jnp.asarray(self.x0) + jnp.asarray(self.basis) @ z)
-
-    def objective(self, functional: Callable[[Any], Any]) -> Callable[[Any], Any]:
-        """``z -> functional(unpack(z))``.
-
-        Parameters
-        ----------
-        functional : callable
-            ``functional(geometry) -> scalar``.
-
-        Returns
-        -------
-        callable
-        """
-        return lambda z: functional(self.unpack(z))
 
 
 def cyclic_constraints(

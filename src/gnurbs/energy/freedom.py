@@ -78,7 +78,41 @@ _KEYS = ("control_points", "weights", "knots")
 _Copies = tuple[NDArray[Any], ...]
 
 
-class Freedom:
+class VectorMap:
+    """A map from a flat vector of variables to a geometry: the base of :class:`Freedom`.
+
+    :class:`Freedom` and :class:`gnurbs.energy.dof.Reduction` (its linear
+    reduction ``x = x0 + N z``) implement :meth:`unpack`; both offer
+    :meth:`objective` from it.
+    """
+
+    def unpack(self, x: Any) -> Curve | Surface:
+        """The geometry of the vector ``x``; each subclass defines it.
+
+        Parameters
+        ----------
+        x : array_like
+            The subclass's vector: free variables (:class:`Freedom`) or ``z``
+            (:class:`~gnurbs.energy.dof.Reduction`).
+        """
+        raise NotImplementedError
+
+    def objective(self, functional: Callable[[Any], Any]) -> Callable[[Any], Any]:
+        """``x -> functional(unpack(x))``: a function of the vector for an optimizer.
+
+        Parameters
+        ----------
+        functional : callable
+            ``functional(geometry) -> scalar``.
+
+        Returns
+        -------
+        callable
+        """
+        return lambda x: functional(self.unpack(x))
+
+
+class Freedom(VectorMap):
     """Map between a geometry and the vector of its free variables.
 
     Parameters
@@ -307,9 +341,11 @@ class Freedom:
         cp = frozen(np.array(cp, dtype=np.float64))
         w = None if w is None else frozen(np.array(w, dtype=np.float64))
         knots = [frozen(np.array(k, dtype=np.float64)) for k in knots]
-        if self.is_curve:
-            return Curve._make(self.degrees[0], knots[0], cp, w)
-        return Surface._make((self.degrees[0], self.degrees[1]), tuple(knots), cp, w)
+        return self._kind._new(self.degrees, tuple(knots), cp, w)
+
+    @property
+    def _kind(self) -> type[Curve] | type[Surface]:
+        return Curve if self.is_curve else Surface
 
     def unpack(self, x: Any) -> Curve | Surface:
         """Geometry with free variables ``x`` (``jax.numpy``, traceable, differentiable).
@@ -325,10 +361,7 @@ class Freedom:
             evaluates parameters modulo the period even when its knots are traced.
         """
         cp, w, knots = self._arrays(jnp.asarray(x), jnp)
-        if self.is_curve:
-            return Curve._make(self.degrees[0], knots[0], cp, w, seams=self.seams)
-        degrees = (self.degrees[0], self.degrees[1])
-        return Surface._make(degrees, tuple(knots), cp, w, seams=self.seams)
+        return self._kind._new(self.degrees, tuple(knots), cp, w, seams=self.seams)
 
     def unpack_np(self, x: NDArray[np.float64]) -> Curve | Surface:
         """Geometry with free variables ``x`` as NumPy arrays (no validation).
@@ -358,20 +391,6 @@ class Freedom:
         if self.is_curve:
             return Curve(self.degrees[0], knots[0], cp, w)
         return Surface((self.degrees[0], self.degrees[1]), (knots[0], knots[1]), cp, w)
-
-    def objective(self, functional: Callable[[Any], Any]) -> Callable[[Any], Any]:
-        """``x -> functional(unpack(x))``: a function of the free vector for an optimizer.
-
-        Parameters
-        ----------
-        functional : callable
-            ``functional(geometry) -> scalar``.
-
-        Returns
-        -------
-        callable
-        """
-        return lambda x: functional(self.unpack(x))
 
     # -- the full raw vector y (control points, weights, knots; for linear reductions) --
     @property
