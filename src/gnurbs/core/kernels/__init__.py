@@ -50,7 +50,7 @@ from .common import HAVE_NUMBA, as_f64, as_lanes, binomial_table
 from .common import find_in_table as find_in_table  # re-exported for the tests
 from .common import span_table as span_table
 from .curve import curve_ders_taylor, curve_general, curve_points
-from .scaled import finite_or_rescaled, normalized_derivatives
+from .scaled import Compute, finite_or_rescaled, normalized_derivatives
 from .surface import grid_general, grid_points, surface_general, surface_points
 
 __all__ = [
@@ -99,17 +99,14 @@ def curve_derivatives(
     >>> bool(np.isclose(np.hypot(*d[0, 0]), 1.0)), bool(np.isclose(d[0, 0] @ d[1, 0], 0.0))
     (True, True)
     """
-    nwc = n_weight_columns
-    out = _curve_derivatives(knots, degree, h, u, n_derivs, dim, nwc)
-    return finite_or_rescaled(  # exact power-of-two rescaling, else OperationError (scaled.py)
-        out,
-        lambda k, hh, x: _curve_derivatives(k[0], degree, hh, x[0], n_derivs, dim, nwc),
-        [knots],
-        [u],
-        h,
-        dim,
-        n_weight_columns,
-    )
+    compute = _curve_compute(degree, n_derivs, dim, n_weight_columns)
+    # exact power-of-two rescaling where a value is not finite, else OperationError (scaled.py)
+    return finite_or_rescaled(compute, [knots], [u], h, dim, n_weight_columns)
+
+
+def _curve_compute(degree: int, n_derivs: int, dim: int, nwc: int) -> Compute:
+    """:func:`_curve_derivatives` as ``compute(knots, h, params)`` of :mod:`.scaled`."""
+    return lambda k, hh, x: _curve_derivatives(k[0], degree, hh, x[0], n_derivs, dim, nwc)
 
 
 def _curve_derivatives(
@@ -186,36 +183,45 @@ def surface_derivatives(
     ndarray, shape (n + 1, n + 1, m, dim)
         ``[a, b, i]`` is ``d^(a+b) S / du^a dv^b`` at ``(u[i], v[i])``.
     """
-    out = _surface_derivatives(ku, kv, p, q, h, u, v, n, dim, n_weight_columns)
-    return finite_or_rescaled(
-        out,
-        lambda k, hh, x: _surface_derivatives(
-            k[0], k[1], p, q, hh, x[0], x[1], n, dim, n_weight_columns
-        ),
-        [ku, kv],
-        [u, v],
-        h,
-        dim,
-        n_weight_columns,
-    )
+    compute = _surface_compute(_surface_derivatives, p, q, n, dim, n_weight_columns)
+    return finite_or_rescaled(compute, [ku, kv], [u, v], h, dim, n_weight_columns)
+
+
+def _surface_compute(impl: Any, p: int, q: int, n: int, dim: int, nwc: int) -> Compute:
+    """``impl(ku, kv, p, q, h, u, v, n, dim, nwc)`` as ``compute(knots, h, params)``."""
+    return lambda k, hh, x: impl(k[0], k[1], p, q, hh, x[0], x[1], n, dim, nwc)
+
+
+def _surface_loops(
+    kernels: Any, tables: Any, h: Any, x: Any, y: Any, n: int, dim: int, nwc: int, m_v: int
+) -> Any:
+    """The point kernel (``n = 0``, ``c <= 4``) or the general one of a surface entry.
+
+    ``kernels`` is ``(points, general)`` of :mod:`.surface`, ``tables`` is
+    ``(ku, kv, p, q)``; parameters paired (``m_v = 1``: ``out`` has one
+    column) or on a grid (``m_v = len(y)``). Returns shape
+    ``(n + 1, n + 1, m_u, m_v, dim)``.
+    """
+    n = int(n)
+    ku, kv, p, q = tables
+    tables = (as_f64(ku), as_f64(kv), int(p), int(q))
+    h4 = as_lanes(h) if n == 0 else None
+    if h4 is not None:
+        out = np.empty((x.shape[0], m_v, dim))
+        kernels[0](*tables, h4, x, y, dim, nwc, out)
+        return out[None, None]
+    out = np.empty((n + 1, n + 1, x.shape[0], m_v, dim))
+    kernels[1](*tables, as_f64(h), x, y, n, dim, nwc, binomial_table(n), out)
+    return out
 
 
 def _surface_derivatives(
     ku: Any, kv: Any, p: int, q: int, h: Any, u: Any, v: Any, n: int, dim: int, nwc: int
 ) -> Any:
-    n_weight_columns = nwc
     x = as_f64(u).reshape(-1)
     y = as_f64(v).reshape(-1)
-    n = int(n)
-    args = (as_f64(ku), as_f64(kv), int(p), int(q))
-    h4 = as_lanes(h) if n == 0 else None
-    if h4 is not None:
-        out = np.empty((x.shape[0], 1, dim))
-        surface_points(*args, h4, x, y, dim, n_weight_columns, out)
-        return out.reshape((1, 1, x.shape[0], dim))
-    out = np.empty((n + 1, n + 1, x.shape[0], 1, dim))
-    surface_general(*args, as_f64(h), x, y, n, dim, n_weight_columns, binomial_table(n), out)
-    return out[:, :, :, 0]
+    paired = (surface_points, surface_general)
+    return _surface_loops(paired, (ku, kv, p, q), h, x, y, n, dim, nwc, 1)[:, :, :, 0]
 
 
 def surface_hders(
@@ -269,43 +275,23 @@ def grid_derivatives(
     -------
     ndarray, shape (n + 1, n + 1, m_u, m_v, dim)
     """
-    out = _grid_derivatives(ku, kv, p, q, h, u, v, n, dim, n_weight_columns)
-    return finite_or_rescaled(
-        out,
-        lambda k, hh, x: _grid_derivatives(
-            k[0], k[1], p, q, hh, x[0], x[1], n, dim, n_weight_columns
-        ),
-        [ku, kv],
-        [u, v],
-        h,
-        dim,
-        n_weight_columns,
-        grid=True,
-    )
+    compute = _surface_compute(_grid_derivatives, p, q, n, dim, n_weight_columns)
+    return finite_or_rescaled(compute, [ku, kv], [u, v], h, dim, n_weight_columns, grid=True)
 
 
 def _grid_derivatives(
     ku: Any, kv: Any, p: int, q: int, h: Any, u: Any, v: Any, n: int, dim: int, nwc: int
 ) -> Any:
-    n_weight_columns = nwc
     if np.ndim(u) != 1 or np.ndim(v) != 1:
         from ..evaluation import grid_hders as _grid_hders
         from ..homogeneous import rational_surface_derivatives
 
         hd = _grid_hders(ku, kv, p, q, h, u, v, n, np)
-        return rational_surface_derivatives(hd, dim, n_weight_columns, np)
+        return rational_surface_derivatives(hd, dim, nwc, np)
     x = as_f64(u)
     y = as_f64(v)
-    n = int(n)
-    args = (as_f64(ku), as_f64(kv), int(p), int(q))
-    h4 = as_lanes(h) if n == 0 else None
-    if h4 is not None:
-        out = np.empty((x.shape[0], y.shape[0], dim))
-        grid_points(*args, h4, x, y, dim, n_weight_columns, out)
-        return out[None, None]
-    out = np.empty((n + 1, n + 1, x.shape[0], y.shape[0], dim))
-    grid_general(*args, as_f64(h), x, y, n, dim, n_weight_columns, binomial_table(n), out)
-    return out
+    grid = (grid_points, grid_general)
+    return _surface_loops(grid, (ku, kv, p, q), h, x, y, n, dim, nwc, y.shape[0])
 
 
 def grid_hders(
@@ -353,15 +339,8 @@ def curve_derivatives_normalized(
     ders : ndarray, shape (n_derivs + 1, m, dim)
     e_h : int
     """
-    nwc = n_weight_columns
-    return normalized_derivatives(
-        lambda k, hh, x: _curve_derivatives(k[0], degree, hh, x[0], n_derivs, dim, nwc),
-        [knots],
-        [u],
-        h,
-        dim,
-        nwc,
-    )
+    compute = _curve_compute(degree, n_derivs, dim, n_weight_columns)
+    return normalized_derivatives(compute, [knots], [u], h, dim, n_weight_columns)
 
 
 def surface_derivatives_normalized(
@@ -384,11 +363,5 @@ def surface_derivatives_normalized(
     ders : ndarray, shape (n + 1, n + 1, m, dim)
     e_h : int
     """
-    return normalized_derivatives(
-        lambda k, hh, x: _surface_derivatives(k[0], k[1], p, q, hh, x[0], x[1], n, dim, nwc),
-        [ku, kv],
-        [u, v],
-        h,
-        dim,
-        nwc,
-    )
+    compute = _surface_compute(_surface_derivatives, p, q, n, dim, nwc)
+    return normalized_derivatives(compute, [ku, kv], [u, v], h, dim, nwc)

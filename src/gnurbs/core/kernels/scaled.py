@@ -48,6 +48,10 @@ __all__ = [
 
 _TINY = float(np.finfo(np.float64).tiny)
 
+Compute = Callable[[Sequence[Any], Any, Sequence[Any]], Any]
+"""``compute(knots, h, params)``: derivatives from one knot vector and one parameter array
+per direction and the homogeneous coefficients ``h`` (orders on the first axes)."""
+
 
 def _exponent(a: Any) -> int:
     """``e`` with ``max |a| * 2**-e`` in ``[0.5, 1)`` (0 for an empty or zero array)."""
@@ -87,7 +91,7 @@ def _knot_exponent(knots: Any) -> int:
 
 
 def _rescaled(
-    compute: Callable[[Sequence[Any], Any, Sequence[Any]], Any],
+    compute: Compute,
     knots: Sequence[Any],
     params: Sequence[Any],
     h: Any,
@@ -104,8 +108,7 @@ def _rescaled(
 
 
 def finite_or_rescaled(
-    out: Any,
-    compute: Callable[[Sequence[Any], Any, Sequence[Any]], Any],
+    compute: Compute,
     knots: Sequence[Any],
     params: Sequence[Any],
     h: Any,
@@ -114,14 +117,15 @@ def finite_or_rescaled(
     *,
     grid: bool = False,
 ) -> NDArray[np.float64]:
-    """``out`` if finite, else the exactly rescaled computation; an error if that overflows too.
+    """``compute(knots, h, params)`` if finite, else the exactly rescaled computation.
+
+    An error if that overflows too.
 
     Parameters
     ----------
-    out : ndarray, shape (n + 1, [n + 1,] ..., dim)
-        The direct result: derivative orders on the first ``len(knots)`` axes.
     compute : callable
-        ``compute(knots, h, params)`` repeats the computation.
+        ``compute(knots, h, params)``: the derivatives, shape
+        ``(n + 1, [n + 1,] ..., dim)`` (orders on the first ``len(knots)`` axes).
     knots, params : sequences of ndarray
         One knot vector and one parameter array per parametric direction.
     h : ndarray, shape (..., dim + n_weight_columns)
@@ -132,13 +136,14 @@ def finite_or_rescaled(
     Returns
     -------
     ndarray
-        ``out``'s shape, every value finite.
+        The shape of ``compute``'s result, every value finite.
 
     Raises
     ------
     OperationError
         A derivative outside the float64 range (order and parameters named).
     """
+    out = compute(knots, h, params)
     if np.isfinite(out).all():
         return out
     d, e_k, e_h = _rescaled(compute, knots, params, h, dim, n_weight_columns)
@@ -174,7 +179,7 @@ def _raise_overflow(index: Any, params: Sequence[Any], n_dirs: int, *, grid: boo
 
 
 def normalized_derivatives(
-    compute: Callable[[Sequence[Any], Any, Sequence[Any]], Any],
+    compute: Compute,
     knots: Sequence[Any],
     params: Sequence[Any],
     h: Any,
