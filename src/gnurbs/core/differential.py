@@ -72,10 +72,17 @@ class CurveDifferential(Geometry):
         >>> gnurbs.line([0, 0], [0, 3]).tangent(0.5).tolist()
         [0.0, 1.0]
         """
-        d, xp, _ = self._geometry_derivatives(u, 1)
+        return self._unit_tangent(u, 1, "the tangent")[3]
+
+    def _unit_tangent(self, u: ArrayLike, n: int, what: str) -> tuple[Any, Any, int, Any, Any]:
+        """``(d, xp, e_h, T, |C'|)`` from :meth:`_geometry_derivatives` (``n`` orders).
+
+        Host: ``ParameterError`` naming ``what`` where the speed vanishes.
+        """
+        d, xp, e_h = self._geometry_derivatives(u, n)
         t, speed = unit(d[1], xp)
-        self._defined(u, speed == 0, xp, "the tangent", "speed")
-        return t
+        self._defined(u, speed == 0, xp, what, "speed")
+        return d, xp, e_h, t, speed
 
     def _geometry_derivatives(self, u: ArrayLike, n: int) -> tuple[Any, Any, int]:
         """Derivatives for curvature and frames: host exactly rescaled (kernels.scaled), ``e_h``.
@@ -137,9 +144,7 @@ class CurveDifferential(Geometry):
         >>> round(float(gnurbs.circle([0, 0], 2.0).curvature(0.3)), 12)
         0.5
         """
-        d, xp, e_h = self._geometry_derivatives(u, 2)
-        t, speed = unit(d[1], xp)
-        self._defined(u, speed == 0, xp, "curvature", "speed")
+        d, xp, e_h, t, speed = self._unit_tangent(u, 2, "curvature")
         s = xp.where(speed > 0, speed, 1.0)[..., None]
         with np.errstate(over="ignore", invalid="ignore"):  # unscale() reports an overflow
             a2 = d[2] / s
@@ -169,9 +174,7 @@ class CurveDifferential(Geometry):
 
     def _frame(self, u: ArrayLike) -> tuple[Any, Any, Any]:
         """Host-checked ``(T, N, xp)``: errors where the speed or the curvature vanishes."""
-        d, xp, _ = self._geometry_derivatives(u, 2)
-        t, speed = unit(d[1], xp)
-        self._defined(u, speed == 0, xp, "the Frenet frame", "speed")
+        d, xp, _, t, speed = self._unit_tangent(u, 2, "the Frenet frame")
         a2 = xp.where(speed[..., None] > 0, d[2], 0.0)
         n, bend = unit(a2 - xp.sum(a2 * t, axis=-1, keepdims=True) * t, xp)
         self._defined(u, bend == 0, xp, "the principal normal", "curvature")
@@ -227,9 +230,7 @@ class CurveDifferential(Geometry):
 
         if self.dim != 3:
             raise OperationError(f"torsion needs a 3-D curve: dim={self.dim}")
-        d, xp, e_h = self._geometry_derivatives(u, 3)
-        t, speed = unit(d[1], xp)
-        self._defined(u, speed == 0, xp, "torsion", "speed")
+        d, xp, e_h, t, speed = self._unit_tangent(u, 3, "torsion")
         s = xp.where(speed > 0, speed, 1.0)[..., None]
         with np.errstate(over="ignore", invalid="ignore"):  # unscale() reports an overflow
             cr = xp.cross(t, d[2] / s)
@@ -419,10 +420,17 @@ class SurfaceDifferential(Geometry):
         >>> round(float(gnurbs.sphere([0, 0, 0], 2.0).gaussian_curvature(0.3, 0.2)), 12)
         0.25
         """
+        xp, k, _, e_h = self._gauss_mean(u, v)
+        return unscale(k, -2 * e_h, "Gaussian curvature") if xp is np else k
+
+    def _gauss_mean(self, u: ArrayLike, v: ArrayLike) -> tuple[Any, Any, Any, int]:
+        """``(xp, K, H, e_h)`` from the invariant forms of :meth:`_fundamental` (not unscaled)."""
         xp, _, e, f, g, ll, mm, nn, e_h = self._fundamental(u, v, invariant=True)
         with np.errstate(over="ignore", invalid="ignore"):  # unscale() reports an overflow
-            k = (ll * nn - mm * mm) / (e * g - f * f)
-        return unscale(k, -2 * e_h, "Gaussian curvature") if xp is np else k
+            den = e * g - f * f
+            k = (ll * nn - mm * mm) / den
+            hm = (e * nn - 2 * f * mm + g * ll) / (2 * den)
+        return xp, k, hm, e_h
 
     def mean_curvature(self, u: ArrayLike, v: ArrayLike) -> Array:
         """Mean curvature ``H = (EN - 2FM + GL) / (2 (EG - F^2))`` (sign follows the normal).
@@ -441,9 +449,7 @@ class SurfaceDifferential(Geometry):
         >>> round(abs(float(gnurbs.sphere([0, 0, 0], 2.0).mean_curvature(0.3, 0.2))), 12)
         0.5
         """
-        xp, _, e, f, g, ll, mm, nn, e_h = self._fundamental(u, v, invariant=True)
-        with np.errstate(over="ignore", invalid="ignore"):
-            hm = (e * nn - 2 * f * mm + g * ll) / (2 * (e * g - f * f))
+        xp, _, hm, e_h = self._gauss_mean(u, v)
         return unscale(hm, -e_h, "mean curvature") if xp is np else hm
 
     def principal_curvatures(self, u: ArrayLike, v: ArrayLike) -> Array:
@@ -465,11 +471,8 @@ class SurfaceDifferential(Geometry):
         >>> np.round(np.abs(k), 12).tolist()
         [0.5, 0.5]
         """
-        xp, _, e, f, g, ll, mm, nn, e_h = self._fundamental(u, v, invariant=True)
+        xp, k, hm, e_h = self._gauss_mean(u, v)
         with np.errstate(over="ignore", invalid="ignore"):
-            den = e * g - f * f
-            k = (ll * nn - mm * mm) / den
-            hm = (e * nn - 2 * f * mm + g * ll) / (2 * den)
             disc = xp.sqrt(xp.maximum(hm * hm - k, 0.0))
             out = xp.stack([hm + disc, hm - disc])
         return unscale(out, -e_h, "principal curvature") if xp is np else out
