@@ -18,6 +18,17 @@ from .knots import Array, find_span
 __all__ = ["curve_hders", "surface_hders", "grid_hders"]
 
 
+def _span_basis(knots: Any, degree: int, u: Any, n_derivs: int, xp: Any) -> tuple[Any, Any]:
+    """Spans of ``u`` (A2.1) and the non-zero basis functions with their derivatives (A2.2/A2.3).
+
+    Returns ``(span, nb)``, ``nb`` of shape ``(n_derivs + 1,) + u.shape + (degree + 1,)``.
+    """
+    span = find_span(knots, degree, u, xp=xp)
+    if n_derivs == 0:
+        return span, basis_kernel(knots, degree, u, span, xp)[None]
+    return span, basis_derivatives_kernel(knots, degree, u, span, n_derivs, xp)
+
+
 def curve_hders(knots: Any, degree: int, h: Any, u: Any, n_derivs: int, xp: Any) -> Array:
     """Derivatives of the homogeneous curve: shape ``(n_derivs + 1, m, c)`` (P&T A3.2).
 
@@ -38,11 +49,7 @@ def curve_hders(knots: Any, degree: int, h: Any, u: Any, n_derivs: int, xp: Any)
     array, shape (n_derivs + 1, m, c)
         ``out[k, i]`` is the ``k``-th derivative at ``u[i]``.
     """
-    span = find_span(knots, degree, u, xp=xp)
-    if n_derivs == 0:
-        nb = basis_kernel(knots, degree, u, span, xp)[None]
-    else:
-        nb = basis_derivatives_kernel(knots, degree, u, span, n_derivs, xp)
+    span, nb = _span_basis(knots, degree, u, n_derivs, xp)
     out: Any = 0.0
     for j in range(degree + 1):
         out = out + nb[..., j, None] * h[span - degree + j]
@@ -74,10 +81,8 @@ def surface_hders(
     array, shape (n + 1, n + 1, m, c)
         ``out[a, b, i]`` is ``d^(a+b) H / du^a dv^b`` at ``(u[i], v[i])``.
     """
-    su = find_span(knots_u, p, u, xp=xp)
-    sv = find_span(knots_v, q, v, xp=xp)
-    nu = basis_derivatives_kernel(knots_u, p, u, su, n, xp)  # (n+1, m, p+1)
-    nv = basis_derivatives_kernel(knots_v, q, v, sv, n, xp)  # (n+1, m, q+1)
+    su, nu = _span_basis(knots_u, p, u, n, xp)  # nu: (n+1, m, p+1)
+    sv, nv = _span_basis(knots_v, q, v, n, xp)  # nv: (n+1, m, q+1)
     iu = (su - p)[:, None] + xp.arange(p + 1)
     iv = (sv - q)[:, None] + xp.arange(q + 1)
     patch = h[iu[:, :, None], iv[:, None, :]]  # one gather: (m, p+1, q+1, c)
@@ -108,10 +113,8 @@ def grid_hders(
     -------
     array, shape (n + 1, n + 1, m_u, m_v, c)
     """
-    su = find_span(knots_u, p, u, xp=xp)
-    sv = find_span(knots_v, q, v, xp=xp)
-    nu = basis_derivatives_kernel(knots_u, p, u, su, n, xp)
-    nv = basis_derivatives_kernel(knots_v, q, v, sv, n, xp)
+    su, nu = _span_basis(knots_u, p, u, n, xp)
+    sv, nv = _span_basis(knots_v, q, v, n, xp)
     rows = []
     for a in range(n + 1):
         # contract u first: (m_u, n_v, c)
