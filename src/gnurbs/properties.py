@@ -12,6 +12,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -61,6 +63,18 @@ def span_bounding_boxes(curve: Curve) -> tuple[NDArray[np.float64], NDArray[np.f
     return spans, boxes
 
 
+def _points_and_spans(
+    curve: Curve, uu: NDArray, atol: float
+) -> tuple[float, Any, Any, NDArray[np.float64]]:
+    """``atol`` checked (finite, ``>= 0``), the points ``C(uu)``, their spans and control points."""
+    from .core.knots import find_span
+
+    atol = finite_scalar(atol, "atol", low=0.0)
+    x = curve.evaluate(uu)
+    span = find_span(np.asarray(curve.knots), curve.degree, uu)
+    return atol, x, span, np.asarray(curve.control_points)
+
+
 def in_bounding_boxes(curve: Curve, u: NDArray, *, atol: float = 1e-12) -> NDArray[np.bool_]:
     """Whether ``C(u)`` lies in the bounding box of its span's control points.
 
@@ -77,14 +91,9 @@ def in_bounding_boxes(curve: Curve, u: NDArray, *, atol: float = 1e-12) -> NDArr
     ndarray of bool, shape (m,)
     """
     expect_type(curve, "curve", Curve, "a gnurbs.Curve")
-    from .core.knots import find_span
-
-    p = curve.degree
     uu = check_parameters(real_array(u, "u", ndim=1), curve.domain)
-    atol = finite_scalar(atol, "atol", low=0.0)
-    x = curve.evaluate(uu)
-    span = find_span(np.asarray(curve.knots), p, uu)
-    cp = np.asarray(curve.control_points)
+    atol, x, span, cp = _points_and_spans(curve, uu, atol)
+    p = curve.degree
     win = np.stack([cp[span - p + j] for j in range(p + 1)], axis=1)
     lo, hi = win.min(axis=1), win.max(axis=1)
     scale = max(1.0, float(np.abs(cp).max()))
@@ -112,14 +121,9 @@ def in_convex_hull(curve: Curve, u: NDArray, *, atol: float = 1e-9) -> NDArray[n
     expect_type(curve, "curve", Curve, "a gnurbs.Curve")
     from scipy.optimize import linprog
 
-    from .core.knots import find_span
-
-    p = curve.degree
     uu = check_parameters(np.atleast_1d(real_array(u, "u", ndim=(0, 1))), curve.domain)
-    atol = finite_scalar(atol, "atol", low=0.0)
-    x = curve.evaluate(uu)
-    span = find_span(np.asarray(curve.knots), p, uu)
-    cp = np.asarray(curve.control_points)
+    atol, x, span, cp = _points_and_spans(curve, uu, atol)
+    p = curve.degree
     out = np.empty(uu.size, dtype=bool)
     for j in range(uu.size):  # one LP per query point (a check, not a kernel)
         pts = cp[span[j] - p : span[j] + 1]
