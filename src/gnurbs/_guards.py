@@ -39,6 +39,7 @@ __all__ = [
     "real_array",
     "finite_scalar",
     "bounded_int",
+    "nonnegative_int",
     "require_x64",
     "PrecisionError",
     "atomic_write",
@@ -225,6 +226,41 @@ def bounded_int(
         why = f" ({limit_name}, docs/limits.md)" if limit_name else ""
         raise error(f"{name} must be <= {high}{why}: got {n}")
     return n
+
+
+def nonnegative_int(value: Any, name: str, error: type[GnurbsError]) -> int:
+    """``value`` as a Python int ``>= 0``; NumPy integers accepted, bools and floats refused.
+
+    The rule of degrees (:func:`gnurbs.knots.validate_degree`) and of
+    multiplicity counts, with their messages (``repr`` of the value).
+
+    Parameters
+    ----------
+    value : object
+        A count or a degree: an int or a NumPy integer.
+    name : str
+        The argument, as the message names it.
+    error : type
+        The :class:`~gnurbs.GnurbsError` subclass to raise.
+
+    Returns
+    -------
+    int
+
+    Examples
+    --------
+    >>> nonnegative_int(np.int64(2), "degree", ParameterError)
+    2
+    >>> nonnegative_int(-1, "times", ParameterError)
+    Traceback (most recent call last):
+    ...
+    gnurbs._errors.ParameterError: times must be non-negative: times=-1 < 0
+    """
+    if isinstance(value, bool) or not isinstance(value, int | np.integer):
+        raise error(f"{name} must be an integer: got {value!r}")
+    if value < 0:
+        raise error(f"{name} must be non-negative: {name}={int(value)} < 0")
+    return int(value)
 
 
 def int_pair(

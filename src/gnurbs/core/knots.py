@@ -19,7 +19,7 @@ if TYPE_CHECKING:
     import jax
 
 from .._errors import DegreeError, KnotVectorError, ParameterError, ShapeError
-from .._guards import MAX_GRID_POINTS, bounded_int, finite_scalar, real_array
+from .._guards import MAX_GRID_POINTS, bounded_int, finite_scalar, nonnegative_int, real_array
 
 Array: TypeAlias = "NDArray[np.float64] | jax.Array"
 """A float64 array of NumPy (host) or JAX (traced) of the ``xp``-generic kernels."""
@@ -105,11 +105,7 @@ def validate_degree(degree: Any, *, name: str = "degree") -> int:
     >>> validate_degree(3)
     3
     """
-    if isinstance(degree, bool) or not isinstance(degree, int | np.integer):
-        raise DegreeError(f"{name} must be an integer: got {degree!r}")
-    if degree < 0:
-        raise DegreeError(f"{name} must be non-negative: {name}={int(degree)} < 0")
-    return int(degree)
+    return nonnegative_int(degree, name, DegreeError)
 
 
 def validate_knots(
