@@ -49,7 +49,7 @@ from . import live as _live
 from . import sculpting
 from .document import Document
 from .examples import EXAMPLES
-from .jobs import Jobs
+from .jobs import Job, Jobs
 from .operations import OPERATIONS, Edit
 from .protocol import MAX_MESSAGE_BYTES, ProtocolError, TooLarge, loads, parse_message
 from .scene import parse_view, pick, scene
@@ -268,13 +268,8 @@ class _Lab:
 
     # ---------------------------------------------------------------- HTTP
 
-    async def index(self, request: Request) -> Response:
+    async def index(self) -> Response:
         """``GET /``: the page.
-
-        Parameters
-        ----------
-        request : starlette.requests.Request
-            Not read (:class:`Guard` has checked the token).
 
         Returns
         -------
@@ -315,13 +310,8 @@ class _Lab:
         media = _STATIC_TYPES.get(Path(name).suffix, "application/octet-stream")
         return Response(data, media_type=media, headers={"Cache-Control": "no-store"})
 
-    async def get_document(self, request: Request) -> Response:
+    async def get_document(self) -> Response:
         """``GET /api/document``: the geometry as gnurbs JSON.
-
-        Parameters
-        ----------
-        request : starlette.requests.Request
-            Not read.
 
         Returns
         -------
@@ -355,13 +345,8 @@ class _Lab:
             return _error(exc)
         return JSONResponse({"ok": True, "note": edit.note, **self.doc.history()})
 
-    async def equivalent(self, request: Request) -> Response:
+    async def equivalent(self) -> Response:
         """``GET /api/equivalent``: the exact equivalent NURBS as gnurbs JSON.
-
-        Parameters
-        ----------
-        request : starlette.requests.Request
-            Not read.
 
         Returns
         -------
@@ -373,13 +358,8 @@ class _Lab:
         text = await run_in_threadpool(lambda: _io.dumps(geometry.to_nurbs()))
         return Response(text, media_type="application/json")
 
-    async def export(self, request: Request) -> Response:
+    async def export(self) -> Response:
         """``GET /api/export``: ``[geometry, equivalent NURBS]`` as a download.
-
-        Parameters
-        ----------
-        request : starlette.requests.Request
-            Not read.
 
         Returns
         -------
@@ -483,13 +463,8 @@ class _Lab:
 
         return handler
 
-    async def info(self, request: Request) -> Response:
+    async def info(self) -> Response:
         """``GET /api/info``: what the page reads when it starts.
-
-        Parameters
-        ----------
-        request : starlette.requests.Request
-            Not read.
 
         Returns
         -------
@@ -511,13 +486,8 @@ class _Lab:
             }
         )
 
-    async def live_state(self, request: Request) -> Response:
+    async def live_state(self) -> Response:
         """``GET /api/live``: the background compilation and the live session's state.
-
-        Parameters
-        ----------
-        request : starlette.requests.Request
-            Not read.
 
         Returns
         -------
@@ -634,47 +604,68 @@ class _Lab:
         self._sculpt_job = job
         return job
 
-    async def job_state(self, request: Request) -> Response:
+    def _with_job(
+        self, handler: Callable[[Job[Any]], Awaitable[Response]]
+    ) -> Callable[[Request], Awaitable[Response]]:
+        """The endpoint of a ``/api/jobs/ID...`` route: ``handler`` called with the job ``ID``.
+
+        Parameters
+        ----------
+        handler : callable
+            ``async handler(job) -> Response`` (:meth:`job_state`, :meth:`job_stop`,
+            :meth:`_job_hold`'s handlers).
+
+        Returns
+        -------
+        callable
+            ``async endpoint(request) -> Response``: 404 ``{"error"}`` when the path
+            parameter ``id`` names no job (:meth:`gnurbs.lab.jobs.Jobs.get`; the body is not
+            read), otherwise what ``handler`` answers for the job.
+        """
+
+        async def endpoint(request: Request) -> Response:
+            try:
+                job = self.jobs.get(request.path_params["id"])
+            except GnurbsError as exc:
+                return JSONResponse({"error": str(exc)}, status_code=404)
+            return await handler(job)
+
+        return endpoint
+
+    async def job_state(self, job: Job[Any]) -> Response:
         """``GET /api/jobs/ID``: a background job's state.
 
         Parameters
         ----------
-        request : starlette.requests.Request
-            Its path parameter ``id``.
+        job : gnurbs.lab.jobs.Job
+            The job ``ID`` (an unknown ID gets 404 ``{"error"}``: :meth:`_with_job`).
 
         Returns
         -------
         starlette.responses.JSONResponse
-            200 :meth:`gnurbs.lab.jobs.Job.state`; 404 ``{"error"}`` for an unknown ID.
+            200 :meth:`gnurbs.lab.jobs.Job.state`.
         """
-        try:
-            return JSONResponse(self.jobs.get(request.path_params["id"]).state())
-        except GnurbsError as exc:
-            return JSONResponse({"error": str(exc)}, status_code=404)
+        return JSONResponse(job.state())
 
-    async def job_stop(self, request: Request) -> Response:
+    async def job_stop(self, job: Job[Any]) -> Response:
         """``POST /api/jobs/ID/stop``: ask a job to stop (:meth:`gnurbs.lab.jobs.Job.stop`).
 
         Parameters
         ----------
-        request : starlette.requests.Request
-            Its path parameter ``id`` (the body is not read).
+        job : gnurbs.lab.jobs.Job
+            The job asked to stop (:meth:`_with_job` has answered 404 for an unknown ID).
 
         Returns
         -------
         starlette.responses.JSONResponse
             200 the job's state right after the request (it stops after its current
-            iteration: ``done`` may still be false); 404 ``{"error"}`` for an unknown ID.
+            iteration: ``done`` may still be false).
         """
-        try:
-            job = self.jobs.get(request.path_params["id"])
-        except GnurbsError as exc:
-            return JSONResponse({"error": str(exc)}, status_code=404)
         job.stop()
         return JSONResponse(job.state())
 
-    def _job_hold(self, resume: bool) -> Callable[[Request], Awaitable[Response]]:
-        """The handler of ``POST /api/jobs/ID/pause`` or ``/resume``.
+    def _job_hold(self, resume: bool) -> Callable[[Job[Any]], Awaitable[Response]]:
+        """The handler of ``POST /api/jobs/ID/pause`` or ``/resume`` (under :meth:`_with_job`).
 
         Parameters
         ----------
@@ -684,18 +675,13 @@ class _Lab:
         Returns
         -------
         callable
-            ``async handler(request) -> JSONResponse``: 404 ``{"error"}`` for an unknown
-            ID, 400 ``{"error"}`` for a job that is not live; otherwise, unless the job is
-            done, holds the live session's running job before its next evaluation (or lets
-            it go on) and answers 200 with the job's state and ``"paused"`` (whether the
-            session is paused).
+            ``async handler(job) -> JSONResponse``: 400 ``{"error"}`` for a job that is not
+            live; otherwise, unless the job is done, holds the live session's running job
+            before its next evaluation (or lets it go on) and answers 200 with the job's
+            state and ``"paused"`` (whether the session is paused).
         """
 
-        async def handler(request: Request) -> Response:
-            try:
-                job = self.jobs.get(request.path_params["id"])
-            except GnurbsError as exc:
-                return JSONResponse({"error": str(exc)}, status_code=404)
+        async def handler(job: Job[Any]) -> Response:
             if job.id not in self._live_jobs:
                 return JSONResponse(
                     {"error": f"job {job.id} ({job.kind}) is not a live job: it cannot pause"},
@@ -766,6 +752,28 @@ class _Lab:
             self.sockets.discard(ws)
 
 
+def _without_request(
+    handler: Callable[[], Awaitable[Response]],
+) -> Callable[[Request], Awaitable[Response]]:
+    """The endpoint of a route whose handler reads nothing of the request.
+
+    Parameters
+    ----------
+    handler : callable
+        ``async handler() -> Response`` (:class:`Guard` has checked the request already).
+
+    Returns
+    -------
+    callable
+        ``async endpoint(request) -> Response``: what ``handler()`` answers.
+    """
+
+    async def endpoint(request: Request) -> Response:
+        return await handler()
+
+    return endpoint
+
+
 def _query_number(q: Any, key: str) -> float:
     import math
 
@@ -827,25 +835,25 @@ def create_app(
     """
     lab = _Lab(doc, token=token, static_dir=static_dir, warmup=warmup)
     routes = [
-        Route("/", lab.index),
+        Route("/", _without_request(lab.index)),
         Route("/static/{name}", lab.static_file),
-        Route("/api/document", lab.get_document, methods=["GET"]),
+        Route("/api/document", _without_request(lab.get_document), methods=["GET"]),
         Route("/api/document", lab.put_document, methods=["PUT"]),
-        Route("/api/equivalent", lab.equivalent),
-        Route("/api/export", lab.export),
+        Route("/api/equivalent", _without_request(lab.equivalent)),
+        Route("/api/export", _without_request(lab.export)),
         Route("/api/scene", lab.get_scene),
-        Route("/api/info", lab.info),
+        Route("/api/info", _without_request(lab.info)),
         Route("/api/op", lab.post_op, methods=["POST"]),
         Route("/api/undo", lab._simple("undo"), methods=["POST"]),
         Route("/api/redo", lab._simple("redo"), methods=["POST"]),
         Route("/api/save", lab._simple("save"), methods=["POST"]),
         Route("/api/sculpt", lab.sculpt, methods=["POST"]),
-        Route("/api/jobs/{id}", lab.job_state),
-        Route("/api/jobs/{id}/stop", lab.job_stop, methods=["POST"]),
-        Route("/api/jobs/{id}/pause", lab._job_hold(False), methods=["POST"]),
-        Route("/api/jobs/{id}/resume", lab._job_hold(True), methods=["POST"]),
+        Route("/api/jobs/{id}", lab._with_job(lab.job_state)),
+        Route("/api/jobs/{id}/stop", lab._with_job(lab.job_stop), methods=["POST"]),
+        Route("/api/jobs/{id}/pause", lab._with_job(lab._job_hold(False)), methods=["POST"]),
+        Route("/api/jobs/{id}/resume", lab._with_job(lab._job_hold(True)), methods=["POST"]),
         Route("/api/pick", lab.pick),
-        Route("/api/live", lab.live_state),
+        Route("/api/live", _without_request(lab.live_state)),
         WebSocketRoute("/ws", lab.websocket),
     ]
     app = Starlette(routes=routes)
