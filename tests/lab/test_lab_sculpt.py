@@ -220,3 +220,30 @@ def test_other_operations_equal_the_direct_calls(lab, body, direct):
     assert np.max(np.abs(np.asarray(s1.control_points) - np.asarray(g.control_points))) < 1e-10
     assert np.max(np.abs(np.asarray(s1.weights) - np.asarray(g.weights))) < 1e-10
     assert not _same(s1, s0)
+
+
+def test_terms_energy_is_the_weighted_sum_of_the_library_functionals():
+    """``minimize``'s terms: each name is the library's functional, times its coefficient."""
+    from gnurbs import energy as en
+    from gnurbs.lab.sculpting import terms_energy
+    from gnurbs.sculpt.operations import point_curvature_energy
+
+    s0 = bump_surface()
+    cp = np.array(s0.control_points)
+    cp[2, 3] += [0.1, -0.2, 0.3]  # an interior point moved: least motion is not 0
+    s1 = gnurbs.Surface(s0.degrees, s0.knots, cp, weights=s0.weights)
+    terms = [
+        {"energy": "thin_plate", "coefficient": 2.0},
+        {"energy": "membrane", "coefficient": 0.5},
+        {"energy": "least_motion", "coefficient": 3.0},
+        {"energy": "point_curvature", "coefficient": 0.25, "u": 1.5, "v": 1.4, "kind": "mean"},
+    ]
+    got = float(terms_energy(terms, s0)(s1))
+    parts = [
+        2.0 * float(en.thin_plate_energy(s1)),
+        0.5 * float(en.membrane_energy(s1)),
+        3.0 * float(en.least_motion(s0)(s1)),
+        0.25 * float(point_curvature_energy(1.5, 1.4, kind="mean")(s1)),
+    ]
+    assert min(parts) > 0
+    assert abs(got - sum(parts)) <= 1e-12 * sum(parts)

@@ -49,7 +49,7 @@ import math
 import operator
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
@@ -60,10 +60,11 @@ from ..core.surface import Surface
 from .protocol import ProtocolError
 
 if TYPE_CHECKING:
+    from ..energy import Functional
     from ..optimize.result import OptimizeResult
     from ..sculpt.result import SculptResult
 
-__all__ = ["Request", "parse", "ENERGIES", "OPS", "Stopped"]
+__all__ = ["Request", "parse", "terms_energy", "ENERGIES", "OPS", "Stopped"]
 
 OPS = ("change_area", "example", "fit", "minimize", "move_point", "set_curvature", "set_normal")
 MAX_SAMPLES = 100_000
@@ -219,10 +220,9 @@ class Request:
         return self._minimize(geometry, callback)
 
     def _minimize(self, geometry: Any, callback: Any) -> Any:
-        from .. import energy as en
         from .. import sculpt
         from ..optimize import minimize
-        from ..sculpt.operations import boundary_mask, point_curvature_energy
+        from ..sculpt.operations import boundary_mask
 
         o, fx, t = dict(self.options), self.fixed, self.terms
         if len(t) == 1 and t[0]["coefficient"] == 1.0 and t[0]["energy"] == "curvature_variation":
@@ -232,15 +232,7 @@ class Request:
             return sculpt.minimize_point_curvature(
                 geometry, u, v, kind=kind, fixed=fx, callback=callback, **o
             )
-        prim = {
-            "curvature_variation": lambda _: en.curvature_variation,
-            "thin_plate": lambda _: en.thin_plate_energy,
-            "membrane": lambda _: en.membrane_energy,
-            "least_motion": lambda _: en.least_motion(geometry),
-            "point_curvature": lambda s: point_curvature_energy(s["u"], s["v"], kind=s["kind"]),
-        }
-        parts = [s["coefficient"] * prim[s["energy"]](s) for s in t]
-        energy = functools.reduce(operator.add, parts[1:], parts[0])
+        energy = terms_energy(t, geometry)
         fx = boundary_mask(geometry) if fx is None else fx
         free: dict[str, Any] = {"control_points": ~fx}
         if o.get("weights"):
@@ -255,6 +247,40 @@ class Request:
             max_iterations=o["max_iterations"],
             callback=callback,
         )
+
+
+def terms_energy(terms: Sequence[dict[str, Any]], geometry: Any) -> Functional:
+    """The functional ``c_1 E_1 + c_2 E_2 + ...`` of a ``minimize`` request's terms.
+
+    Parameters
+    ----------
+    terms : sequence of dict
+        At least one term, as :attr:`Request.terms` holds them: ``{"energy": NAME,
+        "coefficient": c}`` with NAME among :data:`ENERGIES` (``point_curvature`` also with
+        ``u``, ``v`` and ``kind``).
+    geometry : gnurbs.Curve or gnurbs.Surface
+        The geometry minimized: ``least_motion`` is taken about it.
+
+    Returns
+    -------
+    gnurbs.energy.Functional
+        The sum of each term's coefficient times its functional: ``curvature_variation``,
+        ``thin_plate_energy``, ``membrane_energy`` and ``least_motion(geometry)`` of
+        :mod:`gnurbs.energy`, :func:`gnurbs.sculpt.operations.point_curvature_energy`
+        at ``(u, v)``.
+    """
+    from .. import energy as en
+    from ..sculpt.operations import point_curvature_energy
+
+    prim: dict[str, Callable[[dict[str, Any]], Any]] = {
+        "curvature_variation": lambda _: en.curvature_variation,
+        "thin_plate": lambda _: en.thin_plate_energy,
+        "membrane": lambda _: en.membrane_energy,
+        "least_motion": lambda _: en.least_motion(geometry),
+        "point_curvature": lambda s: point_curvature_energy(s["u"], s["v"], kind=s["kind"]),
+    }
+    parts = [s["coefficient"] * prim[s["energy"]](s) for s in terms]
+    return functools.reduce(operator.add, parts[1:], parts[0])
 
 
 def parse(a: Any, *, dim: int, grid: tuple[int, ...]) -> Request:
