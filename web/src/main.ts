@@ -4,6 +4,7 @@ import { Coalescer } from "./coalesce";
 import { canvasToPng, download, svgDocument, svgToPng } from "./export";
 import { esc, fmt, hodographElements, mainElements, markup, renderBasis, renderRuler, type El } from "./render2d";
 import { patch } from "./patch";
+import { followPointer } from "./pointer";
 import { defaultOverlays, type CurveScene, type Overlays, type Reply, type Scene, type Vec } from "./types";
 import {
   bounds, clampKnot, dragPoint, fit, niceStep, parseNumbers, rulerU, toScreen, toWorld, zoomAt,
@@ -379,16 +380,10 @@ main.addEventListener("pointerdown", (ev) => {
       const u = s.u[k];
       const drag = `c${++dragSeq}`;
       void tools.pick(u, null);
-      const move = (e: PointerEvent): void => {
+      followPointer(window, (e) => {
         const [mx, my] = local(e, rect);
         tools.drag(u, null, toWorld(v, mx, my), drag);
-      };
-      const up = (): void => {
-        window.removeEventListener("pointermove", move);
-        window.removeEventListener("pointerup", up);
-      };
-      window.addEventListener("pointermove", move);
-      window.addEventListener("pointerup", up);
+      });
       return;
     }
   }
@@ -404,30 +399,17 @@ main.addEventListener("pointerdown", (ev) => {
       const p = dragPoint(start, w, state.constraint, step);
       drags.push({ op: "move_point", args: { index: i, point: p, drag } });
     };
-    const up = (): void => {
-      window.removeEventListener("pointermove", move);
-      window.removeEventListener("pointerup", up);
-      window.removeEventListener("pointercancel", up);
-    };
-    window.addEventListener("pointermove", move);
-    window.addEventListener("pointerup", up);
-    window.addEventListener("pointercancel", up);
+    followPointer(window, move, undefined, { cancel: true });
     redraw();
     return;
   }
   // background: pan
   const v0 = { ...v };
-  const move = (e: PointerEvent): void => {
+  followPointer(window, (e) => {
     const [mx, my] = local(e, rect);
     state.viewport = { ...v0, ox: v0.ox + mx - sx, oy: v0.oy + my - sy };
     drawCurve(s);
-  };
-  const up = (): void => {
-    window.removeEventListener("pointermove", move);
-    window.removeEventListener("pointerup", up);
-  };
-  window.addEventListener("pointermove", move);
-  window.addEventListener("pointerup", up);
+  });
 });
 
 let wheelSession = 0;
@@ -469,17 +451,11 @@ ruler.addEventListener("pointerdown", (ev) => {
   const knots = s.knots.slice();
   const drag = `k${++dragSeq}`;
   const rect = ruler.getBoundingClientRect();
-  const move = (e: PointerEvent): void => {
+  followPointer(window, (e) => {
     const [mx] = local(e, rect);
     const u = clampKnot(knots, k, rulerU(mx, a, b, 20, rw - 20));
     drags.push({ op: "move_knot", args: { index: k, value: Number(u.toPrecision(12)), drag } });
-  };
-  const up = (): void => {
-    window.removeEventListener("pointermove", move);
-    window.removeEventListener("pointerup", up);
-  };
-  window.addEventListener("pointermove", move);
-  window.addEventListener("pointerup", up);
+  });
 });
 
 basis.addEventListener("click", (ev) => {

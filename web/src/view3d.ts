@@ -3,6 +3,7 @@
 // facing the camera.
 import * as THREE from "three";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
+import { followPointer } from "./pointer";
 import type { CurveScene, Overlays, SurfaceScene, Vec } from "./types";
 
 export interface SurfaceOptions {
@@ -128,13 +129,9 @@ export class View3D {
         const q = ray.ray.intersectPlane(plane, new THREE.Vector3());
         if (q) this.onDrag(i, [q.x, q.y, q.z], drag);
       };
-      const up = (): void => {
-        window.removeEventListener("pointermove", move);
-        window.removeEventListener("pointerup", up);
+      followPointer(window, move, () => {
         this.controls.enabled = true;
-      };
-      window.addEventListener("pointermove", move);
-      window.addEventListener("pointerup", up);
+      });
     }, { capture: true });
   }
 
@@ -158,14 +155,10 @@ export class View3D {
       box.style.height = `${Math.abs(e.clientY - y0)}px`;
     };
     place(ev);
-    const up = (e: PointerEvent): void => {
-      window.removeEventListener("pointermove", place);
-      window.removeEventListener("pointerup", up);
+    followPointer(window, place, (e) => {
       box.remove();
       this.onBox(Math.min(x0, e.clientX), Math.min(y0, e.clientY), Math.max(x0, e.clientX), Math.max(y0, e.clientY), ev.shiftKey);
-    };
-    window.addEventListener("pointermove", place);
-    window.addEventListener("pointerup", up);
+    });
   }
 
   /** A drag on the surface: the hit's (u, v) (interpolated from the mesh's parameters). */
@@ -194,18 +187,14 @@ export class View3D {
         this.onSurfaceDrag(u, v, last, drag, false);
       }
     };
-    const up = (e: PointerEvent): void => {
-      window.removeEventListener("pointermove", move);
-      window.removeEventListener("pointerup", up);
+    followPointer(window, move, (e) => {
       this.controls.enabled = true;
       if (!last) return; // a click picks; only a drag moves the surface
       ray.setFromCamera(ndc(e), this.camera);
       const q = ray.ray.intersectPlane(plane, new THREE.Vector3());
       if (q) last = [q.x, q.y, q.z];
       this.onSurfaceDrag(u, v, last, drag, true);
-    };
-    window.addEventListener("pointermove", move);
-    window.addEventListener("pointerup", up);
+    });
   }
 
   private points(pts: Vec[], color: number, size: number, selected: number | null = null, pick = false): void {
@@ -326,27 +315,13 @@ export class View3D {
   private fillNet(d: SurfaceDraw, s: SurfaceScene, opts: SurfaceOptions): void {
     d.net.visible = d.ctrl.visible = opts.net;
     if (!opts.net) return;
-    const P = d.net.geometry.getAttribute("position") as THREE.BufferAttribute;
-    const a = P.array as Float32Array;
-    let k = 0;
-    const put = (p: Vec): void => {
-      a[k++] = p[0];
-      a[k++] = p[1];
-      a[k++] = p[2];
-    };
     const cp = s.control_points;
-    for (let i = 0; i < d.cu; i++)
-      for (let j = 0; j + 1 < d.cv; j++) {
-        put(cp[i][j]);
-        put(cp[i][j + 1]);
-      }
-    for (let j = 0; j < d.cv; j++)
-      for (let i = 0; i + 1 < d.cu; i++) {
-        put(cp[i][j]);
-        put(cp[i + 1][j]);
-      }
-    P.needsUpdate = true;
-    d.net.geometry.computeBoundingSphere();
+    writeLines(d.net.geometry, (function* () {
+      for (let i = 0; i < d.cu; i++)
+        for (let j = 0; j + 1 < d.cv; j++) yield* [cp[i][j], cp[i][j + 1]];
+      for (let j = 0; j < d.cv; j++)
+        for (let i = 0; i + 1 < d.cu; i++) yield* [cp[i][j], cp[i + 1][j]];
+    })());
     let lo = [Infinity, Infinity, Infinity];
     let hi = [-Infinity, -Infinity, -Infinity];
     for (const row of cp)
@@ -375,18 +350,10 @@ export class View3D {
   private fillKnots(d: SurfaceDraw, s: SurfaceScene, opts: SurfaceOptions): void {
     d.knots.visible = opts.knots;
     if (!opts.knots) return;
-    const P = d.knots.geometry.getAttribute("position") as THREE.BufferAttribute;
-    const a = P.array as Float32Array;
-    let k = 0;
-    for (const line of s.knot_lines ?? [])
-      for (let t = 0; t + 1 < line.length; t++)
-        for (const p of [line[t], line[t + 1]]) {
-          a[k++] = p[0];
-          a[k++] = p[1];
-          a[k++] = p[2];
-        }
-    P.needsUpdate = true;
-    d.knots.geometry.computeBoundingSphere();
+    writeLines(d.knots.geometry, (function* () {
+      for (const line of s.knot_lines ?? [])
+        for (let t = 0; t + 1 < line.length; t++) yield* [line[t], line[t + 1]];
+    })());
   }
 
   private dropSurface(): void {
@@ -521,6 +488,23 @@ function lineGeometry(vertices: number): THREE.BufferGeometry {
   return g;
 }
 
+/** Write the first three coordinates of `p` at vertex `k` of a packed xyz buffer. */
+function put3(a: Float32Array, k: number, p: ArrayLike<number>): void {
+  a[3 * k] = p[0];
+  a[3 * k + 1] = p[1];
+  a[3 * k + 2] = p[2];
+}
+
+/** Write the segments' ends (two points a segment) into a {@link lineGeometry}'s positions. */
+function writeLines(g: THREE.BufferGeometry, points: Iterable<Vec>): void {
+  const P = g.getAttribute("position") as THREE.BufferAttribute;
+  const a = P.array as Float32Array;
+  let k = 0;
+  for (const p of points) put3(a, k++, p);
+  P.needsUpdate = true;
+  g.computeBoundingSphere();
+}
+
 /** Write the scene's points, normals, parameters and colours into the mesh's buffers. */
 function fillSurface(d: SurfaceDraw, s: SurfaceScene): void {
   const g = d.mesh.geometry;
@@ -539,20 +523,9 @@ function fillSurface(d: SurfaceDraw, s: SurfaceScene): void {
     const row = s.grid[i];
     const nrow = s.normals ? s.normals[i] : null;
     for (let j = 0; j < d.nv; j++, k++) {
-      const p = row[j];
-      pa[3 * k] = p[0];
-      pa[3 * k + 1] = p[1];
-      pa[3 * k + 2] = p[2];
-      if (nrow) {
-        const q = nrow[j];
-        na[3 * k] = q[0];
-        na[3 * k + 1] = q[1];
-        na[3 * k + 2] = q[2];
-      }
-      const c = colourOf(values[i][j], lo, hi);
-      ca[3 * k] = c[0];
-      ca[3 * k + 1] = c[1];
-      ca[3 * k + 2] = c[2];
+      put3(pa, k, row[j]);
+      if (nrow) put3(na, k, nrow[j]);
+      put3(ca, k, colourOf(values[i][j], lo, hi));
       ta[2 * k] = s.u[i];
       ta[2 * k + 1] = s.v[j];
     }
