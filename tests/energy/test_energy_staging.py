@@ -139,3 +139,94 @@ def test_traced_use_inside_jax_still_works():
         _flat(g), _flat(g2), rtol=1e-10, atol=1e-10 * np.abs(_flat(g2)).max()
     )
     assert float(jnp.asarray(f(s))) == pytest.approx(energy.curvature_variation(s), rel=1e-12)
+
+
+@pytest.fixture()
+def fresh_store(tmp_path, monkeypatch):
+    """A persistent store in ``tmp_path``; ``new()`` forgets every program, as a new process."""
+    old = getattr(jax.config, "jax_compilation_cache_dir", None)
+    jax.config.update("jax_compilation_cache_dir", str(tmp_path))
+
+    def new() -> None:
+        monkeypatch.setattr(staging, "_PROGRAMS", type(staging._PROGRAMS)())
+        monkeypatch.setattr(staging, "_SAMPLINGS", type(staging._SAMPLINGS)())
+
+    try:
+        yield tmp_path / "gnurbs-stages", new
+    finally:
+        jax.config.update("jax_compilation_cache_dir", old)
+
+
+def _logged_loads(monkeypatch):
+    """Wrap the store's loader: the list of (thread name, loaded) of each load."""
+    import threading
+
+    log = []
+    load = compiled._load
+
+    def logged(path):
+        exe = load(path)
+        log.append((threading.current_thread().name, exe is not None))
+        return exe
+
+    monkeypatch.setattr(compiled, "_load", logged)
+    return log
+
+
+def test_stored_plan_loads_every_stage_at_once_with_the_same_bits(fresh_store, monkeypatch):
+    # area (samples, integrands, adjoint) + least motion (the direct stage): four executables
+    store, new = fresh_store
+    s = _surface()
+    moved = gnurbs.Surface(s.degrees, s.knots, np.asarray(s.control_points) + 0.01, s.weights)
+    f = energy.area + 0.5 * energy.least_motion(moved)
+    new()
+    v1, g1 = f.value_and_grad(s)  # compiled, stored, and the plan written
+    assert len(list(store.glob("*.bin"))) == 4 and len(list(store.glob("*.plan"))) == 1
+    log = _logged_loads(monkeypatch)
+    new()
+    n = staging.n_traces()
+    v2, g2 = f.value_and_grad(s)
+    assert staging.n_traces() == n  # nothing traced: all four loaded
+    assert sorted(log) == [
+        (f"gnurbs-load-{k}", True) for k in sorted(["samples", "adjoint", "integrands", "direct"])
+    ]  # each once, each in its own loading thread (started before the first stage ran)
+    assert float(v2) == float(v1)
+    np.testing.assert_array_equal(_flat(g2), _flat(g1))
+    v_ref, g_ref = quick_jit(jax.value_and_grad(lambda x: f(x)))(s)  # one program
+    assert abs(float(v1) - float(v_ref)) <= 1e-13 * abs(float(v_ref))
+    assert np.max(np.abs(_flat(g1) - _flat(g_ref))) <= 1e-12 * np.max(np.abs(_flat(g_ref)))
+
+
+def test_a_damaged_or_foreign_plan_costs_time_never_a_wrong_result(fresh_store, monkeypatch):
+    store, new = fresh_store
+    s = _surface()
+    other = gnurbs.Surface((2, 2), ([0, 0, 0, 1, 1, 1],) * 2, np.asarray(s.control_points)[:3, :3])
+    f = energy.area
+    new()
+    v1, g1 = f.value_and_grad(s)
+    (plan,) = store.glob("*.plan")
+    f.value_and_grad(other)  # another structure: its own stages and plan
+    (foreign,) = set(store.glob("*.plan")) - {plan}
+    log = _logged_loads(monkeypatch)
+    for content in (b"GNURBSP1 not json", foreign.read_bytes()):
+        plan.write_bytes(content)  # damaged; then valid but naming the other shapes
+        log.clear()
+        new()
+        v2, g2 = f.value_and_grad(s)
+        assert float(v2) == float(v1)
+        np.testing.assert_array_equal(_flat(g2), _flat(g1))
+        ours = [name for name, ok in log if name == "MainThread"]
+        assert len(ours) == 3  # s's three executables loaded by the call itself, as without a plan
+        assert plan.read_bytes() != content  # and the right plan stored again
+    (stage,) = [
+        p
+        for p in store.glob("*.bin")
+        if p.stat().st_size == max(q.stat().st_size for q in store.glob("*.bin"))
+    ]
+    stage.write_bytes(b"damaged")  # a planned executable that does not load: compiled
+    new()
+    n = staging.n_traces()
+    v3, g3 = f.value_and_grad(s)
+    assert staging.n_traces() > n  # traced again (the adjoint's trace counts its samples too)
+    assert float(v3) == float(v1)
+    np.testing.assert_array_equal(_flat(g3), _flat(g1))

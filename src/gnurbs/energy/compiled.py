@@ -19,7 +19,13 @@ this project's 2-core machine, one XLA thread). A :class:`Stage` therefore
 3. when JAX's persistent compilation cache is on
    (``jax_compilation_cache_dir``, see :func:`gnurbs._config.enable_compilation_cache`),
    stores each executable under a *structural* key and loads it in a later
-   process without tracing or lowering anything.
+   process without tracing or lowering anything;
+4. for a composite computation whose stages feed each other (the samples,
+   integrands and adjoint of :mod:`gnurbs.energy.staging`), a :class:`Plan`
+   stores which stages its first call ran and with which argument shapes, so a
+   later process starts loading all of them at once, in daemon threads
+   (XLA's deserialization releases the GIL for part of its work), before the
+   first stage's result exists to give the next stage's shapes.
 
 The structural key (:func:`stable_key`) is built from the stage's name, the
 structure of the functional (built-in functions by qualified name, options
@@ -34,12 +40,13 @@ from __future__ import annotations
 
 import atexit
 import hashlib
+import json
 import os
 import platform
 import queue
 import struct
 import threading
-from collections.abc import Callable, Hashable
+from collections.abc import Callable, Hashable, Sequence
 from pathlib import Path
 from typing import Any, Generic, TypeVar
 
@@ -47,7 +54,9 @@ import jax
 import numpy as np
 
 __all__ = [
+    "Plan",
     "Stage",
+    "spec_of",
     "stable_key",
     "UPGRADE_AFTER",
     "compile_options",
@@ -59,6 +68,7 @@ UPGRADE_AFTER = int(os.environ.get("GNURBS_JIT_UPGRADE_AFTER", "16"))
 (0: never)."""
 
 _MAGIC = b"GNURBSX2"
+_PLAN_MAGIC = b"GNURBSP1"
 
 
 def compile_options(level: int) -> dict[str, Any]:
@@ -339,7 +349,25 @@ class Stage(Generic[R]):
         R
             ``fn``'s result (a pytree of arrays).
         """
-        spec = _spec(args)
+        return self.run_spec(level, _spec(args), args)
+
+    def run_spec(self, level: int, spec: Hashable, args: tuple[Any, ...]) -> R:
+        """:meth:`run` with the arguments' structure ``spec`` already computed (:func:`spec_of`).
+
+        Parameters
+        ----------
+        level : {0, 2}
+            XLA optimization level of the executable.
+        spec : hashable
+            ``spec_of(*args)``.
+        args : tuple
+            ``fn``'s arguments.
+
+        Returns
+        -------
+        R
+            ``fn``'s result.
+        """
         entry = self._entries.get(spec)
         if entry is None:
             with self._lock:
@@ -368,6 +396,62 @@ class Stage(Generic[R]):
         """
         entry = self._entries.get(_spec(args))
         return () if entry is None else tuple(sorted(entry.exes))
+
+    def stored(self) -> bool:
+        """Whether this stage's executables go to (and come from) the persistent store.
+
+        Returns
+        -------
+        bool
+        """
+        return self._key is not None and _store_dir() is not None
+
+    def preload(self, spec: Hashable, level: int) -> threading.Thread | None:
+        """Start loading the stored executable for arguments of structure ``spec``.
+
+        The load runs in a daemon thread that holds the entry's lock, so a call
+        of :meth:`run` with such arguments waits for it instead of loading or
+        compiling again; an entry that fails to load is compiled by that call,
+        as without a preload. Nothing starts when the executable is not stored,
+        is already loaded, or is being prepared by another thread.
+
+        Parameters
+        ----------
+        spec : hashable
+            The arguments' structure (:func:`spec_of`).
+        level : {0, 2}
+            XLA optimization level.
+
+        Returns
+        -------
+        threading.Thread or None
+            The started thread (join it), or ``None``.
+        """
+        path = self._path(spec, level)
+        if path is None or not path.is_file():
+            return None
+        with self._lock:
+            entry = self._entries.get(spec)
+            if entry is None:
+                entry = self._entries[spec] = _Entry(_abstract_of(spec))
+        if level in entry.exes or not entry.lock.acquire(blocking=False):
+            return None
+
+        def load() -> None:
+            try:
+                exe = _load(path)
+                if exe is not None:
+                    entry.exes.setdefault(level, exe)
+            finally:
+                entry.lock.release()
+
+        thread = threading.Thread(target=load, name=f"gnurbs-load-{self.name}", daemon=True)
+        try:
+            thread.start()
+        except RuntimeError:  # no thread available: the call loads it itself
+            entry.lock.release()
+            return None
+        return thread
 
     def _path(self, spec: Hashable, level: int) -> Path | None:
         base = _store_dir()
@@ -405,6 +489,32 @@ def _abstract(args: Any) -> Any:
     return jax.tree_util.tree_map(
         lambda x: jax.ShapeDtypeStruct(np.shape(x), _dtype(x), weak_type=_leaf(x)[2]), args
     )
+
+
+def _abstract_of(spec: Any) -> Any:
+    """Abstract arguments (``ShapeDtypeStruct`` leaves) of the structure ``spec``."""
+    treedef, leaves = spec
+    structs = [jax.ShapeDtypeStruct(s, np.dtype(d), weak_type=w) for s, d, w in leaves]
+    return jax.tree_util.tree_unflatten(treedef, structs)
+
+
+def spec_of(*args: Any) -> Hashable:
+    """The structure of ``args`` that selects a :class:`Stage`'s executable.
+
+    The pytree structure and each leaf's shape, dtype and weak type: two
+    argument tuples with equal specs run the same executable.
+
+    Parameters
+    ----------
+    *args
+        Arguments (pytrees of arrays).
+
+    Returns
+    -------
+    tuple
+        ``(treedef, ((shape, dtype string, weak), ...))``.
+    """
+    return _spec(args)
 
 
 _QUIET = threading.local()
@@ -457,6 +567,194 @@ def wait_upgrades() -> None:
     """Block until the queued background re-optimizations are done."""
     if _WORKER:
         _QUEUE.join()
+
+
+def _encode_plan(calls: Sequence[tuple[int, Any]]) -> bytes | None:
+    """The stored form of a plan (``None`` if a structure cannot be serialized)."""
+    try:
+        rows = [
+            [i, spec[0].serialize_using_proto().hex(), [[list(s), d, w] for s, d, w in spec[1]]]
+            for i, spec in calls
+        ]
+    except Exception:  # noqa: BLE001  a custom pytree node: no plan, only slower
+        return None
+    return _PLAN_MAGIC + json.dumps(rows).encode()
+
+
+def _decode_plan(data: bytes, n_stages: int) -> list[tuple[int, Hashable]] | None:
+    """The calls of a stored plan, or ``None`` for a damaged or foreign one."""
+    if not data.startswith(_PLAN_MAGIC):
+        return None
+    try:
+        calls = []
+        load = jax.tree_util.PyTreeDef.deserialize_using_proto
+        for i, tree, leaves in json.loads(data[len(_PLAN_MAGIC) :]):
+            if not (isinstance(i, int) and 0 <= i < n_stages):
+                return None
+            treedef = load(jax.tree_util.default_registry, bytes.fromhex(tree))
+            spec = tuple((tuple(int(n) for n in s), str(d), bool(w)) for s, d, w in leaves)
+            calls.append((i, (treedef, spec)))
+        return calls
+    except Exception:  # noqa: BLE001  damaged: the call runs as without a plan
+        return None
+
+
+class Plan:
+    """The stages that one call of a composite computation runs, kept in the persistent store.
+
+    A computation made of stages that feed each other (the samples, integrands
+    and adjoint of an energy, :mod:`gnurbs.energy.staging`) knows the argument
+    shapes of a later stage only from an earlier stage's result, so a fresh
+    process would load their stored executables one after the other. On the
+    first call at each level in a process, :meth:`begin` reads the plan stored
+    by an earlier process (the stages called and the structure of their
+    arguments, :func:`spec_of`) and starts loading every one of them at once
+    (:meth:`Stage.preload`); :meth:`PlanCall.run` runs the stages and records
+    their calls, and :meth:`PlanCall.finish` joins the loading threads and
+    stores the plan when it is new.
+
+    A plan only says what to load. Each executable is still found under its
+    own structural key (:meth:`Stage.run` selects it by the structure of the
+    arguments it receives), so a stale or damaged plan costs time, never a
+    wrong result: an executable loaded for other shapes is never used, and one
+    that is missing or damaged is compiled as without a plan.
+
+    Parameters
+    ----------
+    stages : sequence of Stage
+        The stages, in a fixed order (the plan stores their indices).
+    name : str
+        Names the computation in the store.
+    key : hashable
+        Structural key of the computation (with ``name``); plans are stored only
+        if :func:`stable_key` accepts it and every stage is stored.
+
+    Examples
+    --------
+    >>> import jax.numpy as jnp
+    >>> square = Stage(lambda x: x * x, name="doctest_square")
+    >>> plan = Plan([square], name="doctest_plan", key=None)
+    >>> call = plan.begin(0, (jnp.asarray(3.0),))
+    >>> y = call.run(0, 0, jnp.asarray(3.0))
+    >>> call.finish()
+    >>> float(y)
+    9.0
+    """
+
+    def __init__(self, stages: Sequence[Stage], *, name: str, key: Hashable) -> None:
+        self.stages = tuple(stages)
+        self.name = name
+        try:
+            self._key: str | None = None if key is None else stable_key(key)
+        except Unstable:
+            self._key = None
+        self._begun: set[int] = set()
+        self._lock = threading.Lock()
+
+    def begin(self, level: int, args: tuple[Any, ...]) -> PlanCall | None:
+        """Start the first call at ``level`` in this process (``None`` on later calls).
+
+        Parameters
+        ----------
+        level : {0, 2}
+            XLA optimization level of the stages the call runs.
+        args : tuple
+            The computation's own arguments (their structure selects the plan).
+
+        Returns
+        -------
+        PlanCall or None
+            Runs and records the stages; ``None`` when ``level`` was begun
+            before (then call the stages directly).
+        """
+        with self._lock:
+            if level in self._begun:
+                return None
+            self._begun.add(level)
+        path = self._path(level, args)
+        stored = None
+        threads: list[threading.Thread] = []
+        if path is not None:
+            try:
+                stored = _decode_plan(path.read_bytes(), len(self.stages))
+            except OSError:
+                stored = None
+            for i, spec in stored or ():
+                try:
+                    thread = self.stages[i].preload(spec, level)
+                except Exception:  # noqa: BLE001  a structure that cannot be rebuilt
+                    thread = None
+                if thread is not None:
+                    threads.append(thread)
+        return PlanCall(self, path, stored, threads)
+
+    def _path(self, level: int, args: tuple[Any, ...]) -> Path | None:
+        base = _store_dir()
+        if base is None or self._key is None or not all(s.stored() for s in self.stages):
+            return None
+        digest = _digest(f"plan:{self.name}", self._key, _spec(args), level)
+        return base / f"{digest}.plan"
+
+
+class PlanCall:
+    """One recorded call of a :class:`Plan`'s stages (made by :meth:`Plan.begin`)."""
+
+    def __init__(
+        self,
+        plan: Plan,
+        path: Path | None,
+        stored: list[tuple[int, Hashable]] | None,
+        threads: list[threading.Thread],
+    ) -> None:
+        self._plan = plan
+        self._path = path
+        self._stored = stored
+        self._threads = threads
+        self.calls: list[tuple[int, Hashable]] = []
+
+    def run(self, index: int, level: int, *args: Any) -> object:
+        """``plan.stages[index].run(level, *args)``, recorded.
+
+        Parameters
+        ----------
+        index : int
+            The stage's position in the plan.
+        level : {0, 2}
+            XLA optimization level.
+        *args
+            The stage's arguments.
+
+        Returns
+        -------
+        object
+            The stage's result (a pytree of arrays).
+        """
+        spec = _spec(args)
+        self.calls.append((index, spec))
+        return self._plan.stages[index].run_spec(level, spec, args)
+
+    def finish(self, *, store: bool = True) -> None:
+        """Join the loading threads; store the plan if it differs from the stored one.
+
+        Parameters
+        ----------
+        store : bool, default True
+            ``False`` after a failed call: nothing is stored.
+        """
+        for thread in self._threads:
+            thread.join()
+        self._threads = []
+        if not store or self._path is None or self.calls == self._stored:
+            return
+        data = _encode_plan(self.calls)
+        if data is None:
+            return
+        from .._guards import atomic_write
+
+        try:
+            atomic_write(self._path, data, fsync=False)
+        except Exception:  # noqa: BLE001  a plan that cannot be written is only slower
+            return
 
 
 @atexit.register

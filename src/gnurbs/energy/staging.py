@@ -37,7 +37,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from .compiled import Stage, compile_options, quiet
+from .compiled import Plan, PlanCall, Stage, compile_options, quiet
 
 __all__ = ["integral", "n_traces", "compiler_options", "Integral", "Program", "program"]
 
@@ -259,6 +259,9 @@ class Program:
         self._integrands = Stage(jax.value_and_grad(integrands), name="integrands", key=skey)
         self._direct = Stage(jax.value_and_grad(direct), name="direct", key=skey)
         self._value = Stage(whole, name="value", key=skey)
+        # the stages of value_and_grad, in the order of their indices in the stored plan
+        order = [x for st in stages for x in (st.samples, st.adjoint)]
+        self._plan = Plan([*order, self._integrands, self._direct], name="vg", key=skey)
 
     def _params(self, terms: tuple[Term, ...]) -> tuple[Any, ...]:
         return tuple(terms[i].params for i, _ in self.direct)
@@ -308,16 +311,39 @@ class Program:
         gradient : list of jax.Array
             One array per leaf, of the leaf's shape.
         """
+        params = self._params(terms)
+        call = self._plan.begin(level, (leaves, coefs, params))  # the first call: loads at once
+        if call is None:
+            return self._value_and_grad(self._plan.stages, level, leaves, coefs, params)
+        try:
+            out = self._value_and_grad(call, level, leaves, coefs, params)
+        except BaseException:
+            call.finish(store=False)
+            raise
+        call.finish()
+        return out
+
+    def _value_and_grad(
+        self, run: PlanCall | tuple[Stage, ...], level: int, leaves: Any, coefs: Any, params: Any
+    ) -> tuple[jax.Array, list[jax.Array]]:
+        """:meth:`value_and_grad` by ``run``: the plan's stages, or a call recording them."""
+
+        def stage(i: int, *args: Any) -> Any:
+            if isinstance(run, PlanCall):
+                return run.run(i, level, *args)
+            return run[i].run(level, *args)
+
+        n = len(self._stages)
         value: Any = 0.0
         grads: list[Any] | None = None
         if self.integrals:
-            datas = tuple(st.samples.run(level, leaves) for st in self._stages)
-            value, cot = self._integrands.run(level, datas, coefs)
-            for st, c in zip(self._stages, cot, strict=True):
-                g = st.adjoint.run(level, leaves, c)
+            datas = tuple(stage(2 * j, leaves) for j in range(n))
+            value, cot = stage(2 * n, datas, coefs)
+            for j, c in enumerate(cot):
+                g = stage(2 * j + 1, leaves, c)
                 grads = list(g) if grads is None else [a + b for a, b in zip(grads, g, strict=True)]
         if self.direct:
-            vd, gd = self._direct.run(level, leaves, coefs, self._params(terms))
+            vd, gd = stage(2 * n + 1, leaves, coefs, params)
             value = vd if not self.integrals else value + vd
             grads = list(gd) if grads is None else [a + b for a, b in zip(grads, gd, strict=True)]
         assert grads is not None
