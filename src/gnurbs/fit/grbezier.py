@@ -173,10 +173,8 @@ def fit_gr(
     deg, kh, lam, fk = elevation_operator(base, q, multiplier_knots=multiplier_knots)
     n_new, n_f = lam.shape
     nb = sparse.csr_array(design_matrix(kh, deg, x))
-    fixed: dict[int, float] = {}
-    if fix_ends:
-        z0, z1 = end_values(x, z, base.domain, exact)
-        fixed = {0: z0, n_new - 1: z1}
+    ends = (0, int(n_new) - 1)
+    fixed = dict(zip(ends, end_values(x, z, base.domain, exact), strict=True)) if fix_ends else {}
 
     def linear_basis() -> Any:  # the classically elevated basis (w^z = 1)
         w_lin = lam @ np.ones(n_f)

@@ -35,8 +35,8 @@ from scipy import sparse
 
 from .._errors import ParameterError
 from .linear import DENSE_LIMIT, lstsq_fixed
-from .results import SolverReport, check_positive
-from .sparse_lm import bounded_sparse_lm
+from .results import SolverReport, check_positive, least_squares_report
+from .sparse_lm import solve_least_squares
 
 __all__ = ["GRSolution", "start_heights", "solve_gr", "gr_problem"]
 
@@ -150,7 +150,9 @@ def solve_gr(
         zz, f = z_start, np.ones(n_f)
         nfev, converged, message = 0, True, "no free unknowns"
     else:
-        res = _solve(fun, jac, p0, dense=dense, method=method, max_nfev=max_nfev, tol=tol)
+        res = solve_least_squares(
+            fun, jac, p0, dense=dense, method=method, max_nfev=max_nfev, tol=tol
+        )
         zz, f = unpack(res.x)
         nfev, converged, message = int(res.nfev), bool(res.status > 0), str(res.message)
         method = method if dense else "sparse lm"
@@ -158,13 +160,7 @@ def solve_gr(
     check_positive(f, name="height_weights (w^z)")
     w = lam @ f
     residual = (nb @ (w * zz)) / (nb @ w) - z
-    report = SolverReport(
-        method=f"gr ({method})",
-        n_iterations=nfev,
-        converged=converged,
-        stop_reason=message,
-        cost=float(0.5 * np.sum((sw * residual) ** 2)),
-    )
+    report = least_squares_report(f"gr ({method})", nfev, converged, message, residual, sw)
     return GRSolution(zz, f, np.asarray(w), residual, report)
 
 
@@ -233,40 +229,3 @@ def gr_problem(
 
     p0 = np.concatenate([z_start[free], np.zeros(tfree.size)])
     return fun, jac, unpack, p0
-
-
-def _solve(
-    fun: Callable[..., Any],
-    jac: Callable[..., Any],
-    p0: NDArray[np.float64],
-    *,
-    dense: bool,
-    method: str,
-    max_nfev: int,
-    tol: float,
-) -> Any:
-    """``least_squares`` on the dense route; LM on sparse normal equations beyond it.
-
-    For a sparse Jacobian ``least_squares`` offers only LSMR trust-region steps,
-    far too slow at ``10^5`` samples (:mod:`gnurbs.fit.sparse_lm`).
-    """
-    from scipy.optimize import least_squares
-
-    if not dense:
-        inf = np.full(p0.size, np.inf)
-        return bounded_sparse_lm(
-            fun, jac, p0, -inf, inf, max_nfev=max_nfev, ftol=tol, xtol=tol, gtol=tol
-        )
-    opts: dict[str, Any] = {} if method == "lm" else {"tr_solver": "exact"}
-    return least_squares(
-        fun,
-        p0,
-        jac=jac,  # pyright: ignore[reportArgumentType]
-        method=method,  # pyright: ignore[reportArgumentType]
-        xtol=tol,
-        ftol=tol,
-        gtol=tol,
-        max_nfev=max_nfev,
-        x_scale="jac",
-        **opts,
-    )

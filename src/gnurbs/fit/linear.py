@@ -29,7 +29,7 @@ from .._guards import expect_type, real_array
 from ..core.basis import design_matrix
 from ..core.curve import Curve
 from .error import DEFAULT_N_GAUSS, error_pair
-from .results import FitResult, SolverReport
+from .results import FitResult, SolverReport, least_squares_report
 
 __all__ = [
     "rational_design_matrix",
@@ -250,20 +250,13 @@ def fit_linear(
     expect_type(base, "base", Curve, "a gnurbs.Curve")
     x, z, sw = check_samples(u, values, sample_weights, base.domain)
     a = rational_design_matrix(base, x)
-    fixed: dict[int, float] = {}
-    if fix_ends:
-        z0, z1 = end_values(x, z, base.domain, exact)
-        fixed = {0: z0, base.n_ctrl - 1: z1}
+    ends = (0, int(base.n_ctrl) - 1)
+    fixed = dict(zip(ends, end_values(x, z, base.domain, exact), strict=True)) if fix_ends else {}
     coef = lstsq_fixed(a, z, fixed, row_scale=sw, solver=solver)
     geometry = base.add_coordinate(coef)
     residual = a @ coef - z
-    report = SolverReport(
-        method="linear",
-        n_iterations=1,
-        converged=True,
-        stop_reason=f"{'dense' if x.size * base.n_ctrl <= DENSE_LIMIT else 'sparse'} solve",
-        cost=float(0.5 * np.sum((sw * residual) ** 2)),
-    )
+    solve = f"{'dense' if x.size * base.n_ctrl <= DENSE_LIMIT else 'sparse'} solve"
+    report = least_squares_report("linear", 1, True, solve, residual, sw)
     return make_result(geometry, np.ones(base.n_ctrl), residual, z, exact, report, n_gauss)
 
 

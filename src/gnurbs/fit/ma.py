@@ -80,10 +80,10 @@ from ..core.curve import Curve
 from ..domains import lift
 from .error import DEFAULT_N_GAUSS
 from .linear import DENSE_LIMIT, check_samples, end_values, lstsq_fixed, make_result
-from .results import FitResult, SolverReport, check_positive
-from .sparse_lm import bounded_sparse_lm
+from .results import FitResult, check_positive, least_squares_report
+from .sparse_lm import solve_least_squares
 
-__all__ = ["ma_weights", "ma_solve", "ma_solve_shared", "rational_polish", "fit_ma"]
+__all__ = ["ma_weights", "ma_solve", "ma_solve_shared", "ma_fit_solve", "rational_polish", "fit_ma"]
 
 Positivity = Literal["qp", "raise"]
 
@@ -639,6 +639,48 @@ def ma_solve_shared(
     return p, w, info
 
 
+def ma_fit_solve(
+    n_mat: Any,
+    zbar: NDArray[np.float64],
+    fixed: dict[int, float],
+    *,
+    row_scale: NDArray[np.float64],
+    positivity: Positivity,
+    min_weight: float,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], dict[str, Any], int, bool]:
+    """:func:`ma_solve` as a fit calls it: the weights checked positive, the solver's record read.
+
+    Parameters
+    ----------
+    n_mat : sparse array, shape (m, n)
+    zbar : ndarray, shape (m,)
+    fixed : dict of int to float
+    row_scale : ndarray, shape (m,)
+    positivity : {"qp", "raise"}
+    min_weight : float
+
+    Returns
+    -------
+    z, w : ndarray, shape (n,)
+    info : dict
+        As :func:`ma_solve`'s.
+    n_iterations : int
+    converged : bool
+        The QP's success for the ``"qp"`` strategy, else True.
+
+    Raises
+    ------
+    WeightError
+        When a weight is not finite and positive (:func:`check_positive`).
+    """
+    coef, w, info = ma_solve(
+        n_mat, zbar, fixed, row_scale=row_scale, positivity=positivity, min_weight=min_weight
+    )
+    check_positive(w)
+    converged = bool(info.get("qp_success", False)) if info["strategy"] == "qp" else True
+    return coef, w, info, int(info.get("iterations", 1)), converged
+
+
 def rational_polish(
     n_mat: Any,
     zbar: NDArray[np.float64],
@@ -705,8 +747,6 @@ def rational_polish(
     About 50 lines of code (the rest explains the bounds); the residual and
     Jacobian are :func:`_polish_problem`.
     """
-    from scipy.optimize import least_squares
-
     m_rows, n = n_mat.shape
     sw = np.ones(m_rows) if row_scale is None else np.asarray(row_scale, dtype=np.float64)
     fixed = fixed or {}
@@ -724,21 +764,9 @@ def rational_polish(
     x0 = np.concatenate([zs[free], w_start])
     lower = np.concatenate([np.full(nf, -np.inf), np.full(n, min_weight)])
     upper = np.concatenate([np.full(nf, np.inf), np.ones(n)])
-    tols = {"xtol": tol, "ftol": tol, "gtol": tol, "max_nfev": max_nfev}
-    if dense:
-        bounds = (lower, upper)
-        res = least_squares(
-            fun,
-            x0,
-            jac=jac,  # pyright: ignore[reportArgumentType]
-            bounds=bounds,
-            method="trf",
-            x_scale="jac",
-            tr_solver="exact",
-            **tols,
-        )
-    else:
-        res = bounded_sparse_lm(fun, jac, x0, lower, upper, **tols)
+    res = solve_least_squares(
+        fun, jac, x0, dense=dense, method="trf", max_nfev=max_nfev, tol=tol, bounds=(lower, upper)
+    )
     zw, w = unpack(res.x)
     return zw / w, w * (n / w.sum()), res
 
@@ -915,17 +943,12 @@ def fit_ma(
     expect_type(base, "base", Curve, "a gnurbs.Curve")
     x, z, sw = check_samples(u, values, sample_weights, base.domain)
     n_mat = design_matrix(np.asarray(base.knots), base.degree, x)
-    fixed: dict[int, float] = {}
-    if fix_ends:
-        z0, z1 = end_values(x, z, base.domain, exact)
-        fixed = {0: z0, base.n_ctrl - 1: z1}
-    coef, w, info = ma_solve(
+    ends = (0, int(base.n_ctrl) - 1)
+    fixed = dict(zip(ends, end_values(x, z, base.domain, exact), strict=True)) if fix_ends else {}
+    coef, w, info, iters, converged = ma_fit_solve(
         n_mat, z, fixed, row_scale=sw, positivity=positivity, min_weight=min_weight
     )
-    check_positive(w)
-    method, iters, converged, msg = "ma", int(info.get("iterations", 1)), True, info["message"]
-    if info["strategy"] == "qp":
-        converged = bool(info.get("qp_success", False))
+    method, msg = "ma", info["message"]
     extra: dict[str, Any] = {
         "ma_strategy": info["strategy"],
         "eigenvalues": info["eigenvalues"],
@@ -942,11 +965,5 @@ def fit_ma(
     n_csr = sparse.csr_array(n_mat)
     residual = (n_csr @ (w * coef)) / (n_csr @ w) - z
     geometry = lift(base, coef, height_weights=w)
-    report = SolverReport(
-        method=method,
-        n_iterations=iters,
-        converged=converged,
-        stop_reason=msg,
-        cost=float(0.5 * np.sum((sw * residual) ** 2)),
-    )
+    report = least_squares_report(method, iters, converged, msg, residual, sw)
     return make_result(geometry, w, residual, z, exact, report, n_gauss, extra)

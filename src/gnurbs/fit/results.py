@@ -21,7 +21,7 @@ from .._errors import WeightError
 from ..core.curve import Curve
 from ..core.surface import Surface
 
-__all__ = ["SolverReport", "FitResult", "check_positive"]
+__all__ = ["SolverReport", "FitResult", "check_positive", "least_squares_report"]
 
 
 @dataclass(frozen=True)
@@ -141,3 +141,38 @@ def check_positive(weights: NDArray[np.float64], *, name: str = "height_weights"
             f"fit produced a non-positive or non-finite weight: {name}[{idx}]={w[idx]!r}; "
             "weights must be positive"
         )
+
+
+def least_squares_report(
+    method: str,
+    n_iterations: int,
+    converged: bool,
+    stop_reason: str,
+    residual: NDArray[np.float64],
+    row_scale: NDArray[np.float64],
+) -> SolverReport:
+    """The :class:`SolverReport` of a least-squares fit, its cost that of eq. 36.
+
+    Parameters
+    ----------
+    method : str
+    n_iterations : int
+    converged : bool
+    stop_reason : str
+    residual : ndarray, shape (m,)
+        ``z_hat - z`` at the samples.
+    row_scale : ndarray, shape (m,)
+        Square roots of the sample weights.
+
+    Returns
+    -------
+    SolverReport
+        ``cost = 0.5 * sum((row_scale * residual)**2)``.
+
+    Examples
+    --------
+    >>> least_squares_report("linear", 1, True, "solve", np.array([3.0, 4.0]), np.ones(2)).cost
+    12.5
+    """
+    cost = float(0.5 * np.sum((row_scale * residual) ** 2))
+    return SolverReport(method, n_iterations, converged, stop_reason, cost)

@@ -28,7 +28,7 @@ from numpy.typing import NDArray
 from scipy import sparse
 from scipy.optimize import OptimizeResult
 
-__all__ = ["bounded_sparse_lm"]
+__all__ = ["bounded_sparse_lm", "solve_least_squares"]
 
 
 def _solve_spd(a: sparse.csc_array, b: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -160,3 +160,63 @@ def _step(
     s = x_new - x
     js = j @ s
     return x_new, s, -(float(g @ s) + 0.5 * float(js @ js))
+
+
+def solve_least_squares(
+    fun: Callable[[NDArray[np.float64]], NDArray[np.float64]],
+    jac: Callable[[NDArray[np.float64]], Any],
+    x0: NDArray[np.float64],
+    *,
+    dense: bool,
+    method: str,
+    max_nfev: int,
+    tol: float,
+    bounds: tuple[NDArray[np.float64], NDArray[np.float64]] | None = None,
+) -> OptimizeResult:
+    """The nonlinear least-squares solve of every height fit (Ma's polish, GR).
+
+    Dense Jacobian: :func:`scipy.optimize.least_squares` (``"lm"``, or
+    ``"trf"`` with exact trust-region steps), ``x_scale="jac"``. Sparse: for
+    a sparse Jacobian ``least_squares`` offers only LSMR trust-region steps,
+    far too slow at ``10^5`` samples, so :func:`bounded_sparse_lm` solves
+    instead (the module docstring).
+
+    Parameters
+    ----------
+    fun : callable
+        Residual, ``(n,) -> (m,)``.
+    jac : callable
+        Jacobian, ``(n,) -> (m, n)``: dense when ``dense``, else sparse.
+    x0 : ndarray, shape (n,)
+    dense : bool
+    method : {"lm", "trf"}
+        The dense route's method (``"lm"`` takes no bounds).
+    max_nfev : int
+    tol : float
+        ``xtol = ftol = gtol``.
+    bounds : (ndarray, ndarray), optional
+        ``(lower, upper)``, each shape ``(n,)``; none by default.
+
+    Returns
+    -------
+    scipy.optimize.OptimizeResult
+    """
+    from scipy.optimize import least_squares
+
+    tols = {"xtol": tol, "ftol": tol, "gtol": tol, "max_nfev": max_nfev}
+    if not dense:
+        inf = np.full(x0.size, np.inf)
+        lower, upper = (-inf, inf) if bounds is None else bounds
+        return bounded_sparse_lm(fun, jac, x0, lower, upper, **tols)
+    opts: dict[str, Any] = {} if method == "lm" else {"tr_solver": "exact"}
+    if bounds is not None:
+        opts["bounds"] = bounds
+    return least_squares(
+        fun,
+        x0,
+        jac=jac,  # pyright: ignore[reportArgumentType]
+        method=method,  # pyright: ignore[reportArgumentType]
+        x_scale="jac",
+        **tols,
+        **opts,
+    )

@@ -39,8 +39,8 @@ from ..core.surface import Surface
 from ..domains import lift_surface
 from .error import DEFAULT_N_GAUSS
 from .linear import DENSE_LIMIT, lstsq_fixed, make_result
-from .ma import Positivity, ma_solve, rational_polish
-from .results import FitResult, SolverReport, check_positive
+from .ma import Positivity, ma_fit_solve, rational_polish
+from .results import FitResult, check_positive, least_squares_report
 
 __all__ = ["surface_design_matrix", "fit_surface_linear", "fit_surface_ma"]
 
@@ -204,7 +204,7 @@ def fit_surface_linear(
         if x.size * base.n_ctrl[0] * base.n_ctrl[1] <= DENSE_LIMIT
         else "sparse normal equations"
     )
-    report = SolverReport("linear", 1, True, solve, float(0.5 * np.sum((sw * residual) ** 2)))
+    report = least_squares_report("linear", 1, True, solve, residual, sw)
     return make_result(geometry, np.ones(grid), residual, z, exact, report, n_gauss)
 
 
@@ -250,13 +250,10 @@ def fit_surface_ma(
         base, u, v, values, sample_weights, exact, fixed, fix_corners
     )
     n_mat = surface_design_matrix(base, x, y, rational=False)
-    coef, w, info = ma_solve(
+    coef, w, info, iters, converged = ma_fit_solve(
         n_mat, z, flat, row_scale=sw, positivity=positivity, min_weight=min_weight
     )
-    check_positive(w)
-    method, iters, converged, msg = "ma", int(info.get("iterations", 1)), True, info["message"]
-    if info["strategy"] == "qp":
-        converged = bool(info.get("qp_success", False))
+    method, msg = "ma", info["message"]
     if polish:
         coef, w, res = rational_polish(
             n_mat, z, coef, w, flat, row_scale=sw, min_weight=min_weight, max_nfev=max_nfev
@@ -267,7 +264,7 @@ def fit_surface_ma(
     grid = base.n_ctrl
     geometry = lift_surface(base, coef.reshape(grid), height_weights=w.reshape(grid))
     residual = (n_mat @ (w * coef)) / (n_mat @ w) - z
-    report = SolverReport(method, iters, converged, msg, float(0.5 * np.sum((sw * residual) ** 2)))
+    report = least_squares_report(method, iters, converged, msg, residual, sw)
     return make_result(
         geometry,
         w.reshape(grid),
