@@ -745,11 +745,7 @@ def approximate(
     >>> bool(np.allclose(c.evaluate(t), q, atol=1e-12))
     True
     """
-    if (n_ctrl is None) == (tolerance is None):
-        raise ParameterError(
-            f"approximate needs exactly one of n_ctrl and tolerance: got n_ctrl={n_ctrl!r}, "
-            f"tolerance={tolerance!r}"
-        )
+    check_one_of("approximate", n_ctrl, tolerance)
     if tolerance is not None:
         return fit_curve(
             points,
@@ -774,6 +770,27 @@ def approximate(
         periodic=periodic,
         kind=kind,
     )
+
+
+def check_one_of(function: str, n_ctrl: Any, tolerance: Any) -> None:
+    """Raise unless exactly one of ``n_ctrl`` and ``tolerance`` is given.
+
+    Parameters
+    ----------
+    function : str
+        The public function's name, for the message.
+    n_ctrl, tolerance : object or None
+
+    Raises
+    ------
+    ParameterError
+        When both or neither are None.
+    """
+    if (n_ctrl is None) == (tolerance is None):
+        raise ParameterError(
+            f"{function} needs exactly one of n_ctrl and tolerance: got n_ctrl={n_ctrl!r}, "
+            f"tolerance={tolerance!r}"
+        )
 
 
 def rounds_checked(correction_iterations: Any, max_rounds: Any) -> tuple[int, int]:

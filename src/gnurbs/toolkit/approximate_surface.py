@@ -21,7 +21,14 @@ from .._guards import finite_scalar, int_pair, real_array
 from ..core.basis import design_matrix
 from ..core.knots import validate_knots
 from ..core.surface import Surface
-from .approximate import KINDS, ApproximationResult, Kind, least_squares_rows, rounds_checked
+from .approximate import (
+    KINDS,
+    ApproximationResult,
+    Kind,
+    check_one_of,
+    least_squares_rows,
+    rounds_checked,
+)
 from .parameterize import (
     approximation_knots,
     grid_parameters,
@@ -517,11 +524,7 @@ def approximate_surface(
     >>> approximate_surface(g, (1, 1), n_ctrl=(2, 2)).n_ctrl
     (2, 2)
     """
-    if (n_ctrl is None) == (tolerance is None):
-        raise ParameterError(
-            f"approximate_surface needs exactly one of n_ctrl and tolerance: got "
-            f"n_ctrl={n_ctrl!r}, tolerance={tolerance!r}"
-        )
+    check_one_of("approximate_surface", n_ctrl, tolerance)
     if tolerance is not None:
         return fit_surface(
             points,
