@@ -34,7 +34,7 @@ from numpy.typing import NDArray
 from scipy import sparse
 
 from .._errors import ParameterError
-from .linear import DENSE_LIMIT, lstsq_fixed
+from .linear import DENSE_LIMIT, lstsq_fixed, split_fixed
 from .results import SolverReport, check_positive, least_squares_report
 from .sparse_lm import solve_least_squares
 
@@ -97,10 +97,7 @@ def start_heights(
         return lstsq_fixed(linear_basis(), z, fixed, row_scale=sw)
     if initial != "paper":
         raise ParameterError(f"initial must be 'paper' or 'linear': got {initial!r}")
-    idx = np.array(sorted(fixed), dtype=np.int64)
-    z_start = np.zeros(n_new)
-    z_start[idx] = [fixed[i] for i in idx]
-    return z_start
+    return split_fixed(fixed, n_new)[1]
 
 
 def solve_gr(
@@ -141,7 +138,7 @@ def solve_gr(
     GRSolution
     """
     n_new, n_f = lam.shape
-    free = np.setdiff1d(np.arange(n_new), np.array(sorted(fixed), dtype=np.int64))
+    free, _ = split_fixed(fixed, n_new)
     dense = z.size * (free.size + n_f - 1) <= DENSE_LIMIT
     lam_solver = sparse.csr_array(lam) if sparse_operator else lam
     fun, jac, unpack, p0 = gr_problem(nb, lam_solver, z, sw, z_start, free, dense=dense)

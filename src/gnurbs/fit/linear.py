@@ -34,6 +34,7 @@ from .results import FitResult, SolverReport, least_squares_report
 __all__ = [
     "rational_design_matrix",
     "lstsq_fixed",
+    "split_fixed",
     "fit_linear",
     "check_samples",
     "end_values",
@@ -144,6 +145,35 @@ def end_values(
     return out[0], out[1]
 
 
+def split_fixed(fixed: dict[int, float], n: int) -> tuple[NDArray[np.int64], NDArray[np.float64]]:
+    """The free unknowns of ``n`` and the vector of the prescribed values.
+
+    Parameters
+    ----------
+    fixed : dict of int to float
+        ``{index: value}``.
+    n : int
+        Number of unknowns.
+
+    Returns
+    -------
+    free : ndarray of int, shape (n - len(fixed),)
+        The other indices, ascending.
+    values : ndarray, shape (n,)
+        ``fixed[i]`` at a fixed index ``i``, 0 elsewhere.
+
+    Examples
+    --------
+    >>> free, values = split_fixed({3: 2.5, 0: 1.0}, 5)
+    >>> free.tolist(), values.tolist()
+    ([1, 2, 4], [1.0, 0.0, 0.0, 2.5, 0.0])
+    """
+    idx = np.array(sorted(fixed), dtype=np.int64)
+    values = np.zeros(n)
+    values[idx] = [fixed[i] for i in idx]
+    return np.setdiff1d(np.arange(n), idx), values
+
+
 def lstsq_fixed(
     a: Any,
     b: NDArray[np.float64],
@@ -171,11 +201,7 @@ def lstsq_fixed(
     """
     a = sparse.csc_array(a)
     m, n = a.shape
-    fixed = fixed or {}
-    x = np.zeros(n)
-    idx_fixed = np.array(sorted(fixed), dtype=np.int64)
-    x[idx_fixed] = [fixed[i] for i in idx_fixed]
-    free = np.setdiff1d(np.arange(n), idx_fixed)
+    free, x = split_fixed(fixed or {}, n)
     rhs = b - a @ x
     af = a[:, free]
     if row_scale is not None:

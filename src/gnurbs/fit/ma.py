@@ -79,7 +79,7 @@ from ..core.basis import design_matrix
 from ..core.curve import Curve
 from ..domains import lift
 from .error import DEFAULT_N_GAUSS
-from .linear import DENSE_LIMIT, check_samples, end_values, lstsq_fixed, make_result
+from .linear import DENSE_LIMIT, check_samples, end_values, lstsq_fixed, make_result, split_fixed
 from .results import FitResult, check_positive, least_squares_report
 from .sparse_lm import solve_least_squares
 
@@ -101,13 +101,9 @@ def _split_columns(
     sw: NDArray[np.float64],
 ) -> tuple[sparse.csc_array, sparse.csc_array, NDArray[np.int64]]:
     """Columns of eq. 45 with the fixed values merged: ``A_z`` (free ``z^w``) and ``A_w``."""
-    n = _shape(n_mat)[1]
-    idx = np.array(sorted(fixed), dtype=np.int64)
-    free = np.setdiff1d(np.arange(n), idx)
+    free, shift = split_fixed(fixed, _shape(n_mat)[1])
     s = sparse.diags_array(sw)
     a_z = sparse.csc_array(s @ n_mat[:, free])
-    shift = np.zeros(n)
-    shift[idx] = [fixed[i] for i in idx]
     # column k of A_w: (zeta_k - z_s) N_k(xi_s) for fixed k, -z_s N_k(xi_s) otherwise
     a_w = sparse.csc_array(
         s @ (n_mat @ sparse.diags_array(shift) - sparse.diags_array(zbar) @ n_mat)
@@ -142,11 +138,7 @@ def _bordered_blocks(
     sw: NDArray[np.float64],
 ) -> tuple[sparse.csr_array, sparse.csr_array, sparse.csr_array]:
     """Blocks ``K``, ``C``, ``H`` of :func:`_bordered` for one fitted column."""
-    n = _shape(n_mat)[1]
-    idx = np.array(sorted(fixed), dtype=np.int64)
-    free = np.setdiff1d(np.arange(n), idx)
-    shift = np.zeros(n)
-    shift[idx] = [fixed[i] for i in idx]
+    free, shift = split_fixed(fixed, _shape(n_mat)[1])
     nc = sparse.csr_array(n_mat)
     nt = sparse.csr_array(nc.T)
     d0 = sw**2
@@ -749,11 +741,7 @@ def rational_polish(
     """
     m_rows, n = n_mat.shape
     sw = np.ones(m_rows) if row_scale is None else np.asarray(row_scale, dtype=np.float64)
-    fixed = fixed or {}
-    idx = np.array(sorted(fixed), dtype=np.int64)
-    free = np.setdiff1d(np.arange(n), idx)
-    zeta = np.zeros(n)
-    zeta[idx] = [fixed[i] for i in idx]
+    free, zeta = split_fixed(fixed or {}, n)
     nf = free.size
     dense = m_rows * (nf + n) <= DENSE_LIMIT
     nm: Any = sparse.csr_array(n_mat).toarray() if dense else sparse.csr_array(n_mat)
