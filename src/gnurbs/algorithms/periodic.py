@@ -81,6 +81,14 @@ def _take(h: NDArray[Any], index: Any, axis: int) -> NDArray[Any]:
     return np.take(h, index, axis=axis)
 
 
+def _arrays(
+    degree: int, knots: ArrayLike, h: ArrayLike, axis: int
+) -> tuple[int, NDArray[np.float64], NDArray[np.float64], int]:
+    """``(degree, knots, h, n_ctrl)`` as an int, float arrays and ``n_ctrl`` along ``axis``."""
+    a = np.asarray(h, dtype=np.float64)
+    return int(degree), np.asarray(knots, dtype=np.float64), a, a.shape[axis]
+
+
 def _tol(period: float) -> float:
     return _RTOL * max(abs(period), 1.0)
 
@@ -338,10 +346,7 @@ def refine(
     >>> h2[:2, 0].tolist() == h2[-2:, 0].tolist()
     True
     """
-    p = int(degree)
-    k = np.asarray(knots, dtype=np.float64)
-    a = np.asarray(h, dtype=np.float64)
-    n = a.shape[axis]
+    p, k, a, n = _arrays(degree, knots, h, axis)
     x = wrap_knots(new_knots, k, p, n)
     if x.size == 0:
         return k.copy(), a.copy()
@@ -421,10 +426,7 @@ def elevate_degree(
     >>> p, seam(p, k2, h2)
     (3, Seam(n_period=8, period=1.0, continuity=1, n_wrapped=2))
     """
-    p = int(degree)
-    k = np.asarray(knots, dtype=np.float64)
-    a = np.asarray(h, dtype=np.float64)
-    n = a.shape[axis]
+    p, k, a, n = _arrays(degree, knots, h, axis)
     kext, hext, _, _ = extend(p, k, a, s, axis=axis)
     p2, k2, h2 = _degree.elevate_degree(p, kext, hext, times, axis=axis)
     kw, hw = extract(p2, k2, h2, float(k[p]), float(k[n]), axis=axis)
@@ -479,10 +481,7 @@ def remove_knot(
     >>> n, bool(np.allclose(k3, k)), bool(np.allclose(h3, h))
     (1, True, True)
     """
-    p = int(degree)
-    k = np.asarray(knots, dtype=np.float64)
-    a = np.asarray(h, dtype=np.float64)
-    n = a.shape[axis]
+    p, k, a, n = _arrays(degree, knots, h, axis)
     lo_dom, hi_dom = float(k[p]), float(k[n])
     x = float(wrap_knots([u], k, p, n)[0])
     if x == lo_dom:
@@ -541,10 +540,7 @@ def split_periodic(
     >>> float(kk[0]), float(kk[-1]), len(hh)
     (6.5, 13.5, 11)
     """
-    p = int(degree)
-    k = np.asarray(knots, dtype=np.float64)
-    a = np.asarray(h, dtype=np.float64)
-    n = a.shape[axis]
+    p, k, a, n = _arrays(degree, knots, h, axis)
     x = np.unique(wrap_knots(params, k, p, n))
     if x.size == 0:
         raise ParameterError("split needs at least one parameter")
@@ -832,10 +828,7 @@ def elevate_with_multiplier(
     """
     from .generalized import elevate_with_multiplier as _elevate
 
-    p = int(degree)
-    k = np.asarray(knots, dtype=np.float64)
-    a = np.asarray(h, dtype=np.float64)
-    n = a.shape[axis]
+    p, k, a, n = _arrays(degree, knots, h, axis)
     kext, hext, _, _ = extend(p, k, a, s, axis=axis)
     fk, fc, _, _ = extend(q, np.asarray(multiplier_knots), np.asarray(multiplier)[:, None], s_f)
     p2, k2, h2 = _elevate(p, kext, hext, q, fk, fc[:, 0], axis=axis)
