@@ -54,7 +54,6 @@ Examples
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -67,6 +66,7 @@ from ..core.surface import Surface
 from ..optimize import minimize
 from ..sculpt.result import SculptResult, Step
 from ..shapes import periodic_surface
+from .catalog import RunOptions, example
 from .torus import cyclic_errors, periodic_fit_matrix
 
 __all__ = [
@@ -293,34 +293,7 @@ def _setup() -> tuple[Surface, Surface, NDArray[np.bool_]]:
     return reference, deform_bottom(reference), free_mask(reference)
 
 
-def run_bottle_two_step(
-    *,
-    method: str = "cg",
-    max_iterations: int = 200,
-    callback: Callable[[Any], None] | None = None,
-) -> SculptResult:
-    """Fig. 10: step 1 control points near the bottom (knots fixed), step 2 the ``v`` knots.
-
-    Energy: :data:`gnurbs.energy.curvature_variation`. Step 1 frees the
-    control points of :func:`free_mask` (wrapped copies tied by the
-    optimizer); step 2 starts from step 1's result and frees the interior
-    ``v`` knots only (the paper's Fig. 10 (i) keeps ``u``; the end knots of
-    multiplicity 4 are never free). ``max_iterations`` applies to each step.
-
-    Parameters
-    ----------
-    method : {"cg", "lbfgs"}
-        Optimizer of :func:`gnurbs.minimize`.
-    max_iterations : int
-        Iterations of each optimization step.
-    callback : callable, optional
-        Called with each :class:`gnurbs.optimize.Progress`.
-
-    Returns
-    -------
-    SculptResult
-        The steps, the final geometry, the metrics and the verdict.
-    """
+def _two_step(o: RunOptions) -> SculptResult:
     cv = _energy.curvature_variation
     reference, start, free = _setup()
     minimize(cv, start, free={"control_points": free}, max_iterations=0)  # compile once
@@ -328,17 +301,17 @@ def run_bottle_two_step(
         cv,
         start,
         free={"control_points": free},
-        method=method,
-        max_iterations=max_iterations,
-        callback=callback,
+        method=o.method,
+        max_iterations=o.max_iterations,
+        callback=o.callback,
     )
     s2 = minimize(
         cv,
         s1.geometry,
         free={"knots": _V_KNOTS},
-        method=method,
-        max_iterations=max_iterations,
-        callback=callback,
+        method=o.method,
+        max_iterations=o.max_iterations,
+        callback=o.callback,
     )
     m = {
         "energy_reference": float(cv(reference)),
@@ -384,37 +357,30 @@ def run_bottle_two_step(
     )
 
 
-def run_bottle_one_step(
-    *,
-    method: str = "cg",
-    max_iterations: int = 400,
-    callback: Callable[[Any], None] | None = None,
-) -> SculptResult:
-    """Fig. 10 in one step: the control points near the bottom and the ``v`` knots together.
+run_bottle_two_step = example(
+    "bottle_two_step",
+    _two_step,
+    max_iterations=200,
+    module=__name__,
+    doc="""
+    Fig. 10: step 1 control points near the bottom (knots fixed), step 2 the ``v`` knots.
 
-    For comparison with :func:`run_bottle_two_step` (same energy, start and
-    free set; ``max_iterations`` defaults to the two-step total).
+    Energy: :data:`gnurbs.energy.curvature_variation`. Step 1 frees the
+    control points of :func:`free_mask` (wrapped copies tied by the
+    optimizer); step 2 starts from step 1's result and frees the interior
+    ``v`` knots only (the paper's Fig. 10 (i) keeps ``u``; the end knots of
+    multiplicity 4 are never free). ``max_iterations`` applies to each step.
+    """,
+)
 
-    Parameters
-    ----------
-    method : {"cg", "lbfgs"}
-        Optimizer of :func:`gnurbs.minimize`.
-    max_iterations : int
-        Iterations of each optimization step.
-    callback : callable, optional
-        Called with each :class:`gnurbs.optimize.Progress`.
 
-    Returns
-    -------
-    SculptResult
-        The steps, the final geometry, the metrics and the verdict.
-    """
+def _one_step(o: RunOptions) -> SculptResult:
     cv = _energy.curvature_variation
     reference, start, free = _setup()
     spec = {"control_points": free, "knots": _V_KNOTS}
     minimize(cv, start, free=spec, max_iterations=0)  # compile once
     r = minimize(
-        cv, start, free=spec, method=method, max_iterations=max_iterations, callback=callback
+        cv, start, free=spec, method=o.method, max_iterations=o.max_iterations, callback=o.callback
     )
     m = {
         "energy_reference": float(cv(reference)),
@@ -448,3 +414,17 @@ def run_bottle_one_step(
         fixed=~free,
         reference=reference,
     )
+
+
+run_bottle_one_step = example(
+    "bottle_one_step",
+    _one_step,
+    max_iterations=400,
+    module=__name__,
+    doc="""
+    Fig. 10 in one step: the control points near the bottom and the ``v`` knots together.
+
+    For comparison with :func:`run_bottle_two_step` (same energy, start and
+    free set; ``max_iterations`` defaults to the two-step total).
+    """,
+)

@@ -5,7 +5,10 @@ example returns a :class:`~gnurbs.sculpt.result.SculptResult`; ``callback``
 goes to :func:`gnurbs.optimize.optimize` (called with the geometry after
 every accepted step). :data:`EXAMPLES` maps each name to its function. The
 metrics are those of the operation in :mod:`gnurbs.sculpt.operations`, plus
-the keys listed in each function's docstring.
+the keys listed in each function's docstring. Each run function is made by
+:func:`gnurbs.paper.catalog.surface_example` (or
+:func:`~gnurbs.paper.catalog.example`) from its body, a private function of
+the options.
 
 The surface examples also take ``geometry=`` (``gnurbs sculpt NAME --input
 FILE``): the same operation on a user's 3-D surface, with its boundary
@@ -37,6 +40,7 @@ from ..core.curve import Curve
 from ..core.surface import Surface
 from ..sculpt import operations as ops
 from ..sculpt.result import SculptResult
+from .catalog import RunOptions, example, surface_example
 
 __all__ = [
     "EXAMPLES",
@@ -55,8 +59,6 @@ __all__ = [
     "run_area_preserving",
     "run_circle",
 ]
-
-Callback = Callable[[Any], None] | None
 
 #: Fig. 8g: the paper's start knots (interior) of the 3 x 3-patch surface.
 FIG8_KNOTS_U = (0, 0, 0, 0, 1.4356, 1.7723, 3, 3, 3, 3)
@@ -164,32 +166,14 @@ def _user_surface(geometry: Any) -> Surface:
     return geometry
 
 
-def _point_curvature(
-    kind: str, name: str, method: str, max_iterations: int, cb: Any, geometry: Any
-) -> Any:
-    s = bump_surface() if geometry is None else _user_surface(geometry)
-    u, v = FIG8_POINT if geometry is None else _middle(s)
-    r = ops.minimize_point_curvature(
-        s,
-        u,
-        v,
-        kind=kind,
-        knots=True,
-        method=method,
-        max_iterations=max_iterations,
-        callback=cb,
-        name=name,
-    )
-    m = r.metrics
-    q, o = ("K", "H") if kind == "gaussian" else ("H", "K")
-    verdict = (
-        f"{q} at (u, v) = ({u:g}, {v:g}) went from {m[q + '_start']:.4g} to {m[q + '_result']:.3g} "
-        f"(the other curvature: {o} {m[o + '_start']:.4g} -> {m[o + '_result']:.4g}); "
-        "the net moved by at most "
-        f"{m['max_motion']:.3g}. Driving one point's curvature to 0 has a manifold of "
-        "solutions: this is the one the descent reaches, not a unique shape."
-    )
-    return _with(r, verdict)
+def _start(
+    o: RunOptions, own: Callable[[], Surface], point: tuple[float, float]
+) -> tuple[Surface, tuple[float, float]]:
+    """The example's ``own()`` surface and ``point``, or the user's and its domain's middle."""
+    if o.geometry is None:
+        return own(), point
+    s = _user_surface(o.geometry)
+    return s, _middle(s)
 
 
 def _with(r: SculptResult, verdict: str, **extra: float) -> SculptResult:
@@ -198,68 +182,54 @@ def _with(r: SculptResult, verdict: str, **extra: float) -> SculptResult:
     return replace(r, verdict=verdict, metrics=r.metrics | extra)
 
 
-def run_curvature_point(
-    *,
-    method: str = "cg",
-    max_iterations: int = 300,
-    callback: Callback = None,
-    geometry: Surface | None = None,
-) -> SculptResult:
-    """Fig. 8b: Gaussian curvature squared at ``FIG8_POINT`` minimized, boundary fixed, knots free.
+def _point_curvature(o: RunOptions, kind: str) -> SculptResult:
+    s, (u, v) = _start(o, bump_surface, FIG8_POINT)
+    r = ops.minimize_point_curvature(
+        s,
+        u,
+        v,
+        kind=kind,
+        knots=True,
+        method=o.method,
+        max_iterations=o.max_iterations,
+        callback=o.callback,
+        name=o.name,
+    )
+    m = r.metrics
+    q, w = ("K", "H") if kind == "gaussian" else ("H", "K")
+    verdict = (
+        f"{q} at (u, v) = ({u:g}, {v:g}) went from {m[q + '_start']:.4g} to {m[q + '_result']:.3g} "
+        f"(the other curvature: {w} {m[w + '_start']:.4g} -> {m[w + '_result']:.4g}); "
+        "the net moved by at most "
+        f"{m['max_motion']:.3g}. Driving one point's curvature to 0 has a manifold of "
+        "solutions: this is the one the descent reaches, not a unique shape."
+    )
+    return _with(r, verdict)
+
+
+run_curvature_point = surface_example(
+    "curvature_point",
+    lambda o: _point_curvature(o, "gaussian"),
+    max_iterations=300,
+    module=__name__,
+    doc="""
+    Fig. 8b: Gaussian curvature squared at ``FIG8_POINT`` minimized, boundary fixed, knots free.
 
     Metrics: see :func:`~gnurbs.sculpt.operations.minimize_point_curvature`.
+    """,
+)
 
-    Parameters
-    ----------
-    method : {"cg", "lbfgs"}
-        Optimizer of :func:`gnurbs.minimize`.
-    max_iterations : int
-        Iterations of each optimization step.
-    callback : callable, optional
-        Called with each :class:`gnurbs.optimize.Progress`.
-    geometry : Surface, optional
-        Start from this surface instead of the example's own.
-
-    Returns
-    -------
-    SculptResult
-        The steps, the final geometry, the metrics and the verdict.
-    """
-    return _point_curvature(
-        "gaussian", "curvature_point", method, max_iterations, callback, geometry
-    )
-
-
-def run_mean_curvature_point(
-    *,
-    method: str = "cg",
-    max_iterations: int = 300,
-    callback: Callback = None,
-    geometry: Surface | None = None,
-) -> SculptResult:
-    """Fig. 8b with the mean curvature: ``H(FIG8_POINT)^2`` minimized, boundary fixed, knots free.
+run_mean_curvature_point = surface_example(
+    "mean_curvature_point",
+    lambda o: _point_curvature(o, "mean"),
+    max_iterations=300,
+    module=__name__,
+    doc="""
+    Fig. 8b with the mean curvature: ``H(FIG8_POINT)^2`` minimized, boundary fixed, knots free.
 
     Metrics: see :func:`~gnurbs.sculpt.operations.minimize_point_curvature`.
-
-    Parameters
-    ----------
-    method : {"cg", "lbfgs"}
-        Optimizer of :func:`gnurbs.minimize`.
-    max_iterations : int
-        Iterations of each optimization step.
-    callback : callable, optional
-        Called with each :class:`gnurbs.optimize.Progress`.
-    geometry : Surface, optional
-        Start from this surface instead of the example's own.
-
-    Returns
-    -------
-    SculptResult
-        The steps, the final geometry, the metrics and the verdict.
-    """
-    return _point_curvature(
-        "mean", "mean_curvature_point", method, max_iterations, callback, geometry
-    )
+    """,
+)
 
 
 def _uniform_interior(knots: Any, degree: int) -> NDArray[np.float64]:
@@ -271,71 +241,12 @@ def _uniform_interior(knots: Any, degree: int) -> NDArray[np.float64]:
     return k
 
 
-def run_curvature_variation(
-    *,
-    method: str = "cg",
-    max_iterations: int = 300,
-    callback: Callback = None,
-    geometry: Surface | None = None,
-) -> SculptResult:
-    """Fig. 8c: curvature variation minimized; boundary and 4 inner points near the top fixed.
-
-    Control points (20 of 36 fixed) and the four interior knots are free.
-    The run is repeated from the same net with uniform interior knots
-    ``(1, 2)`` to see whether the minimizer is unique.
-
-    Metrics: those of
-    :func:`~gnurbs.sculpt.operations.minimize_curvature_variation`, plus
-    ``energy_result_uniform_start`` (the repeat's final energy) and
-    ``shape_difference`` (max distance between the two results over a
-    41 x 41 grid of the common domain).
-
-    Parameters
-    ----------
-    method : {"cg", "lbfgs"}
-        Optimizer of :func:`gnurbs.minimize`.
-    max_iterations : int
-        Iterations of each optimization step.
-    callback : callable, optional
-        Called with each :class:`gnurbs.optimize.Progress`.
-    geometry : Surface, optional
-        Start from this surface instead of the example's own.
-
-    Returns
-    -------
-    SculptResult
-        The steps, the final geometry, the metrics and the verdict.
-    """
-    if geometry is None:
-        start, fixed = bump_surface(), _fig8c_fixed()
-        k_uniform = (0, 0, 0, 0, 1, 2, 3, 3, 3, 3)
-        uniform = bump_surface(knots=(k_uniform, k_uniform))
-    else:
-        start = _user_surface(geometry)
-        fixed = ops.boundary_mask(start)
-        uniform = Surface(
-            start.degrees,
-            (
-                _uniform_interior(start.knots[0], start.degrees[0]),
-                _uniform_interior(start.knots[1], start.degrees[1]),
-            ),
-            start.control_points,
-            start.weights,
-        )
-    kw = {"fixed": fixed, "knots": True, "method": method, "max_iterations": max_iterations}
-    r = ops.minimize_curvature_variation(start, callback=callback, **kw)
-    r2 = ops.minimize_curvature_variation(uniform, **kw)
-    (u0, u1), (v0, v1) = start.domain
-    tu, tv = np.linspace(u0, u1, 41), np.linspace(v0, v1, 41)
-    a = np.asarray(r.geometry.evaluate_grid(tu, tv))
-    b = np.asarray(r2.geometry.evaluate_grid(tu, tv))
-    diff = float(np.max(np.linalg.norm(a - b, axis=-1)))
-    m = r.metrics
-    e1, e2 = m["energy_result"], r2.metrics["energy_result"]
+def _variation_verdict(m: dict[str, float], m2: dict[str, float], diff: float) -> str:
+    e1, e2 = m["energy_result"], m2["energy_result"]
     same = abs(e1 - e2) <= 1e-3 * max(e1, e2) and diff < 1e-3
-    verdict = (
+    return (
         f"curvature variation {m['energy_start']:.4g} -> {e1:.4g} from the paper's knots, "
-        f"{r2.metrics['energy_start']:.4g} -> {e2:.4g} from uniform knots; the two results "
+        f"{m2['energy_start']:.4g} -> {e2:.4g} from uniform knots; the two results "
         f"differ by up to {diff:.3g} in space, so "
         + (
             "both starts reach the same minimizer. "
@@ -351,7 +262,57 @@ def run_curvature_variation(
             else ": knots collided and the span-by-span energy misses the jump."
         )
     )
+
+
+def _curvature_variation(o: RunOptions) -> SculptResult:
+    if o.geometry is None:
+        start, fixed = bump_surface(), _fig8c_fixed()
+        k_uniform = (0, 0, 0, 0, 1, 2, 3, 3, 3, 3)
+        uniform = bump_surface(knots=(k_uniform, k_uniform))
+    else:
+        start = _user_surface(o.geometry)
+        fixed = ops.boundary_mask(start)
+        uniform = Surface(
+            start.degrees,
+            (
+                _uniform_interior(start.knots[0], start.degrees[0]),
+                _uniform_interior(start.knots[1], start.degrees[1]),
+            ),
+            start.control_points,
+            start.weights,
+        )
+    kw = {"fixed": fixed, "knots": True, "method": o.method, "max_iterations": o.max_iterations}
+    r = ops.minimize_curvature_variation(start, callback=o.callback, **kw)
+    r2 = ops.minimize_curvature_variation(uniform, **kw)
+    (u0, u1), (v0, v1) = start.domain
+    tu, tv = np.linspace(u0, u1, 41), np.linspace(v0, v1, 41)
+    a = np.asarray(r.geometry.evaluate_grid(tu, tv))
+    b = np.asarray(r2.geometry.evaluate_grid(tu, tv))
+    diff = float(np.max(np.linalg.norm(a - b, axis=-1)))
+    verdict = _variation_verdict(r.metrics, r2.metrics, diff)
+    e2 = r2.metrics["energy_result"]
     return _with(r, verdict, energy_result_uniform_start=e2, shape_difference=diff)
+
+
+run_curvature_variation = surface_example(
+    "curvature_variation",
+    _curvature_variation,
+    max_iterations=300,
+    module=__name__,
+    doc="""
+    Fig. 8c: curvature variation minimized; boundary and 4 inner points near the top fixed.
+
+    Control points (20 of 36 fixed) and the four interior knots are free.
+    The run is repeated from the same net with uniform interior knots
+    ``(1, 2)`` to see whether the minimizer is unique.
+
+    Metrics: those of
+    :func:`~gnurbs.sculpt.operations.minimize_curvature_variation`, plus
+    ``energy_result_uniform_start`` (the repeat's final energy) and
+    ``shape_difference`` (max distance between the two results over a
+    41 x 41 grid of the common domain).
+    """,
+)
 
 
 # ---------------------------------------------------------------------------
@@ -387,167 +348,72 @@ def _move_verdict(m: dict[str, float]) -> str:
 
 
 def _move(
-    name: str,
-    method: str,
-    max_iterations: int,
-    cb: Any,
-    geometry: Any,
+    o: RunOptions,
     *,
-    normal: Any = None,
+    turn_normal: bool = False,
     curvature: tuple[str, float] | None = None,
     keep_area: bool = False,
 ) -> SculptResult:
-    s = weighted_surface() if geometry is None else _user_surface(geometry)
-    u, v = FIG11_POINT if geometry is None else _middle(s)
+    """Fig. 11's move by (0.3, -0.2, 0.6); the normal turned by :func:`_fig11_normal`."""
+    s, (u, v) = _start(o, weighted_surface, FIG11_POINT)
     r = ops.move_point(
         s,
         u,
         v,
         _fig11_target(s, (u, v)),
-        method=method,
-        max_iterations=max_iterations,
-        callback=cb,
-        name=name,
-        normal=normal,
+        method=o.method,
+        max_iterations=o.max_iterations,
+        callback=o.callback,
+        name=o.name,
+        normal=_fig11_normal(s, (u, v)) if turn_normal else None,
         curvature=curvature,
         keep_area=keep_area,
     )
     return _with(r, _move_verdict(r.metrics))
 
 
-def run_move_point(
-    *,
-    method: str = "cg",
-    max_iterations: int = 500,
-    callback: Callback = None,
-    geometry: Surface | None = None,
-) -> SculptResult:
-    """Fig. 11a-b: middle point moved by (0.3, -0.2, 0.6); least motion, points and weights free.
+run_move_point = surface_example(
+    "move_point",
+    _move,
+    max_iterations=500,
+    module=__name__,
+    doc="""
+    Fig. 11a-b: middle point moved by (0.3, -0.2, 0.6); least motion, points and weights free.
 
     Metrics: see :func:`~gnurbs.sculpt.operations.move_point`.
+    """,
+)
 
-    Parameters
-    ----------
-    method : {"cg", "lbfgs"}
-        Optimizer of :func:`gnurbs.minimize`.
-    max_iterations : int
-        Iterations of each optimization step.
-    callback : callable, optional
-        Called with each :class:`gnurbs.optimize.Progress`.
-    geometry : Surface, optional
-        Start from this surface instead of the example's own.
-
-    Returns
-    -------
-    SculptResult
-        The steps, the final geometry, the metrics and the verdict.
-    """
-    return _move("move_point", method, max_iterations, callback, geometry)
-
-
-def run_set_normal(
-    *,
-    method: str = "cg",
-    max_iterations: int = 500,
-    callback: Callback = None,
-    geometry: Surface | None = None,
-) -> SculptResult:
-    """Fig. 11: as :func:`run_move_point`, and the normal there turned by 25 degrees.
+run_set_normal = surface_example(
+    "set_normal",
+    lambda o: _move(o, turn_normal=True),
+    max_iterations=500,
+    module=__name__,
+    doc="""
+    Fig. 11: as :func:`run_move_point`, and the normal there turned by 25 degrees.
 
     Metrics: see :func:`~gnurbs.sculpt.operations.move_point`.
+    """,
+)
 
-    Parameters
-    ----------
-    method : {"cg", "lbfgs"}
-        Optimizer of :func:`gnurbs.minimize`.
-    max_iterations : int
-        Iterations of each optimization step.
-    callback : callable, optional
-        Called with each :class:`gnurbs.optimize.Progress`.
-    geometry : Surface, optional
-        Start from this surface instead of the example's own.
-
-    Returns
-    -------
-    SculptResult
-        The steps, the final geometry, the metrics and the verdict.
-    """
-    s = weighted_surface() if geometry is None else _user_surface(geometry)
-    point = FIG11_POINT if geometry is None else _middle(s)
-    return _move("set_normal", method, max_iterations, callback, s, normal=_fig11_normal(s, point))
-
-
-def run_set_curvature(
-    *,
-    method: str = "cg",
-    max_iterations: int = 500,
-    callback: Callback = None,
-    geometry: Surface | None = None,
-) -> SculptResult:
-    """Fig. 11: as :func:`run_set_normal`, and the mean curvature there set to -1.
+run_set_curvature = surface_example(
+    "set_curvature",
+    lambda o: _move(o, turn_normal=True, curvature=("mean", -1.0)),
+    max_iterations=500,
+    module=__name__,
+    doc="""
+    Fig. 11: as :func:`run_set_normal`, and the mean curvature there set to -1.
 
     Metrics: see :func:`~gnurbs.sculpt.operations.move_point`.
-
-    Parameters
-    ----------
-    method : {"cg", "lbfgs"}
-        Optimizer of :func:`gnurbs.minimize`.
-    max_iterations : int
-        Iterations of each optimization step.
-    callback : callable, optional
-        Called with each :class:`gnurbs.optimize.Progress`.
-    geometry : Surface, optional
-        Start from this surface instead of the example's own.
-
-    Returns
-    -------
-    SculptResult
-        The steps, the final geometry, the metrics and the verdict.
-    """
-    s = weighted_surface() if geometry is None else _user_surface(geometry)
-    point = FIG11_POINT if geometry is None else _middle(s)
-    return _move(
-        "set_curvature",
-        method,
-        max_iterations,
-        callback,
-        s,
-        normal=_fig11_normal(s, point),
-        curvature=("mean", -1.0),
-    )
+    """,
+)
 
 
-def run_area(
-    *,
-    method: str = "cg",
-    max_iterations: int = 500,
-    callback: Callback = None,
-    geometry: Surface | None = None,
-) -> SculptResult:
-    """Fig. 11c: the area of :func:`weighted_surface` raised by 10 %, boundary fixed, least motion.
-
-    Metrics: see :func:`~gnurbs.sculpt.operations.change_area`.
-
-    Parameters
-    ----------
-    method : {"cg", "lbfgs"}
-        Optimizer of :func:`gnurbs.minimize`.
-    max_iterations : int
-        Iterations of each optimization step.
-    callback : callable, optional
-        Called with each :class:`gnurbs.optimize.Progress`.
-    geometry : Surface, optional
-        Start from this surface instead of the example's own.
-
-    Returns
-    -------
-    SculptResult
-        The steps, the final geometry, the metrics and the verdict.
-    """
-    s = weighted_surface() if geometry is None else _user_surface(geometry)
+def _area(o: RunOptions) -> SculptResult:
+    s = weighted_surface() if o.geometry is None else _user_surface(o.geometry)
     a0 = float(en.area(s, n_gauss=10))
     r = ops.change_area(
-        s, 1.1 * a0, method=method, max_iterations=max_iterations, callback=callback
+        s, 1.1 * a0, method=o.method, max_iterations=o.max_iterations, callback=o.callback
     )
     m = r.metrics
     verdict = (
@@ -559,34 +425,29 @@ def run_area(
     return _with(r, verdict)
 
 
-def run_area_preserving(
-    *,
-    method: str = "cg",
-    max_iterations: int = 500,
-    callback: Callback = None,
-    geometry: Surface | None = None,
-) -> SculptResult:
-    """Fig. 11c's area-preserving change: the move of :func:`run_move_point` at constant area.
+run_area = surface_example(
+    "area",
+    _area,
+    max_iterations=500,
+    module=__name__,
+    doc="""
+    Fig. 11c: the area of :func:`weighted_surface` raised by 10 %, boundary fixed, least motion.
+
+    Metrics: see :func:`~gnurbs.sculpt.operations.change_area`.
+    """,
+)
+
+run_area_preserving = surface_example(
+    "area_preserving",
+    lambda o: _move(o, keep_area=True),
+    max_iterations=500,
+    module=__name__,
+    doc="""
+    Fig. 11c's area-preserving change: the move of :func:`run_move_point` at constant area.
 
     Metrics: see :func:`~gnurbs.sculpt.operations.move_point`.
-
-    Parameters
-    ----------
-    method : {"cg", "lbfgs"}
-        Optimizer of :func:`gnurbs.minimize`.
-    max_iterations : int
-        Iterations of each optimization step.
-    callback : callable, optional
-        Called with each :class:`gnurbs.optimize.Progress`.
-    geometry : Surface, optional
-        Start from this surface instead of the example's own.
-
-    Returns
-    -------
-    SculptResult
-        The steps, the final geometry, the metrics and the verdict.
-    """
-    return _move("area_preserving", method, max_iterations, callback, geometry, keep_area=True)
+    """,
+)
 
 
 # ---------------------------------------------------------------------------
@@ -606,47 +467,18 @@ def circle_start(samples: NDArray[np.float64]) -> Curve:
     return ops.least_squares_curve(samples, degree=2, n_ctrl=4)
 
 
-def run_circle(
-    *, method: str = "cg", max_iterations: int = 2000, callback: Callback = None
-) -> SculptResult:
-    """Reverse engineering: a circle (120-degree arc) from 50 samples, all DOF free.
-
-    Start: :func:`circle_start` (non-rational uniform quadratic, least
-    squares at chord-length parameters). Energy: the parameter-free
-    :func:`~gnurbs.sculpt.operations.sample_distance`; control points, weights
-    and knots free. The circle for the radius error is the algebraic fit of
-    the samples (:func:`~gnurbs.sculpt.operations.fit_sphere`).
-
-    Metrics: those of :func:`~gnurbs.sculpt.operations.fit_samples`, plus
-    ``radius_error_fixed_parameters``: the radius error reached by the same
-    run with the misfit ``sum_i |C(u_i) - q_i|^2`` at the fixed chord-length
-    parameters, whose minimizer is not the circle.
-
-    Parameters
-    ----------
-    method : {"cg", "lbfgs"}
-        Optimizer of :func:`gnurbs.minimize`.
-    max_iterations : int
-        Iterations of each optimization step.
-    callback : callable, optional
-        Called with each :class:`gnurbs.optimize.Progress`.
-
-    Returns
-    -------
-    SculptResult
-        The steps, the final geometry, the metrics and the verdict.
-    """
+def _circle(o: RunOptions) -> SculptResult:
     q, _, _ = arc_samples()
     c, rad = ops.fit_sphere(q)
     start = circle_start(q)
     r = ops.fit_samples(
         start,
         q,
-        method=method,
-        max_iterations=max_iterations,
-        callback=callback,
+        method=o.method,
+        max_iterations=o.max_iterations,
+        callback=o.callback,
         sphere=(c, rad),
-        name="circle",
+        name=o.name,
     )
     chord = np.r_[0.0, np.cumsum(np.linalg.norm(np.diff(q, axis=0), axis=1))]
     u = chord / chord[-1]
@@ -660,8 +492,8 @@ def run_circle(
         start,
         q,
         misfit=fixed_misfit,
-        method=method,
-        max_iterations=max_iterations,
+        method=o.method,
+        max_iterations=o.max_iterations,
         sphere=(c, rad),
     )
     m = r.metrics
@@ -675,6 +507,28 @@ def run_circle(
         f"[{m['weight_min']:.4g}, {m['weight_max']:.4g}]."
     )
     return _with(r, verdict, radius_error_fixed_parameters=e_fixed)
+
+
+run_circle = example(
+    "circle",
+    _circle,
+    max_iterations=2000,
+    module=__name__,
+    doc="""
+    Reverse engineering: a circle (120-degree arc) from 50 samples, all DOF free.
+
+    Start: :func:`circle_start` (non-rational uniform quadratic, least
+    squares at chord-length parameters). Energy: the parameter-free
+    :func:`~gnurbs.sculpt.operations.sample_distance`; control points, weights
+    and knots free. The circle for the radius error is the algebraic fit of
+    the samples (:func:`~gnurbs.sculpt.operations.fit_sphere`).
+
+    Metrics: those of :func:`~gnurbs.sculpt.operations.fit_samples`, plus
+    ``radius_error_fixed_parameters``: the radius error reached by the same
+    run with the misfit ``sum_i |C(u_i) - q_i|^2`` at the fixed chord-length
+    parameters, whose minimizer is not the circle.
+    """,
+)
 
 
 EXAMPLES: dict[str, Callable[..., SculptResult]] = {
