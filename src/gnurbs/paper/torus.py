@@ -72,7 +72,6 @@ True
 from __future__ import annotations
 
 import functools
-from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -86,6 +85,7 @@ from ..core.surface import Surface
 from ..optimize import minimize
 from ..sculpt.result import SculptResult, Step
 from ..shapes import periodic_surface
+from .catalog import Callback, RunOptions
 
 __all__ = [
     "MAJOR_RADIUS",
@@ -411,27 +411,31 @@ def _stats(surface: Any) -> tuple[float, float]:
 
 
 def _experiment(
-    name: str,
+    o: RunOptions,
     description: str,
     energy: Any,
     reference: Surface,
     start: Surface,
     free: dict[str, Any],
     fixed: NDArray[np.bool_],
-    *,
-    method: str,
-    max_iterations: int,
-    callback: Callable[[Any], None] | None,
 ) -> SculptResult:
+    """Run ``o`` from ``start`` and from ``reference``; name ``o.name`` with ``-`` for ``_``."""
     cv = _energy.curvature_variation
     # the gradient at the undeformed surface (this also compiles the objective, so the
     # timings below are of iterations only)
     at_ref = minimize(energy, reference, free=free, method="cg", max_iterations=0)
     res = minimize(
-        energy, start, free=free, method=method, max_iterations=max_iterations, callback=callback
+        energy,
+        start,
+        free=free,
+        method=o.method,
+        max_iterations=o.max_iterations,
+        callback=o.callback,
     )
     # the same run from the undeformed surface: does the optimizer stay at the torus?
-    ref_run = minimize(energy, reference, free=free, method=method, max_iterations=max_iterations)
+    ref_run = minimize(
+        energy, reference, free=free, method=o.method, max_iterations=o.max_iterations
+    )
     geoms = {
         "reference": reference,
         "start": start,
@@ -454,7 +458,7 @@ def _experiment(
     metrics["time_per_iteration"] = res.report.time / max(res.n_iterations, 1)
     metrics["knot_period_error"], metrics["wrap_error"] = cyclic_errors(res.geometry)
     return SculptResult(
-        name=name,
+        name=o.name.replace("_", "-"),
         description=description,
         start=start,
         geometry=res.geometry,
@@ -464,6 +468,17 @@ def _experiment(
         fixed=fixed,
         reference=reference,
     )
+
+
+def _half(
+    o: RunOptions, description: str, energy: Any, amount: float, knot_amount: float, seed: int
+) -> SculptResult:
+    """Experiments (b) and (c): :func:`deform_half`'s start, the half of :func:`half_fixed_mask`."""
+    reference = torus_surface()
+    start = deform_half(reference, amount=amount, knot_amount=knot_amount, seed=seed)
+    fixed = half_fixed_mask(reference)
+    free = {"control_points": ~fixed, "knots": True}
+    return _experiment(o, description, energy, reference, start, free, fixed)
 
 
 def _verdict(m: dict[str, float]) -> str:
@@ -530,7 +545,7 @@ def run_torus_knots(
     *,
     method: str = "cg",
     max_iterations: int = 200,
-    callback: Callable[[Any], None] | None = None,
+    callback: Callback = None,
     amount: float = _KNOT_AMOUNT,
     seed: int = _SEED,
 ) -> SculptResult:
@@ -543,12 +558,9 @@ def run_torus_knots(
 
     Parameters
     ----------
-    method : {"cg", "lbfgs"}
-        Optimizer of :func:`gnurbs.minimize`.
-    max_iterations : int
-        Iterations of each optimization step.
-    callback : callable, optional
-        Called with each :class:`gnurbs.optimize.Progress`.
+    method, max_iterations, callback
+        As in every ``gnurbs sculpt`` example
+        (:func:`gnurbs.paper.bottle.run_bottle_two_step`).
     amount : float
         Size of the random knot deformation.
     seed : int
@@ -560,18 +572,14 @@ def run_torus_knots(
         The steps, the final geometry, the metrics and the verdict.
     """
     reference = torus_surface()
-    start = _knots_deformed(reference, amount=amount, seed=seed)
     return _experiment(
-        "torus-knots",
+        RunOptions("torus_knots", method, max_iterations, callback),
         "curvature variation over the cyclic knots only (control points of the torus fit fixed)",
         _energy.curvature_variation,
         reference,
-        start,
+        _knots_deformed(reference, amount=amount, seed=seed),
         {"knots": True},
         np.ones(reference.n_ctrl, dtype=bool),
-        method=method,
-        max_iterations=max_iterations,
-        callback=callback,
     )
 
 
@@ -579,7 +587,7 @@ def run_torus_half(
     *,
     method: str = "cg",
     max_iterations: int = 200,
-    callback: Callable[[Any], None] | None = None,
+    callback: Callback = None,
     amount: float = _POINT_AMOUNT,
     knot_amount: float = _KNOT_AMOUNT,
     seed: int = _SEED,
@@ -592,12 +600,8 @@ def run_torus_half(
 
     Parameters
     ----------
-    method : {"cg", "lbfgs"}
-        Optimizer of :func:`gnurbs.minimize`.
-    max_iterations : int
-        Iterations of each optimization step.
-    callback : callable, optional
-        Called with each :class:`gnurbs.optimize.Progress`.
+    method, max_iterations, callback
+        As in :func:`run_torus_knots`.
     amount, knot_amount : float
         Size of the random deformation of the control points and of the knots.
     seed : int
@@ -608,20 +612,13 @@ def run_torus_half(
     SculptResult
         The steps, the final geometry, the metrics and the verdict.
     """
-    reference = torus_surface()
-    start = deform_half(reference, amount=amount, knot_amount=knot_amount, seed=seed)
-    fixed = half_fixed_mask(reference)
-    return _experiment(
-        "torus-half",
+    return _half(
+        RunOptions("torus_half", method, max_iterations, callback),
         "curvature variation over half the control points and the cyclic knots, other half fixed",
         _energy.curvature_variation,
-        reference,
-        start,
-        {"control_points": ~fixed, "knots": True},
-        fixed,
-        method=method,
-        max_iterations=max_iterations,
-        callback=callback,
+        amount,
+        knot_amount,
+        seed,
     )
 
 
@@ -629,7 +626,7 @@ def run_torus_half_motion(
     *,
     method: str = "cg",
     max_iterations: int = 200,
-    callback: Callable[[Any], None] | None = None,
+    callback: Callback = None,
     amount: float = _POINT_AMOUNT,
     knot_amount: float = _KNOT_AMOUNT,
     seed: int = _SEED,
@@ -644,16 +641,8 @@ def run_torus_half_motion(
 
     Parameters
     ----------
-    method : {"cg", "lbfgs"}
-        Optimizer of :func:`gnurbs.minimize`.
-    max_iterations : int
-        Iterations of each optimization step.
-    callback : callable, optional
-        Called with each :class:`gnurbs.optimize.Progress`.
-    amount, knot_amount : float
-        Size of the random deformation of the control points and of the knots.
-    seed : int
-        Seed of the deformation.
+    method, max_iterations, callback, amount, knot_amount, seed
+        As in :func:`run_torus_half`.
     motion_weight : float
         Weight of the least-motion term.
 
@@ -662,19 +651,12 @@ def run_torus_half_motion(
     SculptResult
         The steps, the final geometry, the metrics and the verdict.
     """
-    reference = torus_surface()
-    start = deform_half(reference, amount=amount, knot_amount=knot_amount, seed=seed)
-    fixed = half_fixed_mask(reference)
-    return _experiment(
-        "torus-half-motion",
+    return _half(
+        RunOptions("torus_half_motion", method, max_iterations, callback),
         f"curvature variation + {motion_weight:g} least motion (from the deformed start) over "
         "half the control points and the cyclic knots, other half fixed",
         _motion_energy(float(amount), float(knot_amount), int(seed), float(motion_weight)),
-        reference,
-        start,
-        {"control_points": ~fixed, "knots": True},
-        fixed,
-        method=method,
-        max_iterations=max_iterations,
-        callback=callback,
+        amount,
+        knot_amount,
+        seed,
     )
