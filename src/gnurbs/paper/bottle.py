@@ -209,6 +209,18 @@ def deform_bottom(surface: Any, *, amount: float = 1.0) -> Surface:
     return Surface(surface.degrees, surface.knots, full, surface.weights)
 
 
+def _around(surface: Any, n: int) -> NDArray[np.float64]:
+    """``n`` uniform values of ``u`` over the cyclic domain, its seam once (the end left out)."""
+    a, b = surface.domain[0]
+    return a + (b - a) * np.arange(n) / n
+
+
+def _up(surface: Any, n: int) -> NDArray[np.float64]:
+    """``n`` uniform values of ``v`` over the clamped domain, both ends included."""
+    a, b = surface.domain[1]
+    return np.linspace(a, b, n)
+
+
 def out_of_round(surface: Any, *, n: int = _GRID) -> float:
     """``max_v (max_u rho - min_u rho)``, ``rho = sqrt(x^2 + y^2)``, on an ``n`` x ``n`` grid.
 
@@ -225,10 +237,7 @@ def out_of_round(surface: Any, *, n: int = _GRID) -> float:
     -------
     float
     """
-    (a0, b0), (a1, b1) = surface.domain
-    pts = np.asarray(
-        surface.evaluate_grid(a0 + (b0 - a0) * np.arange(n) / n, np.linspace(a1, b1, n))
-    )
+    pts = np.asarray(surface.evaluate_grid(_around(surface, n), _up(surface, n)))
     rho = np.hypot(pts[..., 0], pts[..., 1])
     return float(np.max(rho.max(axis=0) - rho.min(axis=0)))
 
@@ -254,9 +263,7 @@ def upper_profile_change(surface: Any, reference: Any, *, n: int = _GRID) -> flo
     -------
     float
     """
-    (a0, b0), (a1, b1) = surface.domain
-    u = a0 + (b0 - a0) * np.arange(n) / n
-    v = np.linspace(a1, b1, 4 * n)
+    u, v = _around(surface, n), _up(surface, 4 * n)
     z_cut = float(
         np.min(np.asarray(reference.evaluate_grid(u, [reference.knots[1][_DEGREE + 6]]))[..., 2])
     )
