@@ -218,6 +218,31 @@ def _ratio(ours: float, paper: float | None) -> float | None:
     return None if paper is None or paper == 0 else float(ours / paper)
 
 
+def _sampled(z: Height, samples: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """The paper's samples: ``samples`` parameters uniform in ``[0, 1]`` and the height there."""
+    u = np.linspace(0.0, 1.0, samples)
+    return u, z(u)
+
+
+def _beside_paper(
+    first: tuple[str, Any], second: tuple[str, Any], paper: tuple[float | None, float | None]
+) -> dict[str, Any]:
+    """A table row's columns for two fits ``(key, fit)`` beside the paper's two values.
+
+    ``paper_<key>``, ``ratio_<key>`` (ours / paper) and ``<key>_root`` (the
+    ``sqrt(int z^2)`` variant of the error), in the order of ``--json``'s rows.
+    """
+    (a, fit_a), (b, fit_b) = first, second
+    return {
+        f"paper_{a}": paper[0],
+        f"paper_{b}": paper[1],
+        f"ratio_{a}": _ratio(fit_a.error, paper[0]),
+        f"ratio_{b}": _ratio(fit_b.error, paper[1]),
+        f"{a}_root": fit_a.error_root,
+        f"{b}_root": fit_b.error_root,
+    }
+
+
 def table1(
     *,
     radius: float = 1.0,
@@ -249,8 +274,7 @@ def table1(
     from ..fit import fit_gr, fit_linear
 
     z = helix(_phi(phi, radius))
-    u = np.linspace(0.0, 1.0, samples)
-    zs = z(u)
+    u, zs = _sampled(z, samples)
     rows = []
     for n in degrees:
         lin = fit_linear(quarter_circle(radius, degree=n), u, zs, exact=z)
@@ -263,12 +287,7 @@ def table1(
             "r_bezier": lin.error,
             "gr_bezier": gr.error,
             "error_ratio": lin.error / gr.error if gr.error > 0 else None,
-            "paper_r_bezier": pr,
-            "paper_gr_bezier": pg,
-            "ratio_r_bezier": _ratio(lin.error, pr),
-            "ratio_gr_bezier": _ratio(gr.error, pg),
-            "r_bezier_root": lin.error_root,
-            "gr_bezier_root": gr.error_root,
+            **_beside_paper(("r_bezier", lin), ("gr_bezier", gr), (pr, pg)),
             "gr_weights": gr.height_weights.tolist(),
             "gr_iterations": gr.report.n_iterations,
             "gr_converged": gr.report.converged,
@@ -319,8 +338,7 @@ def table2(
     from ..fit import fit_linear, fit_ma
 
     z = rapid(_phi(phi, radius), alpha)
-    u = np.linspace(0.0, 1.0, samples)
-    zs = z(u)
+    u, zs = _sampled(z, samples)
     rows = []
     for p in degrees:
         base = quarter_circle(radius, degree=p, n_spans=spans)
@@ -348,12 +366,7 @@ def table2(
             "selected": selected,
             "remark": remark,
             "ma_strategy": ma.extra["ma_strategy"],
-            "paper_nurbs": pn,
-            "paper_gnurbs": pg,
-            "ratio_nurbs": _ratio(lin.error, pn),
-            "ratio_gnurbs": _ratio(best.error, pg),
-            "nurbs_root": lin.error_root,
-            "gnurbs_root": best.error_root,
+            **_beside_paper(("nurbs", lin), ("gnurbs", best), (pn, pg)),
             "min_weight": float(best.height_weights.min()),
             "iterations": best.report.n_iterations,
             "converged": best.report.converged,
@@ -394,8 +407,7 @@ def fig11(
     from ..fit import fit_linear, fit_ma
 
     z = helix(_phi(phi, radius))
-    u = np.linspace(0.0, 1.0, samples)
-    zs = z(u)
+    u, zs = _sampled(z, samples)
     out = []
     for s in levels:
         base = quarter_circle(radius, degree=degree, n_spans=s)
