@@ -29,6 +29,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .._errors import KnotVectorError, ParameterError
+from .._guards import nonnegative_int
 from ._axis import as_columns, from_columns
 
 if TYPE_CHECKING:
@@ -41,14 +42,6 @@ __all__ = ["insert_knot", "refine", "refine_cartesian", "insertion_matrix"]
 def _max_multiplicity(degree: int) -> int:
     """Largest multiplicity an inserted knot may reach: ``degree`` (1 for degree 0)."""
     return max(degree, 1)
-
-
-def _check_times(times: Any) -> int:
-    if isinstance(times, bool) or not isinstance(times, int | np.integer):
-        raise KnotVectorError(f"times must be an integer: got {times!r}")
-    if times < 0:
-        raise KnotVectorError(f"times must be non-negative: times={int(times)} < 0")
-    return int(times)
 
 
 def insert_knot(
@@ -94,7 +87,7 @@ def insert_knot(
     ([0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0], [0.0, 1.0, 3.0, 4.0])
     """
     p = int(degree)
-    times = _check_times(times)
+    times = nonnegative_int(times, "times", KnotVectorError)
     knots = np.asarray(knots)
     n_ctrl = h.shape[axis]
     lo, hi = knots[p], knots[n_ctrl]
