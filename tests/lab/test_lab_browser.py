@@ -32,20 +32,22 @@ U200 = np.linspace(0, 1, 200)
 def env(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("lab")
     file = tmp / "curve.json"
-    lab = start_lab(tmp, str(file))
-    with chromium() as browser:
-        page = browser.new_page(viewport={"width": 1300, "height": 900}, accept_downloads=True)
-        errors: list[str] = []
-        page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
-        page.on("pageerror", lambda e: errors.append(str(e)))
-        page.goto(lab.url)
-        page.evaluate("window.gnurbsLab.ready")
-        state = {"lab": lab, "page": page, "errors": errors, "file": file, "tmp": tmp}
-        try:
+    first = start_lab(tmp, str(file))
+    state = {"lab": first, "file": file, "tmp": tmp}
+    try:  # the lab process stops even when the page's setup fails
+        with chromium() as browser:
+            page = browser.new_page(viewport={"width": 1300, "height": 900}, accept_downloads=True)
+            errors: list[str] = []
+            page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+            page.on("pageerror", lambda e: errors.append(str(e)))
+            page.goto(state["lab"].url)
+            assert page.evaluate("typeof window.gnurbsLab") == "object", errors
+            page.evaluate("window.gnurbsLab.ready")
+            state |= {"page": page, "errors": errors}
             yield state
-        finally:
-            lab.stop()
-            state["lab"].stop()
+    finally:
+        first.stop()
+        state["lab"].stop()  # the one test_sigkill_and_restart_restore_the_last_edit started
 
 
 def _idle(page) -> None:
