@@ -122,18 +122,36 @@ class ReadResult:
 _NOTE = re.compile(r"gnurbs item (\d+): ([^;'\n]*)")
 
 
-def prepare_for_cad(obj: Curve | Surface, where: str) -> tuple[Curve | Surface, str]:
-    """The NURBS a CAD format stores for ``obj`` (3-D) and the note that describes it.
+def prepare_for_cad(
+    obj: Curve | Surface, path: str | os.PathLike[str], index: int
+) -> tuple[Curve | Surface, str]:
+    """The NURBS a CAD format stores for item ``index`` and the record that describes it.
 
     A GNURBS becomes its exact NURBS equivalent (``to_nurbs()``, degree ``k * p``);
     curves of dimension 1 or 2 get zero coordinates up to 3 (the note records the
     dimension, so gnurbs reads them back at their own dimension).
+
+    Parameters
+    ----------
+    obj : Curve or Surface
+    path : str or os.PathLike
+        The file written (named in the messages).
+    index : int
+        The item's place in the file.
+
+    Returns
+    -------
+    geometry : Curve or Surface
+        A 3-D B-spline or NURBS.
+    record : str
+        ``"gnurbs item <index>: <note>"``, the text :func:`parse_descriptions` reads back.
 
     Raises
     ------
     FormatError
         For a dimension above 3 or an object that is not a curve or a surface.
     """
+    where = f"{path}: item {index}"
     if not isinstance(obj, Curve | Surface):
         raise FormatError(
             f"{where}: cannot write {type(obj).__name__}: expected a Curve or Surface"
@@ -149,7 +167,7 @@ def prepare_for_cad(obj: Curve | Surface, where: str) -> tuple[Curve | Surface, 
         cp = np.asarray(geom.control_points, dtype=np.float64)
         cp = np.concatenate([cp, np.zeros((cp.shape[0], 3 - geom.dim))], axis=1)
         geom = Curve(geom.degree, geom.knots, cp, geom.weights)  # type: ignore[union-attr]
-    return geom, note
+    return geom, f"gnurbs item {index}: {note}"
 
 
 def describe_item(obj: Curve | Surface, geom: Curve | Surface) -> str:

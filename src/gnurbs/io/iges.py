@@ -156,8 +156,8 @@ def write(items: list[Any], path: str | os.PathLike[str]) -> None:
     path : str or os.PathLike
         Written atomically.
     """
-    prepared = [prepare_for_cad(o, f"{path}: item {i}") for i, o in enumerate(items)]
-    notes = [f"gnurbs item {i}: {n}" for i, (_, n) in enumerate(prepared)]
+    prepared = [prepare_for_cad(o, path, i) for i, o in enumerate(items)]
+    notes = [record for _, record in prepared]
     atomic_write(path, iges_text([g for g, _ in prepared], notes).encode("ascii"))
 
 

@@ -93,12 +93,11 @@ def write(items: list[Any], path: str | os.PathLike[str]) -> None:
     r = rhino_module()
     model = r.File3dm()
     for i, obj in enumerate(items):
-        geom, note = prepare_for_cad(obj, f"{path}: item {i}")
+        geom, text = prepare_for_cad(obj, path, i)
         rg = _to_rhino_curve(r, geom) if isinstance(geom, Curve) else _to_rhino_surface(r, geom)
         if not rg.IsValid:
             raise FormatError(f"{path}: item {i}: OpenNURBS rejects it as invalid geometry")
         attributes = r.ObjectAttributes()
-        text = f"gnurbs item {i}: {note}"
         attributes.SetUserString(_KEY, text)
         rg.SetUserString(_KEY, text)
         if isinstance(geom, Curve):

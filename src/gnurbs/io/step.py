@@ -51,7 +51,7 @@ def write(items: list[Any], path: str | os.PathLike[str]) -> None:
     """
     stepc, iface = occ_module("STEPControl"), occ_module("IFSelect")
     _quiet(stepc)
-    prepared = [prepare_for_cad(o, f"{path}: item {i}") for i, o in enumerate(items)]
+    prepared = [prepare_for_cad(o, path, i) for i, o in enumerate(items)]
     writer = stepc.STEPControl_Writer()
     for i, (geom, _) in enumerate(prepared):
         try:
@@ -61,7 +61,7 @@ def write(items: list[Any], path: str | os.PathLike[str]) -> None:
         status = writer.Transfer(shape, stepc.STEPControl_StepModelType.STEPControl_AsIs)
         if status != iface.IFSelect_ReturnStatus.IFSelect_RetDone:
             raise FormatError(f"{path}: item {i}: OpenCASCADE could not transfer it to STEP")
-    notes = [f"gnurbs item {i}: {note}" for i, (_, note) in enumerate(prepared)]
+    notes = [record for _, record in prepared]
 
     def write_tmp(tmp: Path) -> None:
         if writer.Write(str(tmp)) != iface.IFSelect_ReturnStatus.IFSelect_RetDone:
