@@ -601,7 +601,8 @@ def run_torus_half(
     Parameters
     ----------
     method, max_iterations, callback
-        As in :func:`run_torus_knots`.
+        As in every ``gnurbs sculpt`` example
+        (:func:`gnurbs.paper.bottle.run_bottle_two_step`).
     amount, knot_amount : float
         Size of the random deformation of the control points and of the knots.
     seed : int
