@@ -554,14 +554,11 @@ def _print_fig4(res: dict[str, Any]) -> None:
 
 
 def _figures(out: Path, args: argparse.Namespace, results: dict[str, Any]) -> list[Path]:
+    """Write the PNG figures of the experiments in ``results`` to ``out``; the paths written."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
-    from ..core.basis import design_matrix
 
     out.mkdir(parents=True, exist_ok=True)
     written: list[Path] = []
-    t = np.linspace(0.0, 1.0, 400)
 
     def save(fig: Any, name: str) -> None:
         FigureCanvasAgg(fig)
@@ -569,90 +566,114 @@ def _figures(out: Path, args: argparse.Namespace, results: dict[str, Any]) -> li
         atomic_write(path, lambda tmp: fig.savefig(tmp, dpi=120, format="png"))
         written.append(path)
 
-    def rational_basis(curve: Any) -> NDArray[np.float64]:
-        n = design_matrix(np.asarray(curve.knots), curve.degree, t).toarray()
+    if "_table1" in results:
+        _table1_figures(results["_table1"], args, save)
+    if "fig11" in results:
+        _fig11_figure(results["fig11"], save)
+    if "_table2" in results:
+        _table2_figures(results["_table2"], args, save)
+    return written
+
+
+_T = np.linspace(0.0, 1.0, 400)  # the parameters every figure samples
+
+
+def _rational_basis(curve: Any, w: Any = None) -> NDArray[np.float64]:
+    """The rational basis functions of ``curve`` (last weight column of a GNURBS) at ``_T``."""
+    from ..core.basis import design_matrix
+
+    n = design_matrix(np.asarray(curve.knots), curve.degree, _T).toarray()
+    if w is None:
         w = np.ones(curve.n_ctrl) if curve.weights is None else np.asarray(curve.weights)
         w = w if w.ndim == 1 else w[:, -1]
-        nw = n * w
-        return nw / nw.sum(axis=1, keepdims=True)
+    nw = n * np.asarray(w)
+    return nw / nw.sum(axis=1, keepdims=True)
 
-    radius = float(args.radius)
-    if "_table1" in results:
-        rows = results["_table1"]
-        fig = Figure(figsize=(10, 4))
-        for k, row in enumerate([r for r in rows if r["degree"] in (4, 5)][:2]):
-            ax = fig.add_subplot(1, 2, k + 1)
-            lin, gr = row["_fits"]
-            ax.plot(t, rational_basis(lin.curve), "k--", lw=0.8)
-            ax.plot(t, rational_basis(gr.curve), lw=1.2)
-            ax.set_title(f"Fig. 9: basis, degree {row['degree']} (dashed: initial)")
-            ax.set_xlabel("xi")
-        save(fig, "fig9_basis_gr_bezier.png")
-        fig = Figure(figsize=(12, 3.4))
-        for k, row in enumerate(rows[:4]):
-            ax = fig.add_subplot(1, len(rows[:4]), k + 1)
-            lin, gr = row["_fits"]
-            arc = np.asarray(gr.curve.evaluate(t))
-            ax.plot(arc[:, 0], arc[:, 1], "k-", lw=0.8)
-            for c, style in ((lin.curve, "o--"), (gr.curve, "s-")):
-                cp = np.asarray(c.control_points)
-                ax.plot(cp[:, 0], cp[:, 1], style, ms=4, lw=0.8)
-            ax.set_aspect("equal")
-            ax.set_title(f"Fig. 10: degree {row['degree']}")
-        save(fig, "fig10_control_nets.png")
-        fig = Figure(figsize=(6, 4))
-        ax = fig.add_subplot(1, 1, 1)
-        for row in rows:
-            lin, gr = row["_fits"]
-            z = helix(polar_angle(radius))(t) if args.phi != "parameter" else 0.5 * np.pi * t
-            ax.semilogy(
-                t,
-                np.abs(np.asarray(gr.curve.evaluate(t))[:, 2] - z) + 1e-18,
-                label=f"GR-Bezier n={row['degree']}",
-            )
+
+def _table1_figures(rows: list[Any], args: argparse.Namespace, save: Any) -> None:
+    """Figs. 9 and 10 and the helix height errors of Table 1."""
+    from matplotlib.figure import Figure
+
+    t = _T
+    fig = Figure(figsize=(10, 4))
+    for k, row in enumerate([r for r in rows if r["degree"] in (4, 5)][:2]):
+        ax = fig.add_subplot(1, 2, k + 1)
+        lin, gr = row["_fits"]
+        ax.plot(t, _rational_basis(lin.curve), "k--", lw=0.8)
+        ax.plot(t, _rational_basis(gr.curve), lw=1.2)
+        ax.set_title(f"Fig. 9: basis, degree {row['degree']} (dashed: initial)")
         ax.set_xlabel("xi")
-        ax.set_ylabel("|z_hat - z|")
+    save(fig, "fig9_basis_gr_bezier.png")
+    fig = Figure(figsize=(12, 3.4))
+    for k, row in enumerate(rows[:4]):
+        ax = fig.add_subplot(1, len(rows[:4]), k + 1)
+        lin, gr = row["_fits"]
+        arc = np.asarray(gr.curve.evaluate(t))
+        ax.plot(arc[:, 0], arc[:, 1], "k-", lw=0.8)
+        for c, style in ((lin.curve, "o--"), (gr.curve, "s-")):
+            cp = np.asarray(c.control_points)
+            ax.plot(cp[:, 0], cp[:, 1], style, ms=4, lw=0.8)
+        ax.set_aspect("equal")
+        ax.set_title(f"Fig. 10: degree {row['degree']}")
+    save(fig, "fig10_control_nets.png")
+    fig = Figure(figsize=(6, 4))
+    ax = fig.add_subplot(1, 1, 1)
+    radius = float(args.radius)
+    for row in rows:
+        lin, gr = row["_fits"]
+        z = helix(polar_angle(radius))(t) if args.phi != "parameter" else 0.5 * np.pi * t
+        ax.semilogy(
+            t,
+            np.abs(np.asarray(gr.curve.evaluate(t))[:, 2] - z) + 1e-18,
+            label=f"GR-Bezier n={row['degree']}",
+        )
+    ax.set_xlabel("xi")
+    ax.set_ylabel("|z_hat - z|")
+    ax.legend()
+    ax.set_title("Helix height errors (Table 1)")
+    save(fig, "table1_errors.png")
+
+
+def _fig11_figure(res: dict[str, Any], save: Any) -> None:
+    """Fig. 11: the convergence of NURBS and 1st GNURBS fits."""
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(5, 4))
+    ax = fig.add_subplot(1, 1, 1)
+    nc = [r["n_ctrl"] for r in res["levels"]]
+    ax.loglog(nc, [r["nurbs"] for r in res["levels"]], "o-", label="NURBS")
+    ax.loglog(nc, [r["gnurbs"] for r in res["levels"]], "s-", label="1st GNURBS")
+    ax.set_xticks(nc, [str(n) for n in nc])
+    ax.minorticks_off()
+    ax.set_xlabel("control points")
+    ax.set_ylabel("relative L2 error (eq. 52)")
+    ax.legend()
+    ax.set_title("Fig. 11: convergence, p = 2")
+    save(fig, "fig11_convergence.png")
+
+
+def _table2_figures(rows: list[Any], args: argparse.Namespace, save: Any) -> None:
+    """Figs. 13 and 14: the rapid fits of the highest degree of Table 2 and their bases."""
+    from matplotlib.figure import Figure
+
+    t = _T
+    row = max(rows, key=lambda r: r["degree"])
+    lin, best = row["_fits"]
+    z = rapid(_phi(args.phi if args.phi != "both" else "angle", float(args.radius)), row["alpha"])
+    fig = Figure(figsize=(11, 4))
+    for k, (fit, name) in enumerate(((lin, "NURBS"), (best, "1st GNURBS"))):
+        ax = fig.add_subplot(1, 2, k + 1)
+        ax.plot(t, z(t), "k-", lw=1.0, label="exact")
+        ax.plot(t, np.asarray(fit.curve.evaluate(t))[:, -1], "r--", lw=1.0, label=name)
+        ax.set_title(f"Fig. 13: degree {row['degree']}, {name}, alpha={row['alpha']:g}")
         ax.legend()
-        ax.set_title("Helix height errors (Table 1)")
-        save(fig, "table1_errors.png")
-    if "fig11" in results:
-        res = results["fig11"]
-        fig = Figure(figsize=(5, 4))
-        ax = fig.add_subplot(1, 1, 1)
-        nc = [r["n_ctrl"] for r in res["levels"]]
-        ax.loglog(nc, [r["nurbs"] for r in res["levels"]], "o-", label="NURBS")
-        ax.loglog(nc, [r["gnurbs"] for r in res["levels"]], "s-", label="1st GNURBS")
-        ax.set_xticks(nc, [str(n) for n in nc])
-        ax.minorticks_off()
-        ax.set_xlabel("control points")
-        ax.set_ylabel("relative L2 error (eq. 52)")
-        ax.legend()
-        ax.set_title("Fig. 11: convergence, p = 2")
-        save(fig, "fig11_convergence.png")
-    if "_table2" in results:
-        rows = results["_table2"]
-        row = max(rows, key=lambda r: r["degree"])
-        lin, best = row["_fits"]
-        z = rapid(_phi(args.phi if args.phi != "both" else "angle", radius), row["alpha"])
-        fig = Figure(figsize=(11, 4))
-        for k, (fit, name) in enumerate(((lin, "NURBS"), (best, "1st GNURBS"))):
-            ax = fig.add_subplot(1, 2, k + 1)
-            ax.plot(t, z(t), "k-", lw=1.0, label="exact")
-            ax.plot(t, np.asarray(fit.curve.evaluate(t))[:, -1], "r--", lw=1.0, label=name)
-            ax.set_title(f"Fig. 13: degree {row['degree']}, {name}, alpha={row['alpha']:g}")
-            ax.legend()
-        save(fig, "fig13_rapid_fits.png")
-        fig = Figure(figsize=(11, 4))
-        for k, (fit, name) in enumerate(((lin, "initial"), (best, "optimal"))):
-            ax = fig.add_subplot(1, 2, k + 1)
-            c = fit.curve
-            n = design_matrix(np.asarray(c.knots), c.degree, t).toarray()
-            w = np.asarray(fit.height_weights)
-            nw = n * w
-            ax.plot(t, nw / nw.sum(axis=1, keepdims=True), lw=0.9)
-            ax.set_title(f"Fig. 14: {name} height basis, degree {row['degree']}")
-        save(fig, "fig14_basis_gnurbs.png")
-    return written
+    save(fig, "fig13_rapid_fits.png")
+    fig = Figure(figsize=(11, 4))
+    for k, (fit, name) in enumerate(((lin, "initial"), (best, "optimal"))):
+        ax = fig.add_subplot(1, 2, k + 1)
+        ax.plot(t, _rational_basis(fit.curve, fit.height_weights), lw=0.9)
+        ax.set_title(f"Fig. 14: {name} height basis, degree {row['degree']}")
+    save(fig, "fig14_basis_gnurbs.png")
 
 
 # ----------------------------------------------------------------------------- CLI
