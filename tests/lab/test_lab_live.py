@@ -300,3 +300,23 @@ def test_a_gnurbs_surface_drag_frees_every_weight_component(lab):
     change = np.abs(w1 - w0)[1:].reshape(-1, 3).max(axis=0)
     assert np.all(change > 1e-6)  # each coordinate's weights moved: all design variables
     assert not np.allclose(w1[..., 0] - w0[..., 0], w1[..., 2] - w0[..., 2])
+
+
+def test_surface_scene_grid_normals_and_curvatures_match_the_torus_closed_form():
+    # the exact torus (big radius 2, tube 0.7, about z): K, H and the normal at every grid
+    # point of the scene from the point itself (do Carmo 3.3, Example 4 of Sec. 3-3)
+    sc = surface_scene(example("torus"))
+    x = np.asarray(sc["grid"]).reshape(-1, 3)
+    rho = np.hypot(x[:, 0], x[:, 1])
+    centre = np.stack([x[:, 0] / rho * 2.0, x[:, 1] / rho * 2.0, 0 * rho], -1)
+    assert np.max(np.abs(np.linalg.norm(x - centre, axis=-1) - 0.7)) < 1e-6  # 7 decimals sent
+    cos_phi = (rho - 2.0) / 0.7
+    k = cos_phi / (0.7 * (2.0 + 0.7 * cos_phi))
+    h = (2.0 + 2 * 0.7 * cos_phi) / (2 * 0.7 * (2.0 + 0.7 * cos_phi))
+    got_k = np.asarray(sc["gaussian"], dtype=float).ravel()
+    got_h = np.asarray(sc["mean"], dtype=float).ravel()
+    assert np.max(np.abs(got_k - k)) < 1e-5 and np.max(np.abs(np.abs(got_h) - h)) < 1e-5
+    n = (x - centre) / 0.7
+    dots = np.abs(np.sum(np.asarray(sc["normals"]).reshape(-1, 3) * n, axis=-1))
+    assert np.max(np.abs(dots - 1.0)) < 1e-6
+    assert sc["colour"]["values"] == sc["gaussian"]  # the default colour: K, None where not finite

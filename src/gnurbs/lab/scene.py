@@ -236,7 +236,10 @@ def curve_scene(c: Curve, *, view: dict[str, Any] | None = None) -> dict[str, An
 
 def _finite(a: np.ndarray) -> list[Any]:
     """Rows of floats with ``None`` where the value is not finite (a degenerate normal)."""
-    return [[float(x) if math.isfinite(x) else None for x in row] for row in a]
+    a = np.asarray(a, dtype=np.float64)
+    out = a.astype(object)  # Python floats, as float(x) gives them
+    out[~np.isfinite(a)] = None
+    return out.tolist()
 
 
 def _rng(x: np.ndarray) -> list[float]:
@@ -258,15 +261,18 @@ def _inside(s: Surface, uu: np.ndarray, vv: np.ndarray) -> tuple[np.ndarray, np.
 
 
 def _differential(
-    s: Surface, uu: np.ndarray, vv: np.ndarray
+    s: Surface, uu: np.ndarray, vv: np.ndarray, d: np.ndarray | None = None
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Points, unit normals (0 where degenerate), ``K`` and ``H`` (nan where degenerate) at
     paired parameters, from one evaluation of the partials up to order 2 (host kernels):
     ``K = (L'N' - M'^2) / W^4``, ``H = (E N' - 2 F M' + G L') / (2 W^3)`` with ``L', M', N'``
     about the unnormalized normal ``n = S_u x S_v``, ``W = |n|`` (do Carmo 3.3). Where the
     normal is degenerate (a sphere's poles) it is taken 1e-6 inside the open edge
-    (:func:`_inside`). Shapes ``(m, 3)``, ``(m, 3)``, ``(m, 1)``, ``(m, 1)``."""
-    d = np.asarray(s.derivatives(uu, vv, 2), dtype=np.float64)
+    (:func:`_inside`). Shapes ``(m, 3)``, ``(m, 3)``, ``(m, 1)``, ``(m, 1)``. ``d``: the
+    partials up to order 2 at those parameters, shape ``(3, 3, m, 3)``, when already known
+    (from a grid evaluation)."""
+    if d is None:
+        d = np.asarray(s.derivatives(uu, vv, 2), dtype=np.float64)
     points = d[0, 0]
     su, sv = d[1, 0], d[0, 1]
     n = np.cross(su, sv)
@@ -372,18 +378,23 @@ def _colour(
         label = "W" if column is None else f"W^{'xyz'[column]}"
         if gnurbs and column is None:
             label = "mean W^c"
-    return {"name": name, "label": label, "values": _finite(values), "range": _rng(values)}
+    values = np.array(values, dtype=np.float64).reshape(len(uu), len(vv))
+    return {"name": name, "label": label, "values": values, "range": _rng(values)}
 
 
 def _knot_lines(s: Surface, uu: np.ndarray, vv: np.ndarray) -> list[list[list[float]]]:
-    """The images of the distinct interior knots: curves ``S(u_k, v)`` and ``S(u, v_k)``."""
+    """The images of the distinct interior knots: curves ``S(u_k, v)`` and ``S(u, v_k)``
+    (the lines of each direction from one grid evaluation)."""
     lines = []
     for axis, knots in enumerate(s.knots):
         breaks, _ = unique_knots(knots)
         lo, hi = s.domain[axis]
-        for t in breaks[(breaks > lo) & (breaks < hi)]:
-            grid = s.evaluate_grid([t], vv) if axis == 0 else s.evaluate_grid(uu, [t])
-            lines.append(_draw(np.asarray(grid).reshape(-1, 3)))
+        inner = breaks[(breaks > lo) & (breaks < hi)]
+        if not inner.size:
+            continue
+        grid = np.asarray(s.evaluate_grid(inner, vv) if axis == 0 else s.evaluate_grid(uu, inner))
+        per_line = grid if axis == 0 else np.swapaxes(grid, 0, 1)  # (line, point, 3)
+        lines.extend(_draw(per_line))
     return lines
 
 
@@ -425,14 +436,15 @@ def surface_scene(s: Surface, *, view: dict[str, Any] | None = None) -> dict[str
     (a, b), (c, d) = s.domain
     uu, vv = np.linspace(a, b, N_GRID), np.linspace(c, d, N_GRID)
     gu, gv = (x.ravel() for x in np.meshgrid(uu, vv, indexing="ij"))
+    partials = np.asarray(s.derivatives_grid(uu, vv, 2), dtype=np.float64)  # one grid pass
     grid, normals, k, h = (
         x.reshape(N_GRID, N_GRID, -1).squeeze(-1)
         if x.shape[-1] == 1
         else x.reshape(N_GRID, N_GRID, 3)
-        for x in _differential(s, gu, gv)
+        for x in _differential(s, gu, gv, partials.reshape(3, 3, -1, partials.shape[-1]))
     )
     colour = _colour(s, view["colour"], uu, vv, k, h)
-    values = np.array(colour["values"], dtype=np.float64)  # None -> nan
+    values = colour["values"]
     for axis, periodic in enumerate(s.is_periodic):
         if periodic:  # one seam: the closing row is the opening row, bit for bit
             for arr in (grid, normals, k, h, values):
