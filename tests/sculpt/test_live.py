@@ -121,3 +121,32 @@ def test_minimize_to_the_end_equals_optimize():
     )
     assert abs(res.energy - direct.energy) <= 1e-10 * max(1.0, abs(direct.energy))
     sess.close()
+
+
+def test_hold_keeps_the_worker_at_its_next_evaluation_and_stop_still_acts():
+    from gnurbs.sculpt.live import HOLD_S
+
+    s0 = _patch()
+    f = 1.0 * energy.thin_plate_energy + 0.1 * energy.least_motion(s0)
+    stamps: list[float] = []
+    sess = Session(s0, fixed=_fixed(), weights=True, callback=lambda it: stamps.append(it.time))
+    sess.warmup(energy=f, wait=True)
+    sess.minimize(f, max_iterations=100000)
+    assert sess.next_iterate(timeout=300) is not None
+    held = []
+    for _ in range(5):
+        with sess.hold():
+            n0 = len(stamps)
+            time.sleep(0.6 * HOLD_S)
+            held.append(len(stamps) - n0)  # at most the step under way when the hold began
+        time.sleep(0.6 * HOLD_S)
+    assert max(held) <= 1
+    free_run = len(stamps)
+    time.sleep(0.3)
+    assert len(stamps) > free_run + 1  # released: it goes on
+    with sess.hold():
+        t = time.perf_counter()
+        sess.stop()  # a held job stops all the same (the hold waits at most HOLD_S)
+        assert time.perf_counter() - t < 1.0
+    assert sess.result.report.stop_reason == "stopped"
+    sess.close()

@@ -22,7 +22,10 @@ points, weights and knots follow "in real time". :class:`Live` holds one
   statistics go with the next frame). ``clock`` holds epoch seconds of the
   request's arrival (``posted``), its job's start (``began``, ``started``), the
   iterate's acceptance (``iterate``) and the scene's end (``drawn``): the
-  page's latency trace (``benchmarks/bench_lab.py --sculpt``);
+  page's latency trace (``benchmarks/bench_lab.py --sculpt``). While a session
+  job's frame is drawn the optimizer waits at its next evaluation
+  (:meth:`gnurbs.sculpt.live.Session.hold`), so the two do not take turns on the
+  interpreter lock;
 * the result of a job (or the last iterate of a stopped or superseded one)
   becomes the document; successive jobs of one drag merge into one undo step.
   A commit happens only while the document is the one the session started
@@ -44,6 +47,7 @@ False
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import itertools
 import operator
@@ -69,7 +73,8 @@ __all__ = ["Live", "handles", "energy_of", "default_fixed"]
 POLL_S = 0.005  # how often a lab job looks at its session job (ends, stop requests)
 QUIET_S = 0.5  # the warm-up loads into the server once no edit came for this long
 # Frames of one job are drawn at most every FRAME_S (30 per second: above the 20 Hz of
-# issue 11, below what a page can show; drawing a scene costs the worker ~10 ms of the GIL).
+# issue 11, below what a page can show; drawing a surface scene takes ~4 ms, during which
+# the optimizer is held).
 # A job's first frame is drawn at once.
 FRAME_S = 1.0 / 30.0
 
@@ -499,8 +504,10 @@ class Live:
                     self._stats = stats + self._stats  # its statistics go with the next frame
                 continue
             self._drawn_entry, self._drawn_at = entry, time.perf_counter()
+            session = self._session if entry.seq else None
             try:
-                drawn = self.draw(it.geometry, self.view)
+                with session.hold() if session is not None else contextlib.nullcontext():
+                    drawn = self.draw(it.geometry, self.view)  # the optimizer waits meanwhile
             except Exception:  # noqa: BLE001 - a frame that cannot be drawn is sent without
                 drawn = None
             clock = {**entry.clock, "iterate": accepted, "drawn": time.time()}

@@ -21,7 +21,10 @@ thread) and to a queue read by :meth:`Session.next_iterate`. :meth:`pause`,
 :meth:`resume` and :meth:`stop` act before the next energy evaluation (one
 evaluation, a few milliseconds, on the 6 x 6 torus and the 10 x 13 bottle).
 :meth:`warmup` compiles a drag in the background (``state == "compiling"``
-meanwhile). A job run to its end gives the same result as the same
+meanwhile). :meth:`hold` keeps the worker at its next evaluation while the
+caller draws an iterate (the worker's Python work and the drawing share one
+interpreter lock: the first frame of a new target is drawn without waiting
+for it). A job run to its end gives the same result as the same
 :mod:`gnurbs.sculpt` or :mod:`gnurbs.optimize` call made directly: it is that
 call, with a monitor and a stop flag.
 
@@ -40,10 +43,11 @@ True
 
 from __future__ import annotations
 
+import contextlib
 import queue
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from typing import TYPE_CHECKING, Any, NamedTuple, TypeAlias
 
 import numpy as np
@@ -60,7 +64,11 @@ JobResult: TypeAlias = "SculptResult[Any] | OptimizeResult[Any]"
 """What a job returns: a :meth:`Session.move_point` job a SculptResult, a
 :meth:`Session.minimize` job an OptimizeResult."""
 
-__all__ = ["Iterate", "Session"]
+__all__ = ["Iterate", "Session", "HOLD_S"]
+
+HOLD_S = 0.05
+"""The longest a :meth:`Session.hold` keeps the worker waiting (seconds): a held job still
+stops, pauses or restarts within this (issue 11: cancellable within 100 ms)."""
 
 
 class Iterate(NamedTuple):
@@ -97,6 +105,7 @@ class _Job:
         self.number = number
         self.run = run
         self.cancel = threading.Event()
+        self.stopped = threading.Event()  # streams nothing more (its stop() said so, or done)
         self.done = threading.Event()
         self.t0 = time.perf_counter()
         self.result: Any = None
@@ -150,6 +159,8 @@ class Session:
         self._warm: threading.Thread | None = None
         self._closed = False
         self.compiling = False
+        self._gate = threading.Lock()  # held by hold(): the worker waits before evaluating
+        self._ending: list[_Job] = []  # cancelled jobs still finishing their result
 
     # -- state --
     @property
@@ -288,12 +299,12 @@ class Session:
         if self._closed:
             raise ParameterError("the session is closed")
         self._cancel_current()
-        while True:  # what the cancelled job streamed is stale now
-            try:
-                self._queue.get_nowait()
-            except queue.Empty:
-                break
-        with self._lock:
+        with self._lock:  # (a cancelled job ends under this lock: before or after, not during)
+            while True:  # what the cancelled job streamed is stale now
+                try:
+                    self._queue.get_nowait()
+                except queue.Empty:
+                    break
             self._count += 1
             job = _Job(self._count, run)
             self._job = job
@@ -320,26 +331,43 @@ class Session:
                 self.callback(it)
 
         def stop() -> bool:
+            if self._gate.locked() and not job.cancel.is_set():  # an iterate being drawn
+                if self._gate.acquire(timeout=HOLD_S):
+                    self._gate.release()
             while not self._resume.wait(0.005):
                 if job.cancel.is_set():
-                    return True
-            return job.cancel.is_set()
+                    break
+            if job.cancel.is_set():
+                job.stopped.set()  # the run raises now: no iterate after this
+                return True
+            return False
 
         try:
             job.result = job.run(start, monitor, stop)
-            with self._lock:
-                self._geometry = job.result.geometry
         except BaseException as exc:  # noqa: BLE001 - reported by wait()
             job.error = exc
         finally:
-            self._queue.put(None)
+            with self._lock:  # a job superseded meanwhile leaves the session's state alone
+                if self._job is job:
+                    if job.result is not None:
+                        self._geometry = job.result.geometry
+                    self._queue.put(None)
+            job.stopped.set()
             job.done.set()
 
     def _cancel_current(self) -> None:
+        """Cancel the running job; return once it streams nothing more.
+
+        Its last accepted iterate is the session's geometry from then on; its
+        result (a last evaluation, the report) is finished in its own thread
+        while the next job starts, and :meth:`close` joins it.
+        """
         job = self._job
         if job is not None and not job.done.is_set():
             job.cancel.set()
-            job.done.wait()
+            job.stopped.wait()
+            self._ending.append(job)
+        self._ending = [j for j in self._ending if not j.done.is_set()]
 
     def next_iterate(self, timeout: float | None = None) -> Iterate | None:
         """The next streamed :class:`Iterate`; ``None`` at a job's end or after ``timeout`` s.
@@ -408,10 +436,36 @@ class Session:
                 job.done.wait()
 
     def close(self) -> None:
-        """Stop the running job; the session accepts no more jobs."""
+        """Stop the running job (and wait for the cancelled ones); no more jobs after this."""
         self._closed = True
         self.stop()
         self._resume.set()
+        for job in self._ending:
+            job.done.wait()
+        self._ending = []
+
+    @contextlib.contextmanager
+    def hold(self) -> Iterator[None]:
+        """Keep the worker at its next energy evaluation while the ``with`` block runs.
+
+        For drawing an iterate: the worker's Python work would otherwise take
+        turns with the drawing on the interpreter lock. The worker waits at most
+        :data:`HOLD_S` per evaluation, and not at all once its job is cancelled.
+
+        Yields
+        ------
+        None
+
+        Examples
+        --------
+        >>> import gnurbs
+        >>> s = Session(gnurbs.Curve(1, [0, 0, 1, 1], [[0, 0], [1, 1]]))
+        >>> with s.hold():
+        ...     pass
+        >>> s.close()
+        """
+        with self._gate:
+            yield
 
     # -- compiling in the background --
     def warmup(self, *, energy: Any = None, wait: bool = False) -> threading.Thread:
