@@ -48,9 +48,7 @@ False
 from __future__ import annotations
 
 import contextlib
-import functools
 import itertools
-import operator
 import threading
 import time
 from collections.abc import Callable
@@ -63,7 +61,7 @@ from numpy.typing import NDArray
 from ..core.curve import Curve
 from .operations import Edit
 from .scene import scene
-from .sculpting import Request
+from .sculpting import Request, terms_energy
 
 if TYPE_CHECKING:
     from ..energy import Functional
@@ -146,7 +144,6 @@ def energy_of(request: Request, geometry: Any) -> Functional:
     gnurbs.energy.Functional
     """
     from .. import energy as en
-    from ..sculpt.operations import point_curvature_energy
 
     t = request.terms
     cv = en.curvature_variation
@@ -154,15 +151,7 @@ def energy_of(request: Request, geometry: Any) -> Functional:
         cv = cv.using(measure="parameter", n_gauss=6)
     if len(t) == 1 and t[0]["coefficient"] == 1.0 and t[0]["energy"] == "curvature_variation":
         return cv
-    prim: dict[str, Callable[[dict[str, Any]], Any]] = {
-        "curvature_variation": lambda _: en.curvature_variation,
-        "thin_plate": lambda _: en.thin_plate_energy,
-        "membrane": lambda _: en.membrane_energy,
-        "least_motion": lambda _: en.least_motion(geometry),
-        "point_curvature": lambda s: point_curvature_energy(s["u"], s["v"], kind=s["kind"]),
-    }
-    parts = [s["coefficient"] * prim[s["energy"]](s) for s in t]
-    return functools.reduce(operator.add, parts[1:], parts[0])
+    return terms_energy(t, geometry)
 
 
 @dataclass
