@@ -23,8 +23,13 @@ residuals and their Jacobian) and its time per iteration. The ``live`` rows
 :class:`gnurbs.sculpt.live.Session`: warm-up (compiling), the latency from a
 new target to its first streamed iterate, and the streaming rate.
 
-Run: ``python benchmarks/bench_energy_compile.py [--quick] [--json FILE]``
-(``--quick``: torus only, a few energies). XLA is pinned to one thread. With
+Run: ``python benchmarks/bench_energy_compile.py [--quick] [--json FILE] [--repeat N]
+[--energies NAME ...] [--geometries NAME ...]`` (``--quick``: torus only, a few energies;
+``--repeat N``: N cached processes per case, their median wall and CPU reported with the
+spread, since one fresh process on a loaded machine varies by tens of percent;
+``--energies`` / ``--geometries``: a subset, e.g. ``--energies curvature_variation
+--geometries torus --repeat 9`` for the cached goal of issue 11, at most 0.3 s). XLA is
+pinned to one thread. With
 ``PYTHONPATH=OTHER_TREE/src`` the same script times another checkout (trees
 from before ``gnurbs.paper`` included) for before/after figures.
 """
@@ -39,10 +44,12 @@ os.environ.setdefault(
 
 import argparse  # noqa: E402
 import json  # noqa: E402
+import statistics  # noqa: E402
 import subprocess  # noqa: E402
 import sys  # noqa: E402
 import tempfile  # noqa: E402
 import time  # noqa: E402
+from typing import Any  # noqa: E402
 
 ENERGIES = (
     "curvature_variation",
@@ -216,11 +223,28 @@ def _fmt(r: dict[str, float], key: str = "") -> str:
     return f"{r['wall']:6.2f} / {r['cpu']:5.2f}"
 
 
+def _cached(args: list[str], cache: str, repeat: int) -> dict[str, Any]:
+    """``repeat`` fresh processes on the filled cache: the median wall and CPU, and all runs."""
+    runs = [_run(args, cache) for _ in range(repeat)]
+    ok = [r for r in runs if "error" not in r]
+    if not ok:
+        return runs[0]
+    out: dict[str, Any] = dict(ok[0])
+    for k in ("wall", "cpu"):
+        xs = sorted(r[k] for r in ok)
+        out[k] = statistics.median(xs)
+        out[f"{k}_runs"] = xs
+    return out
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true")
     parser.add_argument("--json", default=None)
     parser.add_argument("--case", nargs="+", default=None)
+    parser.add_argument("--repeat", type=int, default=1, help="cached processes per case")
+    parser.add_argument("--energies", nargs="+", default=None, choices=ENERGIES)
+    parser.add_argument("--geometries", nargs="+", default=None, choices=GEOMETRIES)
     args = parser.parse_args()
     if args.case:
         _case(args.case)
@@ -231,10 +255,13 @@ def main() -> None:
         has_live = True
     except ImportError:
         has_live = False
-    geometries = ("torus",) if args.quick else GEOMETRIES
-    energies = QUICK if args.quick else ENERGIES
+    geometries = args.geometries or (("torus",) if args.quick else GEOMETRIES)
+    energies = args.energies or (QUICK if args.quick else ENERGIES)
+    subset = args.energies is not None  # only those energies: no move_point / live rows
     print(f"load average at start: {open('/proc/loadavg').read().split()[:3]}; 1 XLA thread")
     print("times: wall s / process CPU s of the first value_and_grad (fresh process)")
+    if args.repeat > 1:
+        print(f"cached: the median of {args.repeat} fresh processes")
     print(
         f"{'geometry':8s} {'energy':28s} {'cold':>15s} {'cached':>15s} {'ms/eval':>8s} {'opt':>8s}"
     )
@@ -243,11 +270,17 @@ def main() -> None:
         for name in energies:
             with tempfile.TemporaryDirectory() as cache:
                 cold = _run(["energy", geo, name], cache)
-                warm = _run(["energy", geo, name], cache)
+                warm = _cached(["energy", geo, name], cache, max(args.repeat, 1))
             ms = cold.get("eval_ms", float("nan"))
             opt = cold.get("eval_opt_ms", float("nan"))
             print(f"{geo:8s} {name:28s} {_fmt(cold):>15s} {_fmt(warm):>15s} {ms:8.2f} {opt:8.2f}")
+            if "wall_runs" in warm and len(warm["wall_runs"]) > 1:
+                walls = ", ".join(f"{x:.2f}" for x in warm["wall_runs"])
+                cpus = ", ".join(f"{x:.2f}" for x in warm["cpu_runs"])
+                print(f"{'':37s} cached runs: wall {walls}; CPU {cpus}")
             rows.append({"geometry": geo, "energy": name, "cold": cold, "cached": warm})
+        if subset:
+            continue
         with tempfile.TemporaryDirectory() as cache:
             cold = _run(["move", geo], cache)
             warm = _run(["move", geo], cache)
