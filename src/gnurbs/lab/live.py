@@ -22,10 +22,10 @@ points, weights and knots follow "in real time". :class:`Live` holds one
   statistics go with the next frame). ``clock`` holds epoch seconds of the
   request's arrival (``posted``), its job's start (``began``, ``started``), the
   iterate's acceptance (``iterate``) and the scene's end (``drawn``): the
-  page's latency trace (``benchmarks/bench_lab.py --sculpt``). While a session
-  job's frame is drawn the optimizer waits at its next evaluation
+  page's latency trace (``benchmarks/bench_lab.py --sculpt``). While the first
+  frame of a session job is drawn the optimizer waits at its next evaluation
   (:meth:`gnurbs.sculpt.live.Session.hold`), so the two do not take turns on the
-  interpreter lock;
+  interpreter lock for it; later frames do (the optimizer keeps its rate);
 * the result of a job (or the last iterate of a stopped or superseded one)
   becomes the document; successive jobs of one drag merge into one undo step.
   A commit happens only while the document is the one the session started
@@ -71,8 +71,7 @@ __all__ = ["Live", "handles", "energy_of", "default_fixed"]
 POLL_S = 0.005  # how often a lab job looks at its session job (ends, stop requests)
 QUIET_S = 0.5  # the warm-up loads into the server once no edit came for this long
 # Frames of one job are drawn at most every FRAME_S (30 per second: above the 20 Hz of
-# issue 11, below what a page can show; drawing a surface scene takes ~4 ms, during which
-# the optimizer is held).
+# issue 11, below what a page can show; drawing a surface scene takes ~4 ms CPU).
 # A job's first frame is drawn at once.
 FRAME_S = 1.0 / 30.0
 
@@ -492,11 +491,14 @@ class Live:
                 with self._plock:
                     self._stats = stats + self._stats  # its statistics go with the next frame
                 continue
+            # a target's first frame (its latency) is drawn with the optimizer held at its next
+            # evaluation; later, paced frames take turns with it (its iterates per second)
+            hold = entry.seq > 0 and entry is not self._drawn_entry
+            session = self._session if hold else None
             self._drawn_entry, self._drawn_at = entry, time.perf_counter()
-            session = self._session if entry.seq else None
             try:
                 with session.hold() if session is not None else contextlib.nullcontext():
-                    drawn = self.draw(it.geometry, self.view)  # the optimizer waits meanwhile
+                    drawn = self.draw(it.geometry, self.view)
             except Exception:  # noqa: BLE001 - a frame that cannot be drawn is sent without
                 drawn = None
             clock = {**entry.clock, "iterate": accepted, "drawn": time.time()}
