@@ -145,6 +145,10 @@ def _dtype(x: Any) -> Any:
 
 
 def _leaf(x: Any) -> tuple[Any, ...]:
+    if type(x) is np.ndarray:  # the common leaves first (the same tuple, without the lookups)
+        return (x.shape, x.dtype.str, False)
+    if isinstance(x, jax.Array):
+        return (x.shape, x.dtype.str, bool(getattr(x, "weak_type", False)))
     weak = bool(getattr(x, "weak_type", False)) or isinstance(x, int | float | complex)
     return (np.shape(x), _dtype(x).str, weak)
 
