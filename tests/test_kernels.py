@@ -315,3 +315,42 @@ def test_numba_is_required_everywhere() -> None:
                     guarded.append(str(path.relative_to(root)))
     assert guarded == []
     assert _kernels.HAVE_NUMBA
+
+
+def test_kernels_compile_once_for_read_only_and_writable_inputs() -> None:
+    """A geometry's arrays are read-only, a user's fresh ones writable: one compile for both.
+
+    Numba keys a compiled kernel by the argument types, writability included. The wrappers
+    pass input arrays through :func:`gnurbs.core.kernels.common.frozen`, so the insertion,
+    Bezier-extraction and fitting kernels keep one signature (each compile costs 2-6 s).
+    The results agree bit for bit.
+    """
+    from gnurbs.algorithms import bezier, insertion
+    from gnurbs.toolkit import kernels as toolkit_kernels
+
+    def both(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        ro = np.array(a, dtype=np.float64)
+        ro.flags.writeable = False
+        return np.array(a, dtype=np.float64), ro
+
+    knots = [0, 0, 0, 0.4, 1, 1, 1.0]
+    cp = np.array([[0.0, 1.0], [1.0, 2.0], [2.0, 1.5], [3.0, 1.0]])  # (x w, w) for refine_cartesian
+    results = []
+    for k, h in zip(both(knots), both(cp), strict=True):
+        results.append(insertion.refine(2, k, h, np.array([0.7, 0.2])))
+        results.append(insertion.refine_cartesian(2, k, h, [0.5], dim=1, n_weight_columns=1))
+        results.append(bezier.extraction_operators(2, k))
+        t = np.array([0.1, 0.5, 0.9])
+        results.append(toolkit_kernels.banded_normal_equations(k, 2, t, h[:3]))
+        results.append(toolkit_kernels.curve_feet(k, 2, h, h[:3] + 0.1, t, iterations=3))
+    half = len(results) // 2
+    for a, b in zip(results[:half], results[half:], strict=True):
+        for x, y in zip(a, b, strict=True):
+            np.testing.assert_array_equal(x, y)
+    for kernel in (
+        insertion._refine_fused,
+        bezier._extraction_kernel,
+        toolkit_kernels._assemble,
+        toolkit_kernels._feet,
+    ):
+        assert len(kernel.signatures) == 1, (kernel.py_func.__name__, kernel.signatures)

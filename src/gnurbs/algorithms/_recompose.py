@@ -26,10 +26,31 @@ __all__ = ["remove_exact_sorted"]
 
 
 @njit(cache=True)
+def _copy(dst, d0, src, s0, n):  # pragma: no cover - compiled
+    """``dst[d0 : d0 + n] = src[s0 : s0 + n]`` as a loop (see :func:`_recompose`)."""
+    for i in range(n):
+        dst[d0 + i] = src[s0 + i]
+
+
+@njit(cache=True)
+def _copy_rows(dst, d0, src, s0, n):  # pragma: no cover - compiled
+    """``dst[d0 : d0 + n] = src[s0 : s0 + n]`` for 2-D arrays, as a loop."""
+    for i in range(n):
+        for c in range(src.shape[1]):
+            dst[d0 + i, c] = src[s0 + i, c]
+
+
+@njit(cache=True)
 def _recompose(r, knots, coefs, xs, times):  # pragma: no cover - compiled
     """Gap-buffer splicing: the current arrays are ``out[:nk] ++ input[ik:]`` (knots and
     coefficients aligned index by index); each removal runs on a window around its knot and
-    the window's part right of the knot is pushed back in front of the suffix."""
+    the window's part right of the knot is pushed back in front of the suffix.
+
+    Array copies are loops (:func:`_copy`, :func:`_copy_rows`), not slice assignments: numba
+    compiles a slice assignment from an array with a formatted shape-mismatch error
+    (``raise_with_shape_context``: f-strings, ``str`` of integers), which took most of this
+    kernel's 7.7 s compile.
+    """
     nkn = knots.size
     ncf, c = coefs.shape
     out_k = np.empty(nkn)
@@ -47,11 +68,11 @@ def _recompose(r, knots, coefs, xs, times):  # pragma: no cover - compiled
         mk = ke - ik
         mp = max(0, min(ncf - ik, mk))
         wk = np.empty(lk + mk)
-        wk[:lk] = out_k[nk - lk : nk]
-        wk[lk:] = knots[ik:ke]
+        _copy(wk, 0, out_k, nk - lk, lk)
+        _copy(wk, lk, knots, ik, mk)
         wp = np.empty((lk + mp, c))
-        wp[:lk] = out_p[nk - lk : nk]
-        wp[lk:] = coefs[ik : ik + mp]
+        _copy_rows(wp, 0, out_p, nk - lk, lk)
+        _copy_rows(wp, lk, coefs, ik, mp)
         ri = lk + (j - 1 - ik)
         s = 0
         q = ri
@@ -63,22 +84,22 @@ def _recompose(r, knots, coefs, xs, times):  # pragma: no cover - compiled
         nwp = lk + mp - t
         sp = ri - t + 1
         g0 = nk - lk
-        out_k[g0 : g0 + sp] = wk[:sp]
-        out_p[g0 : g0 + sp] = wp[:sp]
+        _copy(out_k, g0, wk, 0, sp)
+        _copy_rows(out_p, g0, wp, 0, sp)
         nk = g0 + sp
         back_k = nwk - sp
         back_p = nwp - sp
         ik = ke - back_k
-        knots[ik:ke] = wk[sp:nwk]
-        coefs[ik : ik + back_p] = wp[sp:nwp]
+        _copy(knots, ik, wk, sp, back_k)
+        _copy_rows(coefs, ik, wp, sp, back_p)
     rk = nkn - ik
     rp = ncf - ik
     res_k = np.empty(nk + rk)
-    res_k[:nk] = out_k[:nk]
-    res_k[nk:] = knots[ik:]
+    _copy(res_k, 0, out_k, 0, nk)
+    _copy(res_k, nk, knots, ik, rk)
     res_p = np.empty((nk + rp, c))
-    res_p[:nk] = out_p[:nk]
-    res_p[nk:] = coefs[ik:]
+    _copy_rows(res_p, 0, out_p, 0, nk)
+    _copy_rows(res_p, nk, coefs, ik, rp)
     return res_k, res_p
 
 

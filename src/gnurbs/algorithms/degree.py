@@ -289,7 +289,8 @@ def _elevate_clamped_py(
     b = p + 1
     cind = 1
     ua = knots[0]
-    qw[0] = pw[0]
+    for c in range(ncol):  # a loop: a row assignment compiles numba's shape-error formatting
+        qw[0, c] = pw[0, c]
     uh[: ph + 1] = ua
     while b < m:
         i = b

@@ -30,6 +30,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .._errors import KnotVectorError, ParameterError
 from .._guards import nonnegative_int
+from ..core.kernels.common import frozen
 from ._axis import as_columns, from_columns
 
 if TYPE_CHECKING:
@@ -270,20 +271,20 @@ def _is_exact(*arrays: NDArray[Any]) -> bool:
 def _refine_fused(
     p: int, knots: Any, h: Any, new_knots: Any, dim: int, k: int
 ) -> Any:  # pragma: no cover - compiled
-    """Sort, check and refine in one compiled call (A5.4), then leave homogeneous form.
+    """Check and refine in one compiled call (A5.4), then leave homogeneous form.
 
-    ``new_knots`` is unsorted; ``h`` is a float64 block ``(n_ctrl, n_cols)``. Returns
-    ``(ok, knots_out, points, weights)``. ``ok`` is False (and the arrays empty) when
-    ``new_knots`` is empty, holds a NaN or a value outside the domain, or would raise a
-    multiplicity above the limit: the caller then takes the checked path, which raises
-    the specific error. With ``k = 0`` ``points`` is the refined block itself (pass
-    ``dim = n_cols``); otherwise ``points = h_out[:, :dim] / weights`` (coordinate
-    ``d`` over weight column ``dim`` for NURBS, ``dim + d`` for GNURBS) and ``weights``
-    is ``h_out[:, dim:]`` flattened row by row, as :func:`gnurbs.core.homogeneous.from_homogeneous`.
+    ``new_knots`` is sorted (:func:`_float_knots`); ``h`` is a float64 block ``(n_ctrl,
+    n_cols)``. Returns ``(ok, knots_out, points, weights)``. ``ok`` is False (and the arrays
+    empty) when ``new_knots`` is empty, holds a NaN or a value outside the domain, or would
+    raise a multiplicity above the limit: the caller then takes the checked path, which raises
+    the specific error. With ``k = 0`` ``points`` is the refined block itself (pass ``dim =
+    n_cols``); otherwise ``points = h_out[:, :dim] / weights`` (coordinate ``d`` over weight
+    column ``dim`` for NURBS, ``dim + d`` for GNURBS) and ``weights`` is ``h_out[:, dim:]``
+    flattened row by row, as :func:`gnurbs.core.homogeneous.from_homogeneous`.
     """
     n_ctrl = h.shape[0]
     n_cols = h.shape[1]
-    x = np.sort(new_knots)
+    x = new_knots
     r = x.shape[0]
     ok = r > 0
     lo = knots[p]
@@ -316,15 +317,19 @@ _F64 = np.dtype(np.float64)
 
 
 def _float_knots(new_knots: Any) -> Any:
-    """``new_knots`` as a C-contiguous 1-D float64 array, or None for object arrays."""
+    """``new_knots`` sorted, as a read-only 1-D float64 array, or None for object arrays.
+
+    Sorted here by NumPy, not in :func:`_refine_fused`: numba's ``np.sort`` (a quicksort
+    compiled with the kernel) took about 3 s of each of its compiles.
+    """
     x = new_knots if type(new_knots) is np.ndarray else np.asarray(new_knots)
     if x.dtype is not _F64:
         if x.dtype == object:
             return None
         x = np.asarray(x, dtype=np.float64)
-    if x.ndim != 1:
-        x = x.reshape(-1)
-    return x if x.flags.c_contiguous else np.ascontiguousarray(x)
+    x = np.sort(x.reshape(-1))
+    x.flags.writeable = False
+    return x
 
 
 def _refine_block(
@@ -432,7 +437,7 @@ def refine(
         else:
             block, rest = as_columns(h, axis)
         kn = knots if knots.flags.c_contiguous else np.ascontiguousarray(knots)
-        ok, k2, b2, _ = _refine_fused(p, kn, block, x, block.shape[1], 0)
+        ok, k2, b2, _ = _refine_fused(p, frozen(kn), frozen(block), x, block.shape[1], 0)
         if ok:
             return k2, (b2 if direct else from_columns(b2, rest, axis))
     # exact arithmetic, empty or invalid new knots (raises the specific error)
@@ -501,7 +506,7 @@ def refine_cartesian(
     ):
         return None
     k = int(n_weight_columns)
-    ok, kn, cp, w = _refine_fused(int(degree), knots, h, x, int(dim), k)
+    ok, kn, cp, w = _refine_fused(int(degree), frozen(knots), frozen(h), x, int(dim), k)
     if not ok:
         return None
     kn.setflags(write=False)

@@ -39,6 +39,31 @@ def jit_kernel(fn: Callable[..., Any]) -> Dispatcher[Any]:
     return numba_module.njit(cache=True, fastmath=False, error_model="numpy", nogil=True)(fn)
 
 
+def frozen(a: NDArray[Any]) -> NDArray[Any]:
+    """``a`` if it is read-only, else a read-only view of it (no copy).
+
+    Numba compiles a kernel once per argument signature, and an array's
+    writability is part of it: a kernel fed the read-only arrays of a geometry
+    value in one call and fresh writable ones in another compiles twice (2-6 s
+    each for the insertion and fitting kernels). Input-only arrays passed
+    through this keep one signature.
+
+    Parameters
+    ----------
+    a : ndarray
+
+    Returns
+    -------
+    ndarray
+        The same data, not writeable.
+    """
+    if not a.flags.writeable:
+        return a
+    view = a.view()
+    view.flags.writeable = False
+    return view
+
+
 # ---------------------------------------------------------------------------
 # per-point building blocks and per-knot-vector tables
 # ---------------------------------------------------------------------------

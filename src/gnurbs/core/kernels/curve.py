@@ -34,7 +34,9 @@ def _deriv_cpts(knots: Any, degree: int, h: Any, nd: int) -> Any:
     p = degree
     n_ctrl, c = h.shape
     pk = np.zeros((nd + 1, n_ctrl, c))
-    pk[0] = h
+    for i in range(n_ctrl):
+        for col in range(c):
+            pk[0, i, col] = h[i, col]
     for k in range(1, nd + 1):
         tmp = float(p - k + 1)
         for i in range(n_ctrl - k):
