@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 import gnurbs
+from compile_options import quick_jit
 from gnurbs._errors import ParameterError
 from gnurbs.optimize import _leaf_arrays, minimize
 from gnurbs.optimize.constraints import compiled_objective
@@ -111,7 +112,9 @@ def test_gather_matches_autodiff_through_the_ties():
         return jnp.sum(jnp.sin(g.evaluate(uv, uv[::-1])))
 
     x = fr.pack(s) + 0.01 * np.random.default_rng(2).normal(size=fr.n_free)
-    ref = np.asarray(jax.grad(lambda xx: f(fr.unpack(xx)))(jnp.asarray(x)))
+    # the reference through the ties by autodiff, as one compiled program (op by op it compiles
+    # ~290 small ones)
+    ref = np.asarray(quick_jit(jax.grad(lambda xx: f(fr.unpack(xx))))(jnp.asarray(x)))
     vg, _ = compiled_objective(f, (), fr.geometry)
     _, grads = vg(_leaf_arrays(fr, x), np.zeros(0), 0.0)
     np.testing.assert_allclose(fr.gather(grads), ref, rtol=1e-12, atol=1e-13)
