@@ -56,13 +56,14 @@ def pytest_configure(config: pytest.Config) -> None:
 @pytest.hookimpl(hookwrapper=True)
 def pytest_runtest_protocol(item: pytest.Item, nextitem: pytest.Item | None) -> Any:
     before = dict(_now)
+    start = time.time()
     w, c = time.perf_counter(), time.process_time()
     yield
     row = {
         k: _now[k] - before.get(k, 0.0)
         for k in ("trace", "lower", "compile", "n_compiles", "upgrade")
     }
-    row |= {"wall": time.perf_counter() - w, "cpu": time.process_time() - c}
+    row |= {"wall": time.perf_counter() - w, "cpu": time.process_time() - c, "start": start}
     _rows[item.nodeid] = row
 
 
@@ -75,14 +76,30 @@ def pytest_sessionfinish(session: pytest.Session) -> None:
     (Path(out) / f"profile-{worker}.json").write_text(json.dumps(_rows))
 
 
+def _timeline(per_worker: dict[str, dict[str, dict[str, float]]]) -> None:
+    """Each worker's first start, last end and busy time (wall seconds from the first start)."""
+    stamped = {w: r for w, r in per_worker.items() if r and all("start" in x for x in r.values())}
+    if not stamped:
+        return
+    t0 = min(x["start"] for r in stamped.values() for x in r.values())
+    for w, r in sorted(stamped.items()):
+        first = min(x["start"] for x in r.values()) - t0
+        last = max(x["start"] + x["wall"] for x in r.values()) - t0
+        busy = sum(x["wall"] for x in r.values())
+        print(f"{w}: tests from {first:.1f} s to {last:.1f} s, {busy:.1f} s in {len(r)} tests")
+
+
 def summarize(folder: str, top: int = 40) -> None:
-    """Print the totals and the ``top`` tests and files by CPU time."""
+    """Print the totals, each worker's span and the ``top`` tests and files by CPU time."""
     rows: dict[str, dict[str, float]] = {}
+    per_worker: dict[str, dict[str, dict[str, float]]] = {}
     for p in sorted(Path(folder).glob("profile-*.json")):
-        rows |= json.loads(p.read_text())
+        per_worker[p.stem.removeprefix("profile-")] = json.loads(p.read_text())
+        rows |= per_worker[p.stem.removeprefix("profile-")]
     keys = ("wall", "cpu", "compile", "trace", "lower", "n_compiles", "upgrade")
     total = {k: sum(r[k] for r in rows.values()) for k in keys}
     print(f"{len(rows)} tests: " + ", ".join(f"{k} {total[k]:.1f}" for k in keys))
+    _timeline(per_worker)
     files: dict[str, dict[str, float]] = collections.defaultdict(lambda: dict.fromkeys(keys, 0.0))
     for node, r in rows.items():
         for k in keys:
