@@ -211,3 +211,39 @@ def test_periodic_knots_stay_periodic_when_free_and_traced():
     # traced, with free knots: u + 2T and u - T give the points at u (host evaluation)
     got = quick_jit(lambda xx: fr.unpack(xx).evaluate(jnp.array([2.3, -0.6])))(x)
     np.testing.assert_allclose(got, end.evaluate([0.3, 0.4]), rtol=0, atol=1e-13)
+
+
+_COMPILES: list[float] = []
+_COUNTING = [False]
+
+
+def _count_compile(event: str, seconds: float, **_: object) -> None:
+    if _COUNTING[0] and event == "/jax/core/compile/backend_compile_duration":
+        _COMPILES.append(seconds)
+
+
+jax.monitoring.register_event_duration_secs_listener(_count_compile)
+
+
+def test_keyed_constraint_on_a_concrete_geometry_is_one_compiled_program():
+    """On a concrete geometry a keyed constraint runs one program per structure, not op by op.
+
+    The first call compiles at most one program (op by op the area quadrature compiled
+    about 30); a constraint of the same key with another target compiles nothing. The values
+    agree with the staged ``energy.area`` functional (another code path) to rounding.
+    """
+    s = random_surface(8, degrees=(2, 3), n_ctrl=(4, 5), kind="gnurbs")
+    first, second = energy.area_constraint(1.0, n_gauss=5), energy.area_constraint(2.5, n_gauss=5)
+    _COMPILES.clear()
+    _COUNTING[0] = True
+    try:
+        r1 = np.asarray(first(s))
+        n_first = len(_COMPILES)
+        r2 = np.asarray(second(s))
+    finally:
+        _COUNTING[0] = False
+    assert n_first <= 1 and len(_COMPILES) == n_first, _COMPILES
+    area = float(energy.area(s, n_gauss=5))
+    assert r1.shape == r2.shape == (1,)
+    assert abs(r1[0] - (area - 1.0)) <= 1e-13 * area
+    assert abs(r2[0] - (area - 2.5)) <= 1e-13 * area

@@ -53,6 +53,8 @@ from .._guards import (
 )
 from ..core.curve import Curve
 from ..core.surface import Surface
+from ..core.validation import is_traced
+from .compiled import compile_options
 from .freedom import Freedom, VectorMap
 
 __all__ = [
@@ -245,6 +247,28 @@ def cyclic_constraints(
     return a, np.zeros(a.shape[0])
 
 
+_HOST: dict[Any, Callable[[Any, Any], jax.Array]] = {}
+
+
+def _host_evaluator(key: Any, fn: Callable[..., Any]) -> Callable[[Any, Any], jax.Array]:
+    """``atleast_1d(fn(geometry, params))`` as one compiled program, shared by structural key.
+
+    A keyed constraint called on a concrete geometry (the sculpt operations' metrics, a
+    user's check) would otherwise run op by op: the area constraint's quadrature compiles
+    about 30 small programs on its first call. Equal keys compute the same function
+    (:class:`Constraint`), so the first ``fn`` of a key serves them all; XLA's fast-compile
+    level, as the other one-off evaluations (:func:`.compiled.compile_options`).
+    """
+    evaluator = _HOST.get(key)
+    if evaluator is None:
+        evaluator = jax.jit(
+            lambda geometry, params: jnp.atleast_1d(fn(geometry, params)),
+            compiler_options=compile_options(0),
+        )
+        _HOST[key] = evaluator
+    return evaluator
+
+
 class Constraint:
     """An equality constraint ``g(geometry) = 0`` with an exact Jacobian.
 
@@ -314,6 +338,8 @@ class Constraint:
         require_x64()
         if self.key is None:
             return jnp.atleast_1d(self.fn(geometry))
+        if not is_traced(*jax.tree_util.tree_leaves((geometry, params))):
+            return _host_evaluator(self.key, self.fn)(geometry, params)
         return jnp.atleast_1d(self.fn(geometry, params))
 
     def jacobian(
