@@ -27,6 +27,11 @@ HAVE_NUMBA = True
 def jit_kernel(fn: Callable[..., Any]) -> Dispatcher[Any]:
     """``numba.njit`` with the project options.
 
+    Two rules keep the compile of a fresh install short (each kernel's first call
+    compiles it): copy arrays inside a kernel with loops, not slice assignments
+    from arrays (numba compiles a formatted shape-mismatch error for each), and
+    pass input-only arrays through :func:`frozen` (one signature per kernel).
+
     Parameters
     ----------
     fn : callable
