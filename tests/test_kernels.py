@@ -321,7 +321,7 @@ def test_kernels_compile_once_for_read_only_and_writable_inputs() -> None:
     """A geometry's arrays are read-only, a user's fresh ones writable: one compile for both.
 
     Numba keys a compiled kernel by the argument types, writability included. The wrappers
-    pass input arrays through :func:`gnurbs.core.kernels.common.frozen`, so the insertion,
+    pass input arrays through :func:`gnurbs.core.kernels.common.read_only_view`, so the insertion,
     Bezier-extraction and fitting kernels keep one signature (each compile costs 2-6 s).
     The results agree bit for bit.
     """

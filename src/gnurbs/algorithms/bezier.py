@@ -20,7 +20,7 @@ import numba
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..core.kernels.common import frozen
+from ..core.kernels.common import read_only_view
 from .insertion import refine, refine_kernel
 
 __all__ = ["decompose", "extraction_operators"]
@@ -161,5 +161,5 @@ def extraction_operators(
     n_ctrl = k.shape[0] - p - 1
     spans = (np.flatnonzero(k[p:n_ctrl] < k[p + 1 : n_ctrl + 1]) + p).astype(np.int64)
     out = np.empty((spans.shape[0], p + 1, p + 1))
-    _extraction_kernel(p, frozen(k), frozen(spans), out)
+    _extraction_kernel(p, read_only_view(k), read_only_view(spans), out)
     return out, spans - p

@@ -30,7 +30,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .._errors import KnotVectorError, ParameterError
 from .._guards import nonnegative_int
-from ..core.kernels.common import frozen
+from ..core.kernels.common import read_only_view
 from ._axis import as_columns, from_columns
 
 if TYPE_CHECKING:
@@ -437,7 +437,9 @@ def refine(
         else:
             block, rest = as_columns(h, axis)
         kn = knots if knots.flags.c_contiguous else np.ascontiguousarray(knots)
-        ok, k2, b2, _ = _refine_fused(p, frozen(kn), frozen(block), x, block.shape[1], 0)
+        ok, k2, b2, _ = _refine_fused(
+            p, read_only_view(kn), read_only_view(block), x, block.shape[1], 0
+        )
         if ok:
             return k2, (b2 if direct else from_columns(b2, rest, axis))
     # exact arithmetic, empty or invalid new knots (raises the specific error)
@@ -506,7 +508,9 @@ def refine_cartesian(
     ):
         return None
     k = int(n_weight_columns)
-    ok, kn, cp, w = _refine_fused(int(degree), frozen(knots), frozen(h), x, int(dim), k)
+    ok, kn, cp, w = _refine_fused(
+        int(degree), read_only_view(knots), read_only_view(h), x, int(dim), k
+    )
     if not ok:
         return None
     kn.setflags(write=False)

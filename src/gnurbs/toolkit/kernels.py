@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..core.kernels.common import basis_ders, frozen, jit_kernel
+from ..core.kernels.common import basis_ders, jit_kernel, read_only_view
 
 __all__ = ["banded_normal_equations", "banded_least_squares", "curve_feet"]
 
@@ -97,12 +97,12 @@ def banded_normal_equations(
     rhs = np.zeros((n, q.shape[1]))
     ww = np.ones(t.size) if w is None else np.ascontiguousarray(w, dtype=np.float64)
     _assemble(
-        frozen(np.ascontiguousarray(knots, dtype=np.float64)),
+        read_only_view(np.ascontiguousarray(knots, dtype=np.float64)),
         p,
         n,
-        frozen(np.ascontiguousarray(t, dtype=np.float64)),
-        frozen(np.ascontiguousarray(q, dtype=np.float64)),
-        frozen(ww),
+        read_only_view(np.ascontiguousarray(t, dtype=np.float64)),
+        read_only_view(np.ascontiguousarray(q, dtype=np.float64)),
+        read_only_view(ww),
         ab,
         rhs,
     )
@@ -220,11 +220,11 @@ def curve_feet(
     out = np.array(t, dtype=np.float64)
     d = np.empty(out.size)
     _feet(
-        frozen(k),
+        read_only_view(k),
         p,
         n,
-        frozen(np.ascontiguousarray(control_points, dtype=np.float64)),
-        frozen(np.ascontiguousarray(points, dtype=np.float64)),
+        read_only_view(np.ascontiguousarray(control_points, dtype=np.float64)),
+        read_only_view(np.ascontiguousarray(points, dtype=np.float64)),
         out,
         int(iterations),
         float(k[p]),

@@ -30,7 +30,7 @@ def jit_kernel(fn: Callable[..., Any]) -> Dispatcher[Any]:
     Two rules keep the compile of a fresh install short (each kernel's first call
     compiles it): copy arrays inside a kernel with loops, not slice assignments
     from arrays (numba compiles a formatted shape-mismatch error for each), and
-    pass input-only arrays through :func:`frozen` (one signature per kernel).
+    pass input-only arrays through :func:`read_only_view` (one signature per kernel).
 
     Parameters
     ----------
@@ -44,7 +44,7 @@ def jit_kernel(fn: Callable[..., Any]) -> Dispatcher[Any]:
     return numba_module.njit(cache=True, fastmath=False, error_model="numpy", nogil=True)(fn)
 
 
-def frozen(a: NDArray[Any]) -> NDArray[Any]:
+def read_only_view(a: NDArray[Any]) -> NDArray[Any]:
     """``a`` if it is read-only, else a read-only view of it (no copy).
 
     Numba compiles a kernel once per argument signature, and an array's
