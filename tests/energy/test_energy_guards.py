@@ -29,10 +29,14 @@ SURFACE = gnurbs.Surface(
         (energy.arc_length.using(n_gauss=4), SURFACE, "arc_length is a curve energy"),
         (2.0 * energy.area + energy.arc_length, SURFACE, "arc_length is a curve energy"),
         (energy.least_motion(CURVE), SURFACE, "least_motion is a curve energy"),
-        (energy.hold_position(SURFACE, [0.5], [0.5]), CURVE, "hold_position is a surface"),
+        # built in the test: it evaluates the surface, and at collection that made each xdist
+        # worker compile (or wait for) the evaluation kernels before any test ran
+        (lambda: energy.hold_position(SURFACE, [0.5], [0.5]), CURVE, "hold_position is a surface"),
     ],
 )
 def test_an_energy_of_the_other_kind_names_the_argument(functional, geometry, message):
+    if not isinstance(functional, energy.Functional):
+        functional = functional()
     with pytest.raises(gnurbs.ParameterError, match=message):
         functional(geometry)
     with pytest.raises(gnurbs.ParameterError, match=message):

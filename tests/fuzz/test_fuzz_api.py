@@ -22,6 +22,7 @@ import pytest
 from fuzzlib import run_case
 
 import gnurbs
+import reference
 from gnurbs import Curve, Surface, energy, fit, io, optimize, sculpt, toolkit
 from gnurbs import basis as gbasis
 from gnurbs import knots as gknots
@@ -224,8 +225,16 @@ def _table() -> list[Call]:  # noqa: PLR0915 (one table)
     add("toolkit.fit_surface", toolkit.fit_surface, GRID, (2, 2), tolerance=0.1)
     add("toolkit.project_curve", toolkit.project_curve, CURVE, PTS)
     add("toolkit.project_surface", toolkit.project_surface, PATCH, [[0.1, 0.2, 0.3]])
-    add("toolkit.invert_curve", toolkit.invert_curve, CURVE, np.asarray(CURVE.evaluate([0.3])))
-    add("toolkit.invert_surface", toolkit.invert_surface, PATCH, PATCH.evaluate([0.3], [0.6]))
+    # points on the curve and the patch by the naive reference: evaluating them with gnurbs here,
+    # at collection, made each xdist worker compile (or wait for) the evaluation kernels
+    on_curve = reference.nurbs_curve_derivatives(
+        CURVE.knots, CURVE.degree, CURVE.control_points, CURVE.weights, [0.3], 0
+    )[0]
+    on_patch = reference.nurbs_surface_derivatives(
+        PATCH.knots, PATCH.degrees, PATCH.control_points, PATCH.weights, [0.3], [0.6], 0
+    )[0, 0]
+    add("toolkit.invert_curve", toolkit.invert_curve, CURVE, on_curve)
+    add("toolkit.invert_surface", toolkit.invert_surface, PATCH, on_patch)
     add("toolkit.derivative_curve", toolkit.derivative_curve, CURVE, 1)
     add("toolkit.derivative_surface", toolkit.derivative_surface, PATCH, 1, 0)
     add("toolkit.parameter_at_length", toolkit.parameter_at_length, CURVE, [0.5])

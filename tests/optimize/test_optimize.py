@@ -9,6 +9,8 @@ energy's normal equations assembled from that naive basis at Gauss points
 
 from __future__ import annotations
 
+import functools
+
 import jax.numpy as jnp
 import numpy as np
 import pytest
@@ -28,17 +30,23 @@ METHODS = ["cg", "lbfgs"]
 R = 2.0
 _EXACT_ARC = gnurbs.Curve(2, [0, 0, 0, 1, 1, 1], [[R, 0], [R, R], [0, R]], [1, 2**-0.5, 1])
 _U60 = np.linspace(0.0, 1.0, 60)
-_SAMPLES = np.asarray(_EXACT_ARC.evaluate(_U60))
+
+
+@functools.cache
+def _samples() -> np.ndarray:
+    """The arc's 60 samples, computed on first use: at import (collection) it made every xdist
+    worker compile, or wait for, the evaluation kernels before any test could run."""
+    return np.asarray(_EXACT_ARC.evaluate(_U60))
 
 
 def _misfit(curve):
-    return jnp.sum((curve.evaluate(jnp.asarray(_U60)) - _SAMPLES) ** 2)
+    return jnp.sum((curve.evaluate(jnp.asarray(_U60)) - _samples()) ** 2)
 
 
 @pytest.mark.parametrize("method", METHODS)
 def test_circle_recovered_from_samples(method):
     # the samples lie on the circle of radius R (closed form, independent of gnurbs)
-    assert np.max(np.abs(np.hypot(_SAMPLES[:, 0], _SAMPLES[:, 1]) - R)) < 1e-14
+    assert np.max(np.abs(np.hypot(_samples()[:, 0], _samples()[:, 1]) - R)) < 1e-14
     rng = np.random.default_rng(3)
     cp = np.array([[R, 0], [R, R], [0, R]]) + 0.1 * rng.standard_normal((3, 2))
     start = gnurbs.Curve(2, [0, 0, 0, 1, 1, 1], cp, [1.0, 1.0, 1.0])
@@ -63,7 +71,12 @@ _I, _J = np.meshgrid(np.arange(5), np.arange(4), indexing="ij")
 _CP = np.stack([_I, _J, 0.3 * np.sin(_I + _J)], axis=-1).astype(float)
 _SURF = gnurbs.Surface((3, 2), (_KU, _KV), _CP, np.ones((5, 4)))
 _U0, _V0 = 0.37, 0.61
-_TARGET = np.asarray(_SURF.evaluate([_U0], [_V0]))[0] + np.array([0.1, -0.2, 0.5])
+
+
+@functools.cache
+def _target() -> np.ndarray:
+    """The moved point's target, computed on first use (see :func:`_samples`)."""
+    return np.asarray(_SURF.evaluate([_U0], [_V0]))[0] + np.array([0.1, -0.2, 0.5])
 
 
 def _least_motion(s):
@@ -71,7 +84,7 @@ def _least_motion(s):
 
 
 def _point(s):
-    return s.evaluate(jnp.asarray([_U0]), jnp.asarray([_V0]))[0] - _TARGET
+    return s.evaluate(jnp.asarray([_U0]), jnp.asarray([_V0]))[0] - _target()
 
 
 def _check_invariants(g, floor=1e-4) -> bool:
@@ -99,7 +112,7 @@ def test_surface_point_moved_to_target(method):
     p = nurbs_surface_derivatives(
         (_KU, _KV), (3, 2), np.asarray(g.control_points), np.asarray(g.weights), [_U0], [_V0], 0
     )[0, 0, 0]
-    assert np.max(np.abs(p - _TARGET)) < 1e-9
+    assert np.max(np.abs(p - _target())) < 1e-9
     assert res.report.constraint_violation < 1e-9
     assert res.converged
     for k0, k in zip(_SURF.knots, g.knots, strict=True):
@@ -113,7 +126,7 @@ def test_point_move_matches_minimum_norm_solution(method):
     nu = basis_matrix(_KU, 3, [_U0])[0]
     nv = basis_matrix(_KV, 2, [_V0])[0]
     n = np.outer(nu, nv)
-    r = _TARGET - np.einsum("ij,ijd->d", n, _CP)
+    r = _target() - np.einsum("ij,ijd->d", n, _CP)
     expected = _CP + n[..., None] * r / np.sum(n**2)
     res = minimize(
         _least_motion, _SURF, free={"control_points": True}, constraints=[_point], method=method
@@ -254,7 +267,7 @@ def test_record_and_iterates_feasible_with_knots_free():
 
     def bend(curve):
         d = curve.derivatives(jnp.linspace(0.0, 1.0, 40), 2)
-        return jnp.sum(d[2] ** 2) * 1e-3 + jnp.sum((d[0] - jnp.asarray(_SAMPLES[:40] / 2)) ** 2)
+        return jnp.sum(d[2] ** 2) * 1e-3 + jnp.sum((d[0] - jnp.asarray(_samples()[:40] / 2)) ** 2)
 
     for method in METHODS:
         res = minimize(
