@@ -229,7 +229,7 @@ def test_keyed_constraint_on_a_concrete_geometry_is_one_compiled_program():
     """On a concrete geometry a keyed constraint runs one program per structure, not op by op.
 
     The first call compiles at most one program (op by op the area quadrature compiled
-    about 30); a constraint of the same key with another target compiles nothing. The values
+    99); a constraint of the same key with another target compiles nothing. The values
     agree with the staged ``energy.area`` functional (another code path) to rounding.
     """
     s = random_surface(8, degrees=(2, 3), n_ctrl=(4, 5), kind="gnurbs")

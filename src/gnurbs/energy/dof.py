@@ -254,10 +254,11 @@ def _host_evaluator(key: Any, fn: Callable[..., Any]) -> Callable[[Any, Any], ja
     """``atleast_1d(fn(geometry, params))`` as one compiled program, shared by structural key.
 
     A keyed constraint called on a concrete geometry (the sculpt operations' metrics, a
-    user's check) would otherwise run op by op: the area constraint's quadrature compiles
-    about 30 small programs on its first call. Equal keys compute the same function
-    (:class:`Constraint`), so the first ``fn`` of a key serves them all; XLA's fast-compile
-    level, as the other one-off evaluations (:func:`.compiled.compile_options`).
+    user's check) would otherwise run op by op: the area constraint's quadrature compiled
+    99 small programs on its first call (``tests/energy/test_energy_dof.py``). Equal keys
+    compute the same function (:class:`Constraint`), so the first ``fn`` of a key serves them
+    all; XLA's fast-compile level, as the other one-off evaluations
+    (:func:`.compiled.compile_options`).
     """
     evaluator = _HOST.get(key)
     if evaluator is None:
