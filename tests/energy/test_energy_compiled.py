@@ -85,6 +85,52 @@ def test_store_loads_without_tracing_and_gives_the_same_bits(tmp_path):
         jax.config.update("jax_compilation_cache_dir", old)
 
 
+def test_a_preloaded_executable_is_run_once_on_zeros_unless_a_caller_waits(tmp_path, monkeypatch):
+    traced, warmed = [], []
+
+    def fn(x, y):
+        traced.append(1)
+        return jnp.sum(jnp.sqrt(x) * y)  # sqrt(0) * 0: zeros are a valid warm-up input
+
+    args = (jnp.linspace(1.0, 2.0, 7), jnp.arange(7.0))
+    zeros = compiled._zeros
+    monkeypatch.setattr(compiled, "_zeros", lambda a: warmed.append(a) or zeros(a))
+    old = getattr(jax.config, "jax_compilation_cache_dir", None)
+    jax.config.update("jax_compilation_cache_dir", str(tmp_path))
+    try:
+        key = ("test-warm", str(tmp_path))
+        first = compiled.Stage(fn, name="warm_test", key=key)(*args)
+        assert warmed == []  # compiled by the call: nothing to warm
+        stage = compiled.Stage(fn, name="warm_test", key=key)  # as in a new process
+        stage.preload(compiled.spec_of(*args), 0).join()
+        (abstract,) = warmed  # loaded, then run once on zeros of the arguments' shapes
+        assert [a.shape for a in abstract] == [(7,), (7,)]
+        assert float(stage(*args)) == float(first) and len(traced) == 1
+        stage = compiled.Stage(fn, name="warm_test", key=key)
+        job = stage._claim(compiled.spec_of(*args), 0)
+        job.entry.waiting = True  # a caller waits for it: it runs the program itself
+        ((thread, loaded),) = compiled._start_loads([[job]], "gnurbs-load")
+        thread.join()
+        assert loaded.is_set() and len(warmed) == 1
+        assert float(stage(*args)) == float(first) and len(traced) == 1
+    finally:
+        jax.config.update("jax_compilation_cache_dir", old)
+
+
+def test_stage_programs_carry_no_source_locations():
+    # dropped before compiling (a fifth of a stored executable); the values are unchanged
+    def fn(x):
+        return jnp.sum(jnp.sin(x) * jnp.exp(x))
+
+    x = jnp.linspace(0.0, 1.0, 5)
+    stage = compiled.Stage(fn, name="locations_test")
+    assert float(stage(x)) == float(jax.jit(fn, compiler_options=compiled.compile_options(0))(x))
+    (entry,) = stage._entries.values()
+    text = entry.exes[0].as_text()
+    assert "ENTRY" in text and "metadata=" not in text
+    assert "op_name" in jax.jit(fn).lower(x).compile().as_text()  # what is dropped
+
+
 def test_move_point_objective_is_one_program_and_exact():
     s = _surface()
     lm = energy.least_motion(s)

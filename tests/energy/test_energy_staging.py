@@ -158,7 +158,7 @@ def fresh_store(tmp_path, monkeypatch):
 
 
 def _logged_loads(monkeypatch):
-    """Wrap the store's loader: the list of (thread name, loaded) of each load."""
+    """Wrap the store's loader: the list of (thread name, thread, loaded) of each load."""
     import threading
 
     log = []
@@ -166,7 +166,8 @@ def _logged_loads(monkeypatch):
 
     def logged(path):
         exe = load(path)
-        log.append((threading.current_thread().name, exe is not None))
+        thread = threading.current_thread()
+        log.append((thread.name, thread, exe is not None))  # held: ids stay distinct
         return exe
 
     monkeypatch.setattr(compiled, "_load", logged)
@@ -187,14 +188,28 @@ def test_stored_plan_loads_every_stage_at_once_with_the_same_bits(fresh_store, m
     n = staging.n_traces()
     v2, g2 = f.value_and_grad(s)
     assert staging.n_traces() == n  # nothing traced: all four loaded
-    assert sorted(log) == [
-        (f"gnurbs-load-{k}", True) for k in sorted(["samples", "adjoint", "integrands", "direct"])
-    ]  # each once, each in its own loading thread (started before the first stage ran)
+    # each once, in the loading threads (started before the first stage ran): one per core
+    assert [ok for _, _, ok in log] == [True] * 4 and {name for name, _, _ in log} == {
+        "gnurbs-load"
+    }
+    assert len({id(t) for _, t, _ in log}) == min(4, compiled._cores())
     assert float(v2) == float(v1)
     np.testing.assert_array_equal(_flat(g2), _flat(g1))
     v_ref, g_ref = quick_jit(jax.value_and_grad(lambda x: f(x)))(s)  # one program
     assert abs(float(v1) - float(v_ref)) <= 1e-13 * abs(float(v_ref))
     assert np.max(np.abs(_flat(g1) - _flat(g_ref))) <= 1e-12 * np.max(np.abs(_flat(g_ref)))
+
+
+def test_plan_loads_are_spread_longest_first_and_kept_in_call_order():
+    def job(size):
+        return compiled._Load(None, None, 0, size)
+
+    jobs = [(i, job(n)) for i, n in enumerate([100, 30, 50, 20])]
+    sizes = [[j.size for j in b] for b in compiled._schedule(jobs, 2)]
+    assert sizes == [[100], [30, 50, 20]]  # 100 alone; 50, 30, 20 to the lighter, in call order
+    assert [[j.size for j in b] for b in compiled._schedule(jobs, 1)] == [[100, 30, 50, 20]]
+    assert sorted(len(b) for b in compiled._schedule(jobs, 8)) == [1, 1, 1, 1]
+    assert compiled._schedule([], 4) == []
 
 
 def test_a_damaged_or_foreign_plan_costs_time_never_a_wrong_result(fresh_store, monkeypatch):
@@ -215,7 +230,7 @@ def test_a_damaged_or_foreign_plan_costs_time_never_a_wrong_result(fresh_store, 
         v2, g2 = f.value_and_grad(s)
         assert float(v2) == float(v1)
         np.testing.assert_array_equal(_flat(g2), _flat(g1))
-        ours = [name for name, ok in log if name == "MainThread"]
+        ours = [name for name, _, ok in log if name == "MainThread"]
         assert len(ours) == 3  # s's three executables loaded by the call itself, as without a plan
         assert plan.read_bytes() != content  # and the right plan stored again
     (stage,) = [

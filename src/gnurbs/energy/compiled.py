@@ -23,9 +23,12 @@ this project's 2-core machine, one XLA thread). A :class:`Stage` therefore
 4. for a composite computation whose stages feed each other (the samples,
    integrands and adjoint of :mod:`gnurbs.energy.staging`), a :class:`Plan`
    stores which stages its first call ran and with which argument shapes, so a
-   later process starts loading all of them at once, in daemon threads
-   (XLA's deserialization releases the GIL for part of its work), before the
-   first stage's result exists to give the next stage's shapes.
+   later process starts loading all of them at once, before the first stage's
+   result exists to give the next stage's shapes: in one daemon thread per
+   core (XLA's deserialization releases the GIL for most of its work), the
+   largest executable first to the least loaded thread, each thread in the
+   order of the calls, and each executable run once on zeros after it loads
+   (the first run's extra cost leaves the caller's path).
 
 The structural key (:func:`stable_key`) is built from the stage's name, the
 structure of the functional (built-in functions by qualified name, options
@@ -48,7 +51,7 @@ import struct
 import threading
 from collections.abc import Callable, Hashable, Sequence
 from pathlib import Path
-from typing import Any, Generic, TypeVar
+from typing import Any, Generic, NamedTuple, TypeVar
 
 import jax
 import numpy as np
@@ -163,12 +166,16 @@ _SOURCE: list[str] = []
 
 def _source_hash() -> str:
     if not _SOURCE:
-        h = hashlib.sha256()
-        root = Path(__file__).resolve().parent.parent
-        for p in sorted(root.rglob("*.py")):  # names, sizes and modification times: cheap
-            st = p.stat()
-            h.update(f"{p.relative_to(root)}:{st.st_size}:{st.st_mtime_ns};".encode())
-        _SOURCE.append(h.hexdigest())
+        root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+        rows = []
+        for folder, dirs, files in os.walk(root):  # names, sizes and modification times: cheap
+            dirs[:] = [d for d in dirs if d != "__pycache__"]
+            rel = os.path.relpath(folder, root)
+            for name in files:
+                if name.endswith(".py"):
+                    st = os.stat(os.path.join(folder, name))
+                    rows.append(f"{os.path.join(rel, name)}:{st.st_size}:{st.st_mtime_ns};")
+        _SOURCE.append(hashlib.sha256("".join(sorted(rows)).encode()).hexdigest())
     return _SOURCE[0]
 
 
@@ -199,7 +206,8 @@ def _env() -> tuple[Any, ...]:
 
 
 def _digest(name: str, key: str, spec: Any, level: int) -> str:
-    text = repr((_MAGIC, name, key, str(spec[0]), spec[1], compile_options(level), _env()))
+    opts = compile_options(level)
+    text = repr((_MAGIC, name, key, str(spec[0]), spec[1], opts, KEEP_LOCATIONS, _env()))
     return hashlib.sha256(text.encode()).hexdigest()
 
 
@@ -267,6 +275,36 @@ def _on_event(event: str, **_: Any) -> None:
 jax.monitoring.register_event_listener(_on_event)
 
 
+KEEP_LOCATIONS = bool(os.environ.get("GNURBS_HLO_LOCATIONS"))
+"""Keep the source locations (op names, Python frames) in the stages' programs
+(``GNURBS_HLO_LOCATIONS=1``, for reading XLA dumps and profiles); by default they are
+dropped (:func:`_drop_locations`)."""
+
+
+def _drop_locations(lowered: Any) -> None:
+    """Strip the source locations from ``lowered``'s module, in place, before it compiles.
+
+    XLA keeps them in the compiled program as metadata (an op name and a
+    Python frame per instruction): about 20 % of a stored executable. Without
+    them the integrands of the torus' curvature variation store 824 KB instead
+    of 1036 KB, load about 20 % faster and compile at level 0 about 25 % faster
+    (``benchmarks/bench_energy_compile.py``); the arithmetic is the same.
+    ``Lowered.compiler_ir()`` returns the module that ``Lowered.compile`` compiles
+    (JAX 0.10); should it return a copy, nothing is stripped and only the speed
+    is lost (``tests/energy/test_energy_compiled.py`` checks it).
+    """
+    if KEEP_LOCATIONS:
+        return
+    try:
+        from jax.extend.mlir import passmanager
+
+        module = lowered.compiler_ir("stablehlo")
+        with module.context:
+            passmanager.PassManager.parse("builtin.module(strip-debuginfo)").run(module.operation)
+    except Exception:  # noqa: BLE001  locations kept: only slower
+        return
+
+
 def _compile_storable(lowered: Any, level: int) -> tuple[Any, bool]:
     """Compile; also says whether the executable was compiled here (not from JAX's cache)."""
     _HITS.n = 0
@@ -277,7 +315,7 @@ def _compile_storable(lowered: Any, level: int) -> tuple[Any, bool]:
 class _Entry:
     """The executables of one argument structure, per optimization level."""
 
-    __slots__ = ("exes", "lowered", "calls", "abstract", "queued", "lock")
+    __slots__ = ("exes", "lowered", "calls", "abstract", "queued", "lock", "waiting")
 
     def __init__(self, abstract: Any) -> None:
         self.exes: dict[int, Any] = {}
@@ -286,6 +324,7 @@ class _Entry:
         self.calls = 0
         self.queued = False
         self.lock = threading.Lock()
+        self.waiting = False  # a caller waits for a load (no warm-up run then)
 
 
 R = TypeVar("R")
@@ -431,8 +470,18 @@ class Stage(Generic[R]):
         threading.Thread or None
             The started thread (join it), or ``None``.
         """
+        job = self._claim(spec, level)
+        started = [] if job is None else _start_loads([[job]], f"gnurbs-load-{self.name}")
+        return started[0][0] if started else None
+
+    def _claim(self, spec: Hashable, level: int) -> _Load | None:
+        """The load of the stored executable, its entry's lock held (``None``: nothing to load)."""
         path = self._path(spec, level)
-        if path is None or not path.is_file():
+        if path is None:
+            return None
+        try:
+            size = path.stat().st_size
+        except OSError:  # not stored
             return None
         with self._lock:
             entry = self._entries.get(spec)
@@ -440,22 +489,7 @@ class Stage(Generic[R]):
                 entry = self._entries[spec] = _Entry(_abstract_of(spec))
         if level in entry.exes or not entry.lock.acquire(blocking=False):
             return None
-
-        def load() -> None:
-            try:
-                exe = _load(path)
-                if exe is not None:
-                    entry.exes.setdefault(level, exe)
-            finally:
-                entry.lock.release()
-
-        thread = threading.Thread(target=load, name=f"gnurbs-load-{self.name}", daemon=True)
-        try:
-            thread.start()
-        except RuntimeError:  # no thread available: the call loads it itself
-            entry.lock.release()
-            return None
-        return thread
+        return _Load(entry, path, level, size)
 
     def _path(self, spec: Hashable, level: int) -> Path | None:
         base = _store_dir()
@@ -465,6 +499,7 @@ class Stage(Generic[R]):
 
     def _ensure(self, spec: Hashable, entry: _Entry, level: int, args: Any = None) -> Any:
         """The executable of ``level``: loaded from the store, or traced and compiled."""
+        entry.waiting = True
         with entry.lock:
             exe = entry.exes.get(level)
             if exe is not None:
@@ -479,6 +514,7 @@ class Stage(Generic[R]):
                         lowered = self._jit.lower(*(entry.abstract if args is None else args))
                     finally:
                         _QUIET.on = False
+                    _drop_locations(lowered)
                     entry.lowered = lowered
                 exe, fresh = _compile_storable(lowered, level)
                 if path is not None and fresh:
@@ -500,6 +536,111 @@ def _abstract_of(spec: Any) -> Any:
     treedef, leaves = spec
     structs = [jax.ShapeDtypeStruct(s, np.dtype(d), weak_type=w) for s, d, w in leaves]
     return jax.tree_util.tree_unflatten(treedef, structs)
+
+
+class _Load(NamedTuple):
+    """A claimed load (:meth:`Stage._claim`): ``entry.lock`` is held until it is done."""
+
+    entry: _Entry
+    path: Path
+    level: int
+    size: int
+
+
+def _fill(job: _Load) -> Any:
+    """Load ``job``'s executable into its entry and release the entry; the executable or None."""
+    exe = None
+    try:
+        exe = _load(job.path)
+        if exe is not None:
+            exe = job.entry.exes.setdefault(job.level, exe)
+    finally:
+        job.entry.lock.release()
+    return exe
+
+
+def _warm(exe: Any, entry: _Entry) -> None:
+    """Run ``exe`` once on zeros of the entry's argument shapes (the result dropped).
+
+    This takes the first execution's extra cost (5-15 ms for an energy's
+    stages: the new code's pages, the buffers) off the caller's first call.
+    Skipped when a caller was already waiting for the executable (it runs it
+    now anyway). Every gnurbs stage terminates on any input (its loops have
+    fixed trip counts); a run that fails is only not done.
+    """
+    if entry.waiting:
+        return
+    try:
+        jax.block_until_ready(exe(*_zeros(entry.abstract)))
+    except Exception:  # noqa: BLE001  a warm-up only saves time
+        pass
+
+
+def _zeros(abstract: Any) -> Any:
+    """Arguments of the structure ``abstract`` (``ShapeDtypeStruct`` leaves), all zero."""
+
+    def zero(s: Any) -> Any:
+        if s.weak_type and s.shape == ():
+            return np.dtype(s.dtype).type(0).item()  # a Python scalar is weakly typed
+        return np.zeros(s.shape, s.dtype)
+
+    return jax.tree_util.tree_map(zero, abstract)
+
+
+def _cores() -> int:
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not Linux
+        return os.cpu_count() or 1
+
+
+def _schedule(jobs: Sequence[tuple[int, _Load]], n_threads: int) -> list[list[_Load]]:
+    """``jobs`` (call order, load) in at most ``n_threads`` lists, longest first to the lightest.
+
+    Each list keeps the order of the calls, so a thread loads first what the
+    computation needs first; the largest executable (the longest load, most
+    often the last to be needed) shares its thread with as little as possible.
+    """
+    n = max(1, min(n_threads, len(jobs)))
+    bins: list[list[tuple[int, _Load]]] = [[] for _ in range(n)]
+    work = [0] * n
+    for order, job in sorted(jobs, key=lambda j: -j[1].size):
+        k = work.index(min(work))
+        bins[k].append((order, job))
+        work[k] += job.size
+    return [[job for _, job in sorted(b, key=lambda j: j[0])] for b in bins if b]
+
+
+def _start_loads(
+    bins: list[list[_Load]], name: str
+) -> list[tuple[threading.Thread, threading.Event]]:
+    """One daemon thread per list: it loads its jobs in order (:func:`_fill`), running each
+    once after it loads (:func:`_warm`); the event is set when every load is done (the warm-up
+    runs may go on)."""
+
+    def run(jobs: list[_Load], loaded: threading.Event) -> None:
+        try:
+            for i, job in enumerate(jobs):
+                exe = _fill(job)
+                if i == len(jobs) - 1:
+                    loaded.set()
+                if exe is not None:
+                    _warm(exe, job.entry)
+        finally:
+            loaded.set()
+
+    out = []
+    for jobs in bins:
+        loaded = threading.Event()
+        thread = threading.Thread(target=run, args=(jobs, loaded), name=name, daemon=True)
+        try:
+            thread.start()
+        except RuntimeError:  # no thread available: the calls load them themselves
+            for job in jobs:
+                job.entry.lock.release()
+            continue
+        out.append((thread, loaded))
+    return out
 
 
 def spec_of(*args: Any) -> Hashable:
@@ -612,9 +753,10 @@ class Plan:
     process would load their stored executables one after the other. On the
     first call at each level in a process, :meth:`begin` reads the plan stored
     by an earlier process (the stages called and the structure of their
-    arguments, :func:`spec_of`) and starts loading every one of them at once
-    (:meth:`Stage.preload`); :meth:`PlanCall.run` runs the stages and records
-    their calls, and :meth:`PlanCall.finish` joins the loading threads and
+    arguments, :func:`spec_of`) and starts loading every one of them at once,
+    spread over one thread per core (:func:`_schedule`); :meth:`PlanCall.run` runs the
+    stages and records
+    their calls, and :meth:`PlanCall.finish` waits for the planned loads and
     stores the plan when it is new.
 
     A plan only says what to load. Each executable is still found under its
@@ -677,20 +819,22 @@ class Plan:
             self._begun.add(level)
         path = self._path(level, args)
         stored = None
-        threads: list[threading.Thread] = []
+        loads: list[threading.Event] = []
         if path is not None:
             try:
                 stored = _decode_plan(path.read_bytes(), len(self.stages))
             except OSError:
                 stored = None
-            for i, spec in stored or ():
+            jobs = []
+            for order, (i, spec) in enumerate(stored or ()):
                 try:
-                    thread = self.stages[i].preload(spec, level)
+                    job = self.stages[i]._claim(spec, level)
                 except Exception:  # noqa: BLE001  a structure that cannot be rebuilt
-                    thread = None
-                if thread is not None:
-                    threads.append(thread)
-        return PlanCall(self, path, stored, threads)
+                    job = None
+                if job is not None:
+                    jobs.append((order, job))
+            loads = [e for _, e in _start_loads(_schedule(jobs, _cores()), "gnurbs-load")]
+        return PlanCall(self, path, stored, loads)
 
     def _path(self, level: int, args: tuple[Any, ...]) -> Path | None:
         base = _store_dir()
@@ -708,12 +852,12 @@ class PlanCall:
         plan: Plan,
         path: Path | None,
         stored: list[tuple[int, Hashable]] | None,
-        threads: list[threading.Thread],
+        loads: list[threading.Event],
     ) -> None:
         self._plan = plan
         self._path = path
         self._stored = stored
-        self._threads = threads
+        self._loads = loads
         self.calls: list[tuple[int, Hashable]] = []
 
     def run(self, index: int, level: int, *args: Any) -> object:
@@ -738,16 +882,16 @@ class PlanCall:
         return self._plan.stages[index].run_spec(level, spec, args)
 
     def finish(self, *, store: bool = True) -> None:
-        """Join the loading threads; store the plan if it differs from the stored one.
+        """Wait for the planned loads; store the plan if it differs from the stored one.
 
         Parameters
         ----------
         store : bool, default True
             ``False`` after a failed call: nothing is stored.
         """
-        for thread in self._threads:
-            thread.join()
-        self._threads = []
+        for loaded in self._loads:
+            loaded.wait()
+        self._loads = []
         if not store or self._path is None or self.calls == self._stored:
             return
         data = _encode_plan(self.calls)
