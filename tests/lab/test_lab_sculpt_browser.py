@@ -65,7 +65,8 @@ def test_fix_a_row_run_an_energy_stop_it(env):
         "curvature_variation": 1.0,
         "thin_plate": 0.1,
     }
-    assert page.locator("#energy-plot path.series").count() >= 1  # the live plot draws
+    # the live plot draws (redrawn at most every 200 ms: surface.ts PLOT_MS)
+    page.wait_for_selector("#energy-plot path.series", timeout=5000)
     page.click("#stop-job")
     page.evaluate("window.gnurbsLab.sculptIdle()")
     assert "(stopped)" in page.locator("#job-status").inner_text()

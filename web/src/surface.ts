@@ -34,6 +34,8 @@ export interface FrameRecord {
   draw?: number;
 }
 
+const PLOT_MS = 200;
+
 export class SculptTools {
   readonly sculptor: Sculptor;
   colour = "gaussian";
@@ -182,8 +184,15 @@ export class SculptTools {
     for (const [iteration, energy, gradient_norm, violation] of stats)
       this.plot.push({ iteration: iteration ?? 0, energy, gradient_norm, violation });
     if (this.plot.length > 5000) this.plot.splice(0, this.plot.length - 5000);
-    this.drawPlot();
+    // redrawn at most every PLOT_MS (frames come up to 30 times a second): each redraw of the
+    // SVG is style, layout and paint on the page's main thread, where the next frame waits
+    if (!this.plotTimer) this.plotTimer = window.setTimeout(() => {
+      this.plotTimer = 0;
+      this.drawPlot();
+    }, PLOT_MS);
   }
+
+  private plotTimer = 0;
 
   private drawPlot(): void {
     const svg = $("energy-plot") as unknown as SVGSVGElement;
