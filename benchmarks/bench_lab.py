@@ -110,7 +110,10 @@ SCULPT_JS = """async ([x, y, n, pauseMs]) => {
     };
     const f = await until(first, 10000);
     lat.push(f ? f.at - t0 : null);
-    const d = f && await until(() => { const g = first(); return g && g.drawn && g; }, 10000);
+    // the first frame drawn (a frame received before the page's next animation frame may be
+    // replaced by a newer one of the same job, never drawn itself)
+    const drawn = () => lab.frames().find((g) => g.job === f.job && g.at >= t0 && g.drawn);
+    const d = f && await until(drawn, 10000);
     shown.push(d ? d.drawn - t0 : null);
     const l = lab.lastSculpt();
     if (f) trace.push({t0: performance.timeOrigin + t0, sent: performance.timeOrigin + l.sent,

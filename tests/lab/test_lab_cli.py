@@ -176,6 +176,82 @@ def test_a_failed_background_compilation_is_reported(tmp_path, monkeypatch):
     live.close()
 
 
+def test_a_b_spline_warmup_covers_the_nurbs_its_first_drag_makes(tmp_path, monkeypatch):
+    """The page's default drag frees the weights: the first drag of a B-spline document makes
+    it the NURBS with unit weights. That shape is warmed with the document's, so no second
+    compilation starts in the middle of the drag (it did: bottle drag, 3 alternating runs,
+    first-iterate median 108/111/95 -> 92/96/87 ms)."""
+    from gnurbs.lab import warmup
+    from gnurbs.lab.document import Document
+    from gnurbs.lab.examples import example
+    from gnurbs.lab.live import Live
+    from gnurbs.lab.operations import Edit
+
+    bottle = example("fig10_bottle")
+    assert bottle.weights is None
+    plain, nurbs = warmup.structures(bottle)
+    assert plain is bottle and nurbs.weights is not None
+    assert np.array_equal(nurbs.weights, np.ones(bottle.n_ctrl))
+    u = np.linspace(*bottle.domain[0], 7)
+    v = np.linspace(*bottle.domain[1], 7)
+    np.testing.assert_allclose(nurbs.evaluate(u, v), bottle.evaluate(u, v), rtol=0, atol=1e-14)
+    assert warmup.structures(nurbs) == [nurbs]
+    arc = gnurbs.quarter_circle()
+    (c,) = warmup.structures(arc)  # rational already
+    _, unit = warmup.structures(gnurbs.Curve(2, [0, 0, 0, 1, 1, 1], [[0, 0], [1, 1], [2, 0]]))
+    assert c is arc and np.array_equal(unit.weights, [1.0, 1.0, 1.0])
+
+    blocker = tmp_path / "a-file"
+    blocker.write_text("")
+    monkeypatch.setattr(warmup, "cache_dir", lambda: blocker / "cache")  # fails at once
+    doc = Document(geometry=bottle)
+    live = Live(doc, lambda m: None)
+    thread = live.warmup()
+    assert thread is not None
+    thread.join(300)
+    doc.commit(Edit(nurbs, note="sculpt move_point"))  # what the first drag commits
+    assert live.warmup() is None
+    doc.commit(Edit(gnurbs.quarter_circle(), note="another shape"))
+    other = live.warmup()
+    assert other is not None
+    other.join(300)
+    live.close()
+
+
+def test_the_servers_warmup_load_waits_while_a_live_job_runs(monkeypatch):
+    """The in-process load of the warm-up waits for a pause of QUIET_S without edits *and*
+    for the live job to end (it would take the cores and the interpreter lock from a drag)."""
+    import threading
+    import time
+
+    from gnurbs.lab import live as live_mod
+    from gnurbs.lab.document import Document
+
+    live = live_mod.Live(Document(geometry=gnurbs.quarter_circle()), lambda m: None)
+
+    class Running:
+        state = "running"
+
+    live._session = Running()
+    live._warm_gen = 1
+    returned = threading.Event()
+    t = threading.Thread(target=lambda: (live._wait_quiet(1), returned.set()), daemon=True)
+    t.start()
+    assert not returned.wait(3 * live_mod.QUIET_S)  # quiet long enough, but a job runs
+    Running.state = "paused"
+    assert returned.wait(5)
+    Running.state = "running"
+    live.touch()  # an edit: the quiet time starts again
+    returned.clear()
+    t0 = time.monotonic()
+    t = threading.Thread(target=lambda: (live._wait_quiet(1), returned.set()), daemon=True)
+    t.start()
+    live._session = None  # no session: only the quiet time counts
+    assert returned.wait(5)
+    assert time.monotonic() - t0 >= live_mod.QUIET_S * 0.9
+    live.close()
+
+
 def test_the_lab_socket_sends_without_nagle_delay() -> None:
     """Accepted connections get TCP_NODELAY (asyncio sets it only when the listening socket's
     proto is IPPROTO_TCP; with proto 0 each drag reply waited on Nagle: 37-39 ms round trips

@@ -69,7 +69,7 @@ if TYPE_CHECKING:
 __all__ = ["Live", "handles", "energy_of", "default_fixed"]
 
 POLL_S = 0.005  # how often a lab job looks at its session job (ends, stop requests)
-QUIET_S = 0.5  # the warm-up loads into the server once no edit came for this long
+QUIET_S = 0.5  # the warm-up loads into the server once no edit came for this long (no job runs)
 # Frames of one job are drawn at most every FRAME_S (30 per second: above the 20 Hz of
 # issue 11, below what a page can show; drawing a surface scene takes ~4 ms CPU).
 # A job's first frame is drawn at once.
@@ -221,7 +221,7 @@ class Live:
         self._frames: threading.Thread | None = None
         self.view: dict[str, Any] = {}
         self._warm: dict[str, Any] = {"state": "idle", "seconds": None, "what": "", "error": None}
-        self._warm_shape: Any = None
+        self._warm_shapes: set[tuple[Any, ...]] = set()  # what the last warm-up covers
         self._warm_gen = 0
         self._child: Any = None  # the warm-up process (gnurbs.lab.warmup.Child)
         self._touched = 0.0
@@ -557,18 +557,24 @@ class Live:
         meanwhile does not compete with it for the GIL and the cores). Without a cache the
         compiling runs in the thread itself, at nice 19 where the OS allows.
 
+        A B-spline's warm-up also covers the NURBS its first drag makes of it
+        (:func:`gnurbs.lab.warmup.structures`). The server's loading also waits while a live
+        job runs (its executables are loaded already; the loading would take the cores and
+        the interpreter lock from it).
+
         Returns
         -------
         threading.Thread or None
             The daemon thread ``gnurbs-lab-warmup``, already started; None when the
-            document has the shape (kind, net, weights, degree) of the last warm-up started,
-            finished or not.
+            document has a shape (kind, net, weights, degree) the last warm-up started
+            covers, finished or not.
         """
+        from .warmup import structures
+
         geometry = self.doc.geometry
-        shape = _shape(geometry)
-        if shape == self._warm_shape:
+        if _shape(geometry) in self._warm_shapes:
             return None
-        self._warm_shape = shape
+        self._warm_shapes = {_shape(g) for g in structures(geometry)}
         self._warm_gen += 1
         gen = self._warm_gen
         self._stop_child()
@@ -614,11 +620,12 @@ class Live:
         return error
 
     def _wait_quiet(self, gen: int) -> None:
+        """Until no edit came for :data:`QUIET_S` and no live job runs (or a newer warm-up)."""
         while gen == self._warm_gen and not self._closed:
             left = self._touched + QUIET_S - time.monotonic()
-            if left <= 0:
+            if left <= 0 and self.state() != "running":
                 return
-            time.sleep(min(left, QUIET_S))
+            time.sleep(min(left, QUIET_S) if left > 0 else POLL_S * 10)
 
     def _set_warm(self, gen: int, state: str, seconds: float | None, error: str | None) -> None:
         from .warmup import WHAT

@@ -26,7 +26,9 @@ import threading
 from pathlib import Path
 from typing import Any, NoReturn
 
-__all__ = ["Child", "compile_for", "cache_dir", "lower_priority", "WHAT"]
+import numpy as np
+
+__all__ = ["Child", "compile_for", "structures", "cache_dir", "lower_priority", "WHAT"]
 
 WHAT = "drag (move_point) and curvature variation"
 """What :func:`compile_for` compiles, as the page says it."""
@@ -36,12 +38,44 @@ PARENT_POLL_S = 0.5
 PARENT_ENV = "GNURBS_LAB_WARMUP_PARENT"  # the server's process id, given to the child
 
 
+def structures(geometry: Any) -> list[Any]:
+    """The geometries :func:`compile_for` compiles for: ``geometry`` and, for a B-spline, the
+    NURBS with unit weights it becomes.
+
+    The page's default drag frees the weights, so the first drag of a B-spline document makes
+    it a NURBS (:func:`gnurbs.sculpt.move_point` starts from unit weights): its energies then
+    have a new structure, compiled with the document's (not in the middle of the drag).
+
+    Parameters
+    ----------
+    geometry : gnurbs.Curve or gnurbs.Surface
+
+    Returns
+    -------
+    list
+        ``[geometry]`` for a NURBS or GNURBS, ``[geometry, unit-weight NURBS]`` for a B-spline
+        (weights None).
+    """
+    from ..core.curve import Curve
+    from ..core.surface import Surface
+
+    if geometry.weights is not None:
+        return [geometry]
+    if isinstance(geometry, Curve):
+        ones = np.ones(geometry.n_ctrl)
+        return [geometry, Curve(geometry.degree, geometry.knots, geometry.control_points, ones)]
+    ones = np.ones(geometry.n_ctrl)
+    return [geometry, Surface(geometry.degrees, geometry.knots, geometry.control_points, ones)]
+
+
 def compile_for(geometry: Any) -> None:
     """Compile (or load from the caches) the drag and the curvature variation of ``geometry``.
 
     The page's default drag (control points and weights free, nothing fixed) and the
     curvature-variation energy of ``Fair`` (parameter measure, 6 Gauss points on surfaces), as
-    :meth:`gnurbs.sculpt.live.Session.warmup` runs them.
+    :meth:`gnurbs.sculpt.live.Session.warmup` runs them; for a B-spline also the curvature
+    variation of the NURBS its first drag makes of it (:func:`structures`; the drag itself is
+    the same code, it starts from unit weights).
 
     Parameters
     ----------
@@ -57,6 +91,8 @@ def compile_for(geometry: Any) -> None:
     if not isinstance(geometry, Curve):
         cv = cv.using(measure="parameter", n_gauss=6)
     Session(geometry, weights=True).warmup(energy=cv, wait=True)
+    for g in structures(geometry)[1:]:
+        cv.value_and_grad(g)
 
 
 def cache_dir() -> Path | None:
