@@ -234,6 +234,34 @@ def _torus_closed_form(p: dict, *, big: float, small: float) -> None:
     assert np.max(np.abs(np.abs(np.dot(p["normal"], n)) - 1.0)) < 1e-10
 
 
+@pytest.mark.parametrize(
+    ("name", "colour"),
+    [
+        ("fig9_torus", "gaussian"),  # periodic: the closing rows copied
+        ("sphere", "mean"),  # degenerate poles: None in the lists, nan in the arrays
+        ("fig10_bottle", "cv"),
+        ("gnurbs_patch", "weight_y"),
+        ("weighted_surface", "weight"),
+    ],
+)
+def test_a_frame_scene_of_arrays_is_the_same_json_text(name, colour):
+    """Streamed frames give orjson the scene's arrays (``arrays=True``, no ``tolist``): the
+    text must be the lists' text byte for byte, and the standard json module must read it as
+    the lists' scene (None where not finite)."""
+    from gnurbs.lab.server import _dumps
+
+    s = example(name)
+    view = {"colour": colour}
+    lists = surface_scene(s, view=view)
+    arrays = surface_scene(s, view=view, arrays=True)
+    assert isinstance(arrays["grid"], np.ndarray) and isinstance(lists["grid"], list)
+    text = _dumps({"type": "frame", "scene": arrays})
+    assert text == _dumps({"type": "frame", "scene": lists})
+    assert json.loads(text)["scene"] == json.loads(json.dumps(lists))
+    if name == "sphere":
+        assert None in np.ravel(np.array(lists["gaussian"], dtype=object)).tolist()
+
+
 def test_colours_by_independent_formulas_and_the_periodic_seam():
     s = example("fig8_patch")
     # the curvature-variation density integrates to the energy (Gauss-Legendre per span)

@@ -94,13 +94,18 @@ def parse_view(view: Any) -> dict[str, Any]:
     return {"deboor": None if t is None else float(t), "samples": n, "colour": colour}
 
 
-def _list(a: Any) -> Any:
-    return None if a is None else np.asarray(a, dtype=np.float64).tolist()
+def _list(a: Any, arrays: bool = False) -> Any:
+    """Nested lists of floats (``arrays``: the float64 array, which orjson writes the same)."""
+    if a is None:
+        return None
+    a = np.asarray(a, dtype=np.float64)
+    return a if arrays else a.tolist()
 
 
-def _draw(a: Any) -> Any:
+def _draw(a: Any, arrays: bool = False) -> Any:
     """Arrays only drawn (samples, basis, comb): 7 decimals keep the JSON small and fast."""
-    return np.round(np.nan_to_num(np.asarray(a, dtype=np.float64)), 7).tolist()
+    a = np.round(np.nan_to_num(np.asarray(a, dtype=np.float64)), 7)
+    return a if arrays else a.tolist()
 
 
 def _kind(c: Curve | Surface) -> str:
@@ -234,9 +239,12 @@ def curve_scene(c: Curve, *, view: dict[str, Any] | None = None) -> dict[str, An
     return out
 
 
-def _finite(a: np.ndarray) -> list[Any]:
-    """Rows of floats with ``None`` where the value is not finite (a degenerate normal)."""
+def _finite(a: np.ndarray, arrays: bool = False) -> Any:
+    """Rows of floats with ``None`` where the value is not finite (a degenerate normal);
+    ``arrays``: the float64 array, whose non-finite values orjson writes as ``null``."""
     a = np.asarray(a, dtype=np.float64)
+    if arrays:
+        return a
     out = a.astype(object)  # Python floats, as float(x) gives them
     out[~np.isfinite(a)] = None
     return out.tolist()
@@ -382,9 +390,9 @@ def _colour(
     return {"name": name, "label": label, "values": values, "range": _rng(values)}
 
 
-def _knot_lines(s: Surface, uu: np.ndarray, vv: np.ndarray) -> list[list[list[float]]]:
+def _knot_lines(s: Surface, uu: np.ndarray, vv: np.ndarray, arrays: bool) -> list[Any]:
     """The images of the distinct interior knots: curves ``S(u_k, v)`` and ``S(u, v_k)``
-    (the lines of each direction from one grid evaluation)."""
+    (the lines of each direction from one grid evaluation; ``arrays``: each an array)."""
     lines = []
     for axis, knots in enumerate(s.knots):
         breaks, _ = unique_knots(knots)
@@ -394,11 +402,13 @@ def _knot_lines(s: Surface, uu: np.ndarray, vv: np.ndarray) -> list[list[list[fl
             continue
         grid = np.asarray(s.evaluate_grid(inner, vv) if axis == 0 else s.evaluate_grid(uu, inner))
         per_line = grid if axis == 0 else np.swapaxes(grid, 0, 1)  # (line, point, 3)
-        lines.extend(_draw(per_line))
+        lines.extend(_draw(per_line, arrays))
     return lines
 
 
-def surface_scene(s: Surface, *, view: dict[str, Any] | None = None) -> dict[str, Any]:
+def surface_scene(
+    s: Surface, *, view: dict[str, Any] | None = None, arrays: bool = False
+) -> dict[str, Any]:
     """The scene of a surface: a 41 x 41 grid of points at the parameters ``u`` x ``v``
     (uniform over the domain) with unit normals, its Gaussian and mean curvature (``None``
     where not finite), their ranges for the colour legend (2nd to 98th percentile: a
@@ -414,13 +424,18 @@ def surface_scene(s: Surface, *, view: dict[str, Any] | None = None) -> dict[str
     s : gnurbs.Surface
     view : dict, optional
         Display options, checked by :func:`parse_view`; a surface uses ``colour``.
+    arrays : bool, default False
+        Give the numeric fields as float64 arrays (non-finite values where the lists have
+        ``None``), for orjson with ``OPT_SERIALIZE_NUMPY``, which writes the same JSON text
+        in a fraction of the time :meth:`numpy.ndarray.tolist` takes (the lab's streamed
+        frames); else nested lists.
 
     Returns
     -------
     dict of str to object
-        JSON-able: ``type`` (``"surface"``), ``kind``, ``dim`` (3), ``degrees``,
-        ``knots``, ``control_points``, ``weights``, ``periodic``; ``u`` and ``v`` (41
-        parameters each); ``grid`` and ``normals`` (41 x 41 x 3 lists), ``gaussian`` and
+        JSON-able (``arrays``: by orjson): ``type`` (``"surface"``), ``kind``, ``dim``
+        (3), ``degrees``, ``knots``, ``control_points``, ``weights``, ``periodic``; ``u``
+        and ``v`` (41 parameters each); ``grid`` and ``normals`` (41 x 41 x 3), ``gaussian`` and
         ``mean`` (41 x 41, None where not finite) with ``gaussian_range`` and
         ``mean_range``; ``colour`` (``name``, ``label``, 41 x 41 ``values``, ``range``);
         ``knot_lines`` (a list of polylines).
@@ -452,26 +467,26 @@ def surface_scene(s: Surface, *, view: dict[str, Any] | None = None) -> dict[str
                     arr[-1] = arr[0]
                 else:
                     arr[:, -1] = arr[:, 0]
-    colour["values"] = _finite(values)
+    colour["values"] = _finite(values, arrays)
     return {
         "type": "surface",
         "kind": _kind(s),
         "dim": 3,
         "degrees": list(s.degrees),
         "knots": [_list(k) for k in s.knots],
-        "control_points": _list(s.control_points),
-        "weights": _list(s.weights),
+        "control_points": _list(s.control_points, arrays),
+        "weights": _list(s.weights, arrays),
         "periodic": list(s.is_periodic),
         "u": _draw(uu),
         "v": _draw(vv),
-        "grid": _draw(grid),
-        "normals": _draw(normals),
-        "gaussian": _finite(k),
-        "mean": _finite(h),
+        "grid": _draw(grid, arrays),
+        "normals": _draw(normals, arrays),
+        "gaussian": _finite(k, arrays),
+        "mean": _finite(h, arrays),
         "gaussian_range": _rng(k),
         "mean_range": _rng(h),
         "colour": colour,
-        "knot_lines": _knot_lines(s, uu, vv),
+        "knot_lines": _knot_lines(s, uu, vv, arrays),
     }
 
 
@@ -529,7 +544,9 @@ def pick(geometry: Curve | Surface, u: float, v: float | None) -> dict[str, Any]
     }
 
 
-def scene(geometry: Curve | Surface, *, view: dict[str, Any] | None = None) -> dict[str, Any]:
+def scene(
+    geometry: Curve | Surface, *, view: dict[str, Any] | None = None, arrays: bool = False
+) -> dict[str, Any]:
     """The scene of a curve or surface.
 
     Parameters
@@ -537,6 +554,9 @@ def scene(geometry: Curve | Surface, *, view: dict[str, Any] | None = None) -> d
     geometry : gnurbs.Curve or gnurbs.Surface
     view : dict, optional
         Display options (:func:`parse_view`).
+    arrays : bool, default False
+        A surface's numeric fields as arrays, for orjson (:func:`surface_scene`); a curve's
+        scene is lists either way.
 
     Returns
     -------
@@ -545,4 +565,4 @@ def scene(geometry: Curve | Surface, *, view: dict[str, Any] | None = None) -> d
     """
     if isinstance(geometry, Curve):
         return curve_scene(geometry, view=view)
-    return surface_scene(geometry, view=view)
+    return surface_scene(geometry, view=view, arrays=arrays)

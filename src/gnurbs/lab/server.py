@@ -189,7 +189,7 @@ class _Lab:
         self.loop: asyncio.AbstractEventLoop | None = None
         names = [p for p in static_dir.iterdir() if p.is_file()] if static_dir.is_dir() else []
         self.static = {p.name: p.read_bytes() for p in names}
-        self.live = _live.Live(doc, self._emit, self._scene)
+        self.live = _live.Live(doc, self._emit, self._frame_scene)
         self.warmup = warmup
         doc.subscribe(self._changed)
         if warmup:
@@ -236,12 +236,16 @@ class _Lab:
             except Exception:  # a closing socket: drop it
                 self.sockets.discard(ws)
 
-    def _scene(self, geometry: Any, view: dict[str, Any]) -> dict[str, Any]:
-        out = scene(geometry, view=view)
+    def _scene(self, geometry: Any, view: dict[str, Any], arrays: bool = False) -> dict[str, Any]:
+        out = scene(geometry, view=view, arrays=arrays)
         pts = self.samples
         if pts is not None and isinstance(geometry, Curve) and pts.shape[1] == geometry.dim:
             out["samples"] = sculpting.sample_distances(geometry, pts)
         return out
+
+    def _frame_scene(self, geometry: Any, view: dict[str, Any]) -> dict[str, Any]:
+        """A streamed frame's scene: arrays, written by :func:`_dumps` (the same text)."""
+        return self._scene(geometry, view, arrays=True)
 
     def _scene_reply(self, view: dict[str, Any]) -> dict[str, Any]:
         geometry, history = self.doc.snapshot()
