@@ -258,6 +258,10 @@ def test_a_frame_scene_of_arrays_is_the_same_json_text(name, colour):
     text = _dumps({"type": "frame", "scene": arrays})
     assert text == _dumps({"type": "frame", "scene": lists})
     assert json.loads(text)["scene"] == json.loads(json.dumps(lists))
+    # a frame's scene leaves out the curvature grids, nothing else
+    frame = surface_scene(s, view=view, arrays=True, curvatures=False)
+    rest = {k: x for k, x in lists.items() if k not in ("gaussian", "mean")}
+    assert _dumps(frame) == _dumps(rest) and "gaussian_range" in frame
     if name == "sphere":
         assert None in np.ravel(np.array(lists["gaussian"], dtype=object)).tolist()
 

@@ -46,8 +46,9 @@ export interface SurfaceScene {
   u: number[];
   v: number[];
   grid: Vec[][];
-  gaussian: (number | null)[][];
-  mean: (number | null)[][];
+  /** absent in streamed frames (the colour values are drawn) */
+  gaussian?: (number | null)[][];
+  mean?: (number | null)[][];
   gaussian_range: [number, number];
   mean_range: [number, number];
   normals?: Vec[][];

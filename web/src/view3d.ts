@@ -516,7 +516,7 @@ function fillSurface(d: SurfaceDraw, s: SurfaceScene): void {
   const na = N.array as Float32Array;
   const ca = C.array as Float32Array;
   const ta = T.array as Float32Array;
-  const values = s.colour ? s.colour.values : s.gaussian;
+  const values = s.colour ? s.colour.values : (s.gaussian ?? []);
   const [lo, hi] = s.colour ? s.colour.range : s.gaussian_range;
   let k = 0;
   for (let i = 0; i < d.nu; i++) {
@@ -525,7 +525,7 @@ function fillSurface(d: SurfaceDraw, s: SurfaceScene): void {
     for (let j = 0; j < d.nv; j++, k++) {
       put3(pa, k, row[j]);
       if (nrow) put3(na, k, nrow[j]);
-      put3(ca, k, colourOf(values[i][j], lo, hi));
+      put3(ca, k, colourOf(values[i]?.[j] ?? null, lo, hi));
       ta[2 * k] = s.u[i];
       ta[2 * k + 1] = s.v[j];
     }

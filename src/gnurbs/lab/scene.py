@@ -407,7 +407,11 @@ def _knot_lines(s: Surface, uu: np.ndarray, vv: np.ndarray, arrays: bool) -> lis
 
 
 def surface_scene(
-    s: Surface, *, view: dict[str, Any] | None = None, arrays: bool = False
+    s: Surface,
+    *,
+    view: dict[str, Any] | None = None,
+    arrays: bool = False,
+    curvatures: bool = True,
 ) -> dict[str, Any]:
     """The scene of a surface: a 41 x 41 grid of points at the parameters ``u`` x ``v``
     (uniform over the domain) with unit normals, its Gaussian and mean curvature (``None``
@@ -429,6 +433,9 @@ def surface_scene(
         ``None``), for orjson with ``OPT_SERIALIZE_NUMPY``, which writes the same JSON text
         in a fraction of the time :meth:`numpy.ndarray.tolist` takes (the lab's streamed
         frames); else nested lists.
+    curvatures : bool, default True
+        Include the ``gaussian`` and ``mean`` grids; False leaves them out (their ranges
+        stay, and ``colour`` holds the values drawn): a streamed frame is 28% smaller.
 
     Returns
     -------
@@ -468,6 +475,7 @@ def surface_scene(
                 else:
                     arr[:, -1] = arr[:, 0]
     colour["values"] = _finite(values, arrays)
+    grids = {"gaussian": _finite(k, arrays), "mean": _finite(h, arrays)} if curvatures else {}
     return {
         "type": "surface",
         "kind": _kind(s),
@@ -481,8 +489,7 @@ def surface_scene(
         "v": _draw(vv),
         "grid": _draw(grid, arrays),
         "normals": _draw(normals, arrays),
-        "gaussian": _finite(k, arrays),
-        "mean": _finite(h, arrays),
+        **grids,
         "gaussian_range": _rng(k),
         "mean_range": _rng(h),
         "colour": colour,
@@ -545,7 +552,11 @@ def pick(geometry: Curve | Surface, u: float, v: float | None) -> dict[str, Any]
 
 
 def scene(
-    geometry: Curve | Surface, *, view: dict[str, Any] | None = None, arrays: bool = False
+    geometry: Curve | Surface,
+    *,
+    view: dict[str, Any] | None = None,
+    arrays: bool = False,
+    curvatures: bool = True,
 ) -> dict[str, Any]:
     """The scene of a curve or surface.
 
@@ -554,9 +565,9 @@ def scene(
     geometry : gnurbs.Curve or gnurbs.Surface
     view : dict, optional
         Display options (:func:`parse_view`).
-    arrays : bool, default False
-        A surface's numeric fields as arrays, for orjson (:func:`surface_scene`); a curve's
-        scene is lists either way.
+    arrays, curvatures : bool
+        A surface's numeric fields as arrays, for orjson, and whether its curvature grids
+        are included (:func:`surface_scene`); a curve's scene is the same either way.
 
     Returns
     -------
@@ -565,4 +576,4 @@ def scene(
     """
     if isinstance(geometry, Curve):
         return curve_scene(geometry, view=view)
-    return surface_scene(geometry, view=view, arrays=arrays)
+    return surface_scene(geometry, view=view, arrays=arrays, curvatures=curvatures)

@@ -236,16 +236,17 @@ class _Lab:
             except Exception:  # a closing socket: drop it
                 self.sockets.discard(ws)
 
-    def _scene(self, geometry: Any, view: dict[str, Any], arrays: bool = False) -> dict[str, Any]:
-        out = scene(geometry, view=view, arrays=arrays)
+    def _scene(self, geometry: Any, view: dict[str, Any], frame: bool = False) -> dict[str, Any]:
+        out = scene(geometry, view=view, arrays=frame, curvatures=not frame)
         pts = self.samples
         if pts is not None and isinstance(geometry, Curve) and pts.shape[1] == geometry.dim:
             out["samples"] = sculpting.sample_distances(geometry, pts)
         return out
 
     def _frame_scene(self, geometry: Any, view: dict[str, Any]) -> dict[str, Any]:
-        """A streamed frame's scene: arrays, written by :func:`_dumps` (the same text)."""
-        return self._scene(geometry, view, arrays=True)
+        """A streamed frame's scene: arrays (:func:`_dumps` writes the same text), without the
+        curvature grids (the page draws the ``colour`` values)."""
+        return self._scene(geometry, view, frame=True)
 
     def _scene_reply(self, view: dict[str, Any]) -> dict[str, Any]:
         geometry, history = self.doc.snapshot()
