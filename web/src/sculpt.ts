@@ -33,7 +33,11 @@ export class Sculptor {
   /** Called once nothing runs or waits any more (the page then shows the document). */
   onIdle: () => void = () => {};
 
-  constructor(private readonly client: Client, private readonly pollMs = 60) {}
+  // The job's state (status line, done) is polled 4 times a second: the frames carry the
+  // iterates. Polling every 60 ms cost the page's main thread a quarter of its time per
+  // render (a fetch, JSON and a status-line relayout 16 times a second; bottle drag, 3
+  // alternating runs: 45/43/39 -> 37/29/31 ms per render).
+  constructor(private readonly client: Client, private readonly pollMs = 250) {}
 
   get busy(): boolean {
     return this.posting !== null || this.polling !== null || this.pending !== null;
