@@ -218,6 +218,21 @@ def test_a_b_spline_warmup_covers_the_nurbs_its_first_drag_makes(tmp_path, monke
     live.close()
 
 
+def test_the_warmup_returns_once_the_level_2_upgrades_are_done(monkeypatch):
+    """gnurbs.energy.compiled runs level-0 programs first and upgrades them in a thread: the
+    warm-up process exited before those upgrades, so the server compiled them in its first
+    drag (a cold cache, torus: 0.38 s of CPU in the upgrade thread during the drag)."""
+    from gnurbs.energy import compiled
+    from gnurbs.lab import warmup
+
+    calls = []
+    real = compiled.wait_upgrades
+    monkeypatch.setattr(compiled, "wait_upgrades", lambda: (calls.append(1), real())[1])
+    warmup.compile_for(gnurbs.Curve(2, [0, 0, 0, 1, 1, 1], [[0, 0], [1, 1], [2, 0]]))
+    assert calls == [1]
+    assert compiled._QUEUE.unfinished_tasks == 0  # nothing left to upgrade
+
+
 def test_the_servers_warmup_load_waits_while_a_live_job_runs(monkeypatch):
     """The in-process load of the warm-up waits for a pause of QUIET_S without edits *and*
     for the live job to end (it would take the cores and the interpreter lock from a drag)."""

@@ -75,7 +75,8 @@ def compile_for(geometry: Any) -> None:
     curvature-variation energy of ``Fair`` (parameter measure, 6 Gauss points on surfaces), as
     :meth:`gnurbs.sculpt.live.Session.warmup` runs them; for a B-spline also the curvature
     variation of the NURBS its first drag makes of it (:func:`structures`; the drag itself is
-    the same code, it starts from unit weights).
+    the same code, it starts from unit weights). Returns once the background upgrades of
+    their programs (:func:`gnurbs.energy.compiled.wait_upgrades`) are done as well.
 
     Parameters
     ----------
@@ -85,6 +86,7 @@ def compile_for(geometry: Any) -> None:
     """
     from .. import energy as en
     from ..core.curve import Curve
+    from ..energy.compiled import wait_upgrades
     from ..sculpt.live import Session
 
     cv = en.curvature_variation
@@ -93,6 +95,9 @@ def compile_for(geometry: Any) -> None:
     Session(geometry, weights=True).warmup(energy=cv, wait=True)
     for g in structures(geometry)[1:]:
         cv.value_and_grad(g)
+    # the level-2 programs too (gnurbs.energy.compiled compiles level 0 first and upgrades in a
+    # thread): the child would exit before them, so the server compiled them, in its first drag
+    wait_upgrades()
 
 
 def cache_dir() -> Path | None:
