@@ -233,6 +233,27 @@ def test_the_warmup_returns_once_the_level_2_upgrades_are_done(monkeypatch):
     assert compiled._QUEUE.unfinished_tasks == 0  # nothing left to upgrade
 
 
+def test_after_the_warmup_a_live_drag_queues_no_upgrade(monkeypatch):
+    """The warm-up's drag runs with a monitor, as live jobs do: each step's constraint
+    residuals are a program of their own, which was compiled and upgraded in the first live
+    drag (cold cache, torus: 0.42 s of upgrade CPU in the drag and 13 frames/s before, none
+    and 29 frames/s after)."""
+    from gnurbs.energy import compiled
+    from gnurbs.lab import warmup
+    from gnurbs.sculpt.live import Session
+
+    curve = gnurbs.Curve(3, [0, 0, 0, 0, 0.4, 1, 1, 1, 1], np.arange(10.0).reshape(5, 2) ** 1.5)
+    warmup.compile_for(curve)
+    queued = []
+    real = compiled._submit
+    monkeypatch.setattr(compiled, "_submit", lambda *a: (queued.append(a[0]), real(*a))[1])
+    s = Session(curve, weights=True)
+    s.move_point(0.5, None, np.asarray(curve.evaluate([0.5]))[0] + 0.01, max_iterations=20)
+    s.wait(timeout=120)
+    s.close()
+    assert queued == []
+
+
 def test_the_servers_warmup_load_waits_while_a_live_job_runs(monkeypatch):
     """The in-process load of the warm-up waits for a pause of QUIET_S without edits *and*
     for the live job to end (it would take the cores and the interpreter lock from a drag)."""

@@ -509,6 +509,9 @@ class Session:
                     weight_stiffness=self.weight_stiffness,
                     method=self.method,
                     max_iterations=50,
+                    # a job's monitor: each step's constraint residuals (its own program),
+                    # compiled here rather than in the first live drag
+                    monitor=lambda _progress: None,
                 )
                 if energy is not None:
                     energy.value_and_grad(geometry)
