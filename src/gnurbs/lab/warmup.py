@@ -26,8 +26,6 @@ import threading
 from pathlib import Path
 from typing import Any, NoReturn
 
-import numpy as np
-
 __all__ = ["Child", "compile_for", "structures", "cache_dir", "lower_priority", "WHAT"]
 
 WHAT = "drag (move_point) and curvature variation"
@@ -56,16 +54,11 @@ def structures(geometry: Any) -> list[Any]:
         ``[geometry]`` for a NURBS or GNURBS, ``[geometry, unit-weight NURBS]`` for a B-spline
         (weights None).
     """
-    from ..core.curve import Curve
-    from ..core.surface import Surface
+    from ..optimize.freedom import Freedom
 
     if geometry.weights is not None:
         return [geometry]
-    if isinstance(geometry, Curve):
-        ones = np.ones(geometry.n_ctrl)
-        return [geometry, Curve(geometry.degree, geometry.knots, geometry.control_points, ones)]
-    ones = np.ones(geometry.n_ctrl)
-    return [geometry, Surface(geometry.degrees, geometry.knots, geometry.control_points, ones)]
+    return [geometry, Freedom(geometry, {"weights": True}).geometry]  # the drag's own start
 
 
 def compile_for(geometry: Any) -> None:
